@@ -1,0 +1,83 @@
+// Value types shared by every perception stage. Plain structs: copyable, no behaviour,
+// no threading concerns (a value is owned by whoever holds it).
+//
+// Conventions used throughout minder:
+//  - boxes are cv::Rect2f in pixels of the frame they came from, top-left origin, [x, y, w, h];
+//  - `t` is seconds on the frame source's clock (the first frame of a source is near 0), so
+//    replays are reproducible and never depend on the wall clock;
+//  - `seq` is the frame's sequence number, strictly increasing per source.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace minder::core {
+
+// One camera image. `image` is BGR 8UC3 or grey 8UC1; nothing may assume colour exists.
+struct Frame {
+  std::uint64_t seq = 0;
+  double t = 0.0;
+  cv::Mat image;
+};
+
+// A face candidate from a detector. `score` is in [0, 1] where the method allows, higher = surer.
+struct Detection {
+  cv::Rect2f box;
+  float score = 0.f;
+};
+
+struct Ellipse {
+  cv::Point2f center;
+  cv::Size2f axes;  // full width and height of the ellipse, in pixels
+  float angle_deg = 0.f;
+};
+
+enum class Role { master, known, stranger };
+
+// What recognition currently believes about a track. `person_id` empty = stranger or undecided.
+struct Identity {
+  std::optional<std::int64_t> person_id;
+  std::optional<std::string> name;
+  Role role = Role::stranger;
+  int votes = 0;        // votes behind the current answer
+  int window = 0;       // votes cast so far in the window (at most the vote length)
+  double share = 0.0;   // votes / window
+  std::optional<double> distance;  // distance of the latest match, when there was one
+};
+
+enum class TrackState { tentative, confirmed, occluded, lost };
+
+struct Track {
+  int id = 0;
+  cv::Rect2f box;
+  Ellipse ellipse;
+  float score = 0.f;
+  TrackState state = TrackState::tentative;
+  cv::Point2f velocity;  // pixels per second
+  Identity identity;
+  int age_frames = 0;
+};
+
+// Wall time one stage spent on one frame.
+struct StageTiming {
+  std::string stage;
+  double ms = 0.0;
+};
+
+// Everything the perception core says about one frame. Each stage fills its part.
+struct FrameResult {
+  std::uint64_t seq = 0;
+  double t = 0.0;
+  int width = 0;
+  int height = 0;
+  std::vector<Detection> detections;
+  std::vector<Track> tracks;
+  std::vector<StageTiming> timings;
+  std::vector<std::string> errors;  // stage failures on this frame (the frame was still delivered)
+};
+
+}  // namespace minder::core

@@ -1,0 +1,8 @@
+# minder::hardware — serial links (Boost.Asio), pure protocol codecs, drivers and device simulators.
+# No OpenCV. Sources are collected by glob so each protocol adds files without editing this list.
+file(GLOB_RECURSE minder_hardware_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(minder_hardware STATIC ${minder_hardware_sources})
+add_library(minder::hardware ALIAS minder_hardware)
+target_include_directories(minder_hardware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(minder_hardware PUBLIC Boost::headers Threads::Threads PRIVATE util)
+minder_warnings(minder_hardware)

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs minder's build, run and test dependencies from Debian 12 packages.
+# Idempotent: only packages that are missing are installed, and apt's index is
+# refreshed only when something has to be installed. Run as root or with sudo.
+set -euo pipefail
+
+packages=(
+  cmake g++ make pkg-config
+  libboost1.81-dev
+  libopencv-dev libopencv-contrib-dev opencv-data
+  libeigen3-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libsqlite3-dev
+  libdlib-dev libdlib-data
+  python3 python3-websockets curl
+)
+if [[ "${MINDER_SETUP_WEB:-1}" == "1" ]]; then
+  packages+=(chromium)
+  # A machine may already carry Node.js from another packager (whose nodejs
+  # bundles npm and conflicts with Debian's npm): accept any working node+npm.
+  command -v node >/dev/null && command -v npm >/dev/null || packages+=(nodejs npm)
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if ((${#missing[@]})); then
+  sudo_cmd=()
+  [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
+  echo "setup: installing ${missing[*]}" >&2
+  "${sudo_cmd[@]}" apt-get update -q
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+else
+  echo "setup: all Debian packages present" >&2
+fi

@@ -1,0 +1,6 @@
+#include <minder/server/log.hpp>
+
+int main() {
+  MINDER_LOG(info, "main") << "minderd skeleton";
+  return 0;
+}

@@ -1,0 +1,29 @@
+# One GoogleTest executable per test file: tests/<module>/test_<unit>.cpp builds
+# test_<module>_<unit>, registered with ctest and labelled with its module.
+# Tests that read ../shared/data find it through MINDER_SHARED_DATA and skip when it is absent.
+include(GoogleTest)
+
+add_library(minder_test_support INTERFACE)
+target_include_directories(minder_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(minder_test_support INTERFACE
+  MINDER_DEFAULT_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
+  MINDER_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  MINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+function(minder_test_module name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/test_*.cpp)
+  foreach(source IN LISTS sources)
+    get_filename_component(unit ${source} NAME_WE)
+    string(REGEX REPLACE "^test_" "" unit ${unit})
+    set(target test_${name}_${unit})
+    add_executable(${target} ${source})
+    target_link_libraries(${target} PRIVATE minder_test_support ${ARGN} GTest::gmock GTest::gtest_main)
+    minder_warnings(${target})
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${name} TIMEOUT 300)
+  endforeach()
+endfunction()
+
+minder_test_module(core minder::core)
+minder_test_module(hardware minder::hardware)
+minder_test_module(api minder::api)
+minder_test_module(server minder::server)
