@@ -68,6 +68,41 @@ struct StageTiming {
   double ms = 0.0;
 };
 
+// Head pose class, in the camera image's terms: "left" = the face turned toward the image's left.
+enum class PoseClass { left, front, right };
+
+// What a person is looking at. `object_id` is the registry's stable id ("robot" for the robot).
+struct AttentionTarget {
+  std::string object_id;
+  std::string name;
+  double angle_deg = 0.0;  // angle between the head direction and the line to the target
+};
+
+// Head pose and focus of attention of one track on one frame. Angles in degrees, camera frame:
+// yaw > 0 = face turned toward the image's right, pitch > 0 = up, roll > 0 = clockwise in the image.
+struct TrackAttention {
+  int track_id = 0;
+  double yaw_deg = 0.0;
+  double pitch_deg = 0.0;
+  double roll_deg = 0.0;
+  PoseClass pose_class = PoseClass::front;
+  double confidence = 0.0;                // in [0, 1], from the landmark reprojection error
+  std::optional<AttentionTarget> target;  // empty = looking at nothing known
+  double dwell_ms = 0.0;                  // time on the current target (0 without one)
+  std::vector<cv::Point2f> landmarks;     // 68 iBUG points when the stage keeps them, else empty
+};
+
+enum class AttentionEventKind { start, end };
+
+// A person started or stopped looking at a target. `dwell_ms` is the finished dwell for `end`.
+struct AttentionEvent {
+  AttentionEventKind kind = AttentionEventKind::start;
+  int track_id = 0;
+  AttentionTarget target;
+  double t = 0.0;
+  double dwell_ms = 0.0;
+};
+
 // Everything the perception core says about one frame. Each stage fills its part.
 struct FrameResult {
   std::uint64_t seq = 0;
@@ -76,6 +111,8 @@ struct FrameResult {
   int height = 0;
   std::vector<Detection> detections;
   std::vector<Track> tracks;
+  std::vector<TrackAttention> attention;          // one per track the attention stage saw
+  std::vector<AttentionEvent> attention_events;
   std::vector<StageTiming> timings;
   std::vector<std::string> errors;  // stage failures on this frame (the frame was still delivered)
 };
