@@ -1,0 +1,40 @@
+// The "attention" pipeline stage: for every track in FrameResult::tracks (except lost ones) it
+// fits landmarks, estimates the head pose, smooths it per track, maps it to a target among the
+// registry's objects and the robot, tracks dwell, and appends one TrackAttention per track to
+// FrameResult::attention plus any start/end events to FrameResult::attention_events.
+//
+// Runs after the tracking stage. Like every stage it is used from one thread at a time; the
+// ObjectRegistry it shares is itself thread-safe. A track whose landmarks cannot be fitted gets
+// no entry on that frame.
+#pragma once
+
+#include <minder/core/attention/head_pose.hpp>
+#include <minder/core/attention/landmark_detector.hpp>
+#include <minder/core/attention/object_detector.hpp>
+#include <minder/core/attention/object_registry.hpp>
+#include <minder/core/attention/vfoa.hpp>
+#include <minder/core/stage.hpp>
+
+#include <memory>
+#include <optional>
+
+namespace minder::core::attention {
+
+struct AttentionStageParams {
+  std::optional<CameraIntrinsics> intrinsics;  // empty = default_intrinsics(frame size)
+  PoseClassBounds pose_bounds;
+  double smoothing = 0.6;  // weight of the newest pose in the per-track exponential average, (0, 1]
+  VfoaParams vfoa;
+  // Run the object detector on the main frame every `detect_every` frames (scene = main camera);
+  // off when objects come from a separate scene source or only from registration.
+  bool detect_objects = false;
+  int detect_every = 15;
+  ObjectDetectorParams objects;
+  bool keep_landmarks = false;  // copy the 68 points into TrackAttention::landmarks
+};
+
+[[nodiscard]] std::unique_ptr<Stage> make_attention_stage(const AttentionStageParams& params,
+                                                          std::shared_ptr<LandmarkDetector> landmarks,
+                                                          std::shared_ptr<ObjectRegistry> objects);
+
+}  // namespace minder::core::attention

@@ -1,0 +1,44 @@
+// The facial landmark seam: 68 iBUG points for a face box. Two implementations: dlib's
+// 68-point shape predictor (the default) and OpenCV's FacemarkLBF (when an LBF model is set).
+//
+// An instance is not thread-safe: use one per thread. Construction loads the model file
+// (dlib's is ~100 MB and takes about a second): build one and keep it.
+#pragma once
+
+#include <minder/core/attention/face_model.hpp>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace minder::core::attention {
+
+enum class LandmarkMethod { dlib, lbf };
+
+struct LandmarkParams {
+  LandmarkMethod method = LandmarkMethod::dlib;
+  std::string dlib_model = "/usr/share/dlib/shape_predictor_68_face_landmarks.dat";
+  std::string lbf_model;  // lbfmodel.yaml; required for the lbf method
+  // The box given to the fitter is the face box scaled about its centre by `box_scale` and moved
+  // down by `box_shift` of its height, so detectors with looser or higher boxes than the model's
+  // training boxes (dlib's frontal detector) can be matched.
+  double box_scale = 1.0;
+  double box_shift = 0.0;
+};
+
+class LandmarkDetector {
+ public:
+  virtual ~LandmarkDetector() = default;
+  [[nodiscard]] virtual std::string_view name() const = 0;
+  // Landmarks of the face in `box` (pixels of `grey`, an 8UC1 image); empty when the fit fails.
+  [[nodiscard]] virtual std::optional<Landmarks> fit(const cv::Mat& grey, const cv::Rect2f& box) = 0;
+};
+
+// Throws std::runtime_error naming the file when the model cannot be loaded.
+[[nodiscard]] std::unique_ptr<LandmarkDetector> create_landmark_detector(const LandmarkParams& params);
+
+// The box handed to the fitter (see LandmarkParams::box_scale/box_shift).
+[[nodiscard]] cv::Rect2f adapt_face_box(const cv::Rect2f& box, const LandmarkParams& params);
+
+}  // namespace minder::core::attention

@@ -1,0 +1,54 @@
+// dlib's 68-point shape predictor. The only translation unit that includes dlib's image and
+// shape-predictor headers (they are slow to compile). cv_image wraps the cv::Mat without a copy.
+#include "landmark_detectors.hpp"
+
+#include <dlib/image_processing/shape_predictor.h>
+#include <dlib/opencv/cv_image.h>
+#include <dlib/serialize.h>
+
+#include <stdexcept>
+
+namespace minder::core::attention {
+namespace {
+
+class DlibLandmarkDetector final : public LandmarkDetector {
+ public:
+  explicit DlibLandmarkDetector(const LandmarkParams& params) : params_(params) {
+    try {
+      dlib::deserialize(params.dlib_model) >> predictor_;
+    } catch (const std::exception& e) {
+      throw std::runtime_error("cannot load dlib shape predictor '" + params.dlib_model + "': " + e.what());
+    }
+    if (predictor_.num_parts() != kLandmarkCount)
+      throw std::runtime_error("dlib shape predictor '" + params.dlib_model + "' has " +
+                               std::to_string(predictor_.num_parts()) + " parts, expected 68");
+  }
+
+  std::string_view name() const override { return "dlib"; }
+
+  std::optional<Landmarks> fit(const cv::Mat& grey, const cv::Rect2f& box) override {
+    CV_Assert(grey.type() == CV_8UC1);
+    const cv::Rect2f b = adapt_face_box(box, params_);
+    if (b.width < 4.f || b.height < 4.f) return std::nullopt;
+    const dlib::cv_image<unsigned char> img(grey);
+    const dlib::rectangle rect(static_cast<long>(b.x), static_cast<long>(b.y),
+                               static_cast<long>(b.x + b.width), static_cast<long>(b.y + b.height));
+    const dlib::full_object_detection shape = predictor_(img, rect);
+    Landmarks out;
+    for (std::size_t i = 0; i < out.size(); ++i)
+      out[i] = cv::Point2f(static_cast<float>(shape.part(i).x()), static_cast<float>(shape.part(i).y()));
+    return out;
+  }
+
+ private:
+  LandmarkParams params_;
+  dlib::shape_predictor predictor_;
+};
+
+}  // namespace
+
+std::unique_ptr<LandmarkDetector> make_dlib_landmarks(const LandmarkParams& params) {
+  return std::make_unique<DlibLandmarkDetector>(params);
+}
+
+}  // namespace minder::core::attention
