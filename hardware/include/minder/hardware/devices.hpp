@@ -1,0 +1,138 @@
+// hw::Devices — the robot's device links as the server sees them. Built from a plain DevicesConfig
+// (each of ptz / laser / motors / sonar optional; driver "sim" = the in-process simulator behind a
+// pty, driven through the same serial code as real hardware), started on an executor.
+//
+// Safety: safe_stop() stops the wheels and the PTZ drive. It runs on stop(), when the motor
+// watchdog expires, and when any link is lost or fails (SafetyHook of every driver).
+//
+// Thread-safety: every member may be called from any thread, except that stop() and the destructor
+// block (bounded) waiting for the drivers, so they must not run on the executor's only thread.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <boost/asio/any_io_executor.hpp>
+
+#include <minder/hardware/laser.hpp>
+#include <minder/hardware/link_state.hpp>
+#include <minder/hardware/motors.hpp>
+#include <minder/hardware/ptz.hpp>
+#include <minder/hardware/sonar.hpp>
+
+namespace minder::hw {
+
+namespace sim {
+template <class Model>
+class Simulator;
+class ViscaDevice;
+class Scip2Device;
+class Lms200Device;
+class ServoDevice;
+class RflexDevice;
+}  // namespace sim
+
+struct PtzConfig {
+  std::string driver = "visca";  // "visca" | "sim"
+  std::string port = "/dev/ttyUSB0";
+  unsigned baud = 9600;
+  ViscaParams visca{};           // address, model, timeouts
+};
+
+struct LaserConfig {
+  std::string driver = "scip2";  // "scip2" | "lms200" | "sim"
+  std::string sim_protocol = "scip2";  // protocol the simulator speaks when driver == "sim"
+  std::string port = "/dev/ttyACM0";
+  unsigned baud = 19200;
+  Scip2Params scip2{};
+  Lms200Params lms200{};
+};
+
+struct MotorsConfig {
+  std::string driver = "pololu";  // "pololu" | "minissc" | "sim" (protocol from motors.protocol)
+  std::string port = "/dev/ttyUSB1";
+  unsigned baud = 9600;
+  MotorParams motors{};
+};
+
+struct SonarConfig {
+  std::string driver = "rflex";  // "rflex" | "sim"
+  std::string port = "/dev/ttyUSB2";
+  unsigned baud = 115200;
+  RflexSonarParams rflex{};
+};
+
+struct DevicesConfig {
+  std::optional<PtzConfig> ptz;
+  std::optional<LaserConfig> laser;
+  std::optional<MotorsConfig> motors;
+  std::optional<SonarConfig> sonar;
+  LinkParams link{};
+};
+
+struct LaserStatus {
+  std::optional<ScanSummary> last_scan;
+  std::uint64_t scans = 0;
+  std::optional<double> target_bearing_deg;  // as last given to set_target_bearing()
+  std::optional<double> target_distance_m;   // for that bearing, in the last scan
+};
+
+struct SafetyStatus {
+  std::uint64_t safe_stops = 0;
+  std::string last_reason;
+};
+
+class Devices {
+ public:
+  // Throws std::invalid_argument for an unknown driver name, std::system_error when a simulator
+  // cannot get a pty. Nothing is opened before start().
+  explicit Devices(DevicesConfig config);
+  ~Devices();
+  Devices(const Devices&) = delete;
+  Devices& operator=(const Devices&) = delete;
+
+  void start(const boost::asio::any_io_executor& executor);
+  // Safe state, written out, ports closed. Blocks until done (bounded by link.stop_flush_timeout per
+  // device); idempotent; also run by the destructor.
+  void stop();
+  // Wheels stopped (no ramp) and PTZ drive stopped / moves cancelled. `why` is recorded.
+  void safe_stop(const std::string& why);
+
+  [[nodiscard]] std::vector<std::string> names() const;  // configured devices, in ptz/laser/motors/sonar order
+  [[nodiscard]] std::vector<LinkState> link_states() const;
+  [[nodiscard]] std::optional<LinkState> link_state(std::string_view name) const;
+  [[nodiscard]] SafetyStatus safety() const;
+
+  [[nodiscard]] std::optional<PtzStatus> ptz() const;
+  [[nodiscard]] std::optional<LaserStatus> laser() const;
+  [[nodiscard]] std::shared_ptr<const LaserScan> laser_scan() const;
+  [[nodiscard]] std::optional<double> target_distance(double bearing_deg,
+                                                      double half_window_deg = kTargetHalfWindowDeg) const;
+  void set_target_bearing(std::optional<double> bearing_deg);
+  [[nodiscard]] std::optional<WheelCommands> wheels() const;
+  [[nodiscard]] std::optional<SonarSectors> sonar() const;
+
+  // Commands; ignored when the device is not configured.
+  void ptz_drive(double pan_dps, double tilt_dps);
+  void ptz_move_to(double pan_deg, double tilt_deg);
+  void ptz_home();
+  void ptz_zoom(double fraction);
+  void set_wheels(double left, double right);
+
+  // The simulators behind "sim" drivers (nullptr otherwise), for the demo, tests and issue 8.
+  [[nodiscard]] sim::Simulator<sim::ViscaDevice>* ptz_simulator();
+  [[nodiscard]] sim::Simulator<sim::Scip2Device>* scip2_simulator();
+  [[nodiscard]] sim::Simulator<sim::Lms200Device>* lms200_simulator();
+  [[nodiscard]] sim::Simulator<sim::ServoDevice>* servo_simulator();
+  [[nodiscard]] sim::Simulator<sim::RflexDevice>* rflex_simulator();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace minder::hw
