@@ -6,3 +6,10 @@ add_library(minder::hardware ALIAS minder_hardware)
 target_include_directories(minder_hardware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(minder_hardware PUBLIC Boost::headers Threads::Threads PRIVATE util)
 minder_warnings(minder_hardware)
+
+# minder-devsim: a device simulator on a pty, standalone (prints the path it serves).
+add_executable(minder-devsim tools/devsim.cpp)
+target_link_libraries(minder-devsim PRIVATE minder::hardware)
+set_target_properties(minder-devsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+minder_warnings(minder-devsim)
+install(TARGETS minder-devsim RUNTIME DESTINATION bin)

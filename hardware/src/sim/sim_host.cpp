@@ -83,6 +83,7 @@ struct SimHost::Impl {
     master.async_read_some(net::buffer(buffer), [this, gen = generation](error_code ec, std::size_t n) {
       if (gen != generation || ec) return;
       received += n;
+      if (muted) return do_read();
       Bytes out;
       {
         std::lock_guard lock(mu);
@@ -103,7 +104,7 @@ struct SimHost::Impl {
         model.advance(params.clock(), out);
       }
       // A device talking into an unplugged cable is not heard.
-      if (is_plugged) emit(std::move(out));
+      if (is_plugged && !muted) emit(std::move(out));
       schedule_tick();
     });
   }
@@ -154,6 +155,7 @@ struct SimHost::Impl {
   bool writing = false;
   unsigned generation = 0;
   std::atomic<bool> is_plugged{false};
+  std::atomic<bool> muted{false};
   std::atomic<std::uint64_t> received{0};
   std::string slave_path;
   std::mutex mu;
@@ -187,6 +189,7 @@ void SimHost::replug() {
 }
 
 bool SimHost::plugged() const { return impl_->is_plugged; }
+void SimHost::set_muted(bool muted) { impl_->muted = muted; }
 std::mutex& SimHost::mutex() { return impl_->mu; }
 std::uint64_t SimHost::bytes_received() const { return impl_->received; }
 

@@ -36,6 +36,8 @@ class SimHost {
   void unplug();  // closes the master and removes the link; blocks until done
   void replug();  // a new pty behind the same link; the model's on_replug() runs
   [[nodiscard]] bool plugged() const;
+  // A hung device: while muted, input is ignored and nothing is sent (the line stays up).
+  void set_muted(bool muted);
   [[nodiscard]] std::mutex& mutex();
   [[nodiscard]] std::uint64_t bytes_received() const;
 
@@ -56,6 +58,7 @@ class Simulator {
   void unplug() { host_.unplug(); }
   void replug() { host_.replug(); }
   [[nodiscard]] bool plugged() const { return host_.plugged(); }
+  void set_muted(bool muted) { host_.set_muted(muted); }
   [[nodiscard]] SimHost& host() { return host_; }
 
   // Runs f(model) under the host's lock: read state, change the world, inject faults.
