@@ -1,0 +1,68 @@
+// Fan-out of telemetry to the WebSocket sessions (Beast chat-server `shared_state` style).
+//
+// Producers (the perception strand, device strands) call publish() from any thread; each message
+// is serialised once and shared. Every session filters by its subscription on its own strand and
+// keeps its own bounded queue, so a slow client only loses its own oldest telemetry.
+//
+// Thread-safety: all members are thread-safe. The registry mutex is held only to copy the list
+// of sessions, never while a session does work.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace minder::api {
+
+class WsSession;
+
+// Topics a client may subscribe to.
+inline const std::vector<std::string>& stream_topics() {
+  static const std::vector<std::string> topics = {"tracks", "identities", "attention", "control",
+                                                  "devices", "events", "frames", "status"};
+  return topics;
+}
+
+struct StreamMessage {
+  std::string topic;
+  std::shared_ptr<const std::string> text;    // JSON; for frames, the header message
+  std::shared_ptr<const std::string> binary;  // JPEG bytes for frames, else null
+  std::uint64_t seq = 0;                      // frame sequence number the message belongs to
+  double t = 0.0;                             // frame time, for per-client frame pacing
+};
+
+class Broadcaster {
+ public:
+  void join(const std::shared_ptr<WsSession>& session);
+  void leave(const WsSession* session);
+
+  void publish(const std::string& topic, std::string json_text, std::uint64_t seq, double t);
+  void publish_frame(std::string header_json, std::string jpeg, std::uint64_t seq, double t);
+
+  // The highest frame rate any client asks for (0 = nobody wants frames), so the producer can
+  // skip JPEG encoding when nobody watches.
+  [[nodiscard]] double frame_demand_fps() const;
+  [[nodiscard]] std::size_t clients() const;
+  // Telemetry messages dropped over all sessions, ever.
+  [[nodiscard]] std::uint64_t dropped_total() const { return dropped_total_.load(); }
+  void count_drop() { dropped_total_.fetch_add(1, std::memory_order_relaxed); }
+  // Tells every session to close (shutdown).
+  void close_all();
+
+ private:
+  void deliver(const StreamMessage& m);
+  std::vector<std::shared_ptr<WsSession>> snapshot() const;
+
+  struct Entry {
+    const WsSession* raw;  // identity only, never dereferenced
+    std::weak_ptr<WsSession> weak;
+  };
+  mutable std::mutex mutex_;
+  std::vector<Entry> sessions_;
+  std::atomic<std::uint64_t> dropped_total_{0};
+};
+
+}  // namespace minder::api

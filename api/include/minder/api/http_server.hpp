@@ -1,0 +1,90 @@
+// The HTTP + WebSocket server: a listener accepting on one endpoint and a session per
+// connection (Beast example/advanced/server pattern). Requests go to the Router; an upgrade on
+// /api/v1/stream becomes a WebSocket session registered with the Broadcaster.
+//
+// Thread-safety: construct and start() on any thread; the sessions run on strands of the given
+// io_context. set_policy(), stop() and the getters are thread-safe.
+#pragma once
+
+#include <minder/api/broadcaster.hpp>
+#include <minder/api/router.hpp>
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/tcp.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace minder::api {
+
+// Limits and options that may change while the server runs (config PATCH).
+struct ServerPolicy {
+  std::size_t max_body_bytes = 8 * 1024 * 1024;
+  std::size_t max_header_bytes = 16 * 1024;
+  std::size_t max_connections = 256;
+  std::size_t ws_queue_limit = 64;
+  std::size_t ws_max_message_bytes = 64 * 1024;
+  std::chrono::milliseconds ws_idle_timeout{15000};
+  double max_frame_fps = 15.0;
+  std::vector<std::string> cors_origins;
+};
+
+// Called once per answered HTTP request: route pattern (or "other"/"static"), status, duration.
+using RequestObserver = std::function<void(const std::string& route, unsigned status, double ms)>;
+
+// Shared by the listener and every session. Internal plumbing, exposed for the session classes.
+struct ServerContext {
+  std::shared_ptr<const Router> router;
+  std::shared_ptr<Broadcaster> broadcaster;
+  std::function<std::string()> hello;  // the WebSocket hello message, built per connection
+  RequestObserver observer;
+  std::atomic<std::size_t> connections{0};
+  std::atomic<std::uint64_t> refused_connections{0};
+
+  [[nodiscard]] ServerPolicy policy() const {
+    std::lock_guard lock(mutex);
+    return policy_;
+  }
+  void set_policy(ServerPolicy p) {
+    std::lock_guard lock(mutex);
+    policy_ = std::move(p);
+  }
+
+ private:
+  mutable std::mutex mutex;
+  ServerPolicy policy_;
+};
+
+class HttpServer {
+ public:
+  // Binds at once: throws boost::system::system_error when the endpoint cannot be bound.
+  HttpServer(boost::asio::io_context& ioc, const boost::asio::ip::tcp::endpoint& endpoint,
+             std::shared_ptr<const Router> router, std::shared_ptr<Broadcaster> broadcaster,
+             ServerPolicy policy, std::function<std::string()> hello, RequestObserver observer = {});
+  ~HttpServer();
+  HttpServer(const HttpServer&) = delete;
+  HttpServer& operator=(const HttpServer&) = delete;
+
+  void start();
+  // Stops accepting and closes every WebSocket session; HTTP sessions end after their reply.
+  void stop();
+  [[nodiscard]] boost::asio::ip::tcp::endpoint local_endpoint() const;
+  void set_policy(ServerPolicy p) { context_->set_policy(std::move(p)); }
+  [[nodiscard]] std::size_t connections() const { return context_->connections.load(); }
+
+ private:
+  class Listener;
+  std::shared_ptr<ServerContext> context_;
+  std::shared_ptr<Listener> listener_;
+};
+
+// Parses "HOST:PORT" / "[v6]:PORT". Throws std::invalid_argument naming the problem.
+[[nodiscard]] boost::asio::ip::tcp::endpoint parse_endpoint(const std::string& host_port);
+[[nodiscard]] bool is_loopback(const boost::asio::ip::address& a);
+
+}  // namespace minder::api

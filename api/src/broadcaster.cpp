@@ -1,0 +1,56 @@
+#include <minder/api/broadcaster.hpp>
+
+#include "ws_session.hpp"
+
+#include <algorithm>
+
+namespace minder::api {
+
+void Broadcaster::join(const std::shared_ptr<WsSession>& session) {
+  std::lock_guard lock(mutex_);
+  sessions_.push_back({session.get(), session});
+}
+
+void Broadcaster::leave(const WsSession* session) {
+  std::lock_guard lock(mutex_);
+  // Never lock() a weak_ptr here: the temporary could be the last owner, and its destructor
+  // calls leave() again under this mutex.
+  std::erase_if(sessions_, [session](const Entry& e) { return e.raw == session || e.weak.expired(); });
+}
+
+std::vector<std::shared_ptr<WsSession>> Broadcaster::snapshot() const {
+  std::vector<std::shared_ptr<WsSession>> out;
+  std::lock_guard lock(mutex_);
+  out.reserve(sessions_.size());
+  for (const auto& e : sessions_)
+    if (auto s = e.weak.lock()) out.push_back(std::move(s));
+  return out;
+}
+
+void Broadcaster::deliver(const StreamMessage& m) {
+  // The lock covers only the copy: sessions are told outside it, each posting to its strand.
+  for (const auto& s : snapshot()) s->deliver(m);
+}
+
+void Broadcaster::publish(const std::string& topic, std::string json_text, std::uint64_t seq, double t) {
+  deliver({topic, std::make_shared<const std::string>(std::move(json_text)), nullptr, seq, t});
+}
+
+void Broadcaster::publish_frame(std::string header_json, std::string jpeg, std::uint64_t seq, double t) {
+  deliver({"frames", std::make_shared<const std::string>(std::move(header_json)),
+           std::make_shared<const std::string>(std::move(jpeg)), seq, t});
+}
+
+double Broadcaster::frame_demand_fps() const {
+  double fps = 0;
+  for (const auto& s : snapshot()) fps = std::max(fps, s->frame_fps());
+  return fps;
+}
+
+std::size_t Broadcaster::clients() const { return snapshot().size(); }
+
+void Broadcaster::close_all() {
+  for (const auto& s : snapshot()) s->close();
+}
+
+}  // namespace minder::api

@@ -1,0 +1,209 @@
+#include "http_session.hpp"
+
+#include "ws_session.hpp"
+
+#include <boost/asio/dispatch.hpp>
+#include <boost/asio/post.hpp>
+#include <boost/beast/websocket/rfc6455.hpp>
+
+#include <algorithm>
+#include <cctype>
+
+namespace minder::api {
+
+namespace beast = boost::beast;
+namespace net = boost::asio;
+
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+// The request as the Router sees it: decoded path and query, media type, bearer token.
+std::optional<Request> to_request(const beast::http::request<beast::http::string_body>& req, std::string client) {
+  Request r;
+  r.method = req.method();
+  const std::string target(req.target());
+  const auto q = target.find('?');
+  auto path = percent_decode(std::string_view(target).substr(0, q));
+  if (!path || path->empty() || path->front() != '/') return std::nullopt;
+  r.path = std::move(*path);
+  if (q != std::string::npos) {
+    const std::string qs = target.substr(q + 1);
+    std::size_t pos = 0;
+    while (pos < qs.size()) {
+      const auto amp = qs.find('&', pos);
+      const std::string kv = qs.substr(pos, amp == std::string::npos ? std::string::npos : amp - pos);
+      const auto eq = kv.find('=');
+      auto k = percent_decode(kv.substr(0, eq), true);
+      auto v = percent_decode(eq == std::string::npos ? "" : kv.substr(eq + 1), true);
+      if (!k || !v) return std::nullopt;
+      if (!k->empty()) r.query[*k] = *v;
+      if (amp == std::string::npos) break;
+      pos = amp + 1;
+    }
+  }
+  r.content_type_full = std::string(req[beast::http::field::content_type]);
+  r.content_type = lower(r.content_type_full.substr(0, r.content_type_full.find(';')));
+  while (!r.content_type.empty() && r.content_type.back() == ' ') r.content_type.pop_back();
+  const std::string auth(req[beast::http::field::authorization]);
+  if (auth.size() > 7 && lower(auth.substr(0, 7)) == "bearer ") r.bearer = auth.substr(7);
+  r.body = req.body();
+  r.client = std::move(client);
+  return r;
+}
+
+}  // namespace
+
+HttpSession::HttpSession(net::ip::tcp::socket&& socket, std::shared_ptr<ServerContext> context)
+    : stream_(std::move(socket)), context_(std::move(context)) {}
+
+HttpSession::~HttpSession() {
+  if (counted_) --context_->connections;
+}
+
+void HttpSession::run() {
+  ++context_->connections;
+  counted_ = true;
+  net::dispatch(stream_.get_executor(), beast::bind_front_handler(&HttpSession::do_read, shared_from_this()));
+}
+
+void HttpSession::refuse() {
+  refused_ = true;
+  ++context_->refused_connections;
+  net::dispatch(stream_.get_executor(), beast::bind_front_handler(&HttpSession::do_read, shared_from_this()));
+}
+
+void HttpSession::do_read() {
+  const ServerPolicy policy = context_->policy();
+  parser_.emplace();
+  parser_->body_limit(policy.max_body_bytes);
+  parser_->header_limit(static_cast<std::uint32_t>(policy.max_header_bytes));
+  stream_.expires_after(std::chrono::seconds(30));
+  beast::http::async_read(stream_, buffer_, *parser_, beast::bind_front_handler(&HttpSession::on_read, shared_from_this()));
+}
+
+void HttpSession::on_read(beast::error_code ec, std::size_t) {
+  started_ = std::chrono::steady_clock::now();
+  if (ec == beast::http::error::end_of_stream || ec == net::error::eof || ec == beast::error::timeout ||
+      ec == net::error::operation_aborted || ec == net::error::connection_reset) {
+    beast::error_code ignored;
+    stream_.socket().shutdown(net::ip::tcp::socket::shutdown_send, ignored);
+    return;
+  }
+  route_ = "other";
+  if (ec == beast::http::error::body_limit) {
+    return send(Response::error(ApiError(beast::http::status::payload_too_large, "payload_too_large",
+                                         "request body exceeds " + std::to_string(context_->policy().max_body_bytes) + " bytes")),
+                false);
+  }
+  if (ec == beast::http::error::header_limit) {
+    return send(Response::error(ApiError(beast::http::status::request_header_fields_too_large, "headers_too_large",
+                                         "request headers are too large")),
+                false);
+  }
+  if (ec) {
+    return send(Response::error(ApiError(beast::http::status::bad_request, "bad_request",
+                                         "malformed HTTP request: " + ec.message())),
+                false);
+  }
+  handle(parser_->release());
+}
+
+void HttpSession::handle(beast::http::request<beast::http::string_body>&& req) {
+  method_ = req.method();
+  origin_ = std::string(req[beast::http::field::origin]);
+  const bool keep_alive = req.keep_alive() && !refused_;
+  if (refused_) {
+    return send(Response::error(ApiError(beast::http::status::service_unavailable, "too_many_connections",
+                                         "the server is at its connection limit")),
+                false);
+  }
+  beast::error_code ec;
+  const std::string client = stream_.socket().remote_endpoint(ec).address().to_string();
+  auto request = to_request(req, client);
+  if (!request) {
+    return send(Response::error(ApiError(beast::http::status::bad_request, "bad_request", "malformed request target")),
+                false);
+  }
+  route_ = context_->router->route_label(req.method(), request->path);
+
+  if (beast::websocket::is_upgrade(req)) {
+    if (request->path != "/api/v1/stream") {
+      return send(Response::error(ApiError(beast::http::status::not_found, "not_found",
+                                           "WebSocket upgrades are served at /api/v1/stream only")),
+                  false);
+    }
+    // Browsers cannot set headers on a WebSocket: the token may come as ?access_token=.
+    auto bearer = request->bearer;
+    if (!bearer && request->query.count("access_token")) bearer = request->query["access_token"];
+    if (!context_->router->authorised(Access::read, bearer)) {
+      return send(Response::error(ApiError(bearer ? beast::http::status::forbidden : beast::http::status::unauthorized,
+                                           bearer ? "forbidden" : "unauthorized", "the stream needs a valid token")),
+                  false);
+    }
+    if (context_->observer) context_->observer(route_, 101, 0.0);
+    std::make_shared<WsSession>(std::move(stream_), context_)->run(std::move(req));
+    return;
+  }
+
+  if (req.method() == beast::http::verb::options && !origin_.empty()) {
+    Response r;
+    r.status = beast::http::status::no_content;
+    r.content_type.clear();
+    add_cors(r);
+    return send(std::move(r), keep_alive);
+  }
+
+  // The reply may come from any thread; the write happens on this session's strand.
+  auto self = shared_from_this();
+  context_->router->dispatch(std::move(*request), [self, keep_alive](Response r) {
+    net::post(self->stream_.get_executor(), [self, keep_alive, r = std::move(r)]() mutable {
+      self->send(std::move(r), keep_alive);
+    });
+  });
+}
+
+void HttpSession::add_cors(Response& r) const {
+  if (origin_.empty()) return;
+  const auto origins = context_->policy().cors_origins;
+  if (std::find(origins.begin(), origins.end(), origin_) == origins.end()) return;
+  r.headers.emplace_back("Access-Control-Allow-Origin", origin_);
+  r.headers.emplace_back("Vary", "Origin");
+  r.headers.emplace_back("Access-Control-Allow-Methods", "GET, POST, PUT, PATCH, DELETE, OPTIONS");
+  r.headers.emplace_back("Access-Control-Allow-Headers", "Authorization, Content-Type");
+}
+
+void HttpSession::send(Response r, bool keep_alive) {
+  add_cors(r);
+  auto res = std::make_shared<beast::http::response<beast::http::string_body>>(r.status, 11);
+  res->set(beast::http::field::server, "minderd");
+  if (!r.content_type.empty()) res->set(beast::http::field::content_type, r.content_type);
+  for (const auto& [k, v] : r.headers) res->set(k, v);
+  if (method_ != beast::http::verb::head) res->body() = std::move(r.body);
+  res->keep_alive(keep_alive);
+  res->prepare_payload();
+  if (method_ == beast::http::verb::head) res->content_length(r.body.size());
+  response_ = res;
+  if (context_->observer) {
+    const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - started_;
+    context_->observer(route_, static_cast<unsigned>(r.status), took.count());
+  }
+  stream_.expires_after(std::chrono::seconds(30));
+  beast::http::async_write(stream_, *res, beast::bind_front_handler(&HttpSession::on_write, shared_from_this(), keep_alive));
+}
+
+void HttpSession::on_write(bool keep_alive, beast::error_code ec, std::size_t) {
+  response_.reset();
+  if (ec) return;
+  if (!keep_alive) {
+    beast::error_code ignored;
+    stream_.socket().shutdown(net::ip::tcp::socket::shutdown_send, ignored);
+    return;
+  }
+  do_read();
+}
+
+}  // namespace minder::api

@@ -1,0 +1,188 @@
+#include "ws_session.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+
+namespace minder::api {
+
+namespace beast = boost::beast;
+namespace websocket = beast::websocket;
+namespace net = boost::asio;
+
+WsSession::WsSession(beast::tcp_stream&& stream, std::shared_ptr<ServerContext> context)
+    : ws_(std::move(stream)), context_(std::move(context)), policy_(context_->policy()) {
+  ++context_->connections;
+  // Text topics by default; frames only for clients that ask (they cost bandwidth).
+  for (const auto& t : stream_topics())
+    if (t != "frames") topics_.insert(t);
+}
+
+WsSession::~WsSession() {
+  --context_->connections;
+  context_->broadcaster->leave(this);
+}
+
+void WsSession::run(beast::http::request<beast::http::string_body> upgrade) {
+  beast::get_lowest_layer(ws_).expires_never();
+  websocket::stream_base::timeout timeouts{};
+  timeouts.handshake_timeout = std::chrono::seconds(10);
+  // A client that neither reads nor answers pings for this long is closed: it cannot hold
+  // memory or a strand hostage.
+  timeouts.idle_timeout = policy_.ws_idle_timeout;
+  timeouts.keep_alive_pings = true;
+  ws_.set_option(timeouts);
+  ws_.read_message_max(policy_.ws_max_message_bytes);
+  ws_.set_option(websocket::stream_base::decorator([](websocket::response_type& res) {
+    res.set(beast::http::field::server, "minderd");
+  }));
+  ws_.async_accept(upgrade, beast::bind_front_handler(&WsSession::on_accept, shared_from_this()));
+}
+
+void WsSession::on_accept(beast::error_code ec) {
+  if (ec) return fail(ec, "accept");
+  accepted_ = true;
+  context_->broadcaster->join(shared_from_this());
+  reply(context_->hello ? context_->hello() : R"({"type":"hello"})");
+  do_read();
+}
+
+void WsSession::do_read() {
+  ws_.async_read(buffer_, beast::bind_front_handler(&WsSession::on_read, shared_from_this()));
+}
+
+void WsSession::on_read(beast::error_code ec, std::size_t) {
+  if (ec == websocket::error::message_too_big) {
+    // The client's frame was discarded unread; tell it why before closing.
+    reply(error_body("message_too_big", "client messages are limited to " +
+                                            std::to_string(policy_.ws_max_message_bytes) + " bytes"));
+    closing_ = true;
+    return;
+  }
+  if (ec) return fail(ec, "read");
+  const std::string text = beast::buffers_to_string(buffer_.data());
+  buffer_.consume(buffer_.size());
+  handle_client_message(text);
+  do_read();
+}
+
+void WsSession::handle_client_message(const std::string& text) {
+  nlohmann::json msg;
+  try {
+    msg = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error&) {
+    return reply(error_body("bad_json", "message is not valid JSON"));
+  }
+  if (!msg.is_object() || !msg.contains("subscribe"))
+    return reply(error_body("bad_message", "expected {\"subscribe\":[topics…], \"fps\":N}", "subscribe"));
+  const auto& subs = msg["subscribe"];
+  if (!subs.is_array()) return reply(error_body("bad_field", "subscribe must be an array of topics", "subscribe"));
+  std::set<std::string> topics;
+  for (const auto& t : subs) {
+    const auto& known = stream_topics();
+    if (!t.is_string() || std::find(known.begin(), known.end(), t.get<std::string>()) == known.end())
+      return reply(error_body("bad_field", "unknown topic " + t.dump(), "subscribe"));
+    topics.insert(t.get<std::string>());
+  }
+  double fps = policy_.max_frame_fps;
+  if (msg.contains("fps")) {
+    if (!msg["fps"].is_number() || msg["fps"].get<double>() <= 0)
+      return reply(error_body("bad_field", "fps must be a positive number", "fps"));
+    fps = std::min(msg["fps"].get<double>(), policy_.max_frame_fps);
+  }
+  topics_ = std::move(topics);
+  frame_fps_.store(topics_.count("frames") ? fps : 0.0);
+  reply(nlohmann::json{{"type", "subscribed"},
+                       {"seq", last_seq_},
+                       {"t", last_t_},
+                       {"topics", topics_},
+                       {"fps", frame_fps_.load()}}
+            .dump());
+}
+
+void WsSession::deliver(const StreamMessage& m) {
+  net::post(ws_.get_executor(), [self = shared_from_this(), m] {
+    if (!self->accepted_ || self->closing_ || !self->topics_.count(m.topic)) return;
+    if (m.topic == "frames") {
+      // Per-client pacing: a client asking for 2 fps gets every frame that is at least
+      // 1/2 s after the last one it got.
+      const double fps = self->frame_fps_.load();
+      if (fps <= 0 || m.t - self->last_frame_t_ < 1.0 / fps - 1e-6) return;
+      self->last_frame_t_ = m.t;
+    }
+    self->last_seq_ = m.seq;
+    self->last_t_ = m.t;
+    self->enqueue({m.text, m.binary, true, false});
+  });
+}
+
+void WsSession::reply(std::string json_text) {
+  enqueue({std::make_shared<const std::string>(std::move(json_text)), nullptr, false, false});
+}
+
+void WsSession::enqueue(Outgoing m) {
+  if (queue_.size() >= policy_.ws_queue_limit) {
+    // Drop the oldest droppable message that is not being written (the front is in flight).
+    auto victim = std::find_if(queue_.begin() + 1, queue_.end(), [](const Outgoing& o) { return o.droppable; });
+    if (victim != queue_.end()) {
+      queue_.erase(victim);
+      ++dropped_;
+      context_->broadcaster->count_drop();
+      if (!drop_report_queued_) {
+        drop_report_queued_ = true;
+        Outgoing report{std::make_shared<const std::string>(nlohmann::json{{"type", "dropped"},
+                                                                           {"seq", last_seq_},
+                                                                           {"t", last_t_},
+                                                                           {"dropped", dropped_}}
+                                                                .dump()),
+                        nullptr, false, true};
+        queue_.push_back(std::move(report));
+      }
+    } else if (m.droppable) {
+      ++dropped_;
+      context_->broadcaster->count_drop();
+      return;
+    }
+  }
+  queue_.push_back(std::move(m));
+  if (queue_.size() == 1) do_write();
+}
+
+void WsSession::do_write() {
+  const Outgoing& front = queue_.front();
+  const bool binary_part = writing_binary_part_;
+  ws_.binary(binary_part);
+  const auto& data = binary_part ? front.binary : front.text;
+  ws_.async_write(net::buffer(*data), beast::bind_front_handler(&WsSession::on_write, shared_from_this()));
+}
+
+void WsSession::on_write(beast::error_code ec, std::size_t) {
+  if (ec) return fail(ec, "write");
+  if (!writing_binary_part_ && queue_.front().binary) {
+    writing_binary_part_ = true;  // the frame's JPEG follows its header, never interleaved
+    return do_write();
+  }
+  writing_binary_part_ = false;
+  if (queue_.front().is_drop_report) drop_report_queued_ = false;
+  queue_.pop_front();
+  if (!queue_.empty()) return do_write();
+  if (closing_) close();
+}
+
+void WsSession::close() {
+  net::post(ws_.get_executor(), [self = shared_from_this()] {
+    self->closing_ = true;
+    if (!self->accepted_ || !self->queue_.empty()) return;  // on_write closes once drained
+    self->accepted_ = false;
+    self->ws_.async_close(websocket::close_code::going_away, [self](beast::error_code) {});
+  });
+}
+
+void WsSession::fail(beast::error_code, const char*) {
+  // Closed, reset or timed out: the session ends when the last handler lets go of it.
+  closing_ = true;
+  accepted_ = false;
+  context_->broadcaster->leave(this);
+}
+
+}  // namespace minder::api

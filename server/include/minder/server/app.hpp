@@ -1,0 +1,51 @@
+// The composition root: builds every part from the config and wires them together.
+//
+//   capture thread ──submit──▶ PerceptionLoop (pool strand: Pipeline) ──▶ Broadcaster ──▶ WebSocket sessions
+//                                                      └──▶ JPEG encoder strand (only when watched)
+//   io_context threads: HTTP/WebSocket sessions, (later) serial device drivers
+//
+// Lifetime: construct (throws ConfigError / std::runtime_error on a bad start-up config or an
+// endpoint that cannot be bound), start(), then run() blocks until stop() — callable from any
+// thread or a signal handler's completion — has shut everything down: capture stopped, the core
+// drained, sessions closed, all within about two seconds.
+#pragma once
+
+#include <minder/server/config/config_store.hpp>
+
+#include <boost/asio/ip/tcp.hpp>
+
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+namespace minder::server {
+
+struct AppOptions {
+  nlohmann::json file_config = nlohmann::json::object();  // --config FILE
+  nlohmann::json cli_config = nlohmann::json::object();   // flags, as config keys
+  std::filesystem::path data_dir;                         // exists and is writable
+};
+
+class App {
+ public:
+  explicit App(AppOptions options);
+  ~App();
+  App(const App&) = delete;
+  App& operator=(const App&) = delete;
+
+  void start();
+  void run();
+  void stop();
+
+  [[nodiscard]] boost::asio::ip::tcp::endpoint endpoint() const;
+  [[nodiscard]] ConfigStore& config();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// $XDG_DATA_HOME/minder, else $HOME/.local/share/minder, else ./minder-data.
+[[nodiscard]] std::filesystem::path default_data_dir();
+
+}  // namespace minder::server

@@ -1,0 +1,315 @@
+#include <minder/server/app.hpp>
+
+#include "routes/routes.hpp"
+
+#include <minder/api/http_server.hpp>
+#include <minder/api/static_files.hpp>
+#include <minder/core/pipeline.hpp>
+#include <minder/core/source/frame_source.hpp>
+#include <minder/server/config_error.hpp>
+#include <minder/server/frame_capture.hpp>
+#include <minder/server/log.hpp>
+#include <minder/server/perception_loop.hpp>
+#include <minder/server/perception_stats.hpp>
+#include <minder/server/pipeline_factory.hpp>
+#include <minder/server/stream_messages.hpp>
+
+#include <boost/asio/executor_work_guard.hpp>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/post.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <boost/asio/strand.hpp>
+#include <boost/asio/thread_pool.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cstdlib>
+#include <future>
+#include <thread>
+
+namespace minder::server {
+
+namespace net = boost::asio;
+using nlohmann::json;
+
+std::filesystem::path default_data_dir() {
+  if (const char* x = std::getenv("XDG_DATA_HOME"); x && *x) return std::filesystem::path(x) / "minder";
+  if (const char* h = std::getenv("HOME"); h && *h) return std::filesystem::path(h) / ".local/share/minder";
+  return "minder-data";
+}
+
+namespace {
+
+std::filesystem::path find_web_root(const json& configured) {
+  if (!configured.is_null()) return configured.get<std::string>();
+  for (const char* candidate : {MINDER_SOURCE_WEB_ROOT, MINDER_INSTALLED_WEB_ROOT})
+    if (std::filesystem::exists(std::filesystem::path(candidate) / "index.html")) return candidate;
+  return MINDER_SOURCE_WEB_ROOT;
+}
+
+std::optional<std::string> effective_token(const json& config) {
+  if (const char* env = std::getenv("MINDER_TOKEN"); env && *env) return std::string(env);
+  if (config["api"]["token"].is_null()) return std::nullopt;
+  return config["api"]["token"].get<std::string>();
+}
+
+api::ServerPolicy policy_from(const json& c) {
+  api::ServerPolicy p;
+  p.max_body_bytes = c["api"]["max_body_bytes"].get<std::size_t>();
+  p.max_connections = c["api"]["max_connections"].get<std::size_t>();
+  p.ws_queue_limit = c["api"]["ws_queue_limit"].get<std::size_t>();
+  p.ws_idle_timeout = std::chrono::milliseconds(static_cast<long long>(c["api"]["ws_idle_timeout_s"].get<double>() * 1000));
+  p.max_frame_fps = c["stream"]["max_frame_fps"].get<double>();
+  p.cors_origins = c["api"]["cors_origins"].get<std::vector<std::string>>();
+  return p;
+}
+
+std::unique_ptr<core::FrameSource> open_source(const json& c) {
+  auto spec = core::parse_source_spec(c["source"]["spec"].get<std::string>());
+  if (c["source"]["spec"].get<std::string>().find("loop=") == std::string::npos) spec.loop = c["source"]["loop"].get<bool>();
+  return core::open_frame_source(spec);
+}
+
+bool section_changed(const json& a, const json& b, const char* key) {
+  return a.value(key, json()) != b.value(key, json());
+}
+
+}  // namespace
+
+struct App::Impl {
+  explicit Impl(AppOptions o)
+      : options(std::move(o)),
+        config(options.file_config, options.cli_config, options.data_dir / "config.json"),
+        pool(2),
+        control(net::make_strand(pool.get_executor())),
+        encoder(net::make_strand(pool.get_executor())),
+        router(std::make_shared<api::Router>()),
+        broadcaster(std::make_shared<api::Broadcaster>()),
+        started(std::chrono::steady_clock::now()) {
+    const json c = config.get();
+    if (auto level = parse_log_level(c["log_level"].get<std::string>())) set_log_level(*level);
+    router->set_tokens(effective_token(c), c["api"]["read_token"].is_null()
+                                               ? std::nullopt
+                                               : std::optional<std::string>(c["api"]["read_token"].get<std::string>()));
+    pipeline = build_pipeline(c);
+    loop = std::make_unique<PerceptionLoop>(pool.get_executor(), [this](CapturedFrame& f) { process(f); });
+    add_system_routes(*router, AppServices{config, control, [this] { return health(); }, [this] { return status(); },
+                                           [this] { return latest_tracks(); }});
+    router->set_fallback(api::static_files(find_web_root(c["api"]["web_root"])));
+    server = std::make_unique<api::HttpServer>(
+        ioc, api::parse_endpoint(c["api"]["listen"].get<std::string>()), router, broadcaster, policy_from(c),
+        [this] { return hello(); });
+    stream_quality = c["stream"]["jpeg_quality"].get<int>();
+    stream_max_width = c["stream"]["max_frame_width"].get<int>();
+    config.on_change([this](const json& before, const json& after) { on_config_change(before, after); });
+  }
+
+  // ---- perception strand ------------------------------------------------------------------
+
+  void process(CapturedFrame& cf) {
+    core::FrameResult r = pipeline.run(cf.frame);
+    const auto done = std::chrono::steady_clock::now();
+    stats.on_processed(r, done);
+    json msg = tracks_message(r);
+    {
+      std::lock_guard lock(latest_mutex);
+      latest = msg;
+    }
+    broadcaster->publish("tracks", msg.dump(), r.seq, r.t);
+    stats.on_published(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cf.captured).count());
+    maybe_encode(cf.frame, r);
+  }
+
+  // JPEG encoding only when someone watches, at the highest rate anyone asks for, on its own
+  // strand; while one frame is being encoded, newer ones are skipped rather than queued.
+  void maybe_encode(const core::Frame& frame, const core::FrameResult& r) {
+    const double demand = broadcaster->frame_demand_fps();
+    if (demand <= 0 || r.t - last_encoded_t < 1.0 / demand - 1e-6) return;
+    if (encoding.exchange(true)) {
+      ++frames_skipped;
+      return;
+    }
+    last_encoded_t = r.t;
+    net::post(encoder, [this, image = frame.image, r] {
+      cv::Mat out = image;
+      const int max_w = stream_max_width.load();
+      if (out.cols > max_w) cv::resize(image, out, cv::Size(max_w, image.rows * max_w / image.cols), 0, 0, cv::INTER_AREA);
+      std::vector<uchar> jpeg;
+      cv::imencode(".jpg", out, jpeg, {cv::IMWRITE_JPEG_QUALITY, stream_quality.load()});
+      broadcaster->publish_frame(frame_header(r, out.cols, out.rows).dump(), std::string(jpeg.begin(), jpeg.end()), r.seq, r.t);
+      ++frames_encoded;
+      encoding = false;
+    });
+  }
+
+  // ---- capture ----------------------------------------------------------------------------
+
+  void start_capture(const json& c) {
+    std::lock_guard lock(capture_mutex);
+    if (capture) capture->stop();
+    capture.reset();
+    capture_error.clear();
+    try {
+      capture = std::make_unique<FrameCapture>(open_source(c), [this](CapturedFrame f) {
+        stats.on_captured(f.captured);
+        loop->submit(std::move(f));
+      });
+      capture->start();
+      MINDER_LOG(info, "capture") << "source " << capture->description();
+    } catch (const std::exception& e) {
+      capture_error = e.what();
+      MINDER_LOG(error, "capture") << capture_error;
+    }
+  }
+
+  // ---- config -----------------------------------------------------------------------------
+
+  void on_config_change(const json& before, const json& after) {
+    if (auto level = parse_log_level(after["log_level"].get<std::string>())) set_log_level(*level);
+    router->set_tokens(effective_token(after), after["api"]["read_token"].is_null()
+                                                   ? std::nullopt
+                                                   : std::optional<std::string>(after["api"]["read_token"].get<std::string>()));
+    server->set_policy(policy_from(after));
+    stream_quality = after["stream"]["jpeg_quality"].get<int>();
+    stream_max_width = after["stream"]["max_frame_width"].get<int>();
+    if (section_changed(before, after, "source"))
+      net::post(control, [this, after] { start_capture(after); });
+    if (pipeline_config_changed(before, after))
+      net::post(loop->strand(), [this, after] {
+        try {
+          pipeline = build_pipeline(after);
+        } catch (const std::exception& e) {
+          MINDER_LOG(error, "pipeline") << "kept the previous pipeline: " << e.what();
+        }
+      });
+  }
+
+  // ---- snapshots for the routes -----------------------------------------------------------
+
+  double uptime_s() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  }
+
+  json health() const { return {{"status", "ok"}, {"version", MINDER_VERSION}, {"uptime_s", uptime_s()}}; }
+
+  json hello() const {
+    return {{"type", "hello"},
+            {"seq", 0},
+            {"t", 0.0},
+            {"version", MINDER_VERSION},
+            {"topics", api::stream_topics()},
+            {"subscribed_by_default", "every topic except frames"}};
+  }
+
+  json latest_tracks() {
+    std::lock_guard lock(latest_mutex);
+    return latest.is_null() ? json{{"type", "tracks"}, {"seq", 0}, {"t", 0.0}, {"tracks", json::array()}, {"detections", json::array()}}
+                            : latest;
+  }
+
+  json status() {
+    const auto s = stats.snapshot();
+    const auto counters = loop->counters();
+    json source = {{"spec", config.get()["source"]["spec"]}};
+    {
+      std::lock_guard lock(capture_mutex);
+      source["description"] = capture ? capture->description() : "";
+      source["state"] = capture ? to_string(capture->state()) : "failed";
+      const std::string err = capture ? capture->error() : capture_error;
+      source["error"] = err.empty() ? json(nullptr) : json(err);
+      source["captured"] = capture ? capture->captured() : 0;
+    }
+    return {{"version", MINDER_VERSION},
+            {"uptime_s", uptime_s()},
+            {"source", source},
+            {"frames",
+             {{"captured_fps", s.captured_fps},
+              {"processed_fps", s.processed_fps},
+              {"submitted", counters.submitted},
+              {"processed", counters.processed},
+              {"dropped", counters.dropped}}},
+            {"stages_ms", s.stage_ms},
+            {"pipeline_ms", s.total_ms},
+            {"stage_errors", s.stage_errors},
+            {"latency_ms", {{"p50", s.latency_ms_p50}, {"p99", s.latency_ms_p99}}},
+            {"stream",
+             {{"clients", broadcaster->clients()},
+              {"dropped", broadcaster->dropped_total()},
+              {"frames_encoded", frames_encoded.load()},
+              {"frames_skipped", frames_skipped.load()}}},
+            {"http", {{"connections", server->connections()}}},
+            {"devices", json::array()}};
+  }
+
+  AppOptions options;
+  ConfigStore config;
+  net::io_context ioc;
+  net::executor_work_guard<net::io_context::executor_type> work{ioc.get_executor()};
+  net::thread_pool pool;
+  net::strand<net::thread_pool::executor_type> control;
+  net::strand<net::thread_pool::executor_type> encoder;
+  std::shared_ptr<api::Router> router;
+  std::shared_ptr<api::Broadcaster> broadcaster;
+  std::unique_ptr<api::HttpServer> server;
+  PerceptionStats stats;
+  core::Pipeline pipeline;  // perception strand only
+  std::unique_ptr<PerceptionLoop> loop;
+  std::mutex capture_mutex;
+  std::unique_ptr<FrameCapture> capture;
+  std::string capture_error;
+  std::mutex latest_mutex;
+  json latest;
+  std::atomic<bool> encoding{false};
+  double last_encoded_t = -1e300;  // perception strand only
+  std::atomic<int> stream_quality{75};
+  std::atomic<int> stream_max_width{960};
+  std::atomic<std::uint64_t> frames_encoded{0};
+  std::atomic<std::uint64_t> frames_skipped{0};
+  std::chrono::steady_clock::time_point started;
+  std::atomic<bool> stopping{false};
+};
+
+App::App(AppOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {}
+
+App::~App() {
+  stop();
+  impl_->pool.join();
+}
+
+void App::start() {
+  impl_->server->start();
+  impl_->start_capture(impl_->config.get());
+  MINDER_LOG(info, "http") << "listening on http://" << endpoint();
+}
+
+void App::run() {
+  auto& ioc = impl_->ioc;
+  const auto threads = impl_->config.get()["api"]["io_threads"].get<int>();
+  std::vector<std::thread> extra;
+  for (int i = 1; i < threads; ++i) extra.emplace_back([&ioc] { ioc.run(); });
+  ioc.run();  // until stop() stops the context; the work guard keeps it alive while idle
+  for (auto& t : extra) t.join();
+}
+
+void App::stop() {
+  if (impl_->stopping.exchange(true)) return;
+  MINDER_LOG(info, "main") << "shutting down";
+  {
+    std::lock_guard lock(impl_->capture_mutex);
+    if (impl_->capture) impl_->capture->stop();
+  }
+  impl_->server->stop();
+  // Let the frame in flight finish: a marker posted to the perception strand runs after it.
+  auto drained = std::make_shared<std::promise<void>>();
+  net::post(impl_->loop->strand(), [drained] { drained->set_value(); });
+  drained->get_future().wait_for(std::chrono::milliseconds(1000));
+  // Sessions get a moment to send their close frames, then the I/O threads stop for good.
+  auto timer = std::make_shared<net::steady_timer>(impl_->ioc, std::chrono::milliseconds(300));
+  timer->async_wait([this, timer](boost::system::error_code) { impl_->ioc.stop(); });
+}
+
+boost::asio::ip::tcp::endpoint App::endpoint() const { return impl_->server->local_endpoint(); }
+
+ConfigStore& App::config() { return impl_->config; }
+
+}  // namespace minder::server

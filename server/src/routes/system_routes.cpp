@@ -1,0 +1,58 @@
+#include "routes.hpp"
+
+#include <minder/server/config/schema.hpp>
+#include <minder/server/config_error.hpp>
+
+#include <boost/asio/post.hpp>
+
+namespace minder::server {
+
+namespace http = boost::beast::http;
+using api::Access;
+using api::ApiError;
+using api::Request;
+using api::Response;
+
+nlohmann::json redacted_config(nlohmann::json config) {
+  for (const char* key : {"token", "read_token"})
+    if (config["api"].contains(key) && !config["api"][key].is_null()) config["api"][key] = "***";
+  return config;
+}
+
+void add_system_routes(api::Router& router, const AppServices& s) {
+  router.add_sync(http::verb::get, "/api/v1/health", Access::open,
+                  [h = s.health](const Request&) { return Response::json(h()); });
+  router.add_sync(http::verb::get, "/api/v1/status", Access::read,
+                  [st = s.status](const Request&) { return Response::json(st()); });
+  router.add_sync(http::verb::get, "/api/v1/tracks", Access::read,
+                  [t = s.tracks](const Request&) { return Response::json(t()); });
+  router.add_sync(http::verb::get, "/api/v1/config", Access::read,
+                  [&cfg = s.config](const Request&) { return Response::json(redacted_config(cfg.get())); });
+  router.add_sync(http::verb::get, "/api/v1/config/schema", Access::read,
+                  [](const Request&) { return Response::json(config_schema()); });
+
+  router.add(http::verb::patch, "/api/v1/config", Access::write,
+             [&cfg = s.config, control = s.control](Request req, api::Reply reply) {
+               if (req.content_type == "application/merge-patch+json") req.content_type = "application/json";
+               const nlohmann::json patch = req.json_body();
+               // Persisting means an fsync: done off the I/O thread.
+               boost::asio::post(control, [&cfg, patch, reply] {
+                 try {
+                   const auto r = cfg.patch(patch);
+                   reply(Response::json({{"config", redacted_config(r.config)},
+                                         {"changed", r.changed},
+                                         {"restart_required", r.restart_required}}));
+                 } catch (const ConfigError& e) {
+                   const std::string what = e.what();
+                   const std::string reason = e.key.empty() ? what : what.substr(e.key.size() + 2);
+                   reply(Response::error(ApiError(http::status::bad_request, "invalid_config",
+                                                  e.key.empty() ? reason : e.key + ": " + reason,
+                                                  e.key.empty() ? std::nullopt : std::optional<std::string>(e.key))));
+                 } catch (const std::exception& e) {
+                   reply(Response::error(ApiError(http::status::internal_server_error, "config_not_saved", e.what())));
+                 }
+               });
+             });
+}
+
+}  // namespace minder::server

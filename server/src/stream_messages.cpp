@@ -1,0 +1,75 @@
+#include <minder/server/stream_messages.hpp>
+
+#include <cmath>
+
+namespace minder::server {
+namespace {
+
+// Pixel values are sent with 0.1 px resolution: enough for overlays, and stable text for diffs.
+double round1(double v) { return std::round(v * 10.0) / 10.0; }
+
+}  // namespace
+
+const char* to_string(core::TrackState s) {
+  switch (s) {
+    case core::TrackState::tentative: return "tentative";
+    case core::TrackState::confirmed: return "confirmed";
+    case core::TrackState::occluded: return "occluded";
+    case core::TrackState::lost: return "lost";
+  }
+  return "unknown";
+}
+
+const char* to_string(core::Role r) {
+  switch (r) {
+    case core::Role::master: return "master";
+    case core::Role::known: return "known";
+    case core::Role::stranger: return "stranger";
+  }
+  return "unknown";
+}
+
+nlohmann::json box_json(const cv::Rect2f& r) {
+  return {round1(r.x), round1(r.y), round1(r.width), round1(r.height)};
+}
+
+nlohmann::json to_json(const core::Identity& id) {
+  return {{"person_id", id.person_id ? nlohmann::json(*id.person_id) : nlohmann::json(nullptr)},
+          {"name", id.name ? nlohmann::json(*id.name) : nlohmann::json(nullptr)},
+          {"role", to_string(id.role)},
+          {"votes", id.votes},
+          {"window", id.window},
+          {"share", std::round(id.share * 1000.0) / 1000.0},
+          {"distance", id.distance ? nlohmann::json(*id.distance) : nlohmann::json(nullptr)}};
+}
+
+nlohmann::json to_json(const core::Track& t) {
+  return {{"id", t.id},
+          {"box", box_json(t.box)},
+          {"ellipse",
+           {{"center", {round1(t.ellipse.center.x), round1(t.ellipse.center.y)}},
+            {"axes", {round1(t.ellipse.axes.width), round1(t.ellipse.axes.height)}},
+            {"angle_deg", round1(t.ellipse.angle_deg)}}},
+          {"score", std::round(t.score * 1000.0) / 1000.0},
+          {"state", to_string(t.state)},
+          {"velocity", {round1(t.velocity.x), round1(t.velocity.y)}},
+          {"identity", to_json(t.identity)},
+          {"age_frames", t.age_frames}};
+}
+
+nlohmann::json tracks_message(const core::FrameResult& r) {
+  nlohmann::json tracks = nlohmann::json::array();
+  for (const auto& t : r.tracks) tracks.push_back(to_json(t));
+  nlohmann::json detections = nlohmann::json::array();
+  for (const auto& d : r.detections)
+    detections.push_back({{"box", box_json(d.box)}, {"score", std::round(d.score * 1000.0) / 1000.0}});
+  return {{"type", "tracks"}, {"seq", r.seq},          {"t", r.t},           {"width", r.width},
+          {"height", r.height}, {"tracks", tracks}, {"detections", detections}};
+}
+
+nlohmann::json frame_header(const core::FrameResult& r, int jpeg_width, int jpeg_height) {
+  return {{"type", "frame"},       {"seq", r.seq},           {"t", r.t},        {"width", jpeg_width},
+          {"height", jpeg_height}, {"frame_width", r.width}, {"frame_height", r.height}, {"overlay", false}};
+}
+
+}  // namespace minder::server
