@@ -1,0 +1,57 @@
+// Discriminative common vectors (paper 1, section 4.1), exposed beyond the Classifier seam so
+// tests can check its defining property: every training sample of a class projects onto the
+// same Ω_c, and distinct classes onto distinct Ω_c.
+//
+// Training, with C classes, N samples of dimension d (classes may differ in size):
+//   A = [x¹₁ − x̄¹ … x^C_M − x̄^C] (d×N); the eigenvectors of the smaller of AᵀA (N×N, when
+//   d > N) and AAᵀ (d×d) with nonzero eigenvalues give Q, an orthonormal basis of the range of
+//   S_W; common vectors x_com^c = x̄^c − QQᵀx̄^c (the same for every sample of the class);
+//   A_com = [x_com^1 − x̄_com …]; the eigenvectors of A_comᵀA_com (C×C) give
+//   W = [w₁ … w_{C−1}]; Ω_c = Wᵀx_com^c. A probe is Ω = Wᵀx, scored by Euclidean distance.
+// Large-sample regime (the null space of S_W has fewer than C−1 dimensions, i.e. roughly
+// d ≤ N − C): the "null space" becomes the span of the smallest eigenvectors of S_W holding at
+// most DcvParams::null_energy of its trace (at least C−1 of them), as in Cevikalp et al. 2005;
+// samples of a class then project near, not onto, Ω_c.
+// Immutable once built: thread-safe.
+#pragma once
+
+#include <minder/core/recognize/classifier.hpp>
+
+namespace minder::core::recognize {
+
+// What DCV sees of a crop.
+struct DcvFeatures {
+  FeatureKind kind = FeatureKind::pixels;
+  LbpFeatureParams lbp;
+  bool standardize = true;
+};
+
+class DcvClassifier final : public Classifier {
+ public:
+  DcvClassifier(const DcvParams& params, const std::vector<LabelledFace>& faces);
+  explicit DcvClassifier(const cv::FileNode& node);
+
+  [[nodiscard]] Method method() const override { return Method::dcv; }
+  [[nodiscard]] std::vector<ClassDistance> distances(const cv::Mat& face) const override;
+  void write(cv::FileStorage& fs) const override;
+  // Median over classes of the distance from Ω_c to the nearest other class's Ω: the null
+  // space, hence every DCV distance, shrinks as training samples are added.
+  [[nodiscard]] double distance_scale() const override { return scale_; }
+
+  [[nodiscard]] cv::Mat project(const cv::Mat& face) const;  // 1 x (C-1) CV_32F: Ω = Wᵀx
+  [[nodiscard]] const cv::Mat& omegas() const { return omegas_; }  // C x (C-1), row per class
+  [[nodiscard]] const std::vector<int>& labels() const { return labels_; }
+  [[nodiscard]] bool exact_null_space() const { return exact_; }
+
+ private:
+  DcvFeatures features_;
+  cv::Size size_;   // crop size the model expects
+  bool exact_ = true;
+  double scale_ = 1.0;
+  cv::Mat w_;       // d x (C-1) CV_32F, orthonormal columns in the null space of S_W
+  cv::Mat omegas_;  // C x (C-1) CV_32F
+  std::vector<int> labels_;
+};
+
+
+}  // namespace minder::core::recognize

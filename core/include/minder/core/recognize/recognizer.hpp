@@ -1,0 +1,76 @@
+// The open-set recognition model: a trained Classifier plus a distance threshold T_c per
+// class (paper 1, Eq. 20). A probe whose nearest class is farther than that class's threshold
+// is NULL: a stranger.
+//
+// Thresholds come from the enrolment samples only, never from probes (calibrate_thresholds):
+// the samples of every class are dealt into up to ThresholdParams::max_folds folds; each fold
+// is held out in turn and the classifier retrained on the rest. A held-out sample of class c
+// gives a genuine distance (to c) and a stranger distance (to the nearest class other than c,
+// i.e. what it would score were c not enrolled). Each T_c balances the two error rates over
+// the pooled samples, shrunk toward the class's own samples by ThresholdParams::class_weight.
+// Classes with a single sample take the pooled threshold.
+//
+// Thread-safety: a Recognizer is immutable once built; predict() may be called concurrently.
+// Share it as std::shared_ptr<const Recognizer> (see model_holder.hpp).
+#pragma once
+
+#include <minder/core/recognize/classifier.hpp>
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace minder::core::recognize {
+
+struct Match {
+  std::optional<int> label;  // the nearest class when within its threshold; empty = stranger
+  int nearest = 0;           // the nearest class, whatever the threshold
+  double distance = 0.0;     // to the nearest class
+  double threshold = 0.0;    // T_nearest
+  [[nodiscard]] double score() const { return threshold > 0 ? distance / threshold : distance; }
+};
+
+class Recognizer {
+ public:
+  // Trains params.method on `faces` (normalised crops) and calibrates the thresholds; this is
+  // the whole retraining step. Throws std::invalid_argument on unusable input.
+  [[nodiscard]] static std::shared_ptr<const Recognizer> train(
+      const RecognizerParams& params, const std::vector<LabelledFace>& faces);
+  // Restores a model written by serialize(). Throws std::runtime_error when malformed.
+  [[nodiscard]] static std::shared_ptr<const Recognizer> deserialize(std::string_view blob);
+
+  Recognizer(Method method, NormalizeParams normalize, std::unique_ptr<const Classifier> classifier,
+             std::map<int, double> thresholds);
+
+  // `face` is a crop made with normalize() (normalize_face with these params).
+  [[nodiscard]] Match predict(const cv::Mat& face) const;
+  [[nodiscard]] std::string serialize() const;
+
+  [[nodiscard]] Method method() const { return method_; }
+  [[nodiscard]] const NormalizeParams& normalize() const { return normalize_; }
+  [[nodiscard]] const std::map<int, double>& thresholds() const { return thresholds_; }
+  [[nodiscard]] const Classifier& classifier() const { return *classifier_; }
+
+ private:
+  Method method_;
+  NormalizeParams normalize_;
+  std::unique_ptr<const Classifier> classifier_;
+  std::map<int, double> thresholds_;
+};
+
+// The calibration described above, on its own; label -> T_c for every class in `faces`.
+// Fold distances are measured in each fold model's Classifier::distance_scale() and the
+// thresholds returned in `unit`, the distance_scale() of the model they will serve.
+[[nodiscard]] std::map<int, double> calibrate_thresholds(const RecognizerParams& params,
+                                                         const std::vector<LabelledFace>& faces,
+                                                         double unit);
+
+// The threshold between genuine and stranger distances minimising
+// rejected-genuine-rate + stranger_cost x accepted-stranger-rate (midway across ties).
+// Either set may be empty, not both.
+[[nodiscard]] double balanced_threshold(std::vector<double> genuine, std::vector<double> stranger,
+                                        double stranger_cost);
+
+}  // namespace minder::core::recognize

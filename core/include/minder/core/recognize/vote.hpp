@@ -1,0 +1,42 @@
+// Per-track identity vote (paper 1): the identity of a track is decided by the last `window`
+// recognition results, a NULL result (stranger) being a vote like any other. The decided
+// identity changes only when another answer out-votes it within the window and has at least
+// `min_votes` votes, so one bad frame never flips a track.
+// Not thread-safe: one per track, used on the perception strand.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <optional>
+
+namespace minder::core::recognize {
+
+struct VoteParams {
+  int window = 10;    // results remembered
+  int min_votes = 3;  // votes an answer needs before it can replace the current one
+};
+
+class IdentityVote {
+ public:
+  explicit IdentityVote(VoteParams params = {});
+
+  // One recognition result: a person id, or empty for a stranger.
+  void add(std::optional<std::int64_t> person);
+
+  // The decided identity: empty = stranger (also before any vote).
+  [[nodiscard]] const std::optional<std::int64_t>& current() const { return current_; }
+  [[nodiscard]] int votes() const { return count(current_); }  // behind current()
+  [[nodiscard]] int cast() const { return static_cast<int>(results_.size()); }
+  [[nodiscard]] double share() const {
+    return results_.empty() ? 0.0 : static_cast<double>(votes()) / static_cast<double>(cast());
+  }
+
+ private:
+  [[nodiscard]] int count(const std::optional<std::int64_t>& who) const;
+
+  VoteParams params_;
+  std::deque<std::optional<std::int64_t>> results_;
+  std::optional<std::int64_t> current_;
+};
+
+}  // namespace minder::core::recognize

@@ -1,0 +1,87 @@
+#include <minder/core/recognize/recognizer.hpp>
+
+#include <stdexcept>
+
+namespace minder::core::recognize {
+
+Recognizer::Recognizer(Method method, NormalizeParams normalize,
+                       std::unique_ptr<const Classifier> classifier, std::map<int, double> thresholds)
+    : method_(method),
+      normalize_(normalize),
+      classifier_(std::move(classifier)),
+      thresholds_(std::move(thresholds)) {}
+
+std::shared_ptr<const Recognizer> Recognizer::train(const RecognizerParams& params,
+                                                    const std::vector<LabelledFace>& faces) {
+  auto classifier = train_classifier(params, faces);
+  auto thresholds = calibrate_thresholds(params, faces, classifier->distance_scale());
+  return std::make_shared<const Recognizer>(params.method, params.normalize, std::move(classifier),
+                                            std::move(thresholds));
+}
+
+Match Recognizer::predict(const cv::Mat& face) const {
+  const auto ds = classifier_->distances(face);
+  if (ds.empty()) throw std::logic_error("recogniser has no classes");
+  Match m;
+  m.nearest = ds.front().label;
+  m.distance = ds.front().distance;
+  const auto t = thresholds_.find(m.nearest);
+  m.threshold = t == thresholds_.end() ? 0.0 : t->second;
+  if (m.distance <= m.threshold) m.label = m.nearest;
+  return m;
+}
+
+// The blob is an OpenCV FileStorage document (YAML, matrices base64): self-describing, and
+// the OpenCV recognisers already know how to write themselves into one.
+std::string Recognizer::serialize() const {
+  cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::BASE64);
+  fs << "format" << 1 << "method" << std::string(to_string(method_));
+  fs << "normalize" << "{" << "width" << normalize_.size.width << "height" << normalize_.size.height
+     << "lighting" << std::string(to_string(normalize_.lighting)) << "clahe_clip" << normalize_.clahe_clip
+     << "clahe_tiles" << normalize_.clahe_tiles << "eye_row" << normalize_.eye_row
+     << "eye_distance" << normalize_.eye_distance << "}";
+  std::vector<int> labels;
+  std::vector<double> values;
+  for (const auto& [label, t] : thresholds_) {
+    labels.push_back(label);
+    values.push_back(t);
+  }
+  fs << "threshold_labels" << labels << "thresholds" << values;
+  fs << "classifier" << "{";
+  classifier_->write(fs);
+  fs << "}";
+  return fs.releaseAndGetString();
+}
+
+std::shared_ptr<const Recognizer> Recognizer::deserialize(std::string_view blob) {
+  try {
+    cv::FileStorage fs(std::string(blob), cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    if (!fs.isOpened() || static_cast<int>(fs["format"]) != 1)
+      throw std::runtime_error("not a minder recognition model");
+    const auto method = parse_method(static_cast<std::string>(fs["method"]));
+    if (!method) throw std::runtime_error("unknown recognition method in model");
+    const cv::FileNode n = fs["normalize"];
+    NormalizeParams np;
+    np.size = {static_cast<int>(n["width"]), static_cast<int>(n["height"])};
+    const auto lighting = parse_lighting(static_cast<std::string>(n["lighting"]));
+    if (!lighting || np.size.area() <= 0) throw std::runtime_error("bad normalisation in model");
+    np.lighting = *lighting;
+    np.clahe_clip = static_cast<double>(n["clahe_clip"]);
+    np.clahe_tiles = static_cast<int>(n["clahe_tiles"]);
+    np.eye_row = static_cast<double>(n["eye_row"]);
+    np.eye_distance = static_cast<double>(n["eye_distance"]);
+    std::vector<int> labels;
+    std::vector<double> values;
+    fs["threshold_labels"] >> labels;
+    fs["thresholds"] >> values;
+    if (labels.size() != values.size()) throw std::runtime_error("bad thresholds in model");
+    std::map<int, double> thresholds;
+    for (std::size_t i = 0; i < labels.size(); ++i) thresholds[labels[i]] = values[i];
+    return std::make_shared<const Recognizer>(*method, np, read_classifier(*method, fs["classifier"]),
+                                              std::move(thresholds));
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error(std::string("malformed recognition model: ") + e.what());
+  }
+}
+
+}  // namespace minder::core::recognize
