@@ -22,6 +22,8 @@ class Lms200Laser final : public detail::LaserBase {
 
   void on_down() override {
     phase_ = Phase::idle;
+    rearming_ = false;
+    timeouts_in_row_ = 0;
     framer_ = lms200::Framer{};
   }
 
@@ -59,7 +61,7 @@ class Lms200Laser final : public detail::LaserBase {
 
   void on_timeout() {
     awaiting_ = false;
-    if (phase_ != Phase::streaming && phase_ != Phase::polling) {
+    if (phase_ != Phase::streaming && phase_ != Phase::polling && !rearming_) {
       fail(LinkStatus::error, "no LMS200 reply");
       return;
     }
@@ -67,7 +69,10 @@ class Lms200Laser final : public detail::LaserBase {
       fail(LinkStatus::error, "laser stopped sending scans");
       return;
     }
-    if (phase_ == Phase::streaming) request(lms200::set_mode(lms200::kModeContinuous), 0xA0, Phase::mode);
+    if (phase_ == Phase::streaming || rearming_) {
+      rearming_ = true;
+      request(lms200::set_mode(lms200::kModeContinuous), 0xA0, Phase::mode);
+    }
   }
 
   bool handle(const lms200::Telegram& t) {
@@ -94,6 +99,7 @@ class Lms200Laser final : public detail::LaserBase {
         return true;
       case Phase::mode:
         note_message();
+        rearming_ = false;
         if (t.payload.size() < 2 || t.payload[1] != 0) {
           fail(LinkStatus::error, "LMS200 refused the operating mode");
           return true;
@@ -118,6 +124,7 @@ class Lms200Laser final : public detail::LaserBase {
     note_message();
     timeouts_in_row_ = 0;
     awaiting_ = false;
+    rearming_ = false;
     LaserScan scan;
     const std::size_t n = decoded->ranges_m.size();
     // The LMS sweeps right to left; the middle beam is straight ahead.
@@ -137,6 +144,7 @@ class Lms200Laser final : public detail::LaserBase {
   Phase phase_ = Phase::idle;
   std::uint8_t expected_ = 0;
   bool awaiting_ = false;
+  bool rearming_ = false;  // the stream went quiet and mode 24 is being re-sent
   unsigned timeouts_in_row_ = 0;
 };
 

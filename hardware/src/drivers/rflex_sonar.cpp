@@ -26,6 +26,7 @@ class RflexSonar final : public SonarDriver, public detail::LinkEngine {
   void on_down() override {
     framer_ = rflex::Framer{};
     reporting_ = false;
+    timeouts_in_row_ = 0;
     ranges_ = {};
   }
 

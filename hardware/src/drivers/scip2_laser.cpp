@@ -29,6 +29,8 @@ class Scip2Laser final : public detail::LaserBase {
 
   void on_down() override {
     phase_ = Phase::idle;
+    awaiting_ = false;
+    timeouts_in_row_ = 0;
     framer_ = scip2::Framer{};
   }
 
@@ -66,7 +68,8 @@ class Scip2Laser final : public detail::LaserBase {
 
   void on_timeout() {
     awaiting_ = false;
-    if (phase_ != Phase::streaming && phase_ != Phase::polling) {
+    const bool scanning = phase_ == Phase::streaming || phase_ == Phase::stream_ack || phase_ == Phase::polling;
+    if (!scanning) {
       fail(LinkStatus::error, "no SCIP 2.0 reply to " + expected_echo_);
       return;
     }
@@ -74,7 +77,7 @@ class Scip2Laser final : public detail::LaserBase {
       fail(LinkStatus::error, "laser stopped sending scans");
       return;
     }
-    if (phase_ == Phase::streaming) {
+    if (phase_ != Phase::polling) {
       // Re-arm the stream; the sensor may have dropped it (e.g. a laser check, status 21–49).
       command(md_.substr(0, md_.size() - 1), Phase::stream_ack);
     }

@@ -144,6 +144,7 @@ class ViscaPtz final : public PtzDriver, public detail::LinkEngine {
     pending_zoom_.reset();
     stop_requested_ = false;
     ready_ = false;
+    timeouts_in_row_ = 0;
     publish([](PtzStatus& s) {
       s.drive_pan_dps = s.drive_tilt_dps = 0.0;
       s.moving = false;

@@ -69,6 +69,10 @@ void Lms200Device::request(const Bytes& p, Bytes& out) {
 
 void Lms200Device::receive(ByteView in, SimTime now, Bytes& out) {
   advance(now, out);
+  // Like the device's receiver, a pause in the middle of a telegram abandons it, so a bogus
+  // header in line noise cannot swallow the next real request.
+  if (now - last_rx_ > kTelegramTimeout) framer_ = lms200::Framer{};
+  last_rx_ = now;
   for (const auto& e : framer_.feed(in)) {
     const auto* t = std::get_if<lms200::Telegram>(&e);
     if (t && t->address == lms200::kHostAddress && !t->payload.empty()) {

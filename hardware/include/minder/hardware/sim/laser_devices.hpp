@@ -79,8 +79,10 @@ class Lms200Device final : public DeviceModel {
   void answer(Bytes& out, const Bytes& payload);
   Bytes measurement();
 
+  static constexpr std::chrono::milliseconds kTelegramTimeout{50};
   Params params_;
   lms200::Framer framer_;
+  SimTime last_rx_{0};
   std::uint16_t angle_ = 180, resolution_ = 50;
   SimTime next_{0};
   LaserDeviceState state_;
