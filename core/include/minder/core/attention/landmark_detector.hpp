@@ -19,6 +19,10 @@ enum class LandmarkMethod { dlib, lbf };
 struct LandmarkParams {
   LandmarkMethod method = LandmarkMethod::dlib;
   std::string dlib_model = "/usr/share/dlib/shape_predictor_68_face_landmarks.dat";
+  // Cascades of the dlib model to run, 0 = all (the Debian model has 15). Fewer is faster and
+  // slightly less precise: on the Helen subset 10 of 15 cost 2/3 of the time for NME 0.029
+  // instead of 0.024 (`minder-eval headpose --cascades N` measures it).
+  int dlib_cascades = 10;
   std::string lbf_model;  // lbfmodel.yaml; required for the lbf method
   // The box given to the fitter is the face box scaled about its centre by `box_scale` and moved
   // down by `box_shift` of its height, so detectors with looser or higher boxes than the model's
