@@ -79,14 +79,16 @@ MatrixD within_class_basis(const MatrixD& a, Eigen::Index classes, const DcvPara
   const Eigen::Index r = nonzero_count(e.values, p.null_tolerance);
   if (d - r >= classes - 1) return e.vectors.leftCols(r);
   // Large-sample regime: keep as null space the smallest eigen-directions of S_W holding at
-  // most null_energy of the trace, and never fewer than C - 1 so that W has full rank.
+  // most null_energy of the trace, and C - 1 more than the exact null space (directions in
+  // which no sample varies at all, e.g. the mean that standardisation removes, separate
+  // nothing) so that W has full rank.
   exact = false;
   const double budget = p.null_energy * e.values.sum();
   Eigen::Index null_dims = 0;
   double energy = 0;
   while (null_dims < d && energy + e.values[d - 1 - null_dims] <= budget)
     energy += e.values[d - 1 - null_dims++];
-  null_dims = std::clamp<Eigen::Index>(null_dims, classes - 1, d);
+  null_dims = std::clamp<Eigen::Index>(null_dims, d - r + classes - 1, d);
   return e.vectors.leftCols(d - null_dims);
 }
 

@@ -10,7 +10,7 @@
 //   W = [w₁ … w_{C−1}]; Ω_c = Wᵀx_com^c. A probe is Ω = Wᵀx, scored by Euclidean distance.
 // Large-sample regime (the null space of S_W has fewer than C−1 dimensions, i.e. roughly
 // d ≤ N − C): the "null space" becomes the span of the smallest eigenvectors of S_W holding at
-// most DcvParams::null_energy of its trace (at least C−1 of them), as in Cevikalp et al. 2005;
+// most DcvParams::null_energy of its trace (at least C−1 beyond the exact null space), as in Cevikalp et al. 2005;
 // samples of a class then project near, not onto, Ω_c.
 // Immutable once built: thread-safe.
 #pragma once
