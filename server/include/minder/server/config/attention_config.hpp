@@ -1,0 +1,25 @@
+// The "attention" config section (schema: server/config/schema/attention.json) as the core's
+// attention parameters. Pure and thread-safe.
+#pragma once
+
+#include <minder/core/attention/attention_stage.hpp>
+#include <minder/core/attention/landmark_detector.hpp>
+
+#include <nlohmann/json.hpp>
+
+namespace minder::server {
+
+struct AttentionConfig {
+  bool enabled = true;
+  core::attention::LandmarkParams landmarks;
+  core::attention::AttentionStageParams stage;
+  double scene_hfov_deg = 60.0;  // for ObjectRegistry's constructor
+};
+
+// Missing keys keep the core defaults. An unknown key, a wrong type, a value out of range, an
+// unknown name or a half-given camera throws ConfigError with the dotted key
+// ("attention.landmarks.method", "attention.camera"). Model files are not opened here: the
+// landmark factory does that and names the file.
+[[nodiscard]] AttentionConfig attention_config_from_json(const nlohmann::json& section);
+
+}  // namespace minder::server
