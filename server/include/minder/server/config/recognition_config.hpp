@@ -1,0 +1,23 @@
+// The "recognition" config section (schema: server/config/schema/recognition.json) to the
+// recogniser's and the recognition stage's parameters. Missing keys keep the value in `base`
+// (the core's defaults unless given). Throws ConfigError naming the dotted key
+// ("recognition.vote.window") of a wrong type, an out-of-range value, an unknown name or an
+// unknown key. Pure; thread-safe.
+#pragma once
+
+#include <minder/core/recognize/params.hpp>
+#include <minder/core/recognize/recognition_stage.hpp>
+
+#include <nlohmann/json.hpp>
+
+namespace minder::server {
+
+struct RecognitionConfig {
+  core::recognize::RecognizerParams recognizer;
+  core::recognize::RecognitionStageParams stage;
+};
+
+[[nodiscard]] RecognitionConfig parse_recognition_config(const nlohmann::json& recognition,
+                                                         RecognitionConfig base = {});
+
+}  // namespace minder::server

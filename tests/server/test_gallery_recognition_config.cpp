@@ -1,0 +1,72 @@
+#include <minder/server/config/recognition_config.hpp>
+#include <minder/server/config_error.hpp>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace {
+
+using minder::server::ConfigError;
+using minder::server::parse_recognition_config;
+using nlohmann::json;
+
+std::string key_of(const json& j) {
+  try {
+    (void)parse_recognition_config(j);
+  } catch (const ConfigError& e) {
+    return e.key;
+  }
+  return "";
+}
+
+TEST(RecognitionConfig, EmptySectionKeepsDefaults) {
+  const auto c = parse_recognition_config(json::object());
+  EXPECT_EQ(c.recognizer.method, minder::core::recognize::Method::dcv);
+  EXPECT_EQ(c.stage.vote.window, 10);
+}
+
+TEST(RecognitionConfig, ReadsNestedValues) {
+  const auto c = parse_recognition_config(json::parse(
+      R"({"method":"lbph","normalize":{"width":40,"lighting":"clahe"},"vote":{"window":6,"min_votes":2},
+          "threshold":{"margin":0.8},"dcv":{"features":"pixels"}})"));
+  EXPECT_EQ(c.recognizer.method, minder::core::recognize::Method::lbph);
+  EXPECT_EQ(c.recognizer.normalize.size.width, 40);
+  EXPECT_EQ(c.recognizer.normalize.lighting, minder::core::recognize::Lighting::clahe);
+  EXPECT_EQ(c.stage.vote.window, 6);
+  EXPECT_DOUBLE_EQ(c.recognizer.threshold.margin, 0.8);
+  EXPECT_EQ(c.recognizer.dcv.features, minder::core::recognize::FeatureKind::pixels);
+}
+
+TEST(RecognitionConfig, ErrorsNameTheDottedKey) {
+  EXPECT_EQ(key_of(json::parse(R"({"method":"svm"})")), "recognition.method");
+  EXPECT_EQ(key_of(json::parse(R"({"vote":{"window":0}})")), "recognition.vote.window");
+  EXPECT_EQ(key_of(json::parse(R"({"vote":{"window":4,"min_votes":5}})")), "recognition.vote.min_votes");
+  EXPECT_EQ(key_of(json::parse(R"({"normalize":{"lighting":7}})")), "recognition.normalize.lighting");
+  EXPECT_EQ(key_of(json::parse(R"({"threshold":{"bogus":1}})")), "recognition.threshold.bogus");
+  EXPECT_EQ(key_of(json::parse(R"({"dcv":{"lbp_cell":64}})")), "recognition.dcv.lbp_cell");
+}
+
+TEST(RecognitionConfig, SchemaDefaultsMatchTheParser) {
+  std::ifstream in(std::string(MINDER_SOURCE_DIR) + "/server/config/schema/recognition.json");
+  ASSERT_TRUE(in);
+  const json schema = json::parse(in);
+  // Build the document of every leaf's default: parsing it must change nothing.
+  std::function<json(const json&)> defaults = [&](const json& s) {
+    if (s.value("type", json()) != "object") return s.at("default");
+    json out = json::object();
+    for (const auto& [k, v] : s.at("properties").items()) out[k] = defaults(v);
+    return out;
+  };
+  const auto c = parse_recognition_config(defaults(schema));
+  const minder::server::RecognitionConfig d;
+  EXPECT_EQ(c.recognizer.normalize.size, d.recognizer.normalize.size);
+  EXPECT_EQ(c.recognizer.dcv.lbp.cell, d.recognizer.dcv.lbp.cell);
+  EXPECT_EQ(c.recognizer.dcv.features, d.recognizer.dcv.features);
+  EXPECT_DOUBLE_EQ(c.recognizer.threshold.stranger_cost, d.recognizer.threshold.stranger_cost);
+  EXPECT_DOUBLE_EQ(c.recognizer.threshold.margin, d.recognizer.threshold.margin);
+  EXPECT_EQ(c.stage.vote.min_votes, d.stage.vote.min_votes);
+  EXPECT_EQ(c.recognizer.normalize.lighting, d.recognizer.normalize.lighting);
+}
+
+}  // namespace
