@@ -54,8 +54,8 @@ void WsSession::do_read() {
 void WsSession::on_read(beast::error_code ec, std::size_t) {
   if (ec == websocket::error::message_too_big) {
     // The client's frame was discarded unread; tell it why before closing.
-    reply(error_body("message_too_big", "client messages are limited to " +
-                                            std::to_string(policy_.ws_max_message_bytes) + " bytes"));
+    reply_error("message_too_big",
+                "client messages are limited to " + std::to_string(policy_.ws_max_message_bytes) + " bytes");
     closing_ = true;
     return;
   }
@@ -71,23 +71,23 @@ void WsSession::handle_client_message(const std::string& text) {
   try {
     msg = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error&) {
-    return reply(error_body("bad_json", "message is not valid JSON"));
+    return reply_error("bad_json", "message is not valid JSON");
   }
   if (!msg.is_object() || !msg.contains("subscribe"))
-    return reply(error_body("bad_message", "expected {\"subscribe\":[topics…], \"fps\":N}", "subscribe"));
+    return reply_error("bad_message", "expected {\"subscribe\":[topics…], \"fps\":N}", "subscribe");
   const auto& subs = msg["subscribe"];
-  if (!subs.is_array()) return reply(error_body("bad_field", "subscribe must be an array of topics", "subscribe"));
+  if (!subs.is_array()) return reply_error("bad_field", "subscribe must be an array of topics", "subscribe");
   std::set<std::string> topics;
   for (const auto& t : subs) {
     const auto& known = stream_topics();
     if (!t.is_string() || std::find(known.begin(), known.end(), t.get<std::string>()) == known.end())
-      return reply(error_body("bad_field", "unknown topic " + t.dump(), "subscribe"));
+      return reply_error("bad_field", "unknown topic " + t.dump(), "subscribe");
     topics.insert(t.get<std::string>());
   }
   double fps = policy_.max_frame_fps;
   if (msg.contains("fps")) {
     if (!msg["fps"].is_number() || msg["fps"].get<double>() <= 0)
-      return reply(error_body("bad_field", "fps must be a positive number", "fps"));
+      return reply_error("bad_field", "fps must be a positive number", "fps");
     fps = std::min(msg["fps"].get<double>(), policy_.max_frame_fps);
   }
   topics_ = std::move(topics);
@@ -114,6 +114,12 @@ void WsSession::deliver(const StreamMessage& m) {
     self->last_t_ = m.t;
     self->enqueue({m.text, m.binary, true, false});
   });
+}
+
+void WsSession::reply_error(const std::string& code, const std::string& message, const char* field) {
+  nlohmann::json e = {{"code", code}, {"message", message}};
+  if (field) e["field"] = field;
+  reply(nlohmann::json{{"type", "error"}, {"seq", last_seq_}, {"t", last_t_}, {"error", e}}.dump());
 }
 
 void WsSession::reply(std::string json_text) {

@@ -47,6 +47,8 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   void do_write();
   void on_write(boost::beast::error_code ec, std::size_t bytes);
   void reply(std::string json_text);
+  // {"type":"error","seq","t","error":{"code","message","field"}} — never dropped.
+  void reply_error(const std::string& code, const std::string& message, const char* field = nullptr);
   void fail(boost::beast::error_code ec, const char* what);
 
   boost::beast::websocket::stream<boost::beast::tcp_stream> ws_;

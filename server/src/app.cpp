@@ -98,7 +98,7 @@ struct App::Impl {
     router->set_fallback(api::static_files(find_web_root(c["api"]["web_root"])));
     server = std::make_unique<api::HttpServer>(
         ioc, api::parse_endpoint(c["api"]["listen"].get<std::string>()), router, broadcaster, policy_from(c),
-        [this] { return hello(); });
+        [this] { return hello().dump(); });
     stream_quality = c["stream"]["jpeg_quality"].get<int>();
     stream_max_width = c["stream"]["max_frame_width"].get<int>();
     config.on_change([this](const json& before, const json& after) { on_config_change(before, after); });

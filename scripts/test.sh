@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Quick start, command 2: install dependencies, build, and run the whole test suite (GoogleTest
+# through ctest, then the browser tests of the dashboard when they are present).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+bash scripts/build.sh
+ctest --test-dir build --output-on-failure -j2 --timeout 600

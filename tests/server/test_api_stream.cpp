@@ -1,0 +1,113 @@
+// The WebSocket stream of a real server: hello, per-frame messages, subscriptions, JPEG frames,
+// bad client messages, and a slow reader that must not slow the core or other clients.
+#include "support/app_fixture.hpp"
+#include "support/http_client.hpp"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include <thread>
+
+namespace {
+
+using minder::test::HttpClient;
+using minder::test::RunningApp;
+using minder::test::WsClient;
+using nlohmann::json;
+
+TEST(ApiStream, HelloThenOneTracksMessagePerFrameInOrder) {
+  RunningApp app;
+  WsClient ws(app.port());
+  const json hello = ws.read().json();
+  EXPECT_EQ(hello["type"], "hello");
+  EXPECT_EQ(hello["version"], MINDER_VERSION);
+  EXPECT_NE(std::find(hello["topics"].begin(), hello["topics"].end(), "frames"), hello["topics"].end());
+  std::int64_t last = -1;  // the first frame of a source is seq 0
+  for (int i = 0; i < 10; ++i) {
+    const json m = ws.read_type("tracks");
+    EXPECT_TRUE(m.contains("t"));
+    EXPECT_TRUE(m["tracks"].is_array());
+    EXPECT_GT(m["seq"].get<std::int64_t>(), last);
+    last = m["seq"].get<std::int64_t>();
+  }
+}
+
+TEST(ApiStream, FramesOnlyAfterSubscribingAndTheyDecode) {
+  RunningApp app;
+  WsClient ws(app.port());
+  (void)ws.read_type("hello");
+  // Unsubscribed from frames by default: only text arrives.
+  for (int i = 0; i < 5; ++i) EXPECT_FALSE(ws.read().binary);
+  ws.send({{"subscribe", {"frames"}}, {"fps", 10}});
+  const json ack = ws.read_type("subscribed");
+  EXPECT_EQ(ack["topics"], json::array({"frames"}));
+  EXPECT_DOUBLE_EQ(ack["fps"].get<double>(), 10.0);
+  const json header = ws.read_type("frame");
+  EXPECT_EQ(header["width"], 160);
+  EXPECT_EQ(header["height"], 120);
+  const auto jpeg = ws.read();
+  ASSERT_TRUE(jpeg.binary);
+  const cv::Mat img = cv::imdecode(std::vector<uchar>(jpeg.data.begin(), jpeg.data.end()), cv::IMREAD_COLOR);
+  EXPECT_EQ(img.size(), cv::Size(160, 120));
+  // Paced to the requested 10 fps on the source's 30 fps clock: consecutive frames >= 0.1 s apart.
+  const json next = ws.read_type("frame");
+  EXPECT_GE(next["t"].get<double>() - header["t"].get<double>(), 0.1 - 1e-6);
+}
+
+TEST(ApiStream, BadClientMessagesGetErrorsAndTheStreamGoesOn) {
+  RunningApp app;
+  WsClient ws(app.port());
+  (void)ws.read_type("hello");
+  ws.send_text("{not json");
+  EXPECT_EQ(ws.read_type("error")["error"]["code"], "bad_json");
+  ws.send({{"subscribe", {"tracks", "gossip"}}});
+  const json e = ws.read_type("error");
+  EXPECT_EQ(e["error"]["field"], "subscribe");
+  ws.send({{"subscribe", {"tracks"}}, {"fps", -1}});
+  EXPECT_EQ(ws.read_type("error")["error"]["field"], "fps");
+  EXPECT_EQ(ws.read_type("tracks")["type"], "tracks");
+}
+
+TEST(ApiStream, StreamNeedsTheReadTokenWhenOneIsSet) {
+  RunningApp app(json{{"api", {{"read_token", "reader-token"}}}});
+  EXPECT_THROW(WsClient(app.port()), boost::system::system_error);
+  WsClient by_query(app.port(), "/api/v1/stream?access_token=reader-token");
+  EXPECT_EQ(by_query.read_type("hello")["type"], "hello");
+  WsClient by_header(app.port(), "/api/v1/stream", {{"Authorization", "Bearer reader-token"}});
+  EXPECT_EQ(by_header.read_type("hello")["type"], "hello");
+}
+
+// A client that subscribes to 640x480 frames and never reads. Its queue overflows and drops
+// its own oldest telemetry; the core keeps processing every frame and a normal client keeps
+// getting fresh messages.
+TEST(ApiStream, ASlowReaderDoesNotSlowTheCoreOrOtherClients) {
+  RunningApp app(json{{"source", {{"spec", "synthetic?width=640&height=480&fps=60"}}},
+                      {"stream", {{"max_frame_fps", 60}, {"jpeg_quality", 95}}},
+                      {"api", {{"ws_queue_limit", 8}}}});
+  HttpClient http(app.port());
+  WsClient slow(app.port());
+  // A tiny receive buffer makes TCP back up quickly.
+  const int small = 4096;
+  ::setsockopt(slow.stream().next_layer().native_handle(), SOL_SOCKET, SO_RCVBUF, &small, sizeof small);
+  slow.send({{"subscribe", {"frames", "tracks"}}, {"fps", 60}});
+
+  WsClient fast(app.port());
+  (void)fast.read_type("hello");
+  json status;
+  for (int i = 0; i < 300; ++i) {
+    (void)fast.read_type("tracks");
+    status = http.get("/api/v1/status").json();
+    if (status["stream"]["dropped"].get<std::uint64_t>() > 20 && status["frames"]["processed"].get<int>() > 120) break;
+  }
+  EXPECT_GT(status["stream"]["dropped"].get<std::uint64_t>(), 20u) << status.dump();
+  // Latest-frame-wins never had to drop: the core kept up with the 60 fps source.
+  const auto processed = status["frames"]["processed"].get<double>();
+  const auto submitted = status["frames"]["submitted"].get<double>();
+  EXPECT_GE(processed, 0.95 * submitted) << status.dump();
+  // The fast client is current: its next tracks message is within a few frames of the newest.
+  const auto fresh = fast.read_type("tracks")["seq"].get<std::uint64_t>();
+  const auto newest = http.get("/api/v1/tracks").json()["seq"].get<std::uint64_t>();
+  EXPECT_LE(newest - std::min(newest, fresh), 10u);
+}
+
+}  // namespace
