@@ -1,9 +1,9 @@
 // The generic 3-D face used by the head pose solver and by the rendered evaluation scenes, and the
 // 68-point iBUG landmark layout (dlib's shape predictor and the 300-W .pts files use it).
 //
-// Model frame: millimetres, origin near the head's centre, x toward the image's right and y down
-// when the face looks straight into the camera, z away from the camera (the nose tip has the
-// smallest z). Point i of the model is iBUG landmark i (0-based). Immutable; thread-safe.
+// Model frame: millimetres, origin inside the head behind the nose bridge, x toward the image's
+// right and y down when the face looks straight into the camera, z away from the camera (the
+// nose tip has the smallest z). Point i of the model is iBUG landmark i (0-based). Immutable; thread-safe.
 #pragma once
 
 #include <opencv2/core.hpp>

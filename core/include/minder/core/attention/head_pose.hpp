@@ -36,7 +36,7 @@ struct PoseAngles {
 
 struct HeadPose {
   PoseAngles angles;
-  cv::Vec3d position_mm;  // the model origin (head centre) in camera coordinates
+  cv::Vec3d position_mm;  // the model origin in camera coordinates
   double reprojection_rms_px = 0.0;
   double confidence = 0.0;  // 1 - rms / (kConfidenceScale * inter-ocular), clamped to [0, 1]
 };
