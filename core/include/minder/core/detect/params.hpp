@@ -1,0 +1,89 @@
+// Parameters of every face-detection method, with the defaults the evaluation chose (see the
+// README's detection results). Value types; `DetectorParams::method` selects the method and the
+// factory in <minder/core/detect/factory.hpp> reads only that method's part (and, for "fused",
+// the parts it combines).
+#pragma once
+
+#include <minder/core/detect/skin_rules.hpp>
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace minder::core {
+
+enum class DetectorMethod { haar, skin, dnn, hog, fused };
+// How raw cascade hits become faces: OpenCV's groupRectangles (min_neighbors) or paper 1's
+// clustering of hit centres with a scale-dependent threshold, then averaging overlaps.
+enum class HaarGrouping { opencv, paper };
+
+[[nodiscard]] std::string_view to_string(DetectorMethod method);
+[[nodiscard]] std::optional<DetectorMethod> detector_method_from_string(std::string_view name);
+[[nodiscard]] std::string_view to_string(HaarGrouping grouping);
+[[nodiscard]] std::optional<HaarGrouping> haar_grouping_from_string(std::string_view name);
+
+// Viola-Jones (paper 1) with an OpenCV cascade file.
+struct HaarParams {
+  std::string cascade = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml";
+  HaarGrouping grouping = HaarGrouping::opencv;
+  double scale_factor = 1.1;     // pyramid step (the paper uses 1.25)
+  int min_neighbors = 3;         // opencv grouping: hits per face; paper grouping: min cluster size
+  double cluster_distance = 0.3; // paper grouping: centre distance threshold, in face widths
+  int min_size = 40;             // smallest face searched, pixels (of the original image)
+  double min_size_fraction = 0.0;// and at least this fraction of min(width, height); 0 = off
+  double max_size_fraction = 1.0;// largest face searched, fraction of min(width, height)
+};
+
+// Skin colour (paper 2): rule, cleaning, regions, ellipse face-ratio, 0.7/0.3 fusion.
+struct SkinParams {
+  SkinRule rule = SkinRule::uv_nonlinear;
+  int pyramid_levels = 1;        // pyDown/pyrUp denoising passes before classification
+  int median_kernel = 5;         // odd
+  int morph_iterations = 1;      // erosion then dilation, 3x3
+  double min_area_fraction = 0.0005;  // smallest region, fraction of the image area
+  double min_ratio = 1.1;        // ellipse major/minor axis range of a face
+  double max_ratio = 1.8;
+  double colour_weight = 0.7;    // fusion of the colour score ...
+  double geometry_weight = 0.3;  // ... with the geometry score
+  double min_score = 0.6;        // fused score needed to report a region
+};
+
+// OpenCV's ResNet-10 SSD (TensorFlow): `model` = .pb, `config` = .pbtxt.
+struct DnnParams {
+  std::string model;             // empty = not configured (the factory refuses "dnn")
+  std::string config;            // empty = `model` with .pb replaced by .pbtxt
+  double min_confidence = 0.5;
+  int input_size = 300;
+};
+
+// dlib's HOG frontal face detector.
+struct HogParams {
+  int upsample = 0;              // pyramid_up passes (each doubles the image; finds 40 px faces)
+  double min_score = 0.0;        // SVM margin threshold
+};
+
+// The default: a cascade proposes, the skin share and dlib's HOG confirm (see
+// fused_detector.hpp for the design and the README for the measurements).
+struct FusedParams {
+  std::string cascade = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml";
+  double scale_factor = 1.1;
+  int min_neighbors = 3;
+  int min_size = 24;
+  double min_size_fraction = 0.0;
+  double max_size_fraction = 1.0;
+  double min_skin_share = 0.15;  // colour frames: skin share of the proposal's centre
+  double verify_margin = 0.4;    // crop around a proposal for the verifier, in face widths
+  int verify_size = 100;         // the crop is scaled so the face is this wide (dlib finds >= 80)
+  double verify_min_score = -0.4;// verifier's SVM margin needed to confirm
+};
+
+struct DetectorParams {
+  DetectorMethod method = DetectorMethod::fused;
+  HaarParams haar;
+  SkinParams skin;
+  DnnParams dnn;
+  HogParams hog;
+  FusedParams fused;
+};
+
+}  // namespace minder::core

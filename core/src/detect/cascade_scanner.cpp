@@ -1,0 +1,46 @@
+#include "cascade_scanner.hpp"
+
+#include <minder/core/detect/grouping.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+namespace minder::core::detail {
+
+CascadeScanner::CascadeScanner(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path))
+    throw std::invalid_argument("cascade file not found: " + path);
+  if (!cascade_.load(path)) throw std::invalid_argument("not a readable cascade: " + path);
+}
+
+std::vector<Detection> CascadeScanner::scan(const cv::Mat& grey, const ScanParams& p) {
+  const cv::Size min_size(p.min_size, p.min_size);
+  const cv::Size max_size = p.max_size > 0 ? cv::Size(p.max_size, p.max_size) : cv::Size();
+  std::vector<Detection> out;
+  if (p.grouping == HaarGrouping::opencv) {
+    std::vector<cv::Rect> faces;
+    std::vector<int> neighbours;
+    cascade_.detectMultiScale(grey, faces, neighbours, p.scale_factor, p.min_neighbors, 0,
+                              min_size, max_size);
+    const double k = std::max(1, p.min_neighbors);
+    for (std::size_t i = 0; i < faces.size(); ++i)
+      out.push_back({cv::Rect2f(faces[i]), static_cast<float>(neighbours[i] / (neighbours[i] + k))});
+    return out;
+  }
+  // min_neighbors = 0 switches OpenCV's grouping off and returns every accepted window.
+  std::vector<cv::Rect> hits;
+  cascade_.detectMultiScale(grey, hits, p.scale_factor, 0, 0, min_size, max_size);
+  return cluster_hits(hits, p.cluster_distance, p.min_neighbors);
+}
+
+std::pair<int, int> face_size_limits(cv::Size size, int min_size, double min_fraction,
+                                     double max_fraction) {
+  const int side = std::min(size.width, size.height);
+  const int lo = std::max(min_size, static_cast<int>(std::lround(min_fraction * side)));
+  const int hi = static_cast<int>(std::lround(max_fraction * side));
+  return {lo, std::max(lo, hi)};
+}
+
+}  // namespace minder::core::detail

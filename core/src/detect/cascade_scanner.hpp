@@ -1,0 +1,40 @@
+// One OpenCV cascade (Haar or LBP) and the scan of a grey image with it, shared by the Viola-Jones
+// detector and the fused detector. Not thread-safe (cv::CascadeClassifier is not).
+#pragma once
+
+#include <minder/core/detect/params.hpp>
+#include <minder/core/types.hpp>
+
+#include <opencv2/objdetect.hpp>
+
+#include <string>
+#include <vector>
+
+namespace minder::core::detail {
+
+struct ScanParams {
+  HaarGrouping grouping = HaarGrouping::opencv;
+  double scale_factor = 1.1;
+  int min_neighbors = 3;
+  double cluster_distance = 0.3;
+  int min_size = 24;
+  int max_size = 0;  // 0 = no limit
+};
+
+class CascadeScanner {
+ public:
+  // Throws std::invalid_argument when the file is missing or not a cascade.
+  explicit CascadeScanner(const std::string& path);
+
+  // Faces in `grey` (8UC1), boxes in its coordinates.
+  [[nodiscard]] std::vector<Detection> scan(const cv::Mat& grey, const ScanParams& params);
+
+ private:
+  cv::CascadeClassifier cascade_;
+};
+
+// The [min, max] face size for a search over an image of `size`, from absolute and relative limits.
+[[nodiscard]] std::pair<int, int> face_size_limits(cv::Size size, int min_size,
+                                                   double min_fraction, double max_fraction);
+
+}  // namespace minder::core::detail

@@ -1,0 +1,52 @@
+#include "hog_detector.hpp"
+
+#include <dlib/image_processing/frontal_face_detector.h>
+#include <dlib/opencv/cv_image.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace minder::core::detail {
+
+struct HogScanner::Impl {
+  dlib::frontal_face_detector detector = dlib::get_frontal_face_detector();
+};
+
+HogScanner::HogScanner() : impl_(std::make_unique<Impl>()) {}
+HogScanner::~HogScanner() = default;
+
+std::vector<Detection> HogScanner::scan(const cv::Mat& grey, int upsample, double min_margin) {
+  dlib::array2d<unsigned char> img;
+  dlib::assign_image(img, dlib::cv_image<unsigned char>(grey));
+  for (int i = 0; i < upsample; ++i) dlib::pyramid_up(img);
+  const double scale = std::ldexp(1.0, -upsample);
+  std::vector<dlib::rect_detection> found;
+  impl_->detector(img, found, min_margin);
+  std::vector<Detection> out;
+  out.reserve(found.size());
+  for (const auto& d : found) {
+    const auto& r = d.rect;
+    out.push_back({cv::Rect2f(static_cast<float>(r.left() * scale), static_cast<float>(r.top() * scale),
+                              static_cast<float>(r.width() * scale), static_cast<float>(r.height() * scale)),
+                   static_cast<float>(d.detection_confidence)});
+  }
+  return out;
+}
+
+float margin_to_score(double margin) { return static_cast<float>(1.0 / (1.0 + std::exp(-2.0 * margin))); }
+
+HogDetector::HogDetector(const HogParams& params) : params_(params) {
+  if (params.upsample < 0 || params.upsample > 3)
+    throw std::invalid_argument("hog.upsample must be in 0..3");
+}
+
+std::vector<Detection> HogDetector::detect_roi(const cv::Mat& image, const cv::Rect& roi) {
+  auto faces = scanner_.scan(to_grey(image(roi)), params_.upsample, params_.min_score);
+  for (auto& f : faces) {
+    f.box += cv::Point2f(roi.tl());
+    f.score = margin_to_score(f.score);
+  }
+  return faces;
+}
+
+}  // namespace minder::core::detail

@@ -1,0 +1,27 @@
+// Shared base of the detectors: full-frame and region mode both reduce to "detect inside one
+// rectangle of the full image", so min/max face sizes stay relative to the whole frame.
+#pragma once
+
+#include <minder/core/face_detector.hpp>
+
+namespace minder::core::detail {
+
+class RegionDetector : public FaceDetector {
+ public:
+  [[nodiscard]] std::vector<Detection> detect(const cv::Mat& image) final;
+  [[nodiscard]] std::vector<Detection> detect(const cv::Mat& image,
+                                              const std::vector<cv::Rect>& regions) final;
+
+  // Faces inside `roi` (already clipped to `image`, non-empty), boxes in image coordinates.
+  [[nodiscard]] virtual std::vector<Detection> detect_roi(const cv::Mat& image,
+                                                          const cv::Rect& roi) = 0;
+};
+
+// 8UC1 view or copy of a BGR or grey image.
+[[nodiscard]] cv::Mat to_grey(const cv::Mat& image);
+// 8UC3 view or copy of a BGR or grey image.
+[[nodiscard]] cv::Mat to_bgr(const cv::Mat& image);
+// Throws std::invalid_argument unless `image` is 8UC1 or 8UC3 and non-empty.
+void require_image(const cv::Mat& image);
+
+}  // namespace minder::core::detail

@@ -1,0 +1,259 @@
+// `minder-eval detection`: detection rate, error rate, miss rate and speed of a face detector on
+// a folder of images with ground-truth boxes (paper 1's definitions, Table 2):
+//   detection rate = detected / faces, error rate = false detections / faces,
+//   miss rate = missed / faces, precision = detected / reported.
+// A detection matches an unmatched ground-truth face when IoU >= --iou, greedily by IoU.
+// Speed is the CPU time of the calling thread in detect() alone (decoding excluded), with one
+// OpenCV thread (--threads 1, the default) so that all the work is on that thread: the cost on
+// one core, unaffected by other load on the machine. One untimed warm-up call comes first;
+// ms_per_megapixel x 0.3072 gives the cost of a 640x480 frame. `--method all` runs every method (and the cascade/grouping variants)
+// on the same images in the same process and returns an object keyed by variant.
+#include "command.hpp"
+
+#include <minder/core/detect/factory.hpp>
+#include <minder/core/detect/grouping.hpp>
+#include <minder/server/config/detector_config.hpp>
+
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <time.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace mc = minder::core;
+using minder::eval::UsageError;
+
+struct Sample {
+  std::string name;
+  std::vector<cv::Rect2f> faces;
+};
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  return out;
+}
+
+// Rows "split,image,x,y,w,h" (a header line is skipped). Returns image -> boxes, and the set of
+// images named by any row of any split.
+std::map<std::string, std::vector<cv::Rect2f>> read_gt(const fs::path& file, const std::string& split,
+                                                       std::set<std::string>& listed) {
+  std::ifstream in(file);
+  if (!in) throw UsageError("cannot read --gt " + file.string());
+  std::map<std::string, std::vector<cv::Rect2f>> gt;
+  std::string line;
+  int row = 0;
+  while (std::getline(in, line)) {
+    ++row;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto cells = split_csv(line);
+    if (cells.empty() || (row == 1 && cells[0] == "split")) continue;
+    if (cells.size() != 6) throw UsageError(file.string() + ":" + std::to_string(row) + ": expected 6 columns");
+    listed.insert(cells[1]);
+    if (!split.empty() && cells[0] != split) continue;
+    try {
+      gt[cells[1]].emplace_back(std::stof(cells[2]), std::stof(cells[3]), std::stof(cells[4]),
+                                std::stof(cells[5]));
+    } catch (const std::exception&) {
+      throw UsageError(file.string() + ":" + std::to_string(row) + ": bad box");
+    }
+  }
+  return gt;
+}
+
+bool is_image(const fs::path& p) {
+  static const std::set<std::string> kExt{".jpg", ".jpeg", ".png", ".pgm", ".ppm", ".bmp", ".tif", ".tiff"};
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return kExt.count(ext) != 0;
+}
+
+// With --split: the images with rows in that split. Otherwise every image in DIR (those
+// without rows have no faces), or with --listed-only just the images the CSV names.
+std::vector<Sample> load_samples(const minder::eval::Args& args) {
+  const fs::path dir = args.str("images");
+  if (!fs::is_directory(dir)) throw UsageError("--images is not a directory: " + dir.string());
+  const std::string split = args.str_or("split", "");
+  std::set<std::string> listed;
+  auto gt = read_gt(args.str("gt"), split, listed);
+  std::vector<Sample> samples;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (!entry.is_regular_file() || !is_image(entry.path())) continue;
+    const std::string name = entry.path().filename().string();
+    const bool in_split = gt.count(name) != 0;
+    if (!split.empty() && !in_split) continue;
+    if (args.has("listed-only") && listed.count(name) == 0) continue;
+    samples.push_back({name, in_split ? gt[name] : std::vector<cv::Rect2f>{}});
+  }
+  std::sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return a.name < b.name; });
+  if (samples.empty()) throw UsageError("no images to evaluate in " + dir.string());
+  for (const auto& [name, boxes] : gt)
+    if (!fs::exists(dir / name)) throw UsageError("ground truth names a missing image: " + name);
+  return samples;
+}
+
+// Number of ground-truth faces matched, greedily by descending IoU.
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
+}
+
+int count_matches(const std::vector<mc::Detection>& found, const std::vector<cv::Rect2f>& truth,
+                  double min_iou) {
+  struct Pair { float iou; std::size_t d, t; };
+  std::vector<Pair> pairs;
+  for (std::size_t d = 0; d < found.size(); ++d)
+    for (std::size_t t = 0; t < truth.size(); ++t)
+      if (const float v = mc::iou(found[d].box, truth[t]); v >= min_iou) pairs.push_back({v, d, t});
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.iou > b.iou; });
+  std::vector<bool> used_d(found.size()), used_t(truth.size());
+  int matched = 0;
+  for (const Pair& p : pairs) {
+    if (used_d[p.d] || used_t[p.t]) continue;
+    used_d[p.d] = used_t[p.t] = true;
+    ++matched;
+  }
+  return matched;
+}
+
+nlohmann::json evaluate(const std::string& label, mc::FaceDetector& detector,
+                        const std::vector<Sample>& samples, const std::vector<cv::Mat>& images,
+                        double min_iou) {
+  (void)detector.detect(images.front());  // warm-up: lazy allocations, DNN graph set-up
+  int faces = 0, detected = 0, reported = 0;
+  double ms = 0.0, megapixels = 0.0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const double t0 = thread_cpu_ms();
+    const auto found = detector.detect(images[i]);
+    ms += thread_cpu_ms() - t0;
+    megapixels += static_cast<double>(images[i].total()) / 1e6;
+    const int matched = count_matches(found, samples[i].faces, min_iou);
+    faces += static_cast<int>(samples[i].faces.size());
+    detected += matched;
+    reported += static_cast<int>(found.size());
+    std::cerr << label << " " << samples[i].name << ": " << matched << "/" << samples[i].faces.size()
+              << " found, " << found.size() - static_cast<std::size_t>(matched) << " false\n";
+  }
+  const int false_positives = reported - detected;
+  const double denom = std::max(1, faces);
+  return {{"method", label},
+          {"images", samples.size()},
+          {"faces", faces},
+          {"detected", detected},
+          {"false_positives", false_positives},
+          {"detection_rate", detected / denom},
+          {"error_rate", false_positives / denom},
+          {"miss_rate", (faces - detected) / denom},
+          {"precision", reported > 0 ? static_cast<double>(detected) / reported : 0.0},
+          {"ms_per_image", ms / static_cast<double>(samples.size())},
+          {"ms_per_megapixel", megapixels > 0 ? ms / megapixels : 0.0}};
+}
+
+mc::DetectorParams base_params(const minder::eval::Args& args) {
+  mc::DetectorParams params;
+  if (args.has("config")) {
+    std::ifstream in(args.str("config"));
+    if (!in) throw UsageError("cannot read --config " + args.str("config"));
+    nlohmann::json doc;
+    try {
+      doc = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::parse_error& e) {
+      throw UsageError("--config is not JSON: " + std::string(e.what()));
+    }
+    params = minder::server::detector_params_from_json(doc.contains("detector") ? doc["detector"] : doc);
+  }
+  if (args.has("dnn-model")) params.dnn.model = args.str("dnn-model");
+  if (args.has("cascade")) params.haar.cascade = args.str("cascade");
+  if (args.has("grouping")) {
+    const auto g = mc::haar_grouping_from_string(args.str("grouping"));
+    if (!g) throw UsageError("--grouping must be opencv or paper");
+    params.haar.grouping = *g;
+  }
+  return params;
+}
+
+// Every method once, plus each Debian frontal cascade under both groupings.
+std::vector<std::pair<std::string, mc::DetectorParams>> all_variants(const mc::DetectorParams& base) {
+  const std::string dir = "/usr/share/opencv4/";
+  const std::vector<std::pair<std::string, std::string>> cascades{
+      {"default", dir + "haarcascades/haarcascade_frontalface_default.xml"},
+      {"alt", dir + "haarcascades/haarcascade_frontalface_alt.xml"},
+      {"alt2", dir + "haarcascades/haarcascade_frontalface_alt2.xml"},
+      {"lbp", dir + "lbpcascades/lbpcascade_frontalface_improved.xml"}};
+  std::vector<std::pair<std::string, mc::DetectorParams>> out;
+  for (const auto& [name, path] : cascades)
+    for (mc::HaarGrouping g : {mc::HaarGrouping::opencv, mc::HaarGrouping::paper}) {
+      mc::DetectorParams p = base;
+      p.method = mc::DetectorMethod::haar;
+      p.haar.cascade = path;
+      p.haar.grouping = g;
+      out.emplace_back("haar_" + name + "_" + std::string(mc::to_string(g)), p);
+    }
+  for (mc::DetectorMethod m : {mc::DetectorMethod::skin, mc::DetectorMethod::hog,
+                               mc::DetectorMethod::dnn, mc::DetectorMethod::fused}) {
+    if (m == mc::DetectorMethod::dnn && base.dnn.model.empty()) continue;
+    mc::DetectorParams p = base;
+    p.method = m;
+    out.emplace_back(std::string(mc::to_string(m)), p);
+  }
+  return out;
+}
+
+nlohmann::json run(const minder::eval::Args& args) {
+  const std::vector<Sample> samples = load_samples(args);
+  std::vector<cv::Mat> images;
+  for (const Sample& s : samples) {
+    images.push_back(cv::imread((fs::path(args.str("images")) / s.name).string(), cv::IMREAD_COLOR));
+    if (images.back().empty()) throw UsageError("cannot decode " + s.name);
+  }
+  const double min_iou = args.number_or("iou", 0.3);
+  if (min_iou <= 0.0 || min_iou > 1.0) throw UsageError("--iou must be in (0, 1]");
+  cv::setNumThreads(static_cast<int>(args.integer_or("threads", 1)));
+  mc::DetectorParams params = base_params(args);
+  const std::string method = args.str_or("method", std::string(mc::to_string(params.method)));
+  auto build = [](const mc::DetectorParams& p) {
+    try {
+      return mc::create_face_detector(p);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+  };
+  if (method != "all") {
+    const auto m = mc::detector_method_from_string(method);
+    if (!m) throw UsageError("--method must be haar, skin, dnn, hog, fused or all, got '" + method + "'");
+    params.method = *m;
+    auto detector = build(params);
+    return evaluate(method, *detector, samples, images, min_iou);
+  }
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [label, p] : all_variants(params)) {
+    auto detector = build(p);
+    out[label] = evaluate(label, *detector, samples, images, min_iou);
+  }
+  return out;
+}
+
+const minder::eval::Registration kDetection{{
+    "detection",
+    "--images DIR --gt FILE [--split NAME] [--method haar|skin|dnn|hog|fused|all] [--iou 0.3] "
+    "[--listed-only] [--config FILE] [--dnn-model PB] [--cascade XML] [--grouping opencv|paper] "
+    "[--threads 1]",
+    {"images", "gt", "split", "method", "iou", "config", "dnn-model", "cascade", "grouping", "threads"},
+    {"listed-only"},
+    run,
+}};
+
+}  // namespace
