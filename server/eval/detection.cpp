@@ -7,7 +7,8 @@
 // OpenCV thread (--threads 1, the default) so that all the work is on that thread: the cost on
 // one core, unaffected by other load on the machine. One untimed warm-up call comes first;
 // ms_per_megapixel x 0.3072 gives the cost of a 640x480 frame. `--method all` runs every method (and the cascade/grouping variants)
-// on the same images in the same process and returns an object keyed by variant.
+// on the same images in the same process and returns an object keyed by variant. --grey feeds
+// the images as 8UC1 (the grey-video case); --listed-only skips images the CSV never names.
 #include "command.hpp"
 
 #include <minder/core/detect/factory.hpp>
@@ -216,7 +217,8 @@ nlohmann::json run(const minder::eval::Args& args) {
   const std::vector<Sample> samples = load_samples(args);
   std::vector<cv::Mat> images;
   for (const Sample& s : samples) {
-    images.push_back(cv::imread((fs::path(args.str("images")) / s.name).string(), cv::IMREAD_COLOR));
+    images.push_back(cv::imread((fs::path(args.str("images")) / s.name).string(),
+                                args.has("grey") ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR));
     if (images.back().empty()) throw UsageError("cannot decode " + s.name);
   }
   const double min_iou = args.number_or("iou", 0.3);
@@ -249,10 +251,10 @@ nlohmann::json run(const minder::eval::Args& args) {
 const minder::eval::Registration kDetection{{
     "detection",
     "--images DIR --gt FILE [--split NAME] [--method haar|skin|dnn|hog|fused|all] [--iou 0.3] "
-    "[--listed-only] [--config FILE] [--dnn-model PB] [--cascade XML] [--grouping opencv|paper] "
+    "[--listed-only] [--grey] [--config FILE] [--dnn-model PB] [--cascade XML] [--grouping opencv|paper] "
     "[--threads 1]",
     {"images", "gt", "split", "method", "iou", "config", "dnn-model", "cascade", "grouping", "threads"},
-    {"listed-only"},
+    {"listed-only", "grey"},
     run,
 }};
 
