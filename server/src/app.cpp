@@ -7,6 +7,7 @@
 #include <minder/core/pipeline.hpp>
 #include <minder/core/source/frame_source.hpp>
 #include <minder/server/config_error.hpp>
+#include <minder/server/event_log.hpp>
 #include <minder/server/frame_capture.hpp>
 #include <minder/server/log.hpp>
 #include <minder/server/perception_loop.hpp>
@@ -91,10 +92,12 @@ struct App::Impl {
     router->set_tokens(effective_token(c), c["api"]["read_token"].is_null()
                                                ? std::nullopt
                                                : std::optional<std::string>(c["api"]["read_token"].get<std::string>()));
-    pipeline = build_pipeline(c);
+    pipeline = build_pipeline(c, services);
     loop = std::make_unique<PerceptionLoop>(pool.get_executor(), [this](CapturedFrame& f) { process(f); });
     add_system_routes(*router, AppServices{config, control, [this] { return health(); }, [this] { return status(); },
-                                           [this] { return latest_tracks(); }});
+                                           [this] { return latest_tracks(); }, [this] { return current_attention(); },
+                                           [this](std::uint64_t since) { return events.since(since); }});
+    add_object_routes(*router, services.objects);
     router->set_fallback(api::static_files(find_web_root(c["api"]["web_root"])));
     server = std::make_unique<api::HttpServer>(
         ioc, api::parse_endpoint(c["api"]["listen"].get<std::string>()), router, broadcaster, policy_from(c),
@@ -111,13 +114,38 @@ struct App::Impl {
     const auto done = std::chrono::steady_clock::now();
     stats.on_processed(r, done);
     json msg = tracks_message(r);
+    json attention = json::array();
+    for (const auto& a : r.attention) attention.push_back(attention_message(r, a));
     {
       std::lock_guard lock(latest_mutex);
       latest = msg;
+      latest_attention = {{"type", "attention_state"}, {"seq", r.seq}, {"t", r.t}, {"attention", attention}};
     }
     broadcaster->publish("tracks", msg.dump(), r.seq, r.t);
+    for (const auto& a : attention) broadcaster->publish("attention", a.dump(), r.seq, r.t);
+    publish_identity_changes(r);
+    for (const auto& e : r.attention_events)
+      broadcaster->publish("events", events.append(attention_event_message(r, e)).dump(), r.seq, r.t);
     stats.on_published(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cf.captured).count());
     maybe_encode(cf.frame, r);
+  }
+
+  // An identity message whenever a track's answer (person or role) changes, and an event for it.
+  void publish_identity_changes(const core::FrameResult& r) {
+    std::map<int, std::pair<std::optional<std::int64_t>, core::Role>> now;
+    for (const auto& t : r.tracks) {
+      const auto key = std::make_pair(t.identity.person_id, t.identity.role);
+      now[t.id] = key;
+      auto it = last_identity.find(t.id);
+      if (it != last_identity.end() && it->second == key) continue;
+      if (it == last_identity.end() && !t.identity.person_id && t.identity.window == 0) continue;  // no vote yet
+      json m = identity_message(r, t);
+      broadcaster->publish("identities", m.dump(), r.seq, r.t);
+      m["type"] = "event";
+      m["kind"] = "identity";
+      broadcaster->publish("events", events.append(m).dump(), r.seq, r.t);
+    }
+    last_identity = std::move(now);
   }
 
   // JPEG encoding only when someone watches, at the highest rate anyone asks for, on its own
@@ -177,7 +205,7 @@ struct App::Impl {
     if (pipeline_config_changed(before, after))
       net::post(loop->strand(), [this, after] {
         try {
-          pipeline = build_pipeline(after);
+          pipeline = build_pipeline(after, services);
         } catch (const std::exception& e) {
           MINDER_LOG(error, "pipeline") << "kept the previous pipeline: " << e.what();
         }
@@ -205,6 +233,12 @@ struct App::Impl {
     std::lock_guard lock(latest_mutex);
     return latest.is_null() ? json{{"type", "tracks"}, {"seq", 0}, {"t", 0.0}, {"tracks", json::array()}, {"detections", json::array()}}
                             : latest;
+  }
+
+  json current_attention() {
+    std::lock_guard lock(latest_mutex);
+    return latest_attention.is_null() ? json{{"type", "attention_state"}, {"seq", 0}, {"t", 0.0}, {"attention", json::array()}}
+                                      : latest_attention;
   }
 
   json status() {
@@ -252,13 +286,17 @@ struct App::Impl {
   std::shared_ptr<api::Broadcaster> broadcaster;
   std::unique_ptr<api::HttpServer> server;
   PerceptionStats stats;
-  core::Pipeline pipeline;  // perception strand only
+  PipelineServices services;  // perception strand only, except the thread-safe shared parts
+  core::Pipeline pipeline;    // perception strand only
   std::unique_ptr<PerceptionLoop> loop;
   std::mutex capture_mutex;
   std::unique_ptr<FrameCapture> capture;
   std::string capture_error;
   std::mutex latest_mutex;
   json latest;
+  json latest_attention;
+  EventLog events;
+  std::map<int, std::pair<std::optional<std::int64_t>, core::Role>> last_identity;  // perception strand only
   std::atomic<bool> encoding{false};
   double last_encoded_t = -1e300;  // perception strand only
   std::atomic<int> stream_quality{75};

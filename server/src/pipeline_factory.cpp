@@ -1,15 +1,62 @@
 #include <minder/server/pipeline_factory.hpp>
 
+#include <minder/core/attention/attention_stage.hpp>
+#include <minder/core/recognize/recognition_stage.hpp>
+#include <minder/core/track/tracking_stage.hpp>
+#include <minder/server/config/attention_config.hpp>
+#include <minder/server/config/detector_config.hpp>
+#include <minder/server/config/recognition_config.hpp>
+#include <minder/server/config/tracker_config.hpp>
+#include <minder/server/config_error.hpp>
+
+#include <stdexcept>
+
 namespace minder::server {
 namespace {
 
 // The config sections the stages are built from.
 constexpr const char* kPipelineSections[] = {"detector", "tracker", "recognition", "attention"};
 
+// A stage constructor's std::invalid_argument / runtime_error (bad method, missing file) as a
+// ConfigError on its section, so PATCH answers 400 and start-up exits 2.
+template <class F>
+auto built(const char* section, F&& make) {
+  try {
+    return make();
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw ConfigError(section, e.what());
+  }
+}
+
 }  // namespace
 
-core::Pipeline build_pipeline(const nlohmann::json&) {
+core::Pipeline build_pipeline(const nlohmann::json& config, PipelineServices& services) {
   core::Pipeline pipeline;
+
+  auto tracking = built("tracker", [&] {
+    core::track::TrackingStageParams base;
+    base.detector = detector_params_from_json(config.value("detector", nlohmann::json::object()));
+    const auto params = parse_tracker_config(config.value("tracker", nlohmann::json::object()), base);
+    return std::make_unique<core::track::TrackingStage>(params);
+  });
+  pipeline.add(std::move(tracking));
+
+  const auto recognition = parse_recognition_config(config.value("recognition", nlohmann::json::object()));
+  pipeline.add(std::make_unique<core::recognize::RecognitionStage>(services.models, recognition.stage));
+
+  const auto attention = attention_config_from_json(config.value("attention", nlohmann::json::object()));
+  if (attention.enabled) {
+    const nlohmann::json landmarks_config = config["attention"].value("landmarks", nlohmann::json());
+    if (!services.landmarks || services.landmarks_config != landmarks_config) {
+      services.landmarks = built("attention.landmarks", [&] {
+        return std::shared_ptr<core::attention::LandmarkDetector>(core::attention::create_landmark_detector(attention.landmarks));
+      });
+      services.landmarks_config = landmarks_config;
+    }
+    pipeline.add(core::attention::make_attention_stage(attention.stage, services.landmarks, services.objects));
+  }
   return pipeline;
 }
 

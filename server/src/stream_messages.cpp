@@ -67,6 +67,61 @@ nlohmann::json tracks_message(const core::FrameResult& r) {
           {"height", r.height}, {"tracks", tracks}, {"detections", detections}};
 }
 
+nlohmann::json identity_message(const core::FrameResult& r, const core::Track& t) {
+  nlohmann::json m = to_json(t.identity);
+  m.erase("window");
+  m["type"] = "identity";
+  m["seq"] = r.seq;
+  m["t"] = r.t;
+  m["track_id"] = t.id;
+  return m;
+}
+
+namespace {
+
+const char* to_string(core::PoseClass p) {
+  switch (p) {
+    case core::PoseClass::left: return "left";
+    case core::PoseClass::front: return "front";
+    case core::PoseClass::right: return "right";
+  }
+  return "front";
+}
+
+nlohmann::json target_json(const core::AttentionTarget& t) {
+  return {{"object_id", t.object_id}, {"name", t.name}, {"angle_deg", round1(t.angle_deg)}};
+}
+
+}  // namespace
+
+nlohmann::json attention_message(const core::FrameResult& r, const core::TrackAttention& a) {
+  nlohmann::json person = nullptr;
+  for (const auto& t : r.tracks)
+    if (t.id == a.track_id && t.identity.person_id) person = *t.identity.person_id;
+  return {{"type", "attention"},
+          {"seq", r.seq},
+          {"t", r.t},
+          {"track_id", a.track_id},
+          {"person_id", person},
+          {"yaw", round1(a.yaw_deg)},
+          {"pitch", round1(a.pitch_deg)},
+          {"roll", round1(a.roll_deg)},
+          {"pose_class", to_string(a.pose_class)},
+          {"confidence", std::round(a.confidence * 1000.0) / 1000.0},
+          {"target", a.target ? target_json(*a.target) : nlohmann::json(nullptr)},
+          {"dwell_ms", std::round(a.dwell_ms)}};
+}
+
+nlohmann::json attention_event_message(const core::FrameResult& r, const core::AttentionEvent& e) {
+  return {{"type", "event"},
+          {"seq", r.seq},
+          {"t", r.t},
+          {"kind", e.kind == core::AttentionEventKind::start ? "attention_start" : "attention_end"},
+          {"track_id", e.track_id},
+          {"target", target_json(e.target)},
+          {"dwell_ms", std::round(e.dwell_ms)}};
+}
+
 nlohmann::json frame_header(const core::FrameResult& r, int jpeg_width, int jpeg_height) {
   return {{"type", "frame"},       {"seq", r.seq},           {"t", r.t},        {"width", jpeg_width},
           {"height", jpeg_height}, {"frame_width", r.width}, {"frame_height", r.height}, {"overlay", false}};

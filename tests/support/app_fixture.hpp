@@ -1,6 +1,7 @@
 // A real minderd (the App) on 127.0.0.1:0 in this process, serving on a background thread, with
 // a fresh data directory. The config layer given is merged over test defaults (synthetic
-// 160x120 source, quiet logs).
+// 160x120 source, quiet logs, attention off so the 100 MB landmark model is not loaded by tests
+// that do not need it).
 #pragma once
 
 #include <minder/server/app.hpp>
@@ -25,6 +26,7 @@ class RunningApp {
     std::filesystem::create_directories(dir_);
     nlohmann::json layer = {{"api", {{"listen", "127.0.0.1:0"}}},
                             {"source", {{"spec", "synthetic?width=160&height=120&fps=30"}}},
+                            {"attention", {{"enabled", false}}},
                             {"log_level", "warn"}};
     layer.merge_patch(config);
     server::AppOptions o;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <minder/api/router.hpp>
+#include <minder/core/attention/object_registry.hpp>
 #include <minder/server/config/config_store.hpp>
 
 #include <boost/asio/any_io_executor.hpp>
@@ -18,11 +19,16 @@ struct AppServices {
   boost::asio::any_io_executor control;
   std::function<nlohmann::json()> health;
   std::function<nlohmann::json()> status;
-  std::function<nlohmann::json()> tracks;  // the newest tracks message
+  std::function<nlohmann::json()> tracks;     // the newest tracks message
+  std::function<nlohmann::json()> attention;  // everyone's current attention
+  std::function<nlohmann::json(std::uint64_t)> events_since;
 };
 
-// /api/v1/health, /api/v1/status, /api/v1/config (+ /schema), /api/v1/tracks.
+// /api/v1/health, /status, /config (+ /schema), /tracks, /attention, /events.
 void add_system_routes(api::Router& router, const AppServices& services);
+
+// /api/v1/objects and /api/v1/objects/{id}.
+void add_object_routes(api::Router& router, std::shared_ptr<core::attention::ObjectRegistry> objects);
 
 // The config as clients see it: secrets replaced by "***".
 [[nodiscard]] nlohmann::json redacted_config(nlohmann::json config);

@@ -26,6 +26,21 @@ void add_system_routes(api::Router& router, const AppServices& s) {
                   [st = s.status](const Request&) { return Response::json(st()); });
   router.add_sync(http::verb::get, "/api/v1/tracks", Access::read,
                   [t = s.tracks](const Request&) { return Response::json(t()); });
+  router.add_sync(http::verb::get, "/api/v1/attention", Access::read,
+                  [a = s.attention](const Request&) { return Response::json(a()); });
+  router.add_sync(http::verb::get, "/api/v1/events", Access::read, [e = s.events_since](const Request& req) {
+    std::uint64_t since = 0;
+    if (auto it = req.query.find("since"); it != req.query.end()) {
+      try {
+        std::size_t used = 0;
+        since = std::stoull(it->second, &used);
+        if (used != it->second.size() || it->second.front() == '-') throw std::invalid_argument("since");
+      } catch (const std::exception&) {
+        throw ApiError(http::status::bad_request, "bad_query", "since must be a non-negative integer", "since");
+      }
+    }
+    return Response::json(e(since));
+  });
   router.add_sync(http::verb::get, "/api/v1/config", Access::read,
                   [&cfg = s.config](const Request&) { return Response::json(redacted_config(cfg.get())); });
   router.add_sync(http::verb::get, "/api/v1/config/schema", Access::read,

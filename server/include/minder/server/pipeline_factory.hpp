@@ -1,16 +1,34 @@
-// Builds the perception pipeline (the stages, in order) from the effective config, and says
-// whether a config change needs the pipeline rebuilt. Throws ConfigError when a stage cannot be
-// built from its section (e.g. a model file that does not exist). Called on the perception
-// strand (rebuilds) or before the server starts.
+// Builds the perception pipeline — tracking (detection + tracker), recognition, attention, in
+// that order — from the effective config, and says whether a config change needs it rebuilt.
+//
+// Heavy or shared parts live in PipelineServices, which outlive any one pipeline: the current
+// recognition model (swapped by the retrainer), the object registry (also edited over REST),
+// and the landmark model (about 100 MB, loaded once per landmarks config rather than per rebuild).
+//
+// build_pipeline throws ConfigError when a stage cannot be built from its section (unknown
+// method, missing model file). Called before the server starts and on the perception strand.
 #pragma once
 
+#include <minder/core/attention/landmark_detector.hpp>
+#include <minder/core/attention/object_registry.hpp>
 #include <minder/core/pipeline.hpp>
+#include <minder/core/recognize/model_holder.hpp>
 
 #include <nlohmann/json.hpp>
 
+#include <memory>
+
 namespace minder::server {
 
-[[nodiscard]] core::Pipeline build_pipeline(const nlohmann::json& config);
+struct PipelineServices {
+  std::shared_ptr<core::recognize::ModelHolder> models = std::make_shared<core::recognize::ModelHolder>();
+  std::shared_ptr<core::attention::ObjectRegistry> objects = std::make_shared<core::attention::ObjectRegistry>();
+  // Cached landmark detector and the config it was built from.
+  std::shared_ptr<core::attention::LandmarkDetector> landmarks;
+  nlohmann::json landmarks_config;
+};
+
+[[nodiscard]] core::Pipeline build_pipeline(const nlohmann::json& config, PipelineServices& services);
 [[nodiscard]] bool pipeline_config_changed(const nlohmann::json& before, const nlohmann::json& after);
 
 }  // namespace minder::server
