@@ -1,0 +1,155 @@
+// The two follow controllers and the geometry they share.
+#include <minder/core/control/controller.hpp>
+#include <minder/core/control/paper_rules.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace minder::core::control {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+double ramp(double current, double wanted, double max_step) {
+  return current + std::clamp(wanted - current, -max_step, max_step);
+}
+
+WheelCommand wheel_command_of(double speed, double turn_dps) {
+  if (std::abs(speed) < 1e-3 && std::abs(turn_dps) < 1e-3) return WheelCommand::stop;
+  // Compare in comparable units: 1 full-scale unit of speed ~ 60 °/s of turning.
+  if (std::abs(turn_dps) / 60.0 > std::abs(speed)) return turn_dps > 0 ? WheelCommand::left : WheelCommand::right;
+  return speed > 0 ? WheelCommand::forward : WheelCommand::backward;
+}
+
+PtzCommand ptz_command_of(double pan_dps, double tilt_dps) {
+  if (pan_dps == 0.0 && tilt_dps == 0.0) return PtzCommand::none;
+  if (std::abs(pan_dps) >= std::abs(tilt_dps)) return pan_dps > 0 ? PtzCommand::right : PtzCommand::left;
+  return tilt_dps > 0 ? PtzCommand::up : PtzCommand::down;
+}
+
+// Eq. 31–33 as fixed-speed commands: the paper's rules, nothing more.
+class PaperController final : public Controller {
+ public:
+  explicit PaperController(const ControllerParams& p) : p_(p) {}
+
+  ControlOutput step(const ControlInput& in) override {
+    ControlOutput out;
+    if (!in.target) return out;
+    const TargetView& v = *in.target;
+    out.ptz = paper_tilt_rule(v.y, v.height);
+    out.tilt_dps = out.ptz == PtzCommand::up ? p_.paper_tilt_dps : out.ptz == PtzCommand::down ? -p_.paper_tilt_dps : 0.0;
+    out.wheels = paper_turn_rule(v.x, v.width);
+    if (out.wheels == WheelCommand::stop && v.distance_cm) out.wheels = paper_distance_rule(*v.distance_cm);
+    switch (out.wheels) {
+      case WheelCommand::left: out.left = -p_.paper_turn_speed, out.right = p_.paper_turn_speed; break;
+      case WheelCommand::right: out.left = p_.paper_turn_speed, out.right = -p_.paper_turn_speed; break;
+      case WheelCommand::forward: out.left = out.right = p_.paper_drive_speed; break;
+      case WheelCommand::backward: out.left = out.right = -p_.paper_drive_speed; break;
+      case WheelCommand::stop: break;
+    }
+    return out;
+  }
+  void reset() override {}
+
+ private:
+  ControllerParams p_;
+};
+
+// One axis of the head: PD on the angular error, silent inside a hysteresis dead band.
+class HeadAxis {
+ public:
+  double step(double error_deg, double dt, double kp, double kd, double band, double exit_band, double max_dps) {
+    if (std::abs(error_deg) > exit_band) active_ = true;
+    if (std::abs(error_deg) < band) active_ = false;
+    const double derivative = (prev_ && dt > 0) ? (error_deg - *prev_) / dt : 0.0;
+    prev_ = error_deg;
+    if (!active_) return 0.0;
+    return std::clamp(kp * error_deg + kd * derivative, -max_dps, max_dps);
+  }
+  void reset() { active_ = false, prev_.reset(); }
+
+ private:
+  bool active_ = false;
+  std::optional<double> prev_;
+};
+
+class DefaultController final : public Controller {
+ public:
+  explicit DefaultController(const ControllerParams& p) : p_(p) {}
+
+  ControlOutput step(const ControlInput& in) override {
+    const double dt = last_t_ ? std::clamp(in.t - *last_t_, 0.0, 0.5) : 0.0;
+    last_t_ = in.t;
+    double want_speed = 0.0, want_turn = 0.0, pan = 0.0, tilt = 0.0;
+    if (in.target) {
+      const TargetView& v = *in.target;
+      const double ex = pixel_to_angle_deg(v.x, v.width, p_.hfov_deg);     // + = right of centre
+      const double ey = -pixel_to_angle_deg(v.y, v.height, p_.vfov_deg);   // + = above centre
+      pan = pan_.step(ex, dt, p_.pan_kp, p_.pan_kd, p_.dead_band_deg, p_.dead_band_exit_deg, p_.max_pan_dps);
+      tilt = tilt_.step(ey, dt, p_.tilt_kp, p_.tilt_kd, p_.dead_band_deg, p_.dead_band_exit_deg, p_.max_tilt_dps);
+      const double bearing = -(in.pan_deg + ex);  // target relative to the body, CCW +
+      if (std::abs(bearing) > p_.body_dead_band_deg)
+        want_turn = std::clamp(p_.body_kp * bearing, -p_.max_turn_dps, p_.max_turn_dps);
+      if (v.distance_cm) {
+        const double err = *v.distance_cm - p_.target_distance_cm;
+        if (std::abs(err) > p_.distance_dead_band_cm)
+          want_speed = std::clamp(p_.speed_gain_per_cm * err, -p_.max_speed, p_.max_speed);
+        // Drive mostly when facing the target: no wide arcs into furniture.
+        want_speed *= std::max(0.0, std::cos(bearing / kDegPerRad));
+      }
+    } else {
+      pan_.reset(), tilt_.reset();
+    }
+    speed_ = ramp(speed_, want_speed, p_.max_linear_accel * dt);
+    turn_ = ramp(turn_, want_turn, p_.max_angular_accel_dps2 * dt);
+    ControlOutput out;
+    // The body's rotation moves the target across the image; the head counter-rotates so it
+    // keeps the target while the body brings the pan back to centre (they never fight).
+    out.pan_dps = in.target ? std::clamp(pan + turn_, -p_.max_pan_dps, p_.max_pan_dps) : 0.0;
+    if (in.target && std::abs(out.pan_dps) < 0.5) out.pan_dps = 0.0;
+    out.tilt_dps = tilt;
+    out.ptz = ptz_command_of(out.pan_dps, out.tilt_dps);
+    const WheelSpeeds w = mix_wheels(speed_, turn_, p_);
+    out.left = w.left, out.right = w.right;
+    out.wheels = wheel_command_of(speed_, turn_);
+    return out;
+  }
+  void reset() override {
+    pan_.reset(), tilt_.reset();
+    speed_ = turn_ = 0.0;
+    last_t_.reset();
+  }
+
+ private:
+  ControllerParams p_;
+  HeadAxis pan_, tilt_;
+  double speed_ = 0.0, turn_ = 0.0;
+  std::optional<double> last_t_;
+};
+
+}  // namespace
+
+double pixel_to_angle_deg(double v, int size, double fov_deg) {
+  const double half = size / 2.0;
+  const double focal = half / std::tan(fov_deg / 2.0 / kDegPerRad);
+  return std::atan((v - half) / focal) * kDegPerRad;
+}
+
+WheelSpeeds mix_wheels(double speed, double turn_dps, const ControllerParams& p) {
+  const double diff = (turn_dps / kDegPerRad) * p.wheel_base_m / 2.0 / p.full_scale_mps;
+  double s = speed;
+  const double peak = std::abs(s) + std::abs(diff);
+  if (peak > 1.0) s = std::copysign(std::max(0.0, 1.0 - std::abs(diff)), s);
+  const double d = std::clamp(diff, -1.0, 1.0);
+  return {std::clamp(s - d, -1.0, 1.0), std::clamp(s + d, -1.0, 1.0)};
+}
+
+std::unique_ptr<Controller> make_controller(const ControllerParams& p) {
+  if (p.method == "default") return std::make_unique<DefaultController>(p);
+  if (p.method == "paper") return std::make_unique<PaperController>(p);
+  throw std::invalid_argument("unknown control method: " + p.method);
+}
+
+}  // namespace minder::core::control

@@ -1,0 +1,133 @@
+// The default controller's dead band, body/head coordination and ramps; the paper controller;
+// the follow state machine's transitions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include <minder/core/control/controller.hpp>
+#include <minder/core/control/state_machine.hpp>
+
+namespace c = minder::core::control;
+
+namespace {
+
+c::ControlInput at(double t, double x, double y, std::optional<double> d = 90.0, double pan = 0.0) {
+  c::ControlInput in;
+  in.t = t;
+  in.target = c::TargetView{x, y, 320, 240, d};
+  in.pan_deg = pan;
+  return in;
+}
+
+c::StateObservation seen(int faces, std::optional<int> track = std::nullopt) {
+  c::StateObservation o;
+  o.faces = faces;
+  o.target_track = track;
+  return o;
+}
+
+}  // namespace
+
+TEST(DefaultController, HoldsStillInsideTheDeadBand) {
+  auto ctl = c::make_controller({});
+  for (int i = 0; i < 20; ++i) {
+    const auto out = ctl->step(at(i * 0.05, 160.0 + 15.0, 120.0 - 10.0));  // ~2° off centre
+    EXPECT_DOUBLE_EQ(out.pan_dps, 0.0);
+    EXPECT_DOUBLE_EQ(out.tilt_dps, 0.0);
+    EXPECT_EQ(out.wheels, c::WheelCommand::stop);
+  }
+}
+
+TEST(DefaultController, DeadBandHasHysteresis) {
+  c::ControllerParams p;
+  auto ctl = c::make_controller(p);
+  constexpr double kRad = std::numbers::pi / 180.0;
+  const double f = 160.0 / std::tan(p.hfov_deg / 2 * kRad);
+  auto x_at = [&](double deg) { return 160.0 + f * std::tan(deg * kRad); };
+  EXPECT_DOUBLE_EQ(ctl->step(at(0.0, x_at(5.5), 120)).pan_dps, 0.0);   // inside exit band: still
+  EXPECT_GT(ctl->step(at(0.05, x_at(8.0), 120)).pan_dps, 0.0);         // beyond: moves right
+  EXPECT_GT(ctl->step(at(0.10, x_at(5.5), 120)).pan_dps, 0.0);         // keeps moving ...
+  EXPECT_DOUBLE_EQ(ctl->step(at(0.15, x_at(3.0), 120)).pan_dps, 0.0);  // ... until inside the band
+}
+
+TEST(DefaultController, BodyTurnsToRecentreThePanAndTheHeadCompensates) {
+  auto ctl = c::make_controller({});
+  c::ControlOutput out;
+  for (int i = 0; i < 20; ++i) out = ctl->step(at(i * 0.05, 160.0, 120.0, 90.0, -30.0));  // head 30° left, target centred
+  EXPECT_EQ(out.wheels, c::WheelCommand::left);
+  EXPECT_GT(out.right, out.left);
+  EXPECT_GT(out.pan_dps, 0.0);  // head swings back toward centre as the body turns left
+}
+
+TEST(DefaultController, SpeedFollowsDistanceErrorWithinTheAccelerationLimit) {
+  c::ControllerParams p;
+  auto ctl = c::make_controller(p);
+  const auto first = ctl->step(at(0.0, 160, 120, 200.0));
+  EXPECT_DOUBLE_EQ(first.left, 0.0);  // no time elapsed: no speed yet
+  const auto second = ctl->step(at(0.1, 160, 120, 200.0));
+  EXPECT_NEAR(second.left, p.max_linear_accel * 0.1, 1e-9);
+  EXPECT_EQ(second.wheels, c::WheelCommand::forward);
+  c::ControlOutput out;
+  for (int i = 2; i < 40; ++i) out = ctl->step(at(i * 0.1, 160, 120, 200.0));
+  EXPECT_NEAR(out.left, p.max_speed, 1e-9);
+  auto back = c::make_controller(p);
+  for (int i = 0; i < 40; ++i) out = back->step(at(i * 0.1, 160, 120, 40.0));
+  EXPECT_EQ(out.wheels, c::WheelCommand::backward);
+  auto band = c::make_controller(p);
+  for (int i = 0; i < 40; ++i) out = band->step(at(i * 0.1, 160, 120, 95.0));
+  EXPECT_EQ(out.wheels, c::WheelCommand::stop);
+}
+
+TEST(DefaultController, NoTargetRampsDown) {
+  auto ctl = c::make_controller({});
+  for (int i = 0; i < 30; ++i) (void)ctl->step(at(i * 0.1, 160, 120, 250.0));
+  c::ControlInput none;
+  none.t = 3.1;
+  const auto out = ctl->step(none);
+  EXPECT_GT(out.left, 0.0);  // decelerating, not slamming
+  none.t = 5.0;
+  EXPECT_DOUBLE_EQ(ctl->step(none).left, 0.0);
+}
+
+TEST(PaperController, AppliesTheRules) {
+  c::ControllerParams p;
+  p.method = "paper";
+  auto ctl = c::make_controller(p);
+  auto out = ctl->step(at(0, 100, 50, 200.0));
+  EXPECT_EQ(out.ptz, c::PtzCommand::up);
+  EXPECT_EQ(out.wheels, c::WheelCommand::left);  // turning wins over distance
+  out = ctl->step(at(0.05, 160, 190, 200.0));
+  EXPECT_EQ(out.ptz, c::PtzCommand::down);
+  EXPECT_EQ(out.wheels, c::WheelCommand::forward);
+  out = ctl->step(at(0.1, 160, 120, 60.0));
+  EXPECT_EQ(out.wheels, c::WheelCommand::backward);
+  EXPECT_LT(out.left, 0.0);
+  p.method = "bogus";
+  EXPECT_THROW((void)c::make_controller(p), std::invalid_argument);
+}
+
+TEST(FollowStateMachine, Transitions) {
+  c::StateMachineParams p;
+  p.lost_timeout_s = 2.0;
+  p.lost_grace_s = 0.3;
+  c::FollowStateMachine sm(p);
+  EXPECT_EQ(sm.state(), c::FollowState::idle);
+  EXPECT_EQ(sm.update(seen(0), 0.0), c::FollowState::searching);
+  EXPECT_EQ(sm.update(seen(1), 0.1), c::FollowState::acquiring);
+  EXPECT_EQ(sm.update(seen(1, 7), 0.2), c::FollowState::following);
+  EXPECT_EQ(sm.target_track(), 7);
+  EXPECT_EQ(sm.update(seen(0), 0.3), c::FollowState::following);  // within the grace period
+  EXPECT_EQ(sm.update(seen(0), 0.6), c::FollowState::lost);
+  EXPECT_EQ(sm.target_track(), 7);
+  EXPECT_NE(sm.reason().find("lost"), std::string::npos);
+  EXPECT_EQ(sm.update(seen(1, 7), 1.0), c::FollowState::following);
+  EXPECT_EQ(sm.update(seen(0), 1.5), c::FollowState::lost);
+  EXPECT_EQ(sm.update(seen(0), 3.1), c::FollowState::searching);  // lost timeout
+  EXPECT_FALSE(sm.target_track());
+  c::StateObservation stopped;
+  stopped.auto_mode = false;
+  stopped.idle_reason = "e-stop";
+  EXPECT_EQ(sm.update(stopped, 3.2), c::FollowState::idle);
+  EXPECT_EQ(sm.reason(), "e-stop");
+}

@@ -1,0 +1,89 @@
+// Paper 1's rules (Eq. 31–33) at their pixel boundaries, paper 2's velocity bound and the sonar
+// obstacle logic.
+#include <gtest/gtest.h>
+
+#include <minder/core/control/obstacles.hpp>
+#include <minder/core/control/paper_rules.hpp>
+#include <minder/core/control/velocity_bound.hpp>
+
+namespace c = minder::core::control;
+
+TEST(PaperRules, TiltAtThePaperPixelsOn320x240) {
+  EXPECT_EQ(c::paper_tilt_rule(49.0, 240), c::PtzCommand::up);
+  EXPECT_EQ(c::paper_tilt_rule(50.0, 240), c::PtzCommand::up);
+  EXPECT_EQ(c::paper_tilt_rule(51.0, 240), c::PtzCommand::none);
+  EXPECT_EQ(c::paper_tilt_rule(120.0, 240), c::PtzCommand::none);
+  EXPECT_EQ(c::paper_tilt_rule(189.0, 240), c::PtzCommand::none);
+  EXPECT_EQ(c::paper_tilt_rule(190.0, 240), c::PtzCommand::down);
+  EXPECT_EQ(c::paper_tilt_rule(239.0, 240), c::PtzCommand::down);
+}
+
+TEST(PaperRules, TurnAtThePaperPixelsOn320x240) {
+  EXPECT_EQ(c::paper_turn_rule(100.0, 320), c::WheelCommand::left);
+  EXPECT_EQ(c::paper_turn_rule(101.0, 320), c::WheelCommand::stop);
+  EXPECT_EQ(c::paper_turn_rule(160.0, 320), c::WheelCommand::stop);
+  EXPECT_EQ(c::paper_turn_rule(219.0, 320), c::WheelCommand::stop);
+  EXPECT_EQ(c::paper_turn_rule(220.0, 320), c::WheelCommand::right);
+}
+
+TEST(PaperRules, FractionsScaleToOtherFrameSizes) {
+  EXPECT_EQ(c::paper_turn_rule(200.0, 640), c::WheelCommand::left);   // 100 of 320
+  EXPECT_EQ(c::paper_turn_rule(201.0, 640), c::WheelCommand::stop);
+  EXPECT_EQ(c::paper_tilt_rule(380.0, 480), c::PtzCommand::down);     // 190 of 240
+  EXPECT_EQ(c::paper_tilt_rule(379.0, 480), c::PtzCommand::none);
+}
+
+TEST(PaperRules, DistanceAtThePaperCentimetres) {
+  EXPECT_EQ(c::paper_distance_rule(59.9), c::WheelCommand::backward);
+  EXPECT_EQ(c::paper_distance_rule(60.0), c::WheelCommand::backward);
+  EXPECT_EQ(c::paper_distance_rule(60.1), c::WheelCommand::stop);
+  EXPECT_EQ(c::paper_distance_rule(119.9), c::WheelCommand::stop);
+  EXPECT_EQ(c::paper_distance_rule(120.0), c::WheelCommand::forward);
+}
+
+TEST(VelocityBound, ReproducesPaper2) {
+  EXPECT_NEAR(c::velocity_bound_mps(0.5, 1.0 / 20.0), 1.6, 1e-9);
+  EXPECT_NEAR(c::velocity_bound_mps(0.5, 1.0 / 10.0), 0.8, 1e-9);  // slower processing, lower bound
+}
+
+TEST(Obstacles, FreeMapChangesNothing) {
+  const auto d = c::assess_obstacles({}, std::nullopt);
+  EXPECT_FALSE(d.blocked);
+  EXPECT_DOUBLE_EQ(d.speed_scale, 1.0);
+  EXPECT_DOUBLE_EQ(d.steer_dps, 0.0);
+  EXPECT_FALSE(d.sector);
+}
+
+TEST(Obstacles, SlowsThenStopsAsTheWayAheadCloses) {
+  c::SectorMap m{};
+  m[0] = 0.7;
+  const auto slow = c::assess_obstacles(m, std::nullopt);
+  EXPECT_FALSE(slow.blocked);
+  EXPECT_GT(slow.speed_scale, 0.0);
+  EXPECT_LT(slow.speed_scale, 1.0);
+  EXPECT_EQ(slow.sector, 0u);
+  m[0] = 0.3;
+  const auto stop = c::assess_obstacles(m, std::nullopt);
+  EXPECT_TRUE(stop.blocked);
+  EXPECT_DOUBLE_EQ(stop.speed_scale, 0.0);
+}
+
+TEST(Obstacles, SteersTowardTheFreerSide) {
+  c::SectorMap m{};
+  m[1] = 0.5;  // 11.25° to the left (CCW)
+  EXPECT_LT(c::assess_obstacles(m, std::nullopt).steer_dps, 0.0);  // turn right
+  c::SectorMap r{};
+  r[31] = 0.5;  // 11.25° to the right
+  EXPECT_GT(c::assess_obstacles(r, std::nullopt).steer_dps, 0.0);
+}
+
+TEST(Obstacles, IgnoresBehindAndTheFollowedPerson) {
+  c::SectorMap m{};
+  m[16] = 0.2;  // straight behind
+  EXPECT_FALSE(c::assess_obstacles(m, std::nullopt).blocked);
+  c::SectorMap p{};
+  p[0] = 0.7;  // the person being followed, straight ahead
+  EXPECT_DOUBLE_EQ(c::assess_obstacles(p, 0.0).speed_scale, 1.0);
+  p[0] = 0.3;  // ... but not when too close
+  EXPECT_TRUE(c::assess_obstacles(p, 0.0).blocked);
+}
