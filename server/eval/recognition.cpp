@@ -2,6 +2,7 @@
 // dataset, with random seeded splits shared by every method (same --seed = same splits).
 #include "command.hpp"
 
+#include <minder/core/detect/factory.hpp>
 #include <minder/core/recognize/recognizer.hpp>
 
 #include <opencv2/imgcodecs.hpp>
@@ -31,7 +32,18 @@ bool is_image(const fs::path& p) {
   return ext == ".pgm" || ext == ".png" || ext == ".jpg" || ext == ".jpeg";
 }
 
-std::vector<Subject> load_dataset(const fs::path& dir, const rec::NormalizeParams& np) {
+// The face to normalise: the whole image (a crop already), or with a detector the largest face
+// it finds, if any.
+std::optional<cv::Rect2f> face_box(const cv::Mat& img, minder::core::FaceDetector* detector) {
+  if (!detector) return cv::Rect2f(0, 0, static_cast<float>(img.cols), static_cast<float>(img.rows));
+  std::optional<cv::Rect2f> best;
+  for (const auto& d : detector->detect(img))
+    if (!best || d.box.area() > best->area()) best = d.box;
+  return best;
+}
+
+std::vector<Subject> load_dataset(const fs::path& dir, const rec::NormalizeParams& np,
+                                  minder::core::FaceDetector* detector, std::size_t& undetected) {
   if (!fs::is_directory(dir)) throw minder::eval::UsageError("--dataset: not a directory: " + dir.string());
   std::vector<fs::path> folders;
   for (const auto& e : fs::directory_iterator(dir))
@@ -45,12 +57,18 @@ std::vector<Subject> load_dataset(const fs::path& dir, const rec::NormalizeParam
     std::sort(files.begin(), files.end());
     Subject s{folder.filename().string(), {}};
     for (const auto& f : files) {
-      const cv::Mat img = cv::imread(f.string(), cv::IMREAD_GRAYSCALE);
+      const cv::Mat img = cv::imread(f.string(), detector ? cv::IMREAD_COLOR : cv::IMREAD_GRAYSCALE);
       if (img.empty()) {
         std::cerr << "skipping unreadable " << f << "\n";
         continue;
       }
-      s.faces.push_back(rec::normalize_face(img, cv::Rect2f(0, 0, img.cols, img.rows), std::nullopt, np));
+      const auto box = face_box(img, detector);
+      if (!box) {
+        std::cerr << "no face found in " << f << "\n";
+        ++undetected;
+        continue;
+      }
+      s.faces.push_back(rec::normalize_face(img, *box, std::nullopt, np));
     }
     if (!s.faces.empty()) out.push_back(std::move(s));
   }
@@ -112,20 +130,32 @@ nlohmann::json run(const minder::eval::Args& args) {
     if (!f) throw minder::eval::UsageError("--features must be pixels or lbp");
     params.dcv.features = *f;
   }
+  if (args.has("dcv-basis")) {
+    const std::string b = args.str("dcv-basis");
+    if (b != "eigen" && b != "gram_schmidt") throw minder::eval::UsageError("--dcv-basis must be eigen or gram_schmidt");
+    params.dcv.basis = b == "eigen" ? rec::DcvBasis::eigen : rec::DcvBasis::gram_schmidt;
+  }
   params.dcv.lbp.cell = static_cast<int>(args.integer_or("lbp-cell", params.dcv.lbp.cell));
   params.dcv.lbp.stride = static_cast<int>(args.integer_or("lbp-stride", params.dcv.lbp.stride));
   params.threshold.stranger_cost = args.number_or("stranger-cost", params.threshold.stranger_cost);
   params.threshold.class_weight = args.number_or("class-weight", params.threshold.class_weight);
   params.threshold.margin = args.number_or("margin", params.threshold.margin);
-  if (args.has("detect"))
-    throw minder::eval::UsageError("--detect needs the face detector factory, not built in this tree yet");
+  std::unique_ptr<minder::core::FaceDetector> detector;
+  if (args.has("detect")) {
+    try {
+      detector = minder::core::create_face_detector(minder::core::DetectorParams{});
+    } catch (const std::invalid_argument& e) {
+      throw minder::eval::UsageError(std::string("--detect: ") + e.what());
+    }
+  }
   const auto k = static_cast<std::size_t>(args.integer("train-per-class"));
   const auto splits = args.integer_or("splits", 5);
   const auto seed = static_cast<std::uint64_t>(args.integer_or("seed", 1));
   const auto unknown_classes = static_cast<std::size_t>(args.integer_or("unknown-classes", 0));
   if (k < 1 || splits < 1) throw minder::eval::UsageError("--train-per-class and --splits must be >= 1");
 
-  const auto subjects = load_dataset(args.str("dataset"), params.normalize);
+  std::size_t undetected = 0;
+  const auto subjects = load_dataset(args.str("dataset"), params.normalize, detector.get(), undetected);
   if (subjects.size() < unknown_classes + 2)
     throw minder::eval::UsageError("dataset has " + std::to_string(subjects.size()) +
                                    " subjects, too few for --unknown-classes " + std::to_string(unknown_classes));
@@ -204,6 +234,7 @@ nlohmann::json run(const minder::eval::Args& args) {
                      {"rank1_std", r.std},
                      {"train_ms_mean", mean(train_ms)},
                      {"predict_us_mean", predict_us_total / static_cast<double>(std::max<std::size_t>(predictions, 1))}};
+  if (detector) out["detect"] = {{"detector", std::string(detector->name())}, {"images_without_face", undetected}};
   if (unknown_classes > 0)
     out["open_set"] = {{"unknown_classes", unknown_classes},
                        {"unknown_rejection_rate", mean(rejection)},
@@ -216,10 +247,10 @@ const minder::eval::Registration kRecognition{{
     "recognition",
     "--dataset DIR --train-per-class K [--splits S] [--seed N] [--method dcv|eigen|fisher|lbph] "
     "[--unknown-classes U] [--size WxH] [--lighting none|equalize|clahe|tan_triggs] "
-    "[--features pixels|lbp] [--lbp-cell PX] [--lbp-stride PX] [--stranger-cost X] [--class-weight W] [--margin M] "
+    "[--features pixels|lbp] [--dcv-basis eigen|gram_schmidt] [--lbp-cell PX] [--lbp-stride PX] [--stranger-cost X] [--class-weight W] [--margin M] "
     "[--detect]",
     {"dataset", "train-per-class", "splits", "seed", "method", "unknown-classes", "size", "lighting",
-     "features", "lbp-cell", "lbp-stride", "stranger-cost", "class-weight", "margin"},
+     "features", "lbp-cell", "lbp-stride", "stranger-cost", "class-weight", "margin", "dcv-basis"},
     {"detect"},
     run,
 }};

@@ -91,6 +91,23 @@ TEST(Dcv, ClassifiesUnseenSamplesAndRoundTripsThroughSerialisation) {
   }
 }
 
+TEST(Dcv, EigenAndGramSchmidtBasesGiveTheSameDistances) {
+  const auto faces = make_faces({3, 5, 2, 4}, {20, 20}, 12.0, 8);
+  const auto probes = make_faces({2, 2, 2, 2}, {20, 20}, 12.0, 9);
+  rec::DcvParams eig = pixels(), gs = pixels();
+  eig.basis = rec::DcvBasis::eigen;
+  gs.basis = rec::DcvBasis::gram_schmidt;
+  const rec::DcvClassifier a(eig, faces), b(gs, faces);
+  for (const auto& f : probes) {
+    const auto da = a.distances(f.face), db = b.distances(f.face);
+    ASSERT_EQ(da.size(), db.size());
+    for (std::size_t i = 0; i < da.size(); ++i) {
+      EXPECT_EQ(da[i].label, db[i].label);
+      EXPECT_NEAR(da[i].distance, db[i].distance, 1e-4 * (1 + da[i].distance));
+    }
+  }
+}
+
 TEST(Dcv, RejectsUnusableTrainingSets) {
   EXPECT_THROW(rec::DcvClassifier(pixels(), make_faces({4}, {10, 10}, 5, 5)), std::invalid_argument);
   auto mixed = make_faces({2, 2}, {10, 10}, 5, 6);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 namespace minder::core::recognize {
@@ -92,6 +93,31 @@ MatrixD within_class_basis(const MatrixD& a, Eigen::Index classes, const DcvPara
   return e.vectors.leftCols(d - null_dims);
 }
 
+// The paper's Gram–Schmidt alternative for the small-sample regime, without an eigen
+// decomposition: one column per class is dropped from A (each class's differences sum to zero,
+// so the rest span the same range of S_W), leaving A' with full column rank; then
+// QQᵀx = A'(A'ᵀA')⁻¹A'ᵀx, with a Cholesky factorisation of A'ᵀA' (Q = A'R⁻¹ is exactly
+// Gram–Schmidt on the columns of A'). Empty when A'ᵀA' is numerically singular (duplicate
+// samples); the caller then takes the eigen route.
+std::optional<MatrixD> common_by_gram_schmidt(const MatrixD& a, const std::vector<bool>& spare,
+                                              const MatrixD& means) {
+  std::vector<Eigen::Index> keep;
+  for (Eigen::Index i = 0; i < a.cols(); ++i)
+    if (!spare[static_cast<std::size_t>(i)]) keep.push_back(i);
+  if (keep.empty()) return means;
+  MatrixD reduced(a.rows(), static_cast<Eigen::Index>(keep.size()));
+  for (std::size_t j = 0; j < keep.size(); ++j) reduced.col(static_cast<Eigen::Index>(j)) = a.col(keep[j]);
+  MatrixD gram(reduced.cols(), reduced.cols());
+  gram.setZero();
+  gram.selfadjointView<Eigen::Lower>().rankUpdate(reduced.transpose());
+  const Eigen::LLT<MatrixD> llt(gram.selfadjointView<Eigen::Lower>());
+  if (llt.info() != Eigen::Success) return std::nullopt;
+  // Reject a factorisation that only just succeeded: its solve would be noise.
+  const VectorD diag = llt.matrixLLT().diagonal();
+  if (diag.minCoeff() < 1e-6 * diag.maxCoeff()) return std::nullopt;
+  return MatrixD(means - reduced * llt.solve(reduced.transpose() * means));
+}
+
 cv::Mat to_cv(const MatrixD& m) {
   cv::Mat out(static_cast<int>(m.rows()), static_cast<int>(m.cols()), CV_32F);
   Eigen::Map<RowMatrixF>(out.ptr<float>(), m.rows(), m.cols()) = m.cast<float>();
@@ -132,6 +158,7 @@ DcvClassifier::DcvClassifier(const DcvParams& p, const std::vector<LabelledFace>
   const auto classes = static_cast<Eigen::Index>(by_label.size());
   MatrixD a(d, n);     // within-class differences, filled column by column
   MatrixD means(d, classes);
+  std::vector<bool> spare(static_cast<std::size_t>(n), false);  // one column per class
   Eigen::Index c = 0;
   for (const auto& [label, members] : by_label) {
     labels_.push_back(label);
@@ -140,12 +167,20 @@ DcvClassifier::DcvClassifier(const DcvParams& p, const std::vector<LabelledFace>
     for (Eigen::Index i : members) mean += a.col(i);
     mean /= static_cast<double>(members.size());
     for (Eigen::Index i : members) a.col(i) -= mean;
+    spare[static_cast<std::size_t>(members.back())] = true;
     means.col(c++) = mean;
   }
 
-  const MatrixD q = within_class_basis(a, classes, p, exact_);
   // Every sample of a class has the same null-space component, so the class mean's is it.
-  const MatrixD common = means - q * (q.transpose() * means);
+  std::optional<MatrixD> by_gs;
+  if (p.basis == DcvBasis::gram_schmidt && d > n) by_gs = common_by_gram_schmidt(a, spare, means);
+  MatrixD common;
+  if (by_gs) {
+    common = std::move(*by_gs);
+  } else {
+    const MatrixD q = within_class_basis(a, classes, p, exact_);
+    common = means - q * (q.transpose() * means);
+  }
   const MatrixD a_com = common.colwise() - common.rowwise().mean();
   const Eigenpairs e = eigen_descending(a_com.transpose() * a_com);
   const Eigen::Index k = nonzero_count(e.values, p.null_tolerance);

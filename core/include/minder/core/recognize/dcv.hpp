@@ -5,7 +5,9 @@
 // Training, with C classes, N samples of dimension d (classes may differ in size):
 //   A = [x¹₁ − x̄¹ … x^C_M − x̄^C] (d×N); the eigenvectors of the smaller of AᵀA (N×N, when
 //   d > N) and AAᵀ (d×d) with nonzero eigenvalues give Q, an orthonormal basis of the range of
-//   S_W; common vectors x_com^c = x̄^c − QQᵀx̄^c (the same for every sample of the class);
+//   S_W (with DcvBasis::gram_schmidt and d > N, QQᵀ is applied through a Cholesky factorisation
+//   of the reduced AᵀA instead: the same projection, no eigen decomposition);
+//   common vectors x_com^c = x̄^c − QQᵀx̄^c (the same for every sample of the class);
 //   A_com = [x_com^1 − x̄_com …]; the eigenvectors of A_comᵀA_com (C×C) give
 //   W = [w₁ … w_{C−1}]; Ω_c = Wᵀx_com^c. A probe is Ω = Wᵀx, scored by Euclidean distance.
 // Large-sample regime (the null space of S_W has fewer than C−1 dimensions, i.e. roughly

@@ -12,6 +12,10 @@ namespace minder::core::recognize {
 
 enum class Method { dcv, eigen, fisher, lbph };
 enum class FeatureKind { pixels, lbp };
+// How DCV removes the within-class directions in the small-sample regime: the eigenvectors of
+// AᵀA (the paper's Step 1), or Gram–Schmidt on A's columns done as a Cholesky factorisation of
+// the reduced AᵀA (the paper's alternative; same common vectors, several times faster).
+enum class DcvBasis { eigen, gram_schmidt };
 
 [[nodiscard]] std::optional<Method> parse_method(std::string_view s);
 [[nodiscard]] std::string_view to_string(Method m);
@@ -29,6 +33,7 @@ struct DcvParams {
   // Scale each crop to zero mean and unit norm before DCV, so the common vectors do not
   // carry the overall brightness and contrast of the enrolment images.
   bool standardize = true;
+  DcvBasis basis = DcvBasis::gram_schmidt;
   // DCV on grey levels (the paper) or on LBP histograms (features.hpp).
   FeatureKind features = FeatureKind::lbp;
   LbpFeatureParams lbp;
