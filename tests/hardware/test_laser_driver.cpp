@@ -14,8 +14,7 @@ namespace {
 
 using test::eventually;
 
-constexpr LinkParams kFastLink{std::chrono::milliseconds(10), std::chrono::milliseconds(100), 64,
-                               std::chrono::milliseconds(300)};
+const LinkParams kFastLink = test::fast_link();
 
 // A wall at 4 m with a person 1.2 m away between 15° and 25° left, nothing behind the sensor.
 std::optional<double> world(double bearing_deg) {

@@ -14,8 +14,7 @@ namespace {
 
 using test::eventually;
 
-constexpr LinkParams kFastLink{std::chrono::milliseconds(10), std::chrono::milliseconds(100), 64,
-                               std::chrono::milliseconds(300)};
+const LinkParams kFastLink = test::fast_link();
 
 struct Rig {
   explicit Rig(MotorParams p) : params(p), sim({p.protocol, p.minissc_us_per_step}) {

@@ -14,8 +14,7 @@ namespace {
 
 using test::eventually;
 
-constexpr LinkParams kFastLink{std::chrono::milliseconds(10), std::chrono::milliseconds(100), 64,
-                               std::chrono::milliseconds(300)};
+const LinkParams kFastLink = test::fast_link();
 
 // Simulated time runs 8× faster than real time so motions finish quickly.
 sim::SimHostParams fast_host() {

@@ -112,7 +112,9 @@ TEST(RandomInput, FailingOpensBackOffAndThenConnect) {
   test::IoThread io;
   auto line = std::make_shared<test::FakeLine>();
   line->failing_opens = 3;
-  const LinkParams fast{std::chrono::milliseconds(1), std::chrono::milliseconds(4), 64, std::chrono::milliseconds(100)};
+  LinkParams fast;
+  fast.backoff_initial = std::chrono::milliseconds(1);
+  fast.backoff_max = std::chrono::milliseconds(4);
   auto d = make_servo_motors(io.executor(), test::fake_opener(line), "fake", {}, fast);
   d->start();
   ASSERT_TRUE(eventually([&] { return d->link_state().status == LinkStatus::connected; }));

@@ -12,8 +12,7 @@ namespace {
 
 using test::eventually;
 
-constexpr LinkParams kFastLink{std::chrono::milliseconds(10), std::chrono::milliseconds(100), 64,
-                               std::chrono::milliseconds(300)};
+const LinkParams kFastLink = test::fast_link();
 
 sim::RflexDevice::Params ring() {
   sim::RflexDevice::Params p;

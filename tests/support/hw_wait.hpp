@@ -8,6 +8,8 @@
 #include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
 
+#include <minder/hardware/link_state.hpp>
+
 namespace minder::test {
 
 class IoThread {
@@ -27,6 +29,14 @@ class IoThread {
   boost::asio::executor_work_guard<boost::asio::io_context::executor_type> work_;
   std::thread thread_;
 };
+
+// Reconnect quickly so unplug/replug tests finish fast.
+inline hw::LinkParams fast_link() {
+  hw::LinkParams p;
+  p.backoff_initial = std::chrono::milliseconds(10);
+  p.backoff_max = std::chrono::milliseconds(100);
+  return p;
+}
 
 // Polls `pred` every millisecond until it holds or `bound` passed; returns whether it held.
 template <class Pred>

@@ -16,6 +16,7 @@ LinkEngine::LinkEngine(const net::any_io_executor& executor, PortOpener opener, 
       deadline_timer_(strand_),
       tick_timer_(strand_),
       stop_timer_(strand_),
+      write_timer_(strand_),
       state_(std::move(identity)) {
   state_.status = LinkStatus::disconnected;
 }
@@ -127,11 +128,20 @@ void LinkEngine::send(Bytes bytes) {
 
 void LinkEngine::do_write() {
   write_in_flight_ = true;
+  const auto seq = ++write_seq_;
+  // A port that stops draining (stalled adapter, nobody reading a pty) must not wedge the driver.
+  write_timer_.expires_after(params_.write_timeout);
+  write_timer_.async_wait([this, self = shared_from_this(), seq, gen = generation_](error_code ec) {
+    if (ec || gen != generation_ || !write_in_flight_ || seq != write_seq_) return;
+    note_timeout();
+    fail(LinkStatus::reconnecting, "write timed out");
+  });
   auto front = writes_.front();
   net::async_write(*port_, net::buffer(*front),
                    [this, self = shared_from_this(), front, gen = generation_](error_code ec, std::size_t n) {
                      if (gen != generation_) return;
                      write_in_flight_ = false;
+                     write_timer_.cancel();
                      if (ec) {
                        fail(LinkStatus::reconnecting, "write: " + ec.message());
                        return;
@@ -160,6 +170,7 @@ void LinkEngine::close_port() {
   ++deadline_token_;
   deadline_timer_.cancel();
   tick_timer_.cancel();
+  write_timer_.cancel();
   writes_.clear();
   write_in_flight_ = false;
   if (port_) {

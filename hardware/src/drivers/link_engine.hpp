@@ -97,12 +97,14 @@ class LinkEngine : public virtual Driver, public std::enable_shared_from_this<Li
   net::steady_timer deadline_timer_;
   net::steady_timer tick_timer_;
   net::steady_timer stop_timer_;
+  net::steady_timer write_timer_;
   std::chrono::milliseconds tick_period_{0};
   std::array<std::uint8_t, 1024> read_buffer_{};
   std::deque<std::shared_ptr<const Bytes>> writes_;
   bool write_in_flight_ = false;
   unsigned generation_ = 0;  // bumps on every open/close; stale completions compare and return
   unsigned deadline_token_ = 0;
+  std::uint64_t write_seq_ = 0;  // identifies the write in flight for its deadline
   unsigned attempts_ = 0;
   bool ever_connected_ = false;
   bool started_ = false;

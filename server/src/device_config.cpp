@@ -1,0 +1,318 @@
+#include <minder/server/config_error.hpp>
+#include <minder/server/device_config.hpp>
+
+#include <chrono>
+#include <cstdint>
+#include <initializer_list>
+#include <string>
+
+namespace minder::server {
+namespace {
+
+using nlohmann::json;
+
+// One object of the section at a dotted path: typed reads with range checks, unknown keys refused.
+class Reader {
+ public:
+  Reader(const json& v, std::string path, std::initializer_list<const char*> keys) : v_(v), path_(std::move(path)) {
+    if (!v.is_object()) throw ConfigError(path_, "must be an object");
+    for (const auto& [key, value] : v.items()) {
+      bool known = false;
+      for (const char* k : keys) known = known || key == k;
+      if (!known) throw ConfigError(at(key), "unknown key");
+    }
+  }
+  [[nodiscard]] std::string at(const std::string& key) const { return path_ + "." + key; }
+  [[nodiscard]] bool has(const char* key) const { return v_.contains(key) && !v_.at(key).is_null(); }
+  [[nodiscard]] const json& raw(const char* key) const { return v_.at(key); }
+
+  void text(const char* key, std::string& out, std::initializer_list<const char*> choices = {}) const {
+    if (!has(key)) return;
+    if (!raw(key).is_string()) throw ConfigError(at(key), "must be a string");
+    const auto s = raw(key).get<std::string>();
+    if (s.empty()) throw ConfigError(at(key), "must not be empty");
+    if (choices.size() > 0) {
+      bool ok = false;
+      std::string list;
+      for (const char* c : choices) {
+        ok = ok || s == c;
+        list += (list.empty() ? "" : ", ") + std::string(c);
+      }
+      if (!ok) throw ConfigError(at(key), "must be one of " + list);
+    }
+    out = s;
+  }
+  template <class T>
+  void integer(const char* key, T& out, long long lo, long long hi) const {
+    if (!has(key)) return;
+    if (!raw(key).is_number_integer()) throw ConfigError(at(key), "must be an integer");
+    const auto i = raw(key).get<long long>();
+    if (i < lo || i > hi) throw ConfigError(at(key), "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    out = static_cast<T>(i);
+  }
+  void millis(const char* key, std::chrono::milliseconds& out, long long lo, long long hi) const {
+    long long ms = out.count();
+    integer(key, ms, lo, hi);
+    out = std::chrono::milliseconds(ms);
+  }
+  void number(const char* key, double& out, double lo, double hi) const {
+    if (!has(key)) return;
+    if (!raw(key).is_number()) throw ConfigError(at(key), "must be a number");
+    const double d = raw(key).get<double>();
+    if (!(d >= lo && d <= hi)) throw ConfigError(at(key), "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    out = d;
+  }
+  void boolean(const char* key, bool& out) const {
+    if (!has(key)) return;
+    if (!raw(key).is_boolean()) throw ConfigError(at(key), "must be true or false");
+    out = raw(key).get<bool>();
+  }
+
+ private:
+  const json& v_;
+  std::string path_;
+};
+
+constexpr long long kMaxMs = 600000;
+
+void read_baud(const Reader& r, unsigned& baud) { r.integer("baud", baud, 1200, 4000000); }
+
+void read_mode(const Reader& r, hw::ScanMode& mode) {
+  std::string m = mode == hw::ScanMode::continuous ? "continuous" : "on_demand";
+  r.text("mode", m, {"continuous", "on_demand"});
+  mode = m == "continuous" ? hw::ScanMode::continuous : hw::ScanMode::on_demand;
+}
+
+hw::PtzConfig read_ptz(const json& v) {
+  const Reader r(v, "devices.ptz", {"driver", "port", "baud", "address", "model", "reply_timeout_ms", "poll_period_ms"});
+  hw::PtzConfig c;
+  r.text("driver", c.driver, {"visca", "sim"});
+  r.text("port", c.port);
+  read_baud(r, c.baud);
+  r.integer("address", c.visca.address, 1, 7);
+  std::string model = hw::to_string(c.visca.model);
+  r.text("model", model, {"evi-d30", "fcb-ex480c"});
+  c.visca.model = *hw::ptz_model_from_string(model);
+  r.millis("reply_timeout_ms", c.visca.reply_timeout, 10, kMaxMs);
+  r.millis("poll_period_ms", c.visca.poll_period, 10, kMaxMs);
+  return c;
+}
+
+hw::LaserConfig read_laser(const json& v) {
+  const Reader r(v, "devices.laser", {"driver", "sim_protocol", "port", "baud", "mode", "poll_period_ms",
+                                      "reply_timeout_ms", "scan_timeout_ms", "cluster", "angle_deg",
+                                      "resolution_centideg"});
+  hw::LaserConfig c;
+  r.text("driver", c.driver, {"scip2", "lms200", "sim"});
+  r.text("sim_protocol", c.sim_protocol, {"scip2", "lms200"});
+  r.text("port", c.port);
+  if (c.driver == "lms200" || (c.driver == "sim" && c.sim_protocol == "lms200")) c.baud = 9600;  // power-up rate
+  read_baud(r, c.baud);
+  read_mode(r, c.scip2.mode);
+  c.lms200.mode = c.scip2.mode;
+  r.millis("poll_period_ms", c.scip2.poll_period, 10, kMaxMs);
+  c.lms200.poll_period = c.scip2.poll_period;
+  r.millis("reply_timeout_ms", c.scip2.reply_timeout, 10, kMaxMs);
+  c.lms200.reply_timeout = c.scip2.reply_timeout;
+  r.millis("scan_timeout_ms", c.scip2.scan_timeout, 10, kMaxMs);
+  c.lms200.scan_timeout = c.scip2.scan_timeout;
+  r.integer("cluster", c.scip2.cluster, 1, 99);
+  r.integer("angle_deg", c.lms200.angle_deg, 100, 180);
+  if (c.lms200.angle_deg != 100 && c.lms200.angle_deg != 180) throw ConfigError(r.at("angle_deg"), "must be 100 or 180");
+  r.integer("resolution_centideg", c.lms200.resolution_centideg, 25, 100);
+  const auto res = c.lms200.resolution_centideg;
+  if (res != 25 && res != 50 && res != 100) throw ConfigError(r.at("resolution_centideg"), "must be 25, 50 or 100");
+  if (res == 25 && c.lms200.angle_deg != 100)
+    throw ConfigError(r.at("resolution_centideg"), "0.25° needs angle_deg 100");
+  return c;
+}
+
+void read_wheel(const json& v, const std::string& path, hw::servo::WheelCalibration& w) {
+  const Reader r(v, path, {"neutral_us", "range_us", "reversed"});
+  r.number("neutral_us", w.neutral_us, 500.0, 2500.0);
+  r.number("range_us", w.range_us, 0.0, 1000.0);
+  r.boolean("reversed", w.reversed);
+}
+
+hw::MotorsConfig read_motors(const json& v) {
+  const Reader r(v, "devices.motors", {"driver", "protocol", "port", "baud", "left_channel", "right_channel", "left",
+                                       "right", "max_acceleration", "watchdog_ms", "frame_period_ms",
+                                       "refresh_period_ms", "minissc_us_per_step"});
+  hw::MotorsConfig c;
+  auto& m = c.motors;
+  r.text("driver", c.driver, {"pololu", "minissc", "sim"});
+  std::string protocol = c.driver == "minissc" ? "minissc" : "pololu";
+  r.text("protocol", protocol, {"pololu", "minissc"});
+  if (c.driver != "sim" && protocol != c.driver) throw ConfigError(r.at("protocol"), "contradicts driver " + c.driver);
+  m.protocol = protocol == "pololu" ? hw::servo::Protocol::pololu : hw::servo::Protocol::minissc;
+  r.text("port", c.port);
+  read_baud(r, c.baud);
+  r.integer("left_channel", m.left_channel, 0, 7);
+  r.integer("right_channel", m.right_channel, 0, 7);
+  if (m.left_channel == m.right_channel) throw ConfigError(r.at("right_channel"), "must differ from left_channel");
+  if (r.has("left")) read_wheel(r.raw("left"), r.at("left"), m.left);
+  if (r.has("right")) read_wheel(r.raw("right"), r.at("right"), m.right);
+  r.number("max_acceleration", m.max_acceleration, 0.0, 1000.0);
+  r.millis("watchdog_ms", m.watchdog, 20, kMaxMs);
+  r.millis("frame_period_ms", m.frame_period, 5, 1000);
+  r.millis("refresh_period_ms", m.refresh_period, 20, kMaxMs);
+  r.number("minissc_us_per_step", m.minissc_us_per_step, 0.5, 20.0);
+  return c;
+}
+
+hw::SonarConfig read_sonar(const json& v) {
+  const Reader r(v, "devices.sonar", {"driver", "port", "baud", "counts_per_m", "first_raw_index", "first_bearing_deg",
+                                      "spacing_deg", "beam_half_width_deg", "min_range_m", "max_range_m",
+                                      "report_timeout_ms"});
+  hw::SonarConfig c;
+  auto& p = c.rflex;
+  r.text("driver", c.driver, {"rflex", "sim"});
+  r.text("port", c.port);
+  read_baud(r, c.baud);
+  r.number("counts_per_m", p.counts_per_m, 1.0, 1e6);
+  r.integer("first_raw_index", p.first_raw_index, 0, 240);
+  r.number("first_bearing_deg", p.geometry.first_bearing_deg, -360.0, 360.0);
+  r.number("spacing_deg", p.geometry.spacing_deg, -90.0, 90.0);
+  r.number("beam_half_width_deg", p.geometry.beam_half_width_deg, 0.0, 90.0);
+  r.number("min_range_m", p.geometry.min_range_m, 0.0, 100.0);
+  r.number("max_range_m", p.geometry.max_range_m, 0.0, 100.0);
+  if (p.geometry.max_range_m <= p.geometry.min_range_m) throw ConfigError(r.at("max_range_m"), "must exceed min_range_m");
+  r.millis("report_timeout_ms", p.report_timeout, 10, kMaxMs);
+  return c;
+}
+
+void read_link(const json& v, hw::LinkParams& l) {
+  const Reader r(v, "devices.link", {"backoff_initial_ms", "backoff_max_ms", "stop_flush_timeout_ms"});
+  r.millis("backoff_initial_ms", l.backoff_initial, 1, kMaxMs);
+  r.millis("backoff_max_ms", l.backoff_max, 1, kMaxMs);
+  r.millis("stop_flush_timeout_ms", l.stop_flush_timeout, 1, 10000);
+  if (l.backoff_max < l.backoff_initial) throw ConfigError(r.at("backoff_max_ms"), "must be ≥ backoff_initial_ms");
+}
+
+std::optional<std::int64_t> unix_ms(const std::optional<std::chrono::system_clock::time_point>& t) {
+  if (!t) return std::nullopt;
+  return std::chrono::duration_cast<std::chrono::milliseconds>(t->time_since_epoch()).count();
+}
+
+template <class T>
+json or_null(const std::optional<T>& v) {
+  return v ? json(*v) : json(nullptr);
+}
+
+}  // namespace
+
+hw::DevicesConfig devices_config_from_json(const json& section) {
+  const Reader r(section, "devices", {"ptz", "laser", "motors", "sonar", "link"});
+  hw::DevicesConfig c;
+  if (r.has("ptz")) c.ptz = read_ptz(r.raw("ptz"));
+  if (r.has("laser")) c.laser = read_laser(r.raw("laser"));
+  if (r.has("motors")) c.motors = read_motors(r.raw("motors"));
+  if (r.has("sonar")) c.sonar = read_sonar(r.raw("sonar"));
+  if (r.has("link")) read_link(r.raw("link"), c.link);
+  return c;
+}
+
+json to_json(const hw::LinkState& s) {
+  const auto& k = s.counters;
+  return {{"name", s.name},
+          {"driver", s.driver},
+          {"port", s.port},
+          {"status", hw::to_string(s.status)},
+          {"reason", s.reason},
+          {"last_message_unix_ms", or_null(unix_ms(s.last_message))},
+          {"counters",
+           {{"bytes_in", k.bytes_in},
+            {"bytes_out", k.bytes_out},
+            {"messages_in", k.messages_in},
+            {"messages_out", k.messages_out},
+            {"discarded_bytes", k.discarded_bytes},
+            {"timeouts", k.timeouts},
+            {"errors", k.errors},
+            {"reconnects", k.reconnects},
+            {"dropped_out", k.dropped_out},
+            {"device_errors", k.device_errors}}}};
+}
+
+json to_json(const hw::PtzStatus& s) {
+  return {{"model", hw::to_string(s.model)},
+          {"pan_tilt", s.pan_tilt},
+          {"pan_deg", or_null(s.pan_deg)},
+          {"tilt_deg", or_null(s.tilt_deg)},
+          {"zoom", or_null(s.zoom)},
+          {"zoom_raw", or_null(s.zoom_raw)},
+          {"drive_pan_dps", s.drive_pan_dps},
+          {"drive_tilt_dps", s.drive_tilt_dps},
+          {"moving", s.moving},
+          {"busy_sockets", s.busy_sockets},
+          {"last_device_error", s.last_device_error},
+          {"updated_unix_ms", or_null(unix_ms(s.updated))}};
+}
+
+json to_json(const hw::LaserStatus& s) {
+  json scan = nullptr;
+  if (const auto& l = s.last_scan) {
+    scan = {{"count", l->count},
+            {"valid", l->valid},
+            {"angle_min_deg", l->angle_min_deg},
+            {"angle_max_deg", l->angle_max_deg},
+            {"nearest_m", or_null(l->nearest_m)},
+            {"nearest_bearing_deg", or_null(l->nearest_bearing_deg)},
+            {"stamp_unix_ms", or_null(unix_ms(l->stamp))}};
+  }
+  return {{"scans", s.scans},
+          {"last_scan", scan},
+          {"target_bearing_deg", or_null(s.target_bearing_deg)},
+          {"target_distance_m", or_null(s.target_distance_m)}};
+}
+
+json to_json(const hw::WheelCommands& c) {
+  return {{"target_left", c.target_left},
+          {"target_right", c.target_right},
+          {"left", c.left},
+          {"right", c.right},
+          {"left_pulse_us", c.left_pulse_us},
+          {"right_pulse_us", c.right_pulse_us},
+          {"watchdog_tripped", c.watchdog_tripped},
+          {"watchdog_trips", c.watchdog_trips},
+          {"last_command_unix_ms", or_null(unix_ms(c.last_command))}};
+}
+
+json to_json(const hw::SonarSectors& s) {
+  json sectors = json::array();
+  for (std::size_t k = 0; k < hw::kSectorCount; ++k)
+    sectors.push_back({{"bearing_deg", hw::SonarSectors::sector_bearing_deg(k)}, {"nearest_m", or_null(s.nearest_m[k])}});
+  json ranges = json::array();
+  for (const auto& r : s.ranges_m) ranges.push_back(or_null(r));
+  return {{"sector_width_deg", hw::kSectorWidthDeg},
+          {"sectors", sectors},
+          {"ranges_m", ranges},
+          {"stamp_unix_ms", unix_ms(s.stamp).value_or(0)}};
+}
+
+json to_json(const hw::SafetyStatus& s) { return {{"safe_stops", s.safe_stops}, {"last_reason", s.last_reason}}; }
+
+json devices_to_json(const hw::Devices& devices) {
+  json list = json::array();
+  for (const auto& s : devices.link_states()) list.push_back(to_json(s));
+  return {{"devices", list}, {"safety", to_json(devices.safety())}};
+}
+
+std::optional<json> device_to_json(const hw::Devices& devices, std::string_view name) {
+  const auto link = devices.link_state(name);
+  if (!link) return std::nullopt;
+  json out = {{"link", to_json(*link)}};
+  const std::string key(name);
+  if (name == "ptz") {
+    if (const auto s = devices.ptz()) out[key] = to_json(*s);
+  } else if (name == "laser") {
+    if (const auto s = devices.laser()) out[key] = to_json(*s);
+  } else if (name == "motors") {
+    if (const auto s = devices.wheels()) out[key] = to_json(*s);
+  } else if (name == "sonar") {
+    const auto s = devices.sonar();
+    out[key] = s ? to_json(*s) : json(nullptr);
+  }
+  return out;
+}
+
+}  // namespace minder::server
