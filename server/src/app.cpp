@@ -7,6 +7,7 @@
 #include <minder/core/pipeline.hpp>
 #include <minder/core/source/frame_source.hpp>
 #include <minder/server/config_error.hpp>
+#include <minder/server/device_config.hpp>
 #include <minder/server/event_log.hpp>
 #include <minder/server/frame_capture.hpp>
 #include <minder/server/log.hpp>
@@ -98,6 +99,7 @@ struct App::Impl {
                                            [this] { return latest_tracks(); }, [this] { return current_attention(); },
                                            [this](std::uint64_t since) { return events.since(since); }});
     add_object_routes(*router, services.objects);
+    add_device_routes(*router, [this] { return devices.load(); });
     router->set_fallback(api::static_files(find_web_root(c["api"]["web_root"])));
     server = std::make_unique<api::HttpServer>(
         ioc, api::parse_endpoint(c["api"]["listen"].get<std::string>()), router, broadcaster, policy_from(c),
@@ -190,6 +192,20 @@ struct App::Impl {
     }
   }
 
+  // ---- devices ----------------------------------------------------------------------------
+
+  // Replaces the device set (at start and when the "devices" section changes). The old set is
+  // stopped first — wheels stopped, PTZ halted, ports closed — so two drivers never share a port.
+  void start_devices(const json& c) {
+    if (auto old = devices.exchange(nullptr)) old->stop();
+    auto cfg = devices_config_from_json(c["devices"]);
+    if (!cfg.ptz && !cfg.laser && !cfg.motors && !cfg.sonar) return;
+    auto d = std::make_shared<hw::Devices>(std::move(cfg));
+    d->start(ioc.get_executor());
+    devices.store(d);
+    MINDER_LOG(info, "devices") << "started " << d->names().size() << " device link(s)";
+  }
+
   // ---- config -----------------------------------------------------------------------------
 
   void on_config_change(const json& before, const json& after) {
@@ -200,6 +216,14 @@ struct App::Impl {
     server->set_policy(policy_from(after));
     stream_quality = after["stream"]["jpeg_quality"].get<int>();
     stream_max_width = after["stream"]["max_frame_width"].get<int>();
+    if (section_changed(before, after, "devices"))
+      net::post(control, [this, after] {
+        try {
+          start_devices(after);
+        } catch (const std::exception& e) {
+          MINDER_LOG(error, "devices") << e.what();
+        }
+      });
     if (section_changed(before, after, "source"))
       net::post(control, [this, after] { start_capture(after); });
     if (pipeline_config_changed(before, after))
@@ -241,6 +265,13 @@ struct App::Impl {
                                       : latest_attention;
   }
 
+  json device_states() const {
+    json out = json::array();
+    if (auto d = devices.load())
+      for (const auto& s : d->link_states()) out.push_back(to_json(s));
+    return out;
+  }
+
   json status() {
     const auto s = stats.snapshot();
     const auto counters = loop->counters();
@@ -272,7 +303,7 @@ struct App::Impl {
               {"frames_encoded", frames_encoded.load()},
               {"frames_skipped", frames_skipped.load()}}},
             {"http", {{"connections", server->connections()}}},
-            {"devices", json::array()}};
+            {"devices", device_states()}};
   }
 
   AppOptions options;
@@ -289,6 +320,7 @@ struct App::Impl {
   PipelineServices services;  // perception strand only, except the thread-safe shared parts
   core::Pipeline pipeline;    // perception strand only
   std::unique_ptr<PerceptionLoop> loop;
+  std::atomic<std::shared_ptr<hw::Devices>> devices;
   std::mutex capture_mutex;
   std::unique_ptr<FrameCapture> capture;
   std::string capture_error;
@@ -315,6 +347,7 @@ App::~App() {
 }
 
 void App::start() {
+  impl_->start_devices(impl_->config.get());
   impl_->server->start();
   impl_->start_capture(impl_->config.get());
   MINDER_LOG(info, "http") << "listening on http://" << endpoint();
@@ -336,6 +369,8 @@ void App::stop() {
     std::lock_guard lock(impl_->capture_mutex);
     if (impl_->capture) impl_->capture->stop();
   }
+  // Safety first: wheels stopped and the PTZ halted before anything else goes away.
+  if (auto d = impl_->devices.exchange(nullptr)) d->stop();
   impl_->server->stop();
   // Let the frame in flight finish: a marker posted to the perception strand runs after it.
   auto drained = std::make_shared<std::promise<void>>();

@@ -4,6 +4,7 @@
 
 #include <minder/api/router.hpp>
 #include <minder/core/attention/object_registry.hpp>
+#include <minder/hardware/devices.hpp>
 #include <minder/server/config/config_store.hpp>
 
 #include <boost/asio/any_io_executor.hpp>
@@ -29,6 +30,9 @@ void add_system_routes(api::Router& router, const AppServices& services);
 
 // /api/v1/objects and /api/v1/objects/{id}.
 void add_object_routes(api::Router& router, std::shared_ptr<core::attention::ObjectRegistry> objects);
+
+// /api/v1/devices and /api/v1/devices/{name}; `devices` returns the current set (may be null).
+void add_device_routes(api::Router& router, std::function<std::shared_ptr<hw::Devices>()> devices);
 
 // The config as clients see it: secrets replaced by "***".
 [[nodiscard]] nlohmann::json redacted_config(nlohmann::json config);
