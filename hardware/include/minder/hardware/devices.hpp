@@ -5,8 +5,10 @@
 // Safety: safe_stop() stops the wheels and the PTZ drive. It runs on stop(), when the motor
 // watchdog expires, and when any link is lost or fails (SafetyHook of every driver).
 //
-// Thread-safety: every member may be called from any thread, except that stop() and the destructor
-// block (bounded) waiting for the drivers, so they must not run on the executor's only thread.
+// Thread-safety: every member may be called from any thread once start() has returned (start()
+// itself happens-before the others: call it from the thread that built the object). stop() and the
+// destructor block (bounded) waiting for the drivers, so they must not run on the executor's only
+// thread.
 #pragma once
 
 #include <cstdint>
