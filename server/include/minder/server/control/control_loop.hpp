@@ -1,0 +1,103 @@
+// ControlLoop — the follow behaviour between perception and the robot's devices.
+//
+// Fed every processed frame (on_frame, from the perception strand), it picks the target (a track
+// whose identity is the master, or the track designated with set_target_track(); with neither it
+// moves only when `follow_nearest` is set), runs the state machine and the configured controller
+// (core/control), applies the sonar obstacle logic and sends the commands through hw::Devices.
+//
+// Modes: auto (the behaviour above), manual (only manual_ptz / manual_wheels move the robot),
+// stopped (nothing moves). e_stop() works in every state: safe stop, mode stopped.
+//
+// Safety: in auto mode a perception stall (no frame for `stall_timeout`), stale laser data, a
+// lost motors/PTZ link or destruction stop the wheels and the PTZ. Manual wheel commands run for a
+// bounded duration, kept alive by the loop's own watchdog thread and stopped when it expires.
+//
+// Thread-safety: every public member may be called from any thread. The destructor joins the
+// watchdog thread and leaves the robot stopped.
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include <minder/core/control/controller.hpp>
+#include <minder/core/control/obstacles.hpp>
+#include <minder/core/control/state_machine.hpp>
+#include <minder/core/control/velocity_bound.hpp>
+#include <minder/core/types.hpp>
+
+namespace minder::hw {
+class Devices;
+}
+
+namespace minder::server {
+
+enum class ControlMode { automatic, manual, stopped };
+
+[[nodiscard]] const char* to_string(ControlMode m);                       // "auto" | "manual" | "stopped"
+[[nodiscard]] std::optional<ControlMode> control_mode_from_string(std::string_view s);
+
+struct ControlParams {
+  core::control::ControllerParams controller{};
+  core::control::ObstacleParams obstacles{};
+  core::control::StateMachineParams states{};
+  core::control::VelocityBoundParams velocity{};
+  ControlMode mode = ControlMode::automatic;      // at start
+  bool follow_nearest = false;                    // with no master: follow the largest face
+  std::chrono::milliseconds stall_timeout{300};   // no processed frame for this long: stop
+  std::chrono::milliseconds laser_stale{600};     // laser scan older than this: no driving
+  std::chrono::milliseconds max_manual_duration{5000};
+  std::chrono::milliseconds watchdog_period{50};
+  double search_pan_dps = 12.0;                   // searching sweep / lost look-around speed
+  double search_pan_limit_deg = 60.0;
+  double manual_max_pan_dps = 80.0, manual_max_tilt_dps = 50.0;
+};
+
+// An expected failure of a control request, for the API: status 400 / 409 / 422, with the field.
+struct ControlError {
+  int status = 422;
+  std::string code;
+  std::string message;
+  std::optional<std::string> field;
+};
+
+using ControlResult = std::optional<ControlError>;  // nullopt = done
+
+struct ManualPtz {
+  std::optional<double> pan_speed, tilt_speed;  // °/s
+  std::optional<double> pan_deg, tilt_deg;      // absolute
+};
+
+class ControlLoop {
+ public:
+  ControlLoop(hw::Devices& devices, ControlParams params);
+  ~ControlLoop();
+  ControlLoop(const ControlLoop&) = delete;
+  ControlLoop& operator=(const ControlLoop&) = delete;
+
+  void on_frame(const core::FrameResult& frame);
+
+  // The WebSocket `control` message of the last decision.
+  [[nodiscard]] nlohmann::json snapshot() const;
+  // Paper 2's V = D_o·W_i/(D_i·ΔT) from the measured frame interval (nullopt before two frames).
+  [[nodiscard]] std::optional<double> velocity_bound_mps() const;
+  [[nodiscard]] ControlMode mode() const;
+  [[nodiscard]] std::uint64_t e_stops() const;
+
+  void e_stop(const std::string& why = "e-stop");
+  ControlResult set_mode(std::string_view mode);
+  ControlResult manual_ptz(const ManualPtz& cmd);
+  ControlResult manual_wheels(double left, double right, std::chrono::milliseconds duration);
+  // The track to follow instead of the recognised master (PUT /api/v1/master); nullopt = master.
+  void set_target_track(std::optional<int> track_id);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace minder::server

@@ -1,0 +1,330 @@
+#include <minder/server/control/control_loop.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+#include <minder/hardware/devices.hpp>
+
+namespace minder::server {
+namespace ctl = core::control;
+using Clock = std::chrono::steady_clock;
+using nlohmann::json;
+
+const char* to_string(ControlMode m) {
+  switch (m) {
+    case ControlMode::automatic: return "auto";
+    case ControlMode::manual: return "manual";
+    case ControlMode::stopped: return "stopped";
+  }
+  return "stopped";
+}
+
+std::optional<ControlMode> control_mode_from_string(std::string_view s) {
+  if (s == "auto") return ControlMode::automatic;
+  if (s == "manual") return ControlMode::manual;
+  if (s == "stopped") return ControlMode::stopped;
+  return std::nullopt;
+}
+
+namespace {
+
+bool live(const core::Track& t) { return t.state != core::TrackState::lost; }
+
+double area(const core::Track& t) { return static_cast<double>(t.box.width) * t.box.height; }
+
+}  // namespace
+
+struct ControlLoop::Impl {
+  Impl(hw::Devices& d, ControlParams p)
+      : devices(d), params(std::move(p)), controller(ctl::make_controller(params.controller)),
+        states(params.states), mode(params.mode) {}
+
+  hw::Devices& devices;
+  const ControlParams params;
+
+  mutable std::mutex mu;  // everything below
+  std::unique_ptr<ctl::Controller> controller;
+  ctl::FollowStateMachine states;
+  ControlMode mode;
+  std::optional<int> designated;
+  std::optional<Clock::time_point> last_frame;
+  bool stalled = false;
+  std::optional<double> last_t, frame_interval;
+  double last_bearing = 0.0;  // of the target, when last seen (CCW +)
+  double sweep_dir = 1.0;
+  std::optional<std::string> safety_reason;  // latched reason of the last safety stop in auto
+  std::uint64_t e_stops = 0;
+  struct Manual {
+    double left, right;
+    Clock::time_point until;
+  };
+  std::optional<Manual> manual_wheels;
+  json last = json::object();
+
+  std::condition_variable cv;
+  bool quit = false;
+  std::thread watchdog;
+
+  // --- frame path ---------------------------------------------------------------------------
+
+  // The master's (or designated, or nearest when allowed) live track.
+  std::optional<core::Track> pick_target(const core::FrameResult& f) const {
+    const core::Track* best = nullptr;
+    for (const auto& t : f.tracks) {
+      if (!live(t)) continue;
+      if (designated ? t.id == *designated : t.identity.role == core::Role::master) {
+        if (!best || area(t) > area(*best)) best = &t;
+      }
+    }
+    if (!best && !designated && params.follow_nearest)
+      for (const auto& t : f.tracks)
+        if (live(t) && (!best || area(t) > area(*best))) best = &t;
+    return best ? std::optional(*best) : std::nullopt;
+  }
+
+  std::optional<std::string> device_fault() const {
+    for (const char* name : {"motors", "ptz"}) {
+      const auto s = devices.link_state(name);
+      if (s && s->status != hw::LinkStatus::connected) return std::string("device lost: ") + name;
+    }
+    return std::nullopt;
+  }
+
+  bool laser_stale() const {
+    const auto l = devices.laser();
+    if (!l) return false;  // no laser configured: distance simply unknown
+    if (!l->last_scan) return true;
+    return std::chrono::system_clock::now() - l->last_scan->stamp > params.laser_stale;
+  }
+
+  void frame(const core::FrameResult& f) {
+    std::lock_guard lock(mu);
+    last_frame = Clock::now();
+    stalled = false;
+    if (last_t && f.t > *last_t) frame_interval = f.t - *last_t;
+    last_t = f.t;
+
+    const auto ptz = devices.ptz();
+    const double pan = ptz && ptz->pan_deg ? *ptz->pan_deg : 0.0;
+    const double tilt = ptz && ptz->tilt_deg ? *ptz->tilt_deg : 0.0;
+    const auto target = pick_target(f);
+    int faces = 0;
+    for (const auto& t : f.tracks) faces += live(t) ? 1 : 0;
+
+    std::optional<std::string> fault = device_fault();
+    ctl::StateObservation obs{.auto_mode = mode == ControlMode::automatic && !fault,
+                              .idle_reason = fault ? fault : std::optional<std::string>(std::string("mode ") + to_string(mode)),
+                              .faces = faces,
+                              .target_track = target ? std::optional(target->id) : std::nullopt};
+    const auto state = states.update(obs, f.t);
+
+    ctl::ControlOutput out;
+    std::optional<double> distance_cm;
+    ctl::ObstacleDecision obstacle;
+    if (fault && mode == ControlMode::automatic) {
+      if (safety_reason != fault) devices.safe_stop(*fault);
+      safety_reason = fault;
+      controller->reset();
+    } else if (mode == ControlMode::automatic) {
+      safety_reason.reset();
+      out = decide(f, state, target, pan, tilt, distance_cm, obstacle);
+      devices.ptz_drive(out.pan_dps, out.tilt_dps);
+      devices.set_wheels(out.left, out.right);
+    }
+    last = message(state, target, distance_cm, out, obstacle, pan, tilt);
+  }
+
+  ctl::ControlOutput decide(const core::FrameResult& f, ctl::FollowState state, const std::optional<core::Track>& target,
+                            double pan, double tilt, std::optional<double>& distance_cm, ctl::ObstacleDecision& obstacle) {
+    ctl::ControlInput in{.t = f.t, .target = std::nullopt, .pan_deg = pan, .tilt_deg = tilt};
+    std::optional<double> bearing;
+    if (target) {
+      const double cx = target->box.x + target->box.width / 2.0, cy = target->box.y + target->box.height / 2.0;
+      bearing = -(pan + ctl::pixel_to_angle_deg(cx, f.width, params.controller.hfov_deg));
+      last_bearing = *bearing;
+      devices.set_target_bearing(bearing);
+      if (const auto d = devices.target_distance(*bearing)) distance_cm = *d * 100.0;
+      const bool stale = laser_stale();
+      in.target = ctl::TargetView{cx, cy, f.width, f.height, stale ? std::nullopt : distance_cm};
+      if (stale) safety_reason = "stale laser data";
+    } else {
+      devices.set_target_bearing(std::nullopt);
+    }
+    ctl::ControlOutput out = controller->step(in);
+    if (state == ctl::FollowState::searching || state == ctl::FollowState::lost) {
+      // Sweep (searching) or look toward where the target left (lost); the body holds position.
+      if (state == ctl::FollowState::lost) sweep_dir = last_bearing > 0 ? -1.0 : 1.0;
+      else if (pan > params.search_pan_limit_deg) sweep_dir = -1.0;
+      else if (pan < -params.search_pan_limit_deg) sweep_dir = 1.0;
+      const bool at_limit = std::abs(pan) >= params.search_pan_limit_deg && (pan > 0) == (sweep_dir > 0);
+      out.pan_dps = at_limit ? 0.0 : sweep_dir * params.search_pan_dps;
+      out.tilt_dps = 0.0;
+      out.ptz = out.pan_dps > 0 ? ctl::PtzCommand::right : out.pan_dps < 0 ? ctl::PtzCommand::left : ctl::PtzCommand::none;
+    }
+    if (const auto sonar = devices.sonar()) {
+      obstacle = ctl::assess_obstacles(sonar->nearest_m, bearing, params.obstacles);
+      const double speed = (out.left + out.right) / 2.0, diff = (out.right - out.left) / 2.0;
+      if (speed > 0.0 && (obstacle.speed_scale < 1.0 || obstacle.steer_dps != 0.0)) {
+        const auto steer = ctl::mix_wheels(0.0, obstacle.steer_dps, params.controller);
+        const double s = speed * obstacle.speed_scale, d = diff + (steer.right - steer.left) / 2.0;
+        out.left = std::clamp(s - d, -1.0, 1.0), out.right = std::clamp(s + d, -1.0, 1.0);
+      }
+    }
+    return out;
+  }
+
+  json message(ctl::FollowState state, const std::optional<core::Track>& target, std::optional<double> distance_cm,
+               const ctl::ControlOutput& out, const ctl::ObstacleDecision& obstacle, double pan, double tilt) const {
+    json j{{"type", "control"},
+           {"state", ctl::to_string(state)},
+           {"reason", safety_reason ? *safety_reason : states.reason()},
+           {"mode", to_string(mode)},
+           {"target_track", target ? json(target->id) : json(nullptr)},
+           {"distance_cm", distance_cm ? json(*distance_cm) : json(nullptr)},
+           {"ptz", {{"command", ctl::to_string(out.ptz)}, {"pan_speed", out.pan_dps}, {"tilt_speed", out.tilt_dps},
+                    {"pan_deg", pan}, {"tilt_deg", tilt}}},
+           {"wheels", {{"command", ctl::to_string(out.wheels)}, {"left", out.left}, {"right", out.right}}},
+           {"obstacle", obstacle.sector ? json{{"sector", *obstacle.sector}, {"range_cm", *obstacle.range_m * 100.0}}
+                                        : json(nullptr)}};
+    return j;
+  }
+
+  // --- watchdog thread ----------------------------------------------------------------------
+
+  void run_watchdog() {
+    std::unique_lock lock(mu);
+    while (!cv.wait_for(lock, params.watchdog_period, [&] { return quit; })) {
+      const auto now = Clock::now();
+      if (mode == ControlMode::automatic && last_frame && !stalled && now - *last_frame > params.stall_timeout) {
+        stalled = true;
+        safety_reason = "perception stall";
+        controller->reset();
+        devices.safe_stop("perception stall");
+        last["reason"] = *safety_reason;
+      }
+      if (manual_wheels) {
+        if (now >= manual_wheels->until) {
+          manual_wheels.reset();
+          devices.set_wheels(0.0, 0.0);
+        } else {
+          devices.set_wheels(manual_wheels->left, manual_wheels->right);  // keeps the motor watchdog fed
+        }
+      }
+    }
+  }
+
+  void stop_all(const std::string& why) {
+    manual_wheels.reset();
+    controller->reset();
+    devices.safe_stop(why);
+  }
+};
+
+ControlLoop::ControlLoop(hw::Devices& devices, ControlParams params)
+    : impl_(std::make_unique<Impl>(devices, std::move(params))) {
+  impl_->watchdog = std::thread([this] { impl_->run_watchdog(); });
+}
+
+ControlLoop::~ControlLoop() {
+  {
+    std::lock_guard lock(impl_->mu);
+    impl_->quit = true;
+    impl_->stop_all("control loop shutdown");
+  }
+  impl_->cv.notify_all();
+  impl_->watchdog.join();
+}
+
+void ControlLoop::on_frame(const core::FrameResult& frame) { impl_->frame(frame); }
+
+json ControlLoop::snapshot() const {
+  std::lock_guard lock(impl_->mu);
+  json j = impl_->last;
+  if (j.empty()) j = {{"type", "control"}, {"state", "idle"}, {"reason", "no frame yet"}};
+  j["mode"] = to_string(impl_->mode);
+  return j;
+}
+
+std::optional<double> ControlLoop::velocity_bound_mps() const {
+  std::lock_guard lock(impl_->mu);
+  if (!impl_->frame_interval) return std::nullopt;
+  return ctl::velocity_bound_mps(impl_->params.controller.target_distance_cm / 100.0, *impl_->frame_interval,
+                                 impl_->params.velocity);
+}
+
+ControlMode ControlLoop::mode() const {
+  std::lock_guard lock(impl_->mu);
+  return impl_->mode;
+}
+
+std::uint64_t ControlLoop::e_stops() const {
+  std::lock_guard lock(impl_->mu);
+  return impl_->e_stops;
+}
+
+void ControlLoop::e_stop(const std::string& why) {
+  std::lock_guard lock(impl_->mu);
+  ++impl_->e_stops;
+  impl_->mode = ControlMode::stopped;
+  impl_->stop_all(why);
+  impl_->last["state"] = "idle";
+  impl_->last["reason"] = why;
+}
+
+ControlResult ControlLoop::set_mode(std::string_view name) {
+  const auto m = control_mode_from_string(name);
+  if (!m) return ControlError{422, "bad_mode", "mode must be auto, manual or stopped", "mode"};
+  std::lock_guard lock(impl_->mu);
+  if (*m != impl_->mode) impl_->stop_all(std::string("mode ") + to_string(*m));
+  impl_->mode = *m;
+  impl_->last_frame.reset();  // the stall watchdog re-arms on the next frame
+  return std::nullopt;
+}
+
+ControlResult ControlLoop::manual_ptz(const ManualPtz& c) {
+  const auto& p = impl_->params;
+  const bool speeds = c.pan_speed || c.tilt_speed, position = c.pan_deg || c.tilt_deg;
+  if (speeds == position)
+    return ControlError{400, "bad_request", "give pan_speed/tilt_speed or pan_deg/tilt_deg", speeds ? "pan_deg" : "pan_speed"};
+  if (c.pan_speed && std::abs(*c.pan_speed) > p.manual_max_pan_dps)
+    return ControlError{422, "out_of_range", "pan_speed beyond the head's speed", "pan_speed"};
+  if (c.tilt_speed && std::abs(*c.tilt_speed) > p.manual_max_tilt_dps)
+    return ControlError{422, "out_of_range", "tilt_speed beyond the head's speed", "tilt_speed"};
+  if (c.pan_deg && std::abs(*c.pan_deg) > 100.0)
+    return ControlError{422, "out_of_range", "pan_deg must be within ±100", "pan_deg"};
+  if (c.tilt_deg && std::abs(*c.tilt_deg) > 25.0)
+    return ControlError{422, "out_of_range", "tilt_deg must be within ±25", "tilt_deg"};
+  std::lock_guard lock(impl_->mu);
+  if (impl_->mode != ControlMode::manual) return ControlError{409, "wrong_mode", "manual control needs mode manual", "mode"};
+  const auto ptz = impl_->devices.ptz();
+  if (speeds) impl_->devices.ptz_drive(c.pan_speed.value_or(0.0), c.tilt_speed.value_or(0.0));
+  else
+    impl_->devices.ptz_move_to(c.pan_deg.value_or(ptz && ptz->pan_deg ? *ptz->pan_deg : 0.0),
+                               c.tilt_deg.value_or(ptz && ptz->tilt_deg ? *ptz->tilt_deg : 0.0));
+  return std::nullopt;
+}
+
+ControlResult ControlLoop::manual_wheels(double left, double right, std::chrono::milliseconds duration) {
+  if (!(std::abs(left) <= 1.0)) return ControlError{422, "out_of_range", "left must be within [-1, 1]", "left"};
+  if (!(std::abs(right) <= 1.0)) return ControlError{422, "out_of_range", "right must be within [-1, 1]", "right"};
+  if (duration.count() <= 0 || duration > impl_->params.max_manual_duration)
+    return ControlError{422, "out_of_range",
+                        "duration_ms must be in (0, " + std::to_string(impl_->params.max_manual_duration.count()) + "]",
+                        "duration_ms"};
+  std::lock_guard lock(impl_->mu);
+  if (impl_->mode != ControlMode::manual) return ControlError{409, "wrong_mode", "manual control needs mode manual", "mode"};
+  impl_->manual_wheels = Impl::Manual{left, right, Clock::now() + duration};
+  impl_->devices.set_wheels(left, right);
+  return std::nullopt;
+}
+
+void ControlLoop::set_target_track(std::optional<int> track_id) {
+  std::lock_guard lock(impl_->mu);
+  impl_->designated = track_id;
+}
+
+}  // namespace minder::server

@@ -1,0 +1,70 @@
+// /api/v1/control: e-stop, mode, manual PTZ and wheels, and the last control decision.
+#include <minder/server/control/control_routes.hpp>
+
+#include <minder/api/router.hpp>
+#include <minder/server/control/control_loop.hpp>
+
+namespace minder::server {
+namespace {
+
+namespace http = boost::beast::http;
+using api::Access;
+using api::ApiError;
+using api::Request;
+using api::Response;
+using nlohmann::json;
+
+json object_body(const Request& req) {
+  json body = req.json_body();
+  if (!body.is_object()) throw ApiError(http::status::bad_request, "bad_request", "the body must be a JSON object");
+  return body;
+}
+
+std::optional<double> number(const json& body, const char* key) {
+  const auto it = body.find(key);
+  if (it == body.end() || it->is_null()) return std::nullopt;
+  if (!it->is_number()) throw ApiError(http::status::bad_request, "bad_request", std::string(key) + " must be a number", key);
+  return it->get<double>();
+}
+
+double required_number(const json& body, const char* key) {
+  const auto v = number(body, key);
+  if (!v) throw ApiError(http::status::bad_request, "bad_request", std::string(key) + " is required", key);
+  return *v;
+}
+
+Response answer(const ControlResult& r, ControlLoop& loop) {
+  if (r) throw ApiError(static_cast<http::status>(r->status), r->code, r->message, r->field);
+  return Response::json(loop.snapshot());
+}
+
+}  // namespace
+
+void add_control_routes(api::Router& router, ControlLoop& loop) {
+  router.add_sync(http::verb::get, "/api/v1/control", Access::read,
+                  [&loop](const Request&) { return Response::json(loop.snapshot()); });
+  router.add_sync(http::verb::post, "/api/v1/control/stop", Access::write, [&loop](const Request&) {
+    loop.e_stop("e-stop (API)");
+    return Response::json(loop.snapshot());
+  });
+  router.add_sync(http::verb::post, "/api/v1/control/mode", Access::write, [&loop](const Request& req) {
+    const json body = object_body(req);
+    const auto it = body.find("mode");
+    if (it == body.end() || !it->is_string())
+      throw ApiError(http::status::bad_request, "bad_request", "mode must be a string", "mode");
+    return answer(loop.set_mode(it->get<std::string>()), loop);
+  });
+  router.add_sync(http::verb::post, "/api/v1/control/ptz", Access::write, [&loop](const Request& req) {
+    const json body = object_body(req);
+    ManualPtz cmd{number(body, "pan_speed"), number(body, "tilt_speed"), number(body, "pan_deg"), number(body, "tilt_deg")};
+    return answer(loop.manual_ptz(cmd), loop);
+  });
+  router.add_sync(http::verb::post, "/api/v1/control/wheels", Access::write, [&loop](const Request& req) {
+    const json body = object_body(req);
+    const double left = required_number(body, "left"), right = required_number(body, "right");
+    const double ms = required_number(body, "duration_ms");
+    return answer(loop.manual_wheels(left, right, std::chrono::milliseconds(static_cast<long long>(ms))), loop);
+  });
+}
+
+}  // namespace minder::server

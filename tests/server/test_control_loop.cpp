@@ -1,0 +1,192 @@
+// ControlLoop over hw::Devices with every device on its "sim" driver: the follow commands reach
+// the simulated wheels and head through the real serial drivers; the e-stop, the perception
+// stall, a lost motor link, stale laser data and the bounded manual wheels all end with the
+// simulated wheels stopped; manual requests fail with the documented errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <minder/hardware/devices.hpp>
+#include <minder/hardware/sim/laser_devices.hpp>
+#include <minder/hardware/sim/servo_device.hpp>
+#include <minder/hardware/sim/visca_device.hpp>
+#include <minder/server/control/control_loop.hpp>
+
+#include "support/hw_wait.hpp"
+
+namespace minder::server {
+namespace {
+
+using test::eventually;
+
+hw::DevicesConfig all_sim() {
+  hw::DevicesConfig c;
+  c.ptz = hw::PtzConfig{};
+  c.ptz->driver = "sim";
+  c.ptz->visca.poll_period = std::chrono::milliseconds(20);
+  c.laser = hw::LaserConfig{};
+  c.laser->driver = "sim";
+  c.motors = hw::MotorsConfig{};
+  c.motors->driver = "sim";
+  c.motors->motors.max_acceleration = 0.0;
+  c.motors->motors.watchdog = std::chrono::seconds(30);  // the loop's own watchdogs are under test
+  c.sonar = hw::SonarConfig{};
+  c.sonar->driver = "sim";
+  c.link = test::fast_link();
+  return c;
+}
+
+core::FrameResult frame_with_master(double t, float cx = 160.f) {
+  core::FrameResult f;
+  f.t = t;
+  f.width = 320;
+  f.height = 240;
+  core::Track tr;
+  tr.id = 3;
+  tr.box = cv::Rect2f(cx - 20.f, 100.f, 40.f, 40.f);
+  tr.state = core::TrackState::confirmed;
+  tr.identity.role = core::Role::master;
+  f.tracks.push_back(tr);
+  return f;
+}
+
+struct Rig {
+  explicit Rig(ControlParams p = {}) : devices(all_sim()) {
+    devices.start(io.executor());
+    EXPECT_TRUE(eventually([&] {
+      const auto s = devices.link_states();
+      return s.size() == 4 && std::all_of(s.begin(), s.end(), [](const hw::LinkState& l) {
+               return l.status == hw::LinkStatus::connected;
+             }) && devices.laser()->last_scan.has_value();
+    }));
+    loop = std::make_unique<ControlLoop>(devices, p);
+  }
+  ~Rig() {
+    loop.reset();
+    devices.stop();
+  }
+  double wheel() {
+    return devices.servo_simulator()->with(
+        [](hw::sim::ServoDevice& d) { return d.state().wheel_speed(0, hw::MotorParams{}.left); });
+  }
+  bool wheels_stopped() { return std::abs(wheel()) < 1e-6; }
+  // Drive toward a master 3 m away (the simulated laser's default wall) until the wheels turn.
+  void follow_until_moving() {
+    double t = 0.0;
+    ASSERT_TRUE(eventually([&] {
+      loop->on_frame(frame_with_master(t += 0.05));
+      return wheel() > 0.05;
+    }));
+  }
+
+  test::IoThread io;
+  hw::Devices devices;
+  std::unique_ptr<ControlLoop> loop;
+};
+
+TEST(ControlLoop, FollowsTheMasterForwardAndReportsIt) {
+  Rig r;
+  r.follow_until_moving();
+  const auto j = r.loop->snapshot();
+  EXPECT_EQ(j["type"], "control");
+  EXPECT_EQ(j["state"], "following");
+  EXPECT_EQ(j["target_track"], 3);
+  EXPECT_NEAR(j["distance_cm"].get<double>(), 300.0, 5.0);
+  EXPECT_EQ(j["wheels"]["command"], "forward");
+  EXPECT_TRUE(r.loop->velocity_bound_mps().has_value());
+}
+
+TEST(ControlLoop, StrangersAreNotFollowedUnlessConfigured) {
+  Rig r;
+  auto f = frame_with_master(0.05);
+  f.tracks[0].identity.role = core::Role::stranger;
+  for (int i = 1; i <= 20; ++i) {
+    f.t = 0.05 * i;
+    r.loop->on_frame(f);
+  }
+  EXPECT_EQ(r.loop->snapshot()["state"], "acquiring");
+  EXPECT_TRUE(r.wheels_stopped());
+  r.loop->set_target_track(3);  // PUT /api/v1/master
+  ASSERT_TRUE(eventually([&] {
+    f.t += 0.05;
+    r.loop->on_frame(f);
+    return r.wheel() > 0.05;
+  }));
+}
+
+TEST(ControlLoop, EStopStopsTheWheelsInEveryState) {
+  Rig r;
+  r.follow_until_moving();
+  r.loop->e_stop();
+  EXPECT_TRUE(eventually([&] { return r.wheels_stopped(); }));
+  EXPECT_EQ(r.loop->mode(), ControlMode::stopped);
+  r.loop->on_frame(frame_with_master(10.0));
+  EXPECT_EQ(r.loop->snapshot()["state"], "idle");
+  EXPECT_TRUE(r.wheels_stopped());
+  EXPECT_EQ(r.loop->e_stops(), 1u);
+}
+
+TEST(ControlLoop, PerceptionStallStops) {
+  Rig r;
+  r.follow_until_moving();
+  // No more frames: the loop's watchdog must stop the robot by itself.
+  EXPECT_TRUE(eventually([&] { return r.wheels_stopped(); }));
+  EXPECT_EQ(r.devices.safety().last_reason, "perception stall");
+  EXPECT_EQ(r.loop->snapshot()["reason"], "perception stall");
+}
+
+TEST(ControlLoop, LostMotorLinkStops) {
+  Rig r;
+  r.follow_until_moving();
+  r.devices.servo_simulator()->unplug();
+  double t = 100.0;
+  EXPECT_TRUE(eventually([&] {
+    r.loop->on_frame(frame_with_master(t += 0.05));
+    return r.loop->snapshot()["reason"] == "device lost: motors";
+  }));
+  EXPECT_EQ(r.loop->snapshot()["state"], "idle");
+  r.devices.servo_simulator()->replug();
+  EXPECT_TRUE(eventually([&] { return r.devices.link_state("motors")->status == hw::LinkStatus::connected; }));
+  EXPECT_TRUE(r.wheels_stopped());  // the controller boots with its servos off; the driver re-sends stop
+}
+
+TEST(ControlLoop, StaleLaserMeansNoDriving) {
+  Rig r;
+  r.follow_until_moving();
+  r.devices.scip2_simulator()->set_muted(true);
+  double t = 200.0;
+  EXPECT_TRUE(eventually([&] {
+    r.loop->on_frame(frame_with_master(t += 0.05));
+    return r.loop->snapshot()["reason"] == "stale laser data" && r.wheels_stopped();
+  }));
+}
+
+TEST(ControlLoop, ManualWheelsRunForTheirDurationOnly) {
+  Rig r;
+  ASSERT_EQ(r.loop->manual_wheels(0.4, 0.4, std::chrono::milliseconds(200))->status, 409);  // auto mode
+  ASSERT_FALSE(r.loop->set_mode("manual"));
+  ASSERT_FALSE(r.loop->manual_wheels(0.4, 0.4, std::chrono::milliseconds(400)));
+  EXPECT_TRUE(eventually([&] { return r.wheel() > 0.3; }));
+  EXPECT_TRUE(eventually([&] { return r.wheels_stopped(); }));
+}
+
+TEST(ControlLoop, ManualRequestsAreValidated) {
+  Rig r;
+  EXPECT_EQ(r.loop->set_mode("dance")->field, "mode");
+  ASSERT_FALSE(r.loop->set_mode("manual"));
+  EXPECT_EQ(r.loop->manual_wheels(1.5, 0.0, std::chrono::milliseconds(100))->field, "left");
+  EXPECT_EQ(r.loop->manual_wheels(0.0, 0.0, std::chrono::milliseconds(999999))->field, "duration_ms");
+  EXPECT_EQ(r.loop->manual_ptz({})->status, 400);
+  EXPECT_EQ(r.loop->manual_ptz({.pan_speed = 500.0, .tilt_speed = {}, .pan_deg = {}, .tilt_deg = {}})->field, "pan_speed");
+  ASSERT_FALSE(r.loop->manual_ptz({.pan_speed = 20.0, .tilt_speed = {}, .pan_deg = {}, .tilt_deg = {}}));
+  EXPECT_TRUE(eventually([&] {
+    return r.devices.ptz_simulator()->with([](hw::sim::ViscaDevice& d) { return d.state().pan_dps; }) > 0.0;
+  }));
+  r.loop->e_stop();
+  EXPECT_TRUE(eventually([&] {
+    return r.devices.ptz_simulator()->with([](hw::sim::ViscaDevice& d) { return d.state().pan_dps; }) == 0.0;
+  }));
+}
+
+}  // namespace
+}  // namespace minder::server
