@@ -1,0 +1,79 @@
+// Tracking scores used by minder-eval: the single-target scores of OTB and paper 2 against one
+// ground-truth box per frame, and paper 1's track cardinality measures (Eq. 34-36) against
+// several. Only tracks in state confirmed or occluded count as reported (a tentative track is
+// not yet believed, a lost one is no longer followed). Value types; not thread-safe.
+#pragma once
+
+#include <minder/core/types.hpp>
+
+#include <map>
+#include <optional>
+#include <vector>
+
+namespace minder::core::track {
+
+[[nodiscard]] bool is_reported(const Track& t);
+[[nodiscard]] double iou(const cv::Rect2f& a, const cv::Rect2f& b);
+
+struct SingleTargetResult {
+  int frames = 0;
+  int annotated = 0;
+  double success_rate_iou50 = 0.0;  // share of annotated frames with IoU >= 0.5
+  double auc = 0.0;                 // mean success over IoU thresholds 0, 0.05, ..., 1 (OTB)
+  double precision_20px = 0.0;      // share of annotated frames with centre error <= 20 px
+  double mean_iou = 0.0;
+  int lost_frames = 0;              // annotated frames with no reported track
+  int off_frames = 0;               // a reported answer whose centre lies outside the GT box
+  double paper2_success_rate = 0.0; // (annotated - (lost + off)) / annotated, paper 2 Eq. (12)
+  int id_switches = 0;              // the answer's id changed between annotated frames
+};
+
+// Per frame: the reported track that overlaps the GT best is the answer (without overlap, the
+// nearest centre). Frames with no GT (`gt` empty) only count in `frames`.
+class SingleTargetScore {
+ public:
+  void add(const std::optional<cv::Rect2f>& gt, const std::vector<Track>& tracks);
+  [[nodiscard]] SingleTargetResult result() const;
+
+ private:
+  int frames_ = 0;
+  std::vector<double> ious_;     // per annotated frame, 0 when lost
+  std::vector<double> errors_;   // centre error, infinity when lost
+  int lost_ = 0;
+  int off_ = 0;
+  int switches_ = 0;
+  std::optional<int> last_id_;
+};
+
+struct GroundTruthFace {
+  int id = 0;          // the true face's identity
+  cv::Rect2f box;
+  bool visible = true; // false: hidden (mostly occluded) on this frame; not an actual track
+};
+
+struct CardinalityResult {
+  long long A = 0;        // actual face-frames (visible GT faces)
+  long long R = 0;        // reported track-frames
+  long long A_prime = 0;  // actual face-frames with a corresponding reported track
+  long long R_prime = 0;  // reported track-frames corresponding to no face
+  double mc = 0.0;        // A'/A, Eq. (34)
+  double fc = 0.0;        // R'/A, Eq. (35)
+  double md = 0.0;        // 1 - R/A, Eq. (36)
+  int id_switches = 0;    // a face's corresponding track id changed
+};
+
+// Correspondence per frame: a global assignment of reported tracks to GT faces (hidden ones
+// included, so a track coasting over a hidden face is not a false alarm) with IoU >= min_iou.
+class CardinalityScore {
+ public:
+  explicit CardinalityScore(double min_iou = 0.5) : min_iou_(min_iou) {}
+  void add(const std::vector<GroundTruthFace>& gt, const std::vector<Track>& tracks);
+  [[nodiscard]] CardinalityResult result() const;
+
+ private:
+  double min_iou_;
+  CardinalityResult r_;
+  std::map<int, int> last_track_of_face_;
+};
+
+}  // namespace minder::core::track

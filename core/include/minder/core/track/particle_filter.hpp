@@ -1,0 +1,55 @@
+// The improved particle filter of paper 1, section 5, as a TargetTracker.
+//
+// Per frame: the particle set of the previous frame is moved by the dynamic model and jittered
+// (propagation), each particle is weighed by M of Eq. (29) over the colour, edge and motion
+// cues, Dis = sqrt(1 - M), pi = exp(-Dis^2 / (2 sigma^2)) / (sqrt(2 pi) sigma) (observation),
+// particles at or above the threshold are duplicated into even-weighted copies and the rest
+// dropped (selection), and the estimate is taken (the heaviest particle, or the weighted mean of
+// the kept ones). The first pass has 30 particles; further passes of 10 particles search locally
+// with a shrinking spread until the estimate moves less than `settle_px`.
+//
+// Beyond the paper (each switchable, measured by `minder-eval tracking`): a constant-velocity
+// dynamic model instead of a random walk, the weighted-mean estimate, quadrant histograms, and
+// in occlusion mode a hidden face (appearance below `visible_similarity`) coasts on its velocity
+// instead of following particles onto the face in front of it.
+// Deterministic for a given seed. Not thread-safe.
+#pragma once
+
+#include <minder/core/track/appearance.hpp>
+#include <minder/core/track/target.hpp>
+
+#include <cstdint>
+#include <memory>
+
+namespace minder::core::track {
+
+enum class Estimator { heaviest, weighted_mean };
+
+struct ParticleFilterParams {
+  int first_pass_particles = 30;
+  int local_pass_particles = 10;
+  int max_local_passes = 3;
+  double settle_px = 1.0;
+  double sigma = 0.15;               // of the weight Gaussian, on Dis
+  double selection_threshold = 0.5;  // kept when pi >= this x the heaviest pi
+  // Motion weight of Eq. (29) with beta = 1 - alpha, so M = beta^2 Mc + alpha beta Me + alpha Mv.
+  double alpha = 0.3;
+  double occlusion_alpha = 0.7;      // in occlusion mode the weights move toward motion
+  int motion_history = 20;           // num of Eq. (24)-(26)
+  double position_noise = 0.10;      // std of the centre jitter, in box widths (first pass)
+  double scale_noise = 0.03;         // std of the log-scale jitter (first pass)
+  double local_shrink = 0.5;         // spread factor per local pass
+  bool constant_velocity = true;     // false = the paper's random walk around the last estimate
+  double velocity_smoothing = 0.6;   // weight of the old velocity in its running estimate
+  Estimator estimator = Estimator::weighted_mean;
+  double model_adapt = 0.03;         // face model learning rate from a visible estimate
+  double detection_adapt = 0.3;      // from an associated detection
+  double detection_gain = 0.8;       // how far a detection pulls the state onto itself
+  double visible_similarity = 0.6;   // appearance at or above = the face is seen
+  CueParams cues;
+};
+
+[[nodiscard]] std::unique_ptr<TargetTracker> make_particle_filter(const ParticleFilterParams& params,
+                                                                  std::uint64_t seed);
+
+}  // namespace minder::core::track

@@ -1,0 +1,118 @@
+// Multi-face track management: births from confirmed detections, stable ids, the states
+// tentative / confirmed / occluded / lost, association by a gated global assignment, a
+// plausible-speed gate, occlusion mode between nearby faces, and death after a time unseen.
+// Each track follows its face between detections with a TargetTracker (particle filter or
+// CAMSHIFT, by `method`).
+//
+// Use per frame: regions = search_regions(); detections = full frame ? detector(image) :
+// detector(image, regions); update(image, t, detections). Detections are INPUT, so any source
+// (a detector, a test) can drive it. Ids start at 1 and are never reused.
+// Box convention: a track's box is the detector's box (the system's face box); the tracker
+// never rescales it, the ellipse is the one inscribed in the box.
+// Identity: the tracker never writes Track::identity; the recognition stage keeps its per-id
+// votes keyed by Track::id, which stays with the face for the track's life.
+// Deterministic for a given seed. Not thread-safe (one instance on the perception strand).
+#pragma once
+
+#include <minder/core/track/camshift.hpp>
+#include <minder/core/track/particle_filter.hpp>
+#include <minder/core/types.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace minder::core::track {
+
+enum class TrackerMethod { pf, camshift };
+
+[[nodiscard]] std::string_view to_string(TrackerMethod m);
+[[nodiscard]] std::optional<TrackerMethod> tracker_method_from_string(std::string_view s);
+[[nodiscard]] std::string_view to_string(TrackState s);
+
+struct TrackerParams {
+  TrackerMethod method = TrackerMethod::pf;
+  ParticleFilterParams pf;
+  CamshiftParams camshift;
+  std::uint64_t seed = 1;
+  int confirm_hits = 2;              // detections that make a tentative track confirmed
+  double tentative_timeout_s = 0.5;  // a tentative track not confirmed by then is dropped
+  double lost_after_s = 0.7;         // unseen this long: state lost (the tracker stops following)
+  double max_unseen_s = 3.0;         // unseen this long: the track dies
+  double min_detection_score = 0.0;
+  // Association gate: centre distance <= width x (gate_widths + max_speed_widths_per_s x time
+  // unseen); a face cannot jump across the image between two sightings (paper 1, 6.3).
+  double gate_widths = 0.8;
+  double max_speed_widths_per_s = 4.0;
+  double appearance_weight = 0.5;    // of (1 - appearance) in the association cost, beside 1 - IoU
+  double birth_max_iou = 0.2;        // a detection overlapping a live track more never births
+  double occlusion_distance = 1.2;   // centres closer than this x mean width: occlusion mode
+  double search_scale = 2.2;         // region-detection window = box scaled by this
+};
+
+// A track's full state, for inspection (GET /api/v1/tracks carries `track`).
+struct TrackSnapshot {
+  Track track;
+  TargetSnapshot target;
+  double born_t = 0.0;
+  double last_seen_t = 0.0;
+  double last_detected_t = 0.0;
+  int hits = 0;
+  bool following = true;  // false = handed back to detection (lost, or CAMSHIFT gave up)
+};
+
+struct TrackerSnapshot {
+  std::vector<TrackSnapshot> tracks;
+  int next_id = 1;
+  std::uint64_t frames = 0;
+};
+
+class MultiFaceTracker {
+ public:
+  explicit MultiFaceTracker(TrackerParams params);
+
+  // Where the detector should look on the next frame when it does not scan the whole frame:
+  // one window per live track, clipped to `image`.
+  [[nodiscard]] std::vector<cv::Rect> search_regions(const cv::Size& image) const;
+
+  // Advances every track to `image` (time `t` in seconds), then associates `detections` with
+  // the tracks and updates births, states and deaths.
+  void update(const cv::Mat& image, double t, const std::vector<Detection>& detections);
+
+  // Starts a confirmed track on `box` (the eval's --init gt); returns its id.
+  int seed(const cv::Mat& image, double t, const cv::Rect2f& box);
+
+  // Tracks that are not dead, in id order.
+  [[nodiscard]] std::vector<Track> tracks() const;
+  [[nodiscard]] TrackerSnapshot snapshot() const;
+  [[nodiscard]] const TrackerParams& params() const { return params_; }
+
+ private:
+  struct Entry {
+    Track track;
+    std::unique_ptr<TargetTracker> target;
+    double born_t = 0.0;
+    double last_seen_t = 0.0;
+    double last_detected_t = 0.0;
+    int hits = 0;
+    bool following = true;
+    bool visible = true;
+    bool occlusion = false;  // another face is near: the next step runs in occlusion mode
+  };
+
+  void advance(const cv::Mat& image, double t);
+  void associate(const cv::Mat& image, double t, const std::vector<Detection>& detections);
+  void update_states(double t);
+  void update_occlusion();
+  Entry& birth(const cv::Mat& image, double t, const cv::Rect2f& box, float score);
+
+  TrackerParams params_;
+  std::vector<Entry> entries_;
+  int next_id_ = 1;
+  std::uint64_t frames_ = 0;
+  double t_ = 0.0;
+};
+
+}  // namespace minder::core::track

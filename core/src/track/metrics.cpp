@@ -1,0 +1,124 @@
+#include <minder/core/track/metrics.hpp>
+
+#include <minder/core/track/assignment.hpp>
+
+#include <cmath>
+#include <limits>
+
+namespace minder::core::track {
+namespace {
+
+cv::Point2f centre(const cv::Rect2f& r) { return {r.x + r.width / 2, r.y + r.height / 2}; }
+
+double centre_error(const cv::Rect2f& a, const cv::Rect2f& b) {
+  const cv::Point2f d = centre(a) - centre(b);
+  return std::hypot(d.x, d.y);
+}
+
+}  // namespace
+
+bool is_reported(const Track& t) { return t.state == TrackState::confirmed || t.state == TrackState::occluded; }
+
+double iou(const cv::Rect2f& a, const cv::Rect2f& b) {
+  const double inter = (a & b).area();
+  const double uni = a.area() + b.area() - inter;
+  return uni > 0.0 ? inter / uni : 0.0;
+}
+
+void SingleTargetScore::add(const std::optional<cv::Rect2f>& gt, const std::vector<Track>& tracks) {
+  ++frames_;
+  if (!gt) return;
+  const Track* answer = nullptr;
+  double best_iou = 0.0;
+  double best_err = std::numeric_limits<double>::infinity();
+  for (const auto& t : tracks) {
+    if (!is_reported(t)) continue;
+    const double o = iou(t.box, *gt);
+    const double e = centre_error(t.box, *gt);
+    if (o > best_iou || (best_iou == 0.0 && o == 0.0 && e < best_err)) {
+      answer = &t;
+      best_iou = o;
+      best_err = e;
+    }
+  }
+  if (!answer) {
+    ++lost_;
+    ious_.push_back(0.0);
+    errors_.push_back(std::numeric_limits<double>::infinity());
+    return;
+  }
+  if (!gt->contains(centre(answer->box))) ++off_;
+  if (last_id_ && *last_id_ != answer->id) ++switches_;
+  last_id_ = answer->id;
+  ious_.push_back(best_iou);
+  errors_.push_back(centre_error(answer->box, *gt));
+}
+
+SingleTargetResult SingleTargetScore::result() const {
+  SingleTargetResult r;
+  r.frames = frames_;
+  r.annotated = static_cast<int>(ious_.size());
+  r.lost_frames = lost_;
+  r.off_frames = off_;
+  r.id_switches = switches_;
+  if (ious_.empty()) return r;
+  const double n = static_cast<double>(ious_.size());
+  int success = 0, precise = 0;
+  double sum = 0.0;
+  for (std::size_t k = 0; k < ious_.size(); ++k) {
+    success += ious_[k] >= 0.5;
+    precise += errors_[k] <= 20.0;
+    sum += ious_[k];
+  }
+  double auc = 0.0;
+  for (int s = 0; s <= 20; ++s) {
+    const double th = s * 0.05;
+    int ok = 0;
+    for (const double o : ious_) ok += o > th || (th == 0.0 && o > 0.0);
+    auc += ok / n;
+  }
+  r.success_rate_iou50 = success / n;
+  r.precision_20px = precise / n;
+  r.mean_iou = sum / n;
+  r.auc = auc / 21.0;
+  r.paper2_success_rate = (n - (lost_ + off_)) / n;
+  return r;
+}
+
+void CardinalityScore::add(const std::vector<GroundTruthFace>& gt, const std::vector<Track>& tracks) {
+  std::vector<const Track*> reported;
+  for (const auto& t : tracks)
+    if (is_reported(t)) reported.push_back(&t);
+  std::vector<std::vector<double>> cost(reported.size(), std::vector<double>(gt.size(), 1.0));
+  for (std::size_t i = 0; i < reported.size(); ++i)
+    for (std::size_t j = 0; j < gt.size(); ++j) cost[i][j] = 1.0 - iou(reported[i]->box, gt[j].box);
+  const auto match = assign(cost, 1.0 - min_iou_);
+  for (const auto& g : gt) r_.A += g.visible;
+  r_.R += static_cast<long long>(reported.size());
+  for (std::size_t i = 0; i < reported.size(); ++i) {
+    if (!match[i]) {
+      ++r_.R_prime;
+      continue;
+    }
+    const GroundTruthFace& g = gt[static_cast<std::size_t>(*match[i])];
+    if (g.visible) ++r_.A_prime;
+    auto [it, fresh] = last_track_of_face_.try_emplace(g.id, reported[i]->id);
+    if (!fresh && it->second != reported[i]->id) {
+      ++r_.id_switches;
+      it->second = reported[i]->id;
+    }
+  }
+}
+
+CardinalityResult CardinalityScore::result() const {
+  CardinalityResult r = r_;
+  if (r.A > 0) {
+    const double a = static_cast<double>(r.A);
+    r.mc = r.A_prime / a;
+    r.fc = r.R_prime / a;
+    r.md = 1.0 - r.R / a;
+  }
+  return r;
+}
+
+}  // namespace minder::core::track

@@ -1,0 +1,211 @@
+#include <minder/core/track/tracker.hpp>
+
+#include <minder/core/track/assignment.hpp>
+#include <minder/core/track/metrics.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace minder::core::track {
+namespace {
+
+cv::Point2f centre(const cv::Rect2f& r) { return {r.x + r.width / 2, r.y + r.height / 2}; }
+
+double distance(const cv::Rect2f& a, const cv::Rect2f& b) {
+  const cv::Point2f d = centre(a) - centre(b);
+  return std::hypot(d.x, d.y);
+}
+
+Ellipse inscribed(const cv::Rect2f& box) { return {centre(box), box.size(), 0.f}; }
+
+}  // namespace
+
+std::string_view to_string(TrackerMethod m) { return m == TrackerMethod::pf ? "pf" : "camshift"; }
+
+std::optional<TrackerMethod> tracker_method_from_string(std::string_view s) {
+  if (s == "pf") return TrackerMethod::pf;
+  if (s == "camshift") return TrackerMethod::camshift;
+  return std::nullopt;
+}
+
+std::string_view to_string(TrackState s) {
+  switch (s) {
+    case TrackState::tentative: return "tentative";
+    case TrackState::confirmed: return "confirmed";
+    case TrackState::occluded: return "occluded";
+    case TrackState::lost: return "lost";
+  }
+  return "lost";
+}
+
+MultiFaceTracker::MultiFaceTracker(TrackerParams params) : params_(std::move(params)) {}
+
+std::vector<cv::Rect> MultiFaceTracker::search_regions(const cv::Size& image) const {
+  std::vector<cv::Rect> out;
+  for (const auto& e : entries_) {
+    const cv::Rect r = cue_roi(e.track.box, params_.search_scale, image);
+    if (r.area() > 0) out.push_back(r);
+  }
+  return out;
+}
+
+void MultiFaceTracker::update(const cv::Mat& image, double t, const std::vector<Detection>& detections) {
+  advance(image, t);
+  associate(image, t, detections);
+  update_states(t);
+  update_occlusion();
+  ++frames_;
+  t_ = t;
+}
+
+int MultiFaceTracker::seed(const cv::Mat& image, double t, const cv::Rect2f& box) {
+  Entry& e = birth(image, t, box, 1.f);
+  e.hits = params_.confirm_hits;
+  e.track.state = TrackState::confirmed;
+  return e.track.id;
+}
+
+MultiFaceTracker::Entry& MultiFaceTracker::birth(const cv::Mat& image, double t, const cv::Rect2f& box,
+                                                 float score) {
+  Entry e;
+  e.track.id = next_id_++;
+  e.track.box = box;
+  e.track.ellipse = inscribed(box);
+  e.track.score = score;
+  e.track.state = TrackState::tentative;
+  e.target = params_.method == TrackerMethod::pf
+                 ? make_particle_filter(params_.pf, params_.seed * 7919u + static_cast<std::uint64_t>(e.track.id))
+                 : make_camshift_tracker(params_.camshift);
+  e.target->reset(image, box, t);
+  e.born_t = e.last_seen_t = e.last_detected_t = t;
+  e.hits = 1;
+  entries_.push_back(std::move(e));
+  return entries_.back();
+}
+
+void MultiFaceTracker::advance(const cv::Mat& image, double t) {
+  for (auto& e : entries_) {
+    ++e.track.age_frames;
+    e.visible = false;
+    if (!e.following) continue;
+    const std::optional<TargetEstimate> est = e.target->step(image, t, e.occlusion);
+    if (!est) {
+      e.following = false;  // handed back to detection
+      e.track.velocity = {0, 0};
+      continue;
+    }
+    e.track.box = est->box;
+    e.track.score = static_cast<float>(est->appearance);
+    e.track.velocity = e.target->snapshot().velocity;
+    e.visible = est->visible;
+    if (est->visible) e.last_seen_t = t;
+  }
+}
+
+void MultiFaceTracker::associate(const cv::Mat& image, double t, const std::vector<Detection>& detections) {
+  std::vector<Detection> dets;
+  for (const auto& d : detections)
+    if (d.score >= params_.min_detection_score && d.box.area() > 0) dets.push_back(d);
+  if (dets.empty()) return;
+
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<double>> cost(entries_.size(), std::vector<double>(dets.size(), inf));
+  std::vector<std::vector<double>> app(entries_.size(), std::vector<double>(dets.size(), 0.0));
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    const Entry& e = entries_[i];
+    const double unseen = std::max(0.0, t - e.last_seen_t);
+    const double radius = e.track.box.width * (params_.gate_widths + params_.max_speed_widths_per_s * unseen);
+    for (std::size_t j = 0; j < dets.size(); ++j) {
+      const double dist = distance(e.track.box, dets[j].box);
+      if (dist > radius) continue;
+      app[i][j] = e.target->appearance_at(image, dets[j].box);
+      cost[i][j] = (1.0 - iou(e.track.box, dets[j].box)) + params_.appearance_weight * (1.0 - app[i][j]) +
+                   dist / std::max(1.0, radius);
+    }
+  }
+  const auto match = assign(cost, std::numeric_limits<double>::max());
+
+  std::vector<bool> used(dets.size(), false);
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    if (!match[i]) continue;
+    const auto j = static_cast<std::size_t>(*match[i]);
+    Entry& e = entries_[i];
+    used[j] = true;
+    // In occlusion mode a detection that does not look like this face is the one in front.
+    if (e.occlusion && app[i][j] < params_.pf.visible_similarity && params_.method == TrackerMethod::pf) continue;
+    if (e.following) {
+      e.target->correct(image, dets[j].box, t);
+    } else {
+      e.target->reset(image, dets[j].box, t);
+      e.following = true;
+    }
+    e.track.box = e.target->snapshot().box;
+    e.track.score = dets[j].score;
+    e.visible = true;
+    e.last_seen_t = e.last_detected_t = t;
+    ++e.hits;
+  }
+
+  const std::size_t existing = entries_.size();
+  for (std::size_t j = 0; j < dets.size(); ++j) {
+    if (used[j]) continue;
+    bool overlaps = false;
+    for (std::size_t i = 0; i < existing; ++i) {
+      const cv::Rect2f& b = entries_[i].track.box;
+      if (iou(b, dets[j].box) > params_.birth_max_iou || b.contains(centre(dets[j].box))) overlaps = true;
+    }
+    if (!overlaps) birth(image, t, dets[j].box, dets[j].score);
+  }
+}
+
+void MultiFaceTracker::update_states(double t) {
+  for (auto& e : entries_) {
+    if (e.track.state == TrackState::tentative) {
+      if (e.hits >= params_.confirm_hits) e.track.state = TrackState::confirmed;
+      continue;
+    }
+    const double unseen = t - e.last_seen_t;
+    if (unseen > params_.lost_after_s) {
+      e.track.state = TrackState::lost;
+      e.following = false;
+      e.track.velocity = {0, 0};
+    } else {
+      e.track.state = e.visible ? TrackState::confirmed : TrackState::occluded;
+    }
+  }
+  std::erase_if(entries_, [&](const Entry& e) {
+    if (e.track.state == TrackState::tentative) return t - e.born_t > params_.tentative_timeout_s;
+    return t - e.last_seen_t > params_.max_unseen_s;
+  });
+  for (auto& e : entries_) e.track.ellipse = inscribed(e.track.box);
+}
+
+void MultiFaceTracker::update_occlusion() {
+  for (auto& e : entries_) e.occlusion = false;
+  for (std::size_t i = 0; i < entries_.size(); ++i)
+    for (std::size_t j = i + 1; j < entries_.size(); ++j) {
+      Entry& a = entries_[i];
+      Entry& b = entries_[j];
+      const double reach = params_.occlusion_distance * (a.track.box.width + b.track.box.width) / 2.0;
+      if (distance(a.track.box, b.track.box) < reach) a.occlusion = b.occlusion = true;
+    }
+}
+
+std::vector<Track> MultiFaceTracker::tracks() const {
+  std::vector<Track> out;
+  out.reserve(entries_.size());
+  for (const auto& e : entries_) out.push_back(e.track);
+  return out;
+}
+
+TrackerSnapshot MultiFaceTracker::snapshot() const {
+  TrackerSnapshot s;
+  s.next_id = next_id_;
+  s.frames = frames_;
+  for (const auto& e : entries_)
+    s.tracks.push_back({e.track, e.target->snapshot(), e.born_t, e.last_seen_t, e.last_detected_t, e.hits, e.following});
+  return s;
+}
+
+}  // namespace minder::core::track

@@ -1,0 +1,136 @@
+// `minder-eval tracking`: the full tracking stage (detector + tracker) on an image sequence with
+// one ground-truth box per frame (OTB / MIL format), scored as in OTB (IoU success, AUC, centre
+// precision) and paper 2 (Eq. 12), with id switches of the answering track.
+// --init detect (default): the system starts with no help; frames before the first track are
+// lost. --init gt: one confirmed track is seeded from the first annotated box, after which the
+// system runs as usual (detections still correct and revive it).
+#include "command.hpp"
+
+#include <minder/core/track/metrics.hpp>
+#include <minder/core/track/tracking_stage.hpp>
+#include <minder/server/config/tracker_config.hpp>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace {
+
+namespace track = minder::core::track;
+using minder::eval::UsageError;
+
+std::vector<std::optional<cv::Rect2f>> read_gt(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw UsageError("--gt: cannot read " + path);
+  std::vector<std::optional<cv::Rect2f>> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line == "\r") continue;
+    for (auto& c : line)
+      if (c == ',' || c == '\t') c = ' ';
+    std::istringstream ls(line);
+    float x = 0, y = 0, w = 0, h = 0;
+    if (!(ls >> x >> y >> w >> h)) throw UsageError("--gt: bad line " + std::to_string(out.size() + 1) + ": " + line);
+    out.push_back(w > 0 && h > 0 ? std::optional<cv::Rect2f>(cv::Rect2f(x, y, w, h)) : std::nullopt);
+  }
+  return out;
+}
+
+std::string frame_path(const std::string& pattern, long long k) {
+  char buf[4096];
+  const int n = std::snprintf(buf, sizeof buf, pattern.c_str(), static_cast<int>(k));
+  if (n <= 0 || n >= static_cast<int>(sizeof buf)) throw UsageError("--frames: bad pattern " + pattern);
+  return buf;
+}
+
+nlohmann::json run(const minder::eval::Args& args) {
+  const std::string pattern = args.str("frames");
+  if (pattern.find('%') == std::string::npos) throw UsageError("--frames needs a printf pattern like DIR/img%05d.png");
+  const long long first = args.integer("first");
+  const long long last = args.integer("last");
+  if (last < first) throw UsageError("--last must be >= --first");
+  const auto gt = read_gt(args.str("gt"));
+  const long long gt_first = args.integer("gt-first-frame");
+  const std::string init = args.str_or("init", "detect");
+  if (init != "detect" && init != "gt") throw UsageError("--init must be detect or gt");
+  const std::string method = args.str_or("tracker", "pf");
+  if (!track::tracker_method_from_string(method)) throw UsageError("--tracker must be pf or camshift");
+  const auto params = minder::server::tracking_params_from(args.str_or("tracker-config", ""), method,
+                                                           args.str_or("detector", ""));
+  track::TrackingStage stage(params);
+  const double fps = args.number_or("fps", 30.0);
+
+  std::ofstream dump;
+  if (args.has("dump")) {
+    dump.open(args.str("dump"));
+    if (!dump) throw UsageError("--dump: cannot write " + args.str("dump"));
+    dump << "frame,gt_x,gt_y,gt_w,gt_h,id,state,x,y,w,h\n";
+  }
+  track::SingleTargetScore score;
+  bool seeded = false;
+  double total_ms = 0.0;
+  for (long long k = first; k <= last; ++k) {
+    const std::string path = frame_path(pattern, k);
+    minder::core::Frame frame{static_cast<std::uint64_t>(k - first), static_cast<double>(k - first) / fps,
+                              cv::imread(path, cv::IMREAD_UNCHANGED)};
+    if (frame.image.empty()) throw UsageError("cannot read frame " + path);
+    const long long line = k - gt_first;
+    const std::optional<cv::Rect2f> truth =
+        line >= 0 && line < static_cast<long long>(gt.size()) ? gt[static_cast<std::size_t>(line)] : std::nullopt;
+    if (init == "gt" && !seeded && truth) {
+      stage.seed(frame, *truth);
+      seeded = true;
+    }
+    minder::core::FrameResult result;
+    const auto start = std::chrono::steady_clock::now();
+    stage.process(frame, result);
+    total_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    score.add(truth, result.tracks);
+    if (dump.is_open()) {
+      const cv::Rect2f g = truth.value_or(cv::Rect2f());
+      for (const auto& t : result.tracks)
+        dump << k << ',' << g.x << ',' << g.y << ',' << g.width << ',' << g.height << ',' << t.id << ','
+             << track::to_string(t.state) << ',' << t.box.x << ',' << t.box.y << ',' << t.box.width << ','
+             << t.box.height << '\n';
+      for (const auto& d : result.detections)
+        dump << k << ',' << g.x << ',' << g.y << ',' << g.width << ',' << g.height << ",0,detection," << d.box.x
+             << ',' << d.box.y << ',' << d.box.width << ',' << d.box.height << '\n';
+      if (result.tracks.empty()) dump << k << ',' << g.x << ',' << g.y << ',' << g.width << ',' << g.height << ",,,,,,\n";
+    }
+    if ((k - first) % 100 == 0) std::cerr << "frame " << k << ": " << result.tracks.size() << " tracks\n";
+  }
+  const auto r = score.result();
+  const double n = static_cast<double>(r.frames);
+  return {{"frames", r.frames},
+          {"annotated", r.annotated},
+          {"success_rate_iou50", r.success_rate_iou50},
+          {"auc", r.auc},
+          {"precision_20px", r.precision_20px},
+          {"mean_iou", r.mean_iou},
+          {"lost_frames", r.lost_frames},
+          {"off_frames", r.off_frames},
+          {"paper2_success_rate", r.paper2_success_rate},
+          {"id_switches", r.id_switches},
+          {"ms_per_frame", total_ms / n},
+          {"tracking_ms_per_frame", stage.tracking_ms() / n},
+          {"detection_ms_per_frame", stage.detection_ms() / n},
+          {"tracker", method},
+          {"init", init},
+          {"detector", std::string(minder::core::to_string(params.detector.method))}};
+}
+
+const minder::eval::Registration kTracking{{
+    "tracking",
+    "--frames PATTERN --first N --last M --gt FILE --gt-first-frame K [--tracker pf|camshift] [--init detect|gt] "
+    "[--detector METHOD] [--tracker-config JSON|FILE] [--fps F] [--dump CSV]",
+    {"frames", "first", "last", "gt", "gt-first-frame", "tracker", "init", "detector", "tracker-config", "fps",
+     "dump"},
+    {},
+    run,
+}};
+
+}  // namespace
