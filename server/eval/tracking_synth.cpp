@@ -1,0 +1,115 @@
+// `minder-eval tracking-synth`: renders a synthetic multi-face sequence from real face photos
+// (see core/track/synthetic_scene.hpp: type A one face, B several without overlap, C several
+// crossing and occluding), runs the full tracking stage on it and scores paper 1's track
+// cardinality measures (Eq. 34-36) and identity switches against the exact ground truth.
+#include "command.hpp"
+
+#include <minder/core/track/synthetic_scene.hpp>
+#include <minder/core/track/tracking_stage.hpp>
+#include <minder/server/config/tracker_config.hpp>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+namespace {
+
+namespace track = minder::core::track;
+using minder::eval::UsageError;
+
+// gt_boxes.csv: split,image,x,y,w,h (header line first), one row per face.
+std::vector<track::FacePhoto> load_photos(const std::filesystem::path& dir, const std::string& csv) {
+  std::ifstream in(csv);
+  if (!in) throw UsageError("--gt: cannot read " + csv);
+  std::map<std::string, cv::Mat> images;
+  std::vector<track::FacePhoto> out;
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string split, name, x, y, w, h;
+    if (!std::getline(ss, split, ',') || !std::getline(ss, name, ',') || !std::getline(ss, x, ',') ||
+        !std::getline(ss, y, ',') || !std::getline(ss, w, ',') || !std::getline(ss, h, ','))
+      throw UsageError("--gt: bad line: " + line);
+    auto it = images.find(name);
+    if (it == images.end()) {
+      cv::Mat img = cv::imread((dir / name).string(), cv::IMREAD_COLOR);
+      if (img.empty()) throw UsageError("--photos: cannot read " + (dir / name).string());
+      it = images.emplace(name, img).first;
+    }
+    out.push_back({it->second, cv::Rect2f(std::stof(x), std::stof(y), std::stof(w), std::stof(h))});
+  }
+  if (out.empty()) throw UsageError("--gt: no faces in " + csv);
+  return out;
+}
+
+nlohmann::json run(const minder::eval::Args& args) {
+  const std::string type = args.str("type");
+  if (type != "A" && type != "B" && type != "C") throw UsageError("--type must be A, B or C");
+  track::SceneParams sp;
+  sp.type = type == "A" ? track::SceneType::A : type == "B" ? track::SceneType::B : track::SceneType::C;
+  sp.frames = static_cast<int>(args.integer_or("frames", 300));
+  if (sp.frames < 1) throw UsageError("--frames must be >= 1");
+  sp.seed = static_cast<std::uint64_t>(args.integer_or("seed", 1));
+  sp.faces = static_cast<int>(args.integer_or("faces", 3));
+  const std::string method = args.str_or("tracker", "pf");
+  if (!track::tracker_method_from_string(method)) throw UsageError("--tracker must be pf or camshift");
+  auto params = minder::server::tracking_params_from(args.str_or("tracker-config", ""), method,
+                                                     args.str_or("detector", ""));
+  params.tracker.seed = sp.seed;
+  const track::SyntheticScene scene(load_photos(args.str("photos"), args.str("gt")), sp);
+  track::TrackingStage stage(params);
+
+  if (args.has("write-frames")) std::filesystem::create_directories(args.str("write-frames"));
+  track::CardinalityScore score;
+  double total_ms = 0.0;
+  for (int k = 0; k < sp.frames; ++k) {
+    const track::SceneFrame f = scene.render(k);
+    const minder::core::Frame frame{static_cast<std::uint64_t>(k), f.t, f.image};
+    minder::core::FrameResult result;
+    const auto start = std::chrono::steady_clock::now();
+    stage.process(frame, result);
+    total_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    score.add(f.faces, result.tracks);
+    if (args.has("write-frames")) {
+      char name[32];
+      std::snprintf(name, sizeof name, "/%05d.png", k);
+      cv::imwrite(args.str("write-frames") + name, f.image);
+    }
+    if (k % 100 == 0) std::cerr << "frame " << k << ": " << result.tracks.size() << " tracks\n";
+  }
+  const auto r = score.result();
+  const double n = sp.frames;
+  return {{"type", type},
+          {"A", r.A},
+          {"R", r.R},
+          {"A_prime", r.A_prime},
+          {"R_prime", r.R_prime},
+          {"mc", r.mc},
+          {"fc", r.fc},
+          {"md", r.md},
+          {"id_switches", r.id_switches},
+          {"ms_per_frame", total_ms / n},
+          {"tracking_ms_per_frame", stage.tracking_ms() / n},
+          {"frames", sp.frames},
+          {"faces", type == "A" ? 1 : sp.faces},
+          {"seed", sp.seed},
+          {"tracker", method},
+          {"detector", std::string(minder::core::to_string(params.detector.method))}};
+}
+
+const minder::eval::Registration kTrackingSynth{{
+    "tracking-synth",
+    "--photos DIR --gt CSV --type A|B|C [--frames N] [--seed S] [--faces K] [--tracker pf|camshift] "
+    "[--detector METHOD] [--tracker-config JSON|FILE] [--write-frames DIR]",
+    {"photos", "gt", "type", "frames", "seed", "faces", "tracker", "detector", "tracker-config", "write-frames"},
+    {},
+    run,
+}};
+
+}  // namespace
