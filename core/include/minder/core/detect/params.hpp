@@ -36,7 +36,7 @@ struct HaarParams {
 
 // Skin colour (paper 2): rule, cleaning, regions, ellipse face-ratio, 0.7/0.3 fusion.
 struct SkinParams {
-  SkinRule rule = SkinRule::uv_nonlinear;
+  SkinRule rule = SkinRule::ycrcb;  // best pixel F1 and face rate on dlib_faces (README)
   int pyramid_levels = 1;        // pyDown/pyrUp denoising passes before classification
   int median_kernel = 5;         // odd
   int morph_iterations = 1;      // erosion then dilation, 3x3
