@@ -1,0 +1,121 @@
+#include <minder/server/sim/world.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace minder::server::sim {
+namespace {
+
+constexpr double kRad = std::numbers::pi / 180.0;
+
+// Ray (ox, oy) + s·(dx, dy) against an axis-aligned box (slab method); nearest s ≥ 0.
+std::optional<double> ray_box(double ox, double oy, double dx, double dy, const Box& b) {
+  double lo = 0.0, hi = 1e9;
+  const double o[2] = {ox, oy}, d[2] = {dx, dy}, mn[2] = {b.x0, b.y0}, mx[2] = {b.x1, b.y1};
+  for (int i = 0; i < 2; ++i) {
+    if (std::abs(d[i]) < 1e-12) {
+      if (o[i] < mn[i] || o[i] > mx[i]) return std::nullopt;
+      continue;
+    }
+    double a = (mn[i] - o[i]) / d[i], c = (mx[i] - o[i]) / d[i];
+    if (a > c) std::swap(a, c);
+    lo = std::max(lo, a), hi = std::min(hi, c);
+    if (lo > hi) return std::nullopt;
+  }
+  return lo;
+}
+
+std::optional<double> ray_circle(double ox, double oy, double dx, double dy, double cx, double cy, double r) {
+  const double fx = ox - cx, fy = oy - cy;
+  const double b = fx * dx + fy * dy, c = fx * fx + fy * fy - r * r;
+  const double disc = b * b - c;
+  if (disc < 0) return std::nullopt;
+  const double s = -b - std::sqrt(disc);
+  if (s >= 0) return s;
+  return c < 0 ? std::optional(0.0) : std::nullopt;
+}
+
+}  // namespace
+
+World::World(WorldParams p, Pose robot, std::vector<Person> people)
+    : params_(std::move(p)), robot_(robot), people_(std::move(people)) {}
+
+void World::walk(Person& p, double dt) {
+  if (!present(p) || p.next >= p.path.size() || t_ < p.paused_until) return;
+  const Waypoint& w = p.path[p.next];
+  const double dx = w.x - p.x, dy = w.y - p.y, d = std::hypot(dx, dy);
+  const double s = p.speed_mps * dt;
+  if (d <= s) {
+    p.x = w.x, p.y = w.y;
+    p.paused_until = t_ + w.pause_s;
+    ++p.next;
+    return;
+  }
+  p.x += dx / d * s, p.y += dy / d * s;
+  p.facing_deg = std::atan2(dy, dx) / kRad;
+}
+
+void World::step(double dt, double left, double right) {
+  t_ += dt;
+  for (auto& p : people_) walk(p, dt);
+  // People face the robot when standing (they are being followed, and look back at it).
+  for (auto& p : people_)
+    if (p.next >= p.path.size() || t_ < p.paused_until)
+      p.facing_deg = std::atan2(robot_.y - p.y, robot_.x - p.x) / kRad;
+  const double vl = left * params_.full_scale_mps, vr = right * params_.full_scale_mps;
+  const double v = (vl + vr) / 2.0, w = (vr - vl) / params_.wheel_base_m;  // rad/s, CCW
+  const Pose before = robot_;
+  robot_.heading_deg += w * dt / kRad;
+  robot_.x += v * dt * std::cos(robot_.heading_deg * kRad);
+  robot_.y += v * dt * std::sin(robot_.heading_deg * kRad);
+  const bool touching = in_contact();
+  if (touching && !touching_) ++collisions_;
+  if (touching) robot_ = before;  // a bump stops the robot where it was
+  touching_ = touching;
+}
+
+bool World::in_contact() const {
+  const double h = params_.robot_half_m;
+  const Box me{robot_.x - h, robot_.y - h, robot_.x + h, robot_.y + h};
+  if (me.x0 < 0 || me.x1 > params_.depth_m || me.y0 < -params_.width_m / 2 || me.y1 > params_.width_m / 2) return true;
+  for (const auto& b : params_.furniture)
+    if (me.x0 < b.x1 && me.x1 > b.x0 && me.y0 < b.y1 && me.y1 > b.y0) return true;
+  for (const auto& p : people_) {
+    if (!present(p)) continue;
+    const double cx = std::clamp(p.x, me.x0, me.x1), cy = std::clamp(p.y, me.y0, me.y1);
+    if (std::hypot(p.x - cx, p.y - cy) < p.radius_m) return true;
+  }
+  return false;
+}
+
+std::optional<double> World::range(double bearing_deg, double max_m) const {
+  const double a = (robot_.heading_deg + bearing_deg) * kRad, dx = std::cos(a), dy = std::sin(a);
+  const double ox = robot_.x, oy = robot_.y;
+  double best = max_m + 1.0;
+  const Box room{0.0, -params_.width_m / 2, params_.depth_m, params_.width_m / 2};
+  // Inside the room the far wall is the exit point of the ray.
+  for (const double s : {(dx > 0 ? room.x1 - ox : room.x0 - ox) / dx, (dy > 0 ? room.y1 - oy : room.y0 - oy) / dy})
+    if (std::isfinite(s) && s >= 0) best = std::min(best, s);
+  for (const auto& b : params_.furniture)
+    if (const auto s = ray_box(ox, oy, dx, dy, b)) best = std::min(best, *s);
+  for (const auto& p : people_)
+    if (present(p))
+      if (const auto s = ray_circle(ox, oy, dx, dy, p.x, p.y, p.radius_m)) best = std::min(best, *s);
+  best -= params_.robot_half_m;  // the laser and the sonars sit on the robot's front edge
+  if (best > max_m) return std::nullopt;
+  return std::max(0.0, best);
+}
+
+double World::distance_to(const Person& p) const {
+  return std::max(0.0, std::hypot(p.x - robot_.x, p.y - robot_.y) - p.radius_m - params_.robot_half_m);
+}
+
+double World::bearing_to(const Person& p) const {
+  double b = std::atan2(p.y - robot_.y, p.x - robot_.x) / kRad - robot_.heading_deg;
+  while (b > 180.0) b -= 360.0;
+  while (b <= -180.0) b += 360.0;
+  return b;
+}
+
+}  // namespace minder::server::sim
