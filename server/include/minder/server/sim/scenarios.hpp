@@ -1,0 +1,22 @@
+// The built-in scenarios of the simulated robot, seeded (positions, heights, timings jitter with
+// the seed; the same seed gives the same run):
+//   follow     the master walks a path with turns and pauses; a stranger crosses between robot
+//              and master;
+//   crowd      several people standing and strolling, the master among them;
+//   attention  one person standing by a table with objects on it.
+// A table with objects stands in every room. Pure.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <minder/server/sim/world.hpp>
+
+namespace minder::server::sim {
+
+inline const std::vector<std::string> kScenarios{"follow", "crowd", "attention"};
+
+// Throws std::invalid_argument for an unknown scenario name.
+[[nodiscard]] World make_scenario(const std::string& name, unsigned seed);
+
+}  // namespace minder::server::sim

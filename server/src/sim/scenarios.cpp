@@ -1,0 +1,70 @@
+#include <minder/server/sim/scenarios.hpp>
+
+#include <random>
+#include <stdexcept>
+
+namespace minder::server::sim {
+namespace {
+
+WorldParams room() {
+  WorldParams p;
+  p.width_m = 7.0, p.depth_m = 8.0;
+  p.furniture = {
+      {5.6, 2.2, 6.6, 3.1, 0.75},    // the table with the objects
+      {7.2, -3.4, 7.9, -1.8, 0.9},   // a cupboard in the far corner
+      {2.8, -3.4, 3.6, -2.9, 0.45},  // a low shelf along the right wall
+  };
+  return p;
+}
+
+Person person(std::string name, bool master, double x, double y, double height, double speed) {
+  Person p;
+  p.name = std::move(name);
+  p.master = master;
+  p.x = x, p.y = y, p.height_m = height, p.speed_mps = speed;
+  return p;
+}
+
+}  // namespace
+
+World make_scenario(const std::string& name, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.25, 0.25), height(1.6, 1.85), pause(1.0, 2.5);
+  const Pose robot{0.8, 0.0, 0.0};
+  std::vector<Person> people;
+  if (name == "follow") {
+    Person m = person("master", true, 2.3 + jitter(rng), jitter(rng), height(rng), 0.45);
+    m.path = {{3.6 + jitter(rng), 0.8 + jitter(rng), pause(rng)},
+              {5.0 + jitter(rng), -0.6 + jitter(rng), pause(rng)},
+              {4.2 + jitter(rng), -1.8 + jitter(rng), pause(rng)},
+              {2.8 + jitter(rng), 0.4 + jitter(rng), pause(rng)}};
+    m.paused_until = 1.5;  // stands still while the robot finds and recognises them
+    Person s = person("stranger", false, 0.0, 3.2, height(rng), 0.8);
+    s.enter_s = 6.0 + 2.0 * jitter(rng);
+    s.paused_until = s.enter_s;
+    s.x = 2.2 + jitter(rng);
+    s.path = {{s.x, -3.2, 0.0}};
+    people = {m, s};
+  } else if (name == "crowd") {
+    Person m = person("master", true, 3.0 + jitter(rng), 0.5 + jitter(rng), height(rng), 0.3);
+    m.path = {{3.8 + jitter(rng), -0.2 + jitter(rng), pause(rng)}, {3.0 + jitter(rng), 0.6 + jitter(rng), pause(rng)}};
+    m.paused_until = 1.5;
+    people.push_back(m);
+    const double spots[][2] = {{2.6, -1.2}, {3.6, 1.6}, {4.6, -0.4}, {2.2, 1.1}};
+    for (int i = 0; i < 4; ++i) {
+      Person o = person("guest " + std::to_string(i + 1), false, spots[i][0] + jitter(rng), spots[i][1] + jitter(rng),
+                        height(rng), 0.3);
+      if (i % 2 == 1) o.path = {{o.x + 0.6, o.y - 0.5, pause(rng)}, {o.x, o.y, pause(rng)}};
+      people.push_back(o);
+    }
+  } else if (name == "attention") {
+    Person p = person("master", true, 4.6 + jitter(rng), 1.6 + jitter(rng), height(rng), 0.3);
+    p.path = {{4.6, 1.9, pause(rng)}, {4.9, 1.5, pause(rng)}};  // steps along the table, turning
+    people.push_back(p);
+  } else {
+    throw std::invalid_argument("unknown sim scenario: " + name);
+  }
+  return World(room(), robot, std::move(people));
+}
+
+}  // namespace minder::server::sim

@@ -1,0 +1,102 @@
+// The simulated room: differential-drive kinematics, range queries for the laser and sonar hooks,
+// collisions, walking people, and the rendered camera view in which OpenCV's Haar detector finds
+// the faces.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/objdetect.hpp>
+
+#include <minder/hardware/devices.hpp>
+#include <minder/server/sim/sim_frame_source.hpp>
+#include <minder/server/sim/world.hpp>
+
+namespace minder::server::sim {
+namespace {
+
+World empty_room(Pose robot = {1.0, 0.0, 0.0}, std::vector<Person> people = {}) {
+  WorldParams p;
+  p.width_m = 4.0, p.depth_m = 5.0;
+  return World(p, robot, std::move(people));
+}
+
+TEST(SimWorld, DifferentialDriveKinematics) {
+  World w = empty_room();
+  for (int i = 0; i < 10; ++i) w.step(0.1, 0.5, 0.5);  // 0.3 m/s for 1 s
+  EXPECT_NEAR(w.robot().x, 1.3, 1e-9);
+  EXPECT_NEAR(w.robot().y, 0.0, 1e-9);
+  for (int i = 0; i < 10; ++i) w.step(0.1, -0.5, 0.5);  // in place, CCW
+  EXPECT_GT(w.robot().heading_deg, 50.0);
+  EXPECT_NEAR(w.robot().x, 1.3, 1e-9);
+  EXPECT_NEAR(w.time(), 2.0, 1e-9);
+}
+
+TEST(SimWorld, RangesSeeWallsFurnitureAndPeople) {
+  Person p;
+  p.x = 3.0, p.y = 0.0;
+  World w = empty_room({1.0, 0.0, 0.0}, {p});
+  EXPECT_NEAR(*w.range(0.0), 3.0 - 0.2 - 1.0 - 0.2, 1e-9);  // person surface, from the robot's front
+  EXPECT_NEAR(*w.range(180.0), 1.0 - 0.2, 1e-9);            // wall behind
+  EXPECT_NEAR(*w.range(90.0), 2.0 - 0.2, 1e-9);             // side wall
+  EXPECT_NEAR(w.distance_to(w.people()[0]), 1.6, 1e-9);
+  EXPECT_NEAR(w.bearing_to(w.people()[0]), 0.0, 1e-9);
+  WorldParams fp;
+  fp.furniture.push_back({2.0, -0.5, 2.5, 0.5});
+  World f(fp, {1.0, 0.0, 0.0}, {});
+  EXPECT_NEAR(*f.range(0.0), 0.8, 1e-9);
+}
+
+TEST(SimWorld, BumpingIsCountedOnceAndStopsTheRobot) {
+  World w = empty_room({4.5, 0.0, 0.0});
+  for (int i = 0; i < 30; ++i) w.step(0.1, 0.5, 0.5);
+  EXPECT_EQ(w.collisions(), 1u);
+  EXPECT_LE(w.robot().x + 0.2, 5.0 + 0.03);
+}
+
+TEST(SimWorld, PeopleWalkTheirPathsAndPause) {
+  Person p;
+  p.x = 2.0, p.y = 0.0, p.speed_mps = 1.0;
+  p.path = {{3.0, 0.0, 1.0}, {3.0, 1.0}};
+  World w = empty_room({1.0, 0.0, 0.0}, {p});
+  for (int i = 0; i < 10; ++i) w.step(0.1, 0, 0);
+  EXPECT_NEAR(w.people()[0].x, 3.0, 1e-6);
+  for (int i = 0; i < 5; ++i) w.step(0.1, 0, 0);  // pausing
+  EXPECT_NEAR(w.people()[0].y, 0.0, 1e-6);
+  for (int i = 0; i < 15; ++i) w.step(0.1, 0, 0);
+  EXPECT_NEAR(w.people()[0].y, 1.0, 1e-6);
+}
+
+TEST(SimFrameSource, RendersFacesTheHaarDetectorFinds) {
+  if (!std::filesystem::exists(kDefaultFaceDir)) GTEST_SKIP() << "no face photographs at " << kDefaultFaceDir;
+  Person a, b;
+  a.x = 2.4, a.y = 0.3, a.height_m = 1.7;
+  b.x = 2.6, b.y = -0.4, b.height_m = 1.8;
+  b.path = {{4.6, -0.4}};  // walking away: back of the head
+  hw::Devices none(hw::DevicesConfig{});
+  SimRobot robot(empty_room({1.0, 0.0, 0.0}, {a, b}), none);
+  SimCameraParams cp;
+  cp.camera = {640, 480, 48.8};
+  SimFrameSource source(robot, cp);
+  const auto frame = source.next();
+  ASSERT_TRUE(frame);
+  EXPECT_EQ(frame->image.cols, 640);
+  EXPECT_GT(frame->t, 0.0);
+  cv::CascadeClassifier cascade("/usr/share/opencv4/haarcascades/haarcascade_frontalface_alt2.xml");
+  ASSERT_FALSE(cascade.empty());
+  cv::Mat grey;
+  cv::cvtColor(frame->image, grey, cv::COLOR_BGR2GRAY);
+  std::vector<cv::Rect> faces;
+  cascade.detectMultiScale(grey, faces, 1.1, 3, 0, cv::Size(20, 20));
+  const auto pa = robot.project(a.x, a.y, a.height_m - 0.1, cp.camera);
+  ASSERT_TRUE(pa && pa->inside(cp.camera));
+  int near_a = 0;
+  for (const auto& r : faces)
+    near_a += std::hypot(r.x + r.width / 2.0 - pa->u, r.y + r.height / 2.0 - pa->v) < 20.0 ? 1 : 0;
+  EXPECT_EQ(near_a, 1);
+  EXPECT_EQ(faces.size(), 1u);  // the person walking away shows no face
+}
+
+}  // namespace
+}  // namespace minder::server::sim
