@@ -1,0 +1,110 @@
+// Test harness: a real minderd on 127.0.0.1 with a temp data dir, and headless Debian Chromium
+// driven by playwright-core with a fresh profile. Paths come from the environment the ctest
+// registration sets (MINDERD, MINDER_CHROMIUM, MINDER_WEB_SCREENSHOTS).
+import { spawn } from 'node:child_process';
+import { mkdtempSync, mkdirSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { dirname, join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+
+const repo = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
+export const kMinderd = process.env.MINDERD ?? join(repo, 'build/bin/minderd');
+export const kChromium = process.env.MINDER_CHROMIUM ?? '/usr/bin/chromium';
+export const kScreenshots = process.env.MINDER_WEB_SCREENSHOTS ?? join(tmpdir(), 'minder-web-screenshots');
+// Start-up loads the face models (dlib landmarks alone is ~100 MB): slow on a loaded machine.
+const kStartTimeoutMs = Number(process.env.MINDER_WEB_START_TIMEOUT_S ?? 90) * 1000;
+export const kChromiumFlags = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+
+// No test looks at head pose, and the attention stage's landmark model costs ~5 s per start.
+// The Haar detector finds the synthetic source's cartoon faces (the default fused detector's
+// skin verification rejects them), so tracks appear without any camera or data files.
+const kTestConfig = { attention: { enabled: false }, detector: { method: 'haar' } };
+
+/**
+ * Starts minderd and resolves once it prints `listening on http://127.0.0.1:PORT`.
+ * `port` 0 picks a free one; pass the previous port to restart on the same address.
+ */
+export async function start_server({ port = 0, data_dir, source = 'synthetic', config = kTestConfig } = {}) {
+  const dir = data_dir ?? mkdtempSync(join(tmpdir(), 'minder-web-data-'));
+  const config_file = join(dir, 'web-test-config.json');
+  writeFileSync(config_file, JSON.stringify(config));
+  const args = ['--listen', `127.0.0.1:${port}`, '--data-dir', dir, '--source', source, '--config', config_file, '--log-level', 'info'];
+  const child = spawn(kMinderd, args, { stdio: ['ignore', 'ignore', 'pipe'] });
+  let log = '';
+  const url = await new Promise((ok, fail) => {
+    const timer = setTimeout(() => {
+      child.kill('SIGKILL');
+      fail(new Error(`minderd did not start in ${kStartTimeoutMs / 1000} s:\n${log}`));
+    }, kStartTimeoutMs);
+    child.stderr.setEncoding('utf8');
+    child.stderr.on('data', (chunk) => {
+      log += chunk;
+      const m = /listening on (http:\/\/127\.0\.0\.1:(\d+))/.exec(log);
+      if (m) { clearTimeout(timer); ok(m[1]); }
+    });
+    child.on('exit', (code) => { clearTimeout(timer); fail(new Error(`minderd exited with ${code}:\n${log}`)); });
+  });
+  child.removeAllListeners('exit');
+  const exited = new Promise((ok) => child.on('exit', ok));
+  return {
+    url,
+    port: Number(new URL(url).port),
+    data_dir: dir,
+    log: () => log,
+    async api(method, path, body) {
+      const r = await fetch(`${url}/api/v1${path}`, { method, headers: body ? { 'Content-Type': 'application/json' } : {}, body: body ? JSON.stringify(body) : undefined });
+      const text = await r.text();
+      return { status: r.status, body: text ? JSON.parse(text) : null };
+    },
+    /** SIGTERM and wait; keeps the data dir unless `cleanup`. */
+    async stop({ cleanup = true } = {}) {
+      if (child.exitCode === null && child.signalCode === null) child.kill('SIGTERM');
+      const timer = setTimeout(() => child.kill('SIGKILL'), 5000);
+      await exited;
+      clearTimeout(timer);
+      if (cleanup && !data_dir) rmSync(dir, { recursive: true, force: true });
+    },
+  };
+}
+
+/** A fresh Chromium profile (removed by close()). */
+export async function launch_browser() {
+  const profile = mkdtempSync(join(tmpdir(), 'minder-web-profile-'));
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: kChromium,
+    headless: true,
+    args: kChromiumFlags,
+    viewport: { width: 1280, height: 800 },
+  });
+  return {
+    context,
+    async page() {
+      const page = await context.newPage();
+      page.on('pageerror', (e) => { page.errors ??= []; page.errors.push(e); });
+      return page;
+    },
+    async close() {
+      await context.close();
+      rmSync(profile, { recursive: true, force: true });
+    },
+  };
+}
+
+export function screenshot_path(name) {
+  mkdirSync(kScreenshots, { recursive: true });
+  return join(kScreenshots, name);
+}
+
+/** Polls `fn` until it returns a truthy value or `ms` pass (then returns the last value). */
+export async function eventually(fn, ms = 10000, every = 200) {
+  const end = Date.now() + ms;
+  let v;
+  do {
+    v = await fn();
+    if (v) return v;
+    await new Promise((r) => setTimeout(r, every));
+  } while (Date.now() < end);
+  return v;
+}

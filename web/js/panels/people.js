@@ -1,0 +1,86 @@
+// People in view (live tracks with their identity and vote) and the identity event log.
+// Each row offers the enrolment and correction actions for its track.
+import { post } from '../api.js';
+import { clock, el, fmt } from '../dom.js';
+import { kRoleColors, label_of, role_of } from '../colors.js';
+import { Panel } from '../panel.js';
+
+export function people_panel(host, stream, { on_enrol, gallery, toast }) {
+  const panel = new Panel(host, { id: 'people', title: 'People in view' });
+  const events_panel = new Panel(host, { id: 'identity-events', title: 'Identity events' });
+  const events = [];
+  let tracks = [];
+  const last_identity = new Map();  // track id -> identity key, to log changes seen in tracks
+
+  function log(entry) {
+    events.unshift({ at: Date.now() / 1000, ...entry });
+    events.length = Math.min(events.length, 40);
+    render_events();
+  }
+
+  function render_events() {
+    events_panel.set_badge(events.length ? String(events.length) : '');
+    events_panel.show(events.length
+      ? el('ol.events', {}, events.map((e) => el('li', {}, el('time', {}, clock(e.at)),
+        el('span.dot', { style: `background:${kRoleColors[e.role] ?? kRoleColors.undecided}` }), e.text)))
+      : el('p.muted', {}, 'Identity decisions appear here.'));
+  }
+
+  async function correct(track, person_id) {
+    try {
+      await post(`/tracks/${track.id}/identity`, { person_id });
+      toast(person_id === null ? `Track #${track.id}: identity cleared` : `Track #${track.id} is now ${gallery.name_of(person_id)}`);
+    } catch (e) {
+      toast(e.missing ? 'Identity correction is not available on this server yet.' : e.message, 'bad');
+    }
+  }
+
+  function row(t) {
+    const role = role_of(t.identity);
+    const id = t.identity ?? {};
+    const people = gallery.people();
+    const pick = el('select.small', { title: 'this is…', onchange: (e) => { if (e.target.value) correct(t, e.target.value); } },
+      el('option', { value: '' }, 'this is…'), people.map((p) => el('option', { value: p.id }, p.name)));
+    return el('li.person', { dataset: { track: t.id, role } },
+      el('span.swatch', { style: `background:${kRoleColors[role]}` }),
+      el('div.who', {}, el('b', {}, label_of(t)),
+        el('span.muted', {}, `${t.state} · score ${fmt(t.score, 2)} · ${Math.round(t.box[2])}px · votes ${id.votes ?? 0}/${id.window ?? 0}`),
+        el('meter', { min: 0, max: 1, value: id.share ?? 0, title: 'vote share' })),
+      el('div.actions', {},
+        el('button.small.primary', { onclick: () => on_enrol(t), title: 'capture samples of this face' }, 'Enrol…'),
+        id.person_id !== null && id.person_id !== undefined
+          ? el('button.small', { onclick: () => correct(t, null), title: 'wrong identity' }, `not ${id.name ?? id.person_id}`) : null,
+        people.length ? pick : null));
+  }
+
+  function render() {
+    panel.set_badge(String(tracks.length), tracks.length ? 'ok' : '');
+    panel.show(tracks.length ? el('ul.people', {}, tracks.map(row)) : el('p.muted', {}, 'No faces in view.'));
+  }
+
+  stream.on('tracks', (msg) => {
+    const before = tracks.map((t) => `${t.id}:${t.identity?.person_id}:${role_of(t.identity)}`).join();
+    tracks = msg.tracks ?? [];
+    for (const t of tracks) {
+      const key = `${t.identity?.person_id}:${role_of(t.identity)}`;
+      if (!last_identity.has(t.id)) log({ role: 'undecided', text: `track #${t.id} appeared` });
+      else if (last_identity.get(t.id) !== key && role_of(t.identity) !== 'undecided')
+        log({ role: role_of(t.identity), text: `${label_of(t)} (${role_of(t.identity)}, ${Math.round((t.identity.share ?? 0) * 100)}% of votes)` });
+      last_identity.set(t.id, key);
+    }
+    for (const id of [...last_identity.keys()]) if (!tracks.some((t) => t.id === id)) { last_identity.delete(id); log({ role: 'undecided', text: `track #${id} left` }); }
+    const after = tracks.map((t) => `${t.id}:${t.identity?.person_id}:${role_of(t.identity)}`).join();
+    // Re-render rows only when who is in view changes: keeps the 'this is…' menu usable.
+    if (before !== after || !panel.body.childElementCount) render();
+    else for (const t of tracks) {
+      const meter = panel.body.querySelector(`li[data-track="${t.id}"] meter`);
+      if (meter) meter.value = t.identity?.share ?? 0;
+    }
+  });
+  stream.on('identity', (msg) => log({ role: msg.role ?? 'known',
+    text: `track #${msg.track_id}: ${msg.name ?? msg.person_id ?? 'stranger'} (${msg.role}, ${msg.votes} votes, ${Math.round((msg.share ?? 0) * 100)}%)` }));
+  gallery.addEventListener('change', render);
+  render();
+  render_events();
+  return { name_of_track: (id) => { const t = tracks.find((x) => x.id === id); return t ? label_of(t) : `#${id}`; }, tracks: () => tracks };
+}
