@@ -10,8 +10,11 @@ export class ApiError extends Error {
     this.code = e.code ?? 'http_error';
     this.field = e.field ?? null;
   }
-  /** The route is not there (yet): panels that depend on it hide themselves. */
-  get missing() { return this.status === 404 && (this.code === 'not_found' || this.code === 'http_error'); }
+  /**
+   * The route is not there (yet): panels that depend on it hide themselves. A 404 about a
+   * resource (no such person, no live track) is an ordinary error.
+   */
+  get missing() { return this.status === 404 && (this.code === 'http_error' || this.message.startsWith('no such resource')); }
 }
 
 export function token() { return sessionStorage.getItem(kTokenKey) ?? ''; }

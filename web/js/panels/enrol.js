@@ -52,7 +52,7 @@ export function enrolment(gallery, video, stream, { toast }) {
         if (!target) {
           if (mode_new.checked) {
             if (!name.value.trim()) { status.textContent = 'Enter a name first.'; capture.disabled = false; return; }
-            const r = await request('POST', '/people', { name: name.value.trim(), role: role.value });
+            const r = await request('POST', '/people', { name: name.value.trim() });
             created = person_id(r?.person ?? r);
             target = created;
           } else target = existing.value;

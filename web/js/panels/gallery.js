@@ -29,7 +29,8 @@ export class Gallery extends EventTarget {
     try {
       this.list = list_of(await get('/people'), 'people');
       this.supported = true;
-      try { this.master = (await get('/master'))?.person_id ?? null; } catch { this.master = this.list.find((p) => p.role === 'master') ? person_id(this.list.find((p) => p.role === 'master')) : null; }
+      const master = this.list.find((p) => p.role === 'master');
+      this.master = master ? person_id(master) : null;
     } catch (e) {
       this.supported = !e.missing && this.supported;
       if (e.missing) this.list = [];

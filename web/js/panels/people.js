@@ -5,12 +5,19 @@ import { clock, el, fmt } from '../dom.js';
 import { kRoleColors, label_of, role_of } from '../colors.js';
 import { Panel } from '../panel.js';
 
+function describe(track_id, id) {
+  const share = `${id.votes ?? 0} votes, ${Math.round((id.share ?? 0) * 100)}%`;
+  if (id.role === 'stranger' || id.person_id === null || id.person_id === undefined) return `#${track_id} is a stranger (${share})`;
+  return `#${track_id} is ${id.name ?? `person ${id.person_id}`}${id.role === 'master' ? ' — the master' : ''} (${share})`;
+}
+
 export function people_panel(host, stream, { on_enrol, gallery, toast }) {
   const panel = new Panel(host, { id: 'people', title: 'People in view' });
   const events_panel = new Panel(host, { id: 'identity-events', title: 'Identity events' });
   const events = [];
   let tracks = [];
   const last_identity = new Map();  // track id -> identity key, to log changes seen in tracks
+  let identity_stream = false;
 
   function log(entry) {
     events.unshift({ at: Date.now() / 1000, ...entry });
@@ -47,7 +54,8 @@ export function people_panel(host, stream, { on_enrol, gallery, toast }) {
         el('span.muted', {}, `${t.state} · score ${fmt(t.score, 2)} · ${Math.round(t.box[2])}px · votes ${id.votes ?? 0}/${id.window ?? 0}`),
         el('meter', { min: 0, max: 1, value: id.share ?? 0, title: 'vote share' })),
       el('div.actions', {},
-        el('button.small.primary', { onclick: () => on_enrol(t), title: 'capture samples of this face' }, 'Enrol…'),
+        gallery.supported === false ? null
+          : el('button.small.primary', { onclick: () => on_enrol(t), title: 'capture samples of this face' }, 'Enrol…'),
         id.person_id !== null && id.person_id !== undefined
           ? el('button.small', { onclick: () => correct(t, null), title: 'wrong identity' }, `not ${id.name ?? id.person_id}`) : null,
         people.length ? pick : null));
@@ -64,8 +72,9 @@ export function people_panel(host, stream, { on_enrol, gallery, toast }) {
     for (const t of tracks) {
       const key = `${t.identity?.person_id}:${role_of(t.identity)}`;
       if (!last_identity.has(t.id)) log({ role: 'undecided', text: `track #${t.id} appeared` });
-      else if (last_identity.get(t.id) !== key && role_of(t.identity) !== 'undecided')
-        log({ role: role_of(t.identity), text: `${label_of(t)} (${role_of(t.identity)}, ${Math.round((t.identity.share ?? 0) * 100)}% of votes)` });
+      // Servers that stream `identity` messages log decisions there; otherwise they are seen here.
+      else if (!identity_stream && last_identity.get(t.id) !== key && role_of(t.identity) !== 'undecided')
+        log({ role: role_of(t.identity), text: describe(t.id, t.identity) });
       last_identity.set(t.id, key);
     }
     for (const id of [...last_identity.keys()]) if (!tracks.some((t) => t.id === id)) { last_identity.delete(id); log({ role: 'undecided', text: `track #${id} left` }); }
@@ -77,8 +86,7 @@ export function people_panel(host, stream, { on_enrol, gallery, toast }) {
       if (meter) meter.value = t.identity?.share ?? 0;
     }
   });
-  stream.on('identity', (msg) => log({ role: msg.role ?? 'known',
-    text: `track #${msg.track_id}: ${msg.name ?? msg.person_id ?? 'stranger'} (${msg.role}, ${msg.votes} votes, ${Math.round((msg.share ?? 0) * 100)}%)` }));
+  stream.on('identity', (msg) => (identity_stream = true) && log({ role: msg.role ?? 'known', text: describe(msg.track_id, msg) }));
   gallery.addEventListener('change', render);
   render();
   render_events();
