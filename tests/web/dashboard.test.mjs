@@ -3,7 +3,7 @@
 // are skipped with the reason, never passed.
 import assert from 'node:assert/strict';
 import { after, before, describe, test } from 'node:test';
-import { eventually, launch_browser, screenshot_path, start_server } from './harness.mjs';
+import { eventually, kTestConfig, launch_browser, screenshot_path, start_server } from './harness.mjs';
 
 let browser;
 before(async () => { browser = await launch_browser(); });
@@ -114,24 +114,40 @@ describe('dashboard', () => {
     } finally { await server.stop(); }
   });
 
-  test('enrolling a face through the UI creates the person and labels the face', async (t) => {
-    const server = await start_server();
+  test('enrolling faces through the UI creates the people and labels the faces', async (t) => {
+    // Loose open-set thresholds: the two synthetic faces are drawn alike and would otherwise
+    // often stay strangers, which says nothing about the dashboard.
+    const server = await start_server({ config: { ...kTestConfig, recognition: { threshold: { margin: 2, stranger_cost: 0.1 } } } });
     try {
       if ((await server.api('GET', '/people')).status === 404) return t.skip('GET /api/v1/people answers 404: the gallery API is not in this build');
-      const track = await server_track(server);
-      if (!track) return t.skip('the server reported no track within 8 s on the synthetic source: no face to enrol');
+      // The recogniser needs two people, so both synthetic faces are enrolled.
+      const two = await eventually(async () => ((await server.api('GET', '/tracks')).body?.tracks?.length ?? 0) >= 2, 8000);
+      if (!two) return t.skip('the server reported fewer than two tracks within 8 s on the synthetic source: nothing to enrol');
       const page = await open(server);
-      await page.waitForSelector('#people li.person');
-      await page.locator('#people li.person button:text("Enrol…")').first().click();
-      await page.fill('#enrol-name', 'Ada');
-      await page.fill('#enrol-count', '5');
-      await page.click('#enrol-capture');
-      await page.waitForSelector('#enrol-save:not([disabled])', { timeout: 20000 });
-      await page.click('#enrol-save');
-      const people = (await server.api('GET', '/people')).body;
-      const list = Array.isArray(people) ? people : people.people;
-      assert.ok(list.some((p) => p.name === 'Ada'), 'person created');
-      await page.waitForSelector('#people li.person b:text("Ada")', { timeout: 30000 });
+      await page.waitForSelector('#people li.person:nth-child(2)');
+      for (const [row, name] of [[1, 'Ada'], [2, 'Bob']]) {
+        await page.locator(`#people li.person:nth-child(${row}) button:text("Enrol…")`).click();
+        await page.fill('#enrol-name', name);
+        await page.fill('#enrol-count', '5');
+        await page.click('#enrol-capture');
+        await page.waitForSelector('#enrol-save:not([disabled])', { timeout: 20000 });
+        assert.equal(await page.locator('#enrol-dialog .samples figure').count(), 5, 'five thumbnails');
+        await page.click('#enrol-save');
+        await page.waitForSelector('#enrol-dialog', { state: 'hidden' });
+      }
+      const people = (await server.api('GET', '/people')).body.people;
+      assert.deepEqual(people.map((p) => [p.name, p.samples]).sort(), [['Ada', 5], ['Bob', 5]]);
+      await page.click('[data-view=gallery]');
+      await page.waitForSelector('.cards article.card[data-person] img', { timeout: 10000 });
+      assert.equal(await page.locator('.cards article.card').count(), 2, 'two gallery cards with thumbnails');
+      await page.screenshot({ path: screenshot_path('gallery.png') });
+      await page.click('[data-view=live]');
+      // The two synthetic faces are drawn alike: the recogniser may call them either name, or
+      // a stranger for a while. The UI must show whatever name the server gives a track.
+      const named = await eventually(async () => (await server.api('GET', '/tracks')).body.tracks.find((x) => x.identity?.name), 20000, 250);
+      if (!named) return t.skip('the gallery was filled through the UI, but the server labelled no track within 20 s (recognition of the synthetic faces)');
+      await page.waitForSelector(`#people li.person[data-role=known] b:text-matches("^#[0-9]+ (Ada|Bob)$")`, { timeout: 10000 });
+      await page.screenshot({ path: screenshot_path('enrolled.png') });
       await page.close();
     } finally { await server.stop(); }
   });
@@ -143,11 +159,16 @@ describe('dashboard', () => {
       const [response] = await Promise.all([page.waitForResponse('**/api/v1/control/stop'), page.click('#estop')]);
       if (response.status() === 404) return t.skip('POST /api/v1/control/stop answers 404: robot control is not in this build');
       assert.ok(response.ok(), `e-stop answered ${response.status()}`);
-      await page.waitForSelector('#robot .robot-state[data-state=stopped]', { timeout: 10000 });
+      await page.waitForSelector('#robot .robot-state[data-mode=stopped]', { timeout: 10000 });
+      await page.waitForSelector('.mode button[data-mode=stopped].active');
+      assert.equal((await server.api('GET', '/control')).body.mode, 'stopped');
       await page.click('.mode [data-mode=auto]');
+      await page.waitForSelector('#robot .robot-state[data-mode=auto]', { timeout: 10000 });
+      assert.equal((await server.api('GET', '/control')).body.mode, 'auto');
       const [keyboard] = await Promise.all([page.waitForResponse('**/api/v1/control/stop'), page.keyboard.press('Space')]);
       assert.ok(keyboard.ok(), 'Space sends the e-stop too');
-      await page.waitForSelector('#robot .robot-state[data-state=stopped]', { timeout: 10000 });
+      await page.waitForSelector('#robot .robot-state[data-mode=stopped]', { timeout: 10000 });
+      assert.equal((await server.api('GET', '/control')).body.mode, 'stopped');
       await page.close();
     } finally { await server.stop(); }
   });

@@ -20,7 +20,7 @@ export const kChromiumFlags = ['--headless', '--no-sandbox', '--disable-gpu', '-
 // No test looks at head pose, and the attention stage's landmark model costs ~5 s per start.
 // The Haar detector finds the synthetic source's cartoon faces (the default fused detector's
 // skin verification rejects them), so tracks appear without any camera or data files.
-const kTestConfig = { attention: { enabled: false }, detector: { method: 'haar' } };
+export const kTestConfig = { attention: { enabled: false }, detector: { method: 'haar' } };
 
 /**
  * Starts minderd and resolves once it prints `listening on http://127.0.0.1:PORT`.

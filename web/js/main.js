@@ -63,7 +63,9 @@ setInterval(load_objects, 10000);
 // Control: e-stop and mode, in the header so they are always visible.
 async function control(path, body, what) {
   try {
-    await post(path, body);
+    const snapshot = await post(path, body);
+    // The answer is the control state after the command: shown now, not at the next frame.
+    if (snapshot?.type === 'control') stream.emit('control', snapshot);
     toast(what);
     return true;
   } catch (e) {

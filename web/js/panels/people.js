@@ -20,7 +20,10 @@ export function people_panel(host, stream, { on_enrol, gallery, toast }) {
   let identity_stream = false;
 
   function log(entry) {
-    events.unshift({ at: Date.now() / 1000, ...entry });
+    const at = Date.now() / 1000;
+    // The same decision can arrive from a tracks message and its identity message.
+    if (events.some((e) => e.text === entry.text && at - e.at < 3)) return;
+    events.unshift({ at, ...entry });
     events.length = Math.min(events.length, 40);
     render_events();
   }

@@ -1,7 +1,7 @@
 // Robot state from `control` messages: state machine and reason, the laser target distance
 // against the 60–120 cm following band, the 32-sector sonar radar, PTZ and wheel commands,
 // plus the manual PTZ and wheel pads (press and hold; release = stop).
-import { post } from '../api.js';
+import { get, post } from '../api.js';
 import { el, fmt } from '../dom.js';
 import { Panel } from '../panel.js';
 
@@ -9,10 +9,12 @@ const kBand = [60, 120];      // following distance band, cm
 const kBarMax = 300;          // distance bar full scale, cm
 const kSectors = 32;
 const kRadarMax = 300;        // radar full scale, cm
+const kPanDps = 80, kTiltDps = 50;  // full-speed manual PTZ, deg/s (the server's manual limits)
 
 export function robot_panel(host, stream, { toast }) {
   const panel = new Panel(host, { id: 'robot', title: 'Robot' });
-  const state = el('div.robot-state', {}, el('b.state-name', {}, 'waiting for control data…'), el('span.muted.reason'));
+  const mode = el('span.pill');
+  const state = el('div.robot-state', {}, el('b.state-name', {}, 'waiting for control data…'), mode, el('span.muted.reason'));
   const bar = el('div.band-bar', {}, el('div.band', { style: `left:${(kBand[0] / kBarMax) * 100}%;width:${((kBand[1] - kBand[0]) / kBarMax) * 100}%` }),
     el('div.band-marker'), el('span.band-label', {}, `${kBand[0]}–${kBand[1]} cm`));
   const distance = el('span.distance', {}, '– cm');
@@ -27,11 +29,15 @@ export function robot_panel(host, stream, { toast }) {
 
   function on_control(msg) {
     panel.available();
+    pads.dataset.mode = msg.mode ?? '';
     state.querySelector('.state-name').textContent = msg.state ?? '?';
     state.dataset.state = msg.state ?? '';
+    state.dataset.mode = msg.mode ?? '';
+    mode.textContent = msg.mode ? `mode ${msg.mode}` : '';
+    mode.className = `pill ${msg.mode === 'stopped' ? 'bad' : msg.mode === 'manual' ? 'warn' : 'ok'}`;
     state.querySelector('.reason').textContent = msg.reason ?? '';
-    panel.set_badge(msg.state ?? '', msg.state === 'stopped' ? 'bad' : msg.state === 'following' ? 'ok' : '');
-    document.body.dataset.robotState = msg.state ?? '';
+    panel.set_badge(msg.mode === 'stopped' ? 'STOPPED' : msg.state ?? '', msg.mode === 'stopped' ? 'bad' : msg.state === 'following' ? 'ok' : '');
+    document.body.dataset.robotMode = msg.mode ?? '';
     const d = msg.distance_cm;
     distance.textContent = typeof d === 'number' ? `${fmt(d, 0)} cm` : '– cm';
     const marker = bar.querySelector('.band-marker');
@@ -96,6 +102,9 @@ export function robot_panel(host, stream, { toast }) {
 
   stream.on('control', on_control);
   stream.on('devices', on_devices);
+  get('/control').then(on_control).catch((e) => {
+    if (e.missing) panel.unavailable('Robot control is not available on this server yet.');
+  });
   draw_radar();
   return panel;
 }
@@ -112,34 +121,36 @@ function manual_pads(toast, panel_of) {
   const hold = (label, title, start, stop) => {
     let timer = null;
     const button = el('button.pad', { title, 'aria-label': title }, label);
-    const release = () => {
+    const release = (send_stop = true) => {
       if (timer === null) return;
       clearInterval(timer);
       timer = null;
       button.classList.remove('held');
-      stop().catch(() => {});
+      if (send_stop) stop().catch(() => {});
     };
+    const refused = () => release(false);  // the server said why (toast); nothing is moving
     button.addEventListener('pointerdown', (e) => {
       e.preventDefault();
       button.setPointerCapture?.(e.pointerId);
       if (timer !== null) return;
       button.classList.add('held');
-      start().catch(release);
       // Repeated so the server's command watchdog keeps the motion alive only while held.
-      timer = setInterval(() => start().catch(release), 250);
+      timer = setInterval(() => start().catch(refused), 250);
+      start().catch(refused);
     });
-    for (const ev of ['pointerup', 'pointercancel', 'lostpointercapture', 'pointerleave']) button.addEventListener(ev, release);
+    for (const ev of ['pointerup', 'pointercancel', 'lostpointercapture', 'pointerleave']) button.addEventListener(ev, () => release());
     return button;
   };
   const speed = el('input', { type: 'range', min: 0.1, max: 1, step: 0.05, value: 0.4, title: 'speed' });
   const v = () => Number(speed.value);
   const ptz = (pan, tilt) => hold(pan < 0 ? '◀' : pan > 0 ? '▶' : tilt > 0 ? '▲' : '▼', `PTZ ${pan ? (pan < 0 ? 'left' : 'right') : tilt > 0 ? 'up' : 'down'}`,
-    () => send('/control/ptz', { command: 'move', pan_speed: pan * v(), tilt_speed: tilt * v() }),
-    () => send('/control/ptz', { command: 'stop' }));
+    () => send('/control/ptz', { pan_speed: pan * v() * kPanDps, tilt_speed: tilt * v() * kTiltDps }),
+    () => send('/control/ptz', { pan_speed: 0, tilt_speed: 0 }));
+  // Each command lasts 500 ms and is renewed every 250 ms: a lost release still stops soon.
   const wheels = (left, right, label, title) => hold(label, title,
     () => send('/control/wheels', { left: left * v(), right: right * v(), duration_ms: 500 }),
-    () => send('/control/wheels', { left: 0, right: 0, duration_ms: 0 }));
-  return el('div.pads', {},
+    () => send('/control/wheels', { left: 0, right: 0, duration_ms: 100 }));
+  return el('div.pads', { title: 'manual mode only: press and hold' },
     el('div.pad-group', {}, el('span.muted', {}, 'camera'), el('div.cross', {},
       el('span'), ptz(0, 1), el('span'), ptz(-1, 0), el('span'), ptz(1, 0), el('span'), ptz(0, -1), el('span'))),
     el('div.pad-group', {}, el('span.muted', {}, 'wheels'), el('div.cross', {},
