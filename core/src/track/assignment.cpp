@@ -65,8 +65,13 @@ std::vector<std::optional<int>> assign(const std::vector<std::vector<double>>& c
     return std::isfinite(x) && x <= max_cost;
   };
   // Gated pairs cost more than any set of allowed ones, so the solver only takes one when it
-  // must fill the square; such pairs are dropped afterwards.
-  const double big = (max_cost + 1.0) * (std::max(rows, cols) + 1);
+  // must fill the square; such pairs are dropped afterwards. `big` must stay finite (an infinite
+  // cost would stall the solver), so it is derived from the allowed costs, not from max_cost.
+  double top = 0.0;
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c)
+      if (allowed(r, c)) top = std::max(top, std::abs(cost[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)]));
+  const double big = (top + 1.0) * (std::max(rows, cols) + 1);
   const bool transpose = rows > cols;
   const int n = transpose ? cols : rows;
   const int m = transpose ? rows : cols;

@@ -1,0 +1,72 @@
+// Regression of the full tracking stage (default detector + particle filter) on 100-frame
+// slices of the shared MIL sequences. Skipped when ../shared/data is absent.
+#include <minder/core/track/metrics.hpp>
+#include <minder/core/track/tracking_stage.hpp>
+
+#include <support/shared_data.hpp>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace track = minder::core::track;
+
+std::vector<std::optional<cv::Rect2f>> read_gt(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::vector<std::optional<cv::Rect2f>> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    for (auto& c : line)
+      if (c == ',') c = ' ';
+    std::istringstream ls(line);
+    float x = 0, y = 0, w = 0, h = 0;
+    ls >> x >> y >> w >> h;
+    out.push_back(w > 0 ? std::optional<cv::Rect2f>({x, y, w, h}) : std::nullopt);
+  }
+  return out;
+}
+
+track::SingleTargetResult run(const std::filesystem::path& dir, const std::string& gt_file, int first, int last,
+                              int gt_first) {
+  const auto gt = read_gt(dir / gt_file);
+  track::TrackingStage stage{track::TrackingStageParams{}};
+  track::SingleTargetScore score;
+  for (int k = first; k <= last; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "imgs/img%05d.png", k);
+    const minder::core::Frame frame{static_cast<std::uint64_t>(k), (k - first) / 30.0,
+                                    cv::imread((dir / name).string(), cv::IMREAD_UNCHANGED)};
+    EXPECT_FALSE(frame.image.empty()) << name;
+    minder::core::FrameResult result;
+    stage.process(frame, result);
+    const int line = k - gt_first;
+    score.add(line >= 0 && line < static_cast<int>(gt.size()) ? gt[static_cast<std::size_t>(line)] : std::nullopt,
+              result.tracks);
+  }
+  return score.result();
+}
+
+TEST(TrackingRegression, FaceOcc2First100Frames) {
+  MINDER_REQUIRE_SHARED_DATA(dir, "tracking/mil_faceocc2");
+  const auto r = run(dir, "faceocc2_otb_gt_perframe.txt", 8, 107, 8);
+  EXPECT_EQ(r.annotated, 100);
+  EXPECT_GE(r.success_rate_iou50, 0.9);
+  EXPECT_GE(r.precision_20px, 0.9);
+  EXPECT_EQ(r.id_switches, 0);
+}
+
+TEST(TrackingRegression, DavidFirst100Frames) {
+  MINDER_REQUIRE_SHARED_DATA(dir, "tracking/mil_david");
+  const auto r = run(dir, "david_gt.txt", 1, 100, 1);
+  EXPECT_EQ(r.annotated, 20);
+  EXPECT_GE(r.precision_20px, 0.9);
+  EXPECT_EQ(r.id_switches, 0);
+}
+
+}  // namespace
