@@ -9,7 +9,7 @@ import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 
 const repo = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
-export const kMinderd = process.env.MINDERD ?? join(repo, 'build/bin/minderd');
+export const kMinderd = resolve(process.env.MINDERD ?? join(repo, 'build/bin/minderd'));
 export const kChromium = process.env.MINDER_CHROMIUM ?? '/usr/bin/chromium';
 export const kScreenshots = process.env.MINDER_WEB_SCREENSHOTS ?? join(tmpdir(), 'minder-web-screenshots');
 // Start-up loads the face models (dlib landmarks alone is ~100 MB): slow on a loaded machine.
@@ -45,6 +45,7 @@ export async function start_server({ port = 0, data_dir, source = 'synthetic', c
       if (m) { clearTimeout(timer); ok(m[1]); }
     });
     child.on('exit', (code) => { clearTimeout(timer); fail(new Error(`minderd exited with ${code}:\n${log}`)); });
+    child.on('error', (e) => { clearTimeout(timer); fail(new Error(`cannot start ${kMinderd}: ${e.message}`)); });
   });
   child.removeAllListeners('exit');
   const exited = new Promise((ok) => child.on('exit', ok));

@@ -3,7 +3,7 @@
 import { spawnSync } from 'node:child_process';
 import { accessSync, constants } from 'node:fs';
 import { createRequire } from 'node:module';
-import { dirname, join } from 'node:path';
+import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const here = dirname(fileURLToPath(import.meta.url));
@@ -22,8 +22,9 @@ try {
   console.log(`SKIP: no Chromium at ${chromium} (apt-get install chromium, or set MINDER_CHROMIUM)`);
   process.exit(kSkip);
 }
-const minderd = process.env.MINDERD;
+const minderd = process.env.MINDERD && resolve(process.env.MINDERD);
 if (minderd) {
+  process.env.MINDERD = minderd;  // the tests run from this directory
   try { accessSync(minderd, constants.X_OK); } catch {
     console.log(`FAIL: MINDERD=${minderd} is not an executable (build the minderd target)`);
     process.exit(1);
