@@ -38,7 +38,7 @@ export function performance_panel(host, { on_status }) {
       const rate = (now, before) => (before === undefined ? 0 : Math.max(0, now - before));
       const d = { frames: rate(f.dropped ?? 0, previous?.frames?.dropped), stream: rate(s.stream?.dropped ?? 0, previous?.stream?.dropped) };
       drops.spark.push(d);
-      drops.value.textContent = `${f.dropped ?? 0} / ${s.stream?.dropped ?? 0}`;
+      drops.value.textContent = `total ${f.dropped ?? 0} / ${s.stream?.dropped ?? 0}`;
       source.replaceChildren(el('span', {}, s.source?.description ?? s.source?.spec ?? '?'),
         el(`span.pill.${s.source?.state === 'running' ? 'ok' : 'warn'}`, {}, s.source?.state ?? '?'),
         el('span.muted', {}, `${s.stream?.clients ?? 0} stream clients · up ${fmt(s.uptime_s, 0)} s`));
