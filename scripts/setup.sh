@@ -3,6 +3,7 @@
 # Idempotent: only packages that are missing are installed, and apt's index is
 # refreshed only when something has to be installed. Run as root or with sudo.
 set -euo pipefail
+cd "$(dirname "$0")/.."
 
 packages=(
   cmake g++ make pkg-config
@@ -34,4 +35,11 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
 else
   echo "setup: all Debian packages present" >&2
+fi
+
+# The dashboard's browser tests drive Debian's chromium through playwright-core (npm, locked in
+# tests/web/package-lock.json). Never a browser download: playwright-core ships none.
+if [[ "${MINDER_SETUP_WEB:-1}" == "1" && ! -d tests/web/node_modules/playwright-core ]]; then
+  echo "setup: installing the dashboard test tooling (npm ci)" >&2
+  npm ci --prefix tests/web --no-audit --no-fund
 fi

@@ -7,7 +7,11 @@
 #include <minder/core/pipeline.hpp>
 #include <minder/core/source/frame_source.hpp>
 #include <minder/server/config_error.hpp>
+#include <minder/server/config/detector_config.hpp>
+#include <minder/server/config/recognition_config.hpp>
 #include <minder/server/device_config.hpp>
+#include <minder/server/enrolment.hpp>
+#include <minder/server/track_sampler.hpp>
 #include <minder/server/event_log.hpp>
 #include <minder/server/frame_capture.hpp>
 #include <minder/server/log.hpp>
@@ -26,6 +30,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cstdlib>
+#include <set>
 #include <future>
 #include <thread>
 
@@ -85,6 +90,7 @@ struct App::Impl {
         pool(2),
         control(net::make_strand(pool.get_executor())),
         encoder(net::make_strand(pool.get_executor())),
+        enrol(net::make_strand(pool.get_executor())),
         router(std::make_shared<api::Router>()),
         broadcaster(std::make_shared<api::Broadcaster>()),
         started(std::chrono::steady_clock::now()) {
@@ -94,12 +100,23 @@ struct App::Impl {
                                                ? std::nullopt
                                                : std::optional<std::string>(c["api"]["read_token"].get<std::string>()));
     pipeline = build_pipeline(c, services);
+    EnrolmentParams ep;
+    ep.recognizer = parse_recognition_config(c["recognition"]).recognizer;
+    ep.detector = detector_params_from_json(c["detector"]);
+    enrolment = std::make_unique<Enrolment>(options.data_dir / "gallery.sqlite", services.models, ep,
+                                            [this](const core::recognize::TrainingOutcome& outcome) { on_trained(outcome); });
+    sampler = std::make_unique<TrackSampler>(*enrolment);
     loop = std::make_unique<PerceptionLoop>(pool.get_executor(), [this](CapturedFrame& f) { process(f); });
     add_system_routes(*router, AppServices{config, control, [this] { return health(); }, [this] { return status(); },
                                            [this] { return latest_tracks(); }, [this] { return current_attention(); },
                                            [this](std::uint64_t since) { return events.since(since); }});
     add_object_routes(*router, services.objects);
     add_device_routes(*router, [this] { return devices.load(); });
+    add_people_routes(*router, PeopleServices{*enrolment, *sampler, enrol,
+                                              [this](int id) { return track_alive(id); },
+                                              [this](int id, std::optional<core::recognize::Person> p) { correct_track(id, std::move(p)); },
+                                              [this] { return follow_track(); },
+                                              [this](std::optional<int> t) { set_follow_track(t); }});
     router->set_fallback(api::static_files(find_web_root(c["api"]["web_root"])));
     server = std::make_unique<api::HttpServer>(
         ioc, api::parse_endpoint(c["api"]["listen"].get<std::string>()), router, broadcaster, policy_from(c),
@@ -113,6 +130,8 @@ struct App::Impl {
 
   void process(CapturedFrame& cf) {
     core::FrameResult r = pipeline.run(cf.frame);
+    apply_corrections(r);
+    sampler->on_frame(cf.frame, r);
     const auto done = std::chrono::steady_clock::now();
     stats.on_processed(r, done);
     json msg = tracks_message(r);
@@ -121,6 +140,9 @@ struct App::Impl {
     {
       std::lock_guard lock(latest_mutex);
       latest = msg;
+      live_tracks.clear();
+      for (const auto& t : r.tracks)
+        if (t.state != core::TrackState::lost) live_tracks.insert(t.id);
       latest_attention = {{"type", "attention_state"}, {"seq", r.seq}, {"t", r.t}, {"attention", attention}};
     }
     broadcaster->publish("tracks", msg.dump(), r.seq, r.t);
@@ -130,6 +152,64 @@ struct App::Impl {
       broadcaster->publish("events", events.append(attention_event_message(r, e)).dump(), r.seq, r.t);
     stats.on_published(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cf.captured).count());
     maybe_encode(cf.frame, r);
+  }
+
+  // ---- identities -------------------------------------------------------------------------
+
+  void on_trained(const core::recognize::TrainingOutcome& o) {
+    if (o.error) {
+      MINDER_LOG(info, "recognition") << "no recogniser: " << *o.error;
+      return;
+    }
+    MINDER_LOG(info, "recognition") << "retrained on " << o.model->people.size() << " people in " << o.train_ms << " ms";
+    try {
+      enrolment->gallery().store_model(o.model->recognizer->serialize());
+    } catch (const std::exception& e) {
+      MINDER_LOG(warn, "recognition") << "model not saved: " << e.what();
+    }
+  }
+
+  bool track_alive(int id) {
+    std::lock_guard lock(latest_mutex);
+    return live_tracks.count(id) != 0;
+  }
+
+  void correct_track(int id, std::optional<core::recognize::Person> who) {
+    std::lock_guard lock(corrections_mutex);
+    corrections[id] = std::move(who);
+  }
+
+  std::optional<int> follow_track() {
+    std::lock_guard lock(corrections_mutex);
+    return follow_target;
+  }
+
+  void set_follow_track(std::optional<int> t) {
+    std::lock_guard lock(corrections_mutex);
+    follow_target = t;
+  }
+
+  // A correction ("this is Y" / "not this person") overrides the vote for as long as the track
+  // lives; it dies with the track.
+  void apply_corrections(core::FrameResult& r) {
+    std::set<int> ids;
+    for (const auto& t : r.tracks) ids.insert(t.id);
+    std::lock_guard lock(corrections_mutex);
+    std::erase_if(corrections, [&](const auto& kv) { return !ids.count(kv.first); });
+    if (follow_target && !ids.count(*follow_target)) follow_target.reset();
+    for (auto& t : r.tracks) {
+      auto it = corrections.find(t.id);
+      if (it == corrections.end()) continue;
+      core::Identity id;
+      if (it->second) {
+        id.person_id = it->second->id;
+        id.name = it->second->name;
+        id.role = it->second->role;
+      }
+      id.votes = id.window = std::max(1, t.identity.window);
+      id.share = 1.0;
+      t.identity = id;
+    }
   }
 
   // An identity message whenever a track's answer (person or role) changes, and an event for it.
@@ -313,6 +393,7 @@ struct App::Impl {
   net::thread_pool pool;
   net::strand<net::thread_pool::executor_type> control;
   net::strand<net::thread_pool::executor_type> encoder;
+  net::strand<net::thread_pool::executor_type> enrol;
   std::shared_ptr<api::Router> router;
   std::shared_ptr<api::Broadcaster> broadcaster;
   std::unique_ptr<api::HttpServer> server;
@@ -327,6 +408,12 @@ struct App::Impl {
   std::mutex latest_mutex;
   json latest;
   json latest_attention;
+  std::set<int> live_tracks;
+  std::mutex corrections_mutex;
+  std::map<int, std::optional<core::recognize::Person>> corrections;
+  std::optional<int> follow_target;
+  std::unique_ptr<Enrolment> enrolment;
+  std::unique_ptr<TrackSampler> sampler;
   EventLog events;
   std::map<int, std::pair<std::optional<std::int64_t>, core::Role>> last_identity;  // perception strand only
   std::atomic<bool> encoding{false};
@@ -348,6 +435,7 @@ App::~App() {
 
 void App::start() {
   impl_->start_devices(impl_->config.get());
+  impl_->enrolment->retrain();  // the model of the gallery as it was left
   impl_->server->start();
   impl_->start_capture(impl_->config.get());
   MINDER_LOG(info, "http") << "listening on http://" << endpoint();

@@ -1,8 +1,9 @@
-// Detectors on images the test composes: a drawn face (bright oval, dark eyes and brows, nose,
-// mouth, hair) on random clutter, which every Debian frontal Haar cascade accepts; skin-coloured
+// Detectors on images the test composes: a drawn face (core/source/drawn_face.hpp: bright oval,
+// dark eyes and brows, nose, mouth, hair) on random clutter, which every Debian frontal Haar cascade accepts; skin-coloured
 // ellipses for paper 2's region analysis; grey copies for the colour fallback.
 #include <minder/core/detect/factory.hpp>
 #include <minder/core/detect/grouping.hpp>
+#include <minder/core/source/drawn_face.hpp>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -14,7 +15,7 @@ namespace {
 const std::string kHaarDir = "/usr/share/opencv4/haarcascades/";
 
 // A face about `s` pixels wide, centred in a 4s x 3s frame of clutter. `at` = face centre.
-cv::Mat draw_face(int s, cv::Point* at = nullptr) {
+cv::Mat face_on_clutter(int s, cv::Point* at = nullptr) {
   cv::Mat img(s * 3, s * 4, CV_8UC3, cv::Scalar(90, 120, 60));
   cv::RNG rng(7);
   for (int i = 0; i < 60; ++i)
@@ -23,17 +24,7 @@ cv::Mat draw_face(int s, cv::Point* at = nullptr) {
                   cv::Scalar(rng.uniform(0, 255), rng.uniform(0, 120), rng.uniform(0, 80)), -1);
   const cv::Point c(img.cols / 2, img.rows / 2);
   if (at) *at = c;
-  auto p = [&](double x, double y) { return c + cv::Point(static_cast<int>(x * s), static_cast<int>(y * s)); };
-  auto sz = [&](double w, double h) { return cv::Size(static_cast<int>(w * s), static_cast<int>(h * s)); };
-  cv::ellipse(img, c, sz(0.42, 0.55), 0, 0, 360, cv::Scalar(40, 40, 50), -1);  // hair
-  cv::ellipse(img, p(0, 0.08), sz(0.38, 0.5), 0, 0, 360, cv::Scalar(120, 150, 200), -1);
-  for (int side : {-1, 1}) {
-    cv::ellipse(img, p(side * 0.16, -0.02), sz(0.08, 0.035), 0, 0, 360, cv::Scalar(30, 30, 40), -1);
-    cv::ellipse(img, p(side * 0.16, -0.11), sz(0.1, 0.025), 0, 0, 360, cv::Scalar(40, 50, 70), -1);
-  }
-  cv::ellipse(img, p(0, 0.15), sz(0.05, 0.1), 0, 0, 360, cv::Scalar(100, 125, 170), -1);
-  cv::ellipse(img, p(0, 0.32), sz(0.13, 0.04), 0, 0, 360, cv::Scalar(60, 60, 130), -1);
-  cv::GaussianBlur(img, img, cv::Size(0, 0), s / 40.0);
+  mc::draw_face(img, c, s);
   return img;
 }
 
@@ -85,7 +76,7 @@ TEST(Grouping, SuppressOverlapsKeepsTheBest) {
 
 TEST(HaarDetector, EveryFrontalCascadeFindsTheComposedFaceUnderBothGroupings) {
   cv::Point centre;
-  const cv::Mat img = draw_face(80, &centre);
+  const cv::Mat img = face_on_clutter(80, &centre);
   for (const char* file : {"haarcascade_frontalface_default.xml", "haarcascade_frontalface_alt.xml",
                            "haarcascade_frontalface_alt2.xml"})
     for (mc::HaarGrouping g : {mc::HaarGrouping::opencv, mc::HaarGrouping::paper}) {
@@ -101,7 +92,7 @@ TEST(HaarDetector, EveryFrontalCascadeFindsTheComposedFaceUnderBothGroupings) {
 
 TEST(HaarDetector, RegionModeSearchesOnlyTheRegionsAndReportsFullFrameBoxes) {
   cv::Point centre;
-  const cv::Mat img = draw_face(80, &centre);
+  const cv::Mat img = face_on_clutter(80, &centre);
   auto det = mc::create_face_detector(haar("haarcascade_frontalface_default.xml", mc::HaarGrouping::opencv));
   const cv::Rect around(centre.x - 70, centre.y - 70, 140, 140);
   const auto inside = det->detect(img, {around, around + cv::Point(10, 5)});  // overlapping: one face
@@ -113,7 +104,7 @@ TEST(HaarDetector, RegionModeSearchesOnlyTheRegionsAndReportsFullFrameBoxes) {
 
 TEST(FusedDetector, ConfirmsTheComposedFaceInColourAndGrey) {
   cv::Point centre;
-  const cv::Mat img = draw_face(100, &centre);
+  const cv::Mat img = face_on_clutter(100, &centre);
   auto det = mc::create_face_detector({});
   EXPECT_EQ(det->name(), "fused");
   const auto faces = det->detect(img);

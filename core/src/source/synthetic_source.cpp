@@ -1,7 +1,9 @@
 // synthetic source — a generated scene of moving shapes, so the server runs with no camera and
-// no files. Two face-like ellipses (skin tone, eyes, mouth) and a few boxes bounce around a
-// gradient. Every frame is a pure function of (seed, seq): the same spec gives the same video.
+// no files. Two drawn faces (see drawn_face.hpp: the Haar cascades accept them, so the tracker
+// has something to follow) and a few boxes bounce around a gradient. Every frame is a pure function of (seed, seq): the same spec gives the same video.
 #include "sources.hpp"
+
+#include <minder/core/source/drawn_face.hpp>
 
 #include <opencv2/imgproc.hpp>
 
@@ -30,12 +32,12 @@ class SyntheticSource final : public FrameSource {
   explicit SyntheticSource(const SourceSpec& spec) : spec_(spec), fps_(spec.fps.value_or(30.0)) {
     cv::RNG rng(spec.seed);
     const int w = spec.width, h = spec.height;
-    const int face = std::max(24, h / 5);
+    const int face = std::max(32, h / 4);
     for (int i = 0; i < 2; ++i)
       faces_.push_back({{rng.uniform(0.0, w * 0.6), rng.uniform(0.0, h * 0.5)},
                         {rng.uniform(1.0, 3.0) * (i ? -1 : 1), rng.uniform(0.5, 2.0)},
-                        {face * 4 / 5, face},
-                        cv::Scalar(120 + 10 * i, 150, 205)});
+                        {face, face * 5 / 4},
+                        cv::Scalar(120 + 10 * i, 150, 200 - 10 * i)});
     for (int i = 0; i < 3; ++i)
       boxes_.push_back({{rng.uniform(0.0, w * 0.8), rng.uniform(0.0, h * 0.8)},
                         {rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0)},
@@ -70,14 +72,7 @@ class SyntheticSource final : public FrameSource {
     for (const auto& b : boxes_) cv::rectangle(img, cv::Rect(position(b, n), b.size), b.colour, cv::FILLED);
     for (const auto& fm : faces_) {
       const cv::Point tl = position(fm, n);
-      const cv::Point c = tl + cv::Point(fm.size.width / 2, fm.size.height / 2);
-      const cv::Size axes(fm.size.width / 2, fm.size.height / 2);
-      cv::ellipse(img, c, axes, 0, 0, 360, fm.colour, cv::FILLED, cv::LINE_AA);
-      const int ex = fm.size.width / 5, ey = fm.size.height / 8, er = std::max(2, fm.size.width / 12);
-      cv::circle(img, c + cv::Point(-ex, -ey), er, cv::Scalar(40, 30, 30), cv::FILLED, cv::LINE_AA);
-      cv::circle(img, c + cv::Point(ex, -ey), er, cv::Scalar(40, 30, 30), cv::FILLED, cv::LINE_AA);
-      cv::ellipse(img, c + cv::Point(0, fm.size.height / 4), cv::Size(ex, er), 0, 0, 180,
-                  cv::Scalar(60, 50, 140), 2, cv::LINE_AA);
+      draw_face(img, tl + cv::Point(fm.size.width / 2, fm.size.height / 2), fm.size.width * 4 / 5, fm.colour);
     }
     return img;
   }

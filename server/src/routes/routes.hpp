@@ -5,6 +5,8 @@
 #include <minder/api/router.hpp>
 #include <minder/core/attention/object_registry.hpp>
 #include <minder/hardware/devices.hpp>
+#include <minder/server/enrolment.hpp>
+#include <minder/server/track_sampler.hpp>
 #include <minder/server/config/config_store.hpp>
 
 #include <boost/asio/any_io_executor.hpp>
@@ -33,6 +35,20 @@ void add_object_routes(api::Router& router, std::shared_ptr<core::attention::Obj
 
 // /api/v1/devices and /api/v1/devices/{name}; `devices` returns the current set (may be null).
 void add_device_routes(api::Router& router, std::function<std::shared_ptr<hw::Devices>()> devices);
+
+struct PeopleServices {
+  Enrolment& enrolment;
+  TrackSampler& sampler;
+  boost::asio::any_io_executor enrol;  // one strand: uploads' detection and gallery writes
+  std::function<bool(int)> track_alive;
+  // Applies an identity correction to a live track at once: a person, or empty = stranger.
+  std::function<void(int, std::optional<core::recognize::Person>)> correct_track;
+  std::function<std::optional<int>()> follow_track;
+  std::function<void(std::optional<int>)> set_follow_track;
+};
+
+// /api/v1/people…, /api/v1/master, /api/v1/tracks/{id}/identity.
+void add_people_routes(api::Router& router, PeopleServices services);
 
 // The config as clients see it: secrets replaced by "***".
 [[nodiscard]] nlohmann::json redacted_config(nlohmann::json config);

@@ -1,0 +1,71 @@
+#include <minder/server/enrolment.hpp>
+
+#include <minder/core/detect/factory.hpp>
+#include <minder/core/recognize/normalize.hpp>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace minder::server {
+
+Enrolment::Enrolment(const std::filesystem::path& database, std::shared_ptr<core::recognize::ModelHolder> models,
+                     EnrolmentParams params, TrainedCallback on_trained)
+    : params_(std::move(params)),
+      gallery_(database),
+      detector_(core::create_face_detector(params_.detector)),
+      retrainer_(std::move(models), params_.recognizer, std::move(on_trained)) {}
+
+std::optional<Rejection> Enrolment::check_face(const cv::Mat& image, const cv::Rect2f& box) const {
+  if (std::min(box.width, box.height) < static_cast<float>(params_.min_face_px))
+    return Rejection{"face_too_small", "the face is " + std::to_string(static_cast<int>(std::min(box.width, box.height))) +
+                                           " px; samples need at least " + std::to_string(params_.min_face_px) + " px"};
+  // Sharpness is judged at one scale (64 px wide) so large and small faces compare fairly.
+  const cv::Rect r = cv::Rect(box) & cv::Rect(0, 0, image.cols, image.rows);
+  if (r.empty()) return Rejection{"no_face", "the face lies outside the image"};
+  cv::Mat grey, small, lap;
+  if (image.channels() == 3) cv::cvtColor(image(r), grey, cv::COLOR_BGR2GRAY);
+  else grey = image(r);
+  cv::resize(grey, small, cv::Size(64, std::max(1, 64 * r.height / r.width)), 0, 0, cv::INTER_AREA);
+  cv::Laplacian(small, lap, CV_64F);
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(lap, mean, stddev);
+  const double sharpness = stddev[0] * stddev[0];
+  if (sharpness < params_.min_sharpness)
+    return Rejection{"too_blurred", "the face is too blurred (sharpness " + std::to_string(static_cast<int>(sharpness)) +
+                                        ", needs " + std::to_string(static_cast<int>(params_.min_sharpness)) + ")"};
+  return std::nullopt;
+}
+
+std::variant<gallery::NewSample, Rejection> Enrolment::check_upload(const std::string& bytes,
+                                                                    const std::string& content_type) {
+  const std::vector<uchar> buf(bytes.begin(), bytes.end());
+  cv::Mat image;
+  try {
+    image = cv::imdecode(buf, cv::IMREAD_COLOR);
+  } catch (const cv::Exception&) {
+    image.release();
+  }
+  if (image.empty()) return Rejection{"not_an_image", "the body is not an image OpenCV can decode"};
+  if (std::max(image.cols, image.rows) > params_.max_image_side)
+    return Rejection{"image_too_large", "images may be at most " + std::to_string(params_.max_image_side) + " px on a side"};
+  const auto faces = detector_->detect(image);
+  if (faces.empty()) return Rejection{"no_face", "no face was found in the image"};
+  if (faces.size() > 1)
+    return Rejection{"several_faces", std::to_string(faces.size()) + " faces were found; a sample must show exactly one"};
+  if (auto why = check_face(image, faces[0].box)) return *why;
+  gallery::NewSample s;
+  s.image = bytes;
+  s.content_type = content_type;
+  s.crop = core::recognize::normalize_face(image, faces[0].box, std::nullopt, params_.recognizer.normalize);
+  s.source = "upload";
+  return s;
+}
+
+std::variant<cv::Mat, Rejection> Enrolment::crop_from_frame(const cv::Mat& image, const cv::Rect2f& box) const {
+  if (auto why = check_face(image, box)) return *why;
+  return core::recognize::normalize_face(image, box, std::nullopt, params_.recognizer.normalize);
+}
+
+void Enrolment::retrain() { retrainer_.submit(gallery_.training_job()); }
+
+}  // namespace minder::server

@@ -1,0 +1,277 @@
+// People, samples, the master and identity corrections:
+//   /api/v1/people[/{id}[/samples[/{sid}[/image]|/from-track]]], /api/v1/master,
+//   /api/v1/tracks/{id}/identity.
+// Gallery work (detection on uploads, SQLite writes with their fsync) runs on the enrolment
+// strand, never on an I/O thread; every change that matters to the model starts a retraining.
+#include "routes.hpp"
+
+#include <minder/server/stream_messages.hpp>
+
+#include <boost/asio/post.hpp>
+
+#include <set>
+
+namespace minder::server {
+
+namespace http = boost::beast::http;
+using api::Access;
+using api::ApiError;
+using api::Reply;
+using api::Request;
+using api::Response;
+using gallery::GalleryError;
+using nlohmann::json;
+
+namespace {
+
+json person_json(const gallery::PersonRecord& p) {
+  return {{"id", p.id}, {"name", p.name}, {"role", to_string(p.role)}, {"created", p.created}, {"samples", p.samples}};
+}
+
+json sample_json(const gallery::SampleRecord& s) {
+  return {{"id", s.id}, {"person_id", s.person_id}, {"content_type", s.content_type}, {"source", s.source}, {"created", s.created}};
+}
+
+ApiError bad_field(const std::string& field, const std::string& why) {
+  return ApiError(http::status::bad_request, "invalid_field", field + ": " + why, field);
+}
+
+ApiError from_gallery(const GalleryError& e) {
+  switch (e.kind) {
+    case GalleryError::Kind::not_found: return ApiError(http::status::not_found, "not_found", e.what());
+    case GalleryError::Kind::conflict: return ApiError(http::status::conflict, "conflict", e.what());
+    case GalleryError::Kind::invalid: return ApiError(http::status::bad_request, "invalid_field", e.what());
+    case GalleryError::Kind::storage: break;
+  }
+  return ApiError(http::status::internal_server_error, "storage", e.what());
+}
+
+ApiError from_rejection(const Rejection& r) {
+  return ApiError(http::status::unprocessable_entity, r.code, r.message);
+}
+
+std::int64_t id_param(const Request& req, const char* name) {
+  const std::string& v = req.params.at(name);
+  try {
+    std::size_t used = 0;
+    const long long id = std::stoll(v, &used);
+    if (used == v.size() && id > 0) return id;
+  } catch (const std::exception&) {
+  }
+  throw ApiError(http::status::not_found, "not_found", std::string("no such ") + name + " '" + v + "'");
+}
+
+// A JSON object body whose keys are all in `allowed`.
+json object_body(const Request& req, const std::set<std::string>& allowed) {
+  const json body = req.json_body();
+  if (!body.is_object()) throw ApiError(http::status::bad_request, "bad_json", "the body must be a JSON object");
+  for (const auto& [k, v] : body.items())
+    if (!allowed.count(k)) throw bad_field(k, "unknown field");
+  return body;
+}
+
+std::optional<core::Role> role_field(const json& body) {
+  if (!body.contains("role")) return std::nullopt;
+  if (body["role"] == "master") return core::Role::master;
+  if (body["role"] == "known") return core::Role::known;
+  throw bad_field("role", "must be \"master\" or \"known\"");
+}
+
+// Runs `work` on the enrolment strand and replies with its response or its error.
+void on_strand(const PeopleServices& s, Reply reply, std::function<Response()> work) {
+  boost::asio::post(s.enrol, [reply = std::move(reply), work = std::move(work)] {
+    try {
+      reply(work());
+    } catch (const ApiError& e) {
+      reply(Response::error(e));
+    } catch (const GalleryError& e) {
+      reply(Response::error(from_gallery(e)));
+    } catch (const std::exception& e) {
+      reply(Response::error(ApiError(http::status::internal_server_error, "internal", e.what())));
+    }
+  });
+}
+
+Response no_content() {
+  Response r;
+  r.status = http::status::no_content;
+  r.content_type.clear();
+  return r;
+}
+
+}  // namespace
+
+void add_people_routes(api::Router& router, PeopleServices s) {
+  auto& enrol = s.enrolment;
+
+  router.add(http::verb::post, "/api/v1/people", Access::write, [s, &enrol](Request req, Reply reply) {
+    const json body = object_body(req, {"name", "role"});
+    if (!body.contains("name") || !body["name"].is_string()) throw bad_field("name", "is required and must be a string");
+    const std::string name = body["name"];
+    if (name.empty() || name.size() > 64) throw bad_field("name", "must be 1 to 64 characters");
+    const core::Role role = role_field(body).value_or(core::Role::known);
+    on_strand(s, std::move(reply), [&enrol, name, role] {
+      const auto p = enrol.gallery().create_person(name, role);
+      enrol.retrain();
+      return Response::json(person_json(p), http::status::created);
+    });
+  });
+  router.add(http::verb::get, "/api/v1/people", Access::read, [s, &enrol](Request, Reply reply) {
+    on_strand(s, std::move(reply), [&enrol] {
+      json list = json::array();
+      for (const auto& p : enrol.gallery().list_people()) list.push_back(person_json(p));
+      return Response::json({{"people", list}});
+    });
+  });
+  router.add(http::verb::get, "/api/v1/people/{id}", Access::read, [s, &enrol](Request req, Reply reply) {
+    const auto id = id_param(req, "id");
+    on_strand(s, std::move(reply), [&enrol, id] { return Response::json(person_json(enrol.gallery().get_person(id))); });
+  });
+  router.add(http::verb::patch, "/api/v1/people/{id}", Access::write, [s, &enrol](Request req, Reply reply) {
+    const auto id = id_param(req, "id");
+    const json body = object_body(req, {"name", "role"});
+    std::optional<std::string> name;
+    if (body.contains("name")) {
+      if (!body["name"].is_string() || body["name"].get<std::string>().empty() || body["name"].get<std::string>().size() > 64)
+        throw bad_field("name", "must be a string of 1 to 64 characters");
+      name = body["name"].get<std::string>();
+    }
+    const auto role = role_field(body);
+    on_strand(s, std::move(reply), [&enrol, id, name, role] {
+      const auto p = enrol.gallery().patch_person(id, name, role);
+      enrol.retrain();
+      return Response::json(person_json(p));
+    });
+  });
+  router.add(http::verb::delete_, "/api/v1/people/{id}", Access::write, [s, &enrol](Request req, Reply reply) {
+    const auto id = id_param(req, "id");
+    on_strand(s, std::move(reply), [&enrol, id] {
+      enrol.gallery().delete_person(id);
+      enrol.retrain();
+      return no_content();
+    });
+  });
+
+  router.add(http::verb::post, "/api/v1/people/{id}/samples", Access::write, [s, &enrol](Request req, Reply reply) {
+    const auto id = id_param(req, "id");
+    if (req.content_type.rfind("image/", 0) != 0)
+      throw ApiError(http::status::unsupported_media_type, "unsupported_media_type",
+                     "send the photo as the raw body with its image/* content type");
+    if (req.body.empty()) throw ApiError(http::status::bad_request, "empty_body", "the body holds no image");
+    on_strand(s, std::move(reply), [&enrol, id, body = std::move(req.body), type = req.content_type] {
+      (void)enrol.gallery().get_person(id);  // 404 before the detector's work
+      auto checked = enrol.check_upload(body, type);
+      if (auto* r = std::get_if<Rejection>(&checked)) throw from_rejection(*r);
+      const auto rec = enrol.gallery().add_sample(id, std::get<gallery::NewSample>(checked));
+      enrol.retrain();
+      return Response::json(sample_json(rec), http::status::created);
+    });
+  });
+  router.add(http::verb::get, "/api/v1/people/{id}/samples", Access::read, [s, &enrol](Request req, Reply reply) {
+    const auto id = id_param(req, "id");
+    on_strand(s, std::move(reply), [&enrol, id] {
+      json list = json::array();
+      for (const auto& x : enrol.gallery().list_samples(id)) list.push_back(sample_json(x));
+      return Response::json({{"samples", list}});
+    });
+  });
+  router.add(http::verb::delete_, "/api/v1/people/{id}/samples/{sid}", Access::write, [s, &enrol](Request req, Reply reply) {
+    const auto id = id_param(req, "id"), sid = id_param(req, "sid");
+    on_strand(s, std::move(reply), [&enrol, id, sid] {
+      enrol.gallery().delete_sample(id, sid);
+      enrol.retrain();
+      return no_content();
+    });
+  });
+  router.add(http::verb::get, "/api/v1/people/{id}/samples/{sid}/image", Access::read, [s, &enrol](Request req, Reply reply) {
+    const auto id = id_param(req, "id"), sid = id_param(req, "sid");
+    on_strand(s, std::move(reply), [&enrol, id, sid] {
+      auto img = enrol.gallery().sample_image(id, sid);
+      Response r;
+      r.body = std::move(img.bytes);
+      r.content_type = img.content_type;
+      return r;
+    });
+  });
+
+  router.add(http::verb::post, "/api/v1/people/{id}/samples/from-track", Access::write, [s, &enrol](Request req, Reply reply) {
+    const auto id = id_param(req, "id");
+    const json body = object_body(req, {"track_id", "count"});
+    if (!body.contains("track_id") || !body["track_id"].is_number_integer()) throw bad_field("track_id", "is required and must be an integer");
+    const int count = body.value("count", 10);
+    if (!body.value("count", json(10)).is_number_integer() || count < 1 || count > 50) throw bad_field("count", "must be an integer from 1 to 50");
+    const int track = body["track_id"];
+    if (!s.track_alive(track)) throw ApiError(http::status::not_found, "not_found", "no live track " + std::to_string(track));
+    s.sampler.request(track, count, [s, &enrol, id, reply](TrackSampler::Outcome out) {
+      if (out.error) return reply(Response::error(from_rejection(*out.error)));
+      on_strand(s, reply, [&enrol, id, samples = std::move(out.samples)] {
+        json list = json::array();
+        for (const auto& rec : enrol.gallery().add_samples(id, samples)) list.push_back(sample_json(rec));
+        enrol.retrain();
+        return Response::json({{"samples", list}}, http::status::created);
+      });
+    });
+  });
+
+  router.add(http::verb::get, "/api/v1/master", Access::read, [s, &enrol](Request, Reply reply) {
+    on_strand(s, std::move(reply), [&enrol, s] {
+      const auto m = enrol.gallery().master();
+      const auto t = s.follow_track();
+      return Response::json({{"person", m ? person_json(*m) : json(nullptr)}, {"track_id", t ? json(*t) : json(nullptr)}});
+    });
+  });
+  router.add(http::verb::put, "/api/v1/master", Access::write, [s, &enrol](Request req, Reply reply) {
+    const json body = object_body(req, {"person_id", "track_id"});
+    if (body.contains("person_id") == body.contains("track_id"))
+      throw ApiError(http::status::bad_request, "invalid_field", "give exactly one of person_id and track_id", "person_id");
+    if (body.contains("track_id")) {
+      if (!body["track_id"].is_number_integer()) throw bad_field("track_id", "must be an integer");
+      const int track = body["track_id"];
+      if (!s.track_alive(track)) throw ApiError(http::status::not_found, "not_found", "no live track " + std::to_string(track));
+      s.set_follow_track(track);
+      return reply(Response::json({{"person", nullptr}, {"track_id", track}}));
+    }
+    if (!body["person_id"].is_null() && !body["person_id"].is_number_integer()) throw bad_field("person_id", "must be an integer or null");
+    const auto person = body["person_id"].is_null() ? std::nullopt : std::optional<std::int64_t>(body["person_id"].get<std::int64_t>());
+    on_strand(s, std::move(reply), [&enrol, s, person] {
+      enrol.gallery().set_master(person);
+      s.set_follow_track(std::nullopt);
+      enrol.retrain();
+      const auto m = enrol.gallery().master();
+      return Response::json({{"person", m ? person_json(*m) : json(nullptr)}, {"track_id", nullptr}});
+    });
+  });
+
+  router.add(http::verb::post, "/api/v1/tracks/{id}/identity", Access::write, [s, &enrol](Request req, Reply reply) {
+    const auto track = static_cast<int>(id_param(req, "id"));
+    const json body = object_body(req, {"person_id", "keep_sample"});
+    if (!body.contains("person_id") || !(body["person_id"].is_null() || body["person_id"].is_number_integer()))
+      throw bad_field("person_id", "is required: a person id, or null for \"not this person\" (stranger)");
+    if (body.contains("keep_sample") && !body["keep_sample"].is_boolean()) throw bad_field("keep_sample", "must be a boolean");
+    if (!s.track_alive(track)) throw ApiError(http::status::not_found, "not_found", "no live track " + std::to_string(track));
+    const auto person = body["person_id"].is_null() ? std::nullopt : std::optional<std::int64_t>(body["person_id"].get<std::int64_t>());
+    const bool keep = body.value("keep_sample", false);
+    on_strand(s, std::move(reply), [s, &enrol, track, person, keep, reply] {
+      std::optional<gallery::PersonRecord> who;
+      if (person) who = enrol.gallery().get_person(*person);
+      s.correct_track(track, who ? std::optional<core::recognize::Person>(core::recognize::Person{who->id, who->name, who->role})
+                                 : std::nullopt);
+      if (keep && person) {
+        s.sampler.request(track, 1, [s, &enrol, id = *person](TrackSampler::Outcome out) {
+          if (out.error) return;
+          boost::asio::post(s.enrol, [&enrol, id, samples = std::move(out.samples)] {
+            try {
+              enrol.gallery().add_samples(id, samples);
+              enrol.retrain();
+            } catch (const std::exception&) {
+              // The correction stands even when its sample could not be kept.
+            }
+          });
+        });
+      }
+      return Response::json({{"track_id", track}, {"person", who ? person_json(*who) : json(nullptr)}});
+    });
+  });
+}
+
+}  // namespace minder::server

@@ -1,0 +1,62 @@
+#include <minder/server/track_sampler.hpp>
+
+#include <opencv2/imgcodecs.hpp>
+
+namespace minder::server {
+
+void TrackSampler::request(int track_id, int count, Done done) {
+  std::lock_guard lock(mutex_);
+  incoming_.push_back({track_id, count, std::move(done), std::nullopt, 0, 0, {}});
+}
+
+void TrackSampler::on_frame(const core::Frame& frame, const core::FrameResult& result) {
+  {
+    std::lock_guard lock(mutex_);
+    for (auto& p : incoming_) pending_.push_back(std::move(p));
+    incoming_.clear();
+  }
+  for (auto it = pending_.begin(); it != pending_.end();) {
+    Pending& p = *it;
+    if (!p.started_t) p.started_t = p.last_seen_t = result.t;
+    const core::Track* track = nullptr;
+    for (const auto& t : result.tracks)
+      if (t.id == p.track_id && t.state != core::TrackState::lost) track = &t;
+    if (track) {
+      p.last_seen_t = result.t;
+      // Every other frame, so the samples are not near-copies of one another.
+      if (p.frames_seen++ % kStride == 0) {
+        auto crop = enrolment_.crop_from_frame(frame.image, track->box);
+        if (auto* face = std::get_if<cv::Mat>(&crop)) {
+          gallery::NewSample s;
+          std::vector<uchar> png;
+          const cv::Rect r = cv::Rect(track->box) & cv::Rect(0, 0, frame.image.cols, frame.image.rows);
+          cv::imencode(".png", frame.image(r), png);
+          s.image.assign(png.begin(), png.end());
+          s.content_type = "image/png";
+          s.crop = *face;
+          s.source = "track:" + std::to_string(p.track_id);
+          p.samples.push_back(std::move(s));
+        }
+      }
+    }
+    std::optional<Outcome> finished;
+    if (static_cast<int>(p.samples.size()) >= p.count) {
+      finished = Outcome{std::move(p.samples), std::nullopt};
+    } else if (result.t - p.last_seen_t > kLostAfterS) {
+      finished = Outcome{{}, Rejection{"track_lost", "track " + std::to_string(p.track_id) + " is not in view"}};
+    } else if (result.t - *p.started_t > kTimeoutS) {
+      finished = Outcome{{}, Rejection{"timeout", "only " + std::to_string(p.samples.size()) + " of " +
+                                                      std::to_string(p.count) + " good crops in " +
+                                                      std::to_string(static_cast<int>(kTimeoutS)) + " s"}};
+    }
+    if (finished) {
+      Done done = std::move(p.done);
+      it = pending_.erase(it);
+      done(std::move(*finished));
+    } else {
+      ++it;
+    }
+  }
+}
+
+}  // namespace minder::server
