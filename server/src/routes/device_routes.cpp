@@ -7,12 +7,6 @@
 
 namespace minder::server {
 
-namespace http = boost::beast::http;
-using api::Access;
-using api::ApiError;
-using api::Request;
-using api::Response;
-
 void add_device_routes(api::Router& router, std::function<std::shared_ptr<hw::Devices>()> devices) {
   router.add_sync(http::verb::get, "/api/v1/devices", Access::read, [devices](const Request&) {
     const auto d = devices();

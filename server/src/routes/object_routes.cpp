@@ -8,11 +8,6 @@
 
 namespace minder::server {
 
-namespace http = boost::beast::http;
-using api::Access;
-using api::ApiError;
-using api::Request;
-using api::Response;
 using core::attention::ObjectRegistry;
 using nlohmann::json;
 

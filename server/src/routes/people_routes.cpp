@@ -13,12 +13,7 @@
 
 namespace minder::server {
 
-namespace http = boost::beast::http;
-using api::Access;
-using api::ApiError;
 using api::Reply;
-using api::Request;
-using api::Response;
 using gallery::GalleryError;
 using nlohmann::json;
 

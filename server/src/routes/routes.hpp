@@ -16,6 +16,13 @@
 
 namespace minder::server {
 
+// The names every route file uses (an internal header: these stay inside server/src).
+namespace http = boost::beast::http;
+using api::Access;
+using api::ApiError;
+using api::Request;
+using api::Response;
+
 struct AppServices {
   ConfigStore& config;
   // Work that must not run on an I/O thread (file writes, restarts) is posted here.

@@ -7,12 +7,6 @@
 
 namespace minder::server {
 
-namespace http = boost::beast::http;
-using api::Access;
-using api::ApiError;
-using api::Request;
-using api::Response;
-
 nlohmann::json redacted_config(nlohmann::json config) {
   for (const char* key : {"token", "read_token"})
     if (config["api"].contains(key) && !config["api"][key].is_null()) config["api"][key] = "***";
