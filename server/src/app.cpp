@@ -7,6 +7,9 @@
 #include <minder/core/pipeline.hpp>
 #include <minder/core/source/frame_source.hpp>
 #include <minder/server/config_error.hpp>
+#include <minder/server/control/control_config.hpp>
+#include <minder/server/control/control_loop.hpp>
+#include <minder/server/control/control_routes.hpp>
 #include <minder/server/config/detector_config.hpp>
 #include <minder/server/config/recognition_config.hpp>
 #include <minder/server/device_config.hpp>
@@ -46,6 +49,14 @@ std::filesystem::path default_data_dir() {
 }
 
 namespace {
+
+// The control loop with the device set it drives: the loop is declared last, so it is destroyed
+// (and safe-stops) before its devices go.
+struct Control {
+  Control(std::shared_ptr<hw::Devices> d, const ControlParams& p) : devices(std::move(d)), loop(*devices, p) {}
+  std::shared_ptr<hw::Devices> devices;
+  ControlLoop loop;
+};
 
 std::filesystem::path find_web_root(const json& configured) {
   if (!configured.is_null()) return configured.get<std::string>();
@@ -112,6 +123,10 @@ struct App::Impl {
                                            [this](std::uint64_t since) { return events.since(since); }});
     add_object_routes(*router, services.objects);
     add_device_routes(*router, [this] { return devices.load(); });
+    add_control_routes(*router, [this]() -> std::shared_ptr<ControlLoop> {
+      auto rc = robot_control.load();
+      return rc ? std::shared_ptr<ControlLoop>(rc, &rc->loop) : nullptr;
+    });
     add_people_routes(*router, PeopleServices{*enrolment, *sampler, enrol,
                                               [this](int id) { return track_alive(id); },
                                               [this](int id, std::optional<core::recognize::Person> p) { correct_track(id, std::move(p)); },
@@ -148,6 +163,10 @@ struct App::Impl {
     broadcaster->publish("tracks", msg.dump(), r.seq, r.t);
     for (const auto& a : attention) broadcaster->publish("attention", a.dump(), r.seq, r.t);
     publish_identity_changes(r);
+    if (auto c = robot_control.load()) {
+      c->loop.on_frame(r);
+      broadcaster->publish("control", c->loop.snapshot().dump(), r.seq, r.t);
+    }
     for (const auto& e : r.attention_events)
       broadcaster->publish("events", events.append(attention_event_message(r, e)).dump(), r.seq, r.t);
     stats.on_published(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cf.captured).count());
@@ -185,8 +204,11 @@ struct App::Impl {
   }
 
   void set_follow_track(std::optional<int> t) {
-    std::lock_guard lock(corrections_mutex);
-    follow_target = t;
+    {
+      std::lock_guard lock(corrections_mutex);
+      follow_target = t;
+    }
+    if (auto c = robot_control.load()) c->loop.set_target_track(t);
   }
 
   // A correction ("this is Y" / "not this person") overrides the vote for as long as the track
@@ -277,12 +299,15 @@ struct App::Impl {
   // Replaces the device set (at start and when the "devices" section changes). The old set is
   // stopped first — wheels stopped, PTZ halted, ports closed — so two drivers never share a port.
   void start_devices(const json& c) {
+    robot_control.store(nullptr);
     if (auto old = devices.exchange(nullptr)) old->stop();
     auto cfg = devices_config_from_json(c["devices"]);
     if (!cfg.ptz && !cfg.laser && !cfg.motors && !cfg.sonar) return;
+    const bool drives = cfg.ptz || cfg.motors;
     auto d = std::make_shared<hw::Devices>(std::move(cfg));
     d->start(ioc.get_executor());
     devices.store(d);
+    if (drives) robot_control.store(std::make_shared<Control>(d, parse_control_config(c["control"])));
     MINDER_LOG(info, "devices") << "started " << d->names().size() << " device link(s)";
   }
 
@@ -296,7 +321,7 @@ struct App::Impl {
     server->set_policy(policy_from(after));
     stream_quality = after["stream"]["jpeg_quality"].get<int>();
     stream_max_width = after["stream"]["max_frame_width"].get<int>();
-    if (section_changed(before, after, "devices"))
+    if (section_changed(before, after, "devices") || section_changed(before, after, "control"))
       net::post(control, [this, after] {
         try {
           start_devices(after);
@@ -345,6 +370,13 @@ struct App::Impl {
                                       : latest_attention;
   }
 
+  // Paper 2's fastest followable speed from the measured frame interval (null without control).
+  json velocity_bound() const {
+    const auto c = robot_control.load();
+    const auto v = c ? c->loop.velocity_bound_mps() : std::nullopt;
+    return v ? json(*v) : json(nullptr);
+  }
+
   json device_states() const {
     json out = json::array();
     if (auto d = devices.load())
@@ -383,7 +415,8 @@ struct App::Impl {
               {"frames_encoded", frames_encoded.load()},
               {"frames_skipped", frames_skipped.load()}}},
             {"http", {{"connections", server->connections()}}},
-            {"devices", device_states()}};
+            {"devices", device_states()},
+            {"velocity_bound_mps", velocity_bound()}};
   }
 
   AppOptions options;
@@ -402,6 +435,7 @@ struct App::Impl {
   core::Pipeline pipeline;    // perception strand only
   std::unique_ptr<PerceptionLoop> loop;
   std::atomic<std::shared_ptr<hw::Devices>> devices;
+  std::atomic<std::shared_ptr<Control>> robot_control;
   std::mutex capture_mutex;
   std::unique_ptr<FrameCapture> capture;
   std::string capture_error;
@@ -458,6 +492,7 @@ void App::stop() {
     if (impl_->capture) impl_->capture->stop();
   }
   // Safety first: wheels stopped and the PTZ halted before anything else goes away.
+  impl_->robot_control.store(nullptr);
   if (auto d = impl_->devices.exchange(nullptr)) d->stop();
   impl_->server->stop();
   // Let the frame in flight finish: a marker posted to the perception strand runs after it.

@@ -153,7 +153,8 @@ describe('dashboard', () => {
   });
 
   test('the e-stop (button and keyboard) puts the robot in stopped', async (t) => {
-    const server = await start_server();
+    // Robot control needs a PTZ head or motors: the byte-exact simulators behind ptys.
+    const server = await start_server({ config: { ...kTestConfig, devices: { ptz: { driver: 'sim' }, motors: { driver: 'sim' } } } });
     try {
       const page = await open(server);
       const [response] = await Promise.all([page.waitForResponse('**/api/v1/control/stop'), page.click('#estop')]);

@@ -38,28 +38,44 @@ Response answer(const ControlResult& r, ControlLoop& loop) {
   return Response::json(loop.snapshot());
 }
 
+// The control loop of the current device set; 503 while no motors or PTZ head are configured.
+std::shared_ptr<ControlLoop> need(const std::function<std::shared_ptr<ControlLoop>()>& current) {
+  auto loop = current();
+  if (!loop)
+    throw ApiError(http::status::service_unavailable, "no_devices",
+                   "robot control needs devices.motors or devices.ptz to be configured");
+  return loop;
+}
+
 }  // namespace
 
-void add_control_routes(api::Router& router, ControlLoop& loop) {
+void add_control_routes(api::Router& router, std::function<std::shared_ptr<ControlLoop>()> current) {
   router.add_sync(http::verb::get, "/api/v1/control", Access::read,
-                  [&loop](const Request&) { return Response::json(loop.snapshot()); });
-  router.add_sync(http::verb::post, "/api/v1/control/stop", Access::write, [&loop](const Request&) {
-    loop.e_stop("e-stop (API)");
-    return Response::json(loop.snapshot());
+                  [current](const Request&) { return Response::json(need(current)->snapshot()); });
+  router.add_sync(http::verb::post, "/api/v1/control/stop", Access::write, [current](const Request&) {
+    const auto loop = need(current);
+    loop->e_stop("e-stop (API)");
+    return Response::json(loop->snapshot());
   });
-  router.add_sync(http::verb::post, "/api/v1/control/mode", Access::write, [&loop](const Request& req) {
+  router.add_sync(http::verb::post, "/api/v1/control/mode", Access::write, [current](const Request& req) {
+    const auto held = need(current);
+    ControlLoop& loop = *held;
     const json body = object_body(req);
     const auto it = body.find("mode");
     if (it == body.end() || !it->is_string())
       throw ApiError(http::status::bad_request, "bad_request", "mode must be a string", "mode");
     return answer(loop.set_mode(it->get<std::string>()), loop);
   });
-  router.add_sync(http::verb::post, "/api/v1/control/ptz", Access::write, [&loop](const Request& req) {
+  router.add_sync(http::verb::post, "/api/v1/control/ptz", Access::write, [current](const Request& req) {
+    const auto held = need(current);
+    ControlLoop& loop = *held;
     const json body = object_body(req);
     ManualPtz cmd{number(body, "pan_speed"), number(body, "tilt_speed"), number(body, "pan_deg"), number(body, "tilt_deg")};
     return answer(loop.manual_ptz(cmd), loop);
   });
-  router.add_sync(http::verb::post, "/api/v1/control/wheels", Access::write, [&loop](const Request& req) {
+  router.add_sync(http::verb::post, "/api/v1/control/wheels", Access::write, [current](const Request& req) {
+    const auto held = need(current);
+    ControlLoop& loop = *held;
     const json body = object_body(req);
     const double left = required_number(body, "left"), right = required_number(body, "right");
     const double ms = required_number(body, "duration_ms");

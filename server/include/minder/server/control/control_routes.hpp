@@ -3,6 +3,9 @@
 // errors with the offending field: 400 bad value type, 409 wrong mode, 422 out of range.
 #pragma once
 
+#include <functional>
+#include <memory>
+
 namespace minder::api {
 class Router;
 }
@@ -11,7 +14,7 @@ namespace minder::server {
 
 class ControlLoop;
 
-// `loop` must outlive the router's use.
-void add_control_routes(api::Router& router, ControlLoop& loop);
+// `current` returns the loop of the current device set, or null while there is none (503).
+void add_control_routes(api::Router& router, std::function<std::shared_ptr<ControlLoop>()> current);
 
 }  // namespace minder::server
