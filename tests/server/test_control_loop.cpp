@@ -13,6 +13,7 @@
 #include <minder/server/control/control_loop.hpp>
 
 #include "support/hw_wait.hpp"
+#include "support/sim_devices.hpp"
 
 namespace minder::server {
 namespace {
@@ -20,19 +21,9 @@ namespace {
 using test::eventually;
 
 hw::DevicesConfig all_sim() {
-  hw::DevicesConfig c;
-  c.ptz = hw::PtzConfig{};
-  c.ptz->driver = "sim";
-  c.ptz->visca.poll_period = std::chrono::milliseconds(20);
-  c.laser = hw::LaserConfig{};
-  c.laser->driver = "sim";
-  c.motors = hw::MotorsConfig{};
-  c.motors->driver = "sim";
+  hw::DevicesConfig c = test::all_sim_devices(std::chrono::milliseconds(20));
   c.motors->motors.max_acceleration = 0.0;
   c.motors->motors.watchdog = std::chrono::seconds(30);  // the loop's own watchdogs are under test
-  c.sonar = hw::SonarConfig{};
-  c.sonar->driver = "sim";
-  c.link = test::fast_link();
   return c;
 }
 

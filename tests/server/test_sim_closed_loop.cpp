@@ -11,25 +11,11 @@
 #include <minder/server/control/control_loop.hpp>
 #include <minder/server/sim/sim_robot.hpp>
 
-#include "support/hw_wait.hpp"
+#include "support/sim_devices.hpp"
 
 namespace minder::server {
 namespace {
 
-hw::DevicesConfig all_sim() {
-  hw::DevicesConfig c;
-  c.ptz = hw::PtzConfig{};
-  c.ptz->driver = "sim";
-  c.ptz->visca.poll_period = std::chrono::milliseconds(40);
-  c.laser = hw::LaserConfig{};
-  c.laser->driver = "sim";
-  c.motors = hw::MotorsConfig{};
-  c.motors->driver = "sim";
-  c.sonar = hw::SonarConfig{};
-  c.sonar->driver = "sim";
-  c.link = test::fast_link();
-  return c;
-}
 
 sim::World room_with_master(double mx, double my) {
   sim::WorldParams wp;
@@ -63,7 +49,7 @@ core::FrameResult observe(const sim::SimRobot& robot, double t) {
 
 void run_closed_loop(const std::string& method, double mx, double my) {
   test::IoThread io;
-  hw::Devices devices(all_sim());
+  hw::Devices devices(test::all_sim_devices(std::chrono::milliseconds(40)));
   devices.start(io.executor());
   ASSERT_TRUE(test::eventually([&] {
     const auto s = devices.link_states();
