@@ -6,18 +6,14 @@
 #include <limits>
 
 namespace minder::core::track {
-namespace {
+bool is_reported(const Track& t) { return t.state == TrackState::confirmed || t.state == TrackState::occluded; }
 
 cv::Point2f centre(const cv::Rect2f& r) { return {r.x + r.width / 2, r.y + r.height / 2}; }
 
-double centre_error(const cv::Rect2f& a, const cv::Rect2f& b) {
+double centre_distance(const cv::Rect2f& a, const cv::Rect2f& b) {
   const cv::Point2f d = centre(a) - centre(b);
   return std::hypot(d.x, d.y);
 }
-
-}  // namespace
-
-bool is_reported(const Track& t) { return t.state == TrackState::confirmed || t.state == TrackState::occluded; }
 
 double iou(const cv::Rect2f& a, const cv::Rect2f& b) {
   const double inter = (a & b).area();
@@ -34,7 +30,7 @@ void SingleTargetScore::add(const std::optional<cv::Rect2f>& gt, const std::vect
   for (const auto& t : tracks) {
     if (!is_reported(t)) continue;
     const double o = iou(t.box, *gt);
-    const double e = centre_error(t.box, *gt);
+    const double e = centre_distance(t.box, *gt);
     if (o > best_iou || (best_iou == 0.0 && o == 0.0 && e < best_err)) {
       answer = &t;
       best_iou = o;
@@ -51,7 +47,7 @@ void SingleTargetScore::add(const std::optional<cv::Rect2f>& gt, const std::vect
   if (last_id_ && *last_id_ != answer->id) ++switches_;
   last_id_ = answer->id;
   ious_.push_back(best_iou);
-  errors_.push_back(centre_error(answer->box, *gt));
+  errors_.push_back(centre_distance(answer->box, *gt));
 }
 
 SingleTargetResult SingleTargetScore::result() const {

@@ -10,12 +10,6 @@
 namespace minder::core::track {
 namespace {
 
-cv::Point2f centre(const cv::Rect2f& r) { return {r.x + r.width / 2, r.y + r.height / 2}; }
-
-double distance(const cv::Rect2f& a, const cv::Rect2f& b) {
-  const cv::Point2f d = centre(a) - centre(b);
-  return std::hypot(d.x, d.y);
-}
 
 Ellipse inscribed(const cv::Rect2f& box) { return {centre(box), box.size(), 0.f}; }
 
@@ -117,7 +111,7 @@ void MultiFaceTracker::associate(const cv::Mat& image, double t, const std::vect
     const double unseen = std::max(0.0, t - e.last_seen_t);
     const double radius = e.track.box.width * (params_.gate_widths + params_.max_speed_widths_per_s * unseen);
     for (std::size_t j = 0; j < dets.size(); ++j) {
-      const double dist = distance(e.track.box, dets[j].box);
+      const double dist = centre_distance(e.track.box, dets[j].box);
       if (dist > radius) continue;
       app[i][j] = e.target->appearance_at(image, dets[j].box);
       cost[i][j] = (1.0 - iou(e.track.box, dets[j].box)) + params_.appearance_weight * (1.0 - app[i][j]) +
@@ -188,7 +182,7 @@ void MultiFaceTracker::update_occlusion() {
       Entry& a = entries_[i];
       Entry& b = entries_[j];
       const double reach = params_.occlusion_distance * (a.track.box.width + b.track.box.width) / 2.0;
-      if (distance(a.track.box, b.track.box) < reach) a.occlusion = b.occlusion = true;
+      if (centre_distance(a.track.box, b.track.box) < reach) a.occlusion = b.occlusion = true;
     }
 }
 

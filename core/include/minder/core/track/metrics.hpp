@@ -14,6 +14,9 @@ namespace minder::core::track {
 
 [[nodiscard]] bool is_reported(const Track& t);
 [[nodiscard]] double iou(const cv::Rect2f& a, const cv::Rect2f& b);
+[[nodiscard]] cv::Point2f centre(const cv::Rect2f& r);
+// Distance between the two boxes' centres, in pixels.
+[[nodiscard]] double centre_distance(const cv::Rect2f& a, const cv::Rect2f& b);
 
 struct SingleTargetResult {
   int frames = 0;
