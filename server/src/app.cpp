@@ -10,6 +10,7 @@
 #include <minder/server/control/control_config.hpp>
 #include <minder/server/control/control_loop.hpp>
 #include <minder/server/control/control_routes.hpp>
+#include <minder/server/config/attention_config.hpp>
 #include <minder/server/config/detector_config.hpp>
 #include <minder/server/config/recognition_config.hpp>
 #include <minder/server/device_config.hpp>
@@ -21,6 +22,7 @@
 #include <minder/server/perception_loop.hpp>
 #include <minder/server/perception_stats.hpp>
 #include <minder/server/pipeline_factory.hpp>
+#include <minder/server/scene_watcher.hpp>
 #include <minder/server/stream_messages.hpp>
 
 #include <boost/asio/executor_work_guard.hpp>
@@ -294,6 +296,24 @@ struct App::Impl {
     }
   }
 
+  // Paper 3's scene camera, restarted whenever the attention section changes. It feeds the
+  // object list (GET /api/v1/objects) even while the attention stage itself is off.
+  void start_scene(const json& c) {
+    std::lock_guard lock(capture_mutex);
+    if (scene) scene->stop();
+    scene.reset();
+    const auto attention = attention_config_from_json(c["attention"]);
+    if (attention.scene_source.empty()) return;
+    try {
+      scene = std::make_unique<SceneWatcher>(core::open_frame_source(core::parse_source_spec(attention.scene_source)),
+                                             attention.stage.objects, attention.stage.detect_every, services.objects);
+      scene->start();
+      MINDER_LOG(info, "attention") << "scene source " << attention.scene_source;
+    } catch (const std::exception& e) {
+      MINDER_LOG(error, "attention") << "scene source " << attention.scene_source << ": " << e.what();
+    }
+  }
+
   // ---- devices ----------------------------------------------------------------------------
 
   // Replaces the device set (at start and when the "devices" section changes). The old set is
@@ -331,6 +351,8 @@ struct App::Impl {
       });
     if (section_changed(before, after, "source"))
       net::post(control, [this, after] { start_capture(after); });
+    if (section_changed(before, after, "attention"))
+      net::post(control, [this, after] { start_scene(after); });
     if (pipeline_config_changed(before, after))
       net::post(loop->strand(), [this, after] {
         try {
@@ -395,6 +417,7 @@ struct App::Impl {
       const std::string err = capture ? capture->error() : capture_error;
       source["error"] = err.empty() ? json(nullptr) : json(err);
       source["captured"] = capture ? capture->captured() : 0;
+      if (scene) source["scene"] = scene->status();
     }
     return {{"version", MINDER_VERSION},
             {"uptime_s", uptime_s()},
@@ -439,6 +462,7 @@ struct App::Impl {
   std::mutex capture_mutex;
   std::unique_ptr<FrameCapture> capture;
   std::string capture_error;
+  std::unique_ptr<SceneWatcher> scene;
   std::mutex latest_mutex;
   json latest;
   json latest_attention;
@@ -472,6 +496,7 @@ void App::start() {
   impl_->enrolment->retrain();  // the model of the gallery as it was left
   impl_->server->start();
   impl_->start_capture(impl_->config.get());
+  impl_->start_scene(impl_->config.get());
   MINDER_LOG(info, "http") << "listening on http://" << endpoint();
 }
 
@@ -490,6 +515,7 @@ void App::stop() {
   {
     std::lock_guard lock(impl_->capture_mutex);
     if (impl_->capture) impl_->capture->stop();
+    if (impl_->scene) impl_->scene->stop();
   }
   // Safety first: wheels stopped and the PTZ halted before anything else goes away.
   impl_->robot_control.store(nullptr);

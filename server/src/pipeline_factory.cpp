@@ -47,6 +47,7 @@ core::Pipeline build_pipeline(const nlohmann::json& config, PipelineServices& se
   pipeline.add(std::make_unique<core::recognize::RecognitionStage>(services.models, recognition.stage));
 
   const auto attention = attention_config_from_json(config.value("attention", nlohmann::json::object()));
+  services.objects->set_scene_hfov_deg(attention.scene_hfov_deg);
   if (attention.enabled) {
     const nlohmann::json landmarks_config = config["attention"].value("landmarks", nlohmann::json());
     if (!services.landmarks || services.landmarks_config != landmarks_config) {

@@ -180,6 +180,11 @@ void ObjectRegistry::set_detected(const std::vector<cv::Rect>& boxes, cv::Size s
   detected_ = std::move(next);
 }
 
+void ObjectRegistry::set_scene_hfov_deg(double deg) {
+  std::lock_guard lk(mu_);
+  scene_hfov_deg_ = deg;
+}
+
 void ObjectRegistry::set_scene_size(cv::Size scene) {
   std::lock_guard lk(mu_);
   scene_size_ = scene;

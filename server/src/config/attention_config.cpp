@@ -1,11 +1,14 @@
 #include <minder/server/config/attention_config.hpp>
 #include <minder/server/config_error.hpp>
 
+#include <minder/core/source/frame_source.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -135,6 +138,7 @@ void read_camera(Reader r, std::optional<at::CameraIntrinsics>& out) {
 void read_objects(Reader r, AttentionConfig& c) {
   at::AttentionStageParams& s = c.stage;
   r.boolean("detect", s.detect_objects);
+  r.string("scene_source", c.scene_source, true);
   r.integer("detect_every", s.detect_every, 1, 10000);
   r.number("scene_hfov_deg", c.scene_hfov_deg, 10.0, 170.0);
   if (const json* v = r.find("sobel_ksize")) {
@@ -149,6 +153,16 @@ void read_objects(Reader r, AttentionConfig& c) {
   r.number("min_area", s.objects.min_area, 0.0, kInf);
   r.number("max_area_fraction", s.objects.max_area_fraction, 0.0, 1.0, true);
   r.finish();
+  // Two detectors writing the one list of detected objects would replace each other's boxes.
+  if (s.detect_objects && !c.scene_source.empty())
+    throw ConfigError(r.at("scene_source"), "set detect to false when a scene source feeds the objects");
+  if (!c.scene_source.empty()) {
+    try {
+      (void)core::parse_source_spec(c.scene_source);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(r.at("scene_source"), e.what());
+    }
+  }
 }
 
 }  // namespace

@@ -89,6 +89,9 @@ class ObjectRegistry {
   [[nodiscard]] std::vector<SceneObject> list() const;
   [[nodiscard]] ObjectSnapshot snapshot() const;
 
+  // The scene camera's horizontal field of view, as configured (10..170 degrees).
+  void set_scene_hfov_deg(double deg);
+
   // Replaces the detected objects with `boxes` found in a scene image of size `scene`.
   void set_detected(const std::vector<cv::Rect>& boxes, cv::Size scene);
   // The scene image size, for resolving registered boxes when nothing is detected.
@@ -98,9 +101,8 @@ class ObjectRegistry {
   [[nodiscard]] std::vector<SceneObject> ordered() const;  // caller holds mu_
   void resolve(SceneObject& o) const;                      // caller holds mu_
 
-  const double scene_hfov_deg_;
-
   mutable std::mutex mu_;
+  double scene_hfov_deg_;
   std::vector<SceneObject> registered_;
   std::vector<SceneObject> detected_;
   std::optional<cv::Size> scene_size_;

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <string>
+
 namespace minder::server {
 
 struct AttentionConfig {
@@ -14,6 +16,7 @@ struct AttentionConfig {
   core::attention::LandmarkParams landmarks;
   core::attention::AttentionStageParams stage;
   double scene_hfov_deg = 60.0;  // for ObjectRegistry's constructor
+  std::string scene_source;      // paper 3's second camera (a source spec); empty = none
 };
 
 // Missing keys keep the core defaults. An unknown key, a wrong type, a value out of range, an
