@@ -1,7 +1,8 @@
 // ControlLoop over hw::Devices with every device on its "sim" driver: the follow commands reach
 // the simulated wheels and head through the real serial drivers; the e-stop, the perception
 // stall, a lost motor link, stale laser data and the bounded manual wheels all end with the
-// simulated wheels stopped; manual requests fail with the documented errors.
+// simulated wheels stopped; manual requests fail with the documented errors; outside auto mode
+// the control message reports the manual commands the devices were given.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -159,6 +160,32 @@ TEST(ControlLoop, ManualWheelsRunForTheirDurationOnly) {
   ASSERT_FALSE(r.loop->manual_wheels(0.4, 0.4, std::chrono::milliseconds(400)));
   EXPECT_TRUE(eventually([&] { return r.wheel() > 0.3; }));
   EXPECT_TRUE(eventually([&] { return r.wheels_stopped(); }));
+}
+
+TEST(ControlLoop, ManualCommandsAreReportedInTheControlMessage) {
+  Rig r;
+  ASSERT_FALSE(r.loop->set_mode("manual"));
+  ASSERT_FALSE(r.loop->manual_wheels(0.4, 0.4, std::chrono::milliseconds(3000)));
+  ASSERT_FALSE(r.loop->manual_ptz({.pan_speed = 20.0, .tilt_speed = {}, .pan_deg = {}, .tilt_deg = {}}));
+  double t = 0.0;
+  EXPECT_TRUE(eventually([&] {
+    r.loop->on_frame(frame_with_master(t += 0.05));
+    const auto m = r.loop->snapshot();
+    return m["wheels"]["command"] == "forward" && m["wheels"]["left"] == 0.4 && m["wheels"]["right"] == 0.4 &&
+           m["ptz"]["command"] == "right" && m["ptz"]["pan_speed"].get<double>() > 0.0;
+  }));
+  ASSERT_FALSE(r.loop->manual_wheels(-0.3, 0.3, std::chrono::milliseconds(3000)));
+  EXPECT_TRUE(eventually([&] {
+    r.loop->on_frame(frame_with_master(t += 0.05));
+    return r.loop->snapshot()["wheels"]["command"] == "left";
+  }));
+  r.loop->e_stop();
+  EXPECT_TRUE(eventually([&] {
+    r.loop->on_frame(frame_with_master(t += 0.05));
+    const auto m = r.loop->snapshot();
+    return m["mode"] == "stopped" && m["wheels"]["command"] == "stop" && m["ptz"]["command"] == "none" &&
+           m["ptz"]["pan_speed"] == 0.0;
+  }));
 }
 
 TEST(ControlLoop, ManualRequestsAreValidated) {

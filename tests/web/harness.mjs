@@ -6,10 +6,12 @@ import { mkdtempSync, mkdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { after } from 'node:test';
 import { chromium } from 'playwright-core';
 
 const repo = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 export const kMinderd = resolve(process.env.MINDERD ?? join(repo, 'build/bin/minderd'));
+export const kWebRoot = join(repo, 'web');
 export const kChromium = process.env.MINDER_CHROMIUM ?? '/usr/bin/chromium';
 export const kScreenshots = process.env.MINDER_WEB_SCREENSHOTS ?? join(tmpdir(), 'minder-web-screenshots');
 // Start-up loads the face models (dlib landmarks alone is ~100 MB): slow on a loaded machine.
@@ -20,16 +22,20 @@ export const kChromiumFlags = ['--headless', '--no-sandbox', '--disable-gpu', '-
 // No test looks at head pose, and the attention stage's landmark model costs ~5 s per start.
 // The Haar detector finds the synthetic source's cartoon faces (the default fused detector's
 // skin verification rejects them), so tracks appear without any camera or data files.
+// 10 fps rather than 30: the Haar detector on every 640×480 frame would take a core on its
+// own, and the browser needs the CPU more on a loaded 2-core machine.
+export const kTestSource = 'synthetic?fps=10';
 export const kTestConfig = { attention: { enabled: false }, detector: { method: 'haar' } };
 
 /**
  * Starts minderd and resolves once it prints `listening on http://127.0.0.1:PORT`.
  * `port` 0 picks a free one; pass the previous port to restart on the same address.
  */
-export async function start_server({ port = 0, data_dir, source = 'synthetic', config = kTestConfig } = {}) {
+export async function start_server({ port = 0, data_dir, source = kTestSource, config = kTestConfig, token } = {}) {
   const dir = data_dir ?? mkdtempSync(join(tmpdir(), 'minder-web-data-'));
   const config_file = join(dir, 'web-test-config.json');
-  writeFileSync(config_file, JSON.stringify(config));
+  // This checkout's web/ is served whatever web root the minderd binary was built with.
+  writeFileSync(config_file, JSON.stringify({ ...config, api: { ...config.api, web_root: kWebRoot } }));
   const args = ['--listen', `127.0.0.1:${port}`, '--data-dir', dir, '--source', source, '--config', config_file, '--log-level', 'info'];
   const child = spawn(kMinderd, args, { stdio: ['ignore', 'ignore', 'pipe'] });
   let log = '';
@@ -54,10 +60,20 @@ export async function start_server({ port = 0, data_dir, source = 'synthetic', c
     port: Number(new URL(url).port),
     data_dir: dir,
     log: () => log,
-    async api(method, path, body) {
-      const r = await fetch(`${url}/api/v1${path}`, { method, headers: body ? { 'Content-Type': 'application/json' } : {}, body: body ? JSON.stringify(body) : undefined });
+    /** A REST call; `token` (default: the one given to start_server) goes as the bearer. */
+    async api(method, path, body, bearer = token) {
+      const headers = body ? { 'Content-Type': 'application/json' } : {};
+      if (bearer) headers.Authorization = `Bearer ${bearer}`;
+      const r = await fetch(`${url}/api/v1${path}`, { method, headers, body: body ? JSON.stringify(body) : undefined });
       const text = await r.text();
       return { status: r.status, body: text ? JSON.parse(text) : null };
+    },
+    /** POSTs `bytes` as the raw body with its content type (a photo upload). */
+    async upload(path, bytes, type = 'image/jpeg') {
+      const headers = { 'Content-Type': type };
+      if (token) headers.Authorization = `Bearer ${token}`;
+      const r = await fetch(`${url}/api/v1${path}`, { method: 'POST', headers, body: bytes });
+      return { status: r.status, body: await r.json() };
     },
     /** SIGTERM and wait; keeps the data dir unless `cleanup`. */
     async stop({ cleanup = true } = {}) {
@@ -70,6 +86,16 @@ export async function start_server({ port = 0, data_dir, source = 'synthetic', c
   };
 }
 
+let shared = null;
+// Launching Chromium costs seconds on a loaded machine: every test of the process shares one.
+after(async () => { if (shared) await (await shared).close(); });
+
+/** The one browser of this test process (fresh profile), launched on first use, closed after the last test. */
+export function browser() {
+  shared ??= launch_browser();
+  return shared;
+}
+
 /** A fresh Chromium profile (removed by close()). */
 export async function launch_browser() {
   const profile = mkdtempSync(join(tmpdir(), 'minder-web-profile-'));
@@ -79,6 +105,8 @@ export async function launch_browser() {
     args: kChromiumFlags,
     viewport: { width: 1280, height: 800 },
   });
+  // Every wait names its own limit where it needs more; a stuck step fails in seconds, not 30.
+  context.setDefaultTimeout(10000);
   return {
     context,
     async page() {
@@ -108,4 +136,22 @@ export async function eventually(fn, ms = 10000, every = 200) {
     await new Promise((r) => setTimeout(r, every));
   } while (Date.now() < end);
   return v;
+}
+
+/** Opens the dashboard on `server` in a new tab and waits for the connection indicator to say connected. */
+export async function open_dashboard(server, view = '') {
+  const page = await (await browser()).page();
+  await page.goto(`${server.url}/${view ? `#${view}` : ''}`);
+  await page.waitForSelector('#connection[data-state=connected]', { timeout: 15000 });
+  return page;
+}
+
+export const frames_drawn = (page) => page.$eval('#video', (c) => Number(c.dataset.frames ?? 0));
+
+/** Waits until the server itself reports `n` tracks; their list, or null when it does not. */
+export async function server_tracks(server, n = 1, ms = 8000) {
+  return eventually(async () => {
+    const tracks = (await server.api('GET', '/tracks')).body?.tracks ?? [];
+    return tracks.length >= n ? tracks : null;
+  }, ms);
 }

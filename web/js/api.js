@@ -3,10 +3,12 @@
 const kTokenKey = 'minder.token';
 
 export class ApiError extends Error {
-  constructor(status, body) {
+  constructor(status, body, { method = 'GET', path = '' } = {}) {
     const e = body?.error ?? {};
     super(e.message ?? `HTTP ${status}`);
     this.status = status;
+    this.method = method;
+    this.path = path;
     this.code = e.code ?? 'http_error';
     this.field = e.field ?? null;
   }
@@ -43,7 +45,7 @@ export async function request(method, path, body, { raw = false, content_type } 
   if (!response.ok) {
     let parsed = null;
     try { parsed = await response.json(); } catch { /* not JSON: keep the status */ }
-    const error = new ApiError(response.status, parsed);
+    const error = new ApiError(response.status, parsed, { method, path });
     if (response.status === 401 || response.status === 403) auth_listeners.forEach((fn) => fn(error));
     throw error;
   }
@@ -55,7 +57,9 @@ export async function request(method, path, body, { raw = false, content_type } 
 
 export const get = (path) => request('GET', path);
 export const post = (path, body) => request('POST', path, body ?? {});
+/** RFC 7386 merge patch (the config); other resources take PATCH as plain JSON (patch_json). */
 export const patch = (path, body) => request('PATCH', path, body, { content_type: 'application/merge-patch+json' });
+export const patch_json = (path, body) => request('PATCH', path, body);
 export const put = (path, body) => request('PUT', path, body);
 export const del = (path) => request('DELETE', path);
 

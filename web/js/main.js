@@ -89,19 +89,31 @@ document.addEventListener('keydown', (e) => {
   // Space stops too, except while typing (a focused button's Space click is replaced by the stop).
   const typing = (e.target instanceof HTMLInputElement && !['checkbox', 'radio', 'range'].includes(e.target.type)) || e.target instanceof HTMLSelectElement || e.target instanceof HTMLTextAreaElement;
   if (e.key === 'Escape' || (e.key === ' ' && !typing)) {
-    e.preventDefault();
+    if (e.key === ' ') e.preventDefault();  // Escape still closes an open dialog as well
     emergency_stop();
   }
 });
 
-// Token: asked for when the server answers 401/403, kept in sessionStorage.
+// Token: asked for when the server answers 401/403 to a request or to the stream's upgrade
+// (probed with GET /status, since a browser cannot see the upgrade's status), kept in
+// sessionStorage. The message says which case it is: no token, a wrong one, or one that may
+// read but not change anything.
 const token_dialog = $('#token-dialog');
-function ask_token() {
+function token_message(error) {
+  const what = error.method === 'GET' ? 'watch' : 'make changes';
+  const action = `${error.method} ${error.path}`;
+  if (error.status === 401) return `This server needs a token to ${what} (${action} was refused).`;
+  if (error.method === 'GET') return 'The server refused this token: it is not this server\'s token. Check it and enter it again.';
+  return `This token may watch but not make changes (${action} was refused). Enter the server's write token.`;
+}
+function ask_token(error) {
+  $('#token-message').textContent = error ? token_message(error) : '';
   if (token_dialog.open) return;
   $('#token-input').value = token();
   token_dialog.showModal();
+  $('#token-input').select();
 }
-$('#token-button').addEventListener('click', ask_token);
+$('#token-button').addEventListener('click', () => ask_token(null));
 token_dialog.addEventListener('close', () => {
   if (token_dialog.returnValue === 'save') set_token($('#token-input').value.trim());
   else if (token_dialog.returnValue === 'clear') set_token('');
@@ -112,5 +124,6 @@ token_dialog.addEventListener('close', () => {
 });
 $('#token-button').classList.toggle('has-token', Boolean(token()));
 on_auth_required(ask_token);
+stream.addEventListener('refused', () => get('/status').catch(() => {}));
 
 window.minder = { stream, video, gallery, config };

@@ -29,10 +29,9 @@ export class Sparkline {
     ctx.clearRect(0, 0, w, h);
     let max = this.min_max;
     for (const s of this.series) for (const v of this.data[s.key]) if (v !== null && v > max) max = v;
-    max *= 1.15;
     ctx.strokeStyle = 'rgba(255,255,255,0.07)';
     ctx.lineWidth = 1;
-    for (const f of [0.25, 0.5, 0.75]) { ctx.beginPath(); ctx.moveTo(0, h * f); ctx.lineTo(w, h * f); ctx.stroke(); }
+    for (const f of [0, 0.5]) { const y = 14 + (h - 16) * f; ctx.beginPath(); ctx.moveTo(0, y); ctx.lineTo(w, y); ctx.stroke(); }
     for (const s of this.series) {
       const arr = this.data[s.key];
       ctx.strokeStyle = s.color;
@@ -43,7 +42,8 @@ export class Sparkline {
       const span = Math.max(30, arr.length) - 1;
       arr.forEach((v, i) => {
         if (v === null) { started = false; return; }
-        const x = (i / span) * w, y = h - (v / max) * (h - 4) - 2;
+        // The top 14 px hold the scale label, clear of the lines.
+        const x = (i / span) * w, y = h - (v / max) * (h - 16) - 2;
         if (started) ctx.lineTo(x, y); else { ctx.moveTo(x, y); started = true; }
       });
       ctx.stroke();

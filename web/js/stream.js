@@ -23,11 +23,14 @@ export class Stream extends EventTarget {
     const url = `${scheme}://${location.host}/api/v1/stream${t ? `?access_token=${encodeURIComponent(t)}` : ''}`;
     this.set_state('connecting');
     const ws = new WebSocket(url);
+    this.greeted = false;
     ws.binaryType = 'blob';
     this.ws = ws;
     ws.onmessage = (event) => this.on_message(event);
     ws.onclose = () => {
       if (this.ws !== ws) return;
+      // Closed before the hello: the server is down or refused the upgrade (a token?).
+      if (!this.greeted) this.dispatchEvent(new Event('refused'));
       this.set_state('disconnected');
       this.retry_timer = setTimeout(() => this.connect(), this.backoff_ms);
       this.backoff_ms = Math.min(this.backoff_ms * 2, 3000);
@@ -62,6 +65,7 @@ export class Stream extends EventTarget {
     try { msg = JSON.parse(event.data); } catch { return; }
     switch (msg.type) {
       case 'hello': {
+        this.greeted = true;
         const available = new Set(msg.topics ?? kWanted);
         this.ws.send(JSON.stringify({ subscribe: kWanted.filter((t) => available.has(t)), fps: this.fps }));
         this.hello = msg;

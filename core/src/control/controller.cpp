@@ -23,12 +23,6 @@ WheelCommand wheel_command_of(double speed, double turn_dps) {
   return speed > 0 ? WheelCommand::forward : WheelCommand::backward;
 }
 
-PtzCommand ptz_command_of(double pan_dps, double tilt_dps) {
-  if (pan_dps == 0.0 && tilt_dps == 0.0) return PtzCommand::none;
-  if (std::abs(pan_dps) >= std::abs(tilt_dps)) return pan_dps > 0 ? PtzCommand::right : PtzCommand::left;
-  return tilt_dps > 0 ? PtzCommand::up : PtzCommand::down;
-}
-
 // Eq. 31–33 as fixed-speed commands: the paper's rules, nothing more.
 class PaperController final : public Controller {
  public:
@@ -130,6 +124,19 @@ class DefaultController final : public Controller {
 };
 
 }  // namespace
+
+PtzCommand ptz_command_of(double pan_dps, double tilt_dps) {
+  if (pan_dps == 0.0 && tilt_dps == 0.0) return PtzCommand::none;
+  if (std::abs(pan_dps) >= std::abs(tilt_dps)) return pan_dps > 0 ? PtzCommand::right : PtzCommand::left;
+  return tilt_dps > 0 ? PtzCommand::up : PtzCommand::down;
+}
+
+WheelCommand wheel_command_of_sides(double left, double right) {
+  if (left == 0.0 && right == 0.0) return WheelCommand::stop;
+  if (left > 0.0 && right > 0.0) return WheelCommand::forward;
+  if (left < 0.0 && right < 0.0) return WheelCommand::backward;
+  return right > left ? WheelCommand::left : WheelCommand::right;
+}
 
 double pixel_to_angle_deg(double v, int size, double fov_deg) {
   const double half = size / 2.0;

@@ -134,8 +134,19 @@ struct ControlLoop::Impl {
       out = decide(f, state, target, pan, tilt, distance_cm, obstacle);
       devices.ptz_drive(out.pan_dps, out.tilt_dps);
       devices.set_wheels(out.left, out.right);
+    } else {
+      out = commanded();  // manual or stopped: report what the head and wheels were told last
     }
     last = message(state, target, distance_cm, out, obstacle, pan, tilt);
+  }
+
+  ctl::ControlOutput commanded() const {
+    ctl::ControlOutput out;
+    if (const auto p = devices.ptz()) out.pan_dps = p->drive_pan_dps, out.tilt_dps = p->drive_tilt_dps;
+    if (const auto w = devices.wheels()) out.left = w->target_left, out.right = w->target_right;
+    out.ptz = ctl::ptz_command_of(out.pan_dps, out.tilt_dps);
+    out.wheels = ctl::wheel_command_of_sides(out.left, out.right);
+    return out;
   }
 
   ctl::ControlOutput decide(const core::FrameResult& f, ctl::FollowState state, const std::optional<core::Track>& target,

@@ -1,12 +1,13 @@
 // Gallery: people with thumbnails, sample counts and roles; rename, delete, set the master,
 // upload photos, delete samples. Also the shared people list other panels read (Gallery is an
 // EventTarget firing 'change'). Hidden gracefully while /api/v1/people answers 404.
-import { del, get, image_url, patch, put, request } from '../api.js';
+import { del, get, image_url, patch_json, put, request } from '../api.js';
 import { el, fill } from '../dom.js';
 import { kRoleColors } from '../colors.js';
 
 export const person_id = (p) => p.id ?? p.person_id;
 const sample_id = (s) => s.id ?? s.sample_id;
+const plural = (n, what) => `${n} ${what}${n === 1 ? '' : 's'}`;
 const list_of = (r, key) => (Array.isArray(r) ? r : r?.[key] ?? []);
 
 export class Gallery extends EventTarget {
@@ -34,7 +35,7 @@ export class Gallery extends EventTarget {
     } catch (e) {
       this.supported = !e.missing && this.supported;
       if (e.missing) this.list = [];
-      else this.toast(`Gallery: ${e.message}`, 'bad');
+      else if (e.status !== 401 && e.status !== 403) this.toast(`Gallery: ${e.message}`, 'bad');  // the token dialog says it
     }
     this.render();
     this.dispatchEvent(new Event('change'));
@@ -51,8 +52,10 @@ export class Gallery extends EventTarget {
         el('p.muted', {}, 'This server does not offer /api/v1/people yet. Enrolment and identity correction appear here when it does.')));
       return;
     }
-    const upload_new = el('input', { type: 'file', accept: 'image/*', multiple: true, hidden: true });
-    const name = el('input', { type: 'text', placeholder: 'name', 'aria-label': 'new person name' });
+    const pick = el('button.small', { type: 'button', onclick: () => upload_new.click() }, 'photos…');
+    const upload_new = el('input', { type: 'file', accept: 'image/*', multiple: true, hidden: true, id: 'add-person-photos',
+      onchange: () => { const n = upload_new.files.length; pick.textContent = n ? `${n} photo${n > 1 ? 's' : ''}` : 'photos…'; } });
+    const name = el('input', { type: 'text', placeholder: 'name', 'aria-label': 'new person name', id: 'add-person-name' });
     const add = el('form.add-person', { onsubmit: (e) => {
       e.preventDefault();
       const n = name.value.trim();
@@ -61,7 +64,7 @@ export class Gallery extends EventTarget {
         const p = await request('POST', '/people', { name: n });
         if (upload_new.files.length) await this.upload(person_id(p?.person ?? p), upload_new.files);
       });
-    } }, name, el('button.small', { type: 'button', onclick: () => upload_new.click() }, 'photos…'), upload_new,
+    } }, name, pick, upload_new,
     el('button.primary.small', { type: 'submit' }, 'Add person'));
     fill(this.root, el('div.gallery-head', {}, el('h3', {}, `${this.list.length} people`), add),
       this.list.length ? el('div.cards', {}, this.list.map((p) => this.card(p)))
@@ -80,9 +83,9 @@ export class Gallery extends EventTarget {
     const card = el('article.card', { dataset: { person: id } },
       thumb,
       el('div.card-main', {},
-        el('input.name', { value: p.name ?? '', 'aria-label': 'name', onchange: (e) => this.act('Rename', () => patch(`/people/${id}`, { name: e.target.value.trim() })) }),
+        el('input.name', { value: p.name ?? '', 'aria-label': 'name', onchange: (e) => this.act('Rename', () => patch_json(`/people/${id}`, { name: e.target.value.trim() })) }),
         el('div.card-meta', {}, el('span.pill', { style: `--c:${kRoleColors[role]}` }, role),
-          el('span.muted', {}, count === undefined ? '' : `${Array.isArray(count) ? count.length : count} samples`))),
+          el('span.muted', {}, count === undefined ? '' : plural(Array.isArray(count) ? count.length : count, 'sample')))),
       el('div.card-actions', {},
         is_master ? null : el('button.small', { onclick: () => this.act('Set master', () => put('/master', { person_id: id })) }, '★ master'),
         el('button.small', { onclick: () => upload.click() }, 'photos…'), upload,
@@ -115,6 +118,6 @@ export class Gallery extends EventTarget {
         this.toast(`${file.name}: ${e.message}`, 'bad');
       }
     }
-    if (ok) this.toast(`${ok} photo${ok > 1 ? 's' : ''} added`);
+    if (ok) this.toast(`${plural(ok, 'photo')} added`);
   }
 }

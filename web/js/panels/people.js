@@ -49,7 +49,7 @@ export function people_panel(host, stream, { on_enrol, gallery, toast }) {
     const role = role_of(t.identity);
     const id = t.identity ?? {};
     const people = gallery.people();
-    const pick = el('select.small', { title: 'this is…', onchange: (e) => { if (e.target.value) correct(t, e.target.value); } },
+    const pick = el('select.small', { title: 'this is…', onchange: (e) => { if (e.target.value) correct(t, Number(e.target.value)); } },
       el('option', { value: '' }, 'this is…'), people.map((p) => el('option', { value: p.id }, p.name)));
     return el('li.person', { dataset: { track: t.id, role } },
       el('span.swatch', { style: `background:${kRoleColors[role]}` }),

@@ -48,6 +48,7 @@ export function performance_panel(host, { on_status }) {
         : [el('span.muted', {}, 'no perception stages configured')]));
       panel.set_badge(`${fmt(f.processed_fps)} fps`, 'ok');
       previous = s;
+      panel.root.dataset.polls = String(Number(panel.root.dataset.polls ?? 0) + 1);
       on_status?.(s);
     } catch (error) {
       panel.set_badge('no status', 'warn');

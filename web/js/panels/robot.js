@@ -104,6 +104,7 @@ export function robot_panel(host, stream, { toast }) {
   stream.on('devices', on_devices);
   get('/control').then(on_control).catch((e) => {
     if (e.missing) panel.unavailable('Robot control is not available on this server yet.');
+    else if (e.code === 'no_devices') panel.unavailable('No PTZ head or motors configured (devices.ptz, devices.motors in Settings): nothing to drive.');
   });
   draw_radar();
   return panel;

@@ -17,6 +17,12 @@ enum class WheelCommand { stop, forward, backward, left, right };
 [[nodiscard]] const char* to_string(PtzCommand c);
 [[nodiscard]] const char* to_string(WheelCommand c);
 
+// The command a pair of speeds amounts to, for reporting. PTZ: the faster axis' direction
+// (pan + = right, tilt + = up), none when both are 0. Wheels: stop when both are 0, forward or
+// backward when both turn that way, otherwise the turn (left when the right wheel is faster).
+[[nodiscard]] PtzCommand ptz_command_of(double pan_dps, double tilt_dps);
+[[nodiscard]] WheelCommand wheel_command_of_sides(double left, double right);
+
 // The followed target in one frame.
 struct TargetView {
   double x = 0.0, y = 0.0;            // centre of the target's window, pixels

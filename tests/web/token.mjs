@@ -1,0 +1,74 @@
+// The token flow against a minderd with both tokens (api.token for changes, api.read_token for
+// watching): the page asks for a token, tells a wrong token from a read-only one, keeps the
+// token in this tab's sessionStorage only, and works once given the right one.
+import assert from 'node:assert/strict';
+import { test } from 'node:test';
+import { browser, eventually, frames_drawn, kTestConfig, screenshot_path, start_server } from './harness.mjs';
+
+const kWrite = 'write-secret-7f3a';
+const kRead = 'read-secret-91c2';
+
+/** Waits for the token dialog to be open with a message matching `re`. */
+async function token_asked(page, re) {
+  await page.waitForSelector('#token-dialog[open]', { timeout: 10000 });
+  await page.locator('#token-message').filter({ hasText: re }).waitFor({ timeout: 10000 });
+}
+
+async function enter_token(page, value) {
+  await page.fill('#token-input', value);
+  await page.press('#token-input', 'Enter');  // Enter submits "Use token"
+}
+
+test('token: asked for, kept in this tab only, wrong and read-only tokens told apart', async () => {
+  const server = await start_server({ config: { ...kTestConfig, api: { token: kWrite, read_token: kRead } }, token: kWrite });
+  const chromium = await browser();
+  try {
+    const page = await chromium.page();
+    await page.goto(server.url);
+    // The stream's upgrade is refused without a token: the page says so instead of spinning.
+    await token_asked(page, /needs a token to watch/);
+    assert.notEqual(await page.getAttribute('#connection', 'data-state'), 'connected');
+
+    await enter_token(page, 'not-the-token');
+    await token_asked(page, /refused this token/);
+    assert.notEqual(await page.getAttribute('#connection', 'data-state'), 'connected');
+
+    // The read token: video flows; the token lives in sessionStorage and nowhere else.
+    await enter_token(page, kRead);
+    await page.waitForSelector('#connection[data-state=connected]', { timeout: 15000 });
+    assert.ok(await eventually(async () => (await frames_drawn(page)) >= 2), 'frames drawn with the read token');
+    assert.equal(await page.isVisible('#token-dialog'), false, 'the dialog is closed');
+    assert.deepEqual(await page.evaluate(() => [sessionStorage.getItem('minder.token'), localStorage.length, document.cookie]),
+      [kRead, 0, '']);
+    assert.deepEqual(await chromium.context.cookies(), []);
+
+    // A change with the read token is refused, and the dialog says this token may only watch.
+    await page.click('[data-view=gallery]');
+    await page.fill('#add-person-name', 'Dora');
+    await page.click('.add-person button[type=submit]');
+    await token_asked(page, /may watch but not make changes \(POST \/people/);
+    await page.screenshot({ path: screenshot_path('token.png') });
+    assert.deepEqual((await server.api('GET', '/people')).body.people, [], 'nobody was created');
+
+    // The write token: the same change goes through.
+    await enter_token(page, kWrite);
+    await page.waitForSelector('#token-dialog', { state: 'hidden' });
+    await page.fill('#add-person-name', 'Dora');
+    await page.click('.add-person button[type=submit]');
+    await page.waitForSelector('.cards article.card input.name[value="Dora"]', { timeout: 10000 });
+    assert.deepEqual((await server.api('GET', '/people')).body.people.map((p) => p.name), ['Dora']);
+    assert.equal((await server.api('POST', '/people', { name: 'Eve' }, kRead)).status, 403, 'the server refuses the read token a write');
+
+    // A reload of the tab keeps the token; a new tab starts without one.
+    await page.reload();
+    await page.waitForSelector('#connection[data-state=connected]', { timeout: 15000 });
+    assert.equal(await page.isVisible('#token-dialog'), false, 'no token prompt after a reload');
+    const other = await chromium.page();
+    await other.goto(server.url);
+    await token_asked(other, /needs a token to watch/);
+    assert.equal(await other.evaluate(() => sessionStorage.getItem('minder.token')), null);
+    assert.deepEqual([...(page.errors ?? []), ...(other.errors ?? [])], [], 'no uncaught page errors');
+    await other.close();
+    await page.close();
+  } finally { await server.stop(); }
+});
