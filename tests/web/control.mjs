@@ -37,6 +37,9 @@ describe('robot control (simulated PTZ head and motors)', () => {
 
   test('manual PTZ and wheel pads: press and hold drives, release stops', async () => {
     const page = await open_in_mode('auto');
+    // The device links are shown as the server reports them.
+    for (const name of ['ptz', 'motors']) await page.waitForSelector(`#devices li[data-device=${name}][data-status=connected]`);
+    assert.equal(await page.textContent('#devices .badge'), 'all up');
     const right = page.locator('#robot button.pad[title="PTZ right"]');
     const forward = page.locator('#robot button.pad[title="drive forward"]');
 

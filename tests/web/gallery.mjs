@@ -18,7 +18,8 @@ async function photo(page, { blank = false } = {}) {
     const ctx = canvas.getContext('2d');
     const grow = ([x, y, w, h], f) => [x - f * w, y - f * h, w * (1 + 2 * f), h * (1 + 2 * f)];
     const apart = (a, b) => a[0] + a[2] < b[0] || b[0] + b[2] < a[0] || a[1] + a[3] < b[1] || b[1] + b[3] < a[1];
-    // The tracks of the very frame on the canvas (the newest tracks message may be a frame ahead).
+    // The tracks of the frame on the canvas, or of one at most 2 frames (200 ms) from it: the
+    // newest tracks message may be ahead, and a loaded server does not process every frame.
     if (!window.tracks_by_seq) {
       window.tracks_by_seq = new Map();
       window.minder.stream.on('tracks', (m) => {
@@ -28,9 +29,12 @@ async function photo(page, { blank = false } = {}) {
     }
     const lone_face = () => {
       const v = window.minder.video;
-      const tracks = v.bitmap && window.tracks_by_seq.get(v.frame_header?.seq);
+      const seq = v.frame_header?.seq;
+      const near = [0, -1, 1, -2, 2].map((d) => window.tracks_by_seq.get(seq + d)).find(Boolean);
+      const tracks = v.bitmap && near;
       const boxes = (tracks?.tracks ?? []).map((t) => t.box.map((n) => n * v.scale()));
-      return boxes.find((b, i) => boxes.every((o, j) => i === j || apart(grow(b, 0.5), o)));
+      // Alone: the crop holds no other face's middle (a sliver of a face at its edge is no face).
+      return boxes.find((b, i) => boxes.every((o, j) => i === j || apart(grow(b, 0.25), grow(o, -0.25))));
     };
     if (blank) {
       ctx.fillStyle = '#808080';

@@ -48,6 +48,7 @@ const side = $('#side'), below = $('#below-video');
 const open_enrolment = enrolment(gallery, video, stream, { toast });
 const people = people_panel(side, stream, { on_enrol: open_enrolment, gallery, toast });
 robot_panel(side, stream, { toast });
+side.append($('#identity-events'));  // after the robot: its pads stay on screen at 1280×800
 attention_panel(side, stream, (track_id, msg) => msg?.name ?? people.name_of_track(track_id));
 const devices = devices_panel(below, stream);
 performance_panel(below, { on_status: devices.from_status });

@@ -6,6 +6,9 @@ import { Panel } from '../panel.js';
 
 const kHealthy = new Set(['up', 'ok', 'connected', 'running', 'scanning', 'ready']);
 
+// A link's state: `status` in minderd's link JSON (connected, connecting, reconnecting, …).
+const state_of = (d) => String(d.status ?? d.state ?? d.link ?? 'unknown');
+
 export function devices_panel(host, stream) {
   const panel = new Panel(host, { id: 'devices', title: 'Devices' });
   let devices = [];
@@ -16,15 +19,16 @@ export function devices_panel(host, stream) {
       panel.show(el('p.muted', {}, 'No devices configured (devices.* in Settings).'));
       return;
     }
-    const bad = devices.filter((d) => !kHealthy.has(String(d.state ?? d.link ?? '').toLowerCase())).length;
+    const bad = devices.filter((d) => !kHealthy.has(state_of(d).toLowerCase())).length;
     panel.set_badge(bad ? `${bad} down` : 'all up', bad ? 'bad' : 'ok');
     panel.show(el('ul.devices', {}, devices.map((d) => {
-      const state = String(d.state ?? d.link ?? 'unknown');
-      const tone = kHealthy.has(state.toLowerCase()) ? 'ok' : state === 'connecting' ? 'warn' : 'bad';
-      return el('li', {}, el(`span.dot.${tone}`), el('b', {}, d.name ?? d.kind ?? '?'),
+      const state = state_of(d);
+      const tone = kHealthy.has(state.toLowerCase()) ? 'ok' : ['connecting', 'reconnecting'].includes(state) ? 'warn' : 'bad';
+      const errors = d.counters?.errors ?? d.errors;
+      return el('li', { dataset: { device: d.name ?? '', status: state } }, el(`span.dot.${tone}`), el('b', {}, d.name ?? d.kind ?? '?'),
         el('span.muted', {}, d.driver ?? d.kind ?? ''), el(`span.pill.${tone}`, {}, state),
-        d.errors ? el('span.muted', {}, `${d.errors} errors`) : null,
-        d.last_error ? el('span.error-text', {}, d.last_error) : null);
+        errors ? el('span.muted', {}, `${errors} errors`) : null,
+        tone !== 'ok' && (d.reason || d.last_error) ? el('span.error-text', {}, d.reason || d.last_error) : null);
     })));
   }
 

@@ -35,7 +35,8 @@ export function robot_panel(host, stream, { toast }) {
     state.dataset.mode = msg.mode ?? '';
     mode.textContent = msg.mode ? `mode ${msg.mode}` : '';
     mode.className = `pill ${msg.mode === 'stopped' ? 'bad' : msg.mode === 'manual' ? 'warn' : 'ok'}`;
-    state.querySelector('.reason').textContent = msg.reason ?? '';
+    // The state machine's reason repeats the mode when the mode is why it is idle.
+    state.querySelector('.reason').textContent = msg.reason && msg.reason !== `mode ${msg.mode}` ? msg.reason : '';
     panel.set_badge(msg.mode === 'stopped' ? 'STOPPED' : msg.state ?? '', msg.mode === 'stopped' ? 'bad' : msg.state === 'following' ? 'ok' : '');
     document.body.dataset.robotMode = msg.mode ?? '';
     const d = msg.distance_cm;
