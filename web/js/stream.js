@@ -1,5 +1,6 @@
 // WebSocket client of /api/v1/stream: subscribes, pairs frame headers with their JPEG,
-// dispatches messages by type and reconnects with backoff whenever the socket closes.
+// dispatches messages by type and reconnects with backoff whenever the socket closes. Fires
+// 'state' (connecting / connected / disconnected) and 'refused' (closed before the hello).
 import { token } from './api.js';
 
 const kWanted = ['tracks', 'identities', 'attention', 'control', 'devices', 'events', 'frames'];
