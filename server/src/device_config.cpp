@@ -1,9 +1,8 @@
-#include <minder/server/config_error.hpp>
+#include <minder/server/config/section_reader.hpp>
 #include <minder/server/device_config.hpp>
 
 #include <chrono>
 #include <cstdint>
-#include <initializer_list>
 #include <string>
 
 namespace minder::server {
@@ -11,101 +10,36 @@ namespace {
 
 using nlohmann::json;
 
-// One object of the section at a dotted path: typed reads with range checks, unknown keys refused.
-class Reader {
- public:
-  Reader(const json& v, std::string path, std::initializer_list<const char*> keys) : v_(v), path_(std::move(path)) {
-    if (!v.is_object()) throw ConfigError(path_, "must be an object");
-    for (const auto& [key, value] : v.items()) {
-      bool known = false;
-      for (const char* k : keys) known = known || key == k;
-      if (!known) throw ConfigError(at(key), "unknown key");
-    }
-  }
-  [[nodiscard]] std::string at(const std::string& key) const { return path_ + "." + key; }
-  [[nodiscard]] bool has(const char* key) const { return v_.contains(key) && !v_.at(key).is_null(); }
-  [[nodiscard]] const json& raw(const char* key) const { return v_.at(key); }
-
-  void text(const char* key, std::string& out, std::initializer_list<const char*> choices = {}) const {
-    if (!has(key)) return;
-    if (!raw(key).is_string()) throw ConfigError(at(key), "must be a string");
-    const auto s = raw(key).get<std::string>();
-    if (s.empty()) throw ConfigError(at(key), "must not be empty");
-    if (choices.size() > 0) {
-      bool ok = false;
-      std::string list;
-      for (const char* c : choices) {
-        ok = ok || s == c;
-        list += (list.empty() ? "" : ", ") + std::string(c);
-      }
-      if (!ok) throw ConfigError(at(key), "must be one of " + list);
-    }
-    out = s;
-  }
-  template <class T>
-  void integer(const char* key, T& out, long long lo, long long hi) const {
-    if (!has(key)) return;
-    if (!raw(key).is_number_integer()) throw ConfigError(at(key), "must be an integer");
-    const auto i = raw(key).get<long long>();
-    if (i < lo || i > hi) throw ConfigError(at(key), "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    out = static_cast<T>(i);
-  }
-  void millis(const char* key, std::chrono::milliseconds& out, long long lo, long long hi) const {
-    long long ms = out.count();
-    integer(key, ms, lo, hi);
-    out = std::chrono::milliseconds(ms);
-  }
-  void number(const char* key, double& out, double lo, double hi) const {
-    if (!has(key)) return;
-    if (!raw(key).is_number()) throw ConfigError(at(key), "must be a number");
-    const double d = raw(key).get<double>();
-    if (!(d >= lo && d <= hi)) throw ConfigError(at(key), "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    out = d;
-  }
-  void boolean(const char* key, bool& out) const {
-    if (!has(key)) return;
-    if (!raw(key).is_boolean()) throw ConfigError(at(key), "must be true or false");
-    out = raw(key).get<bool>();
-  }
-
- private:
-  const json& v_;
-  std::string path_;
-};
-
+constexpr auto kNullIsAbsent = SectionReader::Nulls::absent;  // "ptz": null = no PTZ; "baud": null = default
 constexpr long long kMaxMs = 600000;
 
-void read_baud(const Reader& r, unsigned& baud) { r.integer("baud", baud, 1200, 4000000); }
+void read_baud(SectionReader& r, unsigned& baud) { r.integer("baud", baud, 1200, 4000000); }
 
-void read_mode(const Reader& r, hw::ScanMode& mode) {
+void read_mode(SectionReader& r, hw::ScanMode& mode) {
   std::string m = mode == hw::ScanMode::continuous ? "continuous" : "on_demand";
-  r.text("mode", m, {"continuous", "on_demand"});
+  r.one_of("mode", m, {"continuous", "on_demand"});
   mode = m == "continuous" ? hw::ScanMode::continuous : hw::ScanMode::on_demand;
 }
 
-hw::PtzConfig read_ptz(const json& v) {
-  const Reader r(v, "devices.ptz", {"driver", "port", "baud", "address", "model", "reply_timeout_ms", "poll_period_ms"});
+hw::PtzConfig read_ptz(SectionReader& r) {
   hw::PtzConfig c;
-  r.text("driver", c.driver, {"visca", "sim"});
-  r.text("port", c.port);
+  r.one_of("driver", c.driver, {"visca", "sim"});
+  r.string("port", c.port);
   read_baud(r, c.baud);
   r.integer("address", c.visca.address, 1, 7);
   std::string model = hw::to_string(c.visca.model);
-  r.text("model", model, {"evi-d30", "fcb-ex480c"});
+  r.one_of("model", model, {"evi-d30", "fcb-ex480c"});
   c.visca.model = *hw::ptz_model_from_string(model);
   r.millis("reply_timeout_ms", c.visca.reply_timeout, 10, kMaxMs);
   r.millis("poll_period_ms", c.visca.poll_period, 10, kMaxMs);
   return c;
 }
 
-hw::LaserConfig read_laser(const json& v) {
-  const Reader r(v, "devices.laser", {"driver", "sim_protocol", "port", "baud", "mode", "poll_period_ms",
-                                      "reply_timeout_ms", "scan_timeout_ms", "cluster", "angle_deg",
-                                      "resolution_centideg"});
+hw::LaserConfig read_laser(SectionReader& r) {
   hw::LaserConfig c;
-  r.text("driver", c.driver, {"scip2", "lms200", "sim"});
-  r.text("sim_protocol", c.sim_protocol, {"scip2", "lms200"});
-  r.text("port", c.port);
+  r.one_of("driver", c.driver, {"scip2", "lms200", "sim"});
+  r.one_of("sim_protocol", c.sim_protocol, {"scip2", "lms200"});
+  r.string("port", c.port);
   if (c.driver == "lms200" || (c.driver == "sim" && c.sim_protocol == "lms200")) c.baud = 9600;  // power-up rate
   read_baud(r, c.baud);
   read_mode(r, c.scip2.mode);
@@ -118,40 +52,36 @@ hw::LaserConfig read_laser(const json& v) {
   c.lms200.scan_timeout = c.scip2.scan_timeout;
   r.integer("cluster", c.scip2.cluster, 1, 99);
   r.integer("angle_deg", c.lms200.angle_deg, 100, 180);
-  if (c.lms200.angle_deg != 100 && c.lms200.angle_deg != 180) throw ConfigError(r.at("angle_deg"), "must be 100 or 180");
+  if (c.lms200.angle_deg != 100 && c.lms200.angle_deg != 180) r.fail("angle_deg", "must be 100 or 180");
   r.integer("resolution_centideg", c.lms200.resolution_centideg, 25, 100);
   const auto res = c.lms200.resolution_centideg;
-  if (res != 25 && res != 50 && res != 100) throw ConfigError(r.at("resolution_centideg"), "must be 25, 50 or 100");
+  if (res != 25 && res != 50 && res != 100) r.fail("resolution_centideg", "must be 25, 50 or 100");
   if (res == 25 && c.lms200.angle_deg != 100)
-    throw ConfigError(r.at("resolution_centideg"), "0.25° needs angle_deg 100");
+    r.fail("resolution_centideg", "0.25° needs angle_deg 100");
   return c;
 }
 
-void read_wheel(const json& v, const std::string& path, hw::servo::WheelCalibration& w) {
-  const Reader r(v, path, {"neutral_us", "range_us", "reversed"});
+void read_wheel(SectionReader& r, hw::servo::WheelCalibration& w) {
   r.number("neutral_us", w.neutral_us, 500.0, 2500.0);
   r.number("range_us", w.range_us, 0.0, 1000.0);
   r.boolean("reversed", w.reversed);
 }
 
-hw::MotorsConfig read_motors(const json& v) {
-  const Reader r(v, "devices.motors", {"driver", "protocol", "port", "baud", "left_channel", "right_channel", "left",
-                                       "right", "max_acceleration", "watchdog_ms", "frame_period_ms",
-                                       "refresh_period_ms", "minissc_us_per_step"});
+hw::MotorsConfig read_motors(SectionReader& r) {
   hw::MotorsConfig c;
   auto& m = c.motors;
-  r.text("driver", c.driver, {"pololu", "minissc", "sim"});
+  r.one_of("driver", c.driver, {"pololu", "minissc", "sim"});
   std::string protocol = c.driver == "minissc" ? "minissc" : "pololu";
-  r.text("protocol", protocol, {"pololu", "minissc"});
-  if (c.driver != "sim" && protocol != c.driver) throw ConfigError(r.at("protocol"), "contradicts driver " + c.driver);
+  r.one_of("protocol", protocol, {"pololu", "minissc"});
+  if (c.driver != "sim" && protocol != c.driver) r.fail("protocol", "contradicts driver " + c.driver);
   m.protocol = protocol == "pololu" ? hw::servo::Protocol::pololu : hw::servo::Protocol::minissc;
-  r.text("port", c.port);
+  r.string("port", c.port);
   read_baud(r, c.baud);
   r.integer("left_channel", m.left_channel, 0, 7);
   r.integer("right_channel", m.right_channel, 0, 7);
-  if (m.left_channel == m.right_channel) throw ConfigError(r.at("right_channel"), "must differ from left_channel");
-  if (r.has("left")) read_wheel(r.raw("left"), r.at("left"), m.left);
-  if (r.has("right")) read_wheel(r.raw("right"), r.at("right"), m.right);
+  if (m.left_channel == m.right_channel) r.fail("right_channel", "must differ from left_channel");
+  r.section("left", [&](SectionReader& w) { read_wheel(w, m.left); });
+  r.section("right", [&](SectionReader& w) { read_wheel(w, m.right); });
   r.number("max_acceleration", m.max_acceleration, 0.0, 1000.0);
   r.millis("watchdog_ms", m.watchdog, 20, kMaxMs);
   r.millis("frame_period_ms", m.frame_period, 5, 1000);
@@ -160,14 +90,11 @@ hw::MotorsConfig read_motors(const json& v) {
   return c;
 }
 
-hw::SonarConfig read_sonar(const json& v) {
-  const Reader r(v, "devices.sonar", {"driver", "port", "baud", "counts_per_m", "first_raw_index", "first_bearing_deg",
-                                      "spacing_deg", "beam_half_width_deg", "min_range_m", "max_range_m",
-                                      "report_timeout_ms"});
+hw::SonarConfig read_sonar(SectionReader& r) {
   hw::SonarConfig c;
   auto& p = c.rflex;
-  r.text("driver", c.driver, {"rflex", "sim"});
-  r.text("port", c.port);
+  r.one_of("driver", c.driver, {"rflex", "sim"});
+  r.string("port", c.port);
   read_baud(r, c.baud);
   r.number("counts_per_m", p.counts_per_m, 1.0, 1e6);
   r.integer("first_raw_index", p.first_raw_index, 0, 240);
@@ -176,17 +103,16 @@ hw::SonarConfig read_sonar(const json& v) {
   r.number("beam_half_width_deg", p.geometry.beam_half_width_deg, 0.0, 90.0);
   r.number("min_range_m", p.geometry.min_range_m, 0.0, 100.0);
   r.number("max_range_m", p.geometry.max_range_m, 0.0, 100.0);
-  if (p.geometry.max_range_m <= p.geometry.min_range_m) throw ConfigError(r.at("max_range_m"), "must exceed min_range_m");
+  if (p.geometry.max_range_m <= p.geometry.min_range_m) r.fail("max_range_m", "must exceed min_range_m");
   r.millis("report_timeout_ms", p.report_timeout, 10, kMaxMs);
   return c;
 }
 
-void read_link(const json& v, hw::LinkParams& l) {
-  const Reader r(v, "devices.link", {"backoff_initial_ms", "backoff_max_ms", "stop_flush_timeout_ms"});
+void read_link(SectionReader& r, hw::LinkParams& l) {
   r.millis("backoff_initial_ms", l.backoff_initial, 1, kMaxMs);
   r.millis("backoff_max_ms", l.backoff_max, 1, kMaxMs);
   r.millis("stop_flush_timeout_ms", l.stop_flush_timeout, 1, 10000);
-  if (l.backoff_max < l.backoff_initial) throw ConfigError(r.at("backoff_max_ms"), "must be ≥ backoff_initial_ms");
+  if (l.backoff_max < l.backoff_initial) r.fail("backoff_max_ms", "must be ≥ backoff_initial_ms");
 }
 
 std::optional<std::int64_t> unix_ms(const std::optional<std::chrono::system_clock::time_point>& t) {
@@ -202,13 +128,14 @@ json or_null(const std::optional<T>& v) {
 }  // namespace
 
 hw::DevicesConfig devices_config_from_json(const json& section) {
-  const Reader r(section, "devices", {"ptz", "laser", "motors", "sonar", "link"});
+  SectionReader r(section, "devices", kNullIsAbsent);
   hw::DevicesConfig c;
-  if (r.has("ptz")) c.ptz = read_ptz(r.raw("ptz"));
-  if (r.has("laser")) c.laser = read_laser(r.raw("laser"));
-  if (r.has("motors")) c.motors = read_motors(r.raw("motors"));
-  if (r.has("sonar")) c.sonar = read_sonar(r.raw("sonar"));
-  if (r.has("link")) read_link(r.raw("link"), c.link);
+  r.section("ptz", [&](SectionReader& s) { c.ptz = read_ptz(s); });
+  r.section("laser", [&](SectionReader& s) { c.laser = read_laser(s); });
+  r.section("motors", [&](SectionReader& s) { c.motors = read_motors(s); });
+  r.section("sonar", [&](SectionReader& s) { c.sonar = read_sonar(s); });
+  r.section("link", [&](SectionReader& s) { read_link(s, c.link); });
+  r.finish();
   return c;
 }
 

@@ -1,11 +1,10 @@
 #include <minder/server/config/tracker_config.hpp>
 
-#include <minder/server/config_error.hpp>
+#include <minder/server/config/section_reader.hpp>
 
 #include <fstream>
 #include <limits>
 #include <sstream>
-#include <set>
 #include <string>
 
 namespace minder::server {
@@ -14,76 +13,8 @@ namespace {
 namespace track = core::track;
 using nlohmann::json;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// One JSON object being read: each read() checks type and range and remembers the key, so that
-// finish() can reject the keys nobody asked for.
-class Section {
- public:
-  Section(const json& value, std::string path) : value_(value), path_(std::move(path)) {
-    if (!value_.is_object()) throw ConfigError(path_, "must be an object");
-  }
-
-  void number(const char* key, double& out, double lo, double hi, bool open_lo = false) {
-    const json* v = take(key);
-    if (!v) return;
-    if (!v->is_number()) throw ConfigError(dotted(key), "must be a number");
-    const double x = v->get<double>();
-    if (x < lo || x > hi || (open_lo && x <= lo))
-      throw ConfigError(dotted(key), "must be " + std::string(open_lo ? "> " : ">= ") + std::to_string(lo) +
-                                         (hi < kInf ? " and <= " + std::to_string(hi) : std::string()));
-    out = x;
-  }
-
-  template <class Int>
-  void integer(const char* key, Int& out, long long lo, long long hi) {
-    const json* v = take(key);
-    if (!v) return;
-    if (!v->is_number_integer()) throw ConfigError(dotted(key), "must be an integer");
-    const long long x = v->get<long long>();
-    if (x < lo || x > hi)
-      throw ConfigError(dotted(key), "must be between " + std::to_string(lo) + " and " + std::to_string(hi));
-    out = static_cast<Int>(x);
-  }
-
-  void boolean(const char* key, bool& out) {
-    const json* v = take(key);
-    if (!v) return;
-    if (!v->is_boolean()) throw ConfigError(dotted(key), "must be true or false");
-    out = v->get<bool>();
-  }
-
-  // A string naming one of a closed set; `parse` returns nullopt for an unknown name.
-  template <class Parse, class T>
-  void choice(const char* key, T& out, Parse parse, const char* allowed) {
-    const json* v = take(key);
-    if (!v) return;
-    if (!v->is_string()) throw ConfigError(dotted(key), std::string("must be one of ") + allowed);
-    const auto parsed = parse(v->get<std::string>());
-    if (!parsed) throw ConfigError(dotted(key), "unknown value '" + v->get<std::string>() + "' (one of " + allowed + ")");
-    out = *parsed;
-  }
-
-  // The nested object at `key`, or nullptr when absent.
-  const json* object(const char* key) { return take(key); }
-  [[nodiscard]] std::string dotted(const char* key) const { return path_ + "." + key; }
-
-  void finish() const {
-    for (const auto& [k, v] : value_.items())
-      if (!seen_.count(k)) throw ConfigError(path_ + "." + k, "unknown key");
-  }
-
- private:
-  const json* take(const char* key) {
-    seen_.insert(key);
-    const auto it = value_.find(key);
-    return it == value_.end() ? nullptr : &*it;
-  }
-
-  const json& value_;
-  std::string path_;
-  std::set<std::string> seen_;
-};
+constexpr double kInf = SectionReader::kNoLimit;
+constexpr auto kAbove = SectionReader::Lower::exclusive;
 
 std::optional<track::Estimator> estimator_from(const std::string& s) {
   if (s == "heaviest") return track::Estimator::heaviest;
@@ -91,34 +22,27 @@ std::optional<track::Estimator> estimator_from(const std::string& s) {
   return std::nullopt;
 }
 
-void read_cues(Section& parent, track::CueParams& c) {
-  const json* v = parent.object("cues");
-  if (!v) return;
-  Section s(*v, parent.dotted("cues"));
+void read_cues(SectionReader& s, track::CueParams& c) {
   s.integer("grid", c.grid, 4, 64);
   s.integer("level_bins", c.level_bins, 2, 256);
   s.integer("edge_bins", c.edge_bins, 2, 64);
   s.number("roi_scale", c.roi_scale, 1.5, 8.0);
-  s.finish();
-  if (256 % c.level_bins != 0) throw ConfigError(s.dotted("level_bins"), "must divide 256");
+  if (256 % c.level_bins != 0) s.fail("level_bins", "must divide 256");
 }
 
-void read_pf(Section& parent, track::ParticleFilterParams& p) {
-  const json* v = parent.object("pf");
-  if (!v) return;
-  Section s(*v, parent.dotted("pf"));
+void read_pf(SectionReader& s, track::ParticleFilterParams& p) {
   s.integer("first_pass_particles", p.first_pass_particles, 1, 10000);
   s.integer("local_pass_particles", p.local_pass_particles, 1, 10000);
   s.integer("max_local_passes", p.max_local_passes, 0, 100);
   s.number("settle_px", p.settle_px, 0.0, kInf);
-  s.number("sigma", p.sigma, 0.0, kInf, true);
+  s.number("sigma", p.sigma, 0.0, kInf, kAbove);
   s.number("selection_threshold", p.selection_threshold, 0.0, 1.0);
   s.number("alpha", p.alpha, 0.0, 1.0);
   s.number("occlusion_alpha", p.occlusion_alpha, 0.0, 1.0);
   s.integer("motion_history", p.motion_history, 1, 1000);
   s.number("position_noise", p.position_noise, 0.0, 5.0);
   s.number("scale_noise", p.scale_noise, 0.0, 1.0);
-  s.number("local_shrink", p.local_shrink, 0.0, 1.0, true);
+  s.number("local_shrink", p.local_shrink, 0.0, 1.0, kAbove);
   s.boolean("constant_velocity", p.constant_velocity);
   s.number("velocity_smoothing", p.velocity_smoothing, 0.0, 1.0);
   s.choice("estimator", p.estimator, estimator_from, "heaviest, weighted_mean");
@@ -126,31 +50,26 @@ void read_pf(Section& parent, track::ParticleFilterParams& p) {
   s.number("detection_adapt", p.detection_adapt, 0.0, 1.0);
   s.number("detection_gain", p.detection_gain, 0.0, 1.0);
   s.number("visible_similarity", p.visible_similarity, 0.0, 1.0);
-  read_cues(s, p.cues);
-  s.finish();
+  s.section("cues", [&](SectionReader& c) { read_cues(c, p.cues); });
 }
 
-void read_camshift(Section& parent, track::CamshiftParams& p) {
-  const json* v = parent.object("camshift");
-  if (!v) return;
-  Section s(*v, parent.dotted("camshift"));
+void read_camshift(SectionReader& s, track::CamshiftParams& p) {
   s.integer("hue_bins", p.hue_bins, 2, 180);
   s.integer("grey_bins", p.grey_bins, 2, 256);
   s.integer("min_saturation", p.min_saturation, 0, 255);
   s.integer("min_value", p.min_value, 0, 255);
   s.number("search_scale", p.search_scale, 1.0, 10.0);
   s.integer("max_iterations", p.max_iterations, 1, 1000);
-  s.number("epsilon_px", p.epsilon_px, 0.0, kInf, true);
+  s.number("epsilon_px", p.epsilon_px, 0.0, kInf, kAbove);
   s.number("min_skin_share", p.min_skin_share, 0.0, 1.0);
   s.number("min_grey_mass_ratio", p.min_grey_mass_ratio, 0.0, 1.0);
   s.number("detection_adapt", p.detection_adapt, 0.0, 1.0);
-  s.finish();
 }
 
 }  // namespace
 
 track::TrackingStageParams parse_tracker_config(const json& tracker, track::TrackingStageParams base) {
-  Section s(tracker, "tracker");
+  SectionReader s(tracker, "tracker");
   auto& t = base.tracker;
   s.choice("method", t.method, [](const std::string& m) { return track::tracker_method_from_string(m); },
            "pf, camshift");
@@ -163,14 +82,14 @@ track::TrackingStageParams parse_tracker_config(const json& tracker, track::Trac
   s.number("lost_after_s", t.lost_after_s, 0.0, kInf);
   s.number("max_unseen_s", t.max_unseen_s, 0.0, kInf);
   s.number("min_detection_score", t.min_detection_score, 0.0, 1.0);
-  s.number("gate_widths", t.gate_widths, 0.0, kInf, true);
+  s.number("gate_widths", t.gate_widths, 0.0, kInf, kAbove);
   s.number("max_speed_widths_per_s", t.max_speed_widths_per_s, 0.0, kInf);
   s.number("appearance_weight", t.appearance_weight, 0.0, kInf);
   s.number("birth_max_iou", t.birth_max_iou, 0.0, 1.0);
   s.number("occlusion_distance", t.occlusion_distance, 0.0, kInf);
   s.number("search_scale", t.search_scale, 1.0, 10.0);
-  read_pf(s, t.pf);
-  read_camshift(s, t.camshift);
+  s.section("pf", [&](SectionReader& pf) { read_pf(pf, t.pf); });
+  s.section("camshift", [&](SectionReader& c) { read_camshift(c, t.camshift); });
   s.finish();
   if (t.max_unseen_s < t.lost_after_s) throw ConfigError("tracker.max_unseen_s", "must be >= tracker.lost_after_s");
   return base;
