@@ -14,6 +14,7 @@
 #include <minder/core/attention/baseline_pose.hpp>
 #include <minder/core/attention/head_pose.hpp>
 #include <minder/core/attention/landmark_detector.hpp>
+#include <minder/core/detect/grouping.hpp>
 
 #include <dlib/image_processing/frontal_face_detector.h>
 #include <dlib/opencv/cv_image.h>
@@ -68,12 +69,6 @@ double thread_cpu_ms() {
   return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
 }
 
-double iou(const cv::Rect2f& a, const cv::Rect2f& b) {
-  const float inter = (a & b).area();
-  const float uni = a.area() + b.area() - inter;
-  return uni > 0.f ? inter / uni : 0.0;
-}
-
 // The dlib detection best overlapping the annotated points' box; empty if none overlaps.
 std::optional<cv::Rect2f> detect_face(dlib::frontal_face_detector& detector, const cv::Mat& grey,
                                       const at::Landmarks& truth, int detect_size, int upsample) {
@@ -87,7 +82,7 @@ std::optional<cv::Rect2f> detect_face(dlib::frontal_face_detector& detector, con
   for (const auto& r : detector(img, upsample)) {
     const cv::Rect2f box(static_cast<float>(r.left() / scale), static_cast<float>(r.top() / scale),
                          static_cast<float>(r.width() / scale), static_cast<float>(r.height() / scale));
-    if (const double v = iou(box, gt); v > best_iou) {
+    if (const double v = minder::core::iou(box, gt); v > best_iou) {
       best_iou = v;
       best = box;
     }

@@ -1,5 +1,7 @@
 #include <minder/core/attention/object_registry.hpp>
 
+#include <minder/core/detect/grouping.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -38,12 +40,6 @@ std::optional<ValidationError> validate_name(const std::string& name) {
   if (name.empty()) return ValidationError{"name", "name must not be empty"};
   if (name.size() > kMaxNameLength) return ValidationError{"name", "name must be at most 64 characters"};
   return std::nullopt;
-}
-
-double iou(const cv::Rect2f& a, const cv::Rect2f& b) {
-  const float inter = (a & b).area();
-  const float uni = a.area() + b.area() - inter;
-  return uni > 0.f ? inter / uni : 0.0;
 }
 
 }  // namespace

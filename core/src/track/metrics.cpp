@@ -15,12 +15,6 @@ double centre_distance(const cv::Rect2f& a, const cv::Rect2f& b) {
   return std::hypot(d.x, d.y);
 }
 
-double iou(const cv::Rect2f& a, const cv::Rect2f& b) {
-  const double inter = (a & b).area();
-  const double uni = a.area() + b.area() - inter;
-  return uni > 0.0 ? inter / uni : 0.0;
-}
-
 void SingleTargetScore::add(const std::optional<cv::Rect2f>& gt, const std::vector<Track>& tracks) {
   ++frames_;
   if (!gt) return;

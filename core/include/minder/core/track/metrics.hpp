@@ -4,6 +4,7 @@
 // not yet believed, a lost one is no longer followed). Value types; not thread-safe.
 #pragma once
 
+#include <minder/core/detect/grouping.hpp>  // iou
 #include <minder/core/types.hpp>
 
 #include <map>
@@ -13,7 +14,6 @@
 namespace minder::core::track {
 
 [[nodiscard]] bool is_reported(const Track& t);
-[[nodiscard]] double iou(const cv::Rect2f& a, const cv::Rect2f& b);
 [[nodiscard]] cv::Point2f centre(const cv::Rect2f& r);
 // Distance between the two boxes' centres, in pixels.
 [[nodiscard]] double centre_distance(const cv::Rect2f& a, const cv::Rect2f& b);
