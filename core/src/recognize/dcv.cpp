@@ -1,6 +1,8 @@
 #include <minder/core/recognize/dcv.hpp>
 #include <minder/core/recognize/features.hpp>
 
+#include "dcv_gram.hpp"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -93,31 +95,6 @@ MatrixD within_class_basis(const MatrixD& a, Eigen::Index classes, const DcvPara
   return e.vectors.leftCols(d - null_dims);
 }
 
-// The paper's Gram–Schmidt alternative for the small-sample regime, without an eigen
-// decomposition: one column per class is dropped from A (each class's differences sum to zero,
-// so the rest span the same range of S_W), leaving A' with full column rank; then
-// QQᵀx = A'(A'ᵀA')⁻¹A'ᵀx, with a Cholesky factorisation of A'ᵀA' (Q = A'R⁻¹ is exactly
-// Gram–Schmidt on the columns of A'). Empty when A'ᵀA' is numerically singular (duplicate
-// samples); the caller then takes the eigen route.
-std::optional<MatrixD> common_by_gram_schmidt(const MatrixD& a, const std::vector<bool>& spare,
-                                              const MatrixD& means) {
-  std::vector<Eigen::Index> keep;
-  for (Eigen::Index i = 0; i < a.cols(); ++i)
-    if (!spare[static_cast<std::size_t>(i)]) keep.push_back(i);
-  if (keep.empty()) return means;
-  MatrixD reduced(a.rows(), static_cast<Eigen::Index>(keep.size()));
-  for (std::size_t j = 0; j < keep.size(); ++j) reduced.col(static_cast<Eigen::Index>(j)) = a.col(keep[j]);
-  MatrixD gram(reduced.cols(), reduced.cols());
-  gram.setZero();
-  gram.selfadjointView<Eigen::Lower>().rankUpdate(reduced.transpose());
-  const Eigen::LLT<MatrixD> llt(gram.selfadjointView<Eigen::Lower>());
-  if (llt.info() != Eigen::Success) return std::nullopt;
-  // Reject a factorisation that only just succeeded: its solve would be noise.
-  const VectorD diag = llt.matrixLLT().diagonal();
-  if (diag.minCoeff() < 1e-6 * diag.maxCoeff()) return std::nullopt;
-  return MatrixD(means - reduced * llt.solve(reduced.transpose() * means));
-}
-
 cv::Mat to_cv(const MatrixD& m) {
   cv::Mat out(static_cast<int>(m.rows()), static_cast<int>(m.cols()), CV_32F);
   Eigen::Map<RowMatrixF>(out.ptr<float>(), m.rows(), m.cols()) = m.cast<float>();
@@ -139,46 +116,49 @@ double nearest_class_median(const cv::Mat& omegas) {
 
 }  // namespace
 
-DcvClassifier::DcvClassifier(const DcvParams& p, const std::vector<LabelledFace>& faces)
-    : features_{p.features, p.lbp, p.standardize} {
+DcvTraining train_dcv(const DcvParams& p, const std::vector<LabelledFace>& faces, const FoldPlan* plan) {
   if (faces.empty()) throw std::invalid_argument("dcv: no training faces");
   const cv::Size size = faces.front().face.size();
-  std::map<int, std::vector<Eigen::Index>> by_label;
-  for (std::size_t i = 0; i < faces.size(); ++i) {
-    const cv::Mat& f = faces[i].face;
-    if (f.type() != CV_8UC1 || f.size() != size)
+  std::map<int, int> class_of;  // label -> class index, in label order
+  for (const auto& f : faces) {
+    if (f.face.type() != CV_8UC1 || f.face.size() != size)
       throw std::invalid_argument("dcv: training crops must all be 8-bit grey of one size");
-    by_label[faces[i].label].push_back(static_cast<Eigen::Index>(i));
+    class_of.emplace(f.label, 0);
   }
-  if (by_label.size() < 2) throw std::invalid_argument("dcv: needs at least two classes");
-  size_ = size;
-  if (feature_size(size, features_) == 0) throw std::invalid_argument("dcv: crops too small for the features");
-
-  const Eigen::Index d = feature_size(size, features_), n = static_cast<Eigen::Index>(faces.size());
-  const auto classes = static_cast<Eigen::Index>(by_label.size());
-  MatrixD a(d, n);     // within-class differences, filled column by column
-  MatrixD means(d, classes);
-  std::vector<bool> spare(static_cast<std::size_t>(n), false);  // one column per class
-  Eigen::Index c = 0;
-  for (const auto& [label, members] : by_label) {
-    labels_.push_back(label);
-    for (Eigen::Index i : members) load_vector(faces[static_cast<std::size_t>(i)].face, features_, a.col(i));
-    VectorD mean = VectorD::Zero(d);
-    for (Eigen::Index i : members) mean += a.col(i);
-    mean /= static_cast<double>(members.size());
-    for (Eigen::Index i : members) a.col(i) -= mean;
-    spare[static_cast<std::size_t>(members.back())] = true;
-    means.col(c++) = mean;
+  if (class_of.size() < 2) throw std::invalid_argument("dcv: needs at least two classes");
+  const DcvFeatures features{p.features, p.lbp, p.standardize};
+  const Eigen::Index d = feature_size(size, features), n = static_cast<Eigen::Index>(faces.size());
+  if (d == 0) throw std::invalid_argument("dcv: crops too small for the features");
+  std::vector<int> labels;
+  for (auto& [label, index] : class_of) {
+    index = static_cast<int>(labels.size());
+    labels.push_back(label);
+  }
+  const auto classes = static_cast<Eigen::Index>(labels.size());
+  Eigen::MatrixXf x(d, n);
+  std::vector<int> cls(faces.size());
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    load_vector(faces[i].face, features, x.col(static_cast<Eigen::Index>(i)));
+    cls[i] = class_of.at(faces[i].label);
   }
 
   // Every sample of a class has the same null-space component, so the class mean's is it.
-  std::optional<MatrixD> by_gs;
-  if (p.basis == DcvBasis::gram_schmidt && d > n) by_gs = common_by_gram_schmidt(a, spare, means);
+  std::optional<DcvGram> gram;
+  if (p.basis == DcvBasis::gram_schmidt && d > n) gram = DcvGram::build(x, cls, static_cast<int>(classes), plan);
+  bool exact = true;
   MatrixD common;
-  if (by_gs) {
-    common = std::move(*by_gs);
+  if (gram) {
+    common = gram->common_vectors();
   } else {
-    const MatrixD q = within_class_basis(a, classes, p, exact_);
+    MatrixD a(d, n), means = MatrixD::Zero(d, classes);
+    std::vector<double> counts(static_cast<std::size_t>(classes), 0.0);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      means.col(cls[static_cast<std::size_t>(i)]) += x.col(i).cast<double>();
+      ++counts[static_cast<std::size_t>(cls[static_cast<std::size_t>(i)])];
+    }
+    for (Eigen::Index c = 0; c < classes; ++c) means.col(c) /= counts[static_cast<std::size_t>(c)];
+    for (Eigen::Index i = 0; i < n; ++i) a.col(i) = x.col(i).cast<double>() - means.col(cls[static_cast<std::size_t>(i)]);
+    const MatrixD q = within_class_basis(a, classes, p, exact);
     common = means - q * (q.transpose() * means);
   }
   const MatrixD a_com = common.colwise() - common.rowwise().mean();
@@ -187,8 +167,24 @@ DcvClassifier::DcvClassifier(const DcvParams& p, const std::vector<LabelledFace>
   if (k == 0) throw std::invalid_argument("dcv: the classes' common vectors coincide");
   const MatrixD w = (a_com * e.vectors.leftCols(k)) *
                     e.values.head(k).cwiseSqrt().cwiseInverse().asDiagonal();
-  w_ = to_cv(w);
-  omegas_ = to_cv((w.transpose() * common).transpose());
+  DcvTraining out;
+  out.classifier = std::make_unique<DcvClassifier>(features, size, exact, to_cv(w),
+                                                         to_cv((w.transpose() * common).transpose()), labels);
+  if (gram && plan) out.held_out_derived = gram->held_out(labels, p.null_tolerance, out.held_out);
+  return out;
+}
+
+DcvClassifier::DcvClassifier(const DcvParams& p, const std::vector<LabelledFace>& faces)
+    : DcvClassifier(std::move(*train_dcv(p, faces).classifier)) {}
+
+DcvClassifier::DcvClassifier(DcvFeatures features, cv::Size size, bool exact, cv::Mat w, cv::Mat omegas,
+                             std::vector<int> labels)
+    : features_(features),
+      size_(size),
+      exact_(exact),
+      w_(std::move(w)),
+      omegas_(std::move(omegas)),
+      labels_(std::move(labels)) {
   scale_ = nearest_class_median(omegas_);
 }
 

@@ -1,5 +1,7 @@
 #include <minder/core/recognize/recognizer.hpp>
 
+#include <minder/core/recognize/dcv.hpp>
+
 #include <stdexcept>
 
 namespace minder::core::recognize {
@@ -13,8 +15,19 @@ Recognizer::Recognizer(Method method, NormalizeParams normalize,
 
 std::shared_ptr<const Recognizer> Recognizer::train(const RecognizerParams& params,
                                                     const std::vector<LabelledFace>& faces) {
-  auto classifier = train_classifier(params, faces);
-  auto thresholds = calibrate_thresholds(params, faces, classifier->distance_scale());
+  const FoldPlan plan = plan_folds(faces, params.threshold.max_folds);
+  std::unique_ptr<const Classifier> classifier;
+  std::vector<HeldOutDistance> held_out;
+  if (params.method == Method::dcv) {
+    // One Gram matrix serves the model and every calibration fold.
+    auto dcv = train_dcv(params.dcv, faces, &plan);
+    classifier = std::move(dcv.classifier);
+    held_out = dcv.held_out_derived ? std::move(dcv.held_out) : held_out_by_retraining(params, faces, plan);
+  } else {
+    classifier = train_classifier(params, faces);
+    held_out = held_out_by_retraining(params, faces, plan);
+  }
+  auto thresholds = thresholds_from(params, faces, held_out, classifier->distance_scale());
   return std::make_shared<const Recognizer>(params.method, params.normalize, std::move(classifier),
                                             std::move(thresholds));
 }

@@ -1,7 +1,9 @@
+#include <minder/core/recognize/dcv.hpp>
 #include <minder/core/recognize/recognizer.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 
 namespace minder::core::recognize {
@@ -44,41 +46,31 @@ double balanced_threshold(std::vector<double> genuine, std::vector<double> stran
   return 0.5 * (candidates[first] + candidates[last]);
 }
 
-std::map<int, double> calibrate_thresholds(const RecognizerParams& params,
-                                           const std::vector<LabelledFace>& faces, double unit) {
-  std::map<int, std::vector<std::size_t>> by_label;
-  for (std::size_t i = 0; i < faces.size(); ++i) by_label[faces[i].label].push_back(i);
-  std::size_t largest = 0;
-  for (const auto& [label, members] : by_label) largest = std::max(largest, members.size());
-  const std::size_t folds =
-      std::min<std::size_t>(largest, static_cast<std::size_t>(std::max(2, params.threshold.max_folds)));
+std::vector<HeldOutDistance> held_out_distances(const RecognizerParams& params,
+                                                const std::vector<LabelledFace>& faces, const FoldPlan& plan) {
+  if (params.method == Method::dcv) {
+    DcvTraining dcv = train_dcv(params.dcv, faces, &plan);
+    if (dcv.held_out_derived) return std::move(dcv.held_out);
+  }
+  return held_out_by_retraining(params, faces, plan);
+}
 
+std::map<int, double> calibrate_thresholds(const RecognizerParams& params, const std::vector<LabelledFace>& faces,
+                                           double unit) {
+  return thresholds_from(params, faces, held_out_distances(params, faces, plan_folds(faces, params.threshold.max_folds)),
+                         unit);
+}
+
+std::map<int, double> thresholds_from(const RecognizerParams& params, const std::vector<LabelledFace>& faces,
+                                      const std::vector<HeldOutDistance>& held_out, double unit) {
   std::map<int, std::vector<double>> genuine, stranger;
   std::vector<double> all_genuine, all_stranger;
-  for (std::size_t f = 0; f < folds; ++f) {
-    std::vector<LabelledFace> train, held;
-    for (const auto& [label, members] : by_label)
-      for (std::size_t j = 0; j < members.size(); ++j)
-        // A class always keeps at least one training sample, so its genuine distance exists.
-        (members.size() > 1 && j % folds == f ? held : train).push_back(faces[members[j]]);
-    if (held.empty()) continue;
-    const auto classifier = train_classifier(params, train);
-    const double fold_unit = classifier->distance_scale();
-    for (const auto& h : held) {
-      auto ds = classifier->distances(h.face);
-      for (auto& d : ds) d.distance /= fold_unit;
-      for (const auto& d : ds)
-        if (d.label == h.label) {
-          genuine[h.label].push_back(d.distance);
-          all_genuine.push_back(d.distance);
-          break;
-        }
-      for (const auto& d : ds)
-        if (d.label != h.label) {
-          stranger[d.label].push_back(d.distance);
-          all_stranger.push_back(d.distance);
-          break;
-        }
+  for (const auto& h : held_out) {
+    genuine[h.label].push_back(h.genuine);
+    all_genuine.push_back(h.genuine);
+    if (h.stranger) {
+      stranger[h.stranger->label].push_back(h.stranger->distance);
+      all_stranger.push_back(h.stranger->distance);
     }
   }
   if (all_genuine.empty())
@@ -87,7 +79,9 @@ std::map<int, double> calibrate_thresholds(const RecognizerParams& params,
   const double pooled = balanced_threshold(all_genuine, all_stranger, params.threshold.stranger_cost);
   const double w = std::clamp(params.threshold.class_weight, 0.0, 1.0);
   std::map<int, double> out;
-  for (const auto& [label, members] : by_label) {
+  std::set<int> labels;
+  for (const auto& f : faces) labels.insert(f.label);
+  for (const int label : labels) {
     double t = pooled;
     const auto g = genuine.find(label);
     if (g != genuine.end() && w > 0) {

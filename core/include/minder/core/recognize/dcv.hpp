@@ -6,7 +6,9 @@
 //   A = [x¹₁ − x̄¹ … x^C_M − x̄^C] (d×N); the eigenvectors of the smaller of AᵀA (N×N, when
 //   d > N) and AAᵀ (d×d) with nonzero eigenvalues give Q, an orthonormal basis of the range of
 //   S_W (with DcvBasis::gram_schmidt and d > N, QQᵀ is applied through a Cholesky factorisation
-//   of the reduced AᵀA instead: the same projection, no eigen decomposition);
+//   of the Gram matrix of the within-class differences instead: the same projection, no eigen
+//   decomposition; see dcv_gram.hpp, which also derives every calibration fold's model from
+//   that one factorisation);
 //   common vectors x_com^c = x̄^c − QQᵀx̄^c (the same for every sample of the class);
 //   A_com = [x_com^1 − x̄_com …]; the eigenvectors of A_comᵀA_com (C×C) give
 //   W = [w₁ … w_{C−1}]; Ω_c = Wᵀx_com^c. A probe is Ω = Wᵀx, scored by Euclidean distance.
@@ -17,7 +19,9 @@
 // Immutable once built: thread-safe.
 #pragma once
 
+#include <minder/core/recognize/calibration_folds.hpp>
 #include <minder/core/recognize/classifier.hpp>
+
 
 namespace minder::core::recognize {
 
@@ -31,6 +35,8 @@ struct DcvFeatures {
 class DcvClassifier final : public Classifier {
  public:
   DcvClassifier(const DcvParams& params, const std::vector<LabelledFace>& faces);
+  // A trained model's parts: w d x (C-1) and omegas C x (C-1), both CV_32F; labels per row.
+  DcvClassifier(DcvFeatures features, cv::Size size, bool exact, cv::Mat w, cv::Mat omegas, std::vector<int> labels);
   explicit DcvClassifier(const cv::FileNode& node);
 
   [[nodiscard]] Method method() const override { return Method::dcv; }
@@ -55,5 +61,17 @@ class DcvClassifier final : public Classifier {
   std::vector<int> labels_;
 };
 
+// The model, and with a fold plan the calibration's held-out distances (calibration_folds.hpp)
+// derived from the same factorisation instead of one retraining per fold. held_out_derived is
+// false (and held_out empty) when that does not apply (DcvBasis::eigen, the large-sample regime, or within-class
+// differences too close to dependent for the factorisation); the caller then retrains per fold.
+// Throws std::invalid_argument as the constructor does.
+struct DcvTraining {
+  std::unique_ptr<DcvClassifier> classifier;
+  bool held_out_derived = false;
+  std::vector<HeldOutDistance> held_out;
+};
+[[nodiscard]] DcvTraining train_dcv(const DcvParams& params, const std::vector<LabelledFace>& faces,
+                                    const FoldPlan* plan = nullptr);
 
 }  // namespace minder::core::recognize

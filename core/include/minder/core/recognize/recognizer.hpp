@@ -4,7 +4,8 @@
 //
 // Thresholds come from the enrolment samples only, never from probes (calibrate_thresholds):
 // the samples of every class are dealt into up to ThresholdParams::max_folds folds; each fold
-// is held out in turn and the classifier retrained on the rest. A held-out sample of class c
+// is held out in turn and the classifier trained on the rest (calibration_folds.hpp; DCV
+// derives every fold model from the full set's Gram matrix instead). A held-out sample of class c
 // gives a genuine distance (to c) and a stranger distance (to the nearest class other than c,
 // i.e. what it would score were c not enrolled). Each T_c balances the two error rates over
 // the pooled samples, shrunk toward the class's own samples by ThresholdParams::class_weight.
@@ -14,6 +15,7 @@
 // Share it as std::shared_ptr<const Recognizer> (see model_holder.hpp).
 #pragma once
 
+#include <minder/core/recognize/calibration_folds.hpp>
 #include <minder/core/recognize/classifier.hpp>
 
 #include <map>
@@ -66,6 +68,16 @@ class Recognizer {
 [[nodiscard]] std::map<int, double> calibrate_thresholds(const RecognizerParams& params,
                                                          const std::vector<LabelledFace>& faces,
                                                          double unit);
+
+// The thresholds from held-out distances already measured (for every class in `faces`).
+[[nodiscard]] std::map<int, double> thresholds_from(const RecognizerParams& params,
+                                                    const std::vector<LabelledFace>& faces,
+                                                    const std::vector<HeldOutDistance>& held_out, double unit);
+
+// The held-out distances of `plan`: derived by DCV where it can (train_dcv), else retrained.
+[[nodiscard]] std::vector<HeldOutDistance> held_out_distances(const RecognizerParams& params,
+                                                              const std::vector<LabelledFace>& faces,
+                                                              const FoldPlan& plan);
 
 // The threshold between genuine and stranger distances minimising
 // rejected-genuine-rate + stranger_cost x accepted-stranger-rate (midway across ties).

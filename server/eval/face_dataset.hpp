@@ -1,0 +1,29 @@
+// Folder-per-subject face datasets for the recognition subcommands: DIR/<subject>/<image>
+// (pgm, png, jpg), every image normalised for recognition. Without a detector each image is
+// taken as a face crop; with one, the largest face it finds (images without a face are
+// counted and skipped). Subjects and images in name order. Not thread-safe (the detector).
+#pragma once
+
+#include <minder/core/face_detector.hpp>
+#include <minder/core/recognize/normalize.hpp>
+
+#include <opencv2/core.hpp>
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace minder::eval {
+
+struct Subject {
+  std::string name;
+  std::vector<cv::Mat> faces;  // normalised crops
+};
+
+// Throws UsageError when `dir` is not a directory.
+[[nodiscard]] std::vector<Subject> load_dataset(const std::filesystem::path& dir,
+                                                const core::recognize::NormalizeParams& np,
+                                                core::FaceDetector* detector, std::size_t& undetected);
+
+}  // namespace minder::eval
