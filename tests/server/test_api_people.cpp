@@ -2,8 +2,7 @@
 // draws (core/source/drawn_face.hpp) and a synthetic source whose faces the tracker follows.
 #include "support/app_fixture.hpp"
 #include "support/http_client.hpp"
-
-#include <minder/core/source/drawn_face.hpp>
+#include "support/people_client.hpp"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -12,24 +11,12 @@
 
 namespace {
 
+using minder::test::create_person;
 using minder::test::HttpClient;
+using minder::test::jpeg_with_faces;
 using minder::test::RunningApp;
 using nlohmann::json;
 namespace http = boost::beast::http;
-
-std::string jpeg_with_faces(int faces) {
-  cv::Mat img(360, 480, CV_8UC3, cv::Scalar(90, 120, 60));
-  for (int i = 0; i < faces; ++i) minder::core::draw_face(img, cv::Point(120 + 240 * i, 180), 110);
-  std::vector<uchar> buf;
-  cv::imencode(".jpg", img, buf, {cv::IMWRITE_JPEG_QUALITY, 95});
-  return {buf.begin(), buf.end()};
-}
-
-std::int64_t create(HttpClient& c, const std::string& name, const std::string& role = "known") {
-  const auto r = c.request(http::verb::post, "/api/v1/people", json{{"name", name}, {"role", role}}.dump());
-  EXPECT_EQ(r.status, 201u) << r.body;
-  return r.json()["id"];
-}
 
 TEST(ApiPeople, CreateListPatchDeleteAndPersistAcrossRestart) {
   const auto dir = std::filesystem::temp_directory_path() / ("minder-people-" + std::to_string(::getpid()));
@@ -38,8 +25,8 @@ TEST(ApiPeople, CreateListPatchDeleteAndPersistAcrossRestart) {
   {
     RunningApp app(json::object(), dir);
     HttpClient c(app.port());
-    ada = create(c, "Ada", "master");
-    const auto bob = create(c, "Bob");
+    ada = create_person(c, "Ada", "master");
+    const auto bob = create_person(c, "Bob");
     EXPECT_EQ(c.get("/api/v1/people").json()["people"].size(), 2u);
     EXPECT_EQ(c.get("/api/v1/master").json()["person"]["name"], "Ada");
     const auto renamed = c.request(http::verb::patch, "/api/v1/people/" + std::to_string(bob), json{{"name", "Robert"}}.dump());
@@ -78,7 +65,7 @@ TEST(ApiPeople, BadPeopleRequestsAreRejected) {
 TEST(ApiPeople, SamplesNeedExactlyOneGoodFaceAndNothingElseIsStored) {
   RunningApp app;
   HttpClient c(app.port());
-  const auto id = create(c, "Ada");
+  const auto id = create_person(c, "Ada");
   const std::string samples = "/api/v1/people/" + std::to_string(id) + "/samples";
   const auto ok = c.request(http::verb::post, samples, jpeg_with_faces(1), "image/jpeg");
   ASSERT_EQ(ok.status, 201u) << ok.body;
@@ -112,7 +99,7 @@ TEST(ApiPeople, SamplesNeedExactlyOneGoodFaceAndNothingElseIsStored) {
 TEST(ApiPeople, HugeUploadsAreRefusedWith413) {
   RunningApp app(json{{"api", {{"max_body_bytes", 100000}}}});
   HttpClient c(app.port());
-  const auto id = create(c, "Ada");
+  const auto id = create_person(c, "Ada");
   const auto r = c.request(http::verb::post, "/api/v1/people/" + std::to_string(id) + "/samples",
                            std::string(200000, '\xff'), "image/jpeg");
   EXPECT_EQ(r.status, 413u);
@@ -125,7 +112,7 @@ TEST(ApiPeople, HugeUploadsAreRefusedWith413) {
 TEST(ApiPeople, LiveTrackSamplesCorrectionsAndMaster) {
   RunningApp app(json{{"source", {{"spec", "synthetic?width=640&height=480&fps=30"}}}, {"detector", {{"method", "haar"}}}});
   HttpClient c(app.port());
-  const auto id = create(c, "Ada");
+  const auto id = create_person(c, "Ada");
   json last;
   auto confirmed_track = [&] {
     for (int i = 0; i < 400; ++i) {

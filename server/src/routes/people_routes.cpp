@@ -4,6 +4,7 @@
 // Gallery work (detection on uploads, SQLite writes with their fsync) runs on the enrolment
 // strand, never on an I/O thread; every change that matters to the model starts a retraining.
 #include "routes.hpp"
+#include "sample_uploads.hpp"
 
 #include <minder/server/stream_messages.hpp>
 
@@ -149,17 +150,24 @@ void add_people_routes(api::Router& router, PeopleServices s) {
 
   router.add(http::verb::post, "/api/v1/people/{id}/samples", Access::write, [s, &enrol](Request req, Reply reply) {
     const auto id = id_param(req, "id");
-    if (req.content_type.rfind("image/", 0) != 0)
-      throw ApiError(http::status::unsupported_media_type, "unsupported_media_type",
-                     "send the photo as the raw body with its image/* content type");
-    if (req.body.empty()) throw ApiError(http::status::bad_request, "empty_body", "the body holds no image");
-    on_strand(s, std::move(reply), [&enrol, id, body = std::move(req.body), type = req.content_type] {
+    auto uploads = std::make_shared<SampleUploads>(sample_uploads(req));
+    on_strand(s, std::move(reply), [&enrol, id, uploads] {
       (void)enrol.gallery().get_person(id);  // 404 before the detector's work
-      auto checked = enrol.check_upload(body, type);
-      if (auto* r = std::get_if<Rejection>(&checked)) throw from_rejection(*r);
-      const auto rec = enrol.gallery().add_sample(id, std::get<gallery::NewSample>(checked));
+      // All or nothing: every image is checked before any is stored, in one transaction.
+      std::vector<gallery::NewSample> samples;
+      for (const auto& u : uploads->images) {
+        auto checked = enrol.check_upload(u.bytes, u.content_type);
+        if (auto* r = std::get_if<Rejection>(&checked))
+          throw ApiError(http::status::unprocessable_entity, r->code,
+                         uploads->multipart ? u.label + ": " + r->message : r->message);
+        samples.push_back(std::move(std::get<gallery::NewSample>(checked)));
+      }
+      const auto records = enrol.gallery().add_samples(id, samples);
       enrol.retrain();
-      return Response::json(sample_json(rec), http::status::created);
+      if (!uploads->multipart) return Response::json(sample_json(records.front()), http::status::created);
+      json list = json::array();
+      for (const auto& rec : records) list.push_back(sample_json(rec));
+      return Response::json({{"samples", list}}, http::status::created);
     });
   });
   router.add(http::verb::get, "/api/v1/people/{id}/samples", Access::read, [s, &enrol](Request req, Reply reply) {

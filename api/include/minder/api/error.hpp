@@ -3,6 +3,8 @@
 // response with that status. Pure values; thread-safe.
 #pragma once
 
+#include <ostream>  // Beast's header-only status.hpp streams a string_view without including it
+
 #include <boost/beast/http/status.hpp>
 
 #include <optional>
