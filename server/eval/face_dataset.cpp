@@ -3,6 +3,7 @@
 #include "command.hpp"
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <iostream>
@@ -31,10 +32,22 @@ std::optional<cv::Rect2f> face_box(const cv::Mat& img, core::FaceDetector* detec
   return best;
 }
 
+// The eye centres of the face at `box`, from the 68 landmarks; none when the fit fails.
+std::optional<rec::EyeCentres> eyes_of(const cv::Mat& image, const cv::Rect2f& box,
+                                       core::attention::LandmarkDetector* landmarks) {
+  if (!landmarks) return std::nullopt;
+  cv::Mat grey;
+  cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  const auto points = landmarks->fit(grey, core::attention::adapt_face_box(box, {}));
+  if (!points) return std::nullopt;
+  return rec::EyeCentres{core::attention::eye_centre(*points, core::attention::kLeftEyeFirst),
+                         core::attention::eye_centre(*points, core::attention::kRightEyeFirst)};
+}
+
 }  // namespace
 
 std::vector<Subject> load_dataset(const fs::path& dir, const rec::NormalizeParams& np, core::FaceDetector* detector,
-                                  std::size_t& undetected) {
+                                  std::size_t& undetected, core::attention::LandmarkDetector* landmarks) {
   if (!fs::is_directory(dir)) throw UsageError("--dataset: not a directory: " + dir.string());
   std::vector<fs::path> folders;
   for (const auto& e : fs::directory_iterator(dir))
@@ -59,7 +72,7 @@ std::vector<Subject> load_dataset(const fs::path& dir, const rec::NormalizeParam
         ++undetected;
         continue;
       }
-      s.faces.push_back(rec::normalize_face(img, *box, std::nullopt, np));
+      s.faces.push_back(rec::normalize_face(img, *box, eyes_of(img, *box, landmarks), np));
     }
     if (!s.faces.empty()) out.push_back(std::move(s));
   }

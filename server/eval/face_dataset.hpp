@@ -1,9 +1,11 @@
 // Folder-per-subject face datasets for the recognition subcommands: DIR/<subject>/<image>
 // (pgm, png, jpg), every image normalised for recognition. Without a detector each image is
 // taken as a face crop; with one, the largest face it finds (images without a face are
-// counted and skipped). Subjects and images in name order. Not thread-safe (the detector).
+// counted and skipped), and with a landmark fitter too, that face aligned by its eye centres
+// (normalize_face's eye alignment; a failed fit falls back to the box). Subjects and images in name order. Not thread-safe (the detector).
 #pragma once
 
+#include <minder/core/attention/landmark_detector.hpp>
 #include <minder/core/face_detector.hpp>
 #include <minder/core/recognize/normalize.hpp>
 
@@ -24,6 +26,7 @@ struct Subject {
 // Throws UsageError when `dir` is not a directory.
 [[nodiscard]] std::vector<Subject> load_dataset(const std::filesystem::path& dir,
                                                 const core::recognize::NormalizeParams& np,
-                                                core::FaceDetector* detector, std::size_t& undetected);
+                                                core::FaceDetector* detector, std::size_t& undetected,
+                                                core::attention::LandmarkDetector* landmarks = nullptr);
 
 }  // namespace minder::eval

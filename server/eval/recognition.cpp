@@ -97,6 +97,12 @@ nlohmann::json run(const minder::eval::Args& args) {
       throw minder::eval::UsageError(std::string("--detect: ") + e.what());
     }
   }
+  // With --detect, faces are aligned by their eyes (dlib's 68 landmarks) unless --align none.
+  const std::string align = args.str_or("align", detector ? "eyes" : "none");
+  if (align != "eyes" && align != "none") throw minder::eval::UsageError("--align must be eyes or none");
+  if (align == "eyes" && !detector) throw minder::eval::UsageError("--align eyes needs --detect");
+  std::unique_ptr<minder::core::attention::LandmarkDetector> landmarks;
+  if (align == "eyes") landmarks = minder::core::attention::create_landmark_detector({});
   const auto k = static_cast<std::size_t>(args.integer("train-per-class"));
   const auto splits = args.integer_or("splits", 5);
   const auto seed = static_cast<std::uint64_t>(args.integer_or("seed", 1));
@@ -104,7 +110,8 @@ nlohmann::json run(const minder::eval::Args& args) {
   if (k < 1 || splits < 1) throw minder::eval::UsageError("--train-per-class and --splits must be >= 1");
 
   std::size_t undetected = 0;
-  const auto subjects = minder::eval::load_dataset(args.str("dataset"), params.normalize, detector.get(), undetected);
+  const auto subjects =
+      minder::eval::load_dataset(args.str("dataset"), params.normalize, detector.get(), undetected, landmarks.get());
   if (subjects.size() < unknown_classes + 2)
     throw minder::eval::UsageError("dataset has " + std::to_string(subjects.size()) +
                                    " subjects, too few for --unknown-classes " + std::to_string(unknown_classes));
@@ -183,7 +190,8 @@ nlohmann::json run(const minder::eval::Args& args) {
                      {"rank1_std", r.std},
                      {"train_ms_mean", mean(train_ms)},
                      {"predict_us_mean", predict_us_total / static_cast<double>(std::max<std::size_t>(predictions, 1))}};
-  if (detector) out["detect"] = {{"detector", std::string(detector->name())}, {"images_without_face", undetected}};
+  if (detector)
+    out["detect"] = {{"detector", std::string(detector->name())}, {"images_without_face", undetected}, {"align", align}};
   if (unknown_classes > 0)
     out["open_set"] = {{"unknown_classes", unknown_classes},
                        {"unknown_rejection_rate", mean(rejection)},
@@ -197,9 +205,9 @@ const minder::eval::Registration kRecognition{{
     "--dataset DIR --train-per-class K [--splits S] [--seed N] [--method dcv|eigen|fisher|lbph] "
     "[--unknown-classes U] [--size WxH] [--lighting none|equalize|clahe|tan_triggs] "
     "[--features pixels|lbp] [--dcv-basis eigen|gram_schmidt] [--lbp-cell PX] [--lbp-stride PX] [--stranger-cost X] [--class-weight W] [--margin M] "
-    "[--detect]",
+    "[--detect] [--align eyes|none]",
     {"dataset", "train-per-class", "splits", "seed", "method", "unknown-classes", "size", "lighting",
-     "features", "lbp-cell", "lbp-stride", "stranger-cost", "class-weight", "margin", "dcv-basis"},
+     "features", "lbp-cell", "lbp-stride", "stranger-cost", "class-weight", "margin", "dcv-basis", "align"},
     {"detect"},
     run,
 }};
