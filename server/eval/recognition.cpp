@@ -1,6 +1,7 @@
 // `minder-eval recognition`: closed- and open-set face recognition over a folder-per-subject
 // dataset, with random seeded splits shared by every method (same --seed = same splits).
 #include "command.hpp"
+#include "face_dataset.hpp"
 
 #include <minder/core/detect/factory.hpp>
 #include <minder/core/recognize/recognizer.hpp>
@@ -10,7 +11,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 #include <numeric>
 #include <random>
@@ -18,63 +18,9 @@
 
 namespace {
 
-namespace fs = std::filesystem;
 namespace rec = minder::core::recognize;
 using Clock = std::chrono::steady_clock;
-
-struct Subject {
-  std::string name;
-  std::vector<cv::Mat> faces;  // normalised crops
-};
-
-bool is_image(const fs::path& p) {
-  std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext == ".pgm" || ext == ".png" || ext == ".jpg" || ext == ".jpeg";
-}
-
-// The face to normalise: the whole image (a crop already), or with a detector the largest face
-// it finds, if any.
-std::optional<cv::Rect2f> face_box(const cv::Mat& img, minder::core::FaceDetector* detector) {
-  if (!detector) return cv::Rect2f(0, 0, static_cast<float>(img.cols), static_cast<float>(img.rows));
-  std::optional<cv::Rect2f> best;
-  for (const auto& d : detector->detect(img))
-    if (!best || d.box.area() > best->area()) best = d.box;
-  return best;
-}
-
-std::vector<Subject> load_dataset(const fs::path& dir, const rec::NormalizeParams& np,
-                                  minder::core::FaceDetector* detector, std::size_t& undetected) {
-  if (!fs::is_directory(dir)) throw minder::eval::UsageError("--dataset: not a directory: " + dir.string());
-  std::vector<fs::path> folders;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.is_directory()) folders.push_back(e.path());
-  std::sort(folders.begin(), folders.end());
-  std::vector<Subject> out;
-  for (const auto& folder : folders) {
-    std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(folder))
-      if (e.is_regular_file() && is_image(e.path())) files.push_back(e.path());
-    std::sort(files.begin(), files.end());
-    Subject s{folder.filename().string(), {}};
-    for (const auto& f : files) {
-      const cv::Mat img = cv::imread(f.string(), detector ? cv::IMREAD_COLOR : cv::IMREAD_GRAYSCALE);
-      if (img.empty()) {
-        std::cerr << "skipping unreadable " << f << "\n";
-        continue;
-      }
-      const auto box = face_box(img, detector);
-      if (!box) {
-        std::cerr << "no face found in " << f << "\n";
-        ++undetected;
-        continue;
-      }
-      s.faces.push_back(rec::normalize_face(img, *box, std::nullopt, np));
-    }
-    if (!s.faces.empty()) out.push_back(std::move(s));
-  }
-  return out;
-}
+using minder::eval::load_dataset;
 
 struct Stats {
   double mean = 0, min = 0, std = 0;

@@ -5,6 +5,7 @@
 // lost. --init gt: one confirmed track is seeded from the first annotated box, after which the
 // system runs as usual (detections still correct and revive it).
 #include "command.hpp"
+#include "sequence.hpp"
 
 #include <minder/core/track/metrics.hpp>
 #include <minder/core/track/tracking_stage.hpp>
@@ -13,39 +14,15 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <chrono>
-#include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 
 namespace {
 
 namespace track = minder::core::track;
 using minder::eval::UsageError;
-
-std::vector<std::optional<cv::Rect2f>> read_gt(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UsageError("--gt: cannot read " + path);
-  std::vector<std::optional<cv::Rect2f>> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line == "\r") continue;
-    for (auto& c : line)
-      if (c == ',' || c == '\t') c = ' ';
-    std::istringstream ls(line);
-    float x = 0, y = 0, w = 0, h = 0;
-    if (!(ls >> x >> y >> w >> h)) throw UsageError("--gt: bad line " + std::to_string(out.size() + 1) + ": " + line);
-    out.push_back(w > 0 && h > 0 ? std::optional<cv::Rect2f>(cv::Rect2f(x, y, w, h)) : std::nullopt);
-  }
-  return out;
-}
-
-std::string frame_path(const std::string& pattern, long long k) {
-  char buf[4096];
-  const int n = std::snprintf(buf, sizeof buf, pattern.c_str(), static_cast<int>(k));
-  if (n <= 0 || n >= static_cast<int>(sizeof buf)) throw UsageError("--frames: bad pattern " + pattern);
-  return buf;
-}
+using minder::eval::frame_path;
+using minder::eval::read_gt;
 
 nlohmann::json run(const minder::eval::Args& args) {
   const std::string pattern = args.str("frames");
@@ -78,9 +55,7 @@ nlohmann::json run(const minder::eval::Args& args) {
     minder::core::Frame frame{static_cast<std::uint64_t>(k - first), static_cast<double>(k - first) / fps,
                               cv::imread(path, cv::IMREAD_UNCHANGED)};
     if (frame.image.empty()) throw UsageError("cannot read frame " + path);
-    const long long line = k - gt_first;
-    const std::optional<cv::Rect2f> truth =
-        line >= 0 && line < static_cast<long long>(gt.size()) ? gt[static_cast<std::size_t>(line)] : std::nullopt;
+    const std::optional<cv::Rect2f> truth = minder::eval::gt_at(gt, gt_first, k);
     if (init == "gt" && !seeded && truth) {
       stage.seed(frame, *truth);
       seeded = true;

@@ -13,14 +13,14 @@ void trim(std::deque<PerceptionStats::Clock::time_point>& times, PerceptionStats
   while (!times.empty() && now - times.front() > kWindow) times.pop_front();
 }
 
+}  // namespace
+
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0;
   const auto k = static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5);
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
   return v[k];
 }
-
-}  // namespace
 
 double PerceptionStats::rate(const std::deque<Clock::time_point>& times, Clock::time_point now) {
   if (times.size() < 2) return 0;

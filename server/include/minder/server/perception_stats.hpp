@@ -16,6 +16,9 @@
 
 namespace minder::server {
 
+// The value at fraction `p` (0..1) of `v` sorted, nearest rank; 0 for an empty `v`.
+[[nodiscard]] double percentile(std::vector<double> v, double p);
+
 class PerceptionStats {
  public:
   using Clock = std::chrono::steady_clock;

@@ -1,0 +1,68 @@
+#include "face_dataset.hpp"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <iostream>
+#include <optional>
+
+namespace minder::eval {
+namespace {
+
+namespace fs = std::filesystem;
+namespace rec = core::recognize;
+
+bool is_image(const fs::path& p) {
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext == ".pgm" || ext == ".png" || ext == ".jpg" || ext == ".jpeg";
+}
+
+// The face to normalise: the whole image (a crop already), or with a detector the largest face
+// it finds, if any.
+std::optional<cv::Rect2f> face_box(const cv::Mat& img, core::FaceDetector* detector) {
+  if (!detector) return cv::Rect2f(0, 0, static_cast<float>(img.cols), static_cast<float>(img.rows));
+  std::optional<cv::Rect2f> best;
+  for (const auto& d : detector->detect(img))
+    if (!best || d.box.area() > best->area()) best = d.box;
+  return best;
+}
+
+}  // namespace
+
+std::vector<Subject> load_dataset(const fs::path& dir, const rec::NormalizeParams& np, core::FaceDetector* detector,
+                                  std::size_t& undetected, std::size_t max_per_subject) {
+  if (!fs::is_directory(dir)) throw UsageError("--dataset: not a directory: " + dir.string());
+  std::vector<fs::path> folders;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_directory()) folders.push_back(e.path());
+  std::sort(folders.begin(), folders.end());
+  std::vector<Subject> out;
+  for (const auto& folder : folders) {
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(folder))
+      if (e.is_regular_file() && is_image(e.path())) files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    if (files.size() > max_per_subject) files.resize(max_per_subject);
+    Subject s{folder.filename().string(), {}};
+    for (const auto& f : files) {
+      const cv::Mat img = cv::imread(f.string(), detector ? cv::IMREAD_COLOR : cv::IMREAD_GRAYSCALE);
+      if (img.empty()) {
+        std::cerr << "skipping unreadable " << f << "\n";
+        continue;
+      }
+      const auto box = face_box(img, detector);
+      if (!box) {
+        std::cerr << "no face found in " << f << "\n";
+        ++undetected;
+        continue;
+      }
+      s.faces.push_back(rec::normalize_face(img, *box, std::nullopt, np));
+    }
+    if (!s.faces.empty()) out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace minder::eval
