@@ -183,3 +183,48 @@ TEST(DlibLandmarks, FitsAHelenFaceAndItsPose) {
   ASSERT_TRUE(pose_fit && pose_truth);
   EXPECT_NEAR(pose_fit->angles.yaw_deg, pose_truth->angles.yaw_deg, 8.0);
 }
+
+TEST(AttentionStage, FitBudgetBoundsFitsPerFrameAndRepeatsTheLastPose) {
+  // Counts the fits the stage asks for.
+  struct Counting final : a::LandmarkDetector {
+    RenderedLandmarks inner;
+    int fits = 0;
+    std::string_view name() const override { return "counting"; }
+    std::optional<a::Landmarks> fit(const cv::Mat& g, const cv::Rect2f& box) override {
+      ++fits;
+      return inner.fit(g, box);
+    }
+  };
+  auto landmarks = std::make_shared<Counting>();
+  const cv::Vec3d p1(-500, 0, 2000), p2(0, 50, 1800), p3(600, -30, 2300);
+  landmarks->inner.people = {{p1, {0, 0, 0}}, {p2, {0, 0, 0}}, {p3, {0, 0, 0}}};
+  a::AttentionStageParams params;
+  params.intrinsics = kCamera;
+  params.smoothing = 1.0;
+  params.fit_budget = 1;
+  auto stage = a::make_attention_stage(params, landmarks, std::make_shared<a::ObjectRegistry>());
+  Frame frame{0, 0.0, cv::Mat(480, 640, CV_8UC1, cv::Scalar::all(0))};
+  std::vector<std::size_t> entries;
+  std::vector<double> yaw_of_1;
+  for (int k = 0; k < 6; ++k) {
+    if (k == 3) landmarks->inner.people[0].pose.yaw_deg = 25.0;  // person 1 turns; refitted at frame 3
+    if (k == 4) landmarks->inner.people[0].pose.yaw_deg = -25.0; // not refitted until frame 6
+    frame.seq = static_cast<std::uint64_t>(k);
+    frame.t = k / 30.0;
+    FrameResult r;
+    r.tracks = {track_at(1, p1), track_at(2, p2), track_at(3, p3)};
+    const int before = landmarks->fits;
+    stage->process(frame, r);
+    EXPECT_EQ(landmarks->fits - before, 1) << "frame " << k;
+    entries.push_back(r.attention.size());
+    for (const auto& att : r.attention)
+      if (att.track_id == 1) yaw_of_1.push_back(att.yaw_deg);
+  }
+  // Tracks enter as they get their first fit, then keep an entry on every frame.
+  EXPECT_EQ(entries, (std::vector<std::size_t>{1, 2, 3, 3, 3, 3}));
+  ASSERT_EQ(yaw_of_1.size(), 6u);
+  EXPECT_NEAR(yaw_of_1[2], 0.0, 1.0);
+  EXPECT_NEAR(yaw_of_1[3], 25.0, 1.0);  // refitted
+  EXPECT_NEAR(yaw_of_1[4], 25.0, 1.0);  // repeated: the turn to -25 is not seen yet
+  EXPECT_NEAR(yaw_of_1[5], 25.0, 1.0);
+}

@@ -61,6 +61,8 @@ class DlibLandmarkDetector final : public LandmarkDetector {
   }
 
   std::string_view name() const override { return "dlib"; }
+  // dlib's shape_predictor::operator() is const and keeps no scratch state.
+  bool concurrent_fit() const override { return true; }
 
   std::optional<Landmarks> fit(const cv::Mat& grey, const cv::Rect2f& box) override {
     CV_Assert(grey.type() == CV_8UC1);

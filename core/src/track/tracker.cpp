@@ -1,5 +1,6 @@
 #include <minder/core/track/tracker.hpp>
 
+#include <minder/core/parallel.hpp>
 #include <minder/core/track/assignment.hpp>
 #include <minder/core/track/metrics.hpp>
 
@@ -35,9 +36,11 @@ std::string_view to_string(TrackState s) {
 
 MultiFaceTracker::MultiFaceTracker(TrackerParams params) : params_(std::move(params)) {}
 
-std::vector<cv::Rect> MultiFaceTracker::search_regions(const cv::Size& image) const {
+std::vector<cv::Rect> MultiFaceTracker::search_regions(const cv::Size& image,
+                                                       const std::optional<std::vector<int>>& ids) const {
   std::vector<cv::Rect> out;
   for (const auto& e : entries_) {
+    if (ids && std::find(ids->begin(), ids->end(), e.track.id) == ids->end()) continue;
     const cv::Rect r = cue_roi(e.track.box, params_.search_scale, image);
     if (r.area() > 0) out.push_back(r);
   }
@@ -79,22 +82,24 @@ MultiFaceTracker::Entry& MultiFaceTracker::birth(const cv::Mat& image, double t,
 }
 
 void MultiFaceTracker::advance(const cv::Mat& image, double t) {
-  for (auto& e : entries_) {
+  // Each face's step reads the shared image and writes only its own entry: in parallel.
+  parallel_for_each_index(entries_.size(), [&](std::size_t i) {
+    Entry& e = entries_[i];
     ++e.track.age_frames;
     e.visible = false;
-    if (!e.following) continue;
+    if (!e.following) return;
     const std::optional<TargetEstimate> est = e.target->step(image, t, e.occlusion);
     if (!est) {
       e.following = false;  // handed back to detection
       e.track.velocity = {0, 0};
-      continue;
+      return;
     }
     e.track.box = est->box;
     e.track.score = static_cast<float>(est->appearance);
     e.track.velocity = e.target->snapshot().velocity;
     e.visible = est->visible;
     if (est->visible) e.last_seen_t = t;
-  }
+  });
 }
 
 void MultiFaceTracker::associate(const cv::Mat& image, double t, const std::vector<Detection>& detections) {

@@ -2,6 +2,8 @@
 
 #include <minder/core/detect/factory.hpp>
 
+#include <opencv2/imgproc.hpp>
+
 #include <chrono>
 #include <stdexcept>
 
@@ -12,23 +14,39 @@ double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+cv::Rect2f scaled(const cv::Rect2f& r, float s) { return {r.x * s, r.y * s, r.width * s, r.height * s}; }
+
+// Working-copy scale of a frame `width` pixels wide: 1 unless it is wider than `working_width`.
+double working_scale(int width, int working_width) {
+  return working_width > 0 && width > working_width ? static_cast<double>(working_width) / width : 1.0;
+}
+
 }  // namespace
 
 TrackingStage::TrackingStage(const TrackingStageParams& params)
     : TrackingStage(create_face_detector(params.detector), params) {}
 
 TrackingStage::TrackingStage(std::unique_ptr<FaceDetector> detector, const TrackingStageParams& params)
-    : detector_(std::move(detector)), params_(params), tracker_(params.tracker) {
+    : detector_(std::move(detector)),
+      params_(params),
+      tracker_(params.tracker),
+      region_schedule_(params.region_detect_max_tracks, 1) {
   if (!detector_) throw std::invalid_argument("tracking stage: no detector");
   if (params_.full_detect_interval < 1) throw std::invalid_argument("tracking stage: full_detect_interval < 1");
   if (params_.region_detect_interval < 0) throw std::invalid_argument("tracking stage: region_detect_interval < 0");
+  if (params_.working_width < 0) throw std::invalid_argument("tracking stage: working_width < 0");
 }
 
 void TrackingStage::process(const Frame& frame, FrameResult& result) {
-  const auto& image = frame.image;
-  const bool empty = tracker_.tracks().empty();
+  const double s = working_scale(frame.image.cols, params_.working_width);
+  cv::Mat image = frame.image;
+  // INTER_AREA: the small copy averages the pixels it drops, so it keeps the edges and colour
+  // statistics the cues use instead of aliasing them.
+  if (s < 1.0) cv::resize(frame.image, image, {}, s, s, cv::INTER_AREA);
+
+  const auto live = tracker_.tracks();
   const auto k = static_cast<long long>(frames_++);
-  const bool full = k % params_.full_detect_interval == 0 || (empty && params_.full_detect_when_empty);
+  const bool full = k % params_.full_detect_interval == 0 || (live.empty() && params_.full_detect_when_empty);
   const bool region = !full && params_.region_detect_interval > 0 && k % params_.region_detect_interval == 0;
 
   std::vector<Detection> detections;
@@ -36,7 +54,9 @@ void TrackingStage::process(const Frame& frame, FrameResult& result) {
   if (full) {
     detections = detector_->detect(image);
   } else if (region) {
-    const auto regions = tracker_.search_regions(image.size());
+    std::vector<int> ids;
+    for (const auto& t : live) ids.push_back(t.id);
+    const auto regions = tracker_.search_regions(image.size(), region_schedule_.select(ids));
     if (!regions.empty()) detections = detector_->detect(image, regions);
   }
   detection_ms_ += ms_since(start);
@@ -45,10 +65,27 @@ void TrackingStage::process(const Frame& frame, FrameResult& result) {
   tracker_.update(image, frame.t, detections);
   tracking_ms_ += ms_since(track_start);
 
-  result.detections.insert(result.detections.end(), detections.begin(), detections.end());
+  const auto up = static_cast<float>(1.0 / s);
+  for (Detection d : detections) {
+    d.box = scaled(d.box, up);
+    result.detections.push_back(d);
+  }
   result.tracks = tracker_.tracks();
+  if (s < 1.0)
+    for (Track& t : result.tracks) {
+      t.box = scaled(t.box, up);
+      t.ellipse.center *= up;
+      t.ellipse.axes = {t.ellipse.axes.width * up, t.ellipse.axes.height * up};
+      t.velocity *= up;
+    }
 }
 
-int TrackingStage::seed(const Frame& frame, const cv::Rect2f& box) { return tracker_.seed(frame.image, frame.t, box); }
+int TrackingStage::seed(const Frame& frame, const cv::Rect2f& box) {
+  const double s = working_scale(frame.image.cols, params_.working_width);
+  if (s >= 1.0) return tracker_.seed(frame.image, frame.t, box);
+  cv::Mat image;
+  cv::resize(frame.image, image, {}, s, s, cv::INTER_AREA);
+  return tracker_.seed(image, frame.t, scaled(box, static_cast<float>(s)));
+}
 
 }  // namespace minder::core::track

@@ -158,6 +158,8 @@ AttentionConfig attention_config_from_json(const json& section) {
   Reader r(section, "attention");
   r.boolean("enabled", c.enabled);
   r.boolean("keep_landmarks", c.stage.keep_landmarks);
+  r.integer("fit_budget", c.stage.fit_budget, 0, 1000);
+  r.integer("fit_interval", c.stage.fit_interval, 1, 1000);
   if (auto s = r.child("landmarks")) read_landmarks(*s, c.landmarks);
   if (auto s = r.child("camera")) read_camera(*s, c.stage.intrinsics);
   if (auto s = r.child("pose")) {

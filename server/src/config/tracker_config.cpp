@@ -158,6 +158,8 @@ track::TrackingStageParams parse_tracker_config(const json& tracker, track::Trac
   s.integer("full_detect_interval", base.full_detect_interval, 1, 100000);
   s.integer("region_detect_interval", base.region_detect_interval, 0, 100000);
   s.boolean("full_detect_when_empty", base.full_detect_when_empty);
+  s.integer("region_detect_max_tracks", base.region_detect_max_tracks, 0, 1000);
+  s.integer("working_width", base.working_width, 0, 100000);
   s.integer("confirm_hits", t.confirm_hits, 1, 1000);
   s.number("tentative_timeout_s", t.tentative_timeout_s, 0.0, kInf);
   s.number("lost_after_s", t.lost_after_s, 0.0, kInf);

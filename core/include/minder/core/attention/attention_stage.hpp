@@ -3,6 +3,14 @@
 // registry's objects and the robot, tracks dwell, and appends one TrackAttention per track to
 // FrameResult::attention plus any start/end events to FrameResult::attention_events.
 //
+// Fit schedule: landmark fitting is the stage's cost, so at most `fit_budget` tracks are fitted
+// per frame (0 = all) and a track at most every `fit_interval` frames (RefreshScheduler: new
+// tracks first, then the longest waiting). A track not fitted on a frame repeats its last
+// smoothed pose, with its target and dwell brought up to this frame; a track never fitted yet
+// gets no entry. fit_budget 0 with fit_interval 1 fits every track on every frame.
+// With a landmark detector that allows concurrent fits, a frame's fits run in parallel
+// (parallel_for_each_index).
+//
 // Runs after the tracking stage. Like every stage it is used from one thread at a time; the
 // ObjectRegistry it shares is itself thread-safe. A track whose landmarks cannot be fitted gets
 // no entry on that frame.
@@ -31,6 +39,8 @@ struct AttentionStageParams {
   int detect_every = 15;
   ObjectDetectorParams objects;
   bool keep_landmarks = false;  // copy the 68 points into TrackAttention::landmarks
+  int fit_budget = 0;           // tracks fitted per frame (0 = all)
+  int fit_interval = 1;         // frames between two fits of one track (>= 1)
 };
 
 [[nodiscard]] std::unique_ptr<Stage> make_attention_stage(const AttentionStageParams& params,

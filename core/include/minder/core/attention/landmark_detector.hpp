@@ -1,7 +1,8 @@
 // The facial landmark seam: 68 iBUG points for a face box. Two implementations: dlib's
 // 68-point shape predictor (the default) and OpenCV's FacemarkLBF (when an LBF model is set).
 //
-// An instance is not thread-safe: use one per thread. Construction loads the model file
+// An instance is not thread-safe (use one per thread) unless concurrent_fit() says that fit()
+// may be called from several threads at once. Construction loads the model file
 // (dlib's is ~100 MB and takes about a second): build one and keep it.
 #pragma once
 
@@ -37,6 +38,9 @@ class LandmarkDetector {
   [[nodiscard]] virtual std::string_view name() const = 0;
   // Landmarks of the face in `box` (pixels of `grey`, an 8UC1 image); empty when the fit fails.
   [[nodiscard]] virtual std::optional<Landmarks> fit(const cv::Mat& grey, const cv::Rect2f& box) = 0;
+  // True when fit() may run concurrently on one instance (the attention stage then fits
+  // several faces of a frame in parallel).
+  [[nodiscard]] virtual bool concurrent_fit() const { return false; }
 };
 
 // Throws std::runtime_error naming the file when the model cannot be loaded.

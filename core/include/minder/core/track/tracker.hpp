@@ -11,7 +11,9 @@
 // never rescales it, the ellipse is the one inscribed in the box.
 // Identity: the tracker never writes Track::identity; the recognition stage keeps its per-id
 // votes keyed by Track::id, which stays with the face for the track's life.
-// Deterministic for a given seed. Not thread-safe (one instance on the perception strand).
+// Deterministic for a given seed (whatever the thread count: each face has its own random
+// numbers). Not thread-safe (one instance on the perception strand); update() steps the faces
+// in parallel on OpenCV's pool (parallel_for_each_index).
 #pragma once
 
 #include <minder/core/track/camshift.hpp>
@@ -74,8 +76,9 @@ class MultiFaceTracker {
   explicit MultiFaceTracker(TrackerParams params);
 
   // Where the detector should look on the next frame when it does not scan the whole frame:
-  // one window per live track, clipped to `image`.
-  [[nodiscard]] std::vector<cv::Rect> search_regions(const cv::Size& image) const;
+  // one window per live track (only the tracks in `ids` when given), clipped to `image`.
+  [[nodiscard]] std::vector<cv::Rect> search_regions(const cv::Size& image,
+                                                     const std::optional<std::vector<int>>& ids = std::nullopt) const;
 
   // Advances every track to `image` (time `t` in seconds), then associates `detections` with
   // the tracks and updates births, states and deaths.

@@ -1,8 +1,13 @@
 // The pipeline stage "tracking": owns a FaceDetector and the MultiFaceTracker, decides per
 // frame whether the detector scans the whole frame (every `full_detect_interval` frames, and on
 // every frame while no track is alive when `full_detect_when_empty`) or only the search windows
-// around the live tracks (region mode, every `region_detect_interval` frames), and fills
-// FrameResult::detections and FrameResult::tracks.
+// around the live tracks (region mode, every `region_detect_interval` frames, at most
+// `region_detect_max_tracks` tracks' windows per frame, longest-unsearched first — see
+// RefreshScheduler), and fills FrameResult::detections and FrameResult::tracks.
+// Working resolution: with `working_width` > 0 a wider frame is downscaled to that width (aspect
+// kept) once per frame, detection and tracking run on the small copy, and every box and
+// velocity is scaled back, so results are always in pixels of the frame given. The detector's
+// pixel sizes (min_size) then apply to the small copy. 0 = the frame as it is.
 // Track::identity is left to the recognition stage, which keeps its votes per Track::id.
 // Not thread-safe: runs on the perception strand like every Stage.
 #pragma once
@@ -10,6 +15,7 @@
 #include <minder/core/detect/params.hpp>
 #include <minder/core/face_detector.hpp>
 #include <minder/core/stage.hpp>
+#include <minder/core/track/refresh_scheduler.hpp>
 #include <minder/core/track/tracker.hpp>
 
 #include <memory>
@@ -22,6 +28,8 @@ struct TrackingStageParams {
   int full_detect_interval = 10;     // frames between full-frame detections (1 = every frame)
   int region_detect_interval = 1;    // frames between region detections in between (0 = never)
   bool full_detect_when_empty = true;
+  int region_detect_max_tracks = 0;  // tracks whose window is searched per region frame (0 = all)
+  int working_width = 0;             // detect and track on a copy at most this wide (0 = as given)
 };
 
 class TrackingStage final : public Stage {
@@ -45,6 +53,7 @@ class TrackingStage final : public Stage {
   std::unique_ptr<FaceDetector> detector_;
   TrackingStageParams params_;
   MultiFaceTracker tracker_;
+  RefreshScheduler region_schedule_;
   std::uint64_t frames_ = 0;
   double tracking_ms_ = 0.0;
   double detection_ms_ = 0.0;

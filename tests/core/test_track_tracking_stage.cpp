@@ -1,0 +1,141 @@
+// The tracking stage's detection schedule and working resolution, driven by a scripted detector
+// that sees what the stage hands it: full frames and region lists, at which image size.
+#include <minder/core/track/tracking_stage.hpp>
+
+#include <opencv2/imgproc.hpp>
+
+#include <gtest/gtest.h>
+
+
+using namespace minder::core;
+
+namespace {
+
+// Stationary faces at fixed boxes of a frame `size` pixels wide: the detector reports every
+// face whose box lies inside what it is asked to scan, in the pixels of the image it is given.
+class ScriptedDetector final : public FaceDetector {
+ public:
+  struct Log {
+    std::vector<cv::Size> sizes;            // image size of every call
+    std::vector<int> full_calls;            // frame index of full-frame scans
+    std::vector<std::vector<cv::Rect>> regions;  // per region call
+  };
+  ScriptedDetector(std::vector<cv::Rect2f> faces, int width, Log& log) : faces_(std::move(faces)), width_(width), log_(log) {}
+
+  std::string_view name() const override { return "scripted"; }
+  std::vector<Detection> detect(const cv::Mat& image) override {
+    log_.sizes.push_back(image.size());
+    log_.full_calls.push_back(static_cast<int>(log_.sizes.size()) - 1);
+    return in(image, {cv::Rect(0, 0, image.cols, image.rows)});
+  }
+  std::vector<Detection> detect(const cv::Mat& image, const std::vector<cv::Rect>& regions) override {
+    log_.sizes.push_back(image.size());
+    log_.regions.push_back(regions);
+    return in(image, regions);
+  }
+
+ private:
+  std::vector<Detection> in(const cv::Mat& image, const std::vector<cv::Rect>& regions) const {
+    const float s = static_cast<float>(image.cols) / static_cast<float>(width_);
+    std::vector<Detection> out;
+    for (const auto& f : faces_) {
+      const cv::Rect2f b(f.x * s, f.y * s, f.width * s, f.height * s);
+      for (const auto& r : regions)
+        if (cv::Rect2f(r).contains(b.tl()) && cv::Rect2f(r).contains(b.br() - cv::Point2f(1, 1))) {
+          out.push_back({b, 0.9f});
+          break;
+        }
+    }
+    return out;
+  }
+  std::vector<cv::Rect2f> faces_;
+  int width_;
+  Log& log_;
+};
+
+cv::Mat render(cv::Size size, const std::vector<cv::Rect2f>& faces) {
+  cv::Mat img(size, CV_8UC1, cv::Scalar(90));
+  cv::RNG rng(7);
+  cv::Mat noise(size, CV_8UC1);
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 12);
+  img += noise;
+  for (const auto& f : faces) {
+    const cv::Point c(cvRound(f.x + f.width / 2), cvRound(f.y + f.height / 2));
+    cv::circle(img, c, cvRound(f.width / 2), cv::Scalar(200), cv::FILLED);
+    cv::circle(img, c, cvRound(f.width / 6), cv::Scalar(40), 3);
+  }
+  return img;
+}
+
+}  // namespace
+
+TEST(TrackingStage, WorkingWidthDetectsOnASmallCopyAndReportsFramePixels) {
+  const std::vector<cv::Rect2f> faces{{200, 120, 80, 80}};
+  ScriptedDetector::Log log;
+  track::TrackingStageParams p;
+  p.working_width = 320;
+  track::TrackingStage stage(std::make_unique<ScriptedDetector>(faces, 640, log), p);
+  const cv::Mat image = render({640, 480}, faces);
+  FrameResult last;
+  for (int k = 0; k < 5; ++k) {
+    FrameResult r;
+    stage.process({static_cast<std::uint64_t>(k), k / 30.0, image}, r);
+    if (k == 0) {
+      ASSERT_EQ(r.detections.size(), 1u);
+      EXPECT_EQ(r.detections[0].box, faces[0]);  // the small copy's box, scaled back
+    }
+    last = r;
+  }
+  for (const auto& s : log.sizes) EXPECT_EQ(s, cv::Size(320, 240));
+  ASSERT_EQ(last.tracks.size(), 1u);
+  EXPECT_EQ(last.tracks[0].state, TrackState::confirmed);
+  EXPECT_NEAR(last.tracks[0].box.x, 200.f, 6.f);
+  EXPECT_NEAR(last.tracks[0].box.width, 80.f, 6.f);
+  EXPECT_NEAR(last.tracks[0].ellipse.center.x, 240.f, 6.f);
+}
+
+TEST(TrackingStage, WithoutWorkingWidthTheDetectorSeesTheFrame) {
+  const std::vector<cv::Rect2f> faces{{200, 120, 80, 80}};
+  ScriptedDetector::Log log;
+  track::TrackingStage stage(std::make_unique<ScriptedDetector>(faces, 640, log), track::TrackingStageParams{});
+  FrameResult r;
+  stage.process({0, 0.0, render({640, 480}, faces)}, r);
+  ASSERT_EQ(log.sizes.size(), 1u);
+  EXPECT_EQ(log.sizes[0], cv::Size(640, 480));
+}
+
+TEST(TrackingStage, RegionBudgetSearchesTheTracksInTurn) {
+  const std::vector<cv::Rect2f> faces{{20, 20, 60, 60}, {240, 20, 60, 60}, {130, 150, 60, 60}};
+  ScriptedDetector::Log log;
+  track::TrackingStageParams p;
+  p.full_detect_interval = 1000;
+  p.region_detect_max_tracks = 1;
+  track::TrackingStage stage(std::make_unique<ScriptedDetector>(faces, 320, log), p);
+  const cv::Mat image = render({320, 240}, faces);
+  for (int k = 0; k < 7; ++k) {
+    FrameResult r;
+    stage.process({static_cast<std::uint64_t>(k), k / 30.0, image}, r);
+  }
+  EXPECT_EQ(log.full_calls, (std::vector<int>{0}));
+  ASSERT_EQ(log.regions.size(), 6u);
+  // The face each window was put around (the one whose centre it contains, the windows being
+  // far smaller than the distance between faces).
+  std::vector<int> face_of;
+  for (std::size_t i = 0; i < log.regions.size(); ++i) {
+    ASSERT_EQ(log.regions[i].size(), 1u) << "call " << i;
+    int which = -1;
+    for (std::size_t f = 0; f < faces.size(); ++f)
+      if (cv::Rect2f(log.regions[i][0]).contains((faces[f].tl() + faces[f].br()) * 0.5f)) which = static_cast<int>(f);
+    face_of.push_back(which);
+  }
+  // Each face's window in turn, so no face waits more than three frames for a detection.
+  EXPECT_EQ(face_of, (std::vector<int>{0, 1, 2, 0, 1, 2}));
+}
+
+TEST(TrackingStage, RejectsANegativeWorkingWidth) {
+  ScriptedDetector::Log log;
+  track::TrackingStageParams p;
+  p.working_width = -1;
+  EXPECT_THROW(track::TrackingStage(std::make_unique<ScriptedDetector>(std::vector<cv::Rect2f>{}, 320, log), p),
+               std::invalid_argument);
+}
