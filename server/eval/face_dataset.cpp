@@ -47,7 +47,8 @@ std::optional<rec::EyeCentres> eyes_of(const cv::Mat& image, const cv::Rect2f& b
 }  // namespace
 
 std::vector<Subject> load_dataset(const fs::path& dir, const rec::NormalizeParams& np, core::FaceDetector* detector,
-                                  std::size_t& undetected, core::attention::LandmarkDetector* landmarks) {
+                                  std::size_t& undetected, core::attention::LandmarkDetector* landmarks,
+                                  std::size_t max_per_subject) {
   if (!fs::is_directory(dir)) throw UsageError("--dataset: not a directory: " + dir.string());
   std::vector<fs::path> folders;
   for (const auto& e : fs::directory_iterator(dir))
@@ -59,6 +60,7 @@ std::vector<Subject> load_dataset(const fs::path& dir, const rec::NormalizeParam
     for (const auto& e : fs::directory_iterator(folder))
       if (e.is_regular_file() && is_image(e.path())) files.push_back(e.path());
     std::sort(files.begin(), files.end());
+    if (files.size() > max_per_subject) files.resize(max_per_subject);
     Subject s{folder.filename().string(), {}};
     for (const auto& f : files) {
       const cv::Mat img = cv::imread(f.string(), detector ? cv::IMREAD_COLOR : cv::IMREAD_GRAYSCALE);

@@ -2,7 +2,9 @@
 // (pgm, png, jpg), every image normalised for recognition. Without a detector each image is
 // taken as a face crop; with one, the largest face it finds (images without a face are
 // counted and skipped), and with a landmark fitter too, that face aligned by its eye centres
-// (normalize_face's eye alignment; a failed fit falls back to the box). Subjects and images in name order. Not thread-safe (the detector).
+// (normalize_face's eye alignment; a failed fit falls back to the box). Subjects and images in
+// name order. Shared by the commands that train recognisers (recognition, retrain, pipeline's
+// gallery). Not thread-safe (the detector).
 #pragma once
 
 #include <minder/core/attention/landmark_detector.hpp>
@@ -13,6 +15,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,10 +26,11 @@ struct Subject {
   std::vector<cv::Mat> faces;  // normalised crops
 };
 
-// Throws UsageError when `dir` is not a directory.
-[[nodiscard]] std::vector<Subject> load_dataset(const std::filesystem::path& dir,
-                                                const core::recognize::NormalizeParams& np,
-                                                core::FaceDetector* detector, std::size_t& undetected,
-                                                core::attention::LandmarkDetector* landmarks = nullptr);
+// Throws UsageError when `dir` is not a directory. At most `max_per_subject` images are read
+// per subject (the first in name order).
+[[nodiscard]] std::vector<Subject> load_dataset(
+    const std::filesystem::path& dir, const core::recognize::NormalizeParams& np, core::FaceDetector* detector,
+    std::size_t& undetected, core::attention::LandmarkDetector* landmarks = nullptr,
+    std::size_t max_per_subject = std::numeric_limits<std::size_t>::max());
 
 }  // namespace minder::eval

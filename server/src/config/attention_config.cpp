@@ -85,6 +85,8 @@ AttentionConfig attention_config_from_json(const json& section) {
   SectionReader r(section, "attention");
   r.boolean("enabled", c.enabled);
   r.boolean("keep_landmarks", c.stage.keep_landmarks);
+  r.integer("fit_budget", c.stage.fit_budget, 0, 1000);
+  r.integer("fit_interval", c.stage.fit_interval, 1, 1000);
   r.section("landmarks", [&](SectionReader& s) { read_landmarks(s, c.landmarks); });
   r.section("camera", [&](SectionReader& s) { read_camera(s, c.stage.intrinsics); });
   r.section("pose", [&](SectionReader& s) {
