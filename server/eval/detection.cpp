@@ -5,8 +5,11 @@
 // A detection matches an unmatched ground-truth face when IoU >= --iou, greedily by IoU.
 // Speed is the CPU time of the calling thread in detect() alone (decoding excluded), with one
 // OpenCV thread (--threads 1, the default) so that all the work is on that thread: the cost on
-// one core, unaffected by other load on the machine. One untimed warm-up call comes first;
-// ms_per_megapixel x 0.3072 gives the cost of a 640x480 frame. `--method all` runs every method (and the cascade/grouping variants)
+// one core (other load on the machine still slows it through shared caches). One untimed
+// warm-up call comes first. ms_per_640x480 = total ms / total megapixels x 0.3072: the cost
+// of a 640x480 frame, assuming cost proportional to pixels (true of the scans for a fixed
+// minimum face size; the per-face verification makes busy images cost more); ms_on_640x480 =
+// mean time of the same images resized to 640x480 (timed only, not scored). `--method all` runs every method (and the cascade/grouping variants)
 // on the same images in the same process and returns an object keyed by variant. --grey feeds
 // the images as 8UC1 (the grey-video case); --listed-only skips images the CSV never names.
 #include "command.hpp"
@@ -17,6 +20,7 @@
 
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <filesystem>
@@ -105,13 +109,15 @@ std::vector<Sample> load_samples(const minder::eval::Args& args) {
   return samples;
 }
 
-// Number of ground-truth faces matched, greedily by descending IoU.
+constexpr double kVgaMegapixels = 640.0 * 480.0 / 1e6;
+
 double thread_cpu_ms() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
 }
 
+// Number of ground-truth faces matched, greedily by descending IoU.
 int count_matches(const std::vector<mc::Detection>& found, const std::vector<cv::Rect2f>& truth,
                   double min_iou) {
   struct Pair { float iou; std::size_t d, t; };
@@ -148,6 +154,16 @@ nlohmann::json evaluate(const std::string& label, mc::FaceDetector& detector,
     std::cerr << label << " " << samples[i].name << ": " << matched << "/" << samples[i].faces.size()
               << " found, " << found.size() - static_cast<std::size_t>(matched) << " false\n";
   }
+  // The same images stretched to exactly 640x480, timed only: the frame size of the target,
+  // measured instead of extrapolated.
+  double vga_ms = 0.0;
+  for (const cv::Mat& image : images) {
+    cv::Mat vga;
+    cv::resize(image, vga, {640, 480}, 0, 0, cv::INTER_LINEAR);
+    const double t0 = thread_cpu_ms();
+    (void)detector.detect(vga);
+    vga_ms += thread_cpu_ms() - t0;
+  }
   const int false_positives = reported - detected;
   const double denom = std::max(1, faces);
   return {{"method", label},
@@ -160,7 +176,9 @@ nlohmann::json evaluate(const std::string& label, mc::FaceDetector& detector,
           {"miss_rate", (faces - detected) / denom},
           {"precision", reported > 0 ? static_cast<double>(detected) / reported : 0.0},
           {"ms_per_image", ms / static_cast<double>(samples.size())},
-          {"ms_per_megapixel", megapixels > 0 ? ms / megapixels : 0.0}};
+          {"ms_per_megapixel", megapixels > 0 ? ms / megapixels : 0.0},
+          {"ms_per_640x480", megapixels > 0 ? ms / megapixels * kVgaMegapixels : 0.0},
+          {"ms_on_640x480", vga_ms / static_cast<double>(images.size())}};
 }
 
 mc::DetectorParams base_params(const minder::eval::Args& args) {

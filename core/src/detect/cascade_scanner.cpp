@@ -29,10 +29,16 @@ std::vector<Detection> CascadeScanner::scan(const cv::Mat& grey, const ScanParam
       out.push_back({cv::Rect2f(faces[i]), static_cast<float>(neighbours[i] / (neighbours[i] + k))});
     return out;
   }
+  return cluster_hits(raw_hits(grey, p), p.cluster_distance, p.min_neighbors);
+}
+
+std::vector<cv::Rect> CascadeScanner::raw_hits(const cv::Mat& grey, const ScanParams& p) {
+  const cv::Size min_size(p.min_size, p.min_size);
+  const cv::Size max_size = p.max_size > 0 ? cv::Size(p.max_size, p.max_size) : cv::Size();
   // min_neighbors = 0 switches OpenCV's grouping off and returns every accepted window.
   std::vector<cv::Rect> hits;
   cascade_.detectMultiScale(grey, hits, p.scale_factor, 0, 0, min_size, max_size);
-  return cluster_hits(hits, p.cluster_distance, p.min_neighbors);
+  return hits;
 }
 
 std::pair<int, int> face_size_limits(cv::Size size, int min_size, double min_fraction,

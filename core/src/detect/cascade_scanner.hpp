@@ -28,6 +28,8 @@ class CascadeScanner {
 
   // Faces in `grey` (8UC1), boxes in its coordinates.
   [[nodiscard]] std::vector<Detection> scan(const cv::Mat& grey, const ScanParams& params);
+  // Every window the cascade accepts, ungrouped (scale_factor and sizes from `params`).
+  [[nodiscard]] std::vector<cv::Rect> raw_hits(const cv::Mat& grey, const ScanParams& params);
 
  private:
   cv::CascadeClassifier cascade_;

@@ -6,15 +6,21 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace minder::core::detail {
 
 namespace {
-// A verifier hit must overlap its proposal this much to confirm it (the proposer's boxes are
-// looser than dlib's tight ones, so a modest overlap is the right test).
-constexpr float kConfirmIou = 0.3f;
+// A verifier hit confirms a proposal when its centre lies inside the proposal and its width is
+// within this factor of the proposal's either way: the proposer's boxes are looser than dlib's
+// tight ones and clustered hits of several scales blur their size, so IoU would be too strict.
+constexpr float kConfirmSizeRatio = 1.6f;
 constexpr float kDuplicateIou = 0.4f;
+// A proposal this covered by a face already confirmed is that face again: not verified twice.
+constexpr float kAlreadyConfirmedIou = 0.5f;
+// Raw proposer hits group when their sides differ by less than this share (OpenCV's own eps).
+constexpr double kGroupEps = 0.2;
 // The UV nonlinear region reaches down to grey (U = V = 0), so walls and shadows pass it; for
 // choosing where to search, skin must also be measurably red (V above this).
 constexpr double kWindowMinV = 4.0;
@@ -23,17 +29,21 @@ bool is_window_skin(const cv::Vec3b& px) {
   const Yuv c = bgr_to_yuv(px[0], px[1], px[2]);
   return c.v > kWindowMinV && skin_uv_nonlinear(c.u, c.v);
 }
-}  // namespace
 
-FusedDetector::FusedDetector(const FusedParams& params) : params_(params), proposer_(params.cascade) {
-  if (params.scale_factor <= 1.0) throw std::invalid_argument("fused.scale_factor must be > 1");
-  if (params.verify_size < 80) throw std::invalid_argument("fused.verify_size must be >= 80");
-  if (params.min_skin_share < 0.0 || params.min_skin_share > 1.0)
-    throw std::invalid_argument("fused.min_skin_share must be in [0, 1]");
+bool confirms(const cv::Rect2f& hit, const cv::Rect2f& proposal) {
+  const cv::Point2f c(hit.x + hit.width / 2, hit.y + hit.height / 2);
+  return proposal.contains(c) && hit.width < kConfirmSizeRatio * proposal.width &&
+         proposal.width < kConfirmSizeRatio * hit.width;
 }
 
-double FusedDetector::skin_share(const cv::Mat& bgr, const cv::Rect2f& box) const {
-  // The central half of the box: cheeks, nose and mouth, not hair or background.
+cv::Rect scale_rect(const cv::Rect& r, double s) {
+  const int x0 = static_cast<int>(std::floor(r.x * s)), y0 = static_cast<int>(std::floor(r.y * s));
+  const int x1 = static_cast<int>(std::ceil(r.br().x * s)), y1 = static_cast<int>(std::ceil(r.br().y * s));
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+}  // namespace
+
+double centre_skin_share(const cv::Mat& bgr, const cv::Rect2f& box) {
   const cv::Rect centre = cv::Rect(cv::Rect2f(box.x + box.width * 0.25f, box.y + box.height * 0.25f,
                                               box.width * 0.5f, box.height * 0.5f)) &
                           cv::Rect(0, 0, bgr.cols, bgr.rows);
@@ -46,6 +56,33 @@ double FusedDetector::skin_share(const cv::Mat& bgr, const cv::Rect2f& box) cons
   }
   return static_cast<double>(skin) / centre.area();
 }
+
+cv::Rect2f unscale_box(const cv::Rect2f& box, double scale, cv::Point2f offset) {
+  const auto inv = static_cast<float>(1.0 / scale);
+  return {box.x * inv + offset.x, box.y * inv + offset.y, box.width * inv, box.height * inv};
+}
+
+namespace {
+// Checked before the members are built: loading the cascade and decoding dlib's detector take
+// a while, and a bad parameter should fail at once.
+const FusedParams& checked(const FusedParams& params) {
+  if (params.scale_factor <= 1.0) throw std::invalid_argument("fused.scale_factor must be > 1");
+  if (params.proposal_scale <= 0.0 || params.proposal_scale > 1.0)
+    throw std::invalid_argument("fused.proposal_scale must be in (0, 1]");
+  if (params.min_neighbors < 0) throw std::invalid_argument("fused.min_neighbors must be >= 0");
+  if (params.min_size < 1) throw std::invalid_argument("fused.min_size must be >= 1");
+  if (params.verify_size < 80) throw std::invalid_argument("fused.verify_size must be >= 80");
+  if (params.verify_levels < 0) throw std::invalid_argument("fused.verify_levels must be >= 0");
+  if (params.min_skin_share < 0.0 || params.min_skin_share > 1.0)
+    throw std::invalid_argument("fused.min_skin_share must be in [0, 1]");
+  if (params.max_search_share < 0.0 || params.max_search_share > 1.0)
+    throw std::invalid_argument("fused.max_search_share must be in [0, 1]");
+  return params;
+}
+}  // namespace
+
+FusedDetector::FusedDetector(const FusedParams& params)
+    : params_(checked(params)), proposer_(params.cascade), verifier_(params.verify_levels) {}
 
 std::optional<Detection> FusedDetector::verify(const cv::Mat& grey, const cv::Rect2f& box) {
   const float pad = static_cast<float>(params_.verify_margin) * box.width;
@@ -62,18 +99,16 @@ std::optional<Detection> FusedDetector::verify(const cv::Mat& grey, const cv::Re
                          box.width * static_cast<float>(scale), box.height * static_cast<float>(scale));
   std::optional<Detection> best;
   for (const Detection& h : hits) {
-    if (iou(h.box, local) < kConfirmIou || (best && best->score >= h.score)) continue;
+    if (!confirms(h.box, local) || (best && best->score >= h.score)) continue;
     best = h;
   }
   if (!best) return std::nullopt;
-  const float inv = static_cast<float>(1.0 / scale);
-  return Detection{cv::Rect2f(best->box.x * inv + static_cast<float>(crop.x),
-                              best->box.y * inv + static_cast<float>(crop.y), best->box.width * inv,
-                              best->box.height * inv),
-                   margin_to_score(best->score)};
+  return Detection{unscale_box(best->box, scale, cv::Point2f(crop.tl())), margin_to_score(best->score)};
 }
 
-std::vector<cv::Rect> FusedDetector::skin_windows(const cv::Mat& bgr, int min_face) const {
+std::vector<cv::Rect> FusedDetector::search_windows(const cv::Mat& bgr, int min_face) const {
+  const cv::Rect frame(0, 0, bgr.cols, bgr.rows);
+  if (params_.max_search_share <= 0.0) return {frame};
   // Classified at half resolution: a face of min_face pixels is still min_face / 2 wide there,
   // and the cost is a quarter.
   cv::Mat half;
@@ -89,7 +124,6 @@ std::vector<cv::Rect> FusedDetector::skin_windows(const cv::Mat& bgr, int min_fa
   cv::dilate(mask, mask, cv::getStructuringElement(cv::MORPH_RECT, {2 * grow + 1, 2 * grow + 1}));
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-  const cv::Rect frame(0, 0, bgr.cols, bgr.rows);
   // The smallest face covers (min_face / 2)^2 half-resolution pixels, at least a quarter skin.
   const double min_area = 0.25 * (min_face / 2.0) * (min_face / 2.0);
   std::vector<cv::Rect> windows;
@@ -112,34 +146,62 @@ std::vector<cv::Rect> FusedDetector::skin_windows(const cv::Mat& bgr, int min_fa
           merged = true;
         }
   }
+  // Skin everywhere (a crowd, a wooden wall): the windows would cost more than one scan.
+  double covered = 0.0;
+  for (const cv::Rect& w : windows) covered += w.area();
+  if (covered > params_.max_search_share * frame.area()) return {frame};
   return windows;
 }
 
+std::vector<Detection> FusedDetector::propose(const cv::Mat& small, const cv::Rect& window,
+                                              int min_face, int max_face) {
+  const double s = params_.proposal_scale;
+  const cv::Rect sw = scale_rect(window, s) & cv::Rect(0, 0, small.cols, small.rows);
+  const int lo = std::max(1, static_cast<int>(std::lround(min_face * s)));
+  const int hi = std::min({static_cast<int>(std::lround(max_face * s)), sw.width, sw.height});
+  if (sw.width < lo || sw.height < lo || hi < lo) return {};
+  // min_neighbors 0: every accepted window, a lone one too, grouped by similarity (more recall
+  // than OpenCV's grouping, which needs several neighbours; the verifier removes the clutter).
+  const ScanParams scan{HaarGrouping::opencv, params_.scale_factor, params_.min_neighbors, 0.0, lo, hi};
+  std::vector<Detection> found = params_.min_neighbors == 0
+                                     ? group_similar(proposer_.raw_hits(small(sw), scan), kGroupEps)
+                                     : proposer_.scan(small(sw), scan);
+  for (Detection& d : found) d.box = unscale_box(d.box + cv::Point2f(sw.tl()), s, {0.f, 0.f});
+  return found;
+}
+
 std::vector<Detection> FusedDetector::detect_roi(const cv::Mat& image, const cv::Rect& roi) {
-  const cv::Mat grey = to_grey(image);
+  const cv::Mat region = image(roi);
+  const cv::Mat grey = to_grey(region);
   const auto [lo, hi] = face_size_limits(image.size(), params_.min_size, params_.min_size_fraction,
                                          params_.max_size_fraction);
-  const bool colour = image.type() == CV_8UC3 && has_colour(image(roi));
-  // Colour frames: scan only around skin. Grey frames: colour says nothing, scan everything.
-  std::vector<cv::Rect> windows{roi};
-  if (colour) {
-    windows = skin_windows(image(roi), lo);
-    for (cv::Rect& w : windows) w += roi.tl();
-  }
+  const bool colour = region.type() == CV_8UC3 && has_colour(region);
+  cv::Mat small;
+  if (params_.proposal_scale < 1.0)
+    cv::resize(grey, small, {}, params_.proposal_scale, params_.proposal_scale, cv::INTER_AREA);
+  else
+    small = grey;
+  cv::Mat equalised;
+  cv::equalizeHist(small, equalised);
+  // Colour frames: search around skin where it is sparse. Grey frames: colour says nothing.
+  const std::vector<cv::Rect> windows =
+      colour ? search_windows(region, lo) : std::vector<cv::Rect>{cv::Rect(0, 0, roi.width, roi.height)};
   std::vector<Detection> confirmed;
   for (const cv::Rect& w : windows) {
-    if (w.width < lo || w.height < lo) continue;
-    cv::Mat equalised;
-    cv::equalizeHist(grey(w), equalised);
-    const int max_face = std::min({hi, w.width, w.height});
-    const ScanParams scan{HaarGrouping::opencv, params_.scale_factor, params_.min_neighbors, 0.0, lo, max_face};
-    for (Detection p : proposer_.scan(equalised, scan)) {
-      p.box += cv::Point2f(w.tl());
-      if (colour && skin_share(image, p.box) < params_.min_skin_share) continue;
+    std::vector<Detection> proposals = propose(equalised, w, lo, hi);
+    std::sort(proposals.begin(), proposals.end(),
+              [](const Detection& a, const Detection& b) { return a.score > b.score; });
+    for (const Detection& p : proposals) {
+      if (std::any_of(confirmed.begin(), confirmed.end(),
+                      [&](const Detection& c) { return iou(c.box, p.box) > kAlreadyConfirmedIou; }))
+        continue;
+      if (colour && centre_skin_share(region, p.box) < params_.min_skin_share) continue;
       if (auto v = verify(grey, p.box)) confirmed.push_back(*v);
     }
   }
-  return suppress_overlaps(std::move(confirmed), kDuplicateIou);
+  auto faces = suppress_overlaps(std::move(confirmed), kDuplicateIou);
+  for (Detection& f : faces) f.box += cv::Point2f(roi.tl());
+  return faces;
 }
 
 }  // namespace minder::core::detail

@@ -8,34 +8,49 @@
 
 namespace minder::core::detail {
 
-// The default detector: propose with a cascade, then confirm each proposal.
-//  0. Colour frames: the cascade searches only windows around skin (UV nonlinear rule, clearly
-//     red, at half resolution); overlapping windows merge. Grey frames are searched whole.
-//  1. The frontal Haar cascade with a small minimum size proposes candidates (high recall:
-//     alone it finds 42/43 dlib_faces faces but also 5 false ones).
-//  2. On colour frames a proposal whose centre holds too little skin (paper 2's UV nonlinear
-//     rule) is refused outright, before the costlier check. Grey frames skip this step (colour
-//     says nothing there) and rely on step 3 alone.
-//  3. The survivor's neighbourhood is cropped, scaled so the face is `verify_size` wide, and
-//     dlib's HOG detector must find a face overlapping it there. Scanning a small crop at a
-//     known scale costs a fraction of a full HOG scan (which would need 2x upsampling to see
-//     40 px faces), and the two detectors' errors are largely independent (Haar-like texture
-//     vs gradient orientation).
+// The default detector: propose cheaply on a small image, then confirm each proposal where it is.
+//  0. The region is converted to grey once; the proposer scans a copy resized by
+//     `proposal_scale` (a face of min_size pixels is still as wide as the cascade's window
+//     there), so its cost falls with the square of the scale.
+//  1. Colour frames: while the skin around which a face could be (UV nonlinear rule, clearly red,
+//     at half resolution, grown by half a face) covers less than `max_search_share` of the
+//     region, the cascade scans only those windows; otherwise (crowds, skin-toned walls) the
+//     whole region once, as on grey frames.
+//  2. The cascade (LBP frontal by default: a quarter of Haar's cost) proposes: every window it
+//     accepts, clustered by paper 1's grouping (min_neighbors = 0), or OpenCV's grouping.
+//     Proposals are mapped back to full-resolution coordinates.
+//  3. On colour frames a proposal whose centre holds too little skin is refused outright.
+//  4. The survivor's neighbourhood is cropped from the full-resolution grey region, scaled so the
+//     proposal is `verify_size` wide, and dlib's HOG detector scans only `verify_levels`
+//     pyramid levels of that crop: it must find a face overlapping the proposal. The scale is
+//     known, so the few levels around it are all that need scanning; the two detectors' errors
+//     are largely independent (local binary patterns vs gradient orientation).
 // Box = the verifier's (tight, like the ground truth), score = verifier's margin mapped to (0,1).
+// Not thread-safe.
 class FusedDetector final : public RegionDetector {
  public:
+  // Throws std::invalid_argument for out-of-range parameters or an unreadable cascade.
   explicit FusedDetector(const FusedParams& params);
   [[nodiscard]] std::string_view name() const override { return "fused"; }
   [[nodiscard]] std::vector<Detection> detect_roi(const cv::Mat& image, const cv::Rect& roi) override;
 
  private:
-  [[nodiscard]] std::vector<cv::Rect> skin_windows(const cv::Mat& bgr, int min_face) const;
-  [[nodiscard]] double skin_share(const cv::Mat& bgr, const cv::Rect2f& box) const;
+  [[nodiscard]] std::vector<cv::Rect> search_windows(const cv::Mat& bgr, int min_face) const;
+  [[nodiscard]] std::vector<Detection> propose(const cv::Mat& small, const cv::Rect& window,
+                                               int min_face, int max_face);
   [[nodiscard]] std::optional<Detection> verify(const cv::Mat& grey, const cv::Rect2f& box);
 
   FusedParams params_;
   CascadeScanner proposer_;
   HogScanner verifier_;
 };
+
+// Skin share (UV nonlinear rule) of the central half of `box` in a BGR image: cheeks, nose and
+// mouth, not hair or background. 0 when the box misses the image.
+[[nodiscard]] double centre_skin_share(const cv::Mat& bgr, const cv::Rect2f& box);
+
+// A box found in an image resized by `scale`, in the coordinates of the original image whose
+// origin is `offset` (the region's corner).
+[[nodiscard]] cv::Rect2f unscale_box(const cv::Rect2f& box, double scale, cv::Point2f offset);
 
 }  // namespace minder::core::detail

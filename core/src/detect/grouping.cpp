@@ -1,5 +1,7 @@
 #include <minder/core/detect/grouping.hpp>
 
+#include <opencv2/objdetect.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -70,6 +72,18 @@ std::vector<Detection> cluster_hits(const std::vector<cv::Rect>& hits, double di
   out.reserve(merged.size());
   const double k = std::max(1, min_hits);
   for (const Cluster& c : merged) out.push_back({c.box(), static_cast<float>(c.n / (c.n + k))});
+  return out;
+}
+
+std::vector<Detection> group_similar(const std::vector<cv::Rect>& hits, double eps) {
+  std::vector<int> labels;
+  const int n = cv::partition(hits, labels, cv::SimilarRects(eps));
+  std::vector<Cluster> groups(static_cast<std::size_t>(n));
+  for (std::size_t i = 0; i < hits.size(); ++i) groups[static_cast<std::size_t>(labels[i])].add(from_hit(hits[i]));
+  std::stable_sort(groups.begin(), groups.end(), [](const Cluster& a, const Cluster& b) { return a.n > b.n; });
+  std::vector<Detection> out;
+  out.reserve(groups.size());
+  for (const Cluster& g : groups) out.push_back({g.box(), static_cast<float>(g.n / (g.n + 1.0))});
   return out;
 }
 

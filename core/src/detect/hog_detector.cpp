@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace minder::core::detail {
 
@@ -12,7 +13,19 @@ struct HogScanner::Impl {
   dlib::frontal_face_detector detector = dlib::get_frontal_face_detector();
 };
 
-HogScanner::HogScanner() : impl_(std::make_unique<Impl>()) {}
+HogScanner::HogScanner(int max_levels) : impl_(std::make_unique<Impl>()) {
+  if (max_levels < 0) throw std::invalid_argument("HogScanner: max_levels must be >= 0");
+  if (max_levels == 0) return;
+  // The same five filters over a shallower pyramid: a caller that already knows the face's
+  // scale pays for those few levels only.
+  dlib::frontal_face_detector::image_scanner_type scanner;
+  scanner.copy_configuration(impl_->detector.get_scanner());
+  scanner.set_max_pyramid_levels(static_cast<unsigned long>(max_levels));
+  std::vector<dlib::frontal_face_detector::feature_vector_type> filters;
+  for (unsigned long i = 0; i < impl_->detector.num_detectors(); ++i)
+    filters.push_back(impl_->detector.get_w(i));
+  impl_->detector = dlib::frontal_face_detector(scanner, impl_->detector.get_overlap_tester(), filters);
+}
 HogScanner::~HogScanner() = default;
 
 std::vector<Detection> HogScanner::scan(const cv::Mat& grey, int upsample, double min_margin) {

@@ -12,7 +12,9 @@ namespace minder::core::detail {
 // Wraps dlib privately: no dlib type leaks into headers. Not thread-safe.
 class HogScanner {
  public:
-  HogScanner();
+  // max_levels = pyramid levels scanned (each 5/6 the size of the previous; level k finds faces
+  // about 80 x 1.2^k pixels wide); 0 = as many as the image allows (dlib's default).
+  explicit HogScanner(int max_levels = 0);
   ~HogScanner();
   HogScanner(const HogScanner&) = delete;
   HogScanner& operator=(const HogScanner&) = delete;

@@ -114,14 +114,17 @@ void read_hog(const Section& s, core::HogParams& p) {
 
 void read_fused(const Section& s, core::FusedParams& p) {
   s.string("cascade", p.cascade);
+  s.number("proposal_scale", p.proposal_scale, 0.01, 1.0);
   s.number("scale_factor", p.scale_factor, 1.01, 2.0);
   s.integer("min_neighbors", p.min_neighbors, 0, 100);
   s.integer("min_size", p.min_size, 1, 4096);
   s.number("min_size_fraction", p.min_size_fraction, 0.0, 1.0);
   s.number("max_size_fraction", p.max_size_fraction, 0.01, 1.0);
   s.number("min_skin_share", p.min_skin_share, 0.0, 1.0);
+  s.number("max_search_share", p.max_search_share, 0.0, 1.0);
   s.number("verify_margin", p.verify_margin, 0.0, 2.0);
   s.integer("verify_size", p.verify_size, 80, 400);
+  s.integer("verify_levels", p.verify_levels, 0, 10);
   s.number("verify_min_score", p.verify_min_score, -kInf, kInf);
 }
 
@@ -147,9 +150,9 @@ core::DetectorParams detector_params_from_json(const nlohmann::json& section) {
   if (top.has("hog")) read_hog(Section(top.raw("hog"), top.at("hog"), {"upsample", "min_score"}), params.hog);
   if (top.has("fused"))
     read_fused(Section(top.raw("fused"), top.at("fused"),
-                       {"cascade", "scale_factor", "min_neighbors", "min_size", "min_size_fraction",
-                        "max_size_fraction", "min_skin_share", "verify_margin", "verify_size",
-                        "verify_min_score"}),
+                       {"cascade", "proposal_scale", "scale_factor", "min_neighbors", "min_size",
+                        "min_size_fraction", "max_size_fraction", "min_skin_share", "max_search_share",
+                        "verify_margin", "verify_size", "verify_levels", "verify_min_score"}),
                params.fused);
   if (params.method == core::DetectorMethod::dnn && params.dnn.model.empty())
     throw ConfigError("detector.dnn_model", "must be set when detector.method is \"dnn\"");

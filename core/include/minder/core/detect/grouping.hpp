@@ -19,6 +19,13 @@ namespace minder::core {
 [[nodiscard]] std::vector<Detection> cluster_hits(const std::vector<cv::Rect>& hits,
                                                   double distance, int min_hits);
 
+// OpenCV's grouping of raw hits (cv::partition with cv::SimilarRects(eps): two hits join when
+// every side differs by less than eps x the mean size) that keeps every group, a lone hit too:
+// for proposals that a verifier will check. Each group becomes the mean of its hits; score =
+// hits / (hits + 1). Unlike cluster_hits, groups are never merged across scales, so two faces
+// side by side stay two proposals. Output order: most hits first.
+[[nodiscard]] std::vector<Detection> group_similar(const std::vector<cv::Rect>& hits, double eps);
+
 // Greedy non-maximum suppression: keeps the best-scored box of every group overlapping with
 // IoU > `max_iou`. Output sorted by descending score.
 [[nodiscard]] std::vector<Detection> suppress_overlaps(std::vector<Detection> detections,

@@ -62,19 +62,24 @@ struct HogParams {
   double min_score = 0.0;        // SVM margin threshold
 };
 
-// The default: a cascade proposes, the skin share and dlib's HOG confirm (see
-// fused_detector.hpp for the design and the README for the measurements).
+// The default: a cascade proposes on a downscaled copy, the skin share and dlib's HOG (on a
+// scaled crop, few pyramid levels) confirm (see fused_detector.hpp for the design and the
+// README for the measurements).
 struct FusedParams {
-  std::string cascade = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml";
-  double scale_factor = 1.1;
-  int min_neighbors = 3;
-  int min_size = 24;
+  std::string cascade = "/usr/share/opencv4/lbpcascades/lbpcascade_frontalface.xml";
+  double proposal_scale = 1.0;   // the cascade scans the frame resized by this (<= 1; below 1
+                                 // it missed small dlib_faces faces, see the README)
+  double scale_factor = 1.25;    // paper 1's pyramid step
+  int min_neighbors = 0;         // 0 = every raw hit, grouped without a threshold; n = OpenCV grouping
+  int min_size = 32;             // smallest face proposed, pixels of the original frame
   double min_size_fraction = 0.0;
   double max_size_fraction = 1.0;
-  double min_skin_share = 0.15;  // colour frames: skin share of the proposal's centre
-  double verify_margin = 0.4;    // crop around a proposal for the verifier, in face widths
-  int verify_size = 100;         // the crop is scaled so the face is this wide (dlib finds >= 80)
-  double verify_min_score = -0.4;// verifier's SVM margin needed to confirm
+  double min_skin_share = 0.1;   // colour frames: skin share of the proposal's centre
+  double max_search_share = 0.5; // colour frames: scan only around skin while it covers less
+  double verify_margin = 0.3;    // crop around a proposal for the verifier, in face widths
+  int verify_size = 100;         // the crop is scaled so the proposal is this wide
+  int verify_levels = 3;         // HOG pyramid levels scanned in the crop (0 = all)
+  double verify_min_score = 0.0; // verifier's SVM margin needed to confirm (dlib's own threshold)
 };
 
 struct DetectorParams {
