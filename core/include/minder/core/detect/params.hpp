@@ -76,9 +76,9 @@ struct FusedParams {
   double max_size_fraction = 1.0;
   double min_skin_share = 0.1;   // colour frames: skin share of the proposal's centre
   double max_search_share = 0.5; // colour frames: scan only around skin while it covers less
-  double verify_margin = 0.3;    // crop around a proposal for the verifier, in face widths
-  int verify_size = 100;         // the crop is scaled so the proposal is this wide
-  int verify_levels = 3;         // HOG pyramid levels scanned in the crop (0 = all)
+  double verify_margin = 0.2;    // crop around a proposal for the verifier, in face widths
+  int verify_size = 85;          // the crop is scaled so the proposal is this wide
+  int verify_levels = 2;         // HOG pyramid levels scanned in the crop (0 = all)
   double verify_min_score = 0.0; // verifier's SVM margin needed to confirm (dlib's own threshold)
 };
 
