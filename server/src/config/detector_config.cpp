@@ -48,14 +48,17 @@ void read_hog(SectionReader& s, core::HogParams& p) {
 
 void read_fused(SectionReader& s, core::FusedParams& p) {
   s.string("cascade", p.cascade);
+  s.number("proposal_scale", p.proposal_scale, 0.01, 1.0);
   s.number("scale_factor", p.scale_factor, 1.01, 2.0);
   s.integer("min_neighbors", p.min_neighbors, 0, 100);
   s.integer("min_size", p.min_size, 1, 4096);
   s.number("min_size_fraction", p.min_size_fraction, 0.0, 1.0);
   s.number("max_size_fraction", p.max_size_fraction, 0.01, 1.0);
   s.number("min_skin_share", p.min_skin_share, 0.0, 1.0);
+  s.number("max_search_share", p.max_search_share, 0.0, 1.0);
   s.number("verify_margin", p.verify_margin, 0.0, 2.0);
   s.integer("verify_size", p.verify_size, 80, 400);
+  s.integer("verify_levels", p.verify_levels, 0, 10);
   s.number("verify_min_score", p.verify_min_score, -kInf, kInf);
 }
 
