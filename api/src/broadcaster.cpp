@@ -32,13 +32,17 @@ void Broadcaster::deliver(const StreamMessage& m) {
   for (const auto& s : snapshot()) s->deliver(m);
 }
 
-void Broadcaster::publish(const std::string& topic, std::string json_text, std::uint64_t seq, double t) {
-  deliver({topic, std::make_shared<const std::string>(std::move(json_text)), nullptr, seq, t});
+void Broadcaster::publish(const std::string& topic, std::string json_text, std::uint64_t seq, double t,
+                          std::optional<TimePoint> captured) {
+  const auto now = std::chrono::steady_clock::now();
+  deliver({topic, std::make_shared<const std::string>(std::move(json_text)), nullptr, seq, t, captured.value_or(now), now});
 }
 
-void Broadcaster::publish_frame(std::string header_json, std::string jpeg, std::uint64_t seq, double t) {
+void Broadcaster::publish_frame(std::string header_json, std::string jpeg, std::uint64_t seq, double t,
+                                std::optional<TimePoint> captured) {
+  const auto now = std::chrono::steady_clock::now();
   deliver({"frames", std::make_shared<const std::string>(std::move(header_json)),
-           std::make_shared<const std::string>(std::move(jpeg)), seq, t});
+           std::make_shared<const std::string>(std::move(jpeg)), seq, t, captured.value_or(now), now});
 }
 
 double Broadcaster::frame_demand_fps() const {

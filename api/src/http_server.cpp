@@ -54,12 +54,12 @@ class HttpServer::Listener : public std::enable_shared_from_this<Listener> {
 
 HttpServer::HttpServer(net::io_context& ioc, const tcp::endpoint& endpoint, std::shared_ptr<const Router> router,
                        std::shared_ptr<Broadcaster> broadcaster, ServerPolicy policy,
-                       std::function<std::string()> hello, RequestObserver observer)
+                       std::function<std::string()> hello, ServerObservers observers)
     : context_(std::make_shared<ServerContext>()) {
   context_->router = std::move(router);
   context_->broadcaster = std::move(broadcaster);
   context_->hello = std::move(hello);
-  context_->observer = std::move(observer);
+  context_->observers = std::move(observers);
   context_->set_policy(std::move(policy));
   listener_ = std::make_shared<Listener>(ioc, endpoint, context_);
 }

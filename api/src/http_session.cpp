@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <sstream>
 
 namespace minder::api {
 
@@ -129,6 +131,17 @@ void HttpSession::handle(beast::http::request<beast::http::string_body>&& req) {
                 false);
   }
   route_ = context_->router->route_label(req.method(), request->path);
+  const ServerPolicy policy = context_->policy();
+  request->max_json_depth = policy.max_json_depth;
+  // Counted per client address before any work, upgrades and static files included.
+  if (const auto wait = context_->rate_limiter.admit(client, policy.rate_limit, std::chrono::steady_clock::now())) {
+    ++context_->rate_limited;
+    std::ostringstream why;
+    why << "more than " << policy.rate_limit.per_s << " requests per second from this client (api.rate_limit_per_s)";
+    Response r = Response::error(ApiError(beast::http::status::too_many_requests, "rate_limited", why.str()));
+    r.headers.emplace_back("Retry-After", std::to_string(static_cast<long long>(std::ceil(*wait))));
+    return send(std::move(r), keep_alive);
+  }
 
   if (beast::websocket::is_upgrade(req)) {
     if (request->path != "/api/v1/stream") {
@@ -136,6 +149,7 @@ void HttpSession::handle(beast::http::request<beast::http::string_body>&& req) {
                                            "WebSocket upgrades are served at /api/v1/stream only")),
                   false);
     }
+    route_ = request->path;  // not a Router route, but a route all the same (metrics labels)
     // Browsers cannot set headers on a WebSocket: the token may come as ?access_token=.
     auto bearer = request->bearer;
     if (!bearer && request->query.count("access_token")) bearer = request->query["access_token"];
@@ -144,7 +158,7 @@ void HttpSession::handle(beast::http::request<beast::http::string_body>&& req) {
                                            bearer ? "forbidden" : "unauthorized", "the stream needs a valid token")),
                   false);
     }
-    if (context_->observer) context_->observer(route_, 101, 0.0);
+    if (context_->observers.request) context_->observers.request(route_, 101, 0.0);
     std::make_shared<WsSession>(std::move(stream_), context_)->run(std::move(req));
     return;
   }
@@ -187,9 +201,9 @@ void HttpSession::send(Response r, bool keep_alive) {
   res->prepare_payload();
   if (method_ == beast::http::verb::head) res->content_length(r.body.size());
   response_ = res;
-  if (context_->observer) {
+  if (context_->observers.request) {
     const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - started_;
-    context_->observer(route_, static_cast<unsigned>(r.status), took.count());
+    context_->observers.request(route_, static_cast<unsigned>(r.status), took.count());
   }
   stream_.expires_after(std::chrono::seconds(30));
   beast::http::async_write(stream_, *res, beast::bind_front_handler(&HttpSession::on_write, shared_from_this(), keep_alive));

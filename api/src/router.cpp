@@ -44,7 +44,8 @@ std::optional<std::string> percent_decode(std::string_view s, bool plus_is_space
   return out;
 }
 
-nlohmann::json Request::json_body(std::size_t max_depth) const {
+nlohmann::json Request::json_body() const {
+  const std::size_t max_depth = max_json_depth;
   if (content_type != "application/json")
     throw ApiError(http::status::unsupported_media_type, "unsupported_media_type",
                    "expected Content-Type: application/json");

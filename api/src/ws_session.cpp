@@ -52,13 +52,8 @@ void WsSession::do_read() {
 }
 
 void WsSession::on_read(beast::error_code ec, std::size_t) {
-  if (ec == websocket::error::message_too_big) {
-    // The client's frame was discarded unread; tell it why before closing.
-    reply_error("message_too_big",
-                "client messages are limited to " + std::to_string(policy_.ws_max_message_bytes) + " bytes");
-    closing_ = true;
-    return;
-  }
+  // A message over api.ws_max_message_bytes: Beast has already failed the connection with close
+  // code 1009 (message too big), the protocol's own error for it, so there is nobody to answer.
   if (ec) return fail(ec, "read");
   const std::string text = beast::buffers_to_string(buffer_.data());
   buffer_.consume(buffer_.size());
@@ -76,18 +71,18 @@ void WsSession::handle_client_message(const std::string& text) {
   if (!msg.is_object() || !msg.contains("subscribe"))
     return reply_error("bad_message", "expected {\"subscribe\":[topics…], \"fps\":N}", "subscribe");
   const auto& subs = msg["subscribe"];
-  if (!subs.is_array()) return reply_error("bad_field", "subscribe must be an array of topics", "subscribe");
+  if (!subs.is_array()) return reply_error("invalid_field", "subscribe must be an array of topics", "subscribe");
   std::set<std::string> topics;
   for (const auto& t : subs) {
     const auto& known = stream_topics();
     if (!t.is_string() || std::find(known.begin(), known.end(), t.get<std::string>()) == known.end())
-      return reply_error("bad_field", "unknown topic " + t.dump(), "subscribe");
+      return reply_error("invalid_field", "unknown topic " + t.dump(), "subscribe");
     topics.insert(t.get<std::string>());
   }
   double fps = policy_.max_frame_fps;
   if (msg.contains("fps")) {
     if (!msg["fps"].is_number() || msg["fps"].get<double>() <= 0)
-      return reply_error("bad_field", "fps must be a positive number", "fps");
+      return reply_error("invalid_field", "fps must be a positive number", "fps");
     fps = std::min(msg["fps"].get<double>(), policy_.max_frame_fps);
   }
   topics_ = std::move(topics);
@@ -112,7 +107,7 @@ void WsSession::deliver(const StreamMessage& m) {
     }
     self->last_seq_ = m.seq;
     self->last_t_ = m.t;
-    self->enqueue({m.text, m.binary, true, false});
+    self->enqueue({m.text, m.binary, true, false, std::make_pair(m.captured, m.published)});
   });
 }
 
@@ -123,7 +118,7 @@ void WsSession::reply_error(const std::string& code, const std::string& message,
 }
 
 void WsSession::reply(std::string json_text) {
-  enqueue({std::make_shared<const std::string>(std::move(json_text)), nullptr, false, false});
+  enqueue({std::make_shared<const std::string>(std::move(json_text)), nullptr, false, false, std::nullopt});
 }
 
 void WsSession::enqueue(Outgoing m) {
@@ -141,7 +136,7 @@ void WsSession::enqueue(Outgoing m) {
                                                                            {"t", last_t_},
                                                                            {"dropped", dropped_}}
                                                                 .dump()),
-                        nullptr, false, true};
+                        nullptr, false, true, std::nullopt};
         queue_.push_back(std::move(report));
       }
     } else if (m.droppable) {
@@ -170,6 +165,11 @@ void WsSession::on_write(beast::error_code ec, std::size_t) {
   }
   writing_binary_part_ = false;
   if (queue_.front().is_drop_report) drop_report_queued_ = false;
+  if (const auto& stamps = queue_.front().stamps; stamps && context_->observers.delivered) {
+    const auto now = std::chrono::steady_clock::now();
+    using Ms = std::chrono::duration<double, std::milli>;
+    context_->observers.delivered(Ms(now - stamps->first).count(), Ms(now - stamps->second).count());
+  }
   queue_.pop_front();
   if (!queue_.empty()) return do_write();
   if (closing_) close();

@@ -15,8 +15,10 @@
 
 #include <deque>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
+#include <utility>
 
 namespace minder::api {
 
@@ -37,6 +39,8 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     std::shared_ptr<const std::string> binary;  // written after text (frames)
     bool droppable = true;
     bool is_drop_report = false;
+    // Telemetry: when its frame was captured and when it was published.
+    std::optional<std::pair<std::chrono::steady_clock::time_point, std::chrono::steady_clock::time_point>> stamps;
   };
 
   void on_accept(boost::beast::error_code ec);

@@ -9,9 +9,11 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,8 @@ struct StreamMessage {
   std::shared_ptr<const std::string> binary;  // JPEG bytes for frames, else null
   std::uint64_t seq = 0;                      // frame sequence number the message belongs to
   double t = 0.0;                             // frame time, for per-client frame pacing
+  std::chrono::steady_clock::time_point captured;   // when the frame was captured (latency)
+  std::chrono::steady_clock::time_point published;  // when publish() was called
 };
 
 class Broadcaster {
@@ -39,8 +43,13 @@ class Broadcaster {
   void join(const std::shared_ptr<WsSession>& session);
   void leave(const WsSession* session);
 
-  void publish(const std::string& topic, std::string json_text, std::uint64_t seq, double t);
-  void publish_frame(std::string header_json, std::string jpeg, std::uint64_t seq, double t);
+  // `captured`: when the message's frame was captured, for the frame-to-message latency; by
+  // default the time of publishing.
+  using TimePoint = std::chrono::steady_clock::time_point;
+  void publish(const std::string& topic, std::string json_text, std::uint64_t seq, double t,
+               std::optional<TimePoint> captured = std::nullopt);
+  void publish_frame(std::string header_json, std::string jpeg, std::uint64_t seq, double t,
+                     std::optional<TimePoint> captured = std::nullopt);
 
   // The highest frame rate any client asks for (0 = nobody wants frames), so the producer can
   // skip JPEG encoding when nobody watches.

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <minder/api/broadcaster.hpp>
+#include <minder/api/rate_limiter.hpp>
 #include <minder/api/router.hpp>
 
 #include <boost/asio/io_context.hpp>
@@ -29,22 +30,35 @@ struct ServerPolicy {
   std::size_t max_connections = 256;
   std::size_t ws_queue_limit = 64;
   std::size_t ws_max_message_bytes = 64 * 1024;
+  std::size_t max_json_depth = 32;
+  RateLimit rate_limit{100, 200};
   std::chrono::milliseconds ws_idle_timeout{15000};
   double max_frame_fps = 15.0;
   std::vector<std::string> cors_origins;
 };
 
-// Called once per answered HTTP request: route pattern (or "other"/"static"), status, duration.
+// Called once per answered HTTP request: route pattern (or "other"), status, duration.
 using RequestObserver = std::function<void(const std::string& route, unsigned status, double ms)>;
+// Called when a telemetry message has been written to a client's socket: the milliseconds since
+// its frame was captured (frame-to-message latency: perception, publishing and queueing in the
+// session) and since it was published (the API's own share).
+using DeliveryObserver = std::function<void(double since_capture_ms, double since_publish_ms)>;
+
+struct ServerObservers {
+  RequestObserver request;
+  DeliveryObserver delivered;
+};
 
 // Shared by the listener and every session. Internal plumbing, exposed for the session classes.
 struct ServerContext {
   std::shared_ptr<const Router> router;
   std::shared_ptr<Broadcaster> broadcaster;
   std::function<std::string()> hello;  // the WebSocket hello message, built per connection
-  RequestObserver observer;
+  ServerObservers observers;
+  RateLimiter rate_limiter;
   std::atomic<std::size_t> connections{0};
   std::atomic<std::uint64_t> refused_connections{0};
+  std::atomic<std::uint64_t> rate_limited{0};
 
   [[nodiscard]] ServerPolicy policy() const {
     std::lock_guard lock(mutex);
@@ -65,7 +79,7 @@ class HttpServer {
   // Binds at once: throws boost::system::system_error when the endpoint cannot be bound.
   HttpServer(boost::asio::io_context& ioc, const boost::asio::ip::tcp::endpoint& endpoint,
              std::shared_ptr<const Router> router, std::shared_ptr<Broadcaster> broadcaster,
-             ServerPolicy policy, std::function<std::string()> hello, RequestObserver observer = {});
+             ServerPolicy policy, std::function<std::string()> hello, ServerObservers observers = {});
   ~HttpServer();
   HttpServer(const HttpServer&) = delete;
   HttpServer& operator=(const HttpServer&) = delete;
@@ -76,6 +90,8 @@ class HttpServer {
   [[nodiscard]] boost::asio::ip::tcp::endpoint local_endpoint() const;
   void set_policy(ServerPolicy p) { context_->set_policy(std::move(p)); }
   [[nodiscard]] std::size_t connections() const { return context_->connections.load(); }
+  [[nodiscard]] std::uint64_t refused_connections() const { return context_->refused_connections.load(); }
+  [[nodiscard]] std::uint64_t rate_limited() const { return context_->rate_limited.load(); }
 
  private:
   class Listener;

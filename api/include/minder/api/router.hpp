@@ -38,9 +38,11 @@ struct Request {
   std::string content_type_full;               // the header as sent (multipart needs its boundary)
   std::optional<std::string> bearer;           // Authorization: Bearer … (or ?access_token= on streams)
   std::string client;                          // remote address
+  std::size_t max_json_depth = 32;             // api.max_json_depth
 
-  // The JSON body; throws ApiError 415 when the content type is not JSON, 400 when it does not parse.
-  [[nodiscard]] nlohmann::json json_body(std::size_t max_depth = 32) const;
+  // The JSON body; throws ApiError 415 when the content type is not JSON, 400 when it does not
+  // parse or nests deeper than max_json_depth.
+  [[nodiscard]] nlohmann::json json_body() const;
 };
 
 struct Response {
