@@ -25,6 +25,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(dlib REQUIRED)
+# /metrics: only the core (registry, metric types, text serializer); its config also asks for the
+# pull and push parts' dependencies, which the Debian package brings.
+find_package(prometheus-cpp REQUIRED CONFIG)
 if(MINDER_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libsqlite3-dev
   libdlib-dev libdlib-data
+  prometheus-cpp-dev
   python3 python3-websockets curl
 )
 if [[ "${MINDER_SETUP_WEB:-1}" == "1" ]]; then

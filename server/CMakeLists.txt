@@ -27,10 +27,28 @@ ${minder_schema_entries}  };
 }  // namespace minder::server::detail
 " @ONLY)
 
-add_library(minder_server STATIC ${minder_server_sources} ${minder_schema_cpp})
+# The OpenAPI document (server/openapi/openapi.json, hand-written) is embedded the same way.
+set(minder_openapi_json ${CMAKE_CURRENT_SOURCE_DIR}/openapi/openapi.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${minder_openapi_json})
+file(READ ${minder_openapi_json} minder_openapi_text)
+set(minder_openapi_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/openapi_text.cpp)
+file(CONFIGURE OUTPUT ${minder_openapi_cpp} CONTENT "// Generated from server/openapi/openapi.json by server/CMakeLists.txt. Do not edit.
+#include <string_view>
+
+namespace minder::server::detail {
+
+std::string_view openapi_text() {
+  return R\"minder_openapi(${minder_openapi_text})minder_openapi\";
+}
+
+}  // namespace minder::server::detail
+" @ONLY)
+
+add_library(minder_server STATIC ${minder_server_sources} ${minder_schema_cpp} ${minder_openapi_cpp})
 add_library(minder::server ALIAS minder_server)
 target_include_directories(minder_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(minder_server PUBLIC minder::api minder::hardware minder::core SQLite::SQLite3)
+target_link_libraries(minder_server PRIVATE prometheus-cpp::core)
 target_compile_definitions(minder_server PUBLIC MINDER_VERSION="${PROJECT_VERSION}")
 target_compile_definitions(minder_server PRIVATE
   MINDER_SOURCE_WEB_ROOT="${PROJECT_SOURCE_DIR}/web"

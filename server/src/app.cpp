@@ -18,6 +18,7 @@
 #include <minder/server/event_log.hpp>
 #include <minder/server/frame_capture.hpp>
 #include <minder/server/log.hpp>
+#include <minder/server/metrics.hpp>
 #include <minder/server/perception_loop.hpp>
 #include <minder/server/perception_stats.hpp>
 #include <minder/server/pipeline_factory.hpp>
@@ -79,6 +80,9 @@ api::ServerPolicy policy_from(const json& c) {
   p.ws_idle_timeout = std::chrono::milliseconds(static_cast<long long>(c["api"]["ws_idle_timeout_s"].get<double>() * 1000));
   p.max_frame_fps = c["stream"]["max_frame_fps"].get<double>();
   p.cors_origins = c["api"]["cors_origins"].get<std::vector<std::string>>();
+  p.rate_limit = {c["api"]["rate_limit_per_s"].get<double>(), c["api"]["rate_limit_burst"].get<double>()};
+  p.max_json_depth = c["api"]["max_json_depth"].get<std::size_t>();
+  p.ws_max_message_bytes = c["api"]["ws_max_message_bytes"].get<std::size_t>();
   return p;
 }
 
@@ -123,6 +127,7 @@ struct App::Impl {
                                            [this](std::uint64_t since) { return events.since(since); }});
     add_object_routes(*router, services.objects);
     add_device_routes(*router, [this] { return devices.load(); });
+    add_meta_routes(*router, [this] { return metrics.render(metrics_state()); });
     add_control_routes(*router, [this]() -> std::shared_ptr<ControlLoop> {
       auto rc = robot_control.load();
       return rc ? std::shared_ptr<ControlLoop>(rc, &rc->loop) : nullptr;
@@ -135,7 +140,9 @@ struct App::Impl {
     router->set_fallback(api::static_files(find_web_root(c["api"]["web_root"])));
     server = std::make_unique<api::HttpServer>(
         ioc, api::parse_endpoint(c["api"]["listen"].get<std::string>()), router, broadcaster, policy_from(c),
-        [this] { return hello().dump(); });
+        [this] { return hello().dump(); },
+        api::ServerObservers{[this](const std::string& route, unsigned status, double) { metrics.on_request(route, status); },
+                             [this](double capture_ms, double publish_ms) { metrics.on_delivered(capture_ms, publish_ms); }});
     stream_quality = c["stream"]["jpeg_quality"].get<int>();
     stream_max_width = c["stream"]["max_frame_width"].get<int>();
     config.on_change([this](const json& before, const json& after) { on_config_change(before, after); });
@@ -144,11 +151,13 @@ struct App::Impl {
   // ---- perception strand ------------------------------------------------------------------
 
   void process(CapturedFrame& cf) {
+    frame_captured = cf.captured;
     core::FrameResult r = pipeline.run(cf.frame);
     apply_corrections(r);
     sampler->on_frame(cf.frame, r);
     const auto done = std::chrono::steady_clock::now();
     stats.on_processed(r, done);
+    metrics.on_frame(r);
     json msg = tracks_message(r);
     json attention = json::array();
     for (const auto& a : r.attention) attention.push_back(attention_message(r, a));
@@ -160,15 +169,15 @@ struct App::Impl {
         if (t.state != core::TrackState::lost) live_tracks.insert(t.id);
       latest_attention = {{"type", "attention_state"}, {"seq", r.seq}, {"t", r.t}, {"attention", attention}};
     }
-    broadcaster->publish("tracks", msg.dump(), r.seq, r.t);
-    for (const auto& a : attention) broadcaster->publish("attention", a.dump(), r.seq, r.t);
+    broadcaster->publish("tracks", msg.dump(), r.seq, r.t, frame_captured);
+    for (const auto& a : attention) broadcaster->publish("attention", a.dump(), r.seq, r.t, frame_captured);
     publish_identity_changes(r);
     if (auto c = robot_control.load()) {
       c->loop.on_frame(r);
-      broadcaster->publish("control", c->loop.snapshot().dump(), r.seq, r.t);
+      broadcaster->publish("control", c->loop.snapshot().dump(), r.seq, r.t, frame_captured);
     }
     for (const auto& e : r.attention_events)
-      broadcaster->publish("events", events.append(attention_event_message(r, e)).dump(), r.seq, r.t);
+      broadcaster->publish("events", events.append(attention_event_message(r, e)).dump(), r.seq, r.t, frame_captured);
     stats.on_published(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cf.captured).count());
     maybe_encode(cf.frame, r);
   }
@@ -244,10 +253,10 @@ struct App::Impl {
       if (it != last_identity.end() && it->second == key) continue;
       if (it == last_identity.end() && !t.identity.person_id && t.identity.window == 0) continue;  // no vote yet
       json m = identity_message(r, t);
-      broadcaster->publish("identities", m.dump(), r.seq, r.t);
+      broadcaster->publish("identities", m.dump(), r.seq, r.t, frame_captured);
       m["type"] = "event";
       m["kind"] = "identity";
-      broadcaster->publish("events", events.append(m).dump(), r.seq, r.t);
+      broadcaster->publish("events", events.append(m).dump(), r.seq, r.t, frame_captured);
     }
     last_identity = std::move(now);
   }
@@ -262,13 +271,14 @@ struct App::Impl {
       return;
     }
     last_encoded_t = r.t;
-    net::post(encoder, [this, image = frame.image, r] {
+    net::post(encoder, [this, image = frame.image, r, captured = frame_captured] {
       cv::Mat out = image;
       const int max_w = stream_max_width.load();
       if (out.cols > max_w) cv::resize(image, out, cv::Size(max_w, image.rows * max_w / image.cols), 0, 0, cv::INTER_AREA);
       std::vector<uchar> jpeg;
       cv::imencode(".jpg", out, jpeg, {cv::IMWRITE_JPEG_QUALITY, stream_quality.load()});
-      broadcaster->publish_frame(frame_header(r, out.cols, out.rows).dump(), std::string(jpeg.begin(), jpeg.end()), r.seq, r.t);
+      broadcaster->publish_frame(frame_header(r, out.cols, out.rows).dump(), std::string(jpeg.begin(), jpeg.end()), r.seq, r.t,
+                                 captured);
       ++frames_encoded;
       encoding = false;
     });
@@ -384,6 +394,32 @@ struct App::Impl {
     return out;
   }
 
+  MetricsState metrics_state() {
+    const auto s = stats.snapshot();
+    const auto counters = loop->counters();
+    MetricsState m;
+    m.uptime_s = uptime_s();
+    {
+      std::lock_guard lock(capture_mutex);
+      m.frames_captured = capture ? capture->captured() : 0;
+    }
+    m.frames_submitted = counters.submitted;
+    m.frames_processed = counters.processed;
+    m.frames_dropped = counters.dropped;
+    m.captured_fps = s.captured_fps;
+    m.processed_fps = s.processed_fps;
+    m.stage_errors = s.stage_errors;
+    m.ws_clients = broadcaster->clients();
+    m.ws_dropped = broadcaster->dropped_total();
+    m.stream_frames_encoded = frames_encoded.load();
+    m.stream_frames_skipped = frames_skipped.load();
+    m.http_connections = server->connections();
+    m.http_refused_connections = server->refused_connections();
+    m.http_rate_limited = server->rate_limited();
+    if (auto d = devices.load()) m.devices = d->link_states();
+    return m;
+  }
+
   json status() {
     const auto s = stats.snapshot();
     const auto counters = loop->counters();
@@ -429,6 +465,7 @@ struct App::Impl {
   net::strand<net::thread_pool::executor_type> enrol;
   std::shared_ptr<api::Router> router;
   std::shared_ptr<api::Broadcaster> broadcaster;
+  ServerMetrics metrics;  // before the server: its sessions report to it
   std::unique_ptr<api::HttpServer> server;
   PerceptionStats stats;
   PipelineServices services;  // perception strand only, except the thread-safe shared parts
@@ -452,6 +489,7 @@ struct App::Impl {
   std::map<int, std::pair<std::optional<std::int64_t>, core::Role>> last_identity;  // perception strand only
   std::atomic<bool> encoding{false};
   double last_encoded_t = -1e300;  // perception strand only
+  std::chrono::steady_clock::time_point frame_captured;  // perception strand only: the frame in process()
   std::atomic<int> stream_quality{75};
   std::atomic<int> stream_max_width{960};
   std::atomic<std::uint64_t> frames_encoded{0};
@@ -507,5 +545,9 @@ void App::stop() {
 boost::asio::ip::tcp::endpoint App::endpoint() const { return impl_->server->local_endpoint(); }
 
 ConfigStore& App::config() { return impl_->config; }
+
+std::vector<api::RouteInfo> App::routes() const { return impl_->router->routes(); }
+
+const ServerMetrics& App::metrics() const { return impl_->metrics; }
 
 }  // namespace minder::server

@@ -245,6 +245,7 @@ json ControlLoop::snapshot() const {
   std::lock_guard lock(impl_->mu);
   json j = impl_->last;
   if (j.empty()) j = {{"type", "control"}, {"state", "idle"}, {"reason", "no frame yet"}};
+  j["type"] = "control";  // also after an e-stop before any frame, which leaves only state and reason
   j["mode"] = to_string(impl_->mode);
   return j;
 }
@@ -289,7 +290,7 @@ ControlResult ControlLoop::manual_ptz(const ManualPtz& c) {
   const auto& p = impl_->params;
   const bool speeds = c.pan_speed || c.tilt_speed, position = c.pan_deg || c.tilt_deg;
   if (speeds == position)
-    return ControlError{400, "bad_request", "give pan_speed/tilt_speed or pan_deg/tilt_deg", speeds ? "pan_deg" : "pan_speed"};
+    return ControlError{400, "invalid_field", "give pan_speed/tilt_speed or pan_deg/tilt_deg", speeds ? "pan_deg" : "pan_speed"};
   if (c.pan_speed && std::abs(*c.pan_speed) > p.manual_max_pan_dps)
     return ControlError{422, "out_of_range", "pan_speed beyond the head's speed", "pan_speed"};
   if (c.tilt_speed && std::abs(*c.tilt_speed) > p.manual_max_tilt_dps)

@@ -16,20 +16,20 @@ using nlohmann::json;
 
 json object_body(const Request& req) {
   json body = req.json_body();
-  if (!body.is_object()) throw ApiError(http::status::bad_request, "bad_request", "the body must be a JSON object");
+  if (!body.is_object()) throw ApiError(http::status::bad_request, "bad_json", "the body must be a JSON object");
   return body;
 }
 
 std::optional<double> number(const json& body, const char* key) {
   const auto it = body.find(key);
   if (it == body.end() || it->is_null()) return std::nullopt;
-  if (!it->is_number()) throw ApiError(http::status::bad_request, "bad_request", std::string(key) + " must be a number", key);
+  if (!it->is_number()) throw ApiError(http::status::bad_request, "invalid_field", std::string(key) + " must be a number", key);
   return it->get<double>();
 }
 
 double required_number(const json& body, const char* key) {
   const auto v = number(body, key);
-  if (!v) throw ApiError(http::status::bad_request, "bad_request", std::string(key) + " is required", key);
+  if (!v) throw ApiError(http::status::bad_request, "invalid_field", std::string(key) + " is required", key);
   return *v;
 }
 
@@ -63,7 +63,7 @@ void add_control_routes(api::Router& router, std::function<std::shared_ptr<Contr
     const json body = object_body(req);
     const auto it = body.find("mode");
     if (it == body.end() || !it->is_string())
-      throw ApiError(http::status::bad_request, "bad_request", "mode must be a string", "mode");
+      throw ApiError(http::status::bad_request, "invalid_field", "mode must be a string", "mode");
     return answer(loop.set_mode(it->get<std::string>()), loop);
   });
   router.add_sync(http::verb::post, "/api/v1/control/ptz", Access::write, [current](const Request& req) {

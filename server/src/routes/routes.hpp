@@ -57,6 +57,9 @@ struct PeopleServices {
 // /api/v1/people…, /api/v1/master, /api/v1/tracks/{id}/identity.
 void add_people_routes(api::Router& router, PeopleServices services);
 
+// GET /api/v1/openapi.json and GET /metrics (Prometheus text; `metrics_text` renders it).
+void add_meta_routes(api::Router& router, std::function<std::string()> metrics_text);
+
 // The config as clients see it: secrets replaced by "***".
 [[nodiscard]] nlohmann::json redacted_config(nlohmann::json config);
 

@@ -10,7 +10,9 @@
 // drained, sessions closed, all within about two seconds.
 #pragma once
 
+#include <minder/api/router.hpp>
 #include <minder/server/config/config_store.hpp>
+#include <minder/server/metrics.hpp>
 
 #include <boost/asio/ip/tcp.hpp>
 
@@ -39,6 +41,9 @@ class App {
 
   [[nodiscard]] boost::asio::ip::tcp::endpoint endpoint() const;
   [[nodiscard]] ConfigStore& config();
+  // Every REST route (the OpenAPI test compares them with the document).
+  [[nodiscard]] std::vector<api::RouteInfo> routes() const;
+  [[nodiscard]] const ServerMetrics& metrics() const;
 
  private:
   struct Impl;

@@ -1,0 +1,15 @@
+// The OpenAPI 3 document of minderd's API, served at GET /api/v1/openapi.json. It is written by
+// hand in server/openapi/openapi.json and embedded at build time; tests keep it true (every route
+// documented and every documented operation called with its documented statuses).
+// Thread-safe (parsed once, then read-only).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+namespace minder::server {
+
+// The parsed document, with info.version set to this build's version. Throws std::runtime_error
+// if the embedded text is not valid JSON (a build defect).
+[[nodiscard]] const nlohmann::json& openapi_document();
+
+}  // namespace minder::server
