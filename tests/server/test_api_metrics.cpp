@@ -45,12 +45,13 @@ TEST(ApiMetrics, ExposesFramesLatenciesClientsDevicesAndRequests) {
 
   minder::test::HttpResult r;
   std::map<std::string, double> m;
-  for (int i = 0; i < 400; ++i) {  // the simulated PTZ's link needs a moment to come up
+  // The simulated PTZ ("sim": the VISCA driver on a pty simulator) needs a moment to connect.
+  for (int i = 0; i < 400; ++i) {
     r = c.get("/metrics", auth);
     ASSERT_EQ(r.status, 200u) << r.body;
     m = samples(r.body);
-    if (m["minder_frame_to_message_seconds_count"] >= 5 && m.count("minder_device_link_up{device=\"ptz\",driver=\"sim\"}") &&
-        m["minder_device_link_up{device=\"ptz\",driver=\"sim\"}"] == 1)
+    if (m["minder_frame_to_message_seconds_count"] >= 5 && m.count("minder_device_link_up{device=\"ptz\",driver=\"visca\"}") &&
+        m["minder_device_link_up{device=\"ptz\",driver=\"visca\"}"] == 1)
       break;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
@@ -69,7 +70,7 @@ TEST(ApiMetrics, ExposesFramesLatenciesClientsDevicesAndRequests) {
   EXPECT_TRUE(m.count("minder_identities{role=\"stranger\"}"));
   EXPECT_EQ(m["minder_ws_clients"], 1);
   EXPECT_TRUE(m.count("minder_ws_dropped_messages_total"));
-  EXPECT_EQ(m["minder_device_link_up{device=\"ptz\",driver=\"sim\"}"], 1) << r.body;
+  EXPECT_EQ(m["minder_device_link_up{device=\"ptz\",driver=\"visca\"}"], 1) << r.body;
   EXPECT_EQ(m["minder_device_link_state{device=\"ptz\",state=\"connected\"}"], 1);
   EXPECT_TRUE(m.count("minder_device_errors_total{device=\"ptz\",kind=\"timeout\"}"));
   EXPECT_EQ(m["minder_http_requests_total{route=\"/api/v1/health\",status=\"200\"}"], 1);
