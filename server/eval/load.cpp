@@ -76,6 +76,10 @@ class StreamClient : public std::enable_shared_from_this<StreamClient> {
   void start() {
     beast::get_lowest_layer(ws_).async_connect(ep_, [self = shared_from_this()](beast::error_code ec) {
       if (ec) return self->fail();
+      // The slow reader gets a small receive buffer, so the kernel does not hide its slowness
+      // by buffering megabytes of frames on loopback: the server's queue for it fills.
+      if (self->pause_.count() > 0)
+        self->ws_.next_layer().socket().set_option(net::socket_base::receive_buffer_size(4096), ec);
       self->ws_.async_handshake("127.0.0.1", "/api/v1/stream", [self](beast::error_code ec2) {
         if (ec2) return self->fail();
         self->subscribe_ = json{{"subscribe", {"tracks", "identities", "attention", "control", "devices", "events", "frames"}},
@@ -181,7 +185,7 @@ double fps_between(const Window& a, const Window& b) {
 json run(const minder::eval::Args& args) {
   const long long clients = args.integer_or("clients", 64);
   const double duration = args.number_or("duration", 10);
-  const auto slow_ms = std::chrono::milliseconds(args.integer_or("slow-ms", 200));
+  const auto slow_ms = std::chrono::milliseconds(args.integer_or("slow-ms", 500));
   if (clients < 1 || clients > 1000) throw UsageError("--clients must be 1 to 1000");
   if (duration <= 0) throw UsageError("--duration must be positive");
   const double warmup = args.number_or("warmup", 2);
@@ -249,6 +253,7 @@ json run(const minder::eval::Args& args) {
   const auto latency_end = app.metrics().frame_to_message();
   const auto api_latency_end = app.metrics().publish_to_message();
   const std::uint64_t messages = totals.messages - messages_start;
+  const std::uint64_t errors_under_load = totals.errors;  // before the clients are closed
   const double loaded_s = std::chrono::duration<double>(loaded_end.at - loaded_start.at).count();
   const double rss_end = rss_mb();
   const json status = json::parse(get(ep, "/api/v1/status").body());
@@ -280,7 +285,8 @@ json run(const minder::eval::Args& args) {
           {"slow_client_dropped", totals.slow_dropped.load()},
           {"server_dropped_total", status["stream"]["dropped"]},
           {"rest_polls", polls.load()},
-          {"errors", totals.errors.load()},
+          {"errors", errors_under_load},
+          {"errors_at_shutdown", totals.errors.load() - errors_under_load},
           {"rss_mb", std::round(rss_end * 10) / 10},
           {"rss_mb_max", std::round(rss_max * 10) / 10}};
 }
