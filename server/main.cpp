@@ -3,6 +3,7 @@
 #include <minder/server/command_line.hpp>
 #include <minder/server/config_error.hpp>
 #include <minder/server/log.hpp>
+#include <minder/server/replay/replay_session.hpp>
 
 #include <csignal>
 #include <iostream>
@@ -32,6 +33,17 @@ int main(int argc, char** argv) {
     }
     AppOptions options;
     if (cl.config_file) options.file_config = load_config_file(*cl.config_file);
+    if (cl.replay) {
+      // The recorded config is the base; a --config file and flags still override it.
+      auto recording = std::make_shared<Recording>(open_recording(*cl.replay));
+      nlohmann::json base = replay_config(*recording, nlohmann::json::object());
+      base.merge_patch(options.file_config);
+      options.file_config = std::move(base);
+      options.replay = std::move(recording);
+      options.replay_pacing = cl.replay_fast ? minder::hw::ReplayPacing::as_fast_as_possible : minder::hw::ReplayPacing::recorded;
+    }
+    if (cl.record) options.record = RecordOptions{*cl.record, cl.record_format, 95, cl.record_frames};
+    options.on_finished = [] { g_signal.store(-2); };  // stop as if signalled
     options.cli_config = cl.config_layer;
     const nlohmann::json& dd = cl.config_layer.contains("data_dir") ? cl.config_layer["data_dir"]
                                                                       : options.file_config.value("data_dir", nlohmann::json());
@@ -55,7 +67,8 @@ int main(int argc, char** argv) {
     app->start();
     std::thread watcher([&app] {
       while (g_signal.load() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      MINDER_LOG(info, "main") << "signal " << g_signal.load() << " received";
+      if (g_signal.load() == -2) MINDER_LOG(info, "main") << "recording or replay finished";
+      else MINDER_LOG(info, "main") << "signal " << g_signal.load() << " received";
       app->stop();
     });
     app->run();

@@ -28,3 +28,8 @@ minder_test_module(hardware minder::hardware)
 minder_test_module(api minder::api)
 minder_test_module(server minder::server)
 add_subdirectory(web)
+
+# The replay tests inside the container image (docker/Dockerfile), where podman can run as root;
+# skipped (77) elsewhere. Long (it builds the image): label `container`, excluded with -LE container.
+add_test(NAME container_replay COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/container-replay-test.sh)
+set_tests_properties(container_replay PROPERTIES LABELS container SKIP_RETURN_CODE 77 TIMEOUT 5400 RUN_SERIAL TRUE)

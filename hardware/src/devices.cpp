@@ -102,17 +102,21 @@ struct Devices::Impl {
 
   void start(const boost::asio::any_io_executor& ex) {
     const auto& link = config.link;
+    const auto opener = [this](const char* device, const std::string& port, unsigned baud) {
+      auto o = serial_port_opener(port, baud);
+      return config.port_hook ? config.port_hook(device, std::move(o)) : o;
+    };
     if (const auto& p = config.ptz)
-      ptz = make_visca_ptz(ex, serial_port_opener(p->port, p->baud), p->port, p->visca, link);
+      ptz = make_visca_ptz(ex, opener("ptz", p->port, p->baud), p->port, p->visca, link);
     if (const auto& l = config.laser) {
       const bool lms = l->driver == "lms200" || (l->driver == "sim" && l->sim_protocol == "lms200");
-      laser = lms ? make_lms200_laser(ex, serial_port_opener(l->port, l->baud), l->port, l->lms200, link)
-                  : make_scip2_laser(ex, serial_port_opener(l->port, l->baud), l->port, l->scip2, link);
+      laser = lms ? make_lms200_laser(ex, opener("laser", l->port, l->baud), l->port, l->lms200, link)
+                  : make_scip2_laser(ex, opener("laser", l->port, l->baud), l->port, l->scip2, link);
     }
     if (const auto& m = config.motors)
-      motors = make_servo_motors(ex, serial_port_opener(m->port, m->baud), m->port, m->motors, link);
+      motors = make_servo_motors(ex, opener("motors", m->port, m->baud), m->port, m->motors, link);
     if (const auto& s = config.sonar)
-      sonar = make_rflex_sonar(ex, serial_port_opener(s->port, s->baud), s->port, s->rflex, link);
+      sonar = make_rflex_sonar(ex, opener("sonar", s->port, s->baud), s->port, s->rflex, link);
     hub->motors = motors;
     hub->ptz = ptz;
     for (const std::shared_ptr<Driver>& d : {std::shared_ptr<Driver>(ptz), std::shared_ptr<Driver>(laser),

@@ -8,6 +8,7 @@
 #include <minder/core/source/frame_source.hpp>
 #include <minder/server/config_error.hpp>
 #include <minder/server/control/control_config.hpp>
+#include <minder/server/control/control_devices.hpp>
 #include <minder/server/control/control_loop.hpp>
 #include <minder/server/control/control_routes.hpp>
 #include <minder/server/config/detector_config.hpp>
@@ -17,10 +18,12 @@
 #include <minder/server/track_sampler.hpp>
 #include <minder/server/event_log.hpp>
 #include <minder/server/frame_capture.hpp>
+#include <minder/server/identity_changes.hpp>
 #include <minder/server/log.hpp>
 #include <minder/server/perception_loop.hpp>
 #include <minder/server/perception_stats.hpp>
 #include <minder/server/pipeline_factory.hpp>
+#include <minder/server/replay/replay_inputs.hpp>
 #include <minder/server/stream_messages.hpp>
 
 #include <boost/asio/executor_work_guard.hpp>
@@ -53,7 +56,9 @@ namespace {
 // The control loop with the device set it drives: the loop is declared last, so it is destroyed
 // (and safe-stops) before its devices go.
 struct Control {
-  Control(std::shared_ptr<hw::Devices> d, const ControlParams& p) : devices(std::move(d)), loop(*devices, p) {}
+  Control(std::shared_ptr<hw::Devices> d, const ControlParams& p, SessionRecorder* recorder)
+      : devices(std::move(d)),
+        loop(recorder ? recorder->wrap(control_devices(*devices)) : control_devices(*devices), p) {}
   std::shared_ptr<hw::Devices> devices;
   ControlLoop loop;
 };
@@ -106,6 +111,7 @@ struct App::Impl {
         broadcaster(std::make_shared<api::Broadcaster>()),
         started(std::chrono::steady_clock::now()) {
     const json c = config.get();
+    if (options.record) recorder = std::make_unique<SessionRecorder>(*options.record, c);
     if (auto level = parse_log_level(c["log_level"].get<std::string>())) set_log_level(*level);
     router->set_tokens(effective_token(c), c["api"]["read_token"].is_null()
                                                ? std::nullopt
@@ -163,10 +169,14 @@ struct App::Impl {
     broadcaster->publish("tracks", msg.dump(), r.seq, r.t);
     for (const auto& a : attention) broadcaster->publish("attention", a.dump(), r.seq, r.t);
     publish_identity_changes(r);
+    json control_snapshot = nullptr;
     if (auto c = robot_control.load()) {
       c->loop.on_frame(r);
-      broadcaster->publish("control", c->loop.snapshot().dump(), r.seq, r.t);
+      control_snapshot = c->loop.snapshot();
+      broadcaster->publish("control", control_snapshot.dump(), r.seq, r.t);
     }
+    if (recorder && !recorder->on_frame(cf.frame, r, control_snapshot) && !finished.exchange(true) && options.on_finished)
+      options.on_finished();
     for (const auto& e : r.attention_events)
       broadcaster->publish("events", events.append(attention_event_message(r, e)).dump(), r.seq, r.t);
     stats.on_published(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cf.captured).count());
@@ -236,20 +246,13 @@ struct App::Impl {
 
   // An identity message whenever a track's answer (person or role) changes, and an event for it.
   void publish_identity_changes(const core::FrameResult& r) {
-    std::map<int, std::pair<std::optional<std::int64_t>, core::Role>> now;
-    for (const auto& t : r.tracks) {
-      const auto key = std::make_pair(t.identity.person_id, t.identity.role);
-      now[t.id] = key;
-      auto it = last_identity.find(t.id);
-      if (it != last_identity.end() && it->second == key) continue;
-      if (it == last_identity.end() && !t.identity.person_id && t.identity.window == 0) continue;  // no vote yet
-      json m = identity_message(r, t);
+    for (const core::Track* t : identity_changes.update(r)) {
+      json m = identity_message(r, *t);
       broadcaster->publish("identities", m.dump(), r.seq, r.t);
       m["type"] = "event";
       m["kind"] = "identity";
       broadcaster->publish("events", events.append(m).dump(), r.seq, r.t);
     }
-    last_identity = std::move(now);
   }
 
   // JPEG encoding only when someone watches, at the highest rate anyone asks for, on its own
@@ -282,7 +285,11 @@ struct App::Impl {
     capture.reset();
     capture_error.clear();
     try {
-      capture = std::make_unique<FrameCapture>(open_source(c), [this](CapturedFrame f) {
+      auto source = options.replay ? recording_frame_source(options.replay, options.replay_pacing, [this] {
+        if (!finished.exchange(true) && options.on_finished) options.on_finished();
+      })
+                                   : open_source(c);
+      capture = std::make_unique<FrameCapture>(std::move(source), [this](CapturedFrame f) {
         stats.on_captured(f.captured);
         loop->submit(std::move(f));
       });
@@ -303,11 +310,13 @@ struct App::Impl {
     if (auto old = devices.exchange(nullptr)) old->stop();
     auto cfg = devices_config_from_json(c["devices"]);
     if (!cfg.ptz && !cfg.laser && !cfg.motors && !cfg.sonar) return;
+    if (recorder) cfg.port_hook = recorder->port_hook();
+    if (options.replay) use_recorded_links(cfg, *options.replay, options.replay_pacing, std::chrono::steady_clock::now());
     const bool drives = cfg.ptz || cfg.motors;
     auto d = std::make_shared<hw::Devices>(std::move(cfg));
     d->start(ioc.get_executor());
     devices.store(d);
-    if (drives) robot_control.store(std::make_shared<Control>(d, parse_control_config(c["control"])));
+    if (drives) robot_control.store(std::make_shared<Control>(d, parse_control_config(c["control"]), recorder.get()));
     MINDER_LOG(info, "devices") << "started " << d->names().size() << " device link(s)";
   }
 
@@ -449,7 +458,7 @@ struct App::Impl {
   std::unique_ptr<Enrolment> enrolment;
   std::unique_ptr<TrackSampler> sampler;
   EventLog events;
-  std::map<int, std::pair<std::optional<std::int64_t>, core::Role>> last_identity;  // perception strand only
+  IdentityChanges identity_changes;  // perception strand only
   std::atomic<bool> encoding{false};
   double last_encoded_t = -1e300;  // perception strand only
   std::atomic<int> stream_quality{75};
@@ -458,6 +467,8 @@ struct App::Impl {
   std::atomic<std::uint64_t> frames_skipped{0};
   std::chrono::steady_clock::time_point started;
   std::atomic<bool> stopping{false};
+  std::unique_ptr<SessionRecorder> recorder;  // --record; frames from the perception strand
+  std::atomic<bool> finished{false};          // on_finished has been called
 };
 
 App::App(AppOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {}
@@ -499,6 +510,7 @@ void App::stop() {
   auto drained = std::make_shared<std::promise<void>>();
   net::post(impl_->loop->strand(), [drained] { drained->set_value(); });
   drained->get_future().wait_for(std::chrono::milliseconds(1000));
+  if (impl_->recorder) impl_->recorder->finish();
   // Sessions get a moment to send their close frames, then the I/O threads stop for good.
   auto timer = std::make_shared<net::steady_timer>(impl_->ioc, std::chrono::milliseconds(300));
   timer->async_wait([this, timer](boost::system::error_code) { impl_->ioc.stop(); });

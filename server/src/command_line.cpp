@@ -12,6 +12,11 @@ std::string usage() {
                        | synthetic, optionally ?fps=F&loop=true
   --data-dir DIR       where persistent state lives (default $XDG_DATA_HOME/minder or ~/.local/share/minder)
   --log-level LEVEL    trace | debug | info | warn | error | off
+  --record DIR         record the session into DIR (new or empty): frames, serial bytes, config
+  --record-format F    jpeg (default) | png (lossless: a replay reproduces the run exactly)
+  --record-frames N    stop after N recorded frames
+  --replay DIR         run on a recording: its frames, its devices' bytes and its config
+  --replay-speed S     recorded (default) | asap
   --help               this text
   --version            print the version
 
@@ -26,7 +31,9 @@ CommandLine parse_command_line(const std::vector<std::string>& args) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     std::string flag = args[i], value;
     const bool takes_value = flag == "--listen" || flag == "--config" || flag == "--source" ||
-                             flag == "--data-dir" || flag == "--log-level";
+                             flag == "--data-dir" || flag == "--log-level" || flag == "--record" ||
+                             flag == "--record-format" || flag == "--record-frames" || flag == "--replay" ||
+                             flag == "--replay-speed";
     if (const auto eq = flag.find('='); eq != std::string::npos && flag.rfind("--", 0) == 0) {
       value = flag.substr(eq + 1);
       flag = flag.substr(0, eq);
@@ -41,8 +48,26 @@ CommandLine parse_command_line(const std::vector<std::string>& args) {
     else if (flag == "--source") layer["source"]["spec"] = value;
     else if (flag == "--data-dir") layer["data_dir"] = value;
     else if (flag == "--log-level") layer["log_level"] = value;
-    else throw ConfigError(flag, "unknown option (see --help)");
+    else if (flag == "--record") cl.record = value;
+    else if (flag == "--record-format") {
+      if (value != "jpeg" && value != "png") throw ConfigError(flag, "must be jpeg or png, got " + value);
+      cl.record_format = value;
+    } else if (flag == "--record-frames") {
+      try {
+        std::size_t used = 0;
+        const long long n = std::stoll(value, &used);
+        if (used != value.size() || n <= 0) throw std::invalid_argument(value);
+        cl.record_frames = static_cast<std::uint64_t>(n);
+      } catch (const std::exception&) {
+        throw ConfigError(flag, "must be a positive integer, got " + value);
+      }
+    } else if (flag == "--replay") cl.replay = value;
+    else if (flag == "--replay-speed") {
+      if (value != "recorded" && value != "asap") throw ConfigError(flag, "must be recorded or asap, got " + value);
+      cl.replay_fast = value == "asap";
+    } else throw ConfigError(flag, "unknown option (see --help)");
   }
+  if (cl.record && cl.replay) throw ConfigError("--replay", "cannot record and replay at once");
   return cl;
 }
 

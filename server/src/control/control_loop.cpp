@@ -8,6 +8,7 @@
 #include <thread>
 
 #include <minder/hardware/devices.hpp>
+#include <minder/server/control/control_devices.hpp>
 
 namespace minder::server {
 namespace ctl = core::control;
@@ -39,11 +40,12 @@ double area(const core::Track& t) { return static_cast<double>(t.box.width) * t.
 }  // namespace
 
 struct ControlLoop::Impl {
-  Impl(hw::Devices& d, ControlParams p)
-      : devices(d), params(std::move(p)), controller(ctl::make_controller(params.controller)),
+  Impl(std::shared_ptr<ControlDevices> d, ControlParams p)
+      : owned(std::move(d)), devices(*owned), params(std::move(p)), controller(ctl::make_controller(params.controller)),
         states(params.states), mode(params.mode) {}
 
-  hw::Devices& devices;
+  std::shared_ptr<ControlDevices> owned;
+  ControlDevices& devices;
   const ControlParams params;
 
   mutable std::mutex mu;  // everything below
@@ -86,21 +88,6 @@ struct ControlLoop::Impl {
     return best ? std::optional(*best) : std::nullopt;
   }
 
-  std::optional<std::string> device_fault() const {
-    for (const char* name : {"motors", "ptz"}) {
-      const auto s = devices.link_state(name);
-      if (s && s->status != hw::LinkStatus::connected) return std::string("device lost: ") + name;
-    }
-    return std::nullopt;
-  }
-
-  bool laser_stale() const {
-    const auto l = devices.laser();
-    if (!l) return false;  // no laser configured: distance simply unknown
-    if (!l->last_scan) return true;
-    return std::chrono::system_clock::now() - l->last_scan->stamp > params.laser_stale;
-  }
-
   void frame(const core::FrameResult& f) {
     std::lock_guard lock(mu);
     last_frame = Clock::now();
@@ -108,14 +95,14 @@ struct ControlLoop::Impl {
     if (last_t && f.t > *last_t) frame_interval = f.t - *last_t;
     last_t = f.t;
 
-    const auto ptz = devices.ptz();
-    const double pan = ptz && ptz->pan_deg ? *ptz->pan_deg : 0.0;
-    const double tilt = ptz && ptz->tilt_deg ? *ptz->tilt_deg : 0.0;
+    const auto ptz = devices.ptz_position();
+    const double pan = ptz.pan_deg.value_or(0.0);
+    const double tilt = ptz.tilt_deg.value_or(0.0);
     const auto target = pick_target(f);
     int faces = 0;
     for (const auto& t : f.tracks) faces += live(t) ? 1 : 0;
 
-    std::optional<std::string> fault = device_fault();
+    std::optional<std::string> fault = devices.link_fault();
     ctl::StateObservation obs{.auto_mode = mode == ControlMode::automatic && !fault,
                               .idle_reason = fault ? fault : std::optional<std::string>(std::string("mode ") + to_string(mode)),
                               .faces = faces,
@@ -146,13 +133,12 @@ struct ControlLoop::Impl {
       const double cx = target->box.x + target->box.width / 2.0, cy = target->box.y + target->box.height / 2.0;
       bearing = -(pan + ctl::pixel_to_angle_deg(cx, f.width, params.controller.hfov_deg));
       last_bearing = *bearing;
-      devices.set_target_bearing(bearing);
-      if (const auto d = devices.target_distance(*bearing)) distance_cm = *d * 100.0;
-      const bool stale = laser_stale();
+      if (const auto d = devices.aim_laser(bearing)) distance_cm = *d * 100.0;
+      const bool stale = devices.laser_stale(params.laser_stale);
       in.target = ctl::TargetView{cx, cy, f.width, f.height, stale ? std::nullopt : distance_cm};
       if (stale) safety_reason = "stale laser data";
     } else {
-      devices.set_target_bearing(std::nullopt);
+      devices.aim_laser(std::nullopt);
     }
     ctl::ControlOutput out = controller->step(in);
     if (state == ctl::FollowState::searching || state == ctl::FollowState::lost) {
@@ -165,8 +151,8 @@ struct ControlLoop::Impl {
       out.tilt_dps = 0.0;
       out.ptz = out.pan_dps > 0 ? ctl::PtzCommand::right : out.pan_dps < 0 ? ctl::PtzCommand::left : ctl::PtzCommand::none;
     }
-    if (const auto sonar = devices.sonar()) {
-      obstacle = ctl::assess_obstacles(sonar->nearest_m, bearing, params.obstacles);
+    if (const auto sonar = devices.sonar_nearest()) {
+      obstacle = ctl::assess_obstacles(*sonar, bearing, params.obstacles);
       const double speed = (out.left + out.right) / 2.0, diff = (out.right - out.left) / 2.0;
       if (speed > 0.0 && (obstacle.speed_scale < 1.0 || obstacle.steer_dps != 0.0)) {
         const auto steer = ctl::mix_wheels(0.0, obstacle.steer_dps, params.controller);
@@ -199,13 +185,7 @@ struct ControlLoop::Impl {
     std::unique_lock lock(mu);
     while (!cv.wait_for(lock, params.watchdog_period, [&] { return quit; })) {
       const auto now = Clock::now();
-      if (mode == ControlMode::automatic && last_frame && !stalled && now - *last_frame > params.stall_timeout) {
-        stalled = true;
-        safety_reason = "perception stall";
-        controller->reset();
-        devices.safe_stop("perception stall");
-        last["reason"] = *safety_reason;
-      }
+      if (mode == ControlMode::automatic && last_frame && !stalled && now - *last_frame > params.stall_timeout) stall();
       if (manual_wheels) {
         if (now >= manual_wheels->until) {
           manual_wheels.reset();
@@ -217,6 +197,14 @@ struct ControlLoop::Impl {
     }
   }
 
+  void stall() {
+    stalled = true;
+    safety_reason = std::string(kPerceptionStall);
+    controller->reset();
+    devices.safe_stop(*safety_reason);
+    last["reason"] = *safety_reason;
+  }
+
   void stop_all(const std::string& why) {
     manual_wheels.reset();
     controller->reset();
@@ -225,7 +213,10 @@ struct ControlLoop::Impl {
 };
 
 ControlLoop::ControlLoop(hw::Devices& devices, ControlParams params)
-    : impl_(std::make_unique<Impl>(devices, std::move(params))) {
+    : ControlLoop(control_devices(devices), std::move(params)) {}
+
+ControlLoop::ControlLoop(std::shared_ptr<ControlDevices> devices, ControlParams params)
+    : impl_(std::make_unique<Impl>(std::move(devices), std::move(params))) {
   impl_->watchdog = std::thread([this] { impl_->run_watchdog(); });
 }
 
@@ -240,6 +231,11 @@ ControlLoop::~ControlLoop() {
 }
 
 void ControlLoop::on_frame(const core::FrameResult& frame) { impl_->frame(frame); }
+
+void ControlLoop::perception_stalled() {
+  std::lock_guard lock(impl_->mu);
+  impl_->stall();
+}
 
 json ControlLoop::snapshot() const {
   std::lock_guard lock(impl_->mu);
@@ -300,11 +296,11 @@ ControlResult ControlLoop::manual_ptz(const ManualPtz& c) {
     return ControlError{422, "out_of_range", "tilt_deg must be within ±25", "tilt_deg"};
   std::lock_guard lock(impl_->mu);
   if (impl_->mode != ControlMode::manual) return ControlError{409, "wrong_mode", "manual control needs mode manual", "mode"};
-  const auto ptz = impl_->devices.ptz();
   if (speeds) impl_->devices.ptz_drive(c.pan_speed.value_or(0.0), c.tilt_speed.value_or(0.0));
-  else
-    impl_->devices.ptz_move_to(c.pan_deg.value_or(ptz && ptz->pan_deg ? *ptz->pan_deg : 0.0),
-                               c.tilt_deg.value_or(ptz && ptz->tilt_deg ? *ptz->tilt_deg : 0.0));
+  else {
+    const auto ptz = impl_->devices.ptz_position();
+    impl_->devices.ptz_move_to(c.pan_deg.value_or(ptz.pan_deg.value_or(0.0)), c.tilt_deg.value_or(ptz.tilt_deg.value_or(0.0)));
+  }
   return std::nullopt;
 }
 

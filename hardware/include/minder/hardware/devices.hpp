@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -68,12 +69,17 @@ struct SonarConfig {
   RflexSonarParams rflex{};
 };
 
+// Given a device name ("ptz", "laser", "motors", "sonar") and the opener the config calls for,
+// returns the opener to use: how recording wraps every port and replay substitutes the recording.
+using PortHook = std::function<PortOpener(const std::string& device, PortOpener configured)>;
+
 struct DevicesConfig {
   std::optional<PtzConfig> ptz;
   std::optional<LaserConfig> laser;
   std::optional<MotorsConfig> motors;
   std::optional<SonarConfig> sonar;
   LinkParams link{};
+  PortHook port_hook;  // empty = the configured openers as they are
 };
 
 struct LaserStatus {

@@ -15,8 +15,14 @@
 #include <boost/asio/ip/tcp.hpp>
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
+
+#include <minder/hardware/record/replay_byte_port.hpp>
+#include <minder/server/record/session_recorder.hpp>
+#include <minder/server/replay/recording.hpp>
 
 namespace minder::server {
 
@@ -24,6 +30,11 @@ struct AppOptions {
   nlohmann::json file_config = nlohmann::json::object();  // --config FILE
   nlohmann::json cli_config = nlohmann::json::object();   // flags, as config keys
   std::filesystem::path data_dir;                         // exists and is writable
+  std::optional<RecordOptions> record;                    // --record DIR: write a recording
+  std::shared_ptr<const Recording> replay;                // --replay DIR: frames and devices from it
+  hw::ReplayPacing replay_pacing = hw::ReplayPacing::recorded;
+  // Called (from any thread) when a recording has its max_frames or a replay ran out of frames.
+  std::function<void()> on_finished;
 };
 
 class App {

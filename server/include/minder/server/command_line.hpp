@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -17,6 +18,11 @@ struct CommandLine {
   nlohmann::json config_layer = nlohmann::json::object();
   bool help = false;
   bool version = false;
+  std::optional<std::filesystem::path> record;   // --record DIR
+  std::string record_format = "jpeg";             // --record-format jpeg|png
+  std::uint64_t record_frames = 0;               // --record-frames N (0 = until stopped)
+  std::optional<std::filesystem::path> replay;   // --replay DIR
+  bool replay_fast = false;                      // --replay-speed asap (default: recorded)
 };
 
 [[nodiscard]] CommandLine parse_command_line(const std::vector<std::string>& args);

@@ -38,6 +38,8 @@ namespace minder::server {
 
 enum class ControlMode { automatic, manual, stopped };
 
+inline constexpr std::string_view kPerceptionStall = "perception stall";
+
 [[nodiscard]] const char* to_string(ControlMode m);                       // "auto" | "manual" | "stopped"
 [[nodiscard]] std::optional<ControlMode> control_mode_from_string(std::string_view s);
 
@@ -72,14 +74,21 @@ struct ManualPtz {
   std::optional<double> pan_deg, tilt_deg;      // absolute
 };
 
+class ControlDevices;
+
 class ControlLoop {
  public:
+  // The live robot (`devices` must outlive the loop), or any ControlDevices (recording, replay).
   ControlLoop(hw::Devices& devices, ControlParams params);
+  ControlLoop(std::shared_ptr<ControlDevices> devices, ControlParams params);
   ~ControlLoop();
   ControlLoop(const ControlLoop&) = delete;
   ControlLoop& operator=(const ControlLoop&) = delete;
 
   void on_frame(const core::FrameResult& frame);
+  // What the watchdog does when frames stop coming: safe stop (reason kPerceptionStall) and a
+  // controller reset. Public so a replay can apply a stall where the recorded run had one.
+  void perception_stalled();
 
   // The WebSocket `control` message of the last decision.
   [[nodiscard]] nlohmann::json snapshot() const;

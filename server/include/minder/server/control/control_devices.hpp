@@ -1,0 +1,51 @@
+// ControlDevices — what the control loop reads from and commands on the robot's devices, as plain
+// values. The live implementation wraps hw::Devices; a recording decorator logs every answer per
+// frame and a replay implementation gives the logged answers back, so a replayed control loop
+// sees exactly what the recorded one saw (record/device_view.hpp).
+//
+// Thread-safety: every member may be called from any thread (the control loop calls them under
+// its own mutex).
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <minder/hardware/sonar.hpp>
+
+namespace minder::hw {
+class Devices;
+}
+
+namespace minder::server {
+
+struct PanTilt {
+  std::optional<double> pan_deg, tilt_deg;  // nullopt = not reported (or no PTZ)
+};
+
+using SonarNearest = std::array<std::optional<double>, hw::kSectorCount>;
+
+class ControlDevices {
+ public:
+  virtual ~ControlDevices() = default;
+  // "device lost: motors" / "device lost: ptz" when that configured link is not connected.
+  [[nodiscard]] virtual std::optional<std::string> link_fault() = 0;
+  [[nodiscard]] virtual PanTilt ptz_position() = 0;
+  // Sets the laser's target bearing and returns the range there (nullopt: none or no laser).
+  virtual std::optional<double> aim_laser(std::optional<double> bearing_deg) = 0;
+  // True when a laser is configured and its last scan is missing or older than `limit`.
+  [[nodiscard]] virtual bool laser_stale(std::chrono::milliseconds limit) = 0;
+  [[nodiscard]] virtual std::optional<SonarNearest> sonar_nearest() = 0;
+
+  virtual void safe_stop(const std::string& why) = 0;
+  virtual void ptz_drive(double pan_dps, double tilt_dps) = 0;
+  virtual void ptz_move_to(double pan_deg, double tilt_deg) = 0;
+  virtual void set_wheels(double left, double right) = 0;
+};
+
+// The live robot. `devices` must outlive the result.
+[[nodiscard]] std::shared_ptr<ControlDevices> control_devices(hw::Devices& devices);
+
+}  // namespace minder::server

@@ -1,0 +1,43 @@
+// Lockstep replay of a recording, as minder-eval replay runs it: every frame, in order, through a
+// pipeline built from the recorded config (seeded, as configured), the control loop answered from
+// each frame's recorded device view, and the messages of record/session_messages.hpp handed to
+// `sink`. Nothing reads the wall clock except the optional pacing, so the same recording and
+// config give the same messages, byte for byte, every run.
+//
+// `config_overrides` is an RFC 7386 merge patch applied on top of the recorded config (e.g. a
+// different detector), validated like any config. Throws hw::RecordingError for a frame that
+// cannot be decoded, ConfigError for a config that does not validate.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+
+#include <nlohmann/json.hpp>
+
+#include <minder/hardware/record/replay_byte_port.hpp>
+#include <minder/server/replay/recording.hpp>
+
+namespace minder::server {
+
+struct ReplayOptions {
+  hw::ReplayPacing pacing = hw::ReplayPacing::as_fast_as_possible;
+  nlohmann::json config_overrides = nlohmann::json::object();
+};
+
+struct ReplaySummary {
+  std::uint64_t frames = 0;
+  std::uint64_t messages = 0;
+  // Device questions the replayed control loop asked that the recorded one did not (0 when the
+  // replay took the recorded path).
+  std::uint64_t device_divergences = 0;
+};
+
+using MessageSink = std::function<void(const nlohmann::json& message)>;
+
+// The recorded config with the settings that only mattered on the recording machine (listen
+// address, data directory) reset, overrides applied, validated and completed with defaults.
+[[nodiscard]] nlohmann::json replay_config(const Recording& recording, const nlohmann::json& overrides);
+
+ReplaySummary replay_recording(const Recording& recording, const ReplayOptions& options, const MessageSink& sink);
+
+}  // namespace minder::server

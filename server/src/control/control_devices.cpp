@@ -1,0 +1,52 @@
+#include <minder/server/control/control_devices.hpp>
+
+#include <minder/hardware/devices.hpp>
+
+namespace minder::server {
+namespace {
+
+class LiveControlDevices final : public ControlDevices {
+ public:
+  explicit LiveControlDevices(hw::Devices& d) : d_(d) {}
+
+  std::optional<std::string> link_fault() override {
+    for (const char* name : {"motors", "ptz"}) {
+      const auto s = d_.link_state(name);
+      if (s && s->status != hw::LinkStatus::connected) return std::string("device lost: ") + name;
+    }
+    return std::nullopt;
+  }
+  PanTilt ptz_position() override {
+    const auto p = d_.ptz();
+    return p ? PanTilt{p->pan_deg, p->tilt_deg} : PanTilt{};
+  }
+  std::optional<double> aim_laser(std::optional<double> bearing_deg) override {
+    d_.set_target_bearing(bearing_deg);
+    return bearing_deg ? d_.target_distance(*bearing_deg) : std::nullopt;
+  }
+  bool laser_stale(std::chrono::milliseconds limit) override {
+    const auto l = d_.laser();
+    if (!l) return false;  // no laser configured: distance simply unknown
+    if (!l->last_scan) return true;
+    return std::chrono::system_clock::now() - l->last_scan->stamp > limit;
+  }
+  std::optional<SonarNearest> sonar_nearest() override {
+    const auto s = d_.sonar();
+    return s ? std::optional(s->nearest_m) : std::nullopt;
+  }
+  void safe_stop(const std::string& why) override { d_.safe_stop(why); }
+  void ptz_drive(double pan_dps, double tilt_dps) override { d_.ptz_drive(pan_dps, tilt_dps); }
+  void ptz_move_to(double pan_deg, double tilt_deg) override { d_.ptz_move_to(pan_deg, tilt_deg); }
+  void set_wheels(double left, double right) override { d_.set_wheels(left, right); }
+
+ private:
+  hw::Devices& d_;
+};
+
+}  // namespace
+
+std::shared_ptr<ControlDevices> control_devices(hw::Devices& devices) {
+  return std::make_shared<LiveControlDevices>(devices);
+}
+
+}  // namespace minder::server

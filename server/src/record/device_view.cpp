@@ -1,0 +1,126 @@
+#include <minder/server/record/device_view.hpp>
+
+#include <minder/server/control/control_loop.hpp>
+
+namespace minder::server {
+using nlohmann::json;
+
+namespace {
+
+json opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+std::optional<double> opt_double(const json& v) { return v.is_number() ? std::optional(v.get<double>()) : std::nullopt; }
+
+json sonar_json(const std::optional<SonarNearest>& s) {
+  if (!s) return nullptr;
+  json out = json::array();
+  for (const auto& r : *s) out.push_back(opt(r));
+  return out;
+}
+
+}  // namespace
+
+void RecordingDeviceView::note(const char* key, json value) {
+  std::lock_guard lock(mu_);
+  frame_[key].push_back(std::move(value));
+}
+
+json RecordingDeviceView::take_frame() {
+  std::lock_guard lock(mu_);
+  return std::exchange(frame_, json::object());
+}
+
+std::optional<std::string> RecordingDeviceView::link_fault() {
+  auto f = live_->link_fault();
+  note("fault", f ? json(*f) : json(nullptr));
+  return f;
+}
+
+PanTilt RecordingDeviceView::ptz_position() {
+  const auto p = live_->ptz_position();
+  note("ptz", json::array({opt(p.pan_deg), opt(p.tilt_deg)}));
+  return p;
+}
+
+void RecordingDeviceView::safe_stop(const std::string& why) {
+  note("safe_stop", why);
+  live_->safe_stop(why);
+}
+
+std::optional<double> RecordingDeviceView::aim_laser(std::optional<double> bearing_deg) {
+  const auto d = live_->aim_laser(bearing_deg);
+  note("laser", opt(d));
+  return d;
+}
+
+bool RecordingDeviceView::laser_stale(std::chrono::milliseconds limit) {
+  const bool s = live_->laser_stale(limit);
+  note("stale", s);
+  return s;
+}
+
+std::optional<SonarNearest> RecordingDeviceView::sonar_nearest() {
+  auto s = live_->sonar_nearest();
+  note("sonar", sonar_json(s));
+  return s;
+}
+
+void ReplayDeviceView::set_frame(const json& view) {
+  std::lock_guard lock(mu_);
+  frame_ = view.is_object() ? view : json::object();
+  used_.clear();
+}
+
+std::uint64_t ReplayDeviceView::divergences() const {
+  std::lock_guard lock(mu_);
+  return divergences_;
+}
+
+std::size_t ReplayDeviceView::stalls() const {
+  std::lock_guard lock(mu_);
+  std::size_t n = 0;
+  if (const auto it = frame_.find("safe_stop"); it != frame_.end() && it->is_array())
+    for (const auto& why : *it) n += why.is_string() && why.get<std::string>() == kPerceptionStall ? 1 : 0;
+  return n;
+}
+
+std::optional<json> ReplayDeviceView::next(const char* key) {
+  std::lock_guard lock(mu_);
+  auto& i = used_[key];
+  const auto it = frame_.find(key);
+  if (it == frame_.end() || !it->is_array() || i >= it->size()) {
+    ++divergences_;
+    return std::nullopt;
+  }
+  return (*it)[i++];
+}
+
+std::optional<std::string> ReplayDeviceView::link_fault() {
+  const auto v = next("fault");
+  return v && v->is_string() ? std::optional(v->get<std::string>()) : std::nullopt;
+}
+
+PanTilt ReplayDeviceView::ptz_position() {
+  const auto v = next("ptz");
+  if (!v || !v->is_array() || v->size() != 2) return {};
+  return {opt_double((*v)[0]), opt_double((*v)[1])};
+}
+
+std::optional<double> ReplayDeviceView::aim_laser(std::optional<double>) {
+  const auto v = next("laser");
+  return v ? opt_double(*v) : std::nullopt;
+}
+
+bool ReplayDeviceView::laser_stale(std::chrono::milliseconds) {
+  const auto v = next("stale");
+  return v && v->is_boolean() && v->get<bool>();
+}
+
+std::optional<SonarNearest> ReplayDeviceView::sonar_nearest() {
+  const auto v = next("sonar");
+  if (!v || !v->is_array() || v->size() != hw::kSectorCount) return std::nullopt;
+  SonarNearest s{};
+  for (std::size_t k = 0; k < s.size(); ++k) s[k] = opt_double((*v)[k]);
+  return s;
+}
+
+}  // namespace minder::server

@@ -1,0 +1,128 @@
+#include <minder/server/replay/recording.hpp>
+
+#include <fstream>
+#include <sstream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <minder/server/record/recording_format.hpp>
+
+namespace minder::server {
+namespace fs = std::filesystem;
+using hw::RecordingError;
+using nlohmann::json;
+
+namespace {
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw RecordingError(p, 0, "cannot open");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+json parse_manifest(const fs::path& p) {
+  const std::string text = read_all(p);
+  json m;
+  try {
+    m = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw RecordingError(p, e.byte > 0 ? e.byte - 1 : 0, "not valid JSON");
+  }
+  if (!m.is_object() || m.value("format", "") != recording::kFormat)
+    throw RecordingError(p, 0, std::string("not a minder recording (\"format\" is not \"") + recording::kFormat + "\")");
+  const auto version = m.value("format_version", 0);
+  if (version != recording::kFormatVersion)
+    throw RecordingError(p, 0, "format_version " + std::to_string(version) + ", this build reads " +
+                                   std::to_string(recording::kFormatVersion));
+  if (!m.contains("config") || !m["config"].is_object()) throw RecordingError(p, 0, "no \"config\" object");
+  if (!m.contains("links") || !m["links"].is_array()) throw RecordingError(p, 0, "no \"links\" array");
+  return m;
+}
+
+// Path inside the recording; an index line may not point outside it.
+fs::path inside(const fs::path& dir, const fs::path& index, std::uint64_t offset, const std::string& rel) {
+  const fs::path p(rel);
+  if (rel.empty() || p.is_absolute() || rel.find("..") != std::string::npos)
+    throw RecordingError(index, offset, "bad file name \"" + rel + "\"");
+  return dir / p;
+}
+
+std::vector<RecordedFrame> parse_index(const fs::path& dir, const fs::path& index) {
+  const std::string text = read_all(index);
+  std::vector<RecordedFrame> frames;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t end = text.find('\n', at);
+    if (end == std::string::npos) throw RecordingError(index, at, "truncated line (no newline at the end)");
+    RecordedFrame f;
+    try {
+      const json line = json::parse(text.substr(at, end - at));
+      f.seq = line.at("seq").get<std::uint64_t>();
+      f.t = line.at("t").get<double>();
+      f.t_ns = line.at("t_ns").get<std::int64_t>();
+      f.file = inside(dir, index, at, line.at("file").get<std::string>());
+      f.devices = line.value("devices", json(nullptr));
+    } catch (const json::exception& e) {
+      throw RecordingError(index, at, std::string("bad frame line: ") + e.what());
+    }
+    if (!frames.empty() && (f.t < frames.back().t || f.seq <= frames.back().seq))
+      throw RecordingError(index, at, "frames out of order");
+    if (!fs::exists(f.file)) throw RecordingError(index, at, "frame file " + f.file.string() + " is missing");
+    frames.push_back(std::move(f));
+    at = end + 1;
+  }
+  return frames;
+}
+
+}  // namespace
+
+Recording open_recording(const fs::path& dir) {
+  Recording r;
+  r.dir = dir;
+  const fs::path manifest = dir / recording::kManifest;
+  r.manifest = parse_manifest(manifest);
+  r.config = r.manifest["config"];
+  const fs::path index = dir / r.manifest["frames"].value("index", recording::kFrameIndex);
+  r.frames = parse_index(dir, index);
+  if (r.manifest.value("complete", false) && r.manifest.value("frame_count", std::uint64_t{0}) != r.frames.size())
+    throw RecordingError(index, fs::file_size(index),
+                         "the manifest says " + std::to_string(r.manifest.value("frame_count", 0)) + " frames, the index has " +
+                             std::to_string(r.frames.size()));
+  for (const auto& link : r.manifest["links"]) {
+    if (!link.is_object() || !link.contains("file") || !link["file"].is_string())
+      throw RecordingError(manifest, 0, "a link without a \"file\"");
+    r.links.push_back(hw::read_link_log(inside(dir, manifest, 0, link["file"].get<std::string>())));
+  }
+  r.messages = dir / r.manifest.value("messages", recording::kMessages);
+  return r;
+}
+
+namespace {
+
+// libjpeg decodes a cut JPEG as a partly grey image with only a warning, so a cut file is found
+// by its missing end marker (JPEG EOI, PNG IEND) instead.
+void check_complete(const fs::path& file) {
+  const std::string data = read_all(file);
+  const auto ext = file.extension().string();
+  const bool jpeg_ok = data.size() >= 2 && static_cast<unsigned char>(data[data.size() - 2]) == 0xFF &&
+                       static_cast<unsigned char>(data.back()) == 0xD9;
+  const bool png_ok = data.size() >= 12 && data.compare(data.size() - 8, 4, "IEND") == 0;
+  if ((ext == ".jpg" && !jpeg_ok) || (ext == ".png" && !png_ok))
+    throw RecordingError(file, data.size(), "truncated frame image (no end marker)");
+}
+
+}  // namespace
+
+cv::Mat load_frame(const RecordedFrame& frame) {
+  check_complete(frame.file);
+  cv::Mat image = cv::imread(frame.file.string(), cv::IMREAD_UNCHANGED);
+  if (image.empty()) {
+    std::error_code ec;
+    throw RecordingError(frame.file, 0, "cannot decode the frame image (" + std::to_string(fs::file_size(frame.file, ec)) + " bytes)");
+  }
+  return image;
+}
+
+}  // namespace minder::server

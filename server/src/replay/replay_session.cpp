@@ -1,0 +1,66 @@
+#include <minder/server/replay/replay_session.hpp>
+
+#include <thread>
+
+#include <minder/core/pipeline.hpp>
+#include <minder/server/config/config_store.hpp>
+#include <minder/server/control/control_config.hpp>
+#include <minder/server/control/control_loop.hpp>
+#include <minder/server/device_config.hpp>
+#include <minder/server/pipeline_factory.hpp>
+#include <minder/server/record/device_view.hpp>
+#include <minder/server/record/session_messages.hpp>
+
+namespace minder::server {
+using nlohmann::json;
+
+json replay_config(const Recording& recording, const json& overrides) {
+  json recorded = recording.config;
+  recorded.erase("data_dir");
+  if (recorded.contains("api")) recorded["api"].erase("listen");
+  return ConfigStore(recorded, overrides, std::nullopt).get();
+}
+
+ReplaySummary replay_recording(const Recording& recording, const ReplayOptions& options, const MessageSink& sink) {
+  const json config = replay_config(recording, options.config_overrides);
+  PipelineServices services;
+  core::Pipeline pipeline = build_pipeline(config, services);
+
+  // The same rule as the server: a control loop runs when something can move.
+  const auto devices = devices_config_from_json(config["devices"]);
+  std::shared_ptr<ReplayDeviceView> view;
+  std::unique_ptr<ControlLoop> control;
+  if (devices.ptz || devices.motors) {
+    ControlParams params = parse_control_config(config["control"]);
+    // The lockstep replay may take longer per frame than the live run; its wall-clock stall
+    // watchdog must never fire, or the output would depend on the machine's speed.
+    params.stall_timeout = std::chrono::hours(24 * 365);
+    view = std::make_shared<ReplayDeviceView>();
+    control = std::make_unique<ControlLoop>(view, params);
+  }
+
+  ReplaySummary summary;
+  SessionMessages messages;
+  const auto origin = std::chrono::steady_clock::now();
+  for (const auto& rf : recording.frames) {
+    if (options.pacing == hw::ReplayPacing::recorded) std::this_thread::sleep_until(origin + std::chrono::nanoseconds(rf.t_ns));
+    core::Frame frame{rf.seq, rf.t, load_frame(rf)};
+    const core::FrameResult r = pipeline.run(frame);
+    json snapshot = nullptr;
+    if (control) {
+      view->set_frame(rf.devices);
+      for (std::size_t i = view->stalls(); i > 0; --i) control->perception_stalled();
+      control->on_frame(r);
+      snapshot = control->snapshot();
+    }
+    for (const auto& m : messages.on_frame(r, snapshot)) {
+      sink(m);
+      ++summary.messages;
+    }
+    ++summary.frames;
+  }
+  if (view) summary.device_divergences = view->divergences();
+  return summary;
+}
+
+}  // namespace minder::server
