@@ -160,6 +160,7 @@ TEST(ReplayBytePort, AnswersWithTheRecordedDeviceBytesAndChecksWhatIsWritten) {
   ioc.run_for(std::chrono::milliseconds(50));
   EXPECT_FALSE(read_ec);
   port->close();
+  ioc.restart();
   ioc.run();
   EXPECT_EQ(read_ec, net::error::operation_aborted);
   EXPECT_EQ(line->write_mismatches(), 2u);

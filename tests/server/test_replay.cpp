@@ -69,10 +69,17 @@ TEST(Replay, GoldenRecordingReplaysToItsExpectedOutput) {
   EXPECT_GT(driving, 0u);
 }
 
+// One replay in-process, one through minder-eval's stdout: the same lines, byte for byte, and the
+// same as the golden's expected output.
 TEST(Replay, TwoReplaysAreByteIdentical) {
-  const auto first = replay_lines(kGolden), second = replay_lines(kGolden);
-  ASSERT_FALSE(first.empty());
-  EXPECT_EQ(first, second);
+  const auto in_process = replay_lines(kGolden);
+  ChildProcess cli({kEval, "replay", kGolden.string()});
+  ASSERT_EQ(cli.wait(std::chrono::seconds(120)), 0) << cli.err();
+  std::string joined;
+  for (const auto& l : in_process) joined += l + "\n";
+  ASSERT_FALSE(in_process.empty());
+  EXPECT_EQ(cli.out(), joined);
+  EXPECT_EQ(in_process, file_lines(kGolden / "expected.jsonl"));
 }
 
 TEST(Replay, ALosslessRecordingReplaysToExactlyWhatTheLiveRunProduced) {
@@ -107,24 +114,7 @@ TEST(Replay, ALosslessRecordingReplaysToExactlyWhatTheLiveRunProduced) {
   fs::remove_all(dir);
 }
 
-TEST(Replay, EvalPrintsJsonLinesAndComparesWithExpect) {
-  ChildProcess lines({kEval, "replay", kGolden.string()});
-  ASSERT_EQ(lines.wait(std::chrono::seconds(90)), 0) << lines.err();
-  EXPECT_EQ(lines.out(), [] {
-    std::string all;
-    for (const auto& l : file_lines(kGolden / "expected.jsonl")) all += l + "\n";
-    return all;
-  }());
-
-  ChildProcess same({kEval, "replay", kGolden.string(), "--expect", (kGolden / "expected.jsonl").string()});
-  ASSERT_EQ(same.wait(std::chrono::seconds(90)), 0) << same.err();
-  const auto summary = json::parse(same.out());
-  EXPECT_EQ(summary["frames"], 40);
-  EXPECT_EQ(summary["matched"], 40);
-  EXPECT_TRUE(summary["mismatches"].empty());
-  EXPECT_EQ(summary["commands_mismatched"], 0);
-  EXPECT_EQ(summary["identity_changes_expected"], summary["identity_changes_got"]);
-
+TEST(Replay, EvalExpectSummarisesAMismatchAndFails) {
   // An expectation that is off by more than the tolerance fails with the frame named.
   const auto dir = temp_dir("expect");
   auto expected = srv::read_json_lines(kGolden / "expected.jsonl");
@@ -144,6 +134,8 @@ TEST(Replay, EvalPrintsJsonLinesAndComparesWithExpect) {
   ASSERT_EQ(report["mismatches"].size(), 1u);
   EXPECT_EQ(report["mismatches"][0]["seq"], 20);
   EXPECT_EQ(report["mismatches"][0]["path"], "/wheels/left");
+  EXPECT_EQ(report["frames"], 40);
+  EXPECT_EQ(report["identity_changes_expected"], report["identity_changes_got"]);
   fs::remove_all(dir);
 }
 

@@ -5,8 +5,6 @@
 #include <optional>
 
 #include <boost/asio/error.hpp>
-#include <boost/asio/execution/outstanding_work.hpp>
-#include <boost/asio/prefer.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/asio/steady_timer.hpp>
 
@@ -59,7 +57,6 @@ class ReplayBytePort final : public BytePort {
     if (quiet_) {
       auto h = std::move(*quiet_);
       quiet_.reset();
-      quiet_work_.reset();
       net::post(ex_, [h = std::move(h)]() mutable { std::move(h)(net::error::operation_aborted, 0); });
     }
   }
@@ -69,10 +66,9 @@ class ReplayBytePort final : public BytePort {
     if (*closed_) return net::post(ex_, [h = std::move(handler)]() mutable { std::move(h)(net::error::bad_descriptor, 0); });
     const auto next = line_->peek();
     if (next.size == 0) {
-      // A device with nothing more to say. Like a pending read on a real port, it keeps the
-      // executor's work count up until it completes.
+      // A device with nothing more to say. The read counts as no work: a driver always has its
+      // timers, and a test runs the context again after close().
       quiet_ = std::move(handler);
-      quiet_work_ = net::prefer(ex_, net::execution::outstanding_work.tracked);
       return;
     }
     if (line_->pacing() == ReplayPacing::recorded && next.due > std::chrono::steady_clock::now()) {
@@ -109,7 +105,6 @@ class ReplayBytePort final : public BytePort {
   net::steady_timer timer_;
   std::shared_ptr<ReplayLine> line_;
   std::optional<IoHandler> quiet_;
-  std::optional<net::any_io_executor> quiet_work_;
   std::shared_ptr<bool> closed_ = std::make_shared<bool>(false);  // shared with queued completions
 };
 
