@@ -30,6 +30,8 @@ minder_test_module(server minder::server)
 add_subdirectory(web)
 
 # The replay tests inside the container image (docker/Dockerfile), where podman can run as root;
-# skipped (77) elsewhere. Long (it builds the image): label `container`, excluded with -LE container.
-add_test(NAME container_replay COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/container-replay-test.sh)
+# skipped (77) elsewhere. It builds the image (tens of minutes on a loaded 2-core machine), so it
+# also skips unless MINDER_CONTAINER_TESTS=1: `MINDER_CONTAINER_TESTS=1 ctest -L container`.
+add_test(NAME container_replay COMMAND sh -c
+  "[ \"$MINDER_CONTAINER_TESTS\" = 1 ] || { echo 'SKIP: set MINDER_CONTAINER_TESTS=1'; exit 77; }; exec bash ${PROJECT_SOURCE_DIR}/scripts/container-replay-test.sh")
 set_tests_properties(container_replay PROPERTIES LABELS container SKIP_RETURN_CODE 77 TIMEOUT 5400 RUN_SERIAL TRUE)
