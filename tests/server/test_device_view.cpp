@@ -1,0 +1,71 @@
+// The control loop's device view: what the recording decorator logs per frame is what the replay
+// view answers, in order; extra questions count as divergences; watchdog stalls are carried over.
+#include <gtest/gtest.h>
+
+#include <minder/server/control/control_loop.hpp>
+#include <minder/server/record/device_view.hpp>
+
+namespace {
+
+using namespace minder::server;
+
+// A robot whose answers change with every question, so order matters.
+class CountingDevices final : public ControlDevices {
+ public:
+  std::optional<std::string> link_fault() override {
+    return ++n_ % 2 ? std::nullopt : std::optional<std::string>("device lost: ptz");
+  }
+  PanTilt ptz_position() override { return {static_cast<double>(++n_), std::nullopt}; }
+  std::optional<double> aim_laser(std::optional<double> b) override { return b ? std::optional(*b + ++n_) : std::nullopt; }
+  bool laser_stale(std::chrono::milliseconds) override { return ++n_ % 2 == 0; }
+  std::optional<SonarNearest> sonar_nearest() override {
+    SonarNearest s{};
+    s[3] = 0.25 * ++n_;
+    return s;
+  }
+  void safe_stop(const std::string&) override { ++stops; }
+  void ptz_drive(double, double) override {}
+  void ptz_move_to(double, double) override {}
+  void set_wheels(double, double) override {}
+  int stops = 0;
+
+ private:
+  int n_ = 0;
+};
+
+TEST(DeviceView, ReplayAnswersWhatTheRecordedLoopWasTold) {
+  auto live = std::make_shared<CountingDevices>();
+  RecordingDeviceView rec(live);
+  const auto f1 = rec.link_fault(), f2 = rec.link_fault();
+  const auto p = rec.ptz_position();
+  const auto d = rec.aim_laser(10.0);
+  const auto none = rec.aim_laser(std::nullopt);
+  const bool stale = rec.laser_stale(std::chrono::milliseconds(600));
+  const auto sonar = rec.sonar_nearest();
+  rec.safe_stop(std::string(kPerceptionStall));
+  EXPECT_EQ(live->stops, 1);  // commands still reach the robot
+  const auto frame = rec.take_frame();
+  EXPECT_TRUE(rec.take_frame().empty());
+
+  ReplayDeviceView replay;
+  replay.set_frame(nlohmann::json::parse(frame.dump()));  // through text, as on disk
+  EXPECT_EQ(replay.stalls(), 1u);
+  EXPECT_EQ(replay.link_fault(), f1);
+  EXPECT_EQ(replay.link_fault(), f2);
+  const auto rp = replay.ptz_position();
+  EXPECT_EQ(rp.pan_deg, p.pan_deg);
+  EXPECT_EQ(rp.tilt_deg, p.tilt_deg);
+  EXPECT_EQ(replay.aim_laser(10.0), d);
+  EXPECT_EQ(replay.aim_laser(std::nullopt), none);
+  EXPECT_EQ(replay.laser_stale(std::chrono::milliseconds(600)), stale);
+  EXPECT_EQ(replay.sonar_nearest(), sonar);
+  EXPECT_EQ(replay.divergences(), 0u);
+
+  // A question the recorded loop never asked on this frame.
+  EXPECT_EQ(replay.ptz_position().pan_deg, std::nullopt);
+  EXPECT_EQ(replay.divergences(), 1u);
+  replay.set_frame(nullptr);
+  EXPECT_EQ(replay.stalls(), 0u);
+}
+
+}  // namespace
