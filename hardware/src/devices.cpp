@@ -58,10 +58,12 @@ struct Devices::Impl {
 
   explicit Impl(DevicesConfig c) : config(std::move(c)) {
     // Validate everything and make the simulators now, so a bad config fails at startup.
+    sim::SimHostParams host;
+    if (config.sim_clock) host.clock = config.sim_clock;
     if (auto& p = config.ptz) {
       require(p->driver == "visca" || p->driver == "sim", "ptz", p->driver);
       if (p->driver == "sim") {
-        visca_sim = std::make_unique<sim::ViscaSim>(sim::ViscaDevice::Params{p->visca.model, p->visca.address});
+        visca_sim = std::make_unique<sim::ViscaSim>(sim::ViscaDevice::Params{p->visca.model, p->visca.address}, host);
         p->port = visca_sim->path();
       }
     }
@@ -70,10 +72,10 @@ struct Devices::Impl {
       if (l->driver == "sim") {
         require(l->sim_protocol == "scip2" || l->sim_protocol == "lms200", "laser", "sim/" + l->sim_protocol);
         if (l->sim_protocol == "scip2") {
-          scip2_sim = std::make_unique<sim::Scip2Sim>();
+          scip2_sim = std::make_unique<sim::Scip2Sim>(sim::Scip2Device::Params{}, host);
           l->port = scip2_sim->path();
         } else {
-          lms200_sim = std::make_unique<sim::Lms200Sim>();
+          lms200_sim = std::make_unique<sim::Lms200Sim>(sim::Lms200Device::Params{}, host);
           l->port = lms200_sim->path();
         }
       }
@@ -84,7 +86,7 @@ struct Devices::Impl {
       if (m->driver == "minissc") m->motors.protocol = servo::Protocol::minissc;
       if (m->driver == "sim") {
         servo_sim = std::make_unique<sim::ServoSim>(
-            sim::ServoDevice::Params{m->motors.protocol, m->motors.minissc_us_per_step});
+            sim::ServoDevice::Params{m->motors.protocol, m->motors.minissc_us_per_step}, host);
         m->port = servo_sim->path();
       }
     }
@@ -94,7 +96,7 @@ struct Devices::Impl {
         sim::RflexDevice::Params sp;
         sp.counts_per_m = s->rflex.counts_per_m;
         sp.first_raw_index = s->rflex.first_raw_index;
-        rflex_sim = std::make_unique<sim::RflexSim>(std::move(sp));
+        rflex_sim = std::make_unique<sim::RflexSim>(std::move(sp), host);
         s->port = rflex_sim->path();
       }
     }

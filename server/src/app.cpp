@@ -21,6 +21,8 @@
 #include <minder/server/perception_loop.hpp>
 #include <minder/server/perception_stats.hpp>
 #include <minder/server/pipeline_factory.hpp>
+#include <minder/server/sim/sim_household.hpp>
+#include <minder/server/sim/sim_rig.hpp>
 #include <minder/server/stream_messages.hpp>
 
 #include <boost/asio/executor_work_guard.hpp>
@@ -282,7 +284,8 @@ struct App::Impl {
     capture.reset();
     capture_error.clear();
     try {
-      capture = std::make_unique<FrameCapture>(open_source(c), [this](CapturedFrame f) {
+      auto source = sim_rig && sim::is_sim_source(c["source"]["spec"].get<std::string>()) ? sim_rig->frame_source() : open_source(c);
+      capture = std::make_unique<FrameCapture>(std::move(source), [this](CapturedFrame f) {
         stats.on_captured(f.captured);
         loop->submit(std::move(f));
       });
@@ -298,17 +301,41 @@ struct App::Impl {
 
   // Replaces the device set (at start and when the "devices" section changes). The old set is
   // stopped first — wheels stopped, PTZ halted, ports closed — so two drivers never share a port.
+  // On the simulated robot the device set is the rig's for the App's lifetime ("devices" is not
+  // read), and control runs on the world's clock.
   void start_devices(const json& c) {
     robot_control.store(nullptr);
-    if (auto old = devices.exchange(nullptr)) old->stop();
-    auto cfg = devices_config_from_json(c["devices"]);
-    if (!cfg.ptz && !cfg.laser && !cfg.motors && !cfg.sonar) return;
-    const bool drives = cfg.ptz || cfg.motors;
-    auto d = std::make_shared<hw::Devices>(std::move(cfg));
-    d->start(ioc.get_executor());
+    if (auto old = devices.exchange(nullptr); old && !sim_rig) old->stop();
+    auto control_params = parse_control_config(c["control"]);
+    std::shared_ptr<hw::Devices> d;
+    bool drives = true;
+    if (sim_rig) {
+      d = sim_rig->devices();
+      control_params.clock = [rig = sim_rig] { return rig->now(); };
+    } else {
+      auto cfg = devices_config_from_json(c["devices"]);
+      if (!cfg.ptz && !cfg.laser && !cfg.motors && !cfg.sonar) return;
+      drives = cfg.ptz || cfg.motors;
+      d = std::make_shared<hw::Devices>(std::move(cfg));
+      d->start(ioc.get_executor());
+    }
     devices.store(d);
-    if (drives) robot_control.store(std::make_shared<Control>(d, parse_control_config(c["control"])));
+    if (drives) robot_control.store(std::make_shared<Control>(d, control_params));
     MINDER_LOG(info, "devices") << "started " << d->names().size() << " device link(s)";
+  }
+
+  // The simulated household (the master and friends) enrolled from rendered views, off the frame
+  // path on the enrolment strand like any upload.
+  void enrol_sim_household() {
+    net::post(enrol, [this, rig = sim_rig] {
+      try {
+        const auto h = sim::enrol_household(rig->camera(), rig->robot().world(), rig->config().seed, *enrolment);
+        MINDER_LOG(info, "sim") << (h.enrolled ? "enrolled" : "kept") << " the household: " << h.people
+                                << " people, " << h.samples << " samples";
+      } catch (const std::exception& e) {
+        MINDER_LOG(error, "sim") << "automatic enrolment failed: " << e.what();
+      }
+    });
   }
 
   // ---- config -----------------------------------------------------------------------------
@@ -436,6 +463,7 @@ struct App::Impl {
   std::unique_ptr<PerceptionLoop> loop;
   std::atomic<std::shared_ptr<hw::Devices>> devices;
   std::atomic<std::shared_ptr<Control>> robot_control;
+  std::shared_ptr<sim::SimRig> sim_rig;  // source "sim": set once in start(), before any other thread reads it
   std::mutex capture_mutex;
   std::unique_ptr<FrameCapture> capture;
   std::string capture_error;
@@ -468,10 +496,14 @@ App::~App() {
 }
 
 void App::start() {
-  impl_->start_devices(impl_->config.get());
+  const json c = impl_->config.get();
+  if (sim::is_sim_source(c["source"]["spec"].get<std::string>()))
+    impl_->sim_rig = sim::SimRig::create(sim::parse_sim_config(c["sim"]), impl_->ioc.get_executor());
+  impl_->start_devices(c);
   impl_->enrolment->retrain();  // the model of the gallery as it was left
   impl_->server->start();
-  impl_->start_capture(impl_->config.get());
+  impl_->start_capture(c);
+  if (impl_->sim_rig) impl_->enrol_sim_household();
   MINDER_LOG(info, "http") << "listening on http://" << endpoint();
 }
 

@@ -8,8 +8,8 @@ std::string usage() {
 
   --listen HOST:PORT   where to serve HTTP and WebSocket (default 127.0.0.1:8080)
   --config FILE        JSON config file (see GET /api/v1/config/schema); flags override it
-  --source SPEC        camera:INDEX | camera:/dev/videoN | video:FILE | images:DIR[/pattern%05d.png]
-                       | synthetic, optionally ?fps=F&loop=true
+  --source SPEC        sim (default: the simulated robot and room) | camera:INDEX | camera:/dev/videoN
+                       | video:FILE | images:DIR[/pattern%05d.png] | synthetic, optionally ?fps=F&loop=true
   --data-dir DIR       where persistent state lives (default $XDG_DATA_HOME/minder or ~/.local/share/minder)
   --log-level LEVEL    trace | debug | info | warn | error | off
   --help               this text

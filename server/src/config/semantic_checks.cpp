@@ -6,6 +6,8 @@
 #include <minder/server/config/recognition_config.hpp>
 #include <minder/server/config/tracker_config.hpp>
 #include <minder/server/device_config.hpp>
+#include <minder/server/sim/sim_config.hpp>
+#include <minder/server/sim/sim_rig.hpp>
 
 #include <minder/api/http_server.hpp>
 #include <minder/core/source/frame_source.hpp>
@@ -23,8 +25,10 @@ void check_semantics(const nlohmann::json& config) {
   (void)parse_recognition_config(config["recognition"]);
   (void)attention_config_from_json(config["attention"]);
   (void)devices_config_from_json(config["devices"]);
+  (void)sim::parse_sim_config(config["sim"]);
   try {
-    (void)core::parse_source_spec(config["source"]["spec"].get<std::string>());
+    if (const auto spec = config["source"]["spec"].get<std::string>(); !sim::is_sim_source(spec))
+      (void)core::parse_source_spec(spec);
   } catch (const std::invalid_argument& e) {
     throw ConfigError("source.spec", e.what());
   }

@@ -52,6 +52,8 @@ struct ControlLoop::Impl {
   ControlMode mode;
   std::optional<int> designated;
   std::optional<Clock::time_point> last_frame;
+  std::uint64_t scans_seen = 0;
+  std::optional<Clock::time_point> last_scan_seen;
   bool stalled = false;
   std::optional<double> last_t, frame_interval;
   double last_bearing = 0.0;  // of the target, when last seen (CCW +)
@@ -94,16 +96,19 @@ struct ControlLoop::Impl {
     return std::nullopt;
   }
 
-  bool laser_stale() const {
+  // Staleness on the loop's own clock: when the scan count last moved (the scans' wall-clock
+  // stamps would not follow a simulated clock).
+  bool laser_stale() {
     const auto l = devices.laser();
     if (!l) return false;  // no laser configured: distance simply unknown
-    if (!l->last_scan) return true;
-    return std::chrono::system_clock::now() - l->last_scan->stamp > params.laser_stale;
+    const auto now = params.clock();
+    if (!last_scan_seen || l->scans != scans_seen) scans_seen = l->scans, last_scan_seen = now;
+    return !l->last_scan || now - *last_scan_seen > params.laser_stale;
   }
 
   void frame(const core::FrameResult& f) {
     std::lock_guard lock(mu);
-    last_frame = Clock::now();
+    last_frame = params.clock();
     stalled = false;
     if (last_t && f.t > *last_t) frame_interval = f.t - *last_t;
     last_t = f.t;
@@ -156,13 +161,22 @@ struct ControlLoop::Impl {
     }
     ctl::ControlOutput out = controller->step(in);
     if (state == ctl::FollowState::searching || state == ctl::FollowState::lost) {
-      // Sweep (searching) or look toward where the target left (lost); the body holds position.
-      if (state == ctl::FollowState::lost) sweep_dir = last_bearing > 0 ? -1.0 : 1.0;
-      else if (pan > params.search_pan_limit_deg) sweep_dir = -1.0;
-      else if (pan < -params.search_pan_limit_deg) sweep_dir = 1.0;
-      const bool at_limit = std::abs(pan) >= params.search_pan_limit_deg && (pan > 0) == (sweep_dir > 0);
-      out.pan_dps = at_limit ? 0.0 : sweep_dir * params.search_pan_dps;
-      out.tilt_dps = 0.0;
+      // Lost: the head looks where the target was last seen (it mostly walked out of detection
+      // range there, or behind someone); searching: a slow sweep. The body holds position.
+      if (state == ctl::FollowState::lost) {
+        const double error = -last_bearing - pan;
+        out.pan_dps = std::abs(error) < 1.0 ? 0.0 : std::clamp(2.0 * error, -params.search_pan_dps, params.search_pan_dps);
+        sweep_dir = last_bearing > 0 ? -1.0 : 1.0;  // the sweep that follows starts on that side
+      } else {
+        if (pan > params.search_pan_limit_deg) sweep_dir = -1.0;
+        else if (pan < -params.search_pan_limit_deg) sweep_dir = 1.0;
+        const bool at_limit = std::abs(pan) >= params.search_pan_limit_deg && (pan > 0) == (sweep_dir > 0);
+        out.pan_dps = at_limit ? 0.0 : sweep_dir * params.search_pan_dps;
+      }
+      // Looking for faces, not at the floor: the tilt goes to where standing people's faces are.
+      const double tilt_error = params.search_tilt_deg - tilt;
+      out.tilt_dps =
+          std::abs(tilt_error) < 1.0 ? 0.0 : std::clamp(2.0 * tilt_error, -params.search_pan_dps, params.search_pan_dps);
       out.ptz = out.pan_dps > 0 ? ctl::PtzCommand::right : out.pan_dps < 0 ? ctl::PtzCommand::left : ctl::PtzCommand::none;
     }
     if (const auto sonar = devices.sonar()) {
@@ -198,7 +212,7 @@ struct ControlLoop::Impl {
   void run_watchdog() {
     std::unique_lock lock(mu);
     while (!cv.wait_for(lock, params.watchdog_period, [&] { return quit; })) {
-      const auto now = Clock::now();
+      const auto now = params.clock();
       if (mode == ControlMode::automatic && last_frame && !stalled && now - *last_frame > params.stall_timeout) {
         stalled = true;
         safety_reason = "perception stall";
@@ -317,7 +331,7 @@ ControlResult ControlLoop::manual_wheels(double left, double right, std::chrono:
                         "duration_ms"};
   std::lock_guard lock(impl_->mu);
   if (impl_->mode != ControlMode::manual) return ControlError{409, "wrong_mode", "manual control needs mode manual", "mode"};
-  impl_->manual_wheels = Impl::Manual{left, right, Clock::now() + duration};
+  impl_->manual_wheels = Impl::Manual{left, right, impl_->params.clock() + duration};
   impl_->devices.set_wheels(left, right);
   return std::nullopt;
 }

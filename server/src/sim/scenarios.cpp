@@ -39,27 +39,38 @@ World make_scenario(const std::string& name, unsigned seed) {
               {4.2 + jitter(rng), -1.8 + jitter(rng), pause(rng)},
               {2.8 + jitter(rng), 0.4 + jitter(rng), pause(rng)}};
     m.paused_until = 1.5;  // stands still while the robot finds and recognises them
+    m.loop = true;
+    // A face-following robot cannot follow the back of a head: the master leads, looking back.
+    m.watches_robot = true;
     Person s = person("stranger", false, 0.0, 3.2, height(rng), 0.8);
     s.enter_s = 6.0 + 2.0 * jitter(rng);
     s.paused_until = s.enter_s;
     s.x = 2.2 + jitter(rng);
-    s.path = {{s.x, -3.2, 0.0}};
+    // Crosses the room, waits by the wall, crosses back: between robot and master each time.
+    s.path = {{s.x, -3.2, 12.0}, {s.x, 3.2, 12.0}};
+    s.loop = true;
     people = {m, s};
   } else if (name == "crowd") {
     Person m = person("master", true, 3.0 + jitter(rng), 0.5 + jitter(rng), height(rng), 0.3);
     m.path = {{3.8 + jitter(rng), -0.2 + jitter(rng), pause(rng)}, {3.0 + jitter(rng), 0.6 + jitter(rng), pause(rng)}};
     m.paused_until = 1.5;
+    m.loop = true;
+    m.watches_robot = true;
     people.push_back(m);
     const double spots[][2] = {{2.6, -1.2}, {3.6, 1.6}, {4.6, -0.4}, {2.2, 1.1}};
     for (int i = 0; i < 4; ++i) {
       Person o = person("guest " + std::to_string(i + 1), false, spots[i][0] + jitter(rng), spots[i][1] + jitter(rng),
                         height(rng), 0.3);
-      if (i % 2 == 1) o.path = {{o.x + 0.6, o.y - 0.5, pause(rng)}, {o.x, o.y, pause(rng)}};
+      if (i % 2 == 1) {
+        o.path = {{o.x + 0.6, o.y - 0.5, pause(rng)}, {o.x, o.y, pause(rng)}};
+        o.loop = true;
+      }
       people.push_back(o);
     }
   } else if (name == "attention") {
     Person p = person("master", true, 4.6 + jitter(rng), 1.6 + jitter(rng), height(rng), 0.3);
     p.path = {{4.6, 1.9, pause(rng)}, {4.9, 1.5, pause(rng)}};  // steps along the table, turning
+    p.loop = true;
     people.push_back(p);
   } else {
     throw std::invalid_argument("unknown sim scenario: " + name);

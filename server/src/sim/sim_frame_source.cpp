@@ -11,11 +11,12 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 
+#include <minder/core/detect/factory.hpp>
+
 namespace minder::server::sim {
 namespace {
 
 constexpr double kRad = std::numbers::pi / 180.0;
-constexpr double kFaceM = 0.20;        // a face crop (with margin) spans this in the world
 constexpr double kShoulderM = 0.44;
 
 }  // namespace
@@ -58,28 +59,43 @@ std::vector<cv::Mat> load_face_crops(const std::string& dir) {
   return crops;
 }
 
-SimFrameSource::SimFrameSource(SimRobot& robot, SimCameraParams params)
-    : robot_(robot), params_(std::move(params)), crops_(load_face_crops(params_.face_dir)) {
-  std::vector<std::size_t> order(crops_.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::mt19937 rng(params_.seed);
-  std::shuffle(order.begin(), order.end(), rng);
-  const std::size_t n = robot_.world().people().size();
-  for (std::size_t i = 0; i < n; ++i) assignment_.push_back(order[i % order.size()]);
+std::vector<cv::Mat> detectable_faces(std::vector<cv::Mat> crops, const CameraModel& camera) {
+  const auto detector = core::create_face_detector(core::DetectorParams{});
+  std::erase_if(crops, [&](const cv::Mat& face) {
+    for (const double d : {0.9, 1.2}) {
+      const StandingView v = standing_view(face, 1.75, d, 0.0, camera);
+      const auto found = detector->detect(v.image);
+      if (found.size() != 1 || (found[0].box & v.face).area() < 0.3 * v.face.area()) return true;
+    }
+    return false;
+  });
+  return crops;
 }
 
-const cv::Mat& SimFrameSource::face_of(std::size_t person) const { return crops_.at(assignment_.at(person)); }
+SimFrameSource::SimFrameSource(SimRobot& robot, SimCameraParams params, AfterStep after_step)
+    : robot_(robot), params_(std::move(params)), after_step_(std::move(after_step)) {
+  std::vector<cv::Mat> crops = detectable_faces(load_face_crops(params_.face_dir), params_.camera);
+  if (crops.size() <= robot_.world().people().size())
+    throw std::runtime_error("sim: too few detectable faces in " + params_.face_dir + " for the scenario's people");
+  std::mt19937 rng(params_.seed);
+  std::shuffle(crops.begin(), crops.end(), rng);
+  const std::size_t n = robot_.world().people().size();
+  for (std::size_t i = 0; i < n; ++i) faces_.push_back(crops[i % crops.size()]);
+  for (std::size_t i = n; i < crops.size(); ++i) unworn_.push_back(crops[i]);
+}
+
+const cv::Mat& SimFrameSource::face_of(std::size_t person) const { return faces_.at(person); }
 
 std::optional<core::Frame> SimFrameSource::next() {
   robot_.step(1.0 / params_.fps);
+  if (after_step_) after_step_();
   return core::Frame{seq_++, robot_.world().time(), render()};
 }
 
-cv::Mat SimFrameSource::render() const {
-  const CameraModel& cam = params_.camera;
+cv::Mat SimFrameSource::render() const { return render_view(robot_.world(), robot_.head(), params_.camera, faces_); }
+
+cv::Mat render_view(const World& w, const HeadPose& head, const CameraModel& cam, const std::vector<cv::Mat>& faces) {
   cv::Mat img(cam.height, cam.width, CV_8UC3);
-  const World w = robot_.world();
-  const HeadPose head = robot_.head();
   // Floor below the horizon, wall above; the horizon moves with the tilt.
   const double focal = cam.width / 2.0 / std::tan(cam.hfov_deg / 2.0 * kRad);
   const int horizon = std::clamp(static_cast<int>(cam.height / 2.0 + focal * std::tan(head.tilt_deg * kRad)), 0, cam.height);
@@ -94,10 +110,10 @@ cv::Mat SimFrameSource::render() const {
   });
   for (const std::size_t i : order) {
     const Person& p = w.people()[i];
-    const auto face = robot_.project(p.x, p.y, p.height_m - kFaceM / 2, cam);
+    const auto face = project(w, head, p.x, p.y, face_centre_height(p), cam);
     if (!face || face->depth_m < 0.2) continue;
     const double u = face->u, v = face->v, ppm = face->pixels_per_m;
-    const int fs = std::max(2, static_cast<int>(kFaceM * ppm));
+    const int fs = std::max(2, static_cast<int>(kFaceCropM * ppm));
     const int shoulder = static_cast<int>(kShoulderM * ppm);
     const cv::Rect body(static_cast<int>(u - shoulder / 2.0), static_cast<int>(v + fs / 2.0),
                         shoulder, static_cast<int>(p.height_m * ppm));
@@ -114,10 +130,24 @@ cv::Mat SimFrameSource::render() const {
       continue;
     }
     cv::Mat scaled;
-    cv::resize(face_of(i), scaled, head_box.size(), 0, 0, cv::INTER_AREA);
+    cv::resize(faces.at(i), scaled, head_box.size(), 0, 0, cv::INTER_AREA);
     scaled(cv::Rect(clip.x - head_box.x, clip.y - head_box.y, clip.width, clip.height)).copyTo(img(clip));
   }
   return img;
+}
+
+StandingView standing_view(const cv::Mat& face, double height_m, double distance_m, double side_m,
+                           const CameraModel& camera) {
+  Person p;
+  p.x = distance_m + WorldParams{}.robot_half_m + p.radius_m, p.y = side_m, p.height_m = height_m;
+  const World w(WorldParams{}, Pose{0.0, 0.0, 0.0}, {p});
+  const HeadPose head{0.0, std::atan2(face_centre_height(p) - w.params().camera_height_m, p.x) / kRad};
+  StandingView v{render_view(w, head, camera, {face}), {}};
+  if (const auto f = project(w, head, p.x, p.y, face_centre_height(p), camera)) {
+    const float side = static_cast<float>(kFaceCropM * kFaceBoxShareOfCrop * f->pixels_per_m);
+    v.face = cv::Rect2f(static_cast<float>(f->u) - side / 2, static_cast<float>(f->v) - side / 2, side, side);
+  }
+  return v;
 }
 
 }  // namespace minder::server::sim

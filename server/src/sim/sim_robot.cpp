@@ -16,7 +16,8 @@ constexpr double kRad = std::numbers::pi / 180.0;
 
 }  // namespace
 
-SimRobot::SimRobot(World world, hw::Devices& devices) : devices_(devices), world_(std::move(world)) {
+SimRobot::SimRobot(World world, hw::Devices& devices, hw::sim::ManualClock* clock)
+    : devices_(devices), clock_(clock), world_(std::move(world)) {
   if (auto* laser = devices_.scip2_simulator())
     laser->with([this](hw::sim::Scip2Device& d) {
       d.set_range_hook([this](double bearing) {
@@ -41,6 +42,26 @@ SimRobot::~SimRobot() {
     sonar->with([](hw::sim::RflexDevice& d) { d.set_range_hook([](unsigned) { return std::optional<double>(); }); });
 }
 
+namespace {
+
+HeadPose head_of(hw::Devices& devices) {
+  HeadPose head;
+  if (auto* ptz = devices.ptz_simulator())
+    ptz->with([&](hw::sim::ViscaDevice& d) {
+      const auto s = d.state();
+      head = {s.pan_deg, s.tilt_deg};
+    });
+  return head;
+}
+
+}  // namespace
+
+void SimRobot::sync_head() {
+  const HeadPose head = head_of(devices_);  // the simulator's lock before ours, as in step()
+  std::lock_guard lock(mu_);
+  head_ = head;
+}
+
 void SimRobot::step(double dt) {
   // Simulator locks first, then ours: the hooks take ours while the host holds its own.
   const hw::MotorParams cal{};
@@ -50,15 +71,12 @@ void SimRobot::step(double dt) {
       left = d.state().wheel_speed(cal.left_channel, cal.left);
       right = d.state().wheel_speed(cal.right_channel, cal.right);
     });
-  HeadPose head;
-  if (auto* ptz = devices_.ptz_simulator())
-    ptz->with([&](hw::sim::ViscaDevice& d) {
-      const auto s = d.state();
-      head = {s.pan_deg, s.tilt_deg};
-    });
+  const HeadPose head = head_of(devices_);
   std::lock_guard lock(mu_);
   left_ = left, right_ = right, head_ = head;
   world_.step(dt, left, right);
+  // The devices' time follows the world's (rounded to whole nanoseconds from the world's sum).
+  if (clock_) clock_->advance(hw::sim::SimTime(static_cast<hw::sim::SimTime::rep>(world_.time() * 1e9)) - clock_->now());
 }
 
 World SimRobot::world() const {
@@ -83,10 +101,15 @@ double SimRobot::wheel_right() const {
 
 std::optional<Projection> SimRobot::project(double x, double y, double z, const CameraModel& cam) const {
   std::lock_guard lock(mu_);
-  const Pose& r = world_.robot();
+  return sim::project(world_, head_, x, y, z, cam);
+}
+
+std::optional<Projection> project(const World& world, const HeadPose& head, double x, double y, double z,
+                                  const CameraModel& cam) {
+  const Pose& r = world.robot();
   // Camera yaw: the body's heading minus the pan (pan + = right = clockwise); pitch = tilt.
-  const double yaw = (r.heading_deg - head_.pan_deg) * kRad, pitch = head_.tilt_deg * kRad;
-  const double dx = x - r.x, dy = y - r.y, dz = z - world_.params().camera_height_m;
+  const double yaw = (r.heading_deg - head.pan_deg) * kRad, pitch = head.tilt_deg * kRad;
+  const double dx = x - r.x, dy = y - r.y, dz = z - world.params().camera_height_m;
   // World → camera: forward f, left l, up u.
   const double f0 = dx * std::cos(yaw) + dy * std::sin(yaw), l = -dx * std::sin(yaw) + dy * std::cos(yaw);
   const double f = f0 * std::cos(pitch) + dz * std::sin(pitch), u = -f0 * std::sin(pitch) + dz * std::cos(pitch);

@@ -42,6 +42,7 @@ World::World(WorldParams p, Pose robot, std::vector<Person> people)
     : params_(std::move(p)), robot_(robot), people_(std::move(people)) {}
 
 void World::walk(Person& p, double dt) {
+  if (p.loop && p.next >= p.path.size()) p.next = 0;
   if (!present(p) || p.next >= p.path.size() || t_ < p.paused_until) return;
   const Waypoint& w = p.path[p.next];
   const double dx = w.x - p.x, dy = w.y - p.y, d = std::hypot(dx, dy);
@@ -52,8 +53,16 @@ void World::walk(Person& p, double dt) {
     ++p.next;
     return;
   }
-  p.x += dx / d * s, p.y += dy / d * s;
   p.facing_deg = std::atan2(dy, dx) / kRad;
+  const double nx = p.x + dx / d * s, ny = p.y + dy / d * s;
+  // Nobody walks into the robot: a step that would come too close to its body waits.
+  const auto gap = [&](double x, double y) {
+    const double h = params_.robot_half_m;
+    return std::hypot(x - std::clamp(x, robot_.x - h, robot_.x + h), y - std::clamp(y, robot_.y - h, robot_.y + h)) -
+           p.radius_m;
+  };
+  if (gap(nx, ny) < params_.personal_space_m && gap(nx, ny) < gap(p.x, p.y)) return;
+  p.x = nx, p.y = ny;
 }
 
 void World::step(double dt, double left, double right) {
@@ -61,7 +70,7 @@ void World::step(double dt, double left, double right) {
   for (auto& p : people_) walk(p, dt);
   // People face the robot when standing (they are being followed, and look back at it).
   for (auto& p : people_)
-    if (p.next >= p.path.size() || t_ < p.paused_until)
+    if (p.watches_robot || p.next >= p.path.size() || t_ < p.paused_until)
       p.facing_deg = std::atan2(robot_.y - p.y, robot_.x - p.x) / kRad;
   const double vl = left * params_.full_scale_mps, vr = right * params_.full_scale_mps;
   const double v = (vl + vr) / 2.0, w = (vr - vl) / params_.wheel_base_m;  // rad/s, CCW

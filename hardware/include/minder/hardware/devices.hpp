@@ -25,6 +25,7 @@
 #include <minder/hardware/motors.hpp>
 #include <minder/hardware/ptz.hpp>
 #include <minder/hardware/sonar.hpp>
+#include <minder/hardware/sim/clock.hpp>
 
 namespace minder::hw {
 
@@ -74,6 +75,9 @@ struct DevicesConfig {
   std::optional<MotorsConfig> motors;
   std::optional<SonarConfig> sonar;
   LinkParams link{};
+  // The time of the "sim" drivers' simulators (motion, scan and report schedules); empty = real
+  // time. A simulated robot passes its world clock, so the devices move in simulated time.
+  sim::SimClock sim_clock;
 };
 
 struct LaserStatus {

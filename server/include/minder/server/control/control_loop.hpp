@@ -17,6 +17,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -54,7 +55,11 @@ struct ControlParams {
   std::chrono::milliseconds watchdog_period{50};
   double search_pan_dps = 12.0;                   // searching sweep / lost look-around speed
   double search_pan_limit_deg = 60.0;
+  double search_tilt_deg = 12.0;                  // searching / lost: faces of people standing 1-2 m away
   double manual_max_pan_dps = 80.0, manual_max_tilt_dps = 50.0;
+  // The time the stall, stale-laser and manual-duration checks run on: real time, or a simulated
+  // robot's world clock (so a faster-than-real-time run sees the same timeouts in its own time).
+  std::function<std::chrono::steady_clock::time_point()> clock = [] { return std::chrono::steady_clock::now(); };
 };
 
 // An expected failure of a control request, for the API: status 400 / 409 / 422, with the field.

@@ -10,6 +10,7 @@
 #include <mutex>
 #include <optional>
 
+#include <minder/hardware/sim/clock.hpp>
 #include <minder/server/sim/world.hpp>
 
 namespace minder::hw {
@@ -36,29 +37,37 @@ struct Projection {
   [[nodiscard]] bool inside(const CameraModel& c) const { return u >= 0 && u < c.width && v >= 0 && v < c.height; }
 };
 
+// Projection of a world point (x, y, height z) through the head camera of `world`'s robot with
+// the head at `head`; nullopt when behind the camera, pixel coordinates may lie outside the image.
+[[nodiscard]] std::optional<Projection> project(const World& world, const HeadPose& head, double x, double y, double z,
+                                                const CameraModel& cam);
+
 class SimRobot {
  public:
   // `devices` must have ptz, laser (sim_protocol scip2), motors and sonar on driver "sim".
-  // Installs the range hooks; the devices must outlive this object's use of them.
-  SimRobot(World world, hw::Devices& devices);
+  // Installs the range hooks; the devices must outlive this object's use of them. A `clock`
+  // (the devices' sim_clock) is advanced by every step(), so the devices live in world time.
+  SimRobot(World world, hw::Devices& devices, hw::sim::ManualClock* clock = nullptr);
   ~SimRobot();  // removes the hooks
   SimRobot(const SimRobot&) = delete;
   SimRobot& operator=(const SimRobot&) = delete;
 
   // Advance the world by dt with the wheel speeds the servo simulator is producing.
   void step(double dt);
+  // Re-reads the head's pan/tilt from the VISCA simulator (after it has moved to the world's time).
+  void sync_head();
 
   [[nodiscard]] World world() const;      // a copy (ground truth)
   [[nodiscard]] HeadPose head() const;    // as of the last step()
   [[nodiscard]] double wheel_left() const;
   [[nodiscard]] double wheel_right() const;
 
-  // Projection of a world point (x, y, height z) through the head camera at the last step;
-  // nullopt when behind the camera, pixel coordinates may lie outside the image.
+  // project() above with the world and head of the last step.
   [[nodiscard]] std::optional<Projection> project(double x, double y, double z, const CameraModel& cam) const;
 
  private:
   hw::Devices& devices_;
+  hw::sim::ManualClock* clock_;
   mutable std::mutex mu_;
   World world_;
   HeadPose head_;

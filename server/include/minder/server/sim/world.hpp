@@ -35,7 +35,9 @@ struct Person {
   double speed_mps = 0.5;
   double radius_m = 0.2;
   double x = 0.0, y = 0.0, facing_deg = 180.0;
-  std::vector<Waypoint> path;  // walked in order, then held at the last one
+  std::vector<Waypoint> path;  // walked in order, then held at the last one (or again from the first)
+  bool loop = false;
+  bool watches_robot = false;  // looks back at the robot while walking (standing, everyone does)
   std::size_t next = 0;
   double paused_until = 0.0;
   double enter_s = 0.0;        // not in the room before this time
@@ -46,6 +48,7 @@ struct WorldParams {
   double robot_half_m = 0.2;            // 40 × 40 cm footprint
   double camera_height_m = 1.3;
   double full_scale_mps = 0.6;          // wheel speed 1.0 (the motors' calibration)
+  double personal_space_m = 0.15;       // people wait rather than step closer to the robot's body
   double wheel_base_m = 0.34;
   std::vector<Box> furniture;
 };

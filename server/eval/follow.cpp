@@ -1,0 +1,80 @@
+// `minder-eval follow`: the simulated robot following its master, closed loop with the full
+// perception pipeline, the ControlLoop and the real serial drivers over the device simulators,
+// faster than real time; prints the JSON scored from the simulation's ground truth.
+#include "command.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+
+#include <minder/server/config_error.hpp>
+#include <minder/server/sim/follow_run.hpp>
+#include <minder/server/sim/scenarios.hpp>
+
+namespace {
+
+using minder::eval::UsageError;
+
+nlohmann::json run(const minder::eval::Args& args) {
+  minder::server::sim::FollowRunParams p;
+  p.scenario = args.str_or("scenario", "follow");
+  const auto& known = minder::server::sim::kScenarios;
+  if (std::find(known.begin(), known.end(), p.scenario) == known.end())
+    throw UsageError("--scenario must be follow, crowd or attention");
+  const long long seed = args.integer_or("seed", 1);
+  if (seed < 0 || seed > 4294967295LL) throw UsageError("--seed must be in [0, 4294967295]");
+  p.seed = static_cast<unsigned>(seed);
+  p.duration_s = args.number_or("duration", 60.0);
+  if (!(p.duration_s > 0 && p.duration_s <= 3600)) throw UsageError("--duration must be in (0, 3600] seconds");
+  p.control = args.str_or("control", "default");
+  if (p.control != "default" && p.control != "paper") throw UsageError("--control must be default or paper");
+  if (args.has("config")) {
+    try {
+      p.config_patch = nlohmann::json::parse(args.str("config"));
+    } catch (const nlohmann::json::parse_error& e) {
+      throw UsageError(std::string("--config: not JSON: ") + e.what());
+    }
+    if (!p.config_patch.is_object()) throw UsageError("--config must be a JSON object (a merge patch of the config)");
+  }
+  std::ofstream trace;
+  if (args.has("trace")) {
+    trace.open(args.str("trace"));
+    if (!trace) throw UsageError("--trace: cannot write " + args.str("trace"));
+    p.on_frame = [&trace](const minder::server::sim::World& w, const minder::core::FrameResult& f,
+                          const nlohmann::json& control) {
+      nlohmann::json people = nlohmann::json::array();
+      for (const auto& q : w.people())
+        people.push_back({{"name", q.name}, {"x", q.x}, {"y", q.y}, {"distance_m", w.distance_to(q)},
+                          {"bearing_deg", w.bearing_to(q)}});
+      nlohmann::json tracks = nlohmann::json::array();
+      for (const auto& t : f.tracks)
+        tracks.push_back({{"id", t.id}, {"box", {t.box.x, t.box.y, t.box.width, t.box.height}},
+                          {"state", static_cast<int>(t.state)}, {"role", static_cast<int>(t.identity.role)},
+                          {"votes", t.identity.votes}, {"distance", t.identity.distance ? nlohmann::json(*t.identity.distance) : nlohmann::json()}});
+      trace << nlohmann::json{{"t", w.time()}, {"robot", {w.robot().x, w.robot().y, w.robot().heading_deg}},
+                              {"people", people}, {"detections", f.detections.size()}, {"tracks", tracks},
+                              {"control", control}}
+                   .dump()
+            << "\n";
+    };
+  }
+  minder::server::sim::FollowRunResult r;
+  try {
+    r = minder::server::sim::run_follow(p);
+  } catch (const minder::server::ConfigError& e) {
+    throw UsageError(std::string("--config: ") + e.what());
+  }
+  std::cerr << "follow: " << r.summary["duration_s"].get<double>() << " s simulated in " << r.real_s << " s ("
+            << r.summary["duration_s"].get<double>() / r.real_s << "x real time), " << r.unsettled
+            << " settles timed out\n";
+  return r.summary;
+}
+
+const minder::eval::Registration kFollow{
+    {"follow",
+     "--scenario follow|crowd|attention --seed S --duration SECONDS [--control default|paper] [--config JSON] [--trace FILE.jsonl]",
+     {"scenario", "seed", "duration", "control", "config", "trace"},
+     {},
+     run}};
+
+}  // namespace

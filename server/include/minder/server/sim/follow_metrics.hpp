@@ -1,0 +1,55 @@
+// FollowMetrics — how well the robot followed, scored from the simulation's ground truth (never
+// shown to perception): each frame's tracks are matched to the people whose faces project into
+// them, and the control decision to the person it targeted.
+//
+//   time_to_first_identity_ms  master's face first in view → first track of the master named master
+//   time_in_band               share of the time after that with the master 60–120 cm away (paper 1)
+//   mean_distance_cm           robot front to the master's body, after the first identity
+//   target_lost_s              after the first identity, time with no target (or not the master)
+//   followed_wrong_person_s    time the control target was someone else
+//   collisions, *_direction_reversals_per_min (PTZ pan and tilt; wheels' linear and turn), e_stops
+//
+// Not thread-safe: one owner.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include <minder/core/types.hpp>
+#include <minder/server/sim/sim_robot.hpp>
+
+namespace minder::server::sim {
+
+class FollowMetrics {
+ public:
+  explicit FollowMetrics(CameraModel camera) : camera_(camera) {}
+
+  // One frame: the world and head it was rendered with, perception's result, the `control`
+  // message of the decision taken on it, and the frame period.
+  void observe(const World& world, const HeadPose& head, const core::FrameResult& result, const nlohmann::json& control,
+               double dt);
+  // The person (index) whose face projects into `box`, if any.
+  [[nodiscard]] std::optional<std::size_t> person_in(const World& world, const HeadPose& head, const cv::Rect2f& box) const;
+
+  // The JSON fields (without scenario/seed); e_stops as given.
+  [[nodiscard]] nlohmann::json summary(std::size_t collisions, std::uint64_t e_stops) const;
+  [[nodiscard]] bool identified() const { return first_identity_t_.has_value(); }
+
+ private:
+  struct Reversals {
+    int sign = 0;
+    int count = 0;
+    void add(double v, double dead);
+  };
+
+  CameraModel camera_;
+  double t_ = 0.0;
+  std::optional<double> in_view_t_, first_identity_t_;
+  double after_s_ = 0.0, in_band_s_ = 0.0, distance_sum_ = 0.0, lost_s_ = 0.0, wrong_s_ = 0.0;
+  std::size_t distance_n_ = 0;
+  Reversals pan_, tilt_, linear_, turn_;
+};
+
+}  // namespace minder::server::sim

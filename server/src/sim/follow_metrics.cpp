@@ -1,0 +1,107 @@
+#include <minder/server/sim/follow_metrics.hpp>
+#include <minder/server/sim/sim_frame_source.hpp>
+
+#include <cmath>
+#include <numbers>
+
+namespace minder::server::sim {
+namespace {
+
+constexpr double kRad = std::numbers::pi / 180.0;
+
+// Whether person p's face is drawn facing the camera (the renderer's rule).
+bool faces_robot(const World& w, const Person& p) {
+  const double toward = std::atan2(w.robot().y - p.y, w.robot().x - p.x) / kRad;
+  double off = std::fmod(std::abs(p.facing_deg - toward) + 360.0, 360.0);
+  return std::min(off, 360.0 - off) <= 100.0;
+}
+
+}  // namespace
+
+void FollowMetrics::Reversals::add(double v, double dead) {
+  const int s = v > dead ? 1 : v < -dead ? -1 : 0;
+  if (s == 0) return;
+  if (sign != 0 && s != sign) ++count;
+  sign = s;
+}
+
+std::optional<std::size_t> FollowMetrics::person_in(const World& w, const HeadPose& head, const cv::Rect2f& box) const {
+  std::optional<std::size_t> best;
+  double best_d = 0.0;
+  const double cx = box.x + box.width / 2.0, cy = box.y + box.height / 2.0;
+  for (std::size_t i = 0; i < w.people().size(); ++i) {
+    const Person& p = w.people()[i];
+    if (!w.present(p)) continue;
+    const auto f = project(w, head, p.x, p.y, face_centre_height(p), camera_);
+    if (!f) continue;
+    const double d = std::hypot(f->u - cx, f->v - cy);
+    if (d > std::max(box.width, box.height) * 0.75) continue;
+    // The nearest person wins a tie: they hide the one behind.
+    if (!best || d < best_d - 1e-9 || (std::abs(d - best_d) < 1e-9 && w.distance_to(p) < w.distance_to(w.people()[*best])))
+      best = i, best_d = d;
+  }
+  return best;
+}
+
+void FollowMetrics::observe(const World& w, const HeadPose& head, const core::FrameResult& r, const nlohmann::json& control,
+                            double dt) {
+  t_ = w.time();
+  std::optional<std::size_t> master;
+  for (std::size_t i = 0; i < w.people().size(); ++i)
+    if (w.people()[i].master) master = i;
+  if (!master) return;
+  const Person& m = w.people()[*master];
+  if (!in_view_t_ && w.present(m) && faces_robot(w, m)) {
+    const auto f = project(w, head, m.x, m.y, face_centre_height(m), camera_);
+    if (f && f->inside(camera_)) in_view_t_ = t_;
+  }
+  if (!first_identity_t_)
+    for (const auto& tr : r.tracks)
+      if (tr.state != core::TrackState::lost && tr.identity.role == core::Role::master && person_in(w, head, tr.box) == master)
+        first_identity_t_ = t_;
+
+  std::optional<std::size_t> target;
+  bool has_target = false;
+  if (control.contains("target_track") && control["target_track"].is_number_integer()) {
+    const int id = control["target_track"].get<int>();
+    for (const auto& tr : r.tracks)
+      if (tr.id == id) {
+        has_target = true;
+        target = person_in(w, head, tr.box);
+      }
+  }
+  if (has_target && target && target != master) wrong_s_ += dt;
+  if (first_identity_t_) {
+    after_s_ += dt;
+    const double d = w.distance_to(m);
+    if (d >= 0.6 && d <= 1.2) in_band_s_ += dt;
+    distance_sum_ += d, ++distance_n_;
+    if (!has_target || target != master) lost_s_ += dt;
+  }
+  if (control.contains("ptz")) {
+    pan_.add(control["ptz"].value("pan_speed", 0.0), 0.0);
+    tilt_.add(control["ptz"].value("tilt_speed", 0.0), 0.0);
+  }
+  if (control.contains("wheels")) {
+    const double l = control["wheels"].value("left", 0.0), rr = control["wheels"].value("right", 0.0);
+    linear_.add((l + rr) / 2.0, 0.02);
+    turn_.add(rr - l, 0.02);
+  }
+}
+
+nlohmann::json FollowMetrics::summary(std::size_t collisions, std::uint64_t e_stops) const {
+  const double minutes = std::max(t_, 1e-9) / 60.0;
+  const auto opt = [](bool ok, double v) { return ok ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  return {{"time_to_first_identity_ms",
+           opt(first_identity_t_ && in_view_t_, first_identity_t_ && in_view_t_ ? (*first_identity_t_ - *in_view_t_) * 1000.0 : 0.0)},
+          {"time_in_band", opt(after_s_ > 0, after_s_ > 0 ? in_band_s_ / after_s_ : 0.0)},
+          {"mean_distance_cm", opt(distance_n_ > 0, distance_n_ ? distance_sum_ / static_cast<double>(distance_n_) * 100.0 : 0.0)},
+          {"target_lost_s", lost_s_},
+          {"followed_wrong_person_s", wrong_s_},
+          {"collisions", collisions},
+          {"ptz_direction_reversals_per_min", (pan_.count + tilt_.count) / minutes},
+          {"wheel_direction_reversals_per_min", (linear_.count + turn_.count) / minutes},
+          {"e_stops", e_stops}};
+}
+
+}  // namespace minder::server::sim

@@ -1,0 +1,132 @@
+#include <minder/server/sim/follow_run.hpp>
+
+#include <stdlib.h>
+
+#include <filesystem>
+#include <stdexcept>
+#include <thread>
+
+#include <boost/asio/executor_work_guard.hpp>
+#include <boost/asio/io_context.hpp>
+
+#include <minder/hardware/devices.hpp>
+#include <minder/server/config/detector_config.hpp>
+#include <minder/server/config/recognition_config.hpp>
+#include <minder/server/config/schema.hpp>
+#include <minder/server/config/semantic_checks.hpp>
+#include <minder/server/control/control_config.hpp>
+#include <minder/server/control/control_loop.hpp>
+#include <minder/server/enrolment.hpp>
+#include <minder/server/pipeline_factory.hpp>
+#include <minder/server/sim/follow_metrics.hpp>
+#include <minder/server/sim/sim_household.hpp>
+#include <minder/server/sim/sim_rig.hpp>
+
+namespace minder::server::sim {
+namespace {
+
+namespace net = boost::asio;
+using nlohmann::json;
+
+// The devices' I/O on a thread of its own, as in minderd.
+struct IoThread {
+  net::io_context ioc;
+  net::executor_work_guard<net::io_context::executor_type> work{ioc.get_executor()};
+  std::thread thread{[this] { ioc.run(); }};
+  ~IoThread() {
+    work.reset();
+    ioc.stop();
+    thread.join();
+  }
+};
+
+// A scratch data directory for the run's gallery, removed afterwards.
+struct TempDir {
+  std::filesystem::path path;
+  TempDir() {
+    std::string tmpl = (std::filesystem::temp_directory_path() / "minder-follow-XXXXXX").string();
+    if (::mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("follow: cannot create a temporary directory");
+    path = tmpl;
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+};
+
+json run_config(const FollowRunParams& p) {
+  json c = json::object();
+  c.merge_patch(p.config_patch);
+  c["sim"]["scenario"] = p.scenario;
+  c["sim"]["seed"] = p.seed;
+  c["control"]["method"] = p.control;
+  validate(config_schema(), c);
+  c = with_defaults(config_schema(), c);
+  check_semantics(c);
+  return c;
+}
+
+bool all_connected(const hw::Devices& d) {
+  for (const auto& s : d.link_states())
+    if (s.status != hw::LinkStatus::connected) return false;
+  return true;
+}
+
+}  // namespace
+
+FollowRunResult run_follow(const FollowRunParams& params) {
+  const json c = run_config(params);
+  const SimConfig sc = parse_sim_config(c["sim"]);
+  IoThread io;
+  const TempDir dir;
+  auto rig = SimRig::create(sc, io.ioc.get_executor());
+  rig->set_lockstep(true);
+  auto& devices = *rig->devices();
+  for (int i = 0; i < 5000 && !all_connected(devices); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  if (!all_connected(devices)) throw std::runtime_error("follow: the simulated devices did not connect");
+
+  PipelineServices services;
+  core::Pipeline pipeline = build_pipeline(c, services);
+  EnrolmentParams ep;
+  ep.recognizer = parse_recognition_config(c["recognition"]).recognizer;
+  ep.detector = detector_params_from_json(c["detector"]);
+  Enrolment enrolment(dir.path / "gallery.sqlite", services.models, ep);
+  (void)enrol_household(rig->camera(), rig->robot().world(), sc.seed, enrolment);
+  enrolment.wait_idle();
+  if (!services.models->load()) throw std::runtime_error("follow: the household's recogniser did not train");
+
+  ControlParams cp = parse_control_config(c["control"]);
+  cp.clock = [&rig] { return rig->now(); };
+  const auto safe_stops_before = devices.safety().safe_stops;
+  FollowRunResult out;
+  FollowMetrics metrics(sc.camera.camera);
+  const auto source = rig->frame_source();
+  const double dt = 1.0 / source->fps();
+  const auto start = std::chrono::steady_clock::now();
+  {
+    ControlLoop loop(devices, cp);
+    while (rig->robot().world().time() + dt / 2 < params.duration_s) {
+      auto frame = source->next();  // steps, settles (sensors at the world's time), renders
+      if (!frame) break;
+      const World w = rig->robot().world();
+      const HeadPose head = rig->robot().head();
+      const core::FrameResult r = pipeline.run(*frame);
+      loop.on_frame(r);
+      const json decision = loop.snapshot();
+      metrics.observe(w, head, r, decision, dt);
+      if (params.on_frame) params.on_frame(w, r, decision);
+      rig->settle();  // the commands reach the simulators before the next step
+    }
+    out.summary = json{{"scenario", params.scenario}, {"seed", params.seed}, {"duration_s", rig->robot().world().time()},
+                       {"control", params.control}};
+    const auto m = metrics.summary(rig->robot().world().collisions(),
+                                   devices.safety().safe_stops - safe_stops_before + loop.e_stops());
+    out.summary.update(m);
+  }
+  out.unsettled = rig->unsettled();
+  out.real_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.world = rig->robot().world();
+  return out;
+}
+
+}  // namespace minder::server::sim

@@ -1,0 +1,33 @@
+// A short closed-loop run of the whole system on the simulated robot: rendered camera, the
+// production perception pipeline (detection, tracking, recognition of the auto-enrolled master),
+// the ControlLoop and the serial drivers over the device simulators, in lockstep with the world.
+// Seconds of simulated time: the robot must have named the master, end within paper 1's
+// 60–120 cm band, never touch anything and never follow anyone else.
+#include <gtest/gtest.h>
+
+#include <minder/server/sim/follow_run.hpp>
+
+namespace minder::server::sim {
+namespace {
+
+TEST(SimFollowRun, EndsInTheBandWithoutCollisions) {
+  FollowRunParams p;
+  p.scenario = "follow";
+  p.seed = 1;
+  p.duration_s = 10.0;
+  p.config_patch = {{"attention", {{"enabled", false}}}};
+  const FollowRunResult r = run_follow(p);
+  ASSERT_TRUE(r.world);
+  const auto& people = r.world->people();
+  const auto master = std::find_if(people.begin(), people.end(), [](const Person& q) { return q.master; });
+  ASSERT_NE(master, people.end());
+  const double d = r.world->distance_to(*master);
+  EXPECT_GE(d, 0.6) << r.summary.dump();
+  EXPECT_LE(d, 1.2) << r.summary.dump();
+  EXPECT_EQ(r.world->collisions(), 0u) << r.summary.dump();
+  EXPECT_NE(r.summary["time_to_first_identity_ms"], nullptr) << r.summary.dump();
+  EXPECT_EQ(r.summary["followed_wrong_person_s"].get<double>(), 0.0) << r.summary.dump();
+}
+
+}  // namespace
+}  // namespace minder::server::sim
