@@ -280,6 +280,7 @@ struct App::Impl {
 
   void start_capture(const json& c) {
     std::lock_guard lock(capture_mutex);
+    if (stopping) return;  // stop() sets it before taking the lock: no capture outlives it
     if (capture) capture->stop();
     capture.reset();
     capture_error.clear();
@@ -325,7 +326,8 @@ struct App::Impl {
   }
 
   // The simulated household (the master and friends) enrolled from rendered views, off the frame
-  // path on the enrolment strand like any upload.
+  // path on the enrolment strand like any upload; the scenario (the camera, and with it the
+  // world's clock) starts once they are enrolled.
   void enrol_sim_household() {
     net::post(enrol, [this, rig = sim_rig] {
       try {
@@ -335,6 +337,7 @@ struct App::Impl {
       } catch (const std::exception& e) {
         MINDER_LOG(error, "sim") << "automatic enrolment failed: " << e.what();
       }
+      start_capture(config.get());
     });
   }
 
@@ -502,8 +505,8 @@ void App::start() {
   impl_->start_devices(c);
   impl_->enrolment->retrain();  // the model of the gallery as it was left
   impl_->server->start();
-  impl_->start_capture(c);
-  if (impl_->sim_rig) impl_->enrol_sim_household();
+  if (impl_->sim_rig) impl_->enrol_sim_household();  // starts the capture when done
+  else impl_->start_capture(c);
   MINDER_LOG(info, "http") << "listening on http://" << endpoint();
 }
 

@@ -1,8 +1,10 @@
 // An App started on the simulated robot (source "sim"), over the real HTTP API: its four devices
 // connect through the serial drivers, the household is enrolled from rendered views and visible in
-// the gallery with the master set, and perception tracks and names the master in the rendered view.
+// the gallery (the master and the friends) with the master set, and perception tracks and names the master in the rendered view.
 #include "support/app_fixture.hpp"
 #include "support/http_client.hpp"
+
+#include <minder/server/sim/sim_household.hpp>
 
 #include <gtest/gtest.h>
 
@@ -40,7 +42,7 @@ TEST(ApiSim, DevicesTracksAndAnEnrolledMaster) {
   json people;
   ASSERT_TRUE(within(std::chrono::seconds(30), [&] {
     people = c.get("/api/v1/people").json()["people"];
-    return people.size() == 2;
+    return people.size() == 1 + minder::server::sim::kFriends;
   })) << people.dump();
   const json& list = people;
   const auto master = std::find_if(list.begin(), list.end(), [](const json& p) { return p["name"] == "master"; });

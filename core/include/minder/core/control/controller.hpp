@@ -32,8 +32,8 @@ struct ControllerParams {
   double max_turn_dps = 60.0;
   double target_distance_cm = 90.0;       // the middle of paper 1's 60–120 cm band
   double distance_dead_band_cm = 12.0;
-  double speed_gain_per_cm = 0.012;       // forward speed (full scale) per cm of error
-  double max_speed = 0.8;                 // full scale
+  double speed_gain_per_cm = 0.03;        // forward speed (full scale) per cm of error (measured: minder-eval follow)
+  double max_speed = 1.0;                 // full scale: the master walks at 0.45 m/s
   double max_linear_accel = 1.5;          // full scale per second
   double max_angular_accel_dps2 = 180.0;
   double wheel_base_m = 0.34;
