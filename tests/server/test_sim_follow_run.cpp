@@ -13,7 +13,7 @@ namespace {
 TEST(SimFollowRun, EndsInTheBandWithoutCollisions) {
   FollowRunParams p;
   p.scenario = "follow";
-  p.seed = 1;
+  p.seed = 2;
   p.duration_s = 10.0;
   p.config_patch = {{"attention", {{"enabled", false}}}};
   const FollowRunResult r = run_follow(p);
