@@ -2,12 +2,14 @@
 
 #include <minder/hardware/devices.hpp>
 
+#include <cstdint>
+
 namespace minder::server {
 namespace {
 
 class LiveControlDevices final : public ControlDevices {
  public:
-  explicit LiveControlDevices(hw::Devices& d) : d_(d) {}
+  LiveControlDevices(hw::Devices& d, ControlClock clock) : d_(d), clock_(std::move(clock)) {}
 
   std::optional<std::string> link_fault() override {
     for (const char* name : {"motors", "ptz"}) {
@@ -24,11 +26,14 @@ class LiveControlDevices final : public ControlDevices {
     d_.set_target_bearing(bearing_deg);
     return bearing_deg ? d_.target_distance(*bearing_deg) : std::nullopt;
   }
+  // Staleness on the loop's clock: when the scan count last moved (the scans' wall-clock stamps
+  // would not follow a simulated clock).
   bool laser_stale(std::chrono::milliseconds limit) override {
     const auto l = d_.laser();
     if (!l) return false;  // no laser configured: distance simply unknown
-    if (!l->last_scan) return true;
-    return std::chrono::system_clock::now() - l->last_scan->stamp > limit;
+    const auto now = clock_();
+    if (!last_scan_seen_ || l->scans != scans_seen_) scans_seen_ = l->scans, last_scan_seen_ = now;
+    return !l->last_scan || now - *last_scan_seen_ > limit;
   }
   std::optional<SonarNearest> sonar_nearest() override {
     const auto s = d_.sonar();
@@ -41,12 +46,15 @@ class LiveControlDevices final : public ControlDevices {
 
  private:
   hw::Devices& d_;
+  ControlClock clock_;
+  std::uint64_t scans_seen_ = 0;                                    // under the control loop's mutex
+  std::optional<std::chrono::steady_clock::time_point> last_scan_seen_;
 };
 
 }  // namespace
 
-std::shared_ptr<ControlDevices> control_devices(hw::Devices& devices) {
-  return std::make_shared<LiveControlDevices>(devices);
+std::shared_ptr<ControlDevices> control_devices(hw::Devices& devices, ControlClock clock) {
+  return std::make_shared<LiveControlDevices>(devices, std::move(clock));
 }
 
 }  // namespace minder::server

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -35,7 +36,7 @@ class ControlDevices {
   [[nodiscard]] virtual PanTilt ptz_position() = 0;
   // Sets the laser's target bearing and returns the range there (nullopt: none or no laser).
   virtual std::optional<double> aim_laser(std::optional<double> bearing_deg) = 0;
-  // True when a laser is configured and its last scan is missing or older than `limit`.
+  // True when a laser is configured and it has no scan, or none new for longer than `limit`.
   [[nodiscard]] virtual bool laser_stale(std::chrono::milliseconds limit) = 0;
   [[nodiscard]] virtual std::optional<SonarNearest> sonar_nearest() = 0;
 
@@ -45,7 +46,12 @@ class ControlDevices {
   virtual void set_wheels(double left, double right) = 0;
 };
 
-// The live robot. `devices` must outlive the result.
-[[nodiscard]] std::shared_ptr<ControlDevices> control_devices(hw::Devices& devices);
+// The time the control loop's checks run on: real time or a simulated robot's world clock.
+using ControlClock = std::function<std::chrono::steady_clock::time_point()>;
+
+// The live robot. `devices` must outlive the result. `clock` judges the laser's staleness (by when
+// its scan count last moved, so a simulated clock works as well as real time).
+[[nodiscard]] std::shared_ptr<ControlDevices> control_devices(
+    hw::Devices& devices, ControlClock clock = [] { return std::chrono::steady_clock::now(); });
 
 }  // namespace minder::server
