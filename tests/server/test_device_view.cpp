@@ -23,6 +23,7 @@ class CountingDevices final : public ControlDevices {
     s[3] = 0.25 * ++n_;
     return s;
   }
+  DriveCommands commanded() override { return {1.0 * ++n_, -2.0, 0.25, -0.5}; }
   void safe_stop(const std::string&) override { ++stops; }
   void ptz_drive(double, double) override {}
   void ptz_move_to(double, double) override {}
@@ -42,6 +43,7 @@ TEST(DeviceView, ReplayAnswersWhatTheRecordedLoopWasTold) {
   const auto none = rec.aim_laser(std::nullopt);
   const bool stale = rec.laser_stale(std::chrono::milliseconds(600));
   const auto sonar = rec.sonar_nearest();
+  const auto told = rec.commanded();
   rec.safe_stop(std::string(kPerceptionStall));
   EXPECT_EQ(live->stops, 1);  // commands still reach the robot
   const auto frame = rec.take_frame();
@@ -59,6 +61,11 @@ TEST(DeviceView, ReplayAnswersWhatTheRecordedLoopWasTold) {
   EXPECT_EQ(replay.aim_laser(std::nullopt), none);
   EXPECT_EQ(replay.laser_stale(std::chrono::milliseconds(600)), stale);
   EXPECT_EQ(replay.sonar_nearest(), sonar);
+  const auto rt = replay.commanded();
+  EXPECT_EQ(rt.pan_dps, told.pan_dps);
+  EXPECT_EQ(rt.tilt_dps, told.tilt_dps);
+  EXPECT_EQ(rt.left, told.left);
+  EXPECT_EQ(rt.right, told.right);
   EXPECT_EQ(replay.divergences(), 0u);
 
   // A question the recorded loop never asked on this frame.

@@ -39,6 +39,12 @@ class LiveControlDevices final : public ControlDevices {
     const auto s = d_.sonar();
     return s ? std::optional(s->nearest_m) : std::nullopt;
   }
+  DriveCommands commanded() override {
+    DriveCommands c;
+    if (const auto p = d_.ptz()) c.pan_dps = p->drive_pan_dps, c.tilt_dps = p->drive_tilt_dps;
+    if (const auto w = d_.wheels()) c.left = w->target_left, c.right = w->target_right;
+    return c;
+  }
   void safe_stop(const std::string& why) override { d_.safe_stop(why); }
   void ptz_drive(double pan_dps, double tilt_dps) override { d_.ptz_drive(pan_dps, tilt_dps); }
   void ptz_move_to(double pan_deg, double tilt_deg) override { d_.ptz_move_to(pan_deg, tilt_deg); }

@@ -127,10 +127,10 @@ struct ControlLoop::Impl {
     last = message(state, target, distance_cm, out, obstacle, pan, tilt);
   }
 
-  ctl::ControlOutput commanded() const {
+  ctl::ControlOutput commanded() {
     ctl::ControlOutput out;
-    if (const auto p = devices.ptz()) out.pan_dps = p->drive_pan_dps, out.tilt_dps = p->drive_tilt_dps;
-    if (const auto w = devices.wheels()) out.left = w->target_left, out.right = w->target_right;
+    const DriveCommands c = devices.commanded();
+    out.pan_dps = c.pan_dps, out.tilt_dps = c.tilt_dps, out.left = c.left, out.right = c.right;
     out.ptz = ctl::ptz_command_of(out.pan_dps, out.tilt_dps);
     out.wheels = ctl::wheel_command_of_sides(out.left, out.right);
     return out;

@@ -41,6 +41,12 @@ PanTilt RecordingDeviceView::ptz_position() {
   return p;
 }
 
+DriveCommands RecordingDeviceView::commanded() {
+  const auto c = live_->commanded();
+  note("commanded", json::array({c.pan_dps, c.tilt_dps, c.left, c.right}));
+  return c;
+}
+
 void RecordingDeviceView::safe_stop(const std::string& why) {
   note("safe_stop", why);
   live_->safe_stop(why);
@@ -103,6 +109,13 @@ PanTilt ReplayDeviceView::ptz_position() {
   const auto v = next("ptz");
   if (!v || !v->is_array() || v->size() != 2) return {};
   return {opt_double((*v)[0]), opt_double((*v)[1])};
+}
+
+DriveCommands ReplayDeviceView::commanded() {
+  const auto v = next("commanded");
+  if (!v || !v->is_array() || v->size() != 4) return {};
+  const auto num = [&](std::size_t i) { return opt_double((*v)[i]).value_or(0.0); };
+  return {num(0), num(1), num(2), num(3)};
 }
 
 std::optional<double> ReplayDeviceView::aim_laser(std::optional<double>) {

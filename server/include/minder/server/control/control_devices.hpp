@@ -28,6 +28,12 @@ struct PanTilt {
 
 using SonarNearest = std::array<std::optional<double>, hw::kSectorCount>;
 
+// What the head and the wheels were last told (zero for a device that is not there).
+struct DriveCommands {
+  double pan_dps = 0, tilt_dps = 0;  // PTZ drive speeds
+  double left = 0, right = 0;        // wheel targets, -1..1
+};
+
 class ControlDevices {
  public:
   virtual ~ControlDevices() = default;
@@ -39,6 +45,7 @@ class ControlDevices {
   // True when a laser is configured and it has no scan, or none new for longer than `limit`.
   [[nodiscard]] virtual bool laser_stale(std::chrono::milliseconds limit) = 0;
   [[nodiscard]] virtual std::optional<SonarNearest> sonar_nearest() = 0;
+  [[nodiscard]] virtual DriveCommands commanded() = 0;
 
   virtual void safe_stop(const std::string& why) = 0;
   virtual void ptz_drive(double pan_dps, double tilt_dps) = 0;
