@@ -50,7 +50,7 @@ TEST(ApiMetrics, ExposesFramesLatenciesClientsDevicesAndRequests) {
     r = c.get("/metrics", auth);
     ASSERT_EQ(r.status, 200u) << r.body;
     m = samples(r.body);
-    if (m["minder_frame_to_message_seconds_count"] >= 5 && m.count("minder_device_link_up{device=\"ptz\",driver=\"visca\"}") &&
+    if (m["minder_frame_to_message_seconds_count"] >= 5 && m["minder_frames_processed_total"] >= 5 && m.count("minder_device_link_up{device=\"ptz\",driver=\"visca\"}") &&
         m["minder_device_link_up{device=\"ptz\",driver=\"visca\"}"] == 1)
       break;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));

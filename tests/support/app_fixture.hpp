@@ -24,7 +24,8 @@ class RunningApp {
     dir_ = data_dir.value_or(std::filesystem::temp_directory_path() /
                              ("minder-app-" + std::to_string(::getpid()) + "-" + std::to_string(counter++)));
     std::filesystem::create_directories(dir_);
-    nlohmann::json layer = {{"api", {{"listen", "127.0.0.1:0"}}},
+    // No rate limit unless a test sets one: tests poll in tight loops.
+    nlohmann::json layer = {{"api", {{"listen", "127.0.0.1:0"}, {"rate_limit_per_s", 0}}},
                             {"source", {{"spec", "synthetic?width=160&height=120&fps=30"}}},
                             {"attention", {{"enabled", false}}},
                             {"log_level", "warn"}};

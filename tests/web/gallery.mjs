@@ -82,7 +82,7 @@ describe('gallery and identities (one server)', () => {
     await page.click('.add-person button[type=submit]');
     // The server runs the detector on each photo: slow on a loaded machine. A refusal shows as a toast.
     await page.waitForFunction(() => document.querySelector('.toast.bad')
-      || [...document.querySelectorAll('.cards article.card')].some((c) => c.querySelector('input.name').value === 'Ada' && /2 samples/.test(c.textContent)), null, { timeout: 30000 });
+      || [...document.querySelectorAll('.cards article.card')].some((c) => c.querySelector('input.name').value === 'Ada' && /2 samples/.test(c.textContent)), null, { timeout: 60000 });
     assert.equal(await page.locator('.toast.bad').count(), 0, `no photo refused: ${await page.locator('.toast.bad').allTextContents()}`);
     const ada = await person_named('Ada');
     assert.equal(ada?.samples, 2, 'Ada has both samples');

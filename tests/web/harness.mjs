@@ -20,12 +20,13 @@ export const kChromiumFlags = ['--headless', '--no-sandbox', '--disable-gpu', '-
   '--disable-background-networking', '--disable-component-update', '--disable-sync'];
 
 // No test looks at head pose, and the attention stage's landmark model costs ~5 s per start.
-// The Haar detector finds the synthetic source's cartoon faces (the default fused detector's
-// skin verification rejects them), so tracks appear without any camera or data files.
+// The Haar detector finds the synthetic source's cartoon faces, so tracks appear without any
+// camera or data files, and its results stay the ones these tests were written against.
 // 10 fps rather than 30: the Haar detector on every 640×480 frame would take a core on its
-// own, and the browser needs the CPU more on a loaded 2-core machine.
+// own, and the browser needs the CPU more on a loaded 2-core machine. No rate limit: the tests
+// and the page share one client address and poll.
 export const kTestSource = 'synthetic?fps=10';
-export const kTestConfig = { attention: { enabled: false }, detector: { method: 'haar' } };
+export const kTestConfig = { attention: { enabled: false }, detector: { method: 'haar' }, api: { rate_limit_per_s: 0 } };
 
 /**
  * Starts minderd and resolves once it prints `listening on http://127.0.0.1:PORT`.
