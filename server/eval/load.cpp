@@ -14,6 +14,7 @@
 // that are not JSON or lack seq/t, binary messages without a frame header, REST answers other
 // than 200; rss_mb at the end and rss_mb_max, sampled every 0.5 s of the loaded phase.
 #include "command.hpp"
+#include "rss.hpp"
 
 #include <minder/server/app.hpp>
 #include <minder/server/metrics.hpp>
@@ -42,21 +43,8 @@ namespace http = beast::http;
 namespace websocket = beast::websocket;
 using tcp = net::ip::tcp;
 using nlohmann::json;
+using minder::eval::rss_mb;
 using minder::eval::UsageError;
-
-double rss_mb() {
-  std::ifstream in("/proc/self/status");
-  std::string key;
-  while (in >> key) {
-    if (key == "VmRSS:") {
-      double kb = 0;
-      in >> kb;
-      return kb / 1024.0;
-    }
-    std::getline(in, key);
-  }
-  return 0;
-}
 
 struct Totals {
   std::atomic<std::uint64_t> messages{0};

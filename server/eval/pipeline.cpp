@@ -11,6 +11,7 @@
 // --duration-s loops the sequence (frame time keeps increasing) for a long-run memory check.
 #include "command.hpp"
 #include "face_dataset.hpp"
+#include "rss.hpp"
 #include "sequence.hpp"
 
 #include <minder/core/control/controller.hpp>
@@ -44,6 +45,7 @@ namespace core = minder::core;
 namespace ctl = minder::core::control;
 namespace rec = minder::core::recognize;
 namespace track = minder::core::track;
+using minder::eval::rss_mb;
 using minder::eval::UsageError;
 using Clock = std::chrono::steady_clock;
 using nlohmann::json;
@@ -60,21 +62,6 @@ double now_ms(bool cpu) {
   timespec ts{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
-}
-
-// Resident set size of this process in MiB (VmRSS), 0 when /proc is unavailable.
-double rss_mb() {
-  std::ifstream in("/proc/self/status");
-  std::string key;
-  while (in >> key) {
-    if (key == "VmRSS:") {
-      double kb = 0;
-      in >> kb;
-      return kb / 1024.0;
-    }
-    in.ignore(4096, '\n');
-  }
-  return 0.0;
 }
 
 // `--config`: a JSON object or the path of a file holding one, merged over the schema defaults
