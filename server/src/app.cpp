@@ -192,7 +192,6 @@ struct App::Impl {
       options.on_finished();
     for (const auto& e : r.attention_events)
       broadcaster->publish("events", events.append(attention_event_message(r, e)).dump(), r.seq, r.t, frame_captured);
-    publish_devices_and_status(r);
     stats.on_published(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cf.captured).count());
     maybe_encode(cf.frame, r);
   }
@@ -267,26 +266,6 @@ struct App::Impl {
       m["kind"] = "identity";
       broadcaster->publish("events", events.append(m).dump(), r.seq, r.t, frame_captured);
     }
-  }
-
-  // The `devices` topic: every link's state once a second of frame time and at once when a link
-  // changes status; the `status` topic: GET /api/v1/status once a second. Perception strand only.
-  void publish_devices_and_status(const core::FrameResult& r) {
-    const json links = device_states();
-    json statuses = json::array();
-    for (const auto& l : links) statuses.push_back(l.value("status", json()));
-    const bool due = r.t - last_periodic_t >= 1.0 || r.t < last_periodic_t;  // a restarted source rewinds t
-    if (!due && statuses == last_link_statuses) return;
-    last_link_statuses = statuses;
-    broadcaster->publish("devices", json{{"type", "devices"}, {"seq", r.seq}, {"t", r.t}, {"devices", links}}.dump(), r.seq,
-                         r.t, frame_captured);
-    if (!due) return;
-    last_periodic_t = r.t;
-    json st = status();
-    st["type"] = "status";
-    st["seq"] = r.seq;
-    st["t"] = r.t;
-    broadcaster->publish("status", st.dump(), r.seq, r.t, frame_captured);
   }
 
   // JPEG encoding only when someone watches, at the highest rate anyone asks for, on its own
@@ -579,8 +558,6 @@ struct App::Impl {
   IdentityChanges identity_changes;  // perception strand only
   std::atomic<bool> encoding{false};
   double last_encoded_t = -1e300;  // perception strand only
-  double last_periodic_t = -1e300;  // perception strand only: the last devices/status messages
-  json last_link_statuses;          // perception strand only
   std::chrono::steady_clock::time_point frame_captured;  // perception strand only: the frame in process()
   std::atomic<int> stream_quality{75};
   std::atomic<int> stream_max_width{960};
