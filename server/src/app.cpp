@@ -20,6 +20,7 @@
 #include <minder/server/event_log.hpp>
 #include <minder/server/frame_capture.hpp>
 #include <minder/server/identity_changes.hpp>
+#include <minder/server/periodic_topics.hpp>
 #include <minder/server/log.hpp>
 #include <minder/server/metrics.hpp>
 #include <minder/server/perception_loop.hpp>
@@ -192,6 +193,7 @@ struct App::Impl {
       options.on_finished();
     for (const auto& e : r.attention_events)
       broadcaster->publish("events", events.append(attention_event_message(r, e)).dump(), r.seq, r.t, frame_captured);
+    publish_devices_and_status(r);
     stats.on_published(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cf.captured).count());
     maybe_encode(cf.frame, r);
   }
@@ -266,6 +268,24 @@ struct App::Impl {
       m["kind"] = "identity";
       broadcaster->publish("events", events.append(m).dump(), r.seq, r.t, frame_captured);
     }
+  }
+
+  // The `devices` and `status` topics, when PeriodicTopics says so. status() only reads snapshots
+  // and counters, so once a second on the perception strand costs nothing measurable.
+  void publish_devices_and_status(const core::FrameResult& r) {
+    const auto d = devices.load();
+    const auto links = d ? d->link_states() : std::vector<hw::LinkState>{};
+    const auto due = periodic_topics.on_frame(r.t, links);
+    if (due.devices) {
+      json states = json::array();
+      for (const auto& s : links) states.push_back(to_json(s));
+      broadcaster->publish("devices", json{{"type", "devices"}, {"seq", r.seq}, {"t", r.t}, {"devices", states}}.dump(), r.seq,
+                           r.t, frame_captured);
+    }
+    if (!due.status) return;
+    json st = status();
+    st.update(json{{"type", "status"}, {"seq", r.seq}, {"t", r.t}});
+    broadcaster->publish("status", st.dump(), r.seq, r.t, frame_captured);
   }
 
   // JPEG encoding only when someone watches, at the highest rate anyone asks for, on its own
@@ -556,6 +576,7 @@ struct App::Impl {
   std::unique_ptr<TrackSampler> sampler;
   EventLog events;
   IdentityChanges identity_changes;  // perception strand only
+  PeriodicTopics periodic_topics;    // perception strand only
   std::atomic<bool> encoding{false};
   double last_encoded_t = -1e300;  // perception strand only
   std::chrono::steady_clock::time_point frame_captured;  // perception strand only: the frame in process()

@@ -32,6 +32,22 @@ TEST(ApiStream, HelloThenOneTracksMessagePerFrameInOrder) {
   }
 }
 
+TEST(ApiStream, DevicesAndStatusTopicsPublishOnceASecond) {
+  RunningApp app;
+  WsClient ws(app.port());
+  (void)ws.read_type("hello");
+  ws.send({{"subscribe", {"devices", "status"}}});
+  (void)ws.read_type("subscribed");
+  const json devices = ws.read_type("devices");
+  EXPECT_TRUE(devices["devices"].is_array());
+  const json status = ws.read_type("status");
+  EXPECT_TRUE(status["frames"].contains("processed_fps")) << status.dump();
+  EXPECT_EQ(status["version"], MINDER_VERSION);
+  // The next status message comes a second of frame time later (30 fps source).
+  const json next = ws.read_type("status", 2000);
+  EXPECT_GE(next["t"].get<double>() - status["t"].get<double>(), 1.0 - 1e-6);
+}
+
 TEST(ApiStream, FramesOnlyAfterSubscribingAndTheyDecode) {
   RunningApp app;
   WsClient ws(app.port());
