@@ -2,6 +2,8 @@
 
 #include "command.hpp"
 
+#include <minder/core/recognize/eye_finder.hpp>
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -32,16 +34,11 @@ std::optional<cv::Rect2f> face_box(const cv::Mat& img, core::FaceDetector* detec
   return best;
 }
 
-// The eye centres of the face at `box`, from the 68 landmarks; none when the fit fails.
+// The eye centres of the face at `box`, from the 68 landmarks; none without a landmark
+// detector or when the fit fails.
 std::optional<rec::EyeCentres> eyes_of(const cv::Mat& image, const cv::Rect2f& box,
                                        core::attention::LandmarkDetector* landmarks) {
-  if (!landmarks) return std::nullopt;
-  cv::Mat grey;
-  cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
-  const auto points = landmarks->fit(grey, core::attention::adapt_face_box(box, {}));
-  if (!points) return std::nullopt;
-  return rec::EyeCentres{core::attention::eye_centre(*points, core::attention::kLeftEyeFirst),
-                         core::attention::eye_centre(*points, core::attention::kRightEyeFirst)};
+  return landmarks ? rec::find_eyes(image, box, *landmarks) : std::nullopt;
 }
 
 }  // namespace

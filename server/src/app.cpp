@@ -126,9 +126,7 @@ struct App::Impl {
                                                ? std::nullopt
                                                : std::optional<std::string>(c["api"]["read_token"].get<std::string>()));
     pipeline = build_pipeline(c, services);
-    EnrolmentParams ep;
-    ep.recognizer = parse_recognition_config(c["recognition"]).recognizer;
-    ep.detector = detector_params_from_json(c["detector"]);
+    const EnrolmentParams ep = enrolment_params(c, services);
     enrolment = std::make_unique<Enrolment>(options.data_dir / "gallery.sqlite", services.models, ep,
                                             [this](const core::recognize::TrainingOutcome& outcome) { on_trained(outcome); });
     sampler = std::make_unique<TrackSampler>(*enrolment);

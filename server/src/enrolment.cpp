@@ -1,7 +1,9 @@
 #include <minder/server/enrolment.hpp>
 
+#include <minder/server/image_header.hpp>
+
 #include <minder/core/detect/factory.hpp>
-#include <minder/core/recognize/normalize.hpp>
+#include <minder/core/recognize/eye_finder.hpp>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -38,6 +40,11 @@ std::optional<Rejection> Enrolment::check_face(const cv::Mat& image, const cv::R
 
 std::variant<gallery::NewSample, Rejection> Enrolment::check_upload(const std::string& bytes,
                                                                     const std::string& content_type) {
+  // The size comes from the header, before decoding: a few kilobytes can declare a gigapixel.
+  const auto size = image_size_from_header(bytes);
+  if (!size) return Rejection{"not_an_image", "the body is not a JPEG or PNG image"};
+  if (std::max(size->width, size->height) > params_.max_image_side)
+    return Rejection{"image_too_large", "images may be at most " + std::to_string(params_.max_image_side) + " px on a side"};
   const std::vector<uchar> buf(bytes.begin(), bytes.end());
   cv::Mat image;
   try {
@@ -45,9 +52,7 @@ std::variant<gallery::NewSample, Rejection> Enrolment::check_upload(const std::s
   } catch (const cv::Exception&) {
     image.release();
   }
-  if (image.empty()) return Rejection{"not_an_image", "the body is not an image OpenCV can decode"};
-  if (std::max(image.cols, image.rows) > params_.max_image_side)
-    return Rejection{"image_too_large", "images may be at most " + std::to_string(params_.max_image_side) + " px on a side"};
+  if (image.empty()) return Rejection{"not_an_image", "the image could not be decoded (corrupt or truncated)"};
   const auto faces = detector_->detect(image);
   if (faces.empty()) return Rejection{"no_face", "no face was found in the image"};
   if (faces.size() > 1)
@@ -56,14 +61,21 @@ std::variant<gallery::NewSample, Rejection> Enrolment::check_upload(const std::s
   gallery::NewSample s;
   s.image = bytes;
   s.content_type = content_type;
-  s.crop = core::recognize::normalize_face(image, faces[0].box, std::nullopt, params_.recognizer.normalize);
+  s.crop = normalized(image, faces[0].box);
   s.source = "upload";
   return s;
 }
 
 std::variant<cv::Mat, Rejection> Enrolment::crop_from_frame(const cv::Mat& image, const cv::Rect2f& box) const {
   if (auto why = check_face(image, box)) return *why;
-  return core::recognize::normalize_face(image, box, std::nullopt, params_.recognizer.normalize);
+  return normalized(image, box);
+}
+
+cv::Mat Enrolment::normalized(const cv::Mat& image, const cv::Rect2f& box) const {
+  const auto& np = params_.recognizer.normalize;
+  const auto eyes = np.align_eyes && params_.landmarks ? core::recognize::find_eyes(image, box, *params_.landmarks)
+                                                       : std::nullopt;
+  return core::recognize::normalize_face(image, box, eyes, np);
 }
 
 void Enrolment::retrain() { retrainer_.submit(gallery_.training_job()); }

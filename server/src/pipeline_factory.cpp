@@ -32,6 +32,26 @@ auto built(const char* section, F&& make) {
 
 }  // namespace
 
+std::shared_ptr<core::attention::LandmarkDetector> shared_landmarks(const nlohmann::json& config,
+                                                                   PipelineServices& services) {
+  const nlohmann::json attention_section = config.value("attention", nlohmann::json::object());
+  const nlohmann::json landmarks_config = attention_section.value("landmarks", nlohmann::json());
+  if (!services.landmarks || services.landmarks_config != landmarks_config) {
+    const auto params = attention_config_from_json(attention_section).landmarks;
+    services.landmarks = built("attention.landmarks", [&] { return core::attention::create_shared_landmark_detector(params); });
+    services.landmarks_config = landmarks_config;
+  }
+  return services.landmarks;
+}
+
+EnrolmentParams enrolment_params(const nlohmann::json& config, PipelineServices& services) {
+  EnrolmentParams ep;
+  ep.recognizer = parse_recognition_config(config.value("recognition", nlohmann::json::object())).recognizer;
+  ep.detector = detector_params_from_json(config.value("detector", nlohmann::json::object()));
+  if (ep.recognizer.normalize.align_eyes) ep.landmarks = shared_landmarks(config, services);
+  return ep;
+}
+
 core::Pipeline build_pipeline(const nlohmann::json& config, PipelineServices& services) {
   core::Pipeline pipeline;
 
@@ -44,20 +64,14 @@ core::Pipeline build_pipeline(const nlohmann::json& config, PipelineServices& se
   pipeline.add(std::move(tracking));
 
   const auto recognition = parse_recognition_config(config.value("recognition", nlohmann::json::object()));
-  pipeline.add(std::make_unique<core::recognize::RecognitionStage>(services.models, recognition.stage));
+  pipeline.add(std::make_unique<core::recognize::RecognitionStage>(
+      services.models, recognition.stage,
+      recognition.recognizer.normalize.align_eyes ? shared_landmarks(config, services) : nullptr));
 
   const auto attention = attention_config_from_json(config.value("attention", nlohmann::json::object()));
   services.objects->set_scene_hfov_deg(attention.scene_hfov_deg);
-  if (attention.enabled) {
-    const nlohmann::json landmarks_config = config["attention"].value("landmarks", nlohmann::json());
-    if (!services.landmarks || services.landmarks_config != landmarks_config) {
-      services.landmarks = built("attention.landmarks", [&] {
-        return std::shared_ptr<core::attention::LandmarkDetector>(core::attention::create_landmark_detector(attention.landmarks));
-      });
-      services.landmarks_config = landmarks_config;
-    }
-    pipeline.add(core::attention::make_attention_stage(attention.stage, services.landmarks, services.objects));
-  }
+  if (attention.enabled)
+    pipeline.add(core::attention::make_attention_stage(attention.stage, shared_landmarks(config, services), services.objects));
   return pipeline;
 }
 

@@ -5,6 +5,7 @@
 // shape, after which the gallery, the objects and the config (in memory and on disk) are unchanged.
 #include "support/app_fixture.hpp"
 #include "support/http_client.hpp"
+#include "support/jpeg_bomb.hpp"
 
 #include <minder/core/source/drawn_face.hpp>
 
@@ -158,6 +159,8 @@ TEST(ApiLimits, BadRequestsGetTheirStatusAndChangeNothing) {
       {"image without a face", http::verb::post, person + "/samples", encoded(cv::Mat(240, 320, CV_8UC3, cv::Scalar(90, 120, 60)), ".png"),
        "image/png", 422, "no_face"},
       {"image too large", http::verb::post, person + "/samples", encoded(huge, ".png"), "image/png", 422, "image_too_large"},
+      {"decompression bomb", http::verb::post, person + "/samples", minder::test::jpeg_header_declaring(60000, 50000), "image/jpeg", 422,
+       "image_too_large"},
       {"image as JSON", http::verb::post, person + "/samples", "{}", "application/json", 415, "unsupported_media_type"},
       {"empty image", http::verb::post, person + "/samples", "", "image/jpeg", 400, ""},
       {"oversize body", http::verb::post, person + "/samples", std::string(70000, '\xff'), "image/jpeg", 413,

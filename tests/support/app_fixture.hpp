@@ -1,7 +1,7 @@
 // A real minderd (the App) on 127.0.0.1:0 in this process, serving on a background thread, with
 // a fresh data directory. The config layer given is merged over test defaults (synthetic
-// 160x120 source, quiet logs, attention off so the 100 MB landmark model is not loaded by tests
-// that do not need it).
+// 160x120 source, quiet logs, attention and eye alignment off so the 100 MB landmark model is not
+// loaded by tests that do not need it).
 #pragma once
 
 #include <minder/server/app.hpp>
@@ -28,6 +28,7 @@ class RunningApp {
     nlohmann::json layer = {{"api", {{"listen", "127.0.0.1:0"}, {"rate_limit_per_s", 0}}},
                             {"source", {{"spec", "synthetic?width=160&height=120&fps=30"}}},
                             {"attention", {{"enabled", false}}},
+                            {"recognition", {{"normalize", {{"align_eyes", false}}}}},
                             {"log_level", "warn"}};
     layer.merge_patch(config);
     server::AppOptions o;

@@ -26,7 +26,13 @@ export const kChromiumFlags = ['--headless', '--no-sandbox', '--disable-gpu', '-
 // own, and the browser needs the CPU more on a loaded 2-core machine. No rate limit: the tests
 // and the page share one client address and poll.
 export const kTestSource = 'synthetic?fps=10';
-export const kTestConfig = { attention: { enabled: false }, detector: { method: 'haar' }, api: { rate_limit_per_s: 0 } };
+// Attention and eye alignment off: the 100 MB landmark model is not loaded by every test server.
+export const kTestConfig = {
+  attention: { enabled: false },
+  recognition: { normalize: { align_eyes: false } },
+  detector: { method: 'haar' },
+  api: { rate_limit_per_s: 0 },
+};
 
 /**
  * Starts minderd and resolves once it prints `listening on http://127.0.0.1:PORT`.

@@ -1,16 +1,32 @@
 #include <minder/core/recognize/recognition_stage.hpp>
 
-#include <minder/core/recognize/normalize.hpp>
+#include <minder/core/recognize/eye_finder.hpp>
 
 #include <set>
 #include <stdexcept>
 
 namespace minder::core::recognize {
 
-RecognitionStage::RecognitionStage(std::shared_ptr<const ModelHolder> models, RecognitionStageParams params)
-    : models_(std::move(models)), params_(params) {
+RecognitionStage::RecognitionStage(std::shared_ptr<const ModelHolder> models, RecognitionStageParams params,
+                                   std::shared_ptr<attention::LandmarkDetector> landmarks)
+    : models_(std::move(models)), params_(params), landmarks_(std::move(landmarks)) {
   if (!models_) throw std::invalid_argument("recognition stage needs a model holder");
+  if (params_.align_interval < 1) throw std::invalid_argument("recognition stage: align_interval must be >= 1");
   IdentityVote check(params_.vote);  // rejects a bad vote configuration at construction
+}
+
+// Fitting landmarks costs a few milliseconds per face, recognition runs on every frame: the
+// eyes are refitted now and then and carried along with the box in between, which follows the
+// face closely enough over a few frames.
+std::optional<EyeCentres> RecognitionStage::eyes_for(const Frame& frame, const Track& track, Voting& state) {
+  if (!landmarks_) return std::nullopt;
+  if (state.frames_since_fit == 0) {
+    const auto eyes = find_eyes(frame.image, track.box, *landmarks_);
+    state.eyes_in_box = eyes ? std::optional(eyes_in_box(*eyes, track.box)) : std::nullopt;
+  }
+  state.frames_since_fit = (state.frames_since_fit + 1) % params_.align_interval;
+  if (!state.eyes_in_box) return std::nullopt;
+  return eyes_from_box(*state.eyes_in_box, track.box);
 }
 
 void RecognitionStage::process(const Frame& frame, FrameResult& result) {
@@ -19,7 +35,7 @@ void RecognitionStage::process(const Frame& frame, FrameResult& result) {
   for (Track& track : result.tracks) {
     if (track.state == TrackState::lost) continue;
     alive.insert(track.id);
-    const auto it = tracks_.try_emplace(track.id, Voting{IdentityVote(params_.vote), std::nullopt}).first;
+    const auto it = tracks_.try_emplace(track.id, Voting{IdentityVote(params_.vote), std::nullopt, std::nullopt, 0}).first;
     Voting& state = it->second;
     const bool visible = track.state != TrackState::occluded && !frame.image.empty() &&
                          track.box.width >= params_.min_face_px && track.box.height >= params_.min_face_px;
@@ -27,7 +43,9 @@ void RecognitionStage::process(const Frame& frame, FrameResult& result) {
       std::optional<std::int64_t> who;
       state.distance.reset();
       if (model->recognizer) {
-        const cv::Mat face = normalize_face(frame.image, track.box, std::nullopt, model->recognizer->normalize());
+        const NormalizeParams& np = model->recognizer->normalize();
+        const auto eyes = np.align_eyes ? eyes_for(frame, track, state) : std::nullopt;
+        const cv::Mat face = normalize_face(frame.image, track.box, eyes, np);
         const Match m = model->recognizer->predict(face);
         state.distance = m.distance;
         if (m.label && model->people.count(*m.label)) who = *m.label;

@@ -52,7 +52,7 @@ std::string Recognizer::serialize() const {
   fs << "normalize" << "{" << "width" << normalize_.size.width << "height" << normalize_.size.height
      << "lighting" << std::string(to_string(normalize_.lighting)) << "clahe_clip" << normalize_.clahe_clip
      << "clahe_tiles" << normalize_.clahe_tiles << "eye_row" << normalize_.eye_row
-     << "eye_distance" << normalize_.eye_distance << "}";
+     << "eye_distance" << normalize_.eye_distance << "align_eyes" << static_cast<int>(normalize_.align_eyes) << "}";
   std::vector<int> labels;
   std::vector<double> values;
   for (const auto& [label, t] : thresholds_) {
@@ -83,6 +83,7 @@ std::shared_ptr<const Recognizer> Recognizer::deserialize(std::string_view blob)
     np.clahe_tiles = static_cast<int>(n["clahe_tiles"]);
     np.eye_row = static_cast<double>(n["eye_row"]);
     np.eye_distance = static_cast<double>(n["eye_distance"]);
+    np.align_eyes = !n["align_eyes"].empty() && static_cast<int>(n["align_eyes"]) != 0;  // absent in older models
     std::vector<int> labels;
     std::vector<double> values;
     fs["threshold_labels"] >> labels;

@@ -25,6 +25,7 @@ RecognitionConfig parse_recognition_config(const json& recognition, RecognitionC
     n.choice("lighting", p.normalize.lighting, rec::parse_lighting, "none, equalize, clahe, tan_triggs");
     n.number("clahe_clip", p.normalize.clahe_clip, 0, 100, kAbove);
     n.integer("clahe_tiles", p.normalize.clahe_tiles, 1, 16);
+    n.boolean("align_eyes", p.normalize.align_eyes);
     n.number("eye_row", p.normalize.eye_row, 0, 1, kAbove);
     n.number("eye_distance", p.normalize.eye_distance, 0, 1, kAbove);
   });
@@ -57,6 +58,7 @@ RecognitionConfig parse_recognition_config(const json& recognition, RecognitionC
       v.fail("min_votes", "must not exceed recognition.vote.window");
   });
   r.number("min_face_px", c.stage.min_face_px, 1, 1000);
+  r.integer("align_interval", c.stage.align_interval, 1, 1000);
   r.finish();
   const cv::Size crop = p.normalize.size;
   if (p.method == rec::Method::dcv && p.dcv.features == rec::FeatureKind::lbp &&

@@ -87,9 +87,7 @@ FollowRunResult run_follow(const FollowRunParams& params) {
 
   PipelineServices services;
   core::Pipeline pipeline = build_pipeline(c, services);
-  EnrolmentParams ep;
-  ep.recognizer = parse_recognition_config(c["recognition"]).recognizer;
-  ep.detector = detector_params_from_json(c["detector"]);
+  const EnrolmentParams ep = enrolment_params(c, services);
   Enrolment enrolment(dir.path / "gallery.sqlite", services.models, ep);
   (void)enrol_household(rig->camera(), rig->robot().world(), sc.seed, enrolment);
   enrolment.wait_idle();

@@ -3,7 +3,8 @@
 //
 // A sample must show exactly one face, large enough (min_face_px) and sharp enough (variance of
 // the Laplacian of the face crop ≥ min_sharpness); the normalised crop is made with the
-// recogniser's normalisation so training sees what recognition will see. After every change
+// recogniser's normalisation (eye-aligned when it says so and the landmarks fit) so training sees
+// what recognition will see. After every change
 // that matters to the model, retrain() hands the whole gallery to the Retrainer, which trains
 // off the frame path and swaps the model atomically into the shared ModelHolder.
 //
@@ -11,6 +12,7 @@
 // (the routes run it on one strand); crop_from_frame(), retrain() and gallery() are thread-safe.
 #pragma once
 
+#include <minder/core/attention/landmark_detector.hpp>
 #include <minder/core/detect/params.hpp>
 #include <minder/core/face_detector.hpp>
 #include <minder/core/recognize/model_holder.hpp>
@@ -31,7 +33,10 @@ struct EnrolmentParams {
   core::DetectorParams detector;
   int min_face_px = 40;          // smaller faces are refused as samples
   double min_sharpness = 12.0;   // variance of the Laplacian of the 64-px-wide grey face crop
-  int max_image_side = 4096;     // larger uploads are refused before detection
+  int max_image_side = 4096;     // larger uploads are refused before decoding
+  // Eye alignment of the crops when recognizer.normalize.align_eyes; null = crops from the box.
+  // Shared with the perception strand: it must allow concurrent fits.
+  std::shared_ptr<core::attention::LandmarkDetector> landmarks;
 };
 
 // Why an image or crop cannot become a sample: a stable code and a sentence.
@@ -61,6 +66,7 @@ class Enrolment {
 
  private:
   [[nodiscard]] std::optional<Rejection> check_face(const cv::Mat& image, const cv::Rect2f& box) const;
+  [[nodiscard]] cv::Mat normalized(const cv::Mat& image, const cv::Rect2f& box) const;
 
   EnrolmentParams params_;
   gallery::Gallery gallery_;

@@ -5,6 +5,10 @@
 // recognition model (swapped by the retrainer), the object registry (also edited over REST),
 // and the landmark model (about 100 MB, loaded once per landmarks config rather than per rebuild).
 //
+// The landmark model also serves the recognition stage and the enrolment for eye alignment
+// (recognition.normalize.align_eyes); it is loaded when any of them needs it, and is safe to
+// share between threads.
+//
 // build_pipeline throws ConfigError when a stage cannot be built from its section (unknown
 // method, missing model file). Called before the server starts and on the perception strand.
 #pragma once
@@ -13,6 +17,7 @@
 #include <minder/core/attention/object_registry.hpp>
 #include <minder/core/pipeline.hpp>
 #include <minder/core/recognize/model_holder.hpp>
+#include <minder/server/enrolment.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -28,6 +33,13 @@ struct PipelineServices {
   nlohmann::json landmarks_config;
 };
 
+// The landmark detector for `attention.landmarks`, loaded on first use and whenever that section
+// changes. Throws ConfigError("attention.landmarks") when the model cannot be loaded.
+[[nodiscard]] std::shared_ptr<core::attention::LandmarkDetector> shared_landmarks(const nlohmann::json& config,
+                                                                                PipelineServices& services);
+// The enrolment's parameters from the effective config: the recogniser's normalisation (with
+// the landmark detector when it aligns by the eyes) and the detector that finds upload faces.
+[[nodiscard]] EnrolmentParams enrolment_params(const nlohmann::json& config, PipelineServices& services);
 [[nodiscard]] core::Pipeline build_pipeline(const nlohmann::json& config, PipelineServices& services);
 [[nodiscard]] bool pipeline_config_changed(const nlohmann::json& before, const nlohmann::json& after);
 

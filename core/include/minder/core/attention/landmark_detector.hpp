@@ -46,6 +46,10 @@ class LandmarkDetector {
 // Throws std::runtime_error naming the file when the model cannot be loaded.
 [[nodiscard]] std::unique_ptr<LandmarkDetector> create_landmark_detector(const LandmarkParams& params);
 
+// The same, safe to share between threads: a detector without concurrent_fit() comes wrapped so
+// that its fits run one at a time. For one model used by several stages and the enrolment.
+[[nodiscard]] std::shared_ptr<LandmarkDetector> create_shared_landmark_detector(const LandmarkParams& params);
+
 // The box handed to the fitter (see LandmarkParams::box_scale/box_shift).
 [[nodiscard]] cv::Rect2f adapt_face_box(const cv::Rect2f& box, const LandmarkParams& params);
 

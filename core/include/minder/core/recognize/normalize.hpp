@@ -32,7 +32,10 @@ struct NormalizeParams {
   Lighting lighting = Lighting::none;
   double clahe_clip = 2.0;        // CLAHE clip limit
   int clahe_tiles = 4;            // CLAHE grid is tiles x tiles
-  // Eye alignment: the eyes land on these fractions of the output size.
+  // Eye alignment: whether crops are made from the eyes when landmarks are available (callers
+  // look for eyes only when this is set; a model records it, so probes are made like its
+  // training crops), and the fractions of the output size the eyes land on.
+  bool align_eyes = false;
   double eye_row = 0.36;          // fraction of the height
   double eye_distance = 0.46;     // distance between the eyes, fraction of the width
 };

@@ -6,12 +6,19 @@
 // A person the model names but the snapshot no longer lists (deleted, retraining pending)
 // counts as a stranger vote.
 //
+// Eye alignment: when the current model was trained on eye-aligned crops
+// (NormalizeParams::align_eyes) and the stage has a landmark detector, a track's eyes are fitted
+// (find_eyes) when it is new and then every `align_interval` frames; in between they move with the
+// track's box (kept as fractions of it). A track whose fit fails is cropped from its box.
+//
 // The model arrives through a shared ModelHolder (model_holder.hpp); a snapshot carries the
 // people and roles with the recogniser, so a role change is seen from the next frame on.
 // Not thread-safe, like every Stage: it runs on the perception strand.
 #pragma once
 
+#include <minder/core/attention/landmark_detector.hpp>
 #include <minder/core/recognize/model_holder.hpp>
+#include <minder/core/recognize/normalize.hpp>
 #include <minder/core/recognize/vote.hpp>
 #include <minder/core/stage.hpp>
 
@@ -23,11 +30,14 @@ namespace minder::core::recognize {
 struct RecognitionStageParams {
   VoteParams vote;
   float min_face_px = 20.f;  // tracks whose box is smaller than this on a side are not voted on
+  int align_interval = 5;    // frames between two landmark fits of one track (>= 1)
 };
 
 class RecognitionStage final : public Stage {
  public:
-  RecognitionStage(std::shared_ptr<const ModelHolder> models, RecognitionStageParams params = {});
+  // `landmarks` may be null (no alignment); it must allow concurrent fits if others share it.
+  RecognitionStage(std::shared_ptr<const ModelHolder> models, RecognitionStageParams params = {},
+                   std::shared_ptr<attention::LandmarkDetector> landmarks = nullptr);
 
   [[nodiscard]] std::string_view name() const override { return "recognize"; }
   void process(const Frame& frame, FrameResult& result) override;
@@ -36,10 +46,15 @@ class RecognitionStage final : public Stage {
   struct Voting {
     IdentityVote vote;
     std::optional<double> distance;
+    std::optional<EyeCentres> eyes_in_box;  // the last fit's eyes as fractions of the box
+    int frames_since_fit = 0;
   };
+
+  [[nodiscard]] std::optional<EyeCentres> eyes_for(const Frame& frame, const Track& track, Voting& state);
 
   std::shared_ptr<const ModelHolder> models_;
   RecognitionStageParams params_;
+  std::shared_ptr<attention::LandmarkDetector> landmarks_;
   std::map<int, Voting> tracks_;
 };
 
