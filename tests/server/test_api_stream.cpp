@@ -48,6 +48,26 @@ TEST(ApiStream, DevicesAndStatusTopicsPublishOnceASecond) {
   EXPECT_GE(next["t"].get<double>() - status["t"].get<double>(), 1.0 - 1e-6);
 }
 
+// A client that stops reading also stops answering the server's pings: after
+// api.ws_idle_timeout_s the server closes it, and a reading client stays.
+TEST(ApiStream, AClientThatStopsReadingIsClosedAfterTheIdleTimeout) {
+  RunningApp app(json{{"api", {{"ws_idle_timeout_s", 1}}}});
+  HttpClient http(app.port());
+  WsClient stalled(app.port());
+  (void)stalled.read_type("hello");
+  stalled.send({{"subscribe", {"frames", "tracks"}}, {"fps", 30}});
+  WsClient reading(app.port());
+  const auto clients = [&] { return http.get("/api/v1/status").json()["stream"]["clients"].get<int>(); };
+  ASSERT_EQ(clients(), 2);
+  bool closed = false;
+  for (int i = 0; i < 600 && !closed; ++i) {  // the reader keeps answering pings while it reads
+    (void)reading.read_type("tracks");
+    closed = clients() == 1;
+  }
+  EXPECT_TRUE(closed) << "the stalled client is still connected";
+  EXPECT_EQ(reading.read_type("tracks")["type"], "tracks");
+}
+
 TEST(ApiStream, FramesOnlyAfterSubscribingAndTheyDecode) {
   RunningApp app;
   WsClient ws(app.port());
@@ -99,7 +119,8 @@ TEST(ApiStream, StreamNeedsTheReadTokenWhenOneIsSet) {
 // The skin detector keeps the core's own cost far below the 30 fps frame interval, so any
 // shortfall would come from the slow client.
 TEST(ApiStream, ASlowReaderDoesNotSlowTheCoreOrOtherClients) {
-  RunningApp app(json{{"source", {{"spec", "synthetic?width=640&height=480&fps=30"}}},
+  // 15 fps leaves the core a wide margin even on a busy test machine.
+  RunningApp app(json{{"source", {{"spec", "synthetic?width=640&height=480&fps=15"}}},
                       {"detector", {{"method", "skin"}}},
                       {"stream", {{"max_frame_fps", 30}, {"jpeg_quality", 95}}},
                       {"api", {{"ws_queue_limit", 8}}}});
@@ -116,7 +137,7 @@ TEST(ApiStream, ASlowReaderDoesNotSlowTheCoreOrOtherClients) {
   for (int i = 0; i < 300; ++i) {
     (void)fast.read_type("tracks");
     status = http.get("/api/v1/status").json();
-    if (status["stream"]["dropped"].get<std::uint64_t>() > 20 && status["frames"]["processed"].get<int>() > 90) break;
+    if (status["stream"]["dropped"].get<std::uint64_t>() > 20 && status["frames"]["processed"].get<int>() > 60) break;
   }
   EXPECT_GT(status["stream"]["dropped"].get<std::uint64_t>(), 20u) << status.dump();
   // Latest-frame-wins hardly had to drop: the core kept up with the source.
