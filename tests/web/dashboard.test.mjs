@@ -19,7 +19,7 @@ const canvas_digest = (page) => page.$eval('#video', (c) => {
 });
 
 describe('dashboard', () => {
-  test('frames render and change on the canvas, the indicator shows connected, tracks appear', async (t) => {
+  test('frames render and change on the canvas, the indicator shows connected, tracks appear', async () => {
     const server = await start_server();
     try {
       const page = await open_dashboard(server);
@@ -27,19 +27,20 @@ describe('dashboard', () => {
       assert.ok(await eventually(async () => (await frames_drawn(page)) >= 3), 'three frames drawn');
       const first = await canvas_digest(page);
       assert.match(first, /^640x480:/, 'canvas sized to the streamed JPEG');
-      const changed = await eventually(async () => (await canvas_digest(page)) !== first, 5000);
+      const changed = await eventually(async () => (await canvas_digest(page)) !== first);
       assert.ok(changed, 'the picture on the canvas changes');
       // The screenshot of the main view (kept in the build directory for people to look at),
       // once the performance plots have a few points.
-      await page.waitForFunction(() => Number(document.querySelector('#perf').dataset.polls ?? 0) >= 3, null, { timeout: 15000 });
-      if (await server_tracks(server)) await page.waitForSelector('#people li.person', { timeout: 10000 });
+      await page.waitForFunction(() => Number(document.querySelector('#perf').dataset.polls ?? 0) >= 3);
+      // The synthetic source always shows faces: no track within the deadline is a failure.
+      assert.ok(await server_tracks(server), 'the server reports a track on the synthetic source');
+      await page.waitForSelector('#people li.person');
       await page.screenshot({ path: screenshot_path('main.png') });
       // The same view on a tablet in portrait: one column, everything reachable by scrolling.
       await page.setViewportSize({ width: 820, height: 1180 });
       await page.screenshot({ path: screenshot_path('main-tablet.png'), fullPage: true });
       assert.ok(await page.isVisible('#estop'), 'the e-stop is on screen on a tablet');
       assert.deepEqual(page.errors ?? [], [], 'no uncaught page errors');
-      if (!(await page.locator('#people li.person').count())) return t.skip('the server reported no track within 8 s on the synthetic source');
       assert.match(await page.textContent('#people li.person b'), /^#\d+/, 'a track in the people panel');
       await page.close();
     } finally { await server.stop(); }
@@ -71,8 +72,8 @@ describe('dashboard', () => {
       await field.waitFor();
       assert.equal(await field.inputValue(), String((await server.api('GET', '/config')).body.stream.jpeg_quality));
       await field.fill('55');
-      await field.press('Tab');
-      await page.waitForSelector('[data-path="stream.jpeg_quality"] .saved:text("✓")');
+      // The ✓ shows for 2.5 s: the wait starts before the change is sent, so it cannot miss it.
+      await Promise.all([page.waitForSelector('[data-path="stream.jpeg_quality"] .saved:text("✓")'), field.press('Tab')]);
       assert.equal((await server.api('GET', '/config')).body.stream.jpeg_quality, 55);
       // An enum select goes through the same path.
       await page.locator('details[data-path=detector] summary').click();
@@ -92,7 +93,7 @@ describe('dashboard', () => {
       await page.waitForSelector('#connection[data-state=disconnected]');
       const before_restart = await frames_drawn(page);
       server = await start_server({ port: server.port, data_dir });
-      await page.waitForSelector('#connection[data-state=connected]', { timeout: 15000 });
+      await page.waitForSelector('#connection[data-state=connected]');
       assert.ok(await eventually(async () => (await frames_drawn(page)) > before_restart + 2), 'frames flow again');
       await page.close();
     } finally { await server.stop(); }
@@ -105,8 +106,7 @@ describe('dashboard', () => {
     try {
       if ((await server.api('GET', '/people')).status === 404) return t.skip('GET /api/v1/people answers 404: the gallery API is not in this build');
       // The recogniser needs two people, so both synthetic faces are enrolled.
-      const two = await server_tracks(server, 2);
-      if (!two) return t.skip('the server reported fewer than two tracks within 8 s on the synthetic source: nothing to enrol');
+      assert.ok(await server_tracks(server, 2), 'the server reports both synthetic faces as tracks');
       const page = await open_dashboard(server);
       await page.waitForSelector('#people li.person:nth-child(2)');
       for (const [row, name] of [[1, 'Ada'], [2, 'Bob']]) {
@@ -114,7 +114,8 @@ describe('dashboard', () => {
         await page.fill('#enrol-name', name);
         await page.fill('#enrol-count', '5');
         await page.click('#enrol-capture');
-        await page.waitForSelector('#enrol-save:not([disabled])', { timeout: 20000 });
+        // The server collects the crops from the next frames (TrackSampler: 20 s of frame time at most).
+        await page.waitForSelector('#enrol-save:not([disabled])', { timeout: 60000 });
         assert.equal(await page.locator('#enrol-dialog .samples figure').count(), 5, 'five thumbnails');
         await page.click('#enrol-save');
         await page.waitForSelector('#enrol-dialog', { state: 'hidden' });
@@ -122,7 +123,7 @@ describe('dashboard', () => {
       const people = (await server.api('GET', '/people')).body.people;
       assert.deepEqual(people.map((p) => [p.name, p.samples]).sort(), [['Ada', 5], ['Bob', 5]]);
       await page.click('[data-view=gallery]');
-      await page.waitForSelector('.cards article.card[data-person] img', { timeout: 10000 });
+      await page.waitForSelector('.cards article.card[data-person] img');
       assert.equal(await page.locator('.cards article.card').count(), 2, 'two gallery cards with thumbnails');
       await page.screenshot({ path: screenshot_path('gallery.png') });
       await page.click('[data-view=live]');
@@ -130,7 +131,7 @@ describe('dashboard', () => {
       // a stranger for a while. The UI must show whatever name the server gives a track.
       const named = await eventually(async () => (await server.api('GET', '/tracks')).body.tracks.find((x) => x.identity?.name), 20000, 250);
       if (!named) return t.skip('the gallery was filled through the UI, but the server labelled no track within 20 s (recognition of the synthetic faces)');
-      await page.waitForSelector(`#people li.person[data-role=known] b:text-matches("^#[0-9]+ (Ada|Bob)$")`, { timeout: 10000 });
+      await page.waitForSelector(`#people li.person[data-role=known] b:text-matches("^#[0-9]+ (Ada|Bob)$")`);
       await page.screenshot({ path: screenshot_path('enrolled.png') });
       await page.close();
     } finally { await server.stop(); }

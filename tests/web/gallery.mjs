@@ -40,10 +40,10 @@ async function photo(page, { blank = false } = {}) {
       ctx.fillStyle = '#808080';
       ctx.fillRect(0, 0, 160, 160);
     } else {
-      const end = Date.now() + 10000;
+      const end = Date.now() + 30000;
       let face;
       while (!(face = lone_face())) {
-        if (Date.now() > end) throw new Error('no face on its own in the live view within 10 s');
+        if (Date.now() > end) throw new Error('no face on its own in the live view within 30 s');
         await new Promise((r) => setTimeout(r, 50));
       }
       ctx.drawImage(window.minder.video.bitmap, ...grow(face, 0.25), 0, 0, 160, 160);
@@ -91,6 +91,53 @@ describe('gallery and identities (one server)', () => {
     assert.match(await card(page, ada.id).textContent(), /2 samples/);
     await page.screenshot({ path: screenshot_path('gallery-upload.png') });
     assert.deepEqual(page.errors ?? [], [], 'no uncaught page errors');
+    await page.close();
+  });
+
+  test('"Add person" whose photos are all refused leaves nobody behind and says why', async () => {
+    const page = await open_dashboard(server, 'gallery');
+    const blank = await photo(page, { blank: true });
+    await page.fill('#add-person-name', 'Zed');
+    await page.setInputFiles('#add-person-photos', [0, 1].map((k) => ({ name: `wall-${k}.jpg`, mimeType: 'image/jpeg', buffer: blank })));
+    await page.click('.add-person button[type=submit]');
+    // Each photo's refusal is named with the server's reason, then the outcome (toasts stay 6 s).
+    await page.locator('.toast.bad').filter({ hasText: /wall-1\.jpg: .*face/ }).waitFor({ timeout: 60000 });
+    await page.locator('.toast.bad').filter({ hasText: /Zed was not added: the server refused all 2 photos/ }).waitFor();
+    assert.equal(await person_named('Zed'), undefined, 'no person without samples is left on the server');
+    assert.equal(await page.inputValue('#add-person-name'), 'Zed', 'the name stays for other photos');
+    assert.equal(await page.textContent('.add-person button[type=button]'), 'photos…', 'the refused photos are no longer chosen');
+    assert.deepEqual(page.errors ?? [], [], 'no uncaught page errors');
+    await page.close();
+  });
+
+  test('a gallery refresh that lands while a person types keeps what was typed and chosen', async () => {
+    const hal = (await server.api('POST', '/people', { name: 'Hal' })).body;
+    const page = await open_dashboard(server, 'gallery');
+    await card(page, hal.id).waitFor();
+    // The answer to the next GET /people is held until the form is filled: what a slow server
+    // does to a person who starts typing right after opening the gallery.
+    let arrived;
+    let release;
+    const held = new Promise((ok) => { arrived = ok; });
+    await page.route('**/api/v1/people', async (route) => {
+      if (route.request().method() !== 'GET') return route.continue();
+      const go = new Promise((ok) => { release = ok; });
+      arrived();
+      await go;
+      return route.continue();
+    });
+    const refreshed = page.evaluate(() => window.minder.gallery.refresh());
+    await held;
+    await page.fill('#add-person-name', 'Ivy');
+    await page.setInputFiles('#add-person-photos', { name: 'ivy.jpg', mimeType: 'image/jpeg', buffer: Buffer.from('not looked at') });
+    await card(page, hal.id).locator('input.name').fill('Hal 2');  // typed, not yet left (no rename yet)
+    release();
+    await refreshed;
+    await page.unroute('**/api/v1/people');
+    assert.equal(await page.inputValue('#add-person-name'), 'Ivy', 'the new name survives the refresh');
+    assert.equal(await page.textContent('.add-person button[type=button]'), '1 photo', 'the chosen photo too');
+    assert.equal(await page.$eval('#add-person-photos', (input) => input.files.length), 1);
+    assert.equal(await card(page, hal.id).locator('input.name').inputValue(), 'Hal 2', 'and the name being typed on a card');
     await page.close();
   });
 

@@ -16,6 +16,8 @@ export const kChromium = process.env.MINDER_CHROMIUM ?? '/usr/bin/chromium';
 export const kScreenshots = process.env.MINDER_WEB_SCREENSHOTS ?? join(tmpdir(), 'minder-web-screenshots');
 // Start-up loads the face models (dlib landmarks alone is ~100 MB): slow on a loaded machine.
 const kStartTimeoutMs = Number(process.env.MINDER_WEB_START_TIMEOUT_S ?? 90) * 1000;
+/** The deadline of a step that names none (page actions, eventually, server_tracks). */
+export const kStepTimeoutMs = 30000;
 export const kChromiumFlags = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync'];
 
@@ -106,8 +108,10 @@ export async function launch_browser() {
     args: kChromiumFlags,
     viewport: { width: 1280, height: 800 },
   });
-  // Every wait names its own limit where it needs more; a stuck step fails in seconds, not 30.
-  context.setDefaultTimeout(10000);
+  // One deadline for every step that names none: generous, because a loaded 2-core machine can
+  // take seconds for a click or a REST answer. A passing step never waits it out; a broken one
+  // fails in 30 s.
+  context.setDefaultTimeout(kStepTimeoutMs);
   return {
     context,
     async page() {
@@ -128,7 +132,7 @@ export function screenshot_path(name) {
 }
 
 /** Polls `fn` until it returns a truthy value or `ms` pass (then returns the last value). */
-export async function eventually(fn, ms = 10000, every = 200) {
+export async function eventually(fn, ms = kStepTimeoutMs, every = 200) {
   const end = Date.now() + ms;
   let v;
   do {
@@ -143,14 +147,14 @@ export async function eventually(fn, ms = 10000, every = 200) {
 export async function open_dashboard(server, view = '') {
   const page = await (await browser()).page();
   await page.goto(`${server.url}/${view ? `#${view}` : ''}`);
-  await page.waitForSelector('#connection[data-state=connected]', { timeout: 15000 });
+  await page.waitForSelector('#connection[data-state=connected]');
   return page;
 }
 
 export const frames_drawn = (page) => page.$eval('#video', (c) => Number(c.dataset.frames ?? 0));
 
 /** Waits until the server itself reports `n` tracks; their list, or null when it does not. */
-export async function server_tracks(server, n = 1, ms = 8000) {
+export async function server_tracks(server, n = 1, ms = kStepTimeoutMs) {
   return eventually(async () => {
     const tracks = (await server.api('GET', '/tracks')).body?.tracks ?? [];
     return tracks.length >= n ? tracks : null;

@@ -10,8 +10,8 @@ const kRead = 'read-secret-91c2';
 
 /** Waits for the token dialog to be open with a message matching `re`. */
 async function token_asked(page, re) {
-  await page.waitForSelector('#token-dialog[open]', { timeout: 10000 });
-  await page.locator('#token-message').filter({ hasText: re }).waitFor({ timeout: 10000 });
+  await page.waitForSelector('#token-dialog[open]');
+  await page.locator('#token-message').filter({ hasText: re }).waitFor();
 }
 
 async function enter_token(page, value) {
@@ -35,7 +35,7 @@ test('token: asked for, kept in this tab only, wrong and read-only tokens told a
 
     // The read token: video flows; the token lives in sessionStorage and nowhere else.
     await enter_token(page, kRead);
-    await page.waitForSelector('#connection[data-state=connected]', { timeout: 15000 });
+    await page.waitForSelector('#connection[data-state=connected]');
     assert.ok(await eventually(async () => (await frames_drawn(page)) >= 2), 'frames drawn with the read token');
     assert.equal(await page.isVisible('#token-dialog'), false, 'the dialog is closed');
     assert.deepEqual(await page.evaluate(() => [sessionStorage.getItem('minder.token'), localStorage.length, document.cookie]),
@@ -55,13 +55,13 @@ test('token: asked for, kept in this tab only, wrong and read-only tokens told a
     await page.waitForSelector('#token-dialog', { state: 'hidden' });
     await page.fill('#add-person-name', 'Dora');
     await page.click('.add-person button[type=submit]');
-    await page.waitForSelector('.cards article.card input.name[value="Dora"]', { timeout: 10000 });
+    await page.waitForSelector('.cards article.card input.name[value="Dora"]');
     assert.deepEqual((await server.api('GET', '/people')).body.people.map((p) => p.name), ['Dora']);
     assert.equal((await server.api('POST', '/people', { name: 'Eve' }, kRead)).status, 403, 'the server refuses the read token a write');
 
     // A reload of the tab keeps the token; a new tab starts without one.
     await page.reload();
-    await page.waitForSelector('#connection[data-state=connected]', { timeout: 15000 });
+    await page.waitForSelector('#connection[data-state=connected]');
     assert.equal(await page.isVisible('#token-dialog'), false, 'no token prompt after a reload');
     const other = await chromium.page();
     await other.goto(server.url);

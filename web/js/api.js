@@ -3,7 +3,7 @@
 const kTokenKey = 'minder.token';
 
 export class ApiError extends Error {
-  constructor(status, body, { method = 'GET', path = '' } = {}) {
+  constructor(status, body, { method = 'GET', path = '', bearer = '' } = {}) {
     const e = body?.error ?? {};
     super(e.message ?? `HTTP ${status}`);
     this.status = status;
@@ -11,6 +11,7 @@ export class ApiError extends Error {
     this.path = path;
     this.code = e.code ?? 'http_error';
     this.field = e.field ?? null;
+    this.bearer = bearer;  // the token the request went with ('' = none)
   }
   /**
    * The route is not there (yet): panels that depend on it hide themselves. A 404 about a
@@ -45,7 +46,7 @@ export async function request(method, path, body, { raw = false, content_type } 
   if (!response.ok) {
     let parsed = null;
     try { parsed = await response.json(); } catch { /* not JSON: keep the status */ }
-    const error = new ApiError(response.status, parsed, { method, path });
+    const error = new ApiError(response.status, parsed, { method, path, bearer: t });
     if (response.status === 401 || response.status === 403) auth_listeners.forEach((fn) => fn(error));
     throw error;
   }

@@ -26,6 +26,17 @@ export function fill(node, ...children) {
   return node;
 }
 
+/**
+ * Makes the elements `nodes` the children of `node` in that order, moving only what has to
+ * move: a child that stays in place keeps its focus, caret and whatever a person typed into it.
+ */
+export function sync_children(node, nodes) {
+  const wanted = new Set(nodes);
+  for (const child of [...node.children]) if (!wanted.has(child)) child.remove();
+  nodes.forEach((n, i) => { if (node.children[i] !== n) node.insertBefore(n, node.children[i] ?? null); });
+  return node;
+}
+
 export const $ = (selector, root = document) => root.querySelector(selector);
 
 export function fmt(value, digits = 1) {

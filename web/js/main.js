@@ -108,6 +108,8 @@ function token_message(error) {
   return `This token may watch but not make changes (${action} was refused). Enter the server's write token.`;
 }
 function ask_token(error) {
+  // A request sent with a token that has been replaced since says nothing about the new one.
+  if (error && error.bearer !== token()) return;
   $('#token-message').textContent = error ? token_message(error) : '';
   if (token_dialog.open) return;
   $('#token-input').value = token();
