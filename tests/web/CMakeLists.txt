@@ -13,7 +13,7 @@ endif()
 set_tests_properties(web_dashboard PROPERTIES
   LABELS web
   SKIP_RETURN_CODE 77
-  TIMEOUT 300
+  TIMEOUT 600
   # One browser, one minderd at a time; mostly waiting, but not to be squeezed by parallel suites.
   RUN_SERIAL TRUE
   ENVIRONMENT "MINDERD=$<TARGET_FILE:minderd>;MINDER_CHROMIUM=${MINDER_CHROMIUM};MINDER_WEB_SCREENSHOTS=${CMAKE_BINARY_DIR}/web-screenshots")

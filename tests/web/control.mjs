@@ -78,6 +78,10 @@ describe('robot control (simulated PTZ head and motors)', () => {
     await release();
     assert.ok(await eventually(wheels_stopped), 'released: the wheels stop');
     assert.ok(await eventually(async () => (await control()).wheels.command === 'stop'), 'GET /control reports the stop');
+    // The pads on a tablet in portrait: right under the video, large enough for a finger.
+    await page.setViewportSize({ width: 820, height: 1180 });
+    await page.screenshot({ path: screenshot_path('manual-tablet.png'), fullPage: true });
+    await page.setViewportSize({ width: 1280, height: 800 });
     assert.deepEqual(page.errors ?? [], [], 'no uncaught page errors');
     await page.close();
   });

@@ -5,6 +5,7 @@
 // gallery.mjs (photos, gallery edits, identity corrections), control.mjs (manual pads, e-stop),
 // token.mjs (the token flow).
 import assert from 'node:assert/strict';
+import { rmSync } from 'node:fs';
 import { after, before, describe, test } from 'node:test';
 import { eventually, frames_drawn, kTestConfig, open_dashboard, screenshot_path, server_tracks, start_server } from './harness.mjs';
 import './gallery.mjs';
@@ -96,7 +97,10 @@ describe('dashboard', () => {
       await page.waitForSelector('#connection[data-state=connected]');
       assert.ok(await eventually(async () => (await frames_drawn(page)) > before_restart + 2), 'frames flow again');
       await page.close();
-    } finally { await server.stop(); }
+    } finally {
+      await server.stop();
+      rmSync(data_dir, { recursive: true, force: true });  // both servers kept it
+    }
   });
 
   test('enrolling faces through the UI creates the people and labels the faces', async (t) => {

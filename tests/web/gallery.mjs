@@ -4,7 +4,7 @@
 // made in the test: one face cropped from the live frame the page shows.
 import assert from 'node:assert/strict';
 import { after, before, describe, test } from 'node:test';
-import { eventually, open_dashboard, screenshot_path, server_tracks, start_server } from './harness.mjs';
+import { eventually, hold_request, open_dashboard, screenshot_path, server_tracks, start_server } from './harness.mjs';
 
 let server;
 
@@ -116,24 +116,14 @@ describe('gallery and identities (one server)', () => {
     await card(page, hal.id).waitFor();
     // The answer to the next GET /people is held until the form is filled: what a slow server
     // does to a person who starts typing right after opening the gallery.
-    let arrived;
-    let release;
-    const held = new Promise((ok) => { arrived = ok; });
-    await page.route('**/api/v1/people', async (route) => {
-      if (route.request().method() !== 'GET') return route.continue();
-      const go = new Promise((ok) => { release = ok; });
-      arrived();
-      await go;
-      return route.continue();
-    });
+    const hold = await hold_request(page, '**/api/v1/people', (request) => request.method() === 'GET');
     const refreshed = page.evaluate(() => window.minder.gallery.refresh());
-    await held;
+    await hold.arrived;
     await page.fill('#add-person-name', 'Ivy');
     await page.setInputFiles('#add-person-photos', { name: 'ivy.jpg', mimeType: 'image/jpeg', buffer: Buffer.from('not looked at') });
     await card(page, hal.id).locator('input.name').fill('Hal 2');  // typed, not yet left (no rename yet)
-    release();
+    await hold.release();
     await refreshed;
-    await page.unroute('**/api/v1/people');
     assert.equal(await page.inputValue('#add-person-name'), 'Ivy', 'the new name survives the refresh');
     assert.equal(await page.textContent('.add-person button[type=button]'), '1 photo', 'the chosen photo too');
     assert.equal(await page.$eval('#add-person-photos', (input) => input.files.length), 1);
@@ -175,7 +165,10 @@ describe('gallery and identities (one server)', () => {
     assert.ok(await eventually(async () => (await server.api('GET', '/master')).body.person?.id === dan.id), 'Dan is the master');
     await card(page, dan.id).locator('.pill', { hasText: 'master' }).waitFor();
     assert.equal(await card(page, cleo.id).locator('.pill').textContent(), 'known');
-    await page.screenshot({ path: screenshot_path('gallery.png'), fullPage: true });
+    await page.screenshot({ path: screenshot_path('gallery-edit.png'), fullPage: true });
+    await page.setViewportSize({ width: 820, height: 1180 });
+    await page.screenshot({ path: screenshot_path('gallery-tablet.png'), fullPage: true });
+    await page.setViewportSize({ width: 1280, height: 800 });
 
     page.once('dialog', (d) => d.accept());
     await card(page, dan.id).locator('button.danger', { hasText: 'delete' }).click();

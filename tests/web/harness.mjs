@@ -131,6 +131,33 @@ export function screenshot_path(name) {
   return join(kScreenshots, name);
 }
 
+/**
+ * Holds the first request to `glob` for which `matches(request)` is true until release(), as a
+ * slow server would; every other request passes. `arrived` resolves once that request is held;
+ * release() lets it go on to the server and removes the route.
+ */
+export async function hold_request(page, glob, matches) {
+  let arrived;
+  let go;
+  const held = new Promise((ok) => { arrived = ok; });
+  const released = new Promise((ok) => { go = ok; });
+  let sent = null;  // the held request's route.continue(), once released
+  await page.route(glob, async (route) => {
+    if (sent || !matches(route.request())) return route.continue();
+    sent = released.then(() => route.continue());
+    arrived();
+    return sent;
+  });
+  return {
+    arrived: held,
+    async release() {
+      go();
+      await sent;  // continued before the route goes: an unrouted request would be continued twice
+      await page.unroute(glob);
+    },
+  };
+}
+
 /** Polls `fn` until it returns a truthy value or `ms` pass (then returns the last value). */
 export async function eventually(fn, ms = kStepTimeoutMs, every = 200) {
   const end = Date.now() + ms;

@@ -3,7 +3,7 @@
 // token in this tab's sessionStorage only, and works once given the right one.
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
-import { browser, eventually, frames_drawn, kTestConfig, screenshot_path, start_server } from './harness.mjs';
+import { browser, eventually, frames_drawn, hold_request, kTestConfig, screenshot_path, start_server } from './harness.mjs';
 
 const kWrite = 'write-secret-7f3a';
 const kRead = 'read-secret-91c2';
@@ -33,9 +33,17 @@ test('token: asked for, kept in this tab only, wrong and read-only tokens told a
     await token_asked(page, /refused this token/);
     assert.notEqual(await page.getAttribute('#connection', 'data-state'), 'connected');
 
+    // A request sent with the wrong token is answered only after the read token replaced it
+    // (held here; a loaded server does it by itself): its 403 must not ask for a token again.
+    const hold = await hold_request(page, '**/api/v1/people', (request) => request.headers().authorization === 'Bearer not-the-token');
+    const stale = page.evaluate(() => window.minder.gallery.refresh());
+    await hold.arrived;
+
     // The read token: video flows; the token lives in sessionStorage and nowhere else.
     await enter_token(page, kRead);
     await page.waitForSelector('#connection[data-state=connected]');
+    await hold.release();
+    await stale;
     assert.ok(await eventually(async () => (await frames_drawn(page)) >= 2), 'frames drawn with the read token');
     assert.equal(await page.isVisible('#token-dialog'), false, 'the dialog is closed');
     assert.deepEqual(await page.evaluate(() => [sessionStorage.getItem('minder.token'), localStorage.length, document.cookie]),

@@ -109,7 +109,7 @@ export class Gallery extends EventTarget {
         el('p.muted', {}, 'This server does not offer /api/v1/people yet. Enrolment and identity correction appear here when it does.')));
       return;
     }
-    this.title.textContent = `${this.list.length} people`;
+    this.title.textContent = this.list.length === 1 ? '1 person' : `${this.list.length} people`;
     const ids = new Set(this.list.map((p) => String(person_id(p))));
     for (const id of this.cards.keys()) if (!ids.has(id)) this.cards.delete(id);
     sync_children(this.grid, this.list.map((p) => this.card_of(p)));
