@@ -121,7 +121,7 @@ export class Gallery extends EventTarget {
   /** The card of `p`: the one on the page while what it shows is the same, else a new one. */
   card_of(p) {
     const id = String(person_id(p));
-    const key = JSON.stringify([p.name, p.role, p.samples ?? p.sample_count ?? p.samples_count, this.master, this.open_person]);
+    const key = JSON.stringify([p.name, p.role, p.samples ?? p.sample_count ?? p.samples_count, this.master, String(this.open_person) === id]);
     const cached = this.cards.get(id);
     if (cached?.key === key) return cached.node;
     const node = this.card(p);

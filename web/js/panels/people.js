@@ -6,7 +6,8 @@ import { kRoleColors, label_of, role_of } from '../colors.js';
 import { Panel } from '../panel.js';
 
 function describe(track_id, id) {
-  const share = `${id.votes ?? 0} votes, ${Math.round((id.share ?? 0) * 100)}%`;
+  const votes = id.votes ?? 0;
+  const share = `${votes} vote${votes === 1 ? '' : 's'}, ${Math.round((id.share ?? 0) * 100)}%`;
   if (id.role === 'stranger' || id.person_id === null || id.person_id === undefined) return `#${track_id} is a stranger (${share})`;
   return `#${track_id} is ${id.name ?? `person ${id.person_id}`}${id.role === 'master' ? ' — the master' : ''} (${share})`;
 }
