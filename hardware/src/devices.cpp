@@ -26,6 +26,7 @@ struct SafetyHub {
     std::lock_guard lock(mu);
     ++status.safe_stops;
     status.last_reason = why;
+    ++status.stops_by_reason[why];
   }
 };
 

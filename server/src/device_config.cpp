@@ -216,7 +216,9 @@ json to_json(const hw::SonarSectors& s) {
           {"stamp_unix_ms", unix_ms(s.stamp).value_or(0)}};
 }
 
-json to_json(const hw::SafetyStatus& s) { return {{"safe_stops", s.safe_stops}, {"last_reason", s.last_reason}}; }
+json to_json(const hw::SafetyStatus& s) {
+  return {{"safe_stops", s.safe_stops}, {"last_reason", s.last_reason}, {"stops_by_reason", s.stops_by_reason}};
+}
 
 json devices_to_json(const hw::Devices& devices) {
   json list = json::array();

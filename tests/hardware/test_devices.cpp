@@ -120,6 +120,7 @@ TEST(Devices, WatchdogExpiryStopsWheelsAndPtzDrive) {
   ASSERT_TRUE(eventually([&] { return r.wheels_stopped() && r.head().pan_dps == 0.0; }));
   EXPECT_EQ(r.devices.safety().last_reason, "motor command watchdog expired");
   EXPECT_TRUE(r.devices.wheels()->watchdog_tripped);
+  EXPECT_GE(r.devices.safety().stops_by_reason.at("motor command watchdog expired"), 1U);
 }
 
 TEST(Devices, LostLinkStopsWheelsAndPtzDrive) {

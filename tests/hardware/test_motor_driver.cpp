@@ -1,7 +1,10 @@
 // The servo-controller wheel driver against the recording controller simulator, through real ptys.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <memory>
+#include <thread>
 
 #include <minder/hardware/motors.hpp>
 #include <minder/hardware/serial_byte_port.hpp>
@@ -111,6 +114,26 @@ TEST(ServoMotors, WatchdogStopsTheWheelsWithoutFreshCommands) {
   rig.motors->set_wheels(-0.5, 0.0);
   ASSERT_TRUE(eventually([&] { return rig.pulses_near(1390.0, 1510.0); }));
   EXPECT_FALSE(rig.motors->commands().watchdog_tripped);
+}
+
+TEST(ServoMotors, WatchdogRunsOnTheRobotsClock) {
+  // A simulated robot's time stands still while the host is busy rendering and perceiving: wall
+  // time alone must not trip the watchdog, the robot's time must.
+  auto sim_now = std::make_shared<std::atomic<std::chrono::steady_clock::rep>>(0);
+  auto p = pololu();
+  p.clock = [sim_now] { return std::chrono::steady_clock::time_point(std::chrono::steady_clock::duration(sim_now->load())); };
+  Rig rig(p);
+  rig.motors->set_wheels(0.8, 0.8);
+  ASSERT_TRUE(eventually([&] { return rig.pulses_near(1650.0, 1190.0); }));
+  std::this_thread::sleep_for(3 * p.watchdog);  // wall time well past the watchdog
+  EXPECT_TRUE(rig.pulses_near(1650.0, 1190.0));
+  EXPECT_FALSE(rig.motors->commands().watchdog_tripped);
+  EXPECT_TRUE(rig.hooks().empty());
+  sim_now->fetch_add(std::chrono::duration_cast<std::chrono::steady_clock::duration>(p.watchdog + std::chrono::milliseconds(50)).count());
+  ASSERT_TRUE(eventually([&] { return rig.pulses_near(1490.0, 1510.0); }));
+  EXPECT_TRUE(rig.motors->commands().watchdog_tripped);
+  ASSERT_EQ(rig.hooks().size(), 1U);
+  EXPECT_EQ(rig.hooks()[0], "motor command watchdog expired");
 }
 
 TEST(ServoMotors, ReplugPowerCyclesTheControllerAndPulsesAreResent) {

@@ -166,6 +166,7 @@ TEST(DeviceJson, SnapshotsOfARunningSimulatedRobot) {
   EXPECT_FALSE(device_to_json(devices, "camera"));
   devices.stop();
   EXPECT_EQ(devices_to_json(devices)["safety"]["last_reason"], "shutdown");
+  EXPECT_EQ(devices_to_json(devices)["safety"]["stops_by_reason"]["shutdown"], 1);
 }
 
 }  // namespace

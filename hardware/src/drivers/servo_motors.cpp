@@ -24,7 +24,7 @@ class ServoMotors final : public MotorDriver, public detail::LinkEngine {
     const double l = std::clamp(std::isfinite(left) ? left : 0.0, -1.0, 1.0);
     const double r = std::clamp(std::isfinite(right) ? right : 0.0, -1.0, 1.0);
     post([this, l, r] {
-      last_command_ = Clock::now();
+      last_command_ = now();
       publish([&](WheelCommands& c) {
         c.target_left = l;
         c.target_right = r;
@@ -64,7 +64,7 @@ class ServoMotors final : public MotorDriver, public detail::LinkEngine {
       send(servo::pololu_set_speed(params_.right_channel, 0));
     }
     send_pulses();
-    last_tick_ = Clock::now();
+    last_tick_ = now();
     start_ticker(params_.frame_period);
   }
 
@@ -83,10 +83,10 @@ class ServoMotors final : public MotorDriver, public detail::LinkEngine {
   }
 
   void on_tick() override {
-    const auto now = Clock::now();
-    const double dt = std::chrono::duration<double>(now - last_tick_).count();
-    last_tick_ = now;
-    if (last_command_ && now - *last_command_ > params_.watchdog) {
+    const auto t = now();
+    const double dt = std::chrono::duration<double>(t - last_tick_).count();
+    last_tick_ = t;
+    if (last_command_ && t - *last_command_ > params_.watchdog) {
       last_command_.reset();
       publish([](WheelCommands& c) {
         c.target_left = c.target_right = c.left = c.right = 0.0;
@@ -101,7 +101,7 @@ class ServoMotors final : public MotorDriver, public detail::LinkEngine {
     publish([&](WheelCommands& c) {
       changed = ramp(c.left, c.target_left, dt) | ramp(c.right, c.target_right, dt);
     });
-    if (changed || now - last_sent_ >= params_.refresh_period) send_pulses();
+    if (changed || Clock::now() - last_sent_ >= params_.refresh_period) send_pulses();  // link upkeep: real time
   }
 
   bool ramp(double& current, double target, double dt) const {
@@ -114,6 +114,8 @@ class ServoMotors final : public MotorDriver, public detail::LinkEngine {
     }
     return current != before;
   }
+
+  [[nodiscard]] Clock::time_point now() const { return params_.clock ? params_.clock() : Clock::now(); }
 
   void update_pulses() {
     publish([&](WheelCommands& c) {

@@ -97,7 +97,7 @@ FollowRunResult run_follow(const FollowRunParams& params) {
 
   ControlParams cp = parse_control_config(c["control"]);
   cp.clock = [&rig] { return rig->now(); };
-  const auto safe_stops_before = devices.safety().safe_stops;
+  const hw::SafetyStatus safety_before = devices.safety();
   FollowRunResult out;
   FollowMetrics metrics(sc.camera.camera);
   const auto source = rig->frame_source();
@@ -119,9 +119,18 @@ FollowRunResult run_follow(const FollowRunParams& params) {
     }
     out.summary = json{{"scenario", params.scenario}, {"seed", params.seed}, {"duration_s", rig->robot().world().time()},
                        {"control", params.control}};
-    const auto m = metrics.summary(rig->robot().world().collisions(),
-                                   devices.safety().safe_stops - safe_stops_before + loop.e_stops());
+    const hw::SafetyStatus safety = devices.safety();
+    // Every stop goes through Devices::safe_stop (the loop's e-stops too), so the devices count them all.
+    const auto m = metrics.summary(rig->robot().world().collisions(), safety.safe_stops - safety_before.safe_stops);
     out.summary.update(m);
+    // What stopped the robot: every safe stop of the run by its reason (an e-stop is one too).
+    json reasons = json::object();
+    for (const auto& [why, n] : safety.stops_by_reason) {
+      const auto before = safety_before.stops_by_reason.find(why);
+      const std::uint64_t during = n - (before == safety_before.stops_by_reason.end() ? 0 : before->second);
+      if (during > 0) reasons[why] = during;
+    }
+    out.summary["e_stop_reasons"] = reasons;
   }
   out.unsettled = rig->unsettled();
   out.real_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

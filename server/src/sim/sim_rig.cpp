@@ -23,11 +23,17 @@ hw::DevicesConfig rig_devices(hw::sim::SimClock clock) {
   c.laser->driver = "sim";
   c.motors = hw::MotorsConfig{};
   c.motors->driver = "sim";
-  // The driver's ramp runs on real time, which a faster-than-real-time world does not share; the
-  // default controller limits its accelerations itself (control.pd max_*_accel). Pulses go out
-  // every 5 ms, so a command reaches the simulator within one settle().
+  // The default controller limits its accelerations itself (control.pd max_*_accel), so the
+  // driver adds no ramp. Pulses go out every 5 ms, so a command reaches the simulator within one
+  // settle().
   c.motors->motors.max_acceleration = 0.0;
   c.motors->motors.frame_period = 5ms;
+  // The command watchdog judges the robot's time: one command per simulated frame is healthy
+  // however slowly a loaded host renders and perceives (on real time it tripped whenever one
+  // frame took longer than 300 ms of wall clock).
+  c.motors->motors.clock = [clock] {
+    return std::chrono::steady_clock::time_point(std::chrono::duration_cast<std::chrono::steady_clock::duration>(clock()));
+  };
   c.sonar = hw::SonarConfig{};
   c.sonar->driver = "sim";
   c.sim_clock = std::move(clock);

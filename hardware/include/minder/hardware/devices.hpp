@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -96,6 +97,7 @@ struct LaserStatus {
 struct SafetyStatus {
   std::uint64_t safe_stops = 0;
   std::string last_reason;
+  std::map<std::string, std::uint64_t> stops_by_reason;  // every safe_stop() so far, by its `why`
 };
 
 class Devices {

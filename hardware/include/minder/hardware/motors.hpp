@@ -8,6 +8,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -28,6 +29,9 @@ struct MotorParams {
   std::chrono::milliseconds frame_period{20};   // one pulse update per servo per RC frame at most
   std::chrono::milliseconds refresh_period{500};  // unchanged pulses are re-sent this often
   std::chrono::milliseconds watchdog{300};
+  // The robot's time, which the watchdog and the ramp measure; empty = real time. A simulated robot
+  // passes its world clock: commands come once per simulated frame, however slowly the host runs.
+  std::function<std::chrono::steady_clock::time_point()> clock;
 };
 
 struct WheelCommands {

@@ -31,7 +31,9 @@ struct FollowRunParams {
 };
 
 struct FollowRunResult {
-  nlohmann::json summary;  // the JSON: scenario, seed, duration_s, then FollowMetrics'
+  // The JSON: scenario, seed, duration_s, then FollowMetrics', then `e_stop_reasons`
+  // ({reason: count} of every safe stop during the run; e_stops is their total).
+  nlohmann::json summary;
   std::optional<World> world;  // at the end (ground truth)
   double real_s = 0.0;     // wall-clock time of the loop
   std::size_t unsettled = 0;  // settles (two a frame) that timed out
