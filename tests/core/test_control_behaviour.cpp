@@ -2,6 +2,7 @@
 // the follow state machine's transitions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -41,6 +42,7 @@ TEST(DefaultController, HoldsStillInsideTheDeadBand) {
 
 TEST(DefaultController, DeadBandHasHysteresis) {
   c::ControllerParams p;
+  p.target_filter_s = 0.0;  // the dead band alone (the filter: test_control_head_axis)
   auto ctl = c::make_controller(p);
   constexpr double kRad = std::numbers::pi / 180.0;
   const double f = 160.0 / std::tan(p.hfov_deg / 2 * kRad);
@@ -52,12 +54,36 @@ TEST(DefaultController, DeadBandHasHysteresis) {
 }
 
 TEST(DefaultController, BodyTurnsToRecentreThePanAndTheHeadCompensates) {
-  auto ctl = c::make_controller({});
-  c::ControlOutput out;
-  for (int i = 0; i < 20; ++i) out = ctl->step(at(i * 0.05, 160.0, 120.0, 90.0, -30.0));  // head 30° left, target centred
-  EXPECT_EQ(out.wheels, c::WheelCommand::left);
-  EXPECT_GT(out.right, out.left);
-  EXPECT_GT(out.pan_dps, 0.0);  // head swings back toward centre as the body turns left
+  // Closed loop on the kinematics: a target standing 30° to the left, the head turned 30° left
+  // onto it, the body straight. The body turns to face the target and the head comes back to
+  // centre, always the same way (pan + = right), keeping the target near the image centre.
+  c::ControllerParams p;
+  auto ctl = c::make_controller(p);
+  constexpr double kRad = std::numbers::pi / 180.0;
+  const double f = 160.0 / std::tan(p.hfov_deg / 2 * kRad);
+  const double target = 30.0;              // world bearing, CCW +
+  double heading = 0.0, pan = -30.0;       // body CCW +, head + = right
+  double max_error = 0.0;
+  int head_reversals = 0, head_sign = 0;
+  bool turned_left = false;
+  for (int i = 0; i < 160; ++i) {  // 8 s at 20 fps
+    const double ex = heading - pan - target;  // + = right of the image centre
+    max_error = std::max(max_error, std::abs(ex));
+    const auto out = ctl->step(at(i * 0.05, 160.0 + f * std::tan(ex * kRad), 120.0, 90.0, pan));
+    turned_left = turned_left || out.wheels == c::WheelCommand::left;
+    const int s = out.pan_dps > 0 ? 1 : out.pan_dps < 0 ? -1 : 0;
+    if (s != 0 && head_sign != 0 && s != head_sign) ++head_reversals;
+    if (s != 0) head_sign = s;
+    const double omega = (out.right - out.left) / 2.0 * p.full_scale_mps / (p.wheel_base_m / 2.0) / kRad;
+    heading += omega * 0.05;
+    pan += out.pan_dps * 0.05;
+  }
+  EXPECT_TRUE(turned_left);
+  EXPECT_EQ(head_reversals, 0);
+  EXPECT_GT(head_sign, 0);                     // the head swung back toward centre
+  EXPECT_LT(std::abs(pan), 12.0) << pan;       // from 30°
+  EXPECT_GT(heading, 18.0) << heading;         // the body faces the target
+  EXPECT_LT(max_error, 15.0) << max_error;     // the target never left the middle of the image
 }
 
 TEST(DefaultController, SpeedFollowsDistanceErrorWithinTheAccelerationLimit) {

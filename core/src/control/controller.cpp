@@ -1,5 +1,6 @@
 // The two follow controllers and the geometry they share.
 #include <minder/core/control/controller.hpp>
+#include <minder/core/control/head_axis.hpp>
 #include <minder/core/control/paper_rules.hpp>
 
 #include <algorithm>
@@ -51,27 +52,12 @@ class PaperController final : public Controller {
   ControllerParams p_;
 };
 
-// One axis of the head: PD on the angular error, silent inside a hysteresis dead band.
-class HeadAxis {
- public:
-  double step(double error_deg, double dt, double kp, double kd, double band, double exit_band, double max_dps) {
-    if (std::abs(error_deg) > exit_band) active_ = true;
-    if (std::abs(error_deg) < band) active_ = false;
-    const double derivative = (prev_ && dt > 0) ? (error_deg - *prev_) / dt : 0.0;
-    prev_ = error_deg;
-    if (!active_) return 0.0;
-    return std::clamp(kp * error_deg + kd * derivative, -max_dps, max_dps);
-  }
-  void reset() { active_ = false, prev_.reset(); }
-
- private:
-  bool active_ = false;
-  std::optional<double> prev_;
-};
-
 class DefaultController final : public Controller {
  public:
-  explicit DefaultController(const ControllerParams& p) : p_(p) {}
+  explicit DefaultController(const ControllerParams& p)
+      : p_(p),
+        pan_params_{p.pan_kp, p.pan_kd, p.dead_band_deg, p.dead_band_exit_deg, p.max_pan_dps, p.target_filter_s},
+        tilt_params_{p.tilt_kp, p.tilt_kd, p.dead_band_deg, p.dead_band_exit_deg, p.max_tilt_dps, p.target_filter_s} {}
 
   ControlOutput step(const ControlInput& in) override {
     const double dt = last_t_ ? std::clamp(in.t - *last_t_, 0.0, 0.5) : 0.0;
@@ -81,9 +67,9 @@ class DefaultController final : public Controller {
       const TargetView& v = *in.target;
       const double ex = pixel_to_angle_deg(v.x, v.width, p_.hfov_deg);     // + = right of centre
       const double ey = -pixel_to_angle_deg(v.y, v.height, p_.vfov_deg);   // + = above centre
-      pan = pan_.step(ex, dt, p_.pan_kp, p_.pan_kd, p_.dead_band_deg, p_.dead_band_exit_deg, p_.max_pan_dps);
-      tilt = tilt_.step(ey, dt, p_.tilt_kp, p_.tilt_kd, p_.dead_band_deg, p_.dead_band_exit_deg, p_.max_tilt_dps);
-      const double bearing = -(in.pan_deg + ex);  // target relative to the body, CCW +
+      pan = pan_.step(ex, dt, pan_params_);
+      tilt = tilt_.step(ey, dt, tilt_params_);
+      const double bearing = -(in.pan_deg + *pan_.filtered());  // target relative to the body, CCW +
       if (std::abs(bearing) > p_.body_dead_band_deg)
         want_turn = std::clamp(p_.body_kp * bearing, -p_.max_turn_dps, p_.max_turn_dps);
       if (v.distance_cm) {
@@ -99,11 +85,16 @@ class DefaultController final : public Controller {
     speed_ = ramp(speed_, want_speed, p_.max_linear_accel * dt);
     turn_ = ramp(turn_, want_turn, p_.max_angular_accel_dps2 * dt);
     ControlOutput out;
-    // The body's rotation moves the target across the image; the head counter-rotates so it
-    // keeps the target while the body brings the pan back to centre (they never fight).
-    out.pan_dps = in.target ? std::clamp(pan + turn_, -p_.max_pan_dps, p_.max_pan_dps) : 0.0;
-    if (in.target && std::abs(out.pan_dps) < 0.5) out.pan_dps = 0.0;
-    out.tilt_dps = tilt;
+    // Head and body never fight. Inside the head's dead band the head holds still on the body
+    // and the body's turn (toward the target) carries the camera, so the pan comes back to centre
+    // through the image error it makes. Once the head moves, it also counter-rotates the body's
+    // turn, so it keeps the target. (Counter-rotating inside the dead band too held the head
+    // still in the world while the target walked on: the PD then pulled against it, and the pan
+    // command flipped sign on every episode.)
+    const double want_pan =
+        in.target && pan_.active() ? std::clamp(pan + turn_, -p_.max_pan_dps, p_.max_pan_dps) : 0.0;
+    out.pan_dps = pan_gate_.step(want_pan, in.t, {p_.min_pan_dps, p_.reverse_dwell_s});
+    out.tilt_dps = tilt_gate_.step(tilt, in.t, {p_.min_tilt_dps, p_.reverse_dwell_s});
     out.ptz = ptz_command_of(out.pan_dps, out.tilt_dps);
     const WheelSpeeds w = mix_wheels(speed_, turn_, p_);
     out.left = w.left, out.right = w.right;
@@ -112,13 +103,16 @@ class DefaultController final : public Controller {
   }
   void reset() override {
     pan_.reset(), tilt_.reset();
+    pan_gate_.reset(), tilt_gate_.reset();
     speed_ = turn_ = 0.0;
     last_t_.reset();
   }
 
  private:
   ControllerParams p_;
-  HeadAxis pan_, tilt_;
+  HeadAxisParams pan_params_, tilt_params_;
+  HeadAxisPd pan_, tilt_;
+  HeadSpeedGate pan_gate_, tilt_gate_;
   double speed_ = 0.0, turn_ = 0.0;
   std::optional<double> last_t_;
 };

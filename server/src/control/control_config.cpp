@@ -30,6 +30,10 @@ ControlParams parse_control_config(const nlohmann::json& control, ControlParams 
     pd.number("tilt_kd", c.tilt_kd, 0, 10);
     pd.number("dead_band_deg", c.dead_band_deg, 0, 30);
     pd.number("dead_band_exit_deg", c.dead_band_exit_deg, 0, 45);
+    pd.number("target_filter_s", c.target_filter_s, 0, 2);
+    pd.number("min_pan_dps", c.min_pan_dps, 0, 30);
+    pd.number("min_tilt_dps", c.min_tilt_dps, 0, 30);
+    pd.number("reverse_dwell_s", c.reverse_dwell_s, 0, 5);
     pd.number("body_kp", c.body_kp, 0, 20);
     pd.number("body_dead_band_deg", c.body_dead_band_deg, 0, 45);
     pd.number("max_turn_dps", c.max_turn_dps, 0, 360);

@@ -1,10 +1,13 @@
 // Follow controllers: one frame's target view + head position → PTZ and wheel commands.
 //
 // `paper`: Eq. 31–33 as bang-bang commands at fixed speeds (turning wins over distance).
-// `default`: PD pan/tilt with a hysteresis dead band (no hunting, no constant re-centring), the
-// body turning to bring the pan back to centre with the head compensating the body's rotation
-// (head and body never fight), forward speed proportional to the distance error outside a
-// dead band, acceleration limits on the body's linear and angular speed.
+// `default`: PD pan/tilt on the low-pass filtered target position with a hysteresis dead band
+// (no hunting, no constant re-centring), the body turning to bring the pan back to centre (the
+// head still on the body inside its dead band, compensating the body's rotation while it moves:
+// head and body never fight), head speeds below the
+// head's slowest step dropped and a minimum dwell before a head axis reverses (head_axis.hpp),
+// forward speed proportional to the distance error outside a dead band, acceleration limits on
+// the body's linear and angular speed.
 //
 // A controller keeps state between frames (derivative, ramps); step() calls must come in
 // non-decreasing t. Not thread-safe: one owner.
@@ -27,6 +30,9 @@ struct ControllerParams {
   double tilt_kp = 2.0, tilt_kd = 0.1;
   double dead_band_deg = 4.0;             // inside: the head holds still
   double dead_band_exit_deg = 7.0;        // outside: the head starts moving (hysteresis)
+  double target_filter_s = 0.15;          // low-pass on the target's angles (detector box jitter)
+  double min_pan_dps = 3.3, min_tilt_dps = 2.5;  // the head's slowest step (EVI-D30): slower = still
+  double reverse_dwell_s = 0.5;           // a head direction is held this long before it may reverse
   double body_kp = 1.2;                   // body turn rate (°/s) per ° of target bearing
   double body_dead_band_deg = 6.0;
   double max_turn_dps = 60.0;
