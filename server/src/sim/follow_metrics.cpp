@@ -18,13 +18,6 @@ bool faces_robot(const World& w, const Person& p) {
 
 }  // namespace
 
-void FollowMetrics::Reversals::add(double v, double dead) {
-  const int s = v > dead ? 1 : v < -dead ? -1 : 0;
-  if (s == 0) return;
-  if (sign != 0 && s != sign) ++count;
-  sign = s;
-}
-
 std::optional<std::size_t> FollowMetrics::person_in(const World& w, const HeadPose& head, const cv::Rect2f& box) const {
   std::optional<std::size_t> best;
   double best_d = 0.0;
@@ -36,11 +29,26 @@ std::optional<std::size_t> FollowMetrics::person_in(const World& w, const HeadPo
     if (!f) continue;
     const double d = std::hypot(f->u - cx, f->v - cy);
     if (d > std::max(box.width, box.height) * 0.75) continue;
+    // A face drawn over by someone nearer is not in any box, however close its projection
+    // comes to the box's centre (a stranger passing behind the master).
+    if (hidden(w, head, i, *f)) continue;
     // The nearest person wins a tie: they hide the one behind.
     if (!best || d < best_d - 1e-9 || (std::abs(d - best_d) < 1e-9 && w.distance_to(p) < w.distance_to(w.people()[*best])))
       best = i, best_d = d;
   }
   return best;
+}
+
+bool FollowMetrics::hidden(const World& w, const HeadPose& head, std::size_t i, const Projection& face) const {
+  const double depth = w.distance_to(w.people()[i]);
+  for (std::size_t j = 0; j < w.people().size(); ++j) {
+    const Person& q = w.people()[j];
+    // The renderer's order: far to near by distance from the robot, nothing closer than 0.2 m.
+    if (j == i || !w.present(q) || !(w.distance_to(q) < depth)) continue;
+    const auto f = project(w, head, q.x, q.y, face_centre_height(q), camera_);
+    if (f && f->depth_m >= 0.2 && silhouette(q, *f).covers(face.u, face.v)) return true;
+  }
+  return false;
 }
 
 void FollowMetrics::observe(const World& w, const HeadPose& head, const core::FrameResult& r, const nlohmann::json& control,
@@ -79,13 +87,13 @@ void FollowMetrics::observe(const World& w, const HeadPose& head, const core::Fr
     if (!has_target || target != master) lost_s_ += dt;
   }
   if (control.contains("ptz")) {
-    pan_.add(control["ptz"].value("pan_speed", 0.0), 0.0);
-    tilt_.add(control["ptz"].value("tilt_speed", 0.0), 0.0);
+    pan_.add(control["ptz"].value("pan_speed", 0.0));
+    tilt_.add(control["ptz"].value("tilt_speed", 0.0));
   }
   if (control.contains("wheels")) {
     const double l = control["wheels"].value("left", 0.0), rr = control["wheels"].value("right", 0.0);
-    linear_.add((l + rr) / 2.0, 0.02);
-    turn_.add(rr - l, 0.02);
+    linear_.add((l + rr) / 2.0);
+    turn_.add(rr - l);
   }
 }
 
@@ -99,8 +107,8 @@ nlohmann::json FollowMetrics::summary(std::size_t collisions, std::uint64_t e_st
           {"target_lost_s", lost_s_},
           {"followed_wrong_person_s", wrong_s_},
           {"collisions", collisions},
-          {"ptz_direction_reversals_per_min", (pan_.count + tilt_.count) / minutes},
-          {"wheel_direction_reversals_per_min", (linear_.count + turn_.count) / minutes},
+          {"ptz_direction_reversals_per_min", (pan_.count() + tilt_.count()) / minutes},
+          {"wheel_direction_reversals_per_min", (linear_.count() + turn_.count()) / minutes},
           {"e_stops", e_stops}};
 }
 

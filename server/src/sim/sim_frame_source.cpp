@@ -21,6 +21,15 @@ constexpr double kShoulderM = 0.44;
 
 }  // namespace
 
+Silhouette silhouette(const Person& p, const Projection& face) {
+  const double u = face.u, v = face.v, ppm = face.pixels_per_m;
+  const int fs = std::max(2, static_cast<int>(kFaceCropM * ppm));
+  const int shoulder = static_cast<int>(kShoulderM * ppm);
+  return {cv::Rect(static_cast<int>(u - fs / 2.0), static_cast<int>(v - fs / 2.0), fs, fs),
+          cv::Rect(static_cast<int>(u - shoulder / 2.0), static_cast<int>(v + fs / 2.0), shoulder,
+                   static_cast<int>(p.height_m * ppm))};
+}
+
 std::vector<cv::Mat> load_face_crops(const std::string& dir) {
   cv::CascadeClassifier cascade("/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml");
   cv::CascadeClassifier verify("/usr/share/opencv4/haarcascades/haarcascade_frontalface_alt2.xml");
@@ -112,13 +121,11 @@ cv::Mat render_view(const World& w, const HeadPose& head, const CameraModel& cam
     const Person& p = w.people()[i];
     const auto face = project(w, head, p.x, p.y, face_centre_height(p), cam);
     if (!face || face->depth_m < 0.2) continue;
-    const double u = face->u, v = face->v, ppm = face->pixels_per_m;
-    const int fs = std::max(2, static_cast<int>(kFaceCropM * ppm));
-    const int shoulder = static_cast<int>(kShoulderM * ppm);
-    const cv::Rect body(static_cast<int>(u - shoulder / 2.0), static_cast<int>(v + fs / 2.0),
-                        shoulder, static_cast<int>(p.height_m * ppm));
-    cv::rectangle(img, body, cv::Scalar(60 + 30 * (i % 3), 70 + 40 * (i % 2), 140), cv::FILLED);
-    const cv::Rect head_box(static_cast<int>(u - fs / 2.0), static_cast<int>(v - fs / 2.0), fs, fs);
+    const double u = face->u, v = face->v;
+    const Silhouette drawn = silhouette(p, *face);
+    const int fs = drawn.head.width;
+    cv::rectangle(img, drawn.body, cv::Scalar(60 + 30 * (i % 3), 70 + 40 * (i % 2), 140), cv::FILLED);
+    const cv::Rect head_box = drawn.head;
     const double toward = std::atan2(w.robot().y - p.y, w.robot().x - p.x) / kRad;
     double off = std::fmod(std::abs(p.facing_deg - toward) + 360.0, 360.0);
     off = std::min(off, 360.0 - off);

@@ -7,7 +7,9 @@
 //   mean_distance_cm           robot front to the master's body, after the first identity
 //   target_lost_s              after the first identity, time with no target (or not the master)
 //   followed_wrong_person_s    time the control target was someone else
-//   collisions, *_direction_reversals_per_min (PTZ pan and tilt; wheels' linear and turn), e_stops
+//   collisions, e_stops
+//   *_direction_reversals_per_min  sign changes of the commanded speeds (DirectionReversals): PTZ
+//                              pan + tilt speed; wheels' linear (mean) and turn (difference) speed
 //
 // Not thread-safe: one owner.
 #pragma once
@@ -18,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include <minder/core/types.hpp>
+#include <minder/server/sim/direction_reversals.hpp>
 #include <minder/server/sim/sim_robot.hpp>
 
 namespace minder::server::sim {
@@ -30,7 +33,8 @@ class FollowMetrics {
   // message of the decision taken on it, and the frame period.
   void observe(const World& world, const HeadPose& head, const core::FrameResult& result, const nlohmann::json& control,
                double dt);
-  // The person (index) whose face projects into `box`, if any.
+  // The person (index) whose face projects into `box`, if any; faces hidden behind a nearer
+  // person (as the camera view draws them) are in no box.
   [[nodiscard]] std::optional<std::size_t> person_in(const World& world, const HeadPose& head, const cv::Rect2f& box) const;
 
   // The JSON fields (without scenario/seed); e_stops as given.
@@ -38,18 +42,15 @@ class FollowMetrics {
   [[nodiscard]] bool identified() const { return first_identity_t_.has_value(); }
 
  private:
-  struct Reversals {
-    int sign = 0;
-    int count = 0;
-    void add(double v, double dead);
-  };
+  [[nodiscard]] bool hidden(const World& world, const HeadPose& head, std::size_t person, const Projection& face) const;
 
   CameraModel camera_;
   double t_ = 0.0;
   std::optional<double> in_view_t_, first_identity_t_;
   double after_s_ = 0.0, in_band_s_ = 0.0, distance_sum_ = 0.0, lost_s_ = 0.0, wrong_s_ = 0.0;
   std::size_t distance_n_ = 0;
-  Reversals pan_, tilt_, linear_, turn_;
+  // PTZ: any non-zero speed is motion; wheels: ±0.02 of full scale is standing still.
+  DirectionReversals pan_, tilt_, linear_{0.02}, turn_{0.02};
 };
 
 }  // namespace minder::server::sim

@@ -43,6 +43,18 @@ using AfterStep = std::function<void()>;
 // sorted by file name. Throws std::runtime_error when none is found.
 [[nodiscard]] std::vector<cv::Mat> load_face_crops(const std::string& dir);
 
+// Where render_view() draws person `p` whose face centre projects to `face`, in pixels: the
+// head (the face crop) and the body below it. Nearer people are drawn over farther ones, so a
+// face whose centre falls inside a nearer person's silhouette is hidden.
+struct Silhouette {
+  cv::Rect head, body;
+  [[nodiscard]] bool covers(double u, double v) const {
+    const cv::Point2d pt(u, v);
+    return cv::Rect2d(head).contains(pt) || cv::Rect2d(body).contains(pt);
+  }
+};
+[[nodiscard]] Silhouette silhouette(const Person& p, const Projection& face);
+
 // The view of the head camera of `world`'s robot with the head at `head`: floor and wall, the
 // people present (far to near) with face `faces[i]` on person i (a face turned more than 100°
 // away shows the back of the head). Pure.
