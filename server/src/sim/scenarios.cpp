@@ -67,6 +67,14 @@ World make_scenario(const std::string& name, unsigned seed) {
       }
       people.push_back(o);
     }
+    // A passer-by crossing between the robot and the master, back and forth, as the stranger
+    // does in `follow`: the master's face is hidden for a moment, another face is in front.
+    Person c = person("guest 5", false, 2.4 + jitter(rng), -2.6, height(rng), 0.6);
+    c.enter_s = 5.0 + 2.0 * jitter(rng);
+    c.paused_until = c.enter_s;
+    c.path = {{c.x, 2.6, 8.0}, {c.x, -2.6, 8.0}};
+    c.loop = true;
+    people.push_back(c);
   } else if (name == "attention") {
     Person p = person("master", true, 4.6 + jitter(rng), 1.6 + jitter(rng), height(rng), 0.3);
     p.path = {{4.6, 1.9, pause(rng)}, {4.9, 1.5, pause(rng)}};  // steps along the table, turning

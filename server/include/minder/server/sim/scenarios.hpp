@@ -2,7 +2,8 @@
 // the seed; the same seed gives the same run):
 //   follow     the master walks a path with turns and pauses; a stranger crosses between robot
 //              and master;
-//   crowd      several people standing and strolling, the master among them;
+//   crowd      several people standing and strolling, the master among them, and a passer-by
+//              crossing between robot and master every ~17 s;
 //   attention  one person standing by a table with objects on it.
 // A table with objects stands in every room. Pure.
 #pragma once
