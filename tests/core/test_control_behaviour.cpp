@@ -33,7 +33,7 @@ c::StateObservation seen(int faces, std::optional<int> track = std::nullopt) {
 TEST(DefaultController, HoldsStillInsideTheDeadBand) {
   auto ctl = c::make_controller({});
   for (int i = 0; i < 20; ++i) {
-    const auto out = ctl->step(at(i * 0.05, 160.0 + 15.0, 120.0 - 10.0));  // ~2° off centre
+    const auto out = ctl->step(at(i * 0.05, 160.0 + 15.0, 120.0 - 10.0));  // ~2.5° off centre
     EXPECT_DOUBLE_EQ(out.pan_dps, 0.0);
     EXPECT_DOUBLE_EQ(out.tilt_dps, 0.0);
     EXPECT_EQ(out.wheels, c::WheelCommand::stop);
@@ -46,17 +46,19 @@ TEST(DefaultController, DeadBandHasHysteresis) {
   auto ctl = c::make_controller(p);
   constexpr double kRad = std::numbers::pi / 180.0;
   const double f = 160.0 / std::tan(p.hfov_deg / 2 * kRad);
-  auto x_at = [&](double deg) { return 160.0 + f * std::tan(deg * kRad); };
-  EXPECT_DOUBLE_EQ(ctl->step(at(0.0, x_at(5.5), 120)).pan_dps, 0.0);   // inside exit band: still
-  EXPECT_GT(ctl->step(at(0.05, x_at(8.0), 120)).pan_dps, 0.0);         // beyond: moves right
-  EXPECT_GT(ctl->step(at(0.10, x_at(5.5), 120)).pan_dps, 0.0);         // keeps moving ...
-  EXPECT_DOUBLE_EQ(ctl->step(at(0.15, x_at(3.0), 120)).pan_dps, 0.0);  // ... until inside the band
+  // The head turned left as far as the target is right of centre: straight ahead of the body,
+  // which therefore does not turn; only the head's dead band acts.
+  auto seen = [&](double t, double deg) { return at(t, 160.0 + f * std::tan(deg * kRad), 120, 90.0, -deg); };
+  EXPECT_DOUBLE_EQ(ctl->step(seen(0.0, 9.0)).pan_dps, 0.0);    // inside the exit band: still
+  EXPECT_GT(ctl->step(seen(0.05, 14.0)).pan_dps, 0.0);         // beyond: moves right
+  EXPECT_GT(ctl->step(seen(0.10, 9.0)).pan_dps, 0.0);          // keeps moving ...
+  EXPECT_DOUBLE_EQ(ctl->step(seen(0.15, 4.0)).pan_dps, 0.0);   // ... until inside the band
 }
 
 TEST(DefaultController, BodyTurnsToRecentreThePanAndTheHeadCompensates) {
   // Closed loop on the kinematics: a target standing 30° to the left, the head turned 30° left
   // onto it, the body straight. The body turns to face the target and the head comes back to
-  // centre, always the same way (pan + = right), keeping the target near the image centre.
+  // centre, always the same way (pan + = right), keeping the face well in view.
   c::ControllerParams p;
   auto ctl = c::make_controller(p);
   constexpr double kRad = std::numbers::pi / 180.0;
@@ -83,7 +85,7 @@ TEST(DefaultController, BodyTurnsToRecentreThePanAndTheHeadCompensates) {
   EXPECT_GT(head_sign, 0);                     // the head swung back toward centre
   EXPECT_LT(std::abs(pan), 12.0) << pan;       // from 30°
   EXPECT_GT(heading, 18.0) << heading;         // the body faces the target
-  EXPECT_LT(max_error, 15.0) << max_error;     // the target never left the middle of the image
+  EXPECT_LT(max_error, 18.0) << max_error;     // the face stayed well in view (half-width 24.4°)
 }
 
 TEST(DefaultController, SpeedFollowsDistanceErrorWithinTheAccelerationLimit) {

@@ -28,14 +28,14 @@ int sign_changes(const std::vector<double>& v) {
 }  // namespace
 
 TEST(HeadAxisPd, FilterKeepsBoxJitterOutOfTheDerivative) {
-  // Active (error beyond the exit band), then ±1° of jitter around 10° at 20 fps.
+  // Active (error beyond the exit band), then ±1° of jitter around 14° at 20 fps.
   const auto swing = [](double filter_s) {
     c::HeadAxisParams p;
     p.filter_s = filter_s;
     c::HeadAxisPd axis;
     double lo = 1e9, hi = -1e9;
     for (int i = 0; i < 40; ++i) {
-      const double out = axis.step(10.0 + (i % 2 ? 1.0 : -1.0), i ? 0.05 : 0.0, p);
+      const double out = axis.step(14.0 + (i % 2 ? 1.0 : -1.0), i ? 0.05 : 0.0, p);
       if (i >= 20) lo = std::min(lo, out), hi = std::max(hi, out);
     }
     return hi - lo;
@@ -48,18 +48,18 @@ TEST(HeadAxisPd, FilterKeepsBoxJitterOutOfTheDerivative) {
 TEST(HeadAxisPd, DeadBandHasHysteresisOnTheFilteredError) {
   c::HeadAxisParams p;
   c::HeadAxisPd axis;
-  EXPECT_DOUBLE_EQ(axis.step(5.5, 0.0, p), 0.0);  // inside the exit band: still
-  // One frame at 8° moves the filtered error only part of the way: still still.
-  EXPECT_DOUBLE_EQ(axis.step(8.0, 0.05, p), 0.0);
+  EXPECT_DOUBLE_EQ(axis.step(10.0, 0.0, p), 0.0);  // inside the exit band (12°): still
+  // One frame at 14° moves the filtered error only part of the way: still still.
+  EXPECT_DOUBLE_EQ(axis.step(14.0, 0.05, p), 0.0);
   double out = 0.0;
-  for (int i = 2; i < 12; ++i) out = axis.step(8.0, 0.05, p);  // held: now beyond, moving right
+  for (int i = 2; i < 12; ++i) out = axis.step(14.0, 0.05, p);  // held: now beyond, moving right
   EXPECT_GT(out, 0.0);
-  for (int i = 0; i < 3; ++i) out = axis.step(5.5, 0.05, p);  // back between the bands: keeps moving
+  for (int i = 0; i < 3; ++i) out = axis.step(9.0, 0.05, p);  // back between the bands: keeps moving
   EXPECT_GT(out, 0.0);
-  for (int i = 0; i < 20; ++i) out = axis.step(2.0, 0.05, p);  // inside the band: stops
+  for (int i = 0; i < 20; ++i) out = axis.step(3.0, 0.05, p);  // inside the band (6°): stops
   EXPECT_DOUBLE_EQ(out, 0.0);
   ASSERT_TRUE(axis.filtered());
-  EXPECT_NEAR(*axis.filtered(), 2.0, 0.1);
+  EXPECT_NEAR(*axis.filtered(), 3.0, 0.1);
 }
 
 TEST(HeadSpeedGate, DropsSpeedsBelowTheSlowestStep) {
@@ -86,21 +86,23 @@ TEST(HeadSpeedGate, HoldsADirectionBeforeReversing) {
 }
 
 TEST(DefaultController, BoxJitterDoesNotReverseTheHead) {
-  // As measured on the simulated robot: the head panned 5.5° right, the master's face 45 px right
-  // of centre, its box jittering by ±3 px (the fused detector on a 35 px face). The body turns
-  // right and the head compensates, so the head's PD and the compensation nearly cancel: without
-  // the filter, the slowest-step floor and the dwell, the small sum flips sign with the jitter.
+  // As measured on the simulated robot: the master's face off to the right, the head already
+  // panned right, the box jittering by ±3 px (the fused detector on a 35 px face). The body
+  // turns right and the moving head compensates, so the head's PD and the compensation nearly
+  // cancel: without the filter, the slowest-step floor and the dwell, the small sum flips sign
+  // with the jitter. (13° off centre, the head at 14°: kp·13 ≈ body_kp·(13 + 14).)
   c::ControllerParams raw;
   raw.target_filter_s = 0.0, raw.min_pan_dps = raw.min_tilt_dps = 0.0, raw.reverse_dwell_s = 0.0;
-  const auto pan_reversals = [](const c::ControllerParams& p) {
+  const double x13 = 160.0 + 160.0 / std::tan(raw.hfov_deg / 2 * std::numbers::pi / 180.0) * std::tan(13.0 * std::numbers::pi / 180.0);
+  const auto pan_reversals = [x13](const c::ControllerParams& p) {
     auto ctl = c::make_controller(p);
     std::vector<double> pan;
     for (int i = 0; i < 200; ++i) {  // 10 s at 20 fps
       const double jitter = (i * 7919 % 7) - 3.0;  // deterministic, within ±3 px
       c::ControlInput in;
       in.t = i * 0.05;
-      in.pan_deg = 5.5;
-      in.target = c::TargetView{160.0 + 45.0 + jitter, 120.0 + jitter, 320, 240, 90.0};
+      in.pan_deg = 14.0;
+      in.target = c::TargetView{x13 + jitter, 120.0 + jitter, 320, 240, 90.0};
       pan.push_back(ctl->step(in).pan_dps);
     }
     return sign_changes(pan);

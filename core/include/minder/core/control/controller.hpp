@@ -28,8 +28,11 @@ struct ControllerParams {
   // default controller
   double pan_kp = 2.5, pan_kd = 0.15;     // °/s per ° of error, °/s per °/s
   double tilt_kp = 2.0, tilt_kd = 0.1;
-  double dead_band_deg = 4.0;             // inside: the head holds still
-  double dead_band_exit_deg = 7.0;        // outside: the head starts moving (hysteresis)
+  // The head leaves the target alone while it is within 12° of the image centre (half the
+  // half-width: the face stays well in view) and the body turns toward it; measured on the
+  // simulated robot, 4°/7° had the head out and back on every step of the master.
+  double dead_band_deg = 6.0;             // inside: the head holds still
+  double dead_band_exit_deg = 12.0;       // outside: the head starts moving (hysteresis)
   double target_filter_s = 0.15;          // low-pass on the target's angles (detector box jitter)
   double min_pan_dps = 3.3, min_tilt_dps = 2.5;  // the head's slowest step (EVI-D30): slower = still
   double reverse_dwell_s = 0.5;           // a head direction is held this long before it may reverse

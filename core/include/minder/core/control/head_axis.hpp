@@ -23,7 +23,7 @@ namespace minder::core::control {
 
 struct HeadAxisParams {
   double kp = 2.5, kd = 0.15;            // °/s per ° of error, °/s per °/s
-  double band_deg = 4.0, exit_band_deg = 7.0;
+  double band_deg = 6.0, exit_band_deg = 12.0;
   double max_dps = 60.0;
   double filter_s = 0.15;                // low-pass time constant; 0 = unfiltered
 };
