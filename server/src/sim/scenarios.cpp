@@ -51,8 +51,10 @@ World make_scenario(const std::string& name, unsigned seed) {
     s.loop = true;
     people = {m, s};
   } else if (name == "crowd") {
-    Person m = person("master", true, 3.0 + jitter(rng), 0.5 + jitter(rng), height(rng), 0.3);
-    m.path = {{3.8 + jitter(rng), -0.2 + jitter(rng), pause(rng)}, {3.0 + jitter(rng), 0.6 + jitter(rng), pause(rng)}};
+    // The master starts where a face can be found and recognised (1.5–2 m, as in `follow`): the
+    // robot moves for nobody else, so a master out of detection range would never be found.
+    Person m = person("master", true, 2.5 + jitter(rng), 0.5 + jitter(rng), height(rng), 0.3);
+    m.path = {{3.2 + jitter(rng), -0.2 + jitter(rng), pause(rng)}, {2.5 + jitter(rng), 0.6 + jitter(rng), pause(rng)}};
     m.paused_until = 1.5;
     m.loop = true;
     m.watches_robot = true;
@@ -69,7 +71,7 @@ World make_scenario(const std::string& name, unsigned seed) {
     }
     // A passer-by crossing between the robot and the master, back and forth, as the stranger
     // does in `follow`: the master's face is hidden for a moment, another face is in front.
-    Person c = person("guest 5", false, 2.4 + jitter(rng), -2.6, height(rng), 0.6);
+    Person c = person("guest 5", false, 1.9 + jitter(rng), -2.6, height(rng), 0.6);
     c.enter_s = 5.0 + 2.0 * jitter(rng);
     c.paused_until = c.enter_s;
     c.path = {{c.x, 2.6, 8.0}, {c.x, -2.6, 8.0}};
