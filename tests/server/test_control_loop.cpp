@@ -106,6 +106,24 @@ TEST(ControlLoop, StrangersAreNotFollowedUnlessConfigured) {
   }));
 }
 
+TEST(ControlLoop, AMasterTrackSeenBeatsOneOnlyPredicted) {
+  // Two tracks named master: the tracker's prediction of one that went out of sight (occluded,
+  // larger) and one the detector sees now. The robot follows the one it sees.
+  Rig r;
+  auto f = frame_with_master(0.05, 220.f);
+  core::Track predicted = f.tracks[0];
+  predicted.id = 4;
+  predicted.state = core::TrackState::occluded;
+  predicted.box = cv::Rect2f(60.f, 120.f, 60.f, 60.f);
+  f.tracks.push_back(predicted);
+  r.loop->on_frame(f);
+  EXPECT_EQ(r.loop->snapshot()["target_track"], 3);
+  f.tracks.erase(f.tracks.begin());  // with nothing seen, the prediction is still followed
+  f.t = 0.1;
+  r.loop->on_frame(f);
+  EXPECT_EQ(r.loop->snapshot()["target_track"], 4);
+}
+
 TEST(ControlLoop, EStopStopsTheWheelsInEveryState) {
   Rig r;
   r.follow_until_moving();

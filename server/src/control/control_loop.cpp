@@ -73,13 +73,20 @@ struct ControlLoop::Impl {
 
   // --- frame path ---------------------------------------------------------------------------
 
-  // The master's (or designated, or nearest when allowed) live track.
+  // The master's (or designated, or nearest when allowed) live track. Of several tracks named
+  // master, one seen in this frame beats one the tracker only predicts (occluded): a predicted
+  // box drifts on with its last velocity, onto whoever stands there now (measured on the crowd
+  // scenario: an occluded master track sliding down onto a guest, picked for being larger).
   std::optional<core::Track> pick_target(const core::FrameResult& f) const {
     const core::Track* best = nullptr;
+    const auto better = [](const core::Track& a, const core::Track& b) {
+      const bool seen_a = a.state != core::TrackState::occluded, seen_b = b.state != core::TrackState::occluded;
+      return seen_a != seen_b ? seen_a : area(a) > area(b);
+    };
     for (const auto& t : f.tracks) {
       if (!live(t)) continue;
       if (designated ? t.id == *designated : t.identity.role == core::Role::master) {
-        if (!best || area(t) > area(*best)) best = &t;
+        if (!best || better(t, *best)) best = &t;
       }
     }
     if (!best && !designated && params.follow_nearest)
