@@ -12,6 +12,8 @@
 // mean time of the same images resized to 640x480 (timed only, not scored). `--method all` runs every method (and the cascade/grouping variants)
 // on the same images in the same process and returns an object keyed by variant. --grey feeds
 // the images as 8UC1 (the grey-video case); --listed-only skips images the CSV never names.
+// --sweep N adds, per method, the same images scanned as N slices (plan_sweep) with the cost of
+// the dearest slice: what one frame pays when the tracking stage spreads its full scans.
 #include "command.hpp"
 
 #include <minder/core/detect/factory.hpp>
@@ -181,6 +183,53 @@ nlohmann::json evaluate(const std::string& label, mc::FaceDetector& detector,
           {"ms_on_640x480", vga_ms / static_cast<double>(images.size())}};
 }
 
+// The same images scanned as a sweep of `pieces` slices (FaceDetector::plan_sweep, as the
+// tracking stage spreads a full scan over frames): the union of the slices' faces is scored,
+// and each slice is timed on the 640x480 copies, since its cost is what one frame pays.
+nlohmann::json evaluate_sweep(mc::FaceDetector& detector, const std::vector<Sample>& samples,
+                              const std::vector<cv::Mat>& images, int pieces, double min_iou) {
+  int faces = 0, detected = 0, reported = 0;
+  std::size_t slices = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    std::vector<mc::Detection> found;
+    const auto plan = detector.plan_sweep(images[i].size(), pieces);
+    slices = std::max(slices, plan.size());
+    for (const mc::ScanSlice& slice : plan) {
+      auto part = detector.detect(images[i], std::vector<mc::ScanSlice>{slice});
+      found.insert(found.end(), part.begin(), part.end());
+    }
+    // A face on a slice border can be found by two slices: counted once.
+    found = mc::suppress_overlaps(std::move(found), 0.5f);
+    faces += static_cast<int>(samples[i].faces.size());
+    detected += count_matches(found, samples[i].faces, min_iou);
+    reported += static_cast<int>(found.size());
+  }
+  double worst = 0.0, total = 0.0;
+  std::size_t timed = 0;
+  for (const cv::Mat& image : images) {
+    cv::Mat vga;
+    cv::resize(image, vga, {640, 480}, 0, 0, cv::INTER_LINEAR);
+    for (const mc::ScanSlice& slice : detector.plan_sweep(vga.size(), pieces)) {
+      const double t0 = thread_cpu_ms();
+      (void)detector.detect(vga, std::vector<mc::ScanSlice>{slice});
+      const double ms = thread_cpu_ms() - t0;
+      worst = std::max(worst, ms);
+      total += ms;
+      ++timed;
+    }
+  }
+  const double denom = std::max(1, faces);
+  return {{"pieces", pieces},
+          {"slices", slices},
+          {"detected", detected},
+          {"false_positives", reported - detected},
+          {"detection_rate", detected / denom},
+          {"error_rate", (reported - detected) / denom},
+          {"slice_ms_on_640x480_max", worst},
+          {"slice_ms_on_640x480_mean", timed > 0 ? total / static_cast<double>(timed) : 0.0},
+          {"sweep_ms_on_640x480", total / static_cast<double>(images.size())}};
+}
+
 mc::DetectorParams base_params(const minder::eval::Args& args) {
   mc::DetectorParams params;
   if (args.has("config")) {
@@ -244,6 +293,8 @@ nlohmann::json run(const minder::eval::Args& args) {
   cv::setNumThreads(static_cast<int>(args.integer_or("threads", 1)));
   mc::DetectorParams params = base_params(args);
   const std::string method = args.str_or("method", std::string(mc::to_string(params.method)));
+  const auto sweep = static_cast<int>(args.integer_or("sweep", 1));
+  if (sweep < 1 || sweep > 1000) throw UsageError("--sweep must be in 1..1000");
   auto build = [](const mc::DetectorParams& p) {
     try {
       return mc::create_face_detector(p);
@@ -256,12 +307,15 @@ nlohmann::json run(const minder::eval::Args& args) {
     if (!m) throw UsageError("--method must be haar, skin, dnn, hog, fused or all, got '" + method + "'");
     params.method = *m;
     auto detector = build(params);
-    return evaluate(method, *detector, samples, images, min_iou);
+    auto result = evaluate(method, *detector, samples, images, min_iou);
+    if (sweep > 1) result["sweep"] = evaluate_sweep(*detector, samples, images, sweep, min_iou);
+    return result;
   }
   nlohmann::json out = nlohmann::json::object();
   for (const auto& [label, p] : all_variants(params)) {
     auto detector = build(p);
     out[label] = evaluate(label, *detector, samples, images, min_iou);
+    if (sweep > 1) out[label]["sweep"] = evaluate_sweep(*detector, samples, images, sweep, min_iou);
   }
   return out;
 }
@@ -270,8 +324,8 @@ const minder::eval::Registration kDetection{{
     "detection",
     "--images DIR --gt FILE [--split NAME] [--method haar|skin|dnn|hog|fused|all] [--iou 0.3] "
     "[--listed-only] [--grey] [--config FILE] [--dnn-model PB] [--cascade XML] [--grouping opencv|paper] "
-    "[--threads 1]",
-    {"images", "gt", "split", "method", "iou", "config", "dnn-model", "cascade", "grouping", "threads"},
+    "[--threads 1] [--sweep N]",
+    {"images", "gt", "split", "method", "iou", "config", "dnn-model", "cascade", "grouping", "threads", "sweep"},
     {"listed-only", "grey"},
     run,
 }};

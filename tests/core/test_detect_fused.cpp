@@ -125,3 +125,74 @@ TEST(FusedDetector, RefusesBadSpeedParameters) {
   p.fused.max_search_share = 2.0;
   EXPECT_THROW((void)mc::create_face_detector(p), std::invalid_argument);
 }
+
+TEST(FusedDetector, SweepSlicesTogetherFindWhatTheFullScanFinds) {
+  // A small face (its level is cut into bands) sitting on the middle of the frame, where band
+  // borders fall, a middle-sized and a large one.
+  const std::vector<cv::Point> centres{{120, 240}, {330, 130}, {500, 330}};
+  cv::Mat img = faces_on_clutter({640, 480}, 50, {centres[0]});
+  mc::draw_face(img, centres[1], 100);
+  mc::draw_face(img, centres[2], 180);
+  auto det = mc::create_face_detector(fused());
+  const auto whole = det->detect(img);
+  ASSERT_EQ(whole.size(), 3u);
+  const auto plan = det->plan_sweep(img.size(), 4);
+  ASSERT_GT(plan.size(), 1u);
+  ASSERT_LE(plan.size(), 4u);
+  std::vector<mc::Detection> swept;
+  for (const mc::ScanSlice& slice : plan) {
+    const auto part = det->detect(img, std::vector<mc::ScanSlice>{slice});
+    swept.insert(swept.end(), part.begin(), part.end());
+  }
+  swept = mc::suppress_overlaps(std::move(swept), 0.5f);
+  ASSERT_EQ(swept.size(), 3u);
+  for (const auto& d : whole)
+    // The same face, though a slice may confirm it through a proposal of another level than
+    // the full scan did (so the verifier's box can differ by a level's size).
+    EXPECT_TRUE(std::any_of(swept.begin(), swept.end(), [&](const mc::Detection& e) { return mc::iou(d.box, e.box) > 0.5f; }))
+        << d.box;
+}
+
+TEST(FusedDetector, SweepPlanCoversEverySizeOnceAndTheSmallLevelsInOverlappingBands) {
+  auto det = mc::create_face_detector(fused());
+  const cv::Size size(640, 480);
+  EXPECT_EQ(det->plan_sweep(size, 1).size(), 1u);
+  const auto plan = det->plan_sweep(size, 5);
+  ASSERT_LE(plan.size(), 5u);
+  // Size ranges: disjoint, adjacent, from min_size (32) up to the frame's height.
+  std::vector<std::pair<int, int>> ranges;
+  for (const auto& s : plan)
+    if (std::find(ranges.begin(), ranges.end(), std::pair{s.min_size, s.max_size}) == ranges.end())
+      ranges.emplace_back(s.min_size, s.max_size);
+  std::sort(ranges.begin(), ranges.end());
+  ASSERT_GE(ranges.size(), 2u);
+  EXPECT_EQ(ranges.front().first, 32);
+  EXPECT_EQ(ranges.back().second, 480);
+  for (std::size_t i = 1; i < ranges.size(); ++i) EXPECT_EQ(ranges[i].first, ranges[i - 1].second + 1);
+  // Within one range the slices' rows cover the frame, neighbours overlapping by a face.
+  for (const auto& [lo, hi] : ranges) {
+    std::vector<cv::Rect> rows;
+    for (const auto& s : plan)
+      if (s.min_size == lo && s.max_size == hi) rows.push_back(s.roi);
+    std::sort(rows.begin(), rows.end(), [](const cv::Rect& a, const cv::Rect& b) { return a.y < b.y; });
+    EXPECT_EQ(rows.front().y, 0);
+    EXPECT_EQ(rows.back().br().y, 480);
+    for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_GE(rows[i - 1].br().y - rows[i].y, lo);
+    for (const auto& r : rows) EXPECT_EQ(r.width, 640);
+  }
+}
+
+TEST(FusedDetector, SizeBoundsLimitWhichFacesASliceLooksFor) {
+  const cv::Point small(160, 200), large(440, 240);
+  cv::Mat img = faces_on_clutter({640, 480}, 60, {small});
+  mc::draw_face(img, large, 170);
+  auto det = mc::create_face_detector(fused());
+  const cv::Rect frame(0, 0, 640, 480);
+  ASSERT_EQ(det->detect(img, std::vector<mc::ScanSlice>{{frame}}).size(), 2u);
+  const auto big = det->detect(img, std::vector<mc::ScanSlice>{{frame, 120, 260}});
+  ASSERT_EQ(big.size(), 1u);
+  EXPECT_TRUE(contains(big[0], large));
+  const auto little = det->detect(img, std::vector<mc::ScanSlice>{{frame, 32, 90}});
+  ASSERT_EQ(little.size(), 1u);
+  EXPECT_TRUE(contains(little[0], small));
+}

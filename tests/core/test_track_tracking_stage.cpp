@@ -19,8 +19,11 @@ class ScriptedDetector final : public FaceDetector {
     std::vector<cv::Size> sizes;            // image size of every call
     std::vector<int> full_calls;            // frame index of full-frame scans
     std::vector<std::vector<cv::Rect>> regions;  // per region call
+    std::vector<std::pair<int, std::vector<ScanSlice>>> slices;  // frame index and slices of each slice call
   };
-  ScriptedDetector(std::vector<cv::Rect2f> faces, int width, Log& log) : faces_(std::move(faces)), width_(width), log_(log) {}
+  // `sweep_bands` > 0: plan_sweep cuts the frame into that many horizontal bands.
+  ScriptedDetector(std::vector<cv::Rect2f> faces, int width, Log& log, int sweep_bands = 0)
+      : faces_(std::move(faces)), width_(width), log_(log), sweep_bands_(sweep_bands) {}
 
   std::string_view name() const override { return "scripted"; }
   std::vector<Detection> detect(const cv::Mat& image) override {
@@ -32,6 +35,25 @@ class ScriptedDetector final : public FaceDetector {
     log_.sizes.push_back(image.size());
     log_.regions.push_back(regions);
     return in(image, regions);
+  }
+  // A whole-frame slice counts as a full scan; other slices are logged as slices and regions.
+  std::vector<Detection> detect(const cv::Mat& image, const std::vector<ScanSlice>& slices) override {
+    if (slices.size() == 1 && slices[0].roi == cv::Rect(0, 0, image.cols, image.rows) && slices[0].min_size == 0 &&
+        slices[0].max_size == 0)
+      return detect(image);
+    log_.sizes.push_back(image.size());
+    log_.slices.emplace_back(static_cast<int>(log_.sizes.size()) - 1, slices);
+    std::vector<cv::Rect> regions;
+    for (const auto& s : slices) regions.push_back(s.roi);
+    log_.regions.push_back(regions);
+    return in(image, regions);
+  }
+  std::vector<ScanSlice> plan_sweep(cv::Size size, int pieces) const override {
+    if (sweep_bands_ == 0) return FaceDetector::plan_sweep(size, pieces);
+    std::vector<ScanSlice> out;
+    for (int i = 0; i < sweep_bands_; ++i)
+      out.push_back({cv::Rect(0, i * size.height / sweep_bands_, size.width, size.height / sweep_bands_)});
+    return out;
   }
 
  private:
@@ -51,6 +73,7 @@ class ScriptedDetector final : public FaceDetector {
   std::vector<cv::Rect2f> faces_;
   int width_;
   Log& log_;
+  int sweep_bands_;
 };
 
 cv::Mat render(cv::Size size, const std::vector<cv::Rect2f>& faces) {
@@ -138,4 +161,78 @@ TEST(TrackingStage, RejectsANegativeWorkingWidth) {
   p.working_width = -1;
   EXPECT_THROW(track::TrackingStage(std::make_unique<ScriptedDetector>(std::vector<cv::Rect2f>{}, 320, log), p),
                std::invalid_argument);
+}
+
+TEST(TrackingStage, SlicedFullScanSpreadsOverConsecutiveFrames) {
+  // One face in the top band, one in the bottom band of a 3-band sweep.
+  const std::vector<cv::Rect2f> faces{{40, 10, 60, 60}, {200, 170, 60, 60}};
+  ScriptedDetector::Log log;
+  track::TrackingStageParams p;
+  p.full_detect_interval = 10;
+  p.full_detect_slices = 3;
+  track::TrackingStage stage(std::make_unique<ScriptedDetector>(faces, 320, log, 3), p);
+  const cv::Mat image = render({320, 240}, faces);
+  FrameResult last;
+  for (int k = 0; k < 14; ++k) {
+    FrameResult r;
+    stage.process({static_cast<std::uint64_t>(k), k / 30.0, image}, r);
+    if (k == 0) {
+      EXPECT_EQ(r.detections.size(), 1u) << "the first band holds one face";
+    }
+    last = r;
+  }
+  EXPECT_TRUE(log.full_calls.empty()) << "no frame scans the whole frame at once";
+  // Sweep slices are single-slice calls on frames 0-2 and 10-12, the bands in order; the other
+  // frames are region scans around the tracks (several slices, or none before a track exists).
+  std::vector<int> sweep_frames;
+  std::vector<int> band_tops;
+  for (const auto& [frame, slices] : log.slices)
+    if (slices.size() == 1 && slices[0].roi.width == 320) {
+      sweep_frames.push_back(frame);
+      band_tops.push_back(slices[0].roi.y);
+    }
+  EXPECT_EQ(sweep_frames, (std::vector<int>{0, 1, 2, 10, 11, 12}));
+  EXPECT_EQ(band_tops, (std::vector<int>{0, 80, 160, 0, 80, 160}));
+  ASSERT_EQ(last.tracks.size(), 2u) << "both bands' faces were found and tracked";
+  for (const auto& t : last.tracks) EXPECT_EQ(t.state, TrackState::confirmed);
+}
+
+TEST(TrackingStage, SweepsFollowEachOtherWhileNoTrackLives) {
+  ScriptedDetector::Log log;
+  track::TrackingStageParams p;
+  p.full_detect_interval = 100;
+  p.full_detect_slices = 2;
+  track::TrackingStage stage(std::make_unique<ScriptedDetector>(std::vector<cv::Rect2f>{}, 320, log, 2), p);
+  const cv::Mat image = render({320, 240}, {});
+  for (int k = 0; k < 5; ++k) {
+    FrameResult r;
+    stage.process({static_cast<std::uint64_t>(k), k / 30.0, image}, r);
+  }
+  ASSERT_EQ(log.slices.size(), 5u) << "an empty scene is swept on every frame";
+  std::vector<int> tops;
+  for (const auto& [frame, slices] : log.slices) tops.push_back(slices.at(0).roi.y);
+  EXPECT_EQ(tops, (std::vector<int>{0, 120, 0, 120, 0}));
+}
+
+TEST(TrackingStage, RegionScansAskForTheTracksSize) {
+  const std::vector<cv::Rect2f> faces{{100, 80, 60, 60}};
+  ScriptedDetector::Log log;
+  track::TrackingStageParams p;
+  p.full_detect_interval = 1000;
+  p.region_size_ratio = 1.5;
+  track::TrackingStage stage(std::make_unique<ScriptedDetector>(faces, 320, log), p);
+  const cv::Mat image = render({320, 240}, faces);
+  for (int k = 0; k < 3; ++k) {
+    FrameResult r;
+    stage.process({static_cast<std::uint64_t>(k), k / 30.0, image}, r);
+  }
+  EXPECT_EQ(log.full_calls, (std::vector<int>{0}));
+  ASSERT_EQ(log.slices.size(), 2u);
+  for (std::size_t i = 0; i < log.slices.size(); ++i) {
+    ASSERT_EQ(log.slices[i].second.size(), 1u);
+    EXPECT_NEAR(log.slices[i].second[0].min_size, 40, 1);  // 60 / 1.5
+    EXPECT_NEAR(log.slices[i].second[0].max_size, 90, 1);  // 60 x 1.5
+  }
+  p.region_size_ratio = 0.5;
+  EXPECT_THROW(track::TrackingStage(std::make_unique<ScriptedDetector>(faces, 320, log), p), std::invalid_argument);
 }

@@ -19,6 +19,12 @@ struct ScanParams {
   double cluster_distance = 0.3;
   int min_size = 24;
   int max_size = 0;  // 0 = no limit
+  // OpenCV steps its window by 2 pixels of the scaled image below scale 2 and by 1 pixel from
+  // scale 2 up, so the large-face levels hold most of the windows. With `octaves`, a level of
+  // scale s >= 2 is scanned on the image halved floor(log2 s) times instead, where its scale is
+  // below 2: every level steps 2 scaled pixels (2 s pixels of the image), the same density
+  // relative to the face as the small levels, at a quarter of the large levels' windows.
+  bool octaves = false;
 };
 
 class CascadeScanner {
@@ -28,10 +34,14 @@ class CascadeScanner {
 
   // Faces in `grey` (8UC1), boxes in its coordinates.
   [[nodiscard]] std::vector<Detection> scan(const cv::Mat& grey, const ScanParams& params);
-  // Every window the cascade accepts, ungrouped (scale_factor and sizes from `params`).
+  // Every window the cascade accepts, ungrouped (scale_factor, sizes and octaves from `params`).
   [[nodiscard]] std::vector<cv::Rect> raw_hits(const cv::Mat& grey, const ScanParams& params);
+  // The cascade's detection window (its smallest face), pixels.
+  [[nodiscard]] cv::Size window() const { return cascade_.getOriginalWindowSize(); }
 
  private:
+  [[nodiscard]] std::vector<cv::Rect> octave_hits(const cv::Mat& grey, const ScanParams& params);
+
   cv::CascadeClassifier cascade_;
 };
 

@@ -1,5 +1,7 @@
 #include "fused_detector.hpp"
 
+#include "sweep_plan.hpp"
+
 #include <minder/core/detect/grouping.hpp>
 #include <minder/core/detect/skin_rules.hpp>
 
@@ -84,15 +86,17 @@ const FusedParams& checked(const FusedParams& params) {
 FusedDetector::FusedDetector(const FusedParams& params)
     : params_(checked(params)), proposer_(params.cascade), verifier_(params.verify_levels) {}
 
-std::optional<Detection> FusedDetector::verify(const cv::Mat& grey, const cv::Rect2f& box) {
+std::optional<Detection> FusedDetector::verify(const cv::Mat& image, const cv::Rect2f& box) {
+  // The crop comes from the whole image, not the scanned region: a face at a region's (or a
+  // sweep slice's) edge keeps the context the verifier was trained with.
   const float pad = static_cast<float>(params_.verify_margin) * box.width;
   const cv::Rect crop = cv::Rect(cv::Rect2f(box.x - pad, box.y - pad, box.width + 2 * pad,
                                             box.height + 2 * pad)) &
-                        cv::Rect(0, 0, grey.cols, grey.rows);
+                        cv::Rect(0, 0, image.cols, image.rows);
   if (crop.area() == 0) return std::nullopt;
   const double scale = params_.verify_size / static_cast<double>(box.width);
   cv::Mat patch;
-  cv::resize(grey(crop), patch, {}, scale, scale, scale < 1.0 ? cv::INTER_AREA : cv::INTER_LINEAR);
+  cv::resize(to_grey(image(crop)), patch, {}, scale, scale, scale < 1.0 ? cv::INTER_AREA : cv::INTER_LINEAR);
   const auto hits = verifier_.scan(patch, 0, params_.verify_min_score);
   const cv::Rect2f local((box.x - crop.x) * static_cast<float>(scale),
                          (box.y - crop.y) * static_cast<float>(scale),
@@ -162,7 +166,8 @@ std::vector<Detection> FusedDetector::propose(const cv::Mat& small, const cv::Re
   if (sw.width < lo || sw.height < lo || hi < lo) return {};
   // min_neighbors 0: every accepted window, a lone one too, grouped by similarity (more recall
   // than OpenCV's grouping, which needs several neighbours; the verifier removes the clutter).
-  const ScanParams scan{HaarGrouping::opencv, params_.scale_factor, params_.min_neighbors, 0.0, lo, hi};
+  const ScanParams scan{HaarGrouping::opencv, params_.scale_factor, params_.min_neighbors, 0.0, lo, hi,
+                        params_.octave_scan};
   std::vector<Detection> found = params_.min_neighbors == 0
                                      ? group_similar(proposer_.raw_hits(small(sw), scan), kGroupEps)
                                      : proposer_.scan(small(sw), scan);
@@ -170,38 +175,50 @@ std::vector<Detection> FusedDetector::propose(const cv::Mat& small, const cv::Re
   return found;
 }
 
+std::vector<ScanSlice> FusedDetector::plan_sweep(cv::Size size, int pieces) const {
+  const auto [lo, hi] = face_size_limits(size, params_.min_size, params_.min_size_fraction, params_.max_size_fraction);
+  const int window = proposer_.window().width;
+  return plan_level_sweep(size, cascade_levels(window, params_.scale_factor, params_.proposal_scale, lo, hi),
+                          window, lo, hi, pieces);
+}
+
 std::vector<Detection> FusedDetector::detect_roi(const cv::Mat& image, const cv::Rect& roi) {
+  return detect_sized(image, roi, 0, 0);
+}
+
+std::vector<Detection> FusedDetector::detect_sized(const cv::Mat& image, const cv::Rect& roi, int min_size,
+                                                   int max_size) {
   const cv::Mat region = image(roi);
-  const cv::Mat grey = to_grey(region);
-  const auto [lo, hi] = face_size_limits(image.size(), params_.min_size, params_.min_size_fraction,
-                                         params_.max_size_fraction);
+  auto [lo, hi] = face_size_limits(image.size(), params_.min_size, params_.min_size_fraction,
+                                   params_.max_size_fraction);
+  if (min_size > 0) lo = std::max(lo, min_size);
+  if (max_size > 0) hi = std::min(hi, max_size);
+  if (hi < lo) return {};
   const bool colour = region.type() == CV_8UC3 && has_colour(region);
-  cv::Mat small;
+  cv::Mat small = to_grey(region);
   if (params_.proposal_scale < 1.0)
-    cv::resize(grey, small, {}, params_.proposal_scale, params_.proposal_scale, cv::INTER_AREA);
-  else
-    small = grey;
+    cv::resize(small, small, {}, params_.proposal_scale, params_.proposal_scale, cv::INTER_AREA);
   cv::Mat equalised;
   cv::equalizeHist(small, equalised);
   // Colour frames: search around skin where it is sparse. Grey frames: colour says nothing.
   const std::vector<cv::Rect> windows =
       colour ? search_windows(region, lo) : std::vector<cv::Rect>{cv::Rect(0, 0, roi.width, roi.height)};
+  const cv::Point2f origin(roi.tl());
   std::vector<Detection> confirmed;
   for (const cv::Rect& w : windows) {
     std::vector<Detection> proposals = propose(equalised, w, lo, hi);
     std::sort(proposals.begin(), proposals.end(),
               [](const Detection& a, const Detection& b) { return a.score > b.score; });
-    for (const Detection& p : proposals) {
+    for (Detection& p : proposals) {
+      p.box += origin;
       if (std::any_of(confirmed.begin(), confirmed.end(),
                       [&](const Detection& c) { return iou(c.box, p.box) > kAlreadyConfirmedIou; }))
         continue;
-      if (colour && centre_skin_share(region, p.box) < params_.min_skin_share) continue;
-      if (auto v = verify(grey, p.box)) confirmed.push_back(*v);
+      if (colour && centre_skin_share(image, p.box) < params_.min_skin_share) continue;
+      if (auto v = verify(image, p.box)) confirmed.push_back(*v);
     }
   }
-  auto faces = suppress_overlaps(std::move(confirmed), kDuplicateIou);
-  for (Detection& f : faces) f.box += cv::Point2f(roi.tl());
-  return faces;
+  return suppress_overlaps(std::move(confirmed), kDuplicateIou);
 }
 
 }  // namespace minder::core::detail

@@ -20,7 +20,7 @@ namespace minder::core::detail {
 //     accepts, clustered by paper 1's grouping (min_neighbors = 0), or OpenCV's grouping.
 //     Proposals are mapped back to full-resolution coordinates.
 //  3. On colour frames a proposal whose centre holds too little skin is refused outright.
-//  4. The survivor's neighbourhood is cropped from the full-resolution grey region, scaled so the
+//  4. The survivor's neighbourhood is cropped from the full-resolution image, scaled so the
 //     proposal is `verify_size` wide, and dlib's HOG detector scans only `verify_levels`
 //     pyramid levels of that crop: it must find a face overlapping the proposal. The scale is
 //     known, so the few levels around it are all that need scanning; the two detectors' errors
@@ -33,12 +33,19 @@ class FusedDetector final : public RegionDetector {
   explicit FusedDetector(const FusedParams& params);
   [[nodiscard]] std::string_view name() const override { return "fused"; }
   [[nodiscard]] std::vector<Detection> detect_roi(const cv::Mat& image, const cv::Rect& roi) override;
+  [[nodiscard]] std::vector<Detection> detect_sized(const cv::Mat& image, const cv::Rect& roi, int min_size,
+                                                    int max_size) override;
+  // Scale levels grouped into slices of similar cascade cost (windows scanned), from the largest
+  // faces (cheap, many levels in one whole-frame slice) to the smallest (one level cut into
+  // overlapping horizontal bands, each as tall as a face more than its share); see the .cpp.
+  [[nodiscard]] std::vector<ScanSlice> plan_sweep(cv::Size size, int pieces) const override;
 
  private:
   [[nodiscard]] std::vector<cv::Rect> search_windows(const cv::Mat& bgr, int min_face) const;
   [[nodiscard]] std::vector<Detection> propose(const cv::Mat& small, const cv::Rect& window,
                                                int min_face, int max_face);
-  [[nodiscard]] std::optional<Detection> verify(const cv::Mat& grey, const cv::Rect2f& box);
+  // `box` in `image` coordinates (BGR or grey, the whole image).
+  [[nodiscard]] std::optional<Detection> verify(const cv::Mat& image, const cv::Rect2f& box);
 
   FusedParams params_;
   CascadeScanner proposer_;

@@ -39,16 +39,29 @@ std::vector<Detection> RegionDetector::detect(const cv::Mat& image) {
 
 std::vector<Detection> RegionDetector::detect(const cv::Mat& image,
                                               const std::vector<cv::Rect>& regions) {
+  std::vector<ScanSlice> slices;
+  slices.reserve(regions.size());
+  for (const cv::Rect& r : regions) slices.push_back({r});
+  return detect(image, slices);
+}
+
+std::vector<Detection> RegionDetector::detect(const cv::Mat& image, const std::vector<ScanSlice>& slices) {
   require_image(image);
   const cv::Rect full(0, 0, image.cols, image.rows);
   std::vector<Detection> all;
-  for (const cv::Rect& r : regions) {
-    const cv::Rect roi = r & full;
+  for (const ScanSlice& s : slices) {
+    const cv::Rect roi = s.roi & full;
     if (roi.area() == 0) continue;
-    auto found = detect_roi(image, roi);
+    auto found = s.min_size > 0 || s.max_size > 0 ? detect_sized(image, roi, s.min_size, s.max_size)
+                                                  : detect_roi(image, roi);
     all.insert(all.end(), found.begin(), found.end());
   }
-  return regions.size() > 1 ? suppress_overlaps(std::move(all), kDuplicateIou) : all;
+  return slices.size() > 1 ? suppress_overlaps(std::move(all), kDuplicateIou) : all;
+}
+
+std::vector<Detection> RegionDetector::detect_sized(const cv::Mat& image, const cv::Rect& roi, int /*min_size*/,
+                                                    int /*max_size*/) {
+  return detect_roi(image, roi);
 }
 
 }  // namespace minder::core::detail

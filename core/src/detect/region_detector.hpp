@@ -11,10 +11,16 @@ class RegionDetector : public FaceDetector {
   [[nodiscard]] std::vector<Detection> detect(const cv::Mat& image) final;
   [[nodiscard]] std::vector<Detection> detect(const cv::Mat& image,
                                               const std::vector<cv::Rect>& regions) final;
+  [[nodiscard]] std::vector<Detection> detect(const cv::Mat& image,
+                                              const std::vector<ScanSlice>& slices) final;
 
   // Faces inside `roi` (already clipped to `image`, non-empty), boxes in image coordinates.
   [[nodiscard]] virtual std::vector<Detection> detect_roi(const cv::Mat& image,
                                                           const cv::Rect& roi) = 0;
+  // The same, scanning only windows `min_size`..`max_size` wide where the method can (0 = its
+  // own limit). Default: detect_roi, the bounds ignored.
+  [[nodiscard]] virtual std::vector<Detection> detect_sized(const cv::Mat& image, const cv::Rect& roi,
+                                                            int min_size, int max_size);
 };
 
 // 8UC1 view or copy of a BGR or grey image.

@@ -39,10 +39,23 @@ MultiFaceTracker::MultiFaceTracker(TrackerParams params) : params_(std::move(par
 std::vector<cv::Rect> MultiFaceTracker::search_regions(const cv::Size& image,
                                                        const std::optional<std::vector<int>>& ids) const {
   std::vector<cv::Rect> out;
+  for (const ScanSlice& s : search_slices(image, ids, 0.0)) out.push_back(s.roi);
+  return out;
+}
+
+std::vector<ScanSlice> MultiFaceTracker::search_slices(const cv::Size& image, const std::optional<std::vector<int>>& ids,
+                                                       double size_ratio) const {
+  std::vector<ScanSlice> out;
   for (const auto& e : entries_) {
     if (ids && std::find(ids->begin(), ids->end(), e.track.id) == ids->end()) continue;
     const cv::Rect r = cue_roi(e.track.box, params_.search_scale, image);
-    if (r.area() > 0) out.push_back(r);
+    if (r.area() == 0) continue;
+    ScanSlice slice{r};
+    if (size_ratio > 0.0) {
+      slice.min_size = std::max(1, static_cast<int>(std::floor(e.track.box.width / size_ratio)));
+      slice.max_size = static_cast<int>(std::ceil(e.track.box.width * size_ratio));
+    }
+    out.push_back(slice);
   }
   return out;
 }

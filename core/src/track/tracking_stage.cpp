@@ -35,6 +35,9 @@ TrackingStage::TrackingStage(std::unique_ptr<FaceDetector> detector, const Track
   if (params_.full_detect_interval < 1) throw std::invalid_argument("tracking stage: full_detect_interval < 1");
   if (params_.region_detect_interval < 0) throw std::invalid_argument("tracking stage: region_detect_interval < 0");
   if (params_.working_width < 0) throw std::invalid_argument("tracking stage: working_width < 0");
+  if (params_.full_detect_slices < 1) throw std::invalid_argument("tracking stage: full_detect_slices < 1");
+  if (params_.region_size_ratio != 0.0 && params_.region_size_ratio < 1.0)
+    throw std::invalid_argument("tracking stage: region_size_ratio must be 0 or >= 1");
 }
 
 void TrackingStage::process(const Frame& frame, FrameResult& result) {
@@ -46,18 +49,26 @@ void TrackingStage::process(const Frame& frame, FrameResult& result) {
 
   const auto live = tracker_.tracks();
   const auto k = static_cast<long long>(frames_++);
-  const bool full = k % params_.full_detect_interval == 0 || (live.empty() && params_.full_detect_when_empty);
-  const bool region = !full && params_.region_detect_interval > 0 && k % params_.region_detect_interval == 0;
+  const bool due = k % params_.full_detect_interval == 0 || (live.empty() && params_.full_detect_when_empty);
+  // A frame-size change (a new source) abandons the sweep planned for the old size.
+  if (image.size() != sweep_size_) next_slice_ = sweep_.size();
+  if (due && next_slice_ == sweep_.size()) {
+    sweep_ = detector_->plan_sweep(image.size(), params_.full_detect_slices);
+    sweep_size_ = image.size();
+    next_slice_ = 0;
+  }
+  const bool sweeping = next_slice_ < sweep_.size();
+  const bool region = !sweeping && params_.region_detect_interval > 0 && k % params_.region_detect_interval == 0;
 
   std::vector<Detection> detections;
   const auto start = std::chrono::steady_clock::now();
-  if (full) {
-    detections = detector_->detect(image);
+  if (sweeping) {
+    detections = detector_->detect(image, std::vector<ScanSlice>{sweep_[next_slice_++]});
   } else if (region) {
     std::vector<int> ids;
     for (const auto& t : live) ids.push_back(t.id);
-    const auto regions = tracker_.search_regions(image.size(), region_schedule_.select(ids));
-    if (!regions.empty()) detections = detector_->detect(image, regions);
+    const auto slices = tracker_.search_slices(image.size(), region_schedule_.select(ids), params_.region_size_ratio);
+    if (!slices.empty()) detections = detector_->detect(image, slices);
   }
   detection_ms_ += ms_since(start);
 

@@ -79,6 +79,9 @@ track::TrackingStageParams parse_tracker_config(const json& tracker, track::Trac
   s.boolean("full_detect_when_empty", base.full_detect_when_empty);
   s.integer("region_detect_max_tracks", base.region_detect_max_tracks, 0, 1000);
   s.integer("working_width", base.working_width, 0, 100000);
+  s.integer("full_detect_slices", base.full_detect_slices, 1, 1000);
+  s.number("region_size_ratio", base.region_size_ratio, 0.0, 100.0);
+  if (base.region_size_ratio > 0.0 && base.region_size_ratio < 1.0) s.fail("region_size_ratio", "must be 0 or >= 1");
   s.integer("confirm_hits", t.confirm_hits, 1, 1000);
   s.number("tentative_timeout_s", t.tentative_timeout_s, 0.0, kInf);
   s.number("lost_after_s", t.lost_after_s, 0.0, kInf);

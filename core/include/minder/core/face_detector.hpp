@@ -10,6 +10,15 @@
 
 namespace minder::core {
 
+// A part of the search: faces inside `roi` whose detector window is `min_size`..`max_size`
+// pixels wide (0 = the detector's own limit). The sizes are a bound a method that scans scales
+// uses to skip work; a method that cannot may report faces of other sizes too.
+struct ScanSlice {
+  cv::Rect roi;
+  int min_size = 0;
+  int max_size = 0;
+};
+
 class FaceDetector {
  public:
   virtual ~FaceDetector() = default;
@@ -20,6 +29,15 @@ class FaceDetector {
   // a face seen through two overlapping regions reported once. Regions are clipped to the image.
   [[nodiscard]] virtual std::vector<Detection> detect(const cv::Mat& image,
                                                       const std::vector<cv::Rect>& regions) = 0;
+  // The same for slices: region mode with face-size bounds. Default: the bounds are ignored
+  // (one slice covering the whole image is detect(image)).
+  [[nodiscard]] virtual std::vector<Detection> detect(const cv::Mat& image,
+                                                      const std::vector<ScanSlice>& slices);
+  // A full scan of an image of `size` cut into at most `pieces` slices of similar cost that
+  // together cover every position and face size detect(image) covers, so that one slice per
+  // frame spreads the scan over several frames (a face on a slice border may be found twice).
+  // Default: one slice, the whole image.
+  [[nodiscard]] virtual std::vector<ScanSlice> plan_sweep(cv::Size size, int pieces) const;
 };
 
 }  // namespace minder::core

@@ -70,6 +70,9 @@ struct FusedParams {
   double proposal_scale = 1.0;   // the cascade scans the frame resized by this (<= 1; below 1
                                  // it missed small dlib_faces faces, see the README)
   double scale_factor = 1.25;    // paper 1's pyramid step
+  bool octave_scan = false;      // levels of scale >= 2 on halved copies: the same window step
+                                 // relative to the face at every level (cascade_scanner.hpp);
+                                 // 40% cheaper but lost 3 of 42 dlib_faces faces (README)
   int min_neighbors = 0;         // 0 = every raw hit, grouped without a threshold; n = OpenCV grouping
   int min_size = 32;             // smallest face proposed, pixels of the original frame
   double min_size_fraction = 0.0;

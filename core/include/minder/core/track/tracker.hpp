@@ -4,8 +4,8 @@
 // Each track follows its face between detections with a TargetTracker (particle filter or
 // CAMSHIFT, by `method`).
 //
-// Use per frame: regions = search_regions(); detections = full frame ? detector(image) :
-// detector(image, regions); update(image, t, detections). Detections are INPUT, so any source
+// Use per frame: regions = search_regions() (or search_slices()); detections = full frame ?
+// detector(image) : detector(image, regions); update(image, t, detections). Detections are INPUT, so any source
 // (a detector, a test) can drive it. Ids start at 1 and are never reused.
 // Box convention: a track's box is the detector's box (the system's face box); the tracker
 // never rescales it, the ellipse is the one inscribed in the box.
@@ -16,6 +16,7 @@
 // in parallel on OpenCV's pool (parallel_for_each_index).
 #pragma once
 
+#include <minder/core/face_detector.hpp>
 #include <minder/core/track/camshift.hpp>
 #include <minder/core/track/particle_filter.hpp>
 #include <minder/core/types.hpp>
@@ -79,6 +80,11 @@ class MultiFaceTracker {
   // one window per live track (only the tracks in `ids` when given), clipped to `image`.
   [[nodiscard]] std::vector<cv::Rect> search_regions(const cv::Size& image,
                                                      const std::optional<std::vector<int>>& ids = std::nullopt) const;
+  // The same windows as detector slices: with `size_ratio` > 0 a window asks only for faces
+  // whose detector window is its track's box width / size_ratio .. x size_ratio wide (the face
+  // is already there, at about that size); 0 = any size.
+  [[nodiscard]] std::vector<ScanSlice> search_slices(const cv::Size& image, const std::optional<std::vector<int>>& ids,
+                                                     double size_ratio) const;
 
   // Advances every track to `image` (time `t` in seconds), then associates `detections` with
   // the tracks and updates births, states and deaths.

@@ -4,6 +4,12 @@
 // around the live tracks (region mode, every `region_detect_interval` frames, at most
 // `region_detect_max_tracks` tracks' windows per frame, longest-unsearched first — see
 // RefreshScheduler), and fills FrameResult::detections and FrameResult::tracks.
+// Sweeps: with `full_detect_slices` = n > 1 a full scan is the detector's plan_sweep of n slices,
+// one slice per frame on n consecutive frames (no region scan on those frames), so no frame pays
+// the whole scan; a sweep that is due while one is under way is not restarted. With no track
+// alive (and `full_detect_when_empty`) sweeps follow each other without a pause.
+// Region scans with `region_size_ratio` r > 0 ask the detector only for faces of the track's
+// size (box width / r .. x r), which methods that scan scales use to skip the other levels.
 // Working resolution: with `working_width` > 0 a wider frame is downscaled to that width (aspect
 // kept) once per frame, detection and tracking run on the small copy, and every box and
 // velocity is scaled back, so results are always in pixels of the frame given. The detector's
@@ -30,6 +36,8 @@ struct TrackingStageParams {
   bool full_detect_when_empty = true;
   int region_detect_max_tracks = 0;  // tracks whose window is searched per region frame (0 = all)
   int working_width = 0;             // detect and track on a copy at most this wide (0 = as given)
+  int full_detect_slices = 1;        // a full scan is spread over this many frames (FaceDetector::plan_sweep)
+  double region_size_ratio = 0.0;    // region scans look for faces box width / r .. x r (0 = any size)
 };
 
 class TrackingStage final : public Stage {
@@ -54,6 +62,9 @@ class TrackingStage final : public Stage {
   TrackingStageParams params_;
   MultiFaceTracker tracker_;
   RefreshScheduler region_schedule_;
+  std::vector<ScanSlice> sweep_;  // the full scan under way, slice `next_slice_` next
+  std::size_t next_slice_ = 0;
+  cv::Size sweep_size_;
   std::uint64_t frames_ = 0;
   double tracking_ms_ = 0.0;
   double detection_ms_ = 0.0;
