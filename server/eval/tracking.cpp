@@ -35,7 +35,7 @@ nlohmann::json run(const minder::eval::Args& args) {
   const std::string init = args.str_or("init", "detect");
   if (init != "detect" && init != "gt") throw UsageError("--init must be detect or gt");
   const std::string method = args.str_or("tracker", "pf");
-  if (!track::tracker_method_from_string(method)) throw UsageError("--tracker must be pf or camshift");
+  if (!track::tracker_method_from_string(method)) throw UsageError("--tracker must be pf, camshift or csrt");
   const auto params = minder::server::tracking_params_from(args.str_or("tracker-config", ""), method,
                                                            args.str_or("detector", ""));
   track::TrackingStage stage(params);
@@ -100,7 +100,7 @@ nlohmann::json run(const minder::eval::Args& args) {
 
 const minder::eval::Registration kTracking{{
     "tracking",
-    "--frames PATTERN --first N --last M --gt FILE --gt-first-frame K [--tracker pf|camshift] [--init detect|gt] "
+    "--frames PATTERN --first N --last M --gt FILE --gt-first-frame K [--tracker pf|camshift|csrt] [--init detect|gt] "
     "[--detector METHOD] [--tracker-config JSON|FILE] [--fps F] [--dump CSV]",
     {"frames", "first", "last", "gt", "gt-first-frame", "tracker", "init", "detector", "tracker-config", "fps",
      "dump"},

@@ -58,7 +58,7 @@ nlohmann::json run(const minder::eval::Args& args) {
   sp.seed = static_cast<std::uint64_t>(args.integer_or("seed", 1));
   sp.faces = static_cast<int>(args.integer_or("faces", 3));
   const std::string method = args.str_or("tracker", "pf");
-  if (!track::tracker_method_from_string(method)) throw UsageError("--tracker must be pf or camshift");
+  if (!track::tracker_method_from_string(method)) throw UsageError("--tracker must be pf, camshift or csrt");
   auto params = minder::server::tracking_params_from(args.str_or("tracker-config", ""), method,
                                                      args.str_or("detector", ""));
   params.tracker.seed = sp.seed;
@@ -105,7 +105,7 @@ nlohmann::json run(const minder::eval::Args& args) {
 
 const minder::eval::Registration kTrackingSynth{{
     "tracking-synth",
-    "--photos DIR --gt CSV --type A|B|C [--frames N] [--seed S] [--faces K] [--tracker pf|camshift] "
+    "--photos DIR --gt CSV --type A|B|C [--frames N] [--seed S] [--faces K] [--tracker pf|camshift|csrt] "
     "[--detector METHOD] [--tracker-config JSON|FILE] [--write-frames DIR]",
     {"photos", "gt", "type", "frames", "seed", "faces", "tracker", "detector", "tracker-config", "write-frames"},
     {},

@@ -1,3 +1,4 @@
+#include <minder/core/track/correlation_tracker.hpp>
 #include <minder/core/track/particle_filter.hpp>
 #include <minder/core/track/tracker.hpp>
 
@@ -167,6 +168,52 @@ TEST(ParticleFilter, FollowsAMovingDiscWithoutDetections) {
   EXPECT_GT(snap.velocity.x, 40.f);  // 2.5 px/frame = 75 px/s
   EXPECT_GE(snap.passes, 2);
   EXPECT_FALSE(snap.particles.empty());
+}
+
+TEST(ParticleFilter, VelocityIsMeasuredOnTheDetectionCorrectedPosition) {
+  const std::vector<Disc> still{{{150, 120}, {0, 0}, 210, true}};
+  auto pf = track::make_particle_filter(track::ParticleFilterParams{}, 3);
+  pf->reset(render(still, 0), still[0].box(0), 0.0);
+  int k = 1;
+  for (; k <= 10; ++k) ASSERT_TRUE(pf->step(render(still, k), k / kFps, false));
+  // The filter still sees the face where it was; the detector says it moved 12 px right.
+  ASSERT_TRUE(pf->step(render(still, k), k / kFps, false));
+  const float filtered = pf->snapshot().velocity.x;
+  const cv::Rect2f moved = still[0].box(k) + cv::Point2f(12, 0);
+  pf->correct(render(still, k), moved, k / kFps);
+  // The frame's velocity is measured again on the corrected centre: 0.8 of 12 px more in one
+  // frame, with weight 0.4, adds about 115 px/s to what the filter's own estimate gave.
+  EXPECT_GT(pf->snapshot().velocity.x - filtered, 60.f);
+}
+
+TEST(Csrt, FollowsAMovingDiscWithoutDetections) {
+  const std::vector<Disc> one{{{60, 100}, {2.5f, 1.0f}, 210, true}};
+  auto csrt = track::make_correlation_tracker(track::CorrelationParams{});
+  csrt->reset(render(one, 0), one[0].box(0), 0.0);
+  for (int k = 1; k <= 40; ++k) {
+    const auto est = csrt->step(render(one, k), k / kFps, false);
+    ASSERT_TRUE(est.has_value());
+    EXPECT_TRUE(est->visible) << "frame " << k;
+  }
+  const auto snap = csrt->snapshot();
+  const cv::Point2f c(snap.box.x + snap.box.width / 2, snap.box.y + snap.box.height / 2);
+  EXPECT_LT(std::hypot(c.x - one[0].at(40).x, c.y - one[0].at(40).y), 6.0);
+  EXPECT_GT(snap.velocity.x, 40.f);  // 2.5 px/frame = 75 px/s
+  EXPECT_GT(csrt->appearance_at(render(one, 40), one[0].box(40)), 0.8);
+}
+
+TEST(Csrt, OnlyADisagreeingDetectionMovesTheBox) {
+  const std::vector<Disc> one{{{150, 120}, {0, 0}, 210, true}};
+  auto csrt = track::make_correlation_tracker(track::CorrelationParams{});
+  csrt->reset(render(one, 0), one[0].box(0), 0.0);
+  ASSERT_TRUE(csrt->step(render(one, 1), 1 / kFps, false));
+  const cv::Rect2f before = csrt->snapshot().box;
+  // Two pixels off: the filter and the detector agree, nothing is retrained.
+  csrt->correct(render(one, 1), before + cv::Point2f(2, 0), 1 / kFps);
+  EXPECT_FLOAT_EQ(csrt->snapshot().box.x, before.x);
+  // Thirty pixels off: the box moves 0.8 of the way and the filter is retrained there.
+  csrt->correct(render(one, 1), before + cv::Point2f(30, 0), 1 / kFps);
+  EXPECT_NEAR(csrt->snapshot().box.x, before.x + 24.f, 0.5f);
 }
 
 }  // namespace

@@ -48,8 +48,12 @@ class ParticleFilter final : public TargetTracker {
 
   std::optional<TargetEstimate> step(const cv::Mat& image, double t, bool occlusion) override {
     const double dt = t > t_ ? t - t_ : kDefaultDt;
+    last_centre_ = centre(box_);
+    last_velocity_ = velocity_;
+    last_dt_ = dt;
+    velocity_measured_ = false;
     occlusion_ = occlusion;
-    const double alpha = occlusion ? p_.occlusion_alpha : p_.alpha;
+    const double alpha = occlusion_ ? p_.occlusion_alpha : p_.alpha;
     const cv::Point2f shift = p_.constant_velocity ? velocity_ * static_cast<float>(dt) : cv::Point2f(0, 0);
     const cv::Rect2f predicted(box_.x + shift.x, box_.y + shift.y, box_.width, box_.height);
     const CueMaps maps = compute_cue_maps(image, cue_roi(predicted, p_.cues.roi_scale, image.size()),
@@ -93,14 +97,23 @@ class ParticleFilter final : public TargetTracker {
     const bool visible = appearance_ >= p_.visible_similarity;
     if (occlusion && !visible) {
       // A face hidden behind another: its particles would settle on the face in front (same
-      // colour, same edges) and take its identity along. Coast on the velocity instead.
+      // colour, same edges) and take its identity along. Coast on the damped velocity instead.
+      velocity_ *= static_cast<float>(p_.coast_damping);
       estimate = predicted;
+    } else if (occlusion_) {
+      // Occlusion mode leans on motion, and Eq. (28) rewards a candidate the farther it runs
+      // ahead of the past centres: left alone, estimate and velocity feed each other and the
+      // box runs away. So the velocity is held (damped) and the estimate may stray from the
+      // constant-velocity prediction by at most `occlusion_max_step` widths per frame.
+      velocity_ *= static_cast<float>(p_.coast_damping);
+      const cv::Point2f off = centre(estimate) - centre(predicted);
+      const double len = std::hypot(off.x, off.y);
+      const double cap = p_.occlusion_max_step * predicted.width;
+      if (len > cap) estimate = at(centre(predicted) + off * static_cast<float>(cap / len), estimate.width, estimate.height);
     } else {
-      const cv::Point2f inst = (centre(estimate) - centre(box_)) * static_cast<float>(1.0 / dt);
-      velocity_ = velocity_ * static_cast<float>(p_.velocity_smoothing) +
-                  inst * static_cast<float>(1.0 - p_.velocity_smoothing);
+      measure_velocity(centre(estimate));
     }
-    if (visible && !occlusion) {
+    if (visible && !occlusion_) {
       blend_signature(model_, sample_signature(maps, estimate, p_.cues), p_.model_adapt);
     }
     particles_ = std::move(kept);
@@ -124,6 +137,9 @@ class ParticleFilter final : public TargetTracker {
     const CueMaps maps = compute_cue_maps(image, cue_roi(box, 1.3, image.size()), colour_model_, p_.cues);
     blend_signature(model_, sample_signature(maps, box, p_.cues), p_.detection_adapt);
     box_ = corrected;
+    // The velocity is that of the face, so it is measured on the corrected position: measured
+    // on the filter's own estimate it would learn the filter's bias between two corrections.
+    if (velocity_measured_) measure_velocity(centre(corrected));
     t_ = t;
   }
 
@@ -148,6 +164,14 @@ class ParticleFilter final : public TargetTracker {
   // Colour and edge only, with the normal weights: beta Mc + alpha Me (beta = 1 - alpha).
   [[nodiscard]] double appearance(double mc, double me) const {
     return (1.0 - p_.alpha) * mc + p_.alpha * me;
+  }
+
+  // velocity_ = smoothed (centre - last frame's centre) / dt, from this frame's start state.
+  void measure_velocity(cv::Point2f now) {
+    const cv::Point2f inst = (now - last_centre_) * static_cast<float>(1.0 / last_dt_);
+    velocity_ = last_velocity_ * static_cast<float>(p_.velocity_smoothing) +
+                inst * static_cast<float>(1.0 - p_.velocity_smoothing);
+    velocity_measured_ = true;
   }
 
   [[nodiscard]] cv::Rect2f jitter(const cv::Rect2f& s, double spread) {
@@ -225,6 +249,10 @@ class ParticleFilter final : public TargetTracker {
   Signature model_;
   cv::Rect2f box_;
   cv::Point2f velocity_;
+  cv::Point2f last_centre_;      // at the start of the current frame
+  cv::Point2f last_velocity_;    // at the start of the current frame
+  double last_dt_ = kDefaultDt;
+  bool velocity_measured_ = false;  // this frame's velocity came from a measured position
   double t_ = 0.0;
   std::vector<cv::Rect2f> particles_;
   double appearance_ = 0.0;

@@ -16,13 +16,33 @@ Ellipse inscribed(const cv::Rect2f& box) { return {centre(box), box.size(), 0.f}
 
 }  // namespace
 
-std::string_view to_string(TrackerMethod m) { return m == TrackerMethod::pf ? "pf" : "camshift"; }
+std::string_view to_string(TrackerMethod m) {
+  switch (m) {
+    case TrackerMethod::pf: return "pf";
+    case TrackerMethod::camshift: return "camshift";
+    case TrackerMethod::csrt: return "csrt";
+  }
+  return "pf";
+}
 
 std::optional<TrackerMethod> tracker_method_from_string(std::string_view s) {
-  if (s == "pf") return TrackerMethod::pf;
-  if (s == "camshift") return TrackerMethod::camshift;
+  for (const TrackerMethod m : {TrackerMethod::pf, TrackerMethod::camshift, TrackerMethod::csrt})
+    if (s == to_string(m)) return m;
   return std::nullopt;
 }
+
+namespace {
+
+std::unique_ptr<TargetTracker> make_target(const TrackerParams& p, int id) {
+  switch (p.method) {
+    case TrackerMethod::pf: return make_particle_filter(p.pf, p.seed * 7919u + static_cast<std::uint64_t>(id));
+    case TrackerMethod::camshift: return make_camshift_tracker(p.camshift);
+    case TrackerMethod::csrt: return make_correlation_tracker(p.csrt);
+  }
+  return make_particle_filter(p.pf, p.seed);
+}
+
+}  // namespace
 
 std::string_view to_string(TrackState s) {
   switch (s) {
@@ -71,9 +91,7 @@ MultiFaceTracker::Entry& MultiFaceTracker::birth(const cv::Mat& image, double t,
   e.track.ellipse = inscribed(box);
   e.track.score = score;
   e.track.state = TrackState::tentative;
-  e.target = params_.method == TrackerMethod::pf
-                 ? make_particle_filter(params_.pf, params_.seed * 7919u + static_cast<std::uint64_t>(e.track.id))
-                 : make_camshift_tracker(params_.camshift);
+  e.target = make_target(params_, e.track.id);
   e.target->reset(image, box, t);
   e.born_t = e.last_seen_t = e.last_detected_t = t;
   e.hits = 1;

@@ -50,7 +50,17 @@ void read_pf(SectionReader& s, track::ParticleFilterParams& p) {
   s.number("detection_adapt", p.detection_adapt, 0.0, 1.0);
   s.number("detection_gain", p.detection_gain, 0.0, 1.0);
   s.number("visible_similarity", p.visible_similarity, 0.0, 1.0);
+  s.number("coast_damping", p.coast_damping, 0.0, 1.0);
+  s.number("occlusion_max_step", p.occlusion_max_step, 0.0, kInf);
   s.section("cues", [&](SectionReader& c) { read_cues(c, p.cues); });
+}
+
+void read_csrt(SectionReader& s, track::CorrelationParams& p) {
+  s.number("detection_gain", p.detection_gain, 0.0, 1.0);
+  s.number("detection_adapt", p.detection_adapt, 0.0, 1.0);
+  s.number("velocity_smoothing", p.velocity_smoothing, 0.0, 1.0);
+  s.number("retrain_below_iou", p.retrain_below_iou, 0.0, 1.0);
+  s.number("edge_weight", p.edge_weight, 0.0, 1.0);
 }
 
 void read_camshift(SectionReader& s, track::CamshiftParams& p) {
@@ -72,7 +82,7 @@ track::TrackingStageParams parse_tracker_config(const json& tracker, track::Trac
   SectionReader s(tracker, "tracker");
   auto& t = base.tracker;
   s.choice("method", t.method, [](const std::string& m) { return track::tracker_method_from_string(m); },
-           "pf, camshift");
+           "pf, camshift, csrt");
   s.integer("seed", t.seed, 0, std::numeric_limits<long long>::max());
   s.integer("full_detect_interval", base.full_detect_interval, 1, 100000);
   s.integer("region_detect_interval", base.region_detect_interval, 0, 100000);
@@ -92,6 +102,7 @@ track::TrackingStageParams parse_tracker_config(const json& tracker, track::Trac
   s.number("search_scale", t.search_scale, 1.0, 10.0);
   s.section("pf", [&](SectionReader& pf) { read_pf(pf, t.pf); });
   s.section("camshift", [&](SectionReader& c) { read_camshift(c, t.camshift); });
+  s.section("csrt", [&](SectionReader& c) { read_csrt(c, t.csrt); });
   s.finish();
   if (t.max_unseen_s < t.lost_after_s) throw ConfigError("tracker.max_unseen_s", "must be >= tracker.lost_after_s");
   return base;

@@ -11,7 +11,10 @@
 // Beyond the paper (each switchable, measured by `minder-eval tracking`): a constant-velocity
 // dynamic model instead of a random walk, the weighted-mean estimate, quadrant histograms, and
 // in occlusion mode a hidden face (appearance below `visible_similarity`) coasts on its velocity
-// instead of following particles onto the face in front of it.
+// instead of following particles onto the face in front of it. In occlusion mode (another
+// face is near, the tracker says so) the velocity is held (damped by `coast_damping`) and the
+// estimate stays within `occlusion_max_step` widths per frame of the prediction. The velocity
+// is measured on the detection-corrected positions.
 // Deterministic for a given seed. Not thread-safe.
 #pragma once
 
@@ -46,6 +49,8 @@ struct ParticleFilterParams {
   double detection_adapt = 0.3;      // from an associated detection
   double detection_gain = 0.8;       // how far a detection pulls the state onto itself
   double visible_similarity = 0.6;   // appearance at or above = the face is seen
+  double coast_damping = 0.97;       // velocity factor per frame in occlusion mode
+  double occlusion_max_step = 0.05;  // in occlusion mode, widths the estimate may stray per frame
   CueParams cues;
 };
 

@@ -1,8 +1,8 @@
 // Multi-face track management: births from confirmed detections, stable ids, the states
 // tentative / confirmed / occluded / lost, association by a gated global assignment, a
 // plausible-speed gate, occlusion mode between nearby faces, and death after a time unseen.
-// Each track follows its face between detections with a TargetTracker (particle filter or
-// CAMSHIFT, by `method`).
+// Each track follows its face between detections with a TargetTracker (particle filter,
+// CAMSHIFT or a correlation filter, by `method`).
 //
 // Use per frame: regions = search_regions(); detections = full frame ? detector(image) :
 // detector(image, regions); update(image, t, detections). Detections are INPUT, so any source
@@ -17,6 +17,7 @@
 #pragma once
 
 #include <minder/core/track/camshift.hpp>
+#include <minder/core/track/correlation_tracker.hpp>
 #include <minder/core/track/particle_filter.hpp>
 #include <minder/core/types.hpp>
 
@@ -28,7 +29,7 @@
 
 namespace minder::core::track {
 
-enum class TrackerMethod { pf, camshift };
+enum class TrackerMethod { pf, camshift, csrt };
 
 [[nodiscard]] std::string_view to_string(TrackerMethod m);
 [[nodiscard]] std::optional<TrackerMethod> tracker_method_from_string(std::string_view s);
@@ -38,6 +39,7 @@ struct TrackerParams {
   TrackerMethod method = TrackerMethod::pf;
   ParticleFilterParams pf;
   CamshiftParams camshift;
+  CorrelationParams csrt;
   std::uint64_t seed = 1;
   int confirm_hits = 2;              // detections that make a tentative track confirmed
   double tentative_timeout_s = 0.5;  // a tentative track not confirmed by then is dropped
