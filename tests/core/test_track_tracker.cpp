@@ -202,9 +202,11 @@ TEST(Csrt, FollowsAMovingDiscWithoutDetections) {
   EXPECT_GT(csrt->appearance_at(render(one, 40), one[0].box(40)), 0.8);
 }
 
-TEST(Csrt, OnlyADisagreeingDetectionMovesTheBox) {
+TEST(Csrt, WithARetrainThresholdOnlyADisagreeingDetectionMovesTheBox) {
   const std::vector<Disc> one{{{150, 120}, {0, 0}, 210, true}};
-  auto csrt = track::make_correlation_tracker(track::CorrelationParams{});
+  track::CorrelationParams params;
+  params.retrain_below_iou = 0.7;
+  auto csrt = track::make_correlation_tracker(params);
   csrt->reset(render(one, 0), one[0].box(0), 0.0);
   ASSERT_TRUE(csrt->step(render(one, 1), 1 / kFps, false));
   const cv::Rect2f before = csrt->snapshot().box;

@@ -8,7 +8,8 @@
 // frames (it never hands the face back: the track's unseen timer decides). correct() moves the
 // box `detection_gain` of the way onto an associated detection and retrains the filter there
 // (a correlation filter cannot be pulled onto a new position without retraining), unless the
-// detection agrees with the filter (IoU >= `retrain_below_iou`): retraining is the costly part.
+// detection agrees with the filter (IoU >= `retrain_below_iou`; the default 1 retrains on every
+// detection, which measured better on FaceOcc2 and no slower).
 // appearance_at() compares the colour/intensity and edge histograms of paper 1's cues (the face
 // model learnt on reset and adapted on corrections), so association costs are on the same
 // scale as the particle filter's. The box keeps the detection's aspect ratio.
@@ -26,7 +27,7 @@ struct CorrelationParams {
   double detection_gain = 0.8;     // how far a detection pulls the box onto itself
   double detection_adapt = 0.3;    // face-model learning rate from an associated detection
   double velocity_smoothing = 0.6; // weight of the old velocity in its running estimate
-  double retrain_below_iou = 0.7;  // a detection overlapping the box less retrains the filter
+  double retrain_below_iou = 1.0;  // a detection overlapping the box less retrains the filter
   double edge_weight = 0.3;        // of the edge cue in appearance_at (the rest: colour/intensity)
   CueParams cues;
 };
