@@ -2,6 +2,10 @@
 # Installs minder's build, run and test dependencies from Debian 12 packages.
 # Idempotent: only packages that are missing are installed, and apt's index is
 # refreshed only when something has to be installed. Run as root or with sudo.
+#
+#   scripts/setup.sh               # build, run and test dependencies
+#   scripts/setup.sh --container   # also podman, runc and debootstrap, for the containerised
+#                                  # replay test (scripts/container-replay-test.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -16,6 +20,11 @@ packages=(
   prometheus-cpp-dev
   python3 python3-websockets curl
 )
+case ${1:-} in
+  --container) packages+=(podman runc debootstrap) ;;
+  "") ;;
+  *) echo "usage: $0 [--container]" >&2; exit 2 ;;
+esac
 if [[ "${MINDER_SETUP_WEB:-1}" == "1" ]]; then
   packages+=(chromium)
   # A machine may already carry Node.js from another packager (whose nodejs
