@@ -1,5 +1,6 @@
-# minderd in a container. Default: the simulated robot (synthetic camera, every device on its
-# byte-exact simulator). Needs a token because it listens on all interfaces:
+# minderd in a container. Default: the simulated robot (`--source sim`: the camera rendered from a
+# simulated room, every device on its byte-exact simulator). Needs a token because it listens on
+# all interfaces:
 #
 #   MINDER_TOKEN=$(openssl rand -hex 16) docker compose -f docker/compose.yaml up --build
 #

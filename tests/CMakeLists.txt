@@ -29,8 +29,8 @@ minder_test_module(api minder::api)
 minder_test_module(server minder::server)
 add_subdirectory(web)
 
-# The replay tests inside the container image (docker/Dockerfile), where podman can run as root;
-# skipped (77) elsewhere. It builds the image (tens of minutes on a loaded 2-core machine), so it
+# The replay tests inside the container image (docker/Dockerfile), with podman as root or with
+# docker (scripts/container-replay-test.sh picks one); skipped (77) without either. It builds the image (tens of minutes on a loaded 2-core machine), so it
 # also skips unless MINDER_CONTAINER_TESTS=1: `MINDER_CONTAINER_TESTS=1 ctest -L container`.
 add_test(NAME container_replay COMMAND sh -c
   "[ \"$MINDER_CONTAINER_TESTS\" = 1 ] || { echo 'SKIP: set MINDER_CONTAINER_TESTS=1'; exit 77; }; exec bash ${PROJECT_SOURCE_DIR}/scripts/container-replay-test.sh")
