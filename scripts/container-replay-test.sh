@@ -16,12 +16,9 @@
 #   MINDER_TEST_IMAGE     the image to build (localhost/minder-replay-test:latest)
 # podman only:
 #   MINDER_BASE_IMAGE     the debootstrap base image to use or make (localhost/minder-bookworm:base)
-#   MINDER_CONTAINER_CCACHE  a ccache directory mounted at /ccache while building (default: the
-#                         host's own cache, `ccache -k cache_dir`); "none" compiles cold
-#   MINDER_CONTAINER_APT_CACHE  "none" to download every package; by default the host's
-#                         /var/cache/apt/archives is hard-linked into a scratch directory mounted
-#                         as the image's apt cache, so packages the host already has are not fetched
-#                         again (the host's cache itself is never written)
+#   MINDER_CONTAINER_CCACHE  a ccache directory mounted at /ccache while building, so a rebuild
+#                         after a source change recompiles only what changed (default: the host's
+#                         own cache, `ccache -k cache_dir`); "none" compiles cold
 #
 # Exits 77 (ctest's "skipped") when neither engine is usable.
 set -euo pipefail
@@ -61,20 +58,11 @@ else
   [[ $nproc_limit == unlimited || $nproc_limit -gt 32768 ]] && nproc_limit=32768
   limits=(--runtime runc --ulimit "nofile=$(ulimit -Hn)" --ulimit "nproc=$nproc_limit")
 
-  scratch=$(mktemp -d /var/tmp/minder-container.XXXXXX)
-  trap 'rm -rf "$scratch"' EXIT
   mounts=()
   ccache_dir=${MINDER_CONTAINER_CCACHE:-$(command -v ccache >/dev/null && ccache -k cache_dir || echo none)}
   if [[ $ccache_dir != none ]]; then
     mkdir -p "$ccache_dir"
     mounts+=(-v "$ccache_dir:/ccache")
-  fi
-  if [[ ${MINDER_CONTAINER_APT_CACHE:-} != none && -d /var/cache/apt/archives ]]; then
-    # Hard links: instant, no extra space, and apt in the image can only add or unlink files here.
-    mkdir -p "$scratch/apt/partial"
-    find /var/cache/apt/archives -maxdepth 1 -name '*.deb' -exec ln -t "$scratch/apt" {} + 2>/dev/null ||
-      find /var/cache/apt/archives -maxdepth 1 -name '*.deb' -exec cp -t "$scratch/apt" {} +
-    mounts+=(-v "$scratch/apt:/var/cache/apt/archives")
   fi
   build=(podman build "${limits[@]}" "${mounts[@]}" -f docker/Dockerfile "${jobs[@]}")
   base=$(bash scripts/container-base-image.sh "${MINDER_BASE_IMAGE:-localhost/minder-bookworm:base}")
