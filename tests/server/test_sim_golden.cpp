@@ -1,8 +1,9 @@
 // The golden recording of the simulated robot (tests/data/replay/sim-follow, made by
 // scripts/make-golden-recordings.sh): it is what it claims to be — a closed-loop run of
 // `--source sim` with lossless frames in which faces are tracked, attention is estimated and the
-// wheels are driven — and `minder-eval replay` reproduces its expected output byte for byte, and
-// passes `--expect` with every frame matched.
+// wheels are driven, whose replay equals what the live run produced but for identities (the
+// gallery is not recorded) — and `minder-eval replay` reproduces its expected output byte for
+// byte, and passes `--expect` with every frame matched.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -47,6 +48,26 @@ TEST(SimGolden, IsALosslessClosedLoopRunOfTheSimulatedRobot) {
   EXPECT_GT(tracked, kFrames / 2);
   EXPECT_GT(attention, 0u);
   EXPECT_GT(driving, 0u);
+}
+
+// The live run had the simulated household enrolled, the replay has nobody: identity messages, the
+// tracks' identities and attention's person_id differ, everything else is the same.
+std::vector<json> without_identities(const fs::path& file) {
+  std::vector<json> out;
+  for (auto m : srv::read_json_lines(file)) {
+    if (m["type"] == "identity") continue;
+    if (m.contains("tracks"))
+      for (auto& t : m["tracks"]) t.erase("identity");
+    m.erase("person_id");
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+TEST(SimGolden, ExpectedOutputIsTheLiveRunButForIdentities) {
+  const auto live = without_identities(kGolden / "messages.jsonl");
+  ASSERT_GT(live.size(), kFrames);
+  EXPECT_EQ(without_identities(kGolden / "expected.jsonl"), live);
 }
 
 TEST(SimGolden, ReplaysThroughTheCliByteForByte) {
