@@ -46,8 +46,11 @@ RUN cmake -S /src -B /src/build -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFI
 FROM ${BASE_IMAGE} AS runtime
 ARG DEBIAN_FRONTEND=noninteractive
 # The shared libraries the executables link (ldd build/bin/minderd), the Haar cascades and dlib's
-# models; no compiler, no headers.
-RUN apt-get update -q \
+# models; no compiler, no headers. The simulated robot's faces are the photographs among
+# libdlib19.1's examples (sim.face_dir), which the official slim image's dpkg excludes with the
+# rest of /usr/share/doc: a later path-include keeps them.
+RUN echo 'path-include=/usr/share/doc/libdlib19.1/examples/faces/*' > /etc/dpkg/dpkg.cfg.d/zz-minder-sim-faces \
+ && apt-get update -q \
  && apt-get install -y -q --no-install-recommends \
       libopencv-core406 libopencv-imgproc406 libopencv-imgcodecs406 libopencv-videoio406 \
       libopencv-objdetect406 libopencv-dnn406 libopencv-video406 libopencv-calib3d406 \
