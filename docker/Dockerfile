@@ -9,7 +9,8 @@
 # the simulated robot with every device on its simulator (docker/compose.yaml).
 #
 # The build stage compiles only what the image ships (minderd, minder-eval): no test suite, no
-# benchmarks, so neither GoogleTest nor Google Benchmark is installed. It compiles through ccache
+# benchmarks, so neither GoogleTest nor Google Benchmark is installed. libblas-dev and
+# liblapack-dev are only recommended by libdlib-dev, but dlib's CMake config links their .so. It compiles through ccache
 # with CCACHE_DIR=/ccache; a builder that mounts a cache there (podman build -v DIR:/ccache, as
 # scripts/container-replay-test.sh does) reuses it, a plain docker build simply starts cold.
 ARG BUILD_IMAGE=debian:bookworm
@@ -22,6 +23,7 @@ RUN apt-get update -q \
       cmake g++ make pkg-config ccache \
       libboost1.81-dev libopencv-dev libopencv-contrib-dev \
       libeigen3-dev nlohmann-json3-dev libsqlite3-dev libdlib-dev prometheus-cpp-dev \
+      libblas-dev liblapack-dev \
  && apt-get clean && rm -rf /var/lib/apt/lists/*
 # Only the folders the executables are built from, so editing tests, scripts or goldens does not
 # invalidate the compile layer. The source sits at /src with the build in /src/build, and ccache
