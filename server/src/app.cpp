@@ -6,6 +6,7 @@
 #include <minder/api/static_files.hpp>
 #include <minder/core/pipeline.hpp>
 #include <minder/core/source/frame_source.hpp>
+#include <minder/server/api_settings.hpp>
 #include <minder/server/config_error.hpp>
 #include <minder/server/control/control_config.hpp>
 #include <minder/server/control/control_devices.hpp>
@@ -19,6 +20,7 @@
 #include <minder/server/track_sampler.hpp>
 #include <minder/server/event_log.hpp>
 #include <minder/server/frame_capture.hpp>
+#include <minder/server/frame_encoder.hpp>
 #include <minder/server/identity_changes.hpp>
 #include <minder/server/periodic_topics.hpp>
 #include <minder/server/log.hpp>
@@ -38,8 +40,6 @@
 #include <boost/asio/steady_timer.hpp>
 #include <boost/asio/strand.hpp>
 #include <boost/asio/thread_pool.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include <cstdlib>
 #include <set>
@@ -69,33 +69,6 @@ struct Control {
   ControlLoop loop;
 };
 
-std::filesystem::path find_web_root(const json& configured) {
-  if (!configured.is_null()) return configured.get<std::string>();
-  for (const char* candidate : {MINDER_SOURCE_WEB_ROOT, MINDER_INSTALLED_WEB_ROOT})
-    if (std::filesystem::exists(std::filesystem::path(candidate) / "index.html")) return candidate;
-  return MINDER_SOURCE_WEB_ROOT;
-}
-
-std::optional<std::string> effective_token(const json& config) {
-  if (const char* env = std::getenv("MINDER_TOKEN"); env && *env) return std::string(env);
-  if (config["api"]["token"].is_null()) return std::nullopt;
-  return config["api"]["token"].get<std::string>();
-}
-
-api::ServerPolicy policy_from(const json& c) {
-  api::ServerPolicy p;
-  p.max_body_bytes = c["api"]["max_body_bytes"].get<std::size_t>();
-  p.max_connections = c["api"]["max_connections"].get<std::size_t>();
-  p.ws_queue_limit = c["api"]["ws_queue_limit"].get<std::size_t>();
-  p.ws_idle_timeout = std::chrono::milliseconds(static_cast<long long>(c["api"]["ws_idle_timeout_s"].get<double>() * 1000));
-  p.max_frame_fps = c["stream"]["max_frame_fps"].get<double>();
-  p.cors_origins = c["api"]["cors_origins"].get<std::vector<std::string>>();
-  p.rate_limit = {c["api"]["rate_limit_per_s"].get<double>(), c["api"]["rate_limit_burst"].get<double>()};
-  p.max_json_depth = c["api"]["max_json_depth"].get<std::size_t>();
-  p.ws_max_message_bytes = c["api"]["ws_max_message_bytes"].get<std::size_t>();
-  return p;
-}
-
 std::unique_ptr<core::FrameSource> open_source(const json& c) {
   auto spec = core::parse_source_spec(c["source"]["spec"].get<std::string>());
   if (c["source"]["spec"].get<std::string>().find("loop=") == std::string::npos) spec.loop = c["source"]["loop"].get<bool>();
@@ -114,7 +87,6 @@ struct App::Impl {
         config(options.file_config, options.cli_config, options.data_dir / "config.json"),
         pool(2),
         control(net::make_strand(pool.get_executor())),
-        encoder(net::make_strand(pool.get_executor())),
         enrol(net::make_strand(pool.get_executor())),
         router(std::make_shared<api::Router>()),
         broadcaster(std::make_shared<api::Broadcaster>()),
@@ -122,9 +94,7 @@ struct App::Impl {
     const json c = config.get();
     if (options.record) recorder = std::make_unique<SessionRecorder>(*options.record, c);
     if (auto level = parse_log_level(c["log_level"].get<std::string>())) set_log_level(*level);
-    router->set_tokens(effective_token(c), c["api"]["read_token"].is_null()
-                                               ? std::nullopt
-                                               : std::optional<std::string>(c["api"]["read_token"].get<std::string>()));
+    router->set_tokens(effective_token(c), read_token(c));
     pipeline = build_pipeline(c, services);
     const EnrolmentParams ep = enrolment_params(c, services);
     enrolment = std::make_unique<Enrolment>(options.data_dir / "gallery.sqlite", services.models, ep,
@@ -152,8 +122,7 @@ struct App::Impl {
         [this] { return hello().dump(); },
         api::ServerObservers{[this](const std::string& route, unsigned status, double) { metrics.on_request(route, status); },
                              [this](double capture_ms, double publish_ms) { metrics.on_delivered(capture_ms, publish_ms); }});
-    stream_quality = c["stream"]["jpeg_quality"].get<int>();
-    stream_max_width = c["stream"]["max_frame_width"].get<int>();
+    frames.set_quality(c["stream"]["jpeg_quality"].get<int>(), c["stream"]["max_frame_width"].get<int>());
     config.on_change([this](const json& before, const json& after) { on_config_change(before, after); });
   }
 
@@ -193,7 +162,7 @@ struct App::Impl {
       broadcaster->publish("events", events.append(attention_event_message(r, e)).dump(), r.seq, r.t, frame_captured);
     publish_devices_and_status(r);
     stats.on_published(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cf.captured).count());
-    maybe_encode(cf.frame, r);
+    frames.offer(cf.frame, r, frame_captured);
   }
 
   // ---- identities -------------------------------------------------------------------------
@@ -284,29 +253,6 @@ struct App::Impl {
     json st = status();
     st.update(json{{"type", "status"}, {"seq", r.seq}, {"t", r.t}});
     broadcaster->publish("status", st.dump(), r.seq, r.t, frame_captured);
-  }
-
-  // JPEG encoding only when someone watches, at the highest rate anyone asks for, on its own
-  // strand; while one frame is being encoded, newer ones are skipped rather than queued.
-  void maybe_encode(const core::Frame& frame, const core::FrameResult& r) {
-    const double demand = broadcaster->frame_demand_fps();
-    if (demand <= 0 || r.t - last_encoded_t < 1.0 / demand - 1e-6) return;
-    if (encoding.exchange(true)) {
-      ++frames_skipped;
-      return;
-    }
-    last_encoded_t = r.t;
-    net::post(encoder, [this, image = frame.image, r, captured = frame_captured] {
-      cv::Mat out = image;
-      const int max_w = stream_max_width.load();
-      if (out.cols > max_w) cv::resize(image, out, cv::Size(max_w, image.rows * max_w / image.cols), 0, 0, cv::INTER_AREA);
-      std::vector<uchar> jpeg;
-      cv::imencode(".jpg", out, jpeg, {cv::IMWRITE_JPEG_QUALITY, stream_quality.load()});
-      broadcaster->publish_frame(frame_header(r, out.cols, out.rows).dump(), std::string(jpeg.begin(), jpeg.end()), r.seq, r.t,
-                                 captured);
-      ++frames_encoded;
-      encoding = false;
-    });
   }
 
   // ---- capture ----------------------------------------------------------------------------
@@ -407,12 +353,9 @@ struct App::Impl {
 
   void on_config_change(const json& before, const json& after) {
     if (auto level = parse_log_level(after["log_level"].get<std::string>())) set_log_level(*level);
-    router->set_tokens(effective_token(after), after["api"]["read_token"].is_null()
-                                                   ? std::nullopt
-                                                   : std::optional<std::string>(after["api"]["read_token"].get<std::string>()));
+    router->set_tokens(effective_token(after), read_token(after));
     server->set_policy(policy_from(after));
-    stream_quality = after["stream"]["jpeg_quality"].get<int>();
-    stream_max_width = after["stream"]["max_frame_width"].get<int>();
+    frames.set_quality(after["stream"]["jpeg_quality"].get<int>(), after["stream"]["max_frame_width"].get<int>());
     if (section_changed(before, after, "devices") || section_changed(before, after, "control"))
       net::post(control, [this, after] {
         try {
@@ -495,8 +438,8 @@ struct App::Impl {
     m.stage_errors = s.stage_errors;
     m.ws_clients = broadcaster->clients();
     m.ws_dropped = broadcaster->dropped_total();
-    m.stream_frames_encoded = frames_encoded.load();
-    m.stream_frames_skipped = frames_skipped.load();
+    m.stream_frames_encoded = frames.encoded();
+    m.stream_frames_skipped = frames.skipped();
     m.http_connections = server->connections();
     m.http_refused_connections = server->refused_connections();
     m.http_rate_limited = server->rate_limited();
@@ -533,8 +476,8 @@ struct App::Impl {
             {"stream",
              {{"clients", broadcaster->clients()},
               {"dropped", broadcaster->dropped_total()},
-              {"frames_encoded", frames_encoded.load()},
-              {"frames_skipped", frames_skipped.load()}}},
+              {"frames_encoded", frames.encoded()},
+              {"frames_skipped", frames.skipped()}}},
             {"http", {{"connections", server->connections()}}},
             {"devices", device_states()},
             {"velocity_bound_mps", velocity_bound()}};
@@ -546,10 +489,10 @@ struct App::Impl {
   net::executor_work_guard<net::io_context::executor_type> work{ioc.get_executor()};
   net::thread_pool pool;
   net::strand<net::thread_pool::executor_type> control;
-  net::strand<net::thread_pool::executor_type> encoder;
   net::strand<net::thread_pool::executor_type> enrol;
   std::shared_ptr<api::Router> router;
   std::shared_ptr<api::Broadcaster> broadcaster;
+  FrameEncoder frames{net::make_strand(pool.get_executor()), broadcaster};  // joined with the pool in App::stop
   ServerMetrics metrics;  // before the server: its sessions report to it
   std::unique_ptr<api::HttpServer> server;
   PerceptionStats stats;
@@ -575,13 +518,7 @@ struct App::Impl {
   EventLog events;
   IdentityChanges identity_changes;  // perception strand only
   PeriodicTopics periodic_topics;    // perception strand only
-  std::atomic<bool> encoding{false};
-  double last_encoded_t = -1e300;  // perception strand only
   std::chrono::steady_clock::time_point frame_captured;  // perception strand only: the frame in process()
-  std::atomic<int> stream_quality{75};
-  std::atomic<int> stream_max_width{960};
-  std::atomic<std::uint64_t> frames_encoded{0};
-  std::atomic<std::uint64_t> frames_skipped{0};
   std::chrono::steady_clock::time_point started;
   std::atomic<bool> stopping{false};
   std::unique_ptr<SessionRecorder> recorder;  // --record; frames from the perception strand

@@ -6,6 +6,8 @@
 #include <minder/core/recognize/recognition_stage.hpp>
 #include <minder/core/recognize/retrainer.hpp>
 
+#include "support/face_patterns.hpp"
+
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
@@ -19,7 +21,6 @@ using minder::core::FrameResult;
 using minder::core::Role;
 using minder::core::Track;
 
-const cv::Size kFace{46, 56};
 const rec::NormalizeParams kAligned = [] {
   rec::NormalizeParams p;
   p.align_eyes = true;
@@ -55,29 +56,15 @@ rec::EyeCentres eyes_of_face_at(const cv::Rect& r) {
   return {{cx - half, y}, {cx + half, y}};
 }
 
-cv::Mat pattern(int seed) {
-  cv::theRNG().state = static_cast<std::uint64_t>(seed);
-  cv::Mat small(7, 6, CV_8U), face;
-  cv::randu(small, 0, 256);
-  cv::resize(small, face, kFace, 0, 0, cv::INTER_CUBIC);
-  return face;
-}
-
-cv::Mat noisy(const cv::Mat& face, int seed) {
-  cv::theRNG().state = static_cast<std::uint64_t>(seed) + 1000;
-  cv::Mat n(face.size(), CV_16S), f16, out;
-  cv::randn(n, 0, 6);
-  face.convertTo(f16, CV_16S);
-  cv::Mat(f16 + n).convertTo(out, CV_8U);
-  return out;
-}
+using minder::test::face_pattern;
+using minder::test::noisy_copy;
 
 const cv::Rect kPlaces[] = {{20, 20, 46, 56}, {110, 20, 46, 56}, {200, 20, 46, 56}};
 
 // Three people side by side, noisy copies of their patterns.
 Frame frame_with(int seed) {
   Frame f{static_cast<std::uint64_t>(seed), seed * 0.1, cv::Mat(100, 270, CV_8U, cv::Scalar(128))};
-  for (int i = 0; i < 3; ++i) noisy(pattern(i + 1), seed * 7 + i).copyTo(f.image(kPlaces[i]));
+  for (int i = 0; i < 3; ++i) noisy_copy(face_pattern(i + 1), seed * 7 + i).copyTo(f.image(kPlaces[i]));
   return f;
 }
 
@@ -180,7 +167,7 @@ TEST(RecognitionStage, NoFitsForAModelTrainedWithoutAlignment) {
   auto holder = std::make_shared<rec::ModelHolder>();
   rec::TrainingJob j;
   for (int m = 0; m < 5; ++m)
-    for (int i = 0; i < 3; ++i) j.faces.push_back({noisy(pattern(i + 1), m * 3 + i), i + 1});
+    for (int i = 0; i < 3; ++i) j.faces.push_back({noisy_copy(face_pattern(i + 1), m * 3 + i), i + 1});
   j.people = {{1, {1, "Ann", Role::master}}, {2, {2, "Bob", Role::known}}, {3, {3, "Cy", Role::known}}};
   rec::Retrainer trainer(holder, rec::RecognizerParams{});
   trainer.submit(j);

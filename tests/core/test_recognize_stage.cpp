@@ -1,6 +1,8 @@
 #include <minder/core/recognize/recognition_stage.hpp>
 #include <minder/core/recognize/retrainer.hpp>
 
+#include "support/face_patterns.hpp"
+
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
@@ -13,30 +15,14 @@ using minder::core::FrameResult;
 using minder::core::Role;
 using minder::core::Track;
 
-const cv::Size kFace{46, 56};
 
-cv::Mat pattern(int seed) {
-  cv::theRNG().state = static_cast<std::uint64_t>(seed);
-  cv::Mat small(7, 6, CV_8U), face;
-  cv::randu(small, 0, 256);
-  cv::resize(small, face, kFace, 0, 0, cv::INTER_CUBIC);
-  return face;
-}
-
-cv::Mat noisy(const cv::Mat& face, int seed) {
-  cv::theRNG().state = static_cast<std::uint64_t>(seed) + 1000;
-  cv::Mat n(face.size(), CV_16S), out;
-  cv::randn(n, 0, 6);
-  cv::Mat f16;
-  face.convertTo(f16, CV_16S);
-  cv::Mat(f16 + n).convertTo(out, CV_8U);
-  return out;
-}
+using minder::test::face_pattern;
+using minder::test::noisy_copy;
 
 rec::TrainingJob job() {
   rec::TrainingJob j;
   for (int id = 1; id <= 4; ++id)
-    for (int m = 0; m < 5; ++m) j.faces.push_back({noisy(pattern(id), id * 10 + m), id});
+    for (int m = 0; m < 5; ++m) j.faces.push_back({noisy_copy(face_pattern(id), id * 10 + m), id});
   j.people = {{1, {1, "Ann", Role::master}}, {2, {2, "Bob", Role::known}},
               {3, {3, "Cy", Role::known}}, {4, {4, "Di", Role::known}}};
   return j;
@@ -52,9 +38,9 @@ std::shared_ptr<rec::ModelHolder> trained_holder() {
 
 Frame frame_with(int seed) {
   Frame f{static_cast<std::uint64_t>(seed), seed * 0.1, cv::Mat(80, 240, CV_8U, cv::Scalar(128))};
-  noisy(pattern(1), seed).copyTo(f.image(cv::Rect(10, 10, 46, 56)));
-  noisy(pattern(2), seed).copyTo(f.image(cv::Rect(100, 10, 46, 56)));
-  noisy(pattern(99), seed).copyTo(f.image(cv::Rect(180, 10, 46, 56)));
+  noisy_copy(face_pattern(1), seed).copyTo(f.image(cv::Rect(10, 10, 46, 56)));
+  noisy_copy(face_pattern(2), seed).copyTo(f.image(cv::Rect(100, 10, 46, 56)));
+  noisy_copy(face_pattern(99), seed).copyTo(f.image(cv::Rect(180, 10, 46, 56)));
   return f;
 }
 
