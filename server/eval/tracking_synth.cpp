@@ -4,6 +4,7 @@
 // cardinality measures (Eq. 34-36) and identity switches against the exact ground truth.
 #include "command.hpp"
 
+#include <minder/core/track/face_box.hpp>
 #include <minder/core/track/synthetic_scene.hpp>
 #include <minder/core/track/tracking_stage.hpp>
 #include <minder/server/config/tracker_config.hpp>
@@ -75,7 +76,11 @@ nlohmann::json run(const minder::eval::Args& args) {
     const auto start = std::chrono::steady_clock::now();
     stage.process(frame, result);
     total_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    score.add(f.faces, result.tracks);
+    // The scene's boxes are the photos' dlib boxes, the detector's convention; tracks report
+    // face boxes (face_box.hpp), so the truth is put in the same convention before scoring.
+    std::vector<track::GroundTruthFace> truth = f.faces;
+    for (auto& g : truth) g.box = track::face_box_of(g.box, params.tracker.face_box);
+    score.add(truth, result.tracks);
     if (args.has("write-frames")) {
       char name[32];
       std::snprintf(name, sizeof name, "/%05d.png", k);

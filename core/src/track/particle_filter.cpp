@@ -2,6 +2,7 @@
 
 #include <minder/core/detect/skin_rules.hpp>
 #include <minder/core/track/cues.hpp>
+#include <minder/core/track/silence_bridge.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -38,6 +39,9 @@ class ParticleFilter final : public TargetTracker {
     box_ = box;
     velocity_ = {0, 0};
     t_ = t;
+    detected_t_ = t;
+    detected_size_ = box.size();
+    bridge_.remember(image, box);
     history_.clear();
     history_.push(centre(box));
     particles_.assign(static_cast<std::size_t>(p_.first_pass_particles), box);
@@ -92,8 +96,16 @@ class ParticleFilter final : public TargetTracker {
       if (std::hypot(moved.x, moved.y) < p_.settle_px) break;
     }
 
+    if (occlusion) {
+      bridge_.forget();
+    } else if (t - detected_t_ > p_.bridge_after_s) {
+      bridge(image, estimate, kept);
+    }
+
     const Scored at_estimate = weigh({estimate}, maps, alpha).front();
     appearance_ = at_estimate.appearance;
+    // Only the face model says the face is seen: a bridge that followed something else (the
+    // face in front, the background) must not keep a track alive (synthetic C: fc 0.04 -> 0.29).
     const bool visible = appearance_ >= p_.visible_similarity;
     if (occlusion && !visible) {
       // A face hidden behind another: its particles would settle on the face in front (same
@@ -125,9 +137,10 @@ class ParticleFilter final : public TargetTracker {
 
   void correct(const cv::Mat& image, const cv::Rect2f& box, double t) override {
     const auto g = static_cast<float>(p_.detection_gain);
+    const auto gs = static_cast<float>(p_.detection_size_gain);
     const cv::Point2f c = centre(box_) + (centre(box) - centre(box_)) * g;
     const cv::Rect2f corrected =
-        at(c, box_.width + (box.width - box_.width) * g, box_.height + (box.height - box_.height) * g);
+        at(c, box_.width + (box.width - box_.width) * gs, box_.height + (box.height - box_.height) * gs);
     const cv::Point2f delta = centre(corrected) - centre(box_);
     for (auto& s : particles_) {
       s.x += delta.x;
@@ -137,6 +150,9 @@ class ParticleFilter final : public TargetTracker {
     const CueMaps maps = compute_cue_maps(image, cue_roi(box, 1.3, image.size()), colour_model_, p_.cues);
     blend_signature(model_, sample_signature(maps, box, p_.cues), p_.detection_adapt);
     box_ = corrected;
+    detected_t_ = t;
+    detected_size_ = corrected.size();
+    bridge_.remember(image, corrected);
     // The velocity is that of the face, so it is measured on the corrected position: measured
     // on the filter's own estimate it would learn the filter's bias between two corrections.
     if (velocity_measured_) measure_velocity(centre(corrected));
@@ -164,6 +180,19 @@ class ParticleFilter final : public TargetTracker {
   // Colour and edge only, with the normal weights: beta Mc + alpha Me (beta = 1 - alpha).
   [[nodiscard]] double appearance(double mc, double me) const {
     return (1.0 - p_.alpha) * mc + p_.alpha * me;
+  }
+
+  // Detector silence: pulls `estimate` onto the bridge's box and back to the last detected
+  // size (the particles' scale jitter would random-walk it), and moves the kept particles along
+  // (same shift, same size) so the next frame's search starts there. Nothing is touched when
+  // the bridge is off or has lost the face.
+  void bridge(const cv::Mat& image, cv::Rect2f& estimate, std::vector<cv::Rect2f>& kept) {
+    if (p_.bridge_gain <= 0.0) return;
+    const std::optional<cv::Rect2f> found = bridge_.follow(image);
+    if (!found) return;
+    const cv::Point2f delta = (centre(*found) - centre(estimate)) * static_cast<float>(p_.bridge_gain);
+    estimate = at(centre(estimate) + delta, detected_size_.width, detected_size_.height);
+    for (auto& k : kept) k = at(centre(k) + delta, detected_size_.width, detected_size_.height);
   }
 
   // velocity_ = smoothed (centre - last frame's centre) / dt, from this frame's start state.
@@ -254,6 +283,9 @@ class ParticleFilter final : public TargetTracker {
   double last_dt_ = kDefaultDt;
   bool velocity_measured_ = false;  // this frame's velocity came from a measured position
   double t_ = 0.0;
+  double detected_t_ = 0.0;      // of the last detection (or reset)
+  cv::Size2f detected_size_;     // the box size after the last detection
+  SilenceBridge bridge_;
   std::vector<cv::Rect2f> particles_;
   double appearance_ = 0.0;
   int passes_ = 0;

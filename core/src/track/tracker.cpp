@@ -72,8 +72,9 @@ std::vector<ScanSlice> MultiFaceTracker::search_slices(const cv::Size& image, co
     if (r.area() == 0) continue;
     ScanSlice slice{r};
     if (size_ratio > 0.0) {
-      slice.min_size = std::max(1, static_cast<int>(std::floor(e.track.box.width / size_ratio)));
-      slice.max_size = static_cast<int>(std::ceil(e.track.box.width * size_ratio));
+      const double detector_width = detector_width_of(e.track.box, params_.face_box);
+      slice.min_size = std::max(1, static_cast<int>(std::floor(detector_width / size_ratio)));
+      slice.max_size = static_cast<int>(std::ceil(detector_width * size_ratio));
     }
     out.push_back(slice);
   }
@@ -134,9 +135,13 @@ void MultiFaceTracker::advance(const cv::Mat& image, double t) {
 }
 
 void MultiFaceTracker::associate(const cv::Mat& image, double t, const std::vector<Detection>& detections) {
+  // From here on a detection's box is its face box: tracks live in the face-ellipse convention.
   std::vector<Detection> dets;
-  for (const auto& d : detections)
-    if (d.score >= params_.min_detection_score && d.box.area() > 0) dets.push_back(d);
+  for (Detection d : detections)
+    if (d.score >= params_.min_detection_score && d.box.area() > 0) {
+      d.box = face_box_of(d.box, params_.face_box);
+      dets.push_back(d);
+    }
   if (dets.empty()) return;
 
   const double inf = std::numeric_limits<double>::infinity();

@@ -49,10 +49,20 @@ void read_pf(SectionReader& s, track::ParticleFilterParams& p) {
   s.number("model_adapt", p.model_adapt, 0.0, 1.0);
   s.number("detection_adapt", p.detection_adapt, 0.0, 1.0);
   s.number("detection_gain", p.detection_gain, 0.0, 1.0);
+  s.number("detection_size_gain", p.detection_size_gain, 0.0, 1.0);
+  s.number("bridge_after_s", p.bridge_after_s, 0.0, kInf);
+  s.number("bridge_gain", p.bridge_gain, 0.0, 1.0);
   s.number("visible_similarity", p.visible_similarity, 0.0, 1.0);
   s.number("coast_damping", p.coast_damping, 0.0, 1.0);
   s.number("occlusion_max_step", p.occlusion_max_step, 0.0, kInf);
   s.section("cues", [&](SectionReader& c) { read_cues(c, p.cues); });
+}
+
+void read_face_box(SectionReader& s, track::FaceBoxParams& p) {
+  s.number("offset_x", p.offset_x, -1.0, 1.0);
+  s.number("offset_y", p.offset_y, -1.0, 1.0);
+  s.number("width", p.width, 0.0, 4.0, kAbove);
+  s.number("height", p.height, 0.0, 4.0, kAbove);
 }
 
 void read_csrt(SectionReader& s, track::CorrelationParams& p) {
@@ -103,6 +113,7 @@ track::TrackingStageParams parse_tracker_config(const json& tracker, track::Trac
   s.number("birth_max_iou", t.birth_max_iou, 0.0, 1.0);
   s.number("occlusion_distance", t.occlusion_distance, 0.0, kInf);
   s.number("search_scale", t.search_scale, 1.0, 10.0);
+  s.section("face_box", [&](SectionReader& f) { read_face_box(f, t.face_box); });
   s.section("pf", [&](SectionReader& pf) { read_pf(pf, t.pf); });
   s.section("camshift", [&](SectionReader& c) { read_camshift(c, t.camshift); });
   s.section("csrt", [&](SectionReader& c) { read_csrt(c, t.csrt); });

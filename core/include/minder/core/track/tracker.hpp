@@ -7,8 +7,9 @@
 // Use per frame: regions = search_regions() (or search_slices()); detections = full frame ?
 // detector(image) : detector(image, regions); update(image, t, detections). Detections are INPUT, so any source
 // (a detector, a test) can drive it. Ids start at 1 and are never reused.
-// Box convention: a track's box is the detector's box (the system's face box); the tracker
-// never rescales it, the ellipse is the one inscribed in the box.
+// Box convention (face_box.hpp): a track's box is the bounding box of its face ellipse, mapped
+// from the detector's box by `face_box` on association; the ellipse is the one inscribed in the
+// box. Region slices ask the detector for its own box size (detector_width_of).
 // Identity: the tracker never writes Track::identity; the recognition stage keeps its per-id
 // votes keyed by Track::id, which stays with the face for the track's life.
 // Deterministic for a given seed (whatever the thread count: each face has its own random
@@ -19,6 +20,7 @@
 #include <minder/core/face_detector.hpp>
 #include <minder/core/track/camshift.hpp>
 #include <minder/core/track/correlation_tracker.hpp>
+#include <minder/core/track/face_box.hpp>
 #include <minder/core/track/particle_filter.hpp>
 #include <minder/core/types.hpp>
 
@@ -41,6 +43,7 @@ struct TrackerParams {
   ParticleFilterParams pf;
   CamshiftParams camshift;
   CorrelationParams csrt;
+  FaceBoxParams face_box;            // detector box -> track box (identity: 0, 0, 1, 1)
   std::uint64_t seed = 1;
   int confirm_hits = 2;              // detections that make a tentative track confirmed
   double tentative_timeout_s = 0.5;  // a tentative track not confirmed by then is dropped
