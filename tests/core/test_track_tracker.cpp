@@ -156,7 +156,11 @@ TEST(MultiFaceTracker, PlausibleSpeedGateRefusesAJumpAcrossTheImage) {
 
 TEST(ParticleFilter, FollowsAMovingDiscWithoutDetections) {
   const std::vector<Disc> one{{{60, 100}, {2.5f, 1.0f}, 210, true}};
-  auto pf = track::make_particle_filter(track::ParticleFilterParams{}, 11);
+  // The filter's own cues: with the silence bridge on (test_track_silence_bridge.cpp) the box
+  // would trail the disc by its motion between the reset and the bridge's first frame.
+  track::ParticleFilterParams params;
+  params.bridge_gain = 0.0;
+  auto pf = track::make_particle_filter(params, 11);
   pf->reset(render(one, 0), one[0].box(0), 0.0);
   for (int k = 1; k <= 40; ++k) {
     const auto est = pf->step(render(one, k), k / kFps, false);
