@@ -16,13 +16,13 @@
 // estimate stays within `occlusion_max_step` widths per frame of the prediction. The velocity
 // is measured on the detection-corrected positions.
 // Detector silence: once no detection has corrected the filter for `bridge_after_s`, a KCF
-// correlation filter trained on the last detection (SilenceBridge) pulls the estimate
+// correlation filter set up from the last detection (SilenceBridge) pulls the estimate
 // `bridge_gain` of the way onto its box each frame, and the box keeps the size of the last
 // detection (the particles' scale jitter would otherwise random-walk it). Whether the face is
 // seen is still the face model's call, not the bridge's. Never in occlusion mode: there the
-// filter would latch onto the face in front, so the bridge is dropped until the next detection. Detections pull the size only
-// `detection_size_gain` of the way (the face's size changes slowly; one detection's scale is
-// noisy), the position `detection_gain`.
+// filter would latch onto the face in front, so the bridge is dropped until the next detection.
+// Detections pull the size only `detection_size_gain` of the way (the face's size changes
+// slowly; one detection's scale is noisy), the position `detection_gain`.
 // Deterministic for a given seed. Not thread-safe.
 #pragma once
 

@@ -1,0 +1,51 @@
+// The tracker section's keys added for the real sequences: the box convention (tracker.face_box)
+// and the particle filter's silence bridge and scale smoothing (tracker.pf.*).
+#include <minder/server/config/tracker_config.hpp>
+#include <minder/server/config_error.hpp>
+
+#include <gtest/gtest.h>
+
+namespace ms = minder::server;
+using nlohmann::json;
+
+namespace {
+
+std::string error_key(const json& section) {
+  try {
+    (void)ms::parse_tracker_config(section);
+  } catch (const ms::ConfigError& e) {
+    return e.key;
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(TrackerConfig, ReadsTheFaceBoxAndTheBridgeKeys) {
+  const auto p = ms::parse_tracker_config(json::parse(
+      R"({"face_box":{"offset_x":0,"offset_y":-0.1,"width":1,"height":1.3},
+          "pf":{"bridge_gain":0,"bridge_after_s":0.5,"detection_size_gain":1}})"));
+  EXPECT_DOUBLE_EQ(p.tracker.face_box.offset_x, 0.0);
+  EXPECT_DOUBLE_EQ(p.tracker.face_box.offset_y, -0.1);
+  EXPECT_DOUBLE_EQ(p.tracker.face_box.width, 1.0);
+  EXPECT_DOUBLE_EQ(p.tracker.face_box.height, 1.3);
+  EXPECT_DOUBLE_EQ(p.tracker.pf.bridge_gain, 0.0);
+  EXPECT_DOUBLE_EQ(p.tracker.pf.bridge_after_s, 0.5);
+  EXPECT_DOUBLE_EQ(p.tracker.pf.detection_size_gain, 1.0);
+}
+
+TEST(TrackerConfig, EmptySectionKeepsTheCoreDefaults) {
+  const auto p = ms::parse_tracker_config(json::object());
+  const minder::core::track::TrackerParams d;
+  EXPECT_DOUBLE_EQ(p.tracker.face_box.width, d.face_box.width);
+  EXPECT_DOUBLE_EQ(p.tracker.face_box.height, d.face_box.height);
+  EXPECT_DOUBLE_EQ(p.tracker.pf.bridge_gain, d.pf.bridge_gain);
+}
+
+TEST(TrackerConfig, RejectsABadFaceBoxOrBridgeNamingTheKey) {
+  EXPECT_EQ(error_key(json::parse(R"({"face_box":{"width":0}})")), "tracker.face_box.width");
+  EXPECT_EQ(error_key(json::parse(R"({"face_box":{"height":-1}})")), "tracker.face_box.height");
+  EXPECT_EQ(error_key(json::parse(R"({"face_box":{"aspect":1.2}})")), "tracker.face_box.aspect");
+  EXPECT_EQ(error_key(json::parse(R"({"pf":{"bridge_gain":1.5}})")), "tracker.pf.bridge_gain");
+  EXPECT_EQ(error_key(json::parse(R"({"pf":{"bridge_after_s":-1}})")), "tracker.pf.bridge_after_s");
+}
