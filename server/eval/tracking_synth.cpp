@@ -22,12 +22,17 @@ namespace {
 namespace track = minder::core::track;
 using minder::eval::UsageError;
 
+struct Photos {
+  std::vector<track::FacePhoto> faces;
+  std::vector<std::string> labels;  // "image x,y,w,h" per face, for the per-face report
+};
+
 // gt_boxes.csv: split,image,x,y,w,h (header line first), one row per face.
-std::vector<track::FacePhoto> load_photos(const std::filesystem::path& dir, const std::string& csv) {
+Photos load_photos(const std::filesystem::path& dir, const std::string& csv) {
   std::ifstream in(csv);
   if (!in) throw UsageError("--gt: cannot read " + csv);
   std::map<std::string, cv::Mat> images;
-  std::vector<track::FacePhoto> out;
+  Photos out;
   std::string line;
   std::getline(in, line);
   while (std::getline(in, line)) {
@@ -42,9 +47,10 @@ std::vector<track::FacePhoto> load_photos(const std::filesystem::path& dir, cons
       if (img.empty()) throw UsageError("--photos: cannot read " + (dir / name).string());
       it = images.emplace(name, img).first;
     }
-    out.push_back({it->second, cv::Rect2f(std::stof(x), std::stof(y), std::stof(w), std::stof(h))});
+    out.faces.push_back({it->second, cv::Rect2f(std::stof(x), std::stof(y), std::stof(w), std::stof(h))});
+    out.labels.push_back(name + " " + x + "," + y + "," + w + "," + h);
   }
-  if (out.empty()) throw UsageError("--gt: no faces in " + csv);
+  if (out.faces.empty()) throw UsageError("--gt: no faces in " + csv);
   return out;
 }
 
@@ -57,16 +63,22 @@ nlohmann::json run(const minder::eval::Args& args) {
   if (sp.frames < 1) throw UsageError("--frames must be >= 1");
   sp.seed = static_cast<std::uint64_t>(args.integer_or("seed", 1));
   sp.faces = static_cast<int>(args.integer_or("faces", 3));
+  sp.face_width = static_cast<float>(args.number_or("face-width", sp.face_width));
+  if (sp.face_width < 8.f || sp.face_width > 160.f) throw UsageError("--face-width must be 8..160 pixels");
   const std::string method = args.str_or("tracker", "pf");
   if (!track::tracker_method_from_string(method)) throw UsageError("--tracker must be pf, camshift or csrt");
   auto params = minder::server::tracking_params_from(args.str_or("tracker-config", ""), method,
                                                      args.str_or("detector", ""));
   params.tracker.seed = sp.seed;
-  const track::SyntheticScene scene(load_photos(args.str("photos"), args.str("gt")), sp);
+  const Photos photos = load_photos(args.str("photos"), args.str("gt"));
+  const track::SyntheticScene scene(photos.faces, sp);
   track::TrackingStage stage(params);
 
   if (args.has("write-frames")) std::filesystem::create_directories(args.str("write-frames"));
   track::CardinalityScore score;
+  // Per face: visible frames on which a detection of this frame overlaps it at IoU >= 0.5 (the
+  // scoring threshold), to tell detector misses from tracker misses.
+  std::map<int, long long> detected;
   double total_ms = 0.0;
   for (int k = 0; k < sp.frames; ++k) {
     const track::SceneFrame f = scene.render(k);
@@ -76,6 +88,12 @@ nlohmann::json run(const minder::eval::Args& args) {
     stage.process(frame, result);
     total_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     score.add(f.faces, result.tracks);
+    for (const auto& g : f.faces) {
+      if (!g.visible) continue;
+      double best = 0.0;
+      for (const auto& d : result.detections) best = std::max(best, static_cast<double>(minder::core::iou(d.box, g.box)));
+      detected[g.id] += best >= 0.5;
+    }
     if (args.has("write-frames")) {
       char name[32];
       std::snprintf(name, sizeof name, "/%05d.png", k);
@@ -85,7 +103,7 @@ nlohmann::json run(const minder::eval::Args& args) {
   }
   const auto r = score.result();
   const double n = sp.frames;
-  return {{"type", type},
+  nlohmann::json out{{"type", type},
           {"A", r.A},
           {"R", r.R},
           {"A_prime", r.A_prime},
@@ -101,14 +119,28 @@ nlohmann::json run(const minder::eval::Args& args) {
           {"seed", sp.seed},
           {"tracker", method},
           {"detector", std::string(minder::core::to_string(params.detector.method))}};
+  if (args.has("per-face")) {
+    nlohmann::json per_face = nlohmann::json::array();
+    const auto photo_of = scene.photo_indices();
+    for (const auto& [id, c] : r.faces)
+      per_face.push_back({{"face", id},
+                          {"photo", photos.labels[photo_of[static_cast<std::size_t>(id)]]},
+                          {"visible", c.visible},
+                          {"tracked", c.matched},
+                          {"detected", detected[id]},
+                          {"id_switches", c.id_switches}});
+    out["per_face"] = per_face;
+    out["R_prime_by_kind"] = {{"duplicate", r.R_prime_duplicate}, {"off", r.R_prime_off}, {"ghost", r.R_prime_ghost}};
+  }
+  return out;
 }
 
 const minder::eval::Registration kTrackingSynth{{
     "tracking-synth",
-    "--photos DIR --gt CSV --type A|B|C [--frames N] [--seed S] [--faces K] [--tracker pf|camshift|csrt] "
-    "[--detector METHOD] [--tracker-config JSON|FILE] [--write-frames DIR]",
-    {"photos", "gt", "type", "frames", "seed", "faces", "tracker", "detector", "tracker-config", "write-frames"},
-    {},
+    "--photos DIR --gt CSV --type A|B|C [--frames N] [--seed S] [--faces K] [--face-width PX] [--tracker pf|camshift|csrt] "
+    "[--detector METHOD] [--tracker-config JSON|FILE] [--write-frames DIR] [--per-face]",
+    {"photos", "gt", "type", "frames", "seed", "faces", "face-width", "tracker", "detector", "tracker-config", "write-frames"},
+    {"per-face"},
     run,
 }};
 

@@ -2,6 +2,7 @@
 
 #include <minder/core/track/assignment.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -83,18 +84,29 @@ void CardinalityScore::add(const std::vector<GroundTruthFace>& gt, const std::ve
   for (std::size_t i = 0; i < reported.size(); ++i)
     for (std::size_t j = 0; j < gt.size(); ++j) cost[i][j] = 1.0 - iou(reported[i]->box, gt[j].box);
   const auto match = assign(cost, 1.0 - min_iou_);
-  for (const auto& g : gt) r_.A += g.visible;
+  for (const auto& g : gt) {
+    r_.A += g.visible;
+    r_.faces[g.id].visible += g.visible;
+  }
   r_.R += static_cast<long long>(reported.size());
   for (std::size_t i = 0; i < reported.size(); ++i) {
     if (!match[i]) {
       ++r_.R_prime;
+      double best = 0.0;
+      for (const auto& g : gt) best = std::max(best, static_cast<double>(iou(reported[i]->box, g.box)));
+      ++(best >= min_iou_ ? r_.R_prime_duplicate : best > 0.0 ? r_.R_prime_off : r_.R_prime_ghost);
       continue;
     }
     const GroundTruthFace& g = gt[static_cast<std::size_t>(*match[i])];
-    if (g.visible) ++r_.A_prime;
+    FaceCardinality& face = r_.faces[g.id];
+    if (g.visible) {
+      ++r_.A_prime;
+      ++face.matched;
+    }
     auto [it, fresh] = last_track_of_face_.try_emplace(g.id, reported[i]->id);
     if (!fresh && it->second != reported[i]->id) {
       ++r_.id_switches;
+      ++face.id_switches;
       it->second = reported[i]->id;
     }
   }

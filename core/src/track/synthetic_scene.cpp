@@ -19,6 +19,26 @@ float bounce(float p0, float v, int k, float span) {
   return p <= span ? p : period - p;
 }
 
+// The context pasted around a face may hold another annotated face of the same photo (people
+// stand close in group photos). It would be a real face with no ground truth, so a correct
+// track on it would count as a false one: it is cut out of the sprite (alpha 0 over its box,
+// widened by a quarter each side), except where it overlaps the pasted face's own box.
+// `alpha` is the sprite's mask, `face` the pasted face's box in it, the sprite = `crop` x `s`.
+void hide_other_faces(const std::vector<FacePhoto>& photos, std::size_t self, const cv::Rect& crop, float s,
+                      const cv::Rect2f& face, cv::Mat& alpha) {
+  cv::Mat hide(alpha.size(), CV_8U, cv::Scalar(0));
+  for (std::size_t j = 0; j < photos.size(); ++j) {
+    if (j == self || photos[j].image.data != photos[self].image.data) continue;
+    const cv::Rect2f& o = photos[j].face;
+    const cv::Rect2f wide(o.x - 0.25f * o.width, o.y - 0.25f * o.height, 1.5f * o.width, 1.5f * o.height);
+    const cv::Rect2f in_sprite((wide.x - static_cast<float>(crop.x)) * s, (wide.y - static_cast<float>(crop.y)) * s,
+                               wide.width * s, wide.height * s);
+    cv::rectangle(hide, cv::Rect(in_sprite), cv::Scalar(1), cv::FILLED);
+  }
+  cv::rectangle(hide, cv::Rect(face), cv::Scalar(0), cv::FILLED);
+  alpha.setTo(0, hide);
+}
+
 }  // namespace
 
 SyntheticScene::SyntheticScene(const std::vector<FacePhoto>& photos, const SceneParams& params) : params_(params) {
@@ -46,12 +66,14 @@ SyntheticScene::SyntheticScene(const std::vector<FacePhoto>& photos, const Scene
   const int lanes = params.type == SceneType::B ? n : (n + 1) / 2;
   const float lane_h = static_cast<float>(size_.height) / static_cast<float>(std::max(1, lanes));
   for (int i = 0; i < n; ++i) {
-    const FacePhoto& photo = photos[(static_cast<std::size_t>(params.seed) + static_cast<std::size_t>(i) * 7) % photos.size()];
+    const std::size_t photo_index = (static_cast<std::size_t>(params.seed) + static_cast<std::size_t>(i) * 7) % photos.size();
+    const FacePhoto& photo = photos[photo_index];
     const cv::Rect2f f = photo.face;
     const cv::Rect2f crop_f(f.x - m * f.width, f.y - m * f.height, f.width * (1 + 2 * m), f.height * (1 + 2 * m));
     const cv::Rect crop = cv::Rect(crop_f) & cv::Rect(0, 0, photo.image.cols, photo.image.rows);
     if (crop.area() <= 0 || f.width <= 0) throw std::invalid_argument("synthetic scene: face box outside its photo");
     Actor a;
+    a.photo = photo_index;
     const float s = params.face_width / f.width;
     cv::resize(photo.image(crop), a.sprite, {}, s, s, cv::INTER_AREA);
     a.face = cv::Rect2f((f.x - static_cast<float>(crop.x)) * s, (f.y - static_cast<float>(crop.y)) * s, f.width * s, f.height * s);
@@ -59,6 +81,7 @@ SyntheticScene::SyntheticScene(const std::vector<FacePhoto>& photos, const Scene
     cv::ellipse(a.alpha, cv::RotatedRect(cv::Point2f(a.sprite.cols / 2.f, a.sprite.rows / 2.f),
                                          cv::Size2f(a.sprite.cols * 0.95f, a.sprite.rows * 0.95f), 0),
                 cv::Scalar(1), cv::FILLED);
+    hide_other_faces(photos, photo_index, crop, s, a.face, a.alpha);
     cv::GaussianBlur(a.alpha, a.alpha, {0, 0}, sprite_w * 0.05);
     const float speed = params.min_speed + (params.max_speed - params.min_speed) * unit(rng);
     const float span_x = static_cast<float>(size_.width - a.sprite.cols);
@@ -92,6 +115,12 @@ SyntheticScene::SyntheticScene(const std::vector<FacePhoto>& photos, const Scene
 cv::Point2f SyntheticScene::position(const Actor& a, int k) const {
   return {a.bounds.x + bounce(a.start.x - a.bounds.x, a.velocity.x, k, a.bounds.width),
           a.bounds.y + bounce(a.start.y - a.bounds.y, a.velocity.y, k, a.bounds.height)};
+}
+
+std::vector<std::size_t> SyntheticScene::photo_indices() const {
+  std::vector<std::size_t> out;
+  for (const auto& a : actors_) out.push_back(a.photo);
+  return out;
 }
 
 SceneFrame SyntheticScene::render(int k) const {

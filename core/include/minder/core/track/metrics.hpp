@@ -54,15 +54,28 @@ struct GroundTruthFace {
   bool visible = true; // false: hidden (mostly occluded) on this frame; not an actual track
 };
 
+// One true face's share of the cardinality counts.
+struct FaceCardinality {
+  long long visible = 0;  // its visible frames (its share of A)
+  long long matched = 0;  // of those, frames with a corresponding reported track (its share of A')
+  int id_switches = 0;
+};
+
 struct CardinalityResult {
   long long A = 0;        // actual face-frames (visible GT faces)
   long long R = 0;        // reported track-frames
   long long A_prime = 0;  // actual face-frames with a corresponding reported track
   long long R_prime = 0;  // reported track-frames corresponding to no face
+  // R' by kind: a second track on a face another track already answers for, a track near a
+  // face whose box is too far off (0 < best IoU < min_iou), and a track on no face at all.
+  long long R_prime_duplicate = 0;
+  long long R_prime_off = 0;
+  long long R_prime_ghost = 0;
   double mc = 0.0;        // A'/A, Eq. (34)
   double fc = 0.0;        // R'/A, Eq. (35)
   double md = 0.0;        // 1 - R/A, Eq. (36)
   int id_switches = 0;    // a face's corresponding track id changed
+  std::map<int, FaceCardinality> faces;  // by GroundTruthFace::id
 };
 
 // Correspondence per frame: a global assignment of reported tracks to GT faces (hidden ones

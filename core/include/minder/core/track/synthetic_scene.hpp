@@ -2,7 +2,8 @@
 // section 6.3's types): A = one face, B = several faces moving without overlap (separate lanes),
 // C = several faces crossing and occluding each other (shared lanes, fixed depth order).
 // Faces are real photo crops pasted with a feathered elliptical mask on a smooth random
-// background, moving at constant velocity and bouncing off the borders. A face counts as hidden
+// background (other annotated faces of the same photo, i.e. sharing its image buffer, are cut
+// out of the crop's context, so every face in a frame has its ground truth), moving at constant velocity and bouncing off the borders. A face counts as hidden
 // on a frame when less than half of its box is free of the faces in front of it.
 // Deterministic for a given seed; render() is const and thread-safe.
 #pragma once
@@ -47,6 +48,8 @@ class SyntheticScene {
   SyntheticScene(const std::vector<FacePhoto>& photos, const SceneParams& params);
   [[nodiscard]] SceneFrame render(int k) const;
   [[nodiscard]] cv::Size size() const { return size_; }
+  // Per face (GroundTruthFace::id = index), the index in `photos` it was cut from.
+  [[nodiscard]] std::vector<std::size_t> photo_indices() const;
 
  private:
   struct Actor {
@@ -56,6 +59,7 @@ class SyntheticScene {
     cv::Point2f start;    // sprite top-left at frame 0
     cv::Point2f velocity; // pixels per frame
     cv::Rect2f bounds;    // where the sprite's top-left may go (bouncing inside)
+    std::size_t photo = 0;  // index in the photos it was cut from
   };
   [[nodiscard]] cv::Point2f position(const Actor& a, int k) const;
 

@@ -1,0 +1,51 @@
+#include <minder/core/track/metrics.hpp>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+namespace track = minder::core::track;
+using minder::core::Track;
+using minder::core::TrackState;
+
+Track reported(int id, cv::Rect2f box) {
+  Track t;
+  t.id = id;
+  t.box = box;
+  t.state = TrackState::confirmed;
+  return t;
+}
+
+TEST(CardinalityScore, SortsFalseReportsIntoDuplicateOffAndGhost) {
+  track::CardinalityScore score;
+  const std::vector<track::GroundTruthFace> gt{{0, {100, 100, 50, 50}, true}};
+  score.add(gt, {reported(1, {100, 100, 50, 50}),   // the face
+                 reported(2, {102, 101, 50, 50}),   // a second track on it
+                 reported(3, {130, 100, 50, 50}),   // beside it, IoU 0.25
+                 reported(4, {300, 300, 50, 50})});  // nowhere near a face
+  const auto r = score.result();
+  EXPECT_EQ(r.A_prime, 1);
+  EXPECT_EQ(r.R_prime, 3);
+  EXPECT_EQ(r.R_prime_duplicate, 1);
+  EXPECT_EQ(r.R_prime_off, 1);
+  EXPECT_EQ(r.R_prime_ghost, 1);
+}
+
+TEST(CardinalityScore, CountsEachFaceOnItsOwn) {
+  track::CardinalityScore score;
+  const cv::Rect2f a{0, 0, 40, 40}, b{200, 0, 40, 40};
+  score.add({{0, a, true}, {1, b, true}}, {reported(1, a)});
+  score.add({{0, a, true}, {1, b, true}}, {reported(2, a), reported(3, b)});
+  score.add({{0, a, true}, {1, b, false}}, {reported(2, a)});
+  const auto r = score.result();
+  ASSERT_EQ(r.faces.size(), 2u);
+  EXPECT_EQ(r.faces.at(0).visible, 3);
+  EXPECT_EQ(r.faces.at(0).matched, 3);
+  EXPECT_EQ(r.faces.at(0).id_switches, 1);
+  EXPECT_EQ(r.faces.at(1).visible, 2);
+  EXPECT_EQ(r.faces.at(1).matched, 1);
+  EXPECT_EQ(r.faces.at(1).id_switches, 0);
+  EXPECT_EQ(r.id_switches, 1);
+}
+
+}  // namespace
