@@ -49,3 +49,30 @@ TEST(CardinalityScore, CountsEachFaceOnItsOwn) {
 }
 
 }  // namespace
+
+namespace {
+
+// Face 1 passes in front of face 0. While face 0 is hidden, the front face's track 2 overlaps
+// face 0 (IoU 0.54) better than face 0's own coasting track 1 does (0.25), and track 1 overlaps
+// face 1 (0.54): trading the two would pair every track, but face 1 is seen and track 2 is its.
+TEST(CardinalityScore, AHiddenFaceNeverTakesTheTrackOfTheFaceInFront) {
+  track::CardinalityScore score;
+  const cv::Rect2f f0{100, 100, 50, 50}, f1{115, 100, 50, 50}, away{300, 100, 50, 50};
+  score.add({{0, f0, true}, {1, away, true}}, {reported(1, f0), reported(2, away)});
+  score.add({{0, f0, false}, {1, f1, true}}, {reported(1, {130, 100, 50, 50}), reported(2, f1)});
+  score.add({{0, f0, true}, {1, away, true}}, {reported(1, f0), reported(2, away)});
+  const auto r = score.result();
+  EXPECT_EQ(r.id_switches, 0) << "face 0 kept track 1 and face 1 track 2 through the crossing";
+  EXPECT_EQ(r.A_prime, 5);
+  EXPECT_EQ(r.R_prime, 1) << "track 1, off the hidden face, is a false report on that frame";
+}
+
+TEST(CardinalityScore, ASwapThroughACrossingIsCounted) {
+  track::CardinalityScore score;
+  const cv::Rect2f left{0, 0, 40, 40}, right{200, 0, 40, 40};
+  score.add({{0, left, true}, {1, right, true}}, {reported(1, left), reported(2, right)});
+  score.add({{0, right, true}, {1, left, true}}, {reported(1, left), reported(2, right)});
+  EXPECT_EQ(score.result().id_switches, 2);
+}
+
+}  // namespace

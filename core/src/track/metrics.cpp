@@ -80,10 +80,21 @@ void CardinalityScore::add(const std::vector<GroundTruthFace>& gt, const std::ve
   std::vector<const Track*> reported;
   for (const auto& t : tracks)
     if (is_reported(t)) reported.push_back(&t);
-  std::vector<std::vector<double>> cost(reported.size(), std::vector<double>(gt.size(), 1.0));
+  // Visible faces first, then the tracks left over against the hidden ones: during a crossing
+  // the track of the face in front overlaps the hidden face too, and must not be taken from
+  // the face it follows to excuse another track.
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto match_to = [&](bool visible, const std::vector<std::optional<int>>& taken) {
+    std::vector<std::vector<double>> cost(reported.size(), std::vector<double>(gt.size(), inf));
+    for (std::size_t i = 0; i < reported.size(); ++i)
+      for (std::size_t j = 0; j < gt.size(); ++j)
+        if (!taken[i] && gt[j].visible == visible) cost[i][j] = 1.0 - iou(reported[i]->box, gt[j].box);
+    return assign(cost, 1.0 - min_iou_);
+  };
+  auto match = match_to(true, std::vector<std::optional<int>>(reported.size()));
+  const auto hidden = match_to(false, match);
   for (std::size_t i = 0; i < reported.size(); ++i)
-    for (std::size_t j = 0; j < gt.size(); ++j) cost[i][j] = 1.0 - iou(reported[i]->box, gt[j].box);
-  const auto match = assign(cost, 1.0 - min_iou_);
+    if (!match[i]) match[i] = hidden[i];
   for (const auto& g : gt) {
     r_.A += g.visible;
     r_.faces[g.id].visible += g.visible;
@@ -99,10 +110,9 @@ void CardinalityScore::add(const std::vector<GroundTruthFace>& gt, const std::ve
     }
     const GroundTruthFace& g = gt[static_cast<std::size_t>(*match[i])];
     FaceCardinality& face = r_.faces[g.id];
-    if (g.visible) {
-      ++r_.A_prime;
-      ++face.matched;
-    }
+    if (!g.visible) continue;  // a hidden face has no identity to keep on this frame
+    ++r_.A_prime;
+    ++face.matched;
     auto [it, fresh] = last_track_of_face_.try_emplace(g.id, reported[i]->id);
     if (!fresh && it->second != reported[i]->id) {
       ++r_.id_switches;

@@ -74,12 +74,15 @@ struct CardinalityResult {
   double mc = 0.0;        // A'/A, Eq. (34)
   double fc = 0.0;        // R'/A, Eq. (35)
   double md = 0.0;        // 1 - R/A, Eq. (36)
-  int id_switches = 0;    // a face's corresponding track id changed
+  int id_switches = 0;    // a visible face's corresponding track id changed since it was last seen
   std::map<int, FaceCardinality> faces;  // by GroundTruthFace::id
 };
 
-// Correspondence per frame: a global assignment of reported tracks to GT faces (hidden ones
-// included, so a track coasting over a hidden face is not a false alarm) with IoU >= min_iou.
+// Correspondence per frame: a global assignment of reported tracks to the visible GT faces with
+// IoU >= min_iou, then of the tracks left over to the hidden faces (so a track coasting over a
+// hidden face is not a false alarm, and a hidden face never takes the track of the face in
+// front of it). Identity switches are counted on visible frames only: a face's track id when
+// it is seen differs from the one it had when it was last seen.
 class CardinalityScore {
  public:
   explicit CardinalityScore(double min_iou = 0.5) : min_iou_(min_iou) {}
