@@ -236,3 +236,59 @@ TEST(TrackingStage, RegionScansAskForTheTracksSize) {
   p.region_size_ratio = 0.5;
   EXPECT_THROW(track::TrackingStage(std::make_unique<ScriptedDetector>(faces, 320, log), p), std::invalid_argument);
 }
+
+TEST(TrackingStage, RegionDetectorScansOnlyWindowsTheDetectorFoundNothingInAndNeverBirths) {
+  // The detector finds face A only; the permissive region detector would find A and B.
+  const cv::Rect2f a{40, 80, 50, 50}, b{220, 80, 50, 50};
+  ScriptedDetector::Log log, region_log;
+  track::TrackingStageParams p;
+  p.full_detect_interval = 1000;
+  track::TrackingStage stage(std::make_unique<ScriptedDetector>(std::vector<cv::Rect2f>{a}, 320, log),
+                             std::make_unique<ScriptedDetector>(std::vector<cv::Rect2f>{a, b}, 320, region_log), p);
+  const cv::Mat image = render({320, 240}, {a, b});
+  FrameResult r;
+  for (int k = 0; k < 10; ++k) {
+    r = {};
+    stage.process({static_cast<std::uint64_t>(k), k / 30.0, image}, r);
+  }
+  EXPECT_TRUE(region_log.regions.empty()) << "A's window held a detection: no second scan";
+  ASSERT_EQ(r.tracks.size(), 1u) << "B, seen only by the region detector, never starts a track";
+  EXPECT_NEAR(r.tracks[0].box.x, a.x, 5.f);
+}
+
+TEST(TrackingStage, RegionDetectorKeepsATrackTheDetectorLosesDetected) {
+  // Face A is found by the detector on its first two calls only (it births and confirms the
+  // track), afterwards only by the region detector in A's window.
+  const cv::Rect2f a{40, 80, 50, 50};
+  ScriptedDetector::Log region_log;
+  track::TrackingStageParams p;
+  class FirstFramesOnly final : public FaceDetector {
+   public:
+    explicit FirstFramesOnly(cv::Rect2f face) : face_(face) {}
+    std::string_view name() const override { return "first-frames"; }
+    std::vector<Detection> detect(const cv::Mat&) override {
+      return calls_++ < 2 ? std::vector<Detection>{{face_, 0.9f}} : std::vector<Detection>{};
+    }
+    std::vector<Detection> detect(const cv::Mat& image, const std::vector<cv::Rect>&) override { return detect(image); }
+
+   private:
+    cv::Rect2f face_;
+    int calls_ = 0;
+  };
+  p.full_detect_interval = 1000;
+  track::TrackingStage stage(std::make_unique<FirstFramesOnly>(a),
+                             std::make_unique<ScriptedDetector>(std::vector<cv::Rect2f>{a}, 320, region_log), p);
+  const cv::Mat image = render({320, 240}, {a});
+  const double seconds = 2 * p.tracker.max_unseen_s;
+  const int frames = static_cast<int>(seconds * 30);
+  FrameResult r;
+  for (int k = 0; k < frames; ++k) {
+    r = {};
+    stage.process({static_cast<std::uint64_t>(k), k / 30.0, image}, r);
+  }
+  EXPECT_EQ(region_log.regions.size(), static_cast<std::size_t>(frames - 2)) << "every frame after the detector lost A";
+  const auto snap = stage.tracker().snapshot();
+  ASSERT_EQ(snap.tracks.size(), 1u);
+  EXPECT_EQ(snap.tracks[0].track.id, 1);
+  EXPECT_DOUBLE_EQ(snap.tracks[0].last_detected_t, (frames - 1) / 30.0) << "the region detector's detections count";
+}

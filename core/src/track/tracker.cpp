@@ -80,9 +80,10 @@ std::vector<ScanSlice> MultiFaceTracker::search_slices(const cv::Size& image, co
   return out;
 }
 
-void MultiFaceTracker::update(const cv::Mat& image, double t, const std::vector<Detection>& detections) {
+void MultiFaceTracker::update(const cv::Mat& image, double t, const std::vector<Detection>& detections,
+                              const std::vector<Detection>& support) {
   advance(image, t);
-  associate(image, t, detections);
+  associate(image, t, detections, support);
   update_states(t);
   update_occlusion();
   ++frames_;
@@ -133,9 +134,13 @@ void MultiFaceTracker::advance(const cv::Mat& image, double t) {
   });
 }
 
-void MultiFaceTracker::associate(const cv::Mat& image, double t, const std::vector<Detection>& detections) {
+void MultiFaceTracker::associate(const cv::Mat& image, double t, const std::vector<Detection>& detections,
+                                 const std::vector<Detection>& support) {
   std::vector<Detection> dets;
   for (const auto& d : detections)
+    if (d.score >= params_.min_detection_score && d.box.area() > 0) dets.push_back(d);
+  const std::size_t may_birth = dets.size();  // dets[may_birth..] are support only
+  for (const auto& d : support)
     if (d.score >= params_.min_detection_score && d.box.area() > 0) dets.push_back(d);
   if (dets.empty()) return;
 
@@ -178,7 +183,7 @@ void MultiFaceTracker::associate(const cv::Mat& image, double t, const std::vect
   }
 
   const std::size_t existing = entries_.size();
-  for (std::size_t j = 0; j < dets.size(); ++j) {
+  for (std::size_t j = 0; j < may_birth; ++j) {
     if (used[j]) continue;
     bool overlaps = false;
     for (std::size_t i = 0; i < existing; ++i) {

@@ -1,9 +1,11 @@
 #include <minder/core/track/tracking_stage.hpp>
 
 #include <minder/core/detect/factory.hpp>
+#include <minder/core/track/metrics.hpp>
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -21,13 +23,25 @@ double working_scale(int width, int working_width) {
   return working_width > 0 && width > working_width ? static_cast<double>(working_width) / width : 1.0;
 }
 
+std::unique_ptr<FaceDetector> make_region_detector(const TrackingStageParams& params) {
+  if (!params.region_detector) return nullptr;
+  DetectorParams p = params.detector;
+  p.method = *params.region_detector;
+  return create_face_detector(p);
+}
+
 }  // namespace
 
 TrackingStage::TrackingStage(const TrackingStageParams& params)
     : TrackingStage(create_face_detector(params.detector), params) {}
 
 TrackingStage::TrackingStage(std::unique_ptr<FaceDetector> detector, const TrackingStageParams& params)
+    : TrackingStage(std::move(detector), make_region_detector(params), params) {}
+
+TrackingStage::TrackingStage(std::unique_ptr<FaceDetector> detector, std::unique_ptr<FaceDetector> region_detector,
+                             const TrackingStageParams& params)
     : detector_(std::move(detector)),
+      region_detector_(std::move(region_detector)),
       params_(params),
       tracker_(params.tracker),
       region_schedule_(params.region_detect_max_tracks, 1) {
@@ -61,6 +75,7 @@ void TrackingStage::process(const Frame& frame, FrameResult& result) {
   const bool region = !sweeping && params_.region_detect_interval > 0 && k % params_.region_detect_interval == 0;
 
   std::vector<Detection> detections;
+  std::vector<Detection> support;  // the region detector's: may confirm live tracks, never birth
   const auto start = std::chrono::steady_clock::now();
   if (sweeping) {
     detections = detector_->detect(image, std::vector<ScanSlice>{sweep_[next_slice_++]});
@@ -69,18 +84,27 @@ void TrackingStage::process(const Frame& frame, FrameResult& result) {
     for (const auto& t : live) ids.push_back(t.id);
     const auto slices = tracker_.search_slices(image.size(), region_schedule_.select(ids), params_.region_size_ratio);
     if (!slices.empty()) detections = detector_->detect(image, slices);
+    if (region_detector_) {
+      std::vector<ScanSlice> bare;
+      for (const ScanSlice& sl : slices)
+        if (std::none_of(detections.begin(), detections.end(),
+                         [&](const Detection& d) { return sl.roi.contains(cv::Point(centre(d.box))); }))
+          bare.push_back(sl);
+      if (!bare.empty()) support = region_detector_->detect(image, bare);
+    }
   }
   detection_ms_ += ms_since(start);
 
   const auto track_start = std::chrono::steady_clock::now();
-  tracker_.update(image, frame.t, detections);
+  tracker_.update(image, frame.t, detections, support);
   tracking_ms_ += ms_since(track_start);
 
   const auto up = static_cast<float>(1.0 / s);
-  for (Detection d : detections) {
-    d.box = scaled(d.box, up);
-    result.detections.push_back(d);
-  }
+  for (const auto* list : {&detections, &support})
+    for (Detection d : *list) {
+      d.box = scaled(d.box, up);
+      result.detections.push_back(d);
+    }
   result.tracks = tracker_.tracks();
   if (s < 1.0)
     for (Track& t : result.tracks) {

@@ -92,6 +92,13 @@ track::TrackingStageParams parse_tracker_config(const json& tracker, track::Trac
   s.integer("full_detect_slices", base.full_detect_slices, 1, 1000);
   s.number("region_size_ratio", base.region_size_ratio, 0.0, 100.0);
   if (base.region_size_ratio > 0.0 && base.region_size_ratio < 1.0) s.fail("region_size_ratio", "must be 0 or >= 1");
+  s.choice("region_detector", base.region_detector,
+           [](const std::string& m) -> std::optional<std::optional<core::DetectorMethod>> {
+             if (m.empty()) return std::optional<core::DetectorMethod>{};
+             if (const auto method = core::detector_method_from_string(m)) return method;
+             return std::nullopt;
+           },
+           "\"\" (none), haar, skin, dnn, hog, fused");
   s.integer("confirm_hits", t.confirm_hits, 1, 1000);
   s.number("tentative_timeout_s", t.tentative_timeout_s, 0.0, kInf);
   s.number("lost_after_s", t.lost_after_s, 0.0, kInf);

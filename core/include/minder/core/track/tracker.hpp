@@ -89,8 +89,11 @@ class MultiFaceTracker {
                                                      double size_ratio) const;
 
   // Advances every track to `image` (time `t` in seconds), then associates `detections` with
-  // the tracks and updates births, states and deaths.
-  void update(const cv::Mat& image, double t, const std::vector<Detection>& detections);
+  // the tracks and updates births, states and deaths. `support` are detections that may be
+  // associated with live tracks like the others but never start a track (a permissive region
+  // detector's: trusted where a track already is, not elsewhere).
+  void update(const cv::Mat& image, double t, const std::vector<Detection>& detections,
+              const std::vector<Detection>& support = {});
 
   // Starts a confirmed track on `box` (the eval's --init gt); returns its id.
   int seed(const cv::Mat& image, double t, const cv::Rect2f& box);
@@ -114,7 +117,8 @@ class MultiFaceTracker {
   };
 
   void advance(const cv::Mat& image, double t);
-  void associate(const cv::Mat& image, double t, const std::vector<Detection>& detections);
+  void associate(const cv::Mat& image, double t, const std::vector<Detection>& detections,
+                 const std::vector<Detection>& support);
   void update_states(double t);
   void update_occlusion();
   Entry& birth(const cv::Mat& image, double t, const cv::Rect2f& box, float score);

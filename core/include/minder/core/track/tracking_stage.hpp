@@ -10,6 +10,11 @@
 // alive (and `full_detect_when_empty`) sweeps follow each other without a pause.
 // Region scans with `region_size_ratio` r > 0 ask the detector only for faces of the track's
 // size (box width / r .. x r), which methods that scan scales use to skip the other levels.
+// With `region_detector` set, the search windows in which the detector found nothing are
+// scanned again with that method (the rest of `detector`'s parameters): a live track already
+// says a face is there, so a more permissive method may confirm it where the detector cannot.
+// Its detections may correct live tracks but never start one (MultiFaceTracker::update's
+// `support`); they are reported in FrameResult::detections too. Empty = no second scan.
 // Working resolution: with `working_width` > 0 a wider frame is downscaled to that width (aspect
 // kept) once per frame, detection and tracking run on the small copy, and every box and
 // velocity is scaled back, so results are always in pixels of the frame given. The detector's
@@ -25,6 +30,7 @@
 #include <minder/core/track/tracker.hpp>
 
 #include <memory>
+#include <optional>
 
 namespace minder::core::track {
 
@@ -38,14 +44,19 @@ struct TrackingStageParams {
   int working_width = 0;             // detect and track on a copy at most this wide (0 = as given)
   int full_detect_slices = 1;        // a full scan is spread over this many frames (FaceDetector::plan_sweep)
   double region_size_ratio = 0.0;    // region scans look for faces box width / r .. x r (0 = any size)
+  std::optional<DetectorMethod> region_detector;  // second region scan where the detector found nothing
 };
 
 class TrackingStage final : public Stage {
  public:
   // Builds the detector with create_face_detector (throws std::invalid_argument on bad params).
   explicit TrackingStage(const TrackingStageParams& params);
-  // With a given detector (tests, evaluation); `detector` must not be null.
+  // With a given detector (tests, evaluation); `detector` must not be null. The region
+  // detector is built from `params.region_detector`, or given (null = none; then
+  // `params.region_detector` is ignored).
   TrackingStage(std::unique_ptr<FaceDetector> detector, const TrackingStageParams& params);
+  TrackingStage(std::unique_ptr<FaceDetector> detector, std::unique_ptr<FaceDetector> region_detector,
+                const TrackingStageParams& params);
 
   [[nodiscard]] std::string_view name() const override { return "tracking"; }
   void process(const Frame& frame, FrameResult& result) override;
@@ -59,6 +70,7 @@ class TrackingStage final : public Stage {
 
  private:
   std::unique_ptr<FaceDetector> detector_;
+  std::unique_ptr<FaceDetector> region_detector_;  // null: region scans use detector_
   TrackingStageParams params_;
   MultiFaceTracker tracker_;
   RefreshScheduler region_schedule_;
