@@ -4,6 +4,7 @@
 // cardinality measures (Eq. 34-36) and identity switches against the exact ground truth.
 #include "command.hpp"
 
+#include <minder/core/track/face_photos.hpp>
 #include <minder/core/track/synthetic_scene.hpp>
 #include <minder/core/track/tracking_stage.hpp>
 #include <minder/server/config/tracker_config.hpp>
@@ -12,47 +13,13 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
-#include <sstream>
 
 namespace {
 
 namespace track = minder::core::track;
 using minder::eval::UsageError;
-
-struct Photos {
-  std::vector<track::FacePhoto> faces;
-  std::vector<std::string> labels;  // "image x,y,w,h" per face, for the per-face report
-};
-
-// gt_boxes.csv: split,image,x,y,w,h (header line first), one row per face.
-Photos load_photos(const std::filesystem::path& dir, const std::string& csv) {
-  std::ifstream in(csv);
-  if (!in) throw UsageError("--gt: cannot read " + csv);
-  std::map<std::string, cv::Mat> images;
-  Photos out;
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::string split, name, x, y, w, h;
-    if (!std::getline(ss, split, ',') || !std::getline(ss, name, ',') || !std::getline(ss, x, ',') ||
-        !std::getline(ss, y, ',') || !std::getline(ss, w, ',') || !std::getline(ss, h, ','))
-      throw UsageError("--gt: bad line: " + line);
-    auto it = images.find(name);
-    if (it == images.end()) {
-      cv::Mat img = cv::imread((dir / name).string(), cv::IMREAD_COLOR);
-      if (img.empty()) throw UsageError("--photos: cannot read " + (dir / name).string());
-      it = images.emplace(name, img).first;
-    }
-    out.faces.push_back({it->second, cv::Rect2f(std::stof(x), std::stof(y), std::stof(w), std::stof(h))});
-    out.labels.push_back(name + " " + x + "," + y + "," + w + "," + h);
-  }
-  if (out.faces.empty()) throw UsageError("--gt: no faces in " + csv);
-  return out;
-}
 
 nlohmann::json run(const minder::eval::Args& args) {
   const std::string type = args.str("type");
@@ -70,7 +37,12 @@ nlohmann::json run(const minder::eval::Args& args) {
   auto params = minder::server::tracking_params_from(args.str_or("tracker-config", ""), method,
                                                      args.str_or("detector", ""));
   params.tracker.seed = sp.seed;
-  const Photos photos = load_photos(args.str("photos"), args.str("gt"));
+  track::FacePhotos photos;
+  try {
+    photos = track::load_face_photos(args.str("photos"), args.str("gt"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--photos/--gt: ") + e.what());
+  }
   const track::SyntheticScene scene(photos.faces, sp);
   track::TrackingStage stage(params);
 

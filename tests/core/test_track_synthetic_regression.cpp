@@ -1,0 +1,57 @@
+// Regression of the full tracking stage on the synthetic multi-face scenes rendered from the
+// shared dlib_faces photos (minder-eval tracking-synth, 300 frames), thresholds = the measured
+// figures minus a margin (runs vary by about 0.005 between identical invocations). Seeds are
+// chosen for what they exercise: B seed 3 has three faces the default detector finds; C seed
+// 1 crosses a face behind one that only the Haar region scan confirms. Skipped when
+// ../shared/data is absent.
+#include <minder/core/track/face_photos.hpp>
+#include <minder/core/track/metrics.hpp>
+#include <minder/core/track/synthetic_scene.hpp>
+#include <minder/core/track/tracking_stage.hpp>
+
+#include <support/shared_data.hpp>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+namespace track = minder::core::track;
+
+track::CardinalityResult run(const std::filesystem::path& dir, track::SceneType type, std::uint64_t seed,
+                             const track::TrackingStageParams& params) {
+  track::SceneParams sp;
+  sp.type = type;
+  sp.seed = seed;
+  const track::SyntheticScene scene(track::load_face_photos(dir, dir / "gt_boxes.csv").faces, sp);
+  track::TrackingStageParams p = params;
+  p.tracker.seed = seed;
+  track::TrackingStage stage(p);
+  track::CardinalityScore score;
+  for (int k = 0; k < sp.frames; ++k) {
+    const track::SceneFrame f = scene.render(k);
+    minder::core::FrameResult result;
+    stage.process({static_cast<std::uint64_t>(k), f.t, f.image}, result);
+    score.add(f.faces, result.tracks);
+  }
+  return score.result();
+}
+
+TEST(SyntheticTrackingRegression, TypeBSeed3ThreeFacesWithoutOverlap) {
+  MINDER_REQUIRE_SHARED_DATA(dir, "detection/dlib_faces");
+  const auto r = run(dir, track::SceneType::B, 3, {});
+  EXPECT_GE(r.mc, 0.97);  // measured 0.983-0.990
+  EXPECT_LE(r.fc, 0.025);  // 0.007-0.013
+  EXPECT_EQ(r.id_switches, 0);
+}
+
+TEST(SyntheticTrackingRegression, TypeCSeed1CrossingsWithTheHaarRegionScan) {
+  MINDER_REQUIRE_SHARED_DATA(dir, "detection/dlib_faces");
+  track::TrackingStageParams p;
+  p.region_detector = minder::core::DetectorMethod::haar;
+  const auto r = run(dir, track::SceneType::C, 1, p);
+  EXPECT_GE(r.mc, 0.95);  // measured 0.975
+  EXPECT_LE(r.fc, 0.04);   // 0.022
+  EXPECT_EQ(r.id_switches, 0);
+}
+
+}  // namespace
