@@ -28,3 +28,13 @@ TEST(TrackerConfig, AnUnknownRegionDetectorNamesTheKey) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(TrackerConfig, MaxUndetectedIsOffByDefaultAndNeverNegative) {
+  EXPECT_EQ(parse_tracker_config(json::object()).tracker.max_undetected_s, 0.0);
+  EXPECT_EQ(parse_tracker_config({{"max_undetected_s", 1.5}}).tracker.max_undetected_s, 1.5);
+  EXPECT_THROW((void)parse_tracker_config({{"max_undetected_s", -1}}), ConfigError);
+}
+
+}  // namespace

@@ -201,7 +201,8 @@ void MultiFaceTracker::update_states(double t) {
       continue;
     }
     const double unseen = t - e.last_seen_t;
-    if (unseen > params_.lost_after_s) {
+    const bool undetected = params_.max_undetected_s > 0.0 && t - e.last_detected_t > params_.max_undetected_s;
+    if (unseen > params_.lost_after_s || undetected) {
       e.track.state = TrackState::lost;
       e.following = false;
       e.track.velocity = {0, 0};

@@ -103,6 +103,7 @@ track::TrackingStageParams parse_tracker_config(const json& tracker, track::Trac
   s.number("tentative_timeout_s", t.tentative_timeout_s, 0.0, kInf);
   s.number("lost_after_s", t.lost_after_s, 0.0, kInf);
   s.number("max_unseen_s", t.max_unseen_s, 0.0, kInf);
+  s.number("max_undetected_s", t.max_undetected_s, 0.0, kInf);
   s.number("min_detection_score", t.min_detection_score, 0.0, 1.0);
   s.number("gate_widths", t.gate_widths, 0.0, kInf, kAbove);
   s.number("max_speed_widths_per_s", t.max_speed_widths_per_s, 0.0, kInf);

@@ -46,6 +46,9 @@ struct TrackerParams {
   double tentative_timeout_s = 0.5;  // a tentative track not confirmed by then is dropped
   double lost_after_s = 0.7;         // unseen this long: state lost (the tracker stops following)
   double max_unseen_s = 3.0;         // unseen this long: the track dies
+  // No detection associated this long (the tracker alone saying "seen" does not count): state
+  // lost, as if unseen. 0 = off (the tracker's own sightings keep a track alive).
+  double max_undetected_s = 0.0;
   double min_detection_score = 0.0;
   // Association gate: centre distance <= width x (gate_widths + max_speed_widths_per_s x time
   // unseen); a face cannot jump across the image between two sightings (paper 1, 6.3).
