@@ -1,14 +1,15 @@
-// The tracker section's keys added for the real sequences: the box convention (tracker.face_box)
-// and the particle filter's silence bridge and scale smoothing (tracker.pf.*).
+// The tracker section's keys: the box convention (tracker.face_box), the particle filter's silence
+// bridge and scale smoothing (tracker.pf.*), the second region detector and max_undetected_s.
 #include <minder/server/config/tracker_config.hpp>
 #include <minder/server/config_error.hpp>
 
 #include <gtest/gtest.h>
 
-namespace ms = minder::server;
-using nlohmann::json;
-
 namespace {
+
+namespace ms = minder::server;
+using minder::core::DetectorMethod;
+using nlohmann::json;
 
 std::string error_key(const json& section) {
   try {
@@ -18,8 +19,6 @@ std::string error_key(const json& section) {
   }
   return "";
 }
-
-}  // namespace
 
 TEST(TrackerConfig, ReadsTheFaceBoxAndTheBridgeKeys) {
   const auto p = ms::parse_tracker_config(json::parse(
@@ -49,3 +48,23 @@ TEST(TrackerConfig, RejectsABadFaceBoxOrBridgeNamingTheKey) {
   EXPECT_EQ(error_key(json::parse(R"({"pf":{"bridge_gain":1.5}})")), "tracker.pf.bridge_gain");
   EXPECT_EQ(error_key(json::parse(R"({"pf":{"bridge_after_s":-1}})")), "tracker.pf.bridge_after_s");
 }
+
+TEST(TrackerConfig, RegionDetectorIsOffByDefaultAndTakesADetectorMethod) {
+  EXPECT_FALSE(ms::parse_tracker_config(json::object()).region_detector);
+  EXPECT_EQ(ms::parse_tracker_config({{"region_detector", "haar"}}).region_detector, DetectorMethod::haar);
+  minder::core::track::TrackingStageParams base;
+  base.region_detector = DetectorMethod::haar;
+  EXPECT_FALSE(ms::parse_tracker_config({{"region_detector", ""}}, base).region_detector) << "\"\" turns it off";
+}
+
+TEST(TrackerConfig, AnUnknownRegionDetectorNamesTheKey) {
+  EXPECT_EQ(error_key({{"region_detector", "sonar"}}), "tracker.region_detector");
+}
+
+TEST(TrackerConfig, MaxUndetectedIsOffByDefaultAndNeverNegative) {
+  EXPECT_EQ(ms::parse_tracker_config(json::object()).tracker.max_undetected_s, 0.0);
+  EXPECT_EQ(ms::parse_tracker_config({{"max_undetected_s", 1.5}}).tracker.max_undetected_s, 1.5);
+  EXPECT_EQ(error_key({{"max_undetected_s", -1}}), "tracker.max_undetected_s");
+}
+
+}  // namespace

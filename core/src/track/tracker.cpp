@@ -81,9 +81,10 @@ std::vector<ScanSlice> MultiFaceTracker::search_slices(const cv::Size& image, co
   return out;
 }
 
-void MultiFaceTracker::update(const cv::Mat& image, double t, const std::vector<Detection>& detections) {
+void MultiFaceTracker::update(const cv::Mat& image, double t, const std::vector<Detection>& detections,
+                              const std::vector<Detection>& support) {
   advance(image, t);
-  associate(image, t, detections);
+  associate(image, t, detections, support);
   update_states(t);
   update_occlusion();
   ++frames_;
@@ -134,14 +135,20 @@ void MultiFaceTracker::advance(const cv::Mat& image, double t) {
   });
 }
 
-void MultiFaceTracker::associate(const cv::Mat& image, double t, const std::vector<Detection>& detections) {
+void MultiFaceTracker::associate(const cv::Mat& image, double t, const std::vector<Detection>& detections,
+                                 const std::vector<Detection>& support) {
   // From here on a detection's box is its face box: tracks live in the face-ellipse convention.
   std::vector<Detection> dets;
-  for (Detection d : detections)
-    if (d.score >= params_.min_detection_score && d.box.area() > 0) {
-      d.box = face_box_of(d.box, params_.face_box);
-      dets.push_back(d);
-    }
+  const auto take = [&](const std::vector<Detection>& from) {
+    for (Detection d : from)
+      if (d.score >= params_.min_detection_score && d.box.area() > 0) {
+        d.box = face_box_of(d.box, params_.face_box);
+        dets.push_back(d);
+      }
+  };
+  take(detections);
+  const std::size_t may_birth = dets.size();  // dets[may_birth..] are support only
+  take(support);
   if (dets.empty()) return;
 
   const double inf = std::numeric_limits<double>::infinity();
@@ -183,7 +190,7 @@ void MultiFaceTracker::associate(const cv::Mat& image, double t, const std::vect
   }
 
   const std::size_t existing = entries_.size();
-  for (std::size_t j = 0; j < dets.size(); ++j) {
+  for (std::size_t j = 0; j < may_birth; ++j) {
     if (used[j]) continue;
     bool overlaps = false;
     for (std::size_t i = 0; i < existing; ++i) {
@@ -201,7 +208,8 @@ void MultiFaceTracker::update_states(double t) {
       continue;
     }
     const double unseen = t - e.last_seen_t;
-    if (unseen > params_.lost_after_s) {
+    const bool undetected = params_.max_undetected_s > 0.0 && t - e.last_detected_t > params_.max_undetected_s;
+    if (unseen > params_.lost_after_s || undetected) {
       e.track.state = TrackState::lost;
       e.following = false;
       e.track.velocity = {0, 0};

@@ -54,19 +54,35 @@ struct GroundTruthFace {
   bool visible = true; // false: hidden (mostly occluded) on this frame; not an actual track
 };
 
+// One true face's share of the cardinality counts.
+struct FaceCardinality {
+  long long visible = 0;  // its visible frames (its share of A)
+  long long matched = 0;  // of those, frames with a corresponding reported track (its share of A')
+  int id_switches = 0;
+};
+
 struct CardinalityResult {
   long long A = 0;        // actual face-frames (visible GT faces)
   long long R = 0;        // reported track-frames
   long long A_prime = 0;  // actual face-frames with a corresponding reported track
   long long R_prime = 0;  // reported track-frames corresponding to no face
+  // R' by kind: a second track on a face another track already answers for, a track near a
+  // face whose box is too far off (0 < best IoU < min_iou), and a track on no face at all.
+  long long R_prime_duplicate = 0;
+  long long R_prime_off = 0;
+  long long R_prime_ghost = 0;
   double mc = 0.0;        // A'/A, Eq. (34)
   double fc = 0.0;        // R'/A, Eq. (35)
   double md = 0.0;        // 1 - R/A, Eq. (36)
-  int id_switches = 0;    // a face's corresponding track id changed
+  int id_switches = 0;    // a visible face's corresponding track id changed since it was last seen
+  std::map<int, FaceCardinality> faces;  // by GroundTruthFace::id
 };
 
-// Correspondence per frame: a global assignment of reported tracks to GT faces (hidden ones
-// included, so a track coasting over a hidden face is not a false alarm) with IoU >= min_iou.
+// Correspondence per frame: a global assignment of reported tracks to the visible GT faces with
+// IoU >= min_iou, then of the tracks left over to the hidden faces (so a track coasting over a
+// hidden face is not a false alarm, and a hidden face never takes the track of the face in
+// front of it). Identity switches are counted on visible frames only: a face's track id when
+// it is seen differs from the one it had when it was last seen.
 class CardinalityScore {
  public:
   explicit CardinalityScore(double min_iou = 0.5) : min_iou_(min_iou) {}

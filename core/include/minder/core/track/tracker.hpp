@@ -49,6 +49,9 @@ struct TrackerParams {
   double tentative_timeout_s = 0.5;  // a tentative track not confirmed by then is dropped
   double lost_after_s = 0.7;         // unseen this long: state lost (the tracker stops following)
   double max_unseen_s = 3.0;         // unseen this long: the track dies
+  // No detection associated this long (the tracker alone saying "seen" does not count): state
+  // lost, as if unseen. 0 = off (the tracker's own sightings keep a track alive).
+  double max_undetected_s = 0.0;
   double min_detection_score = 0.0;
   // Association gate: centre distance <= width x (gate_widths + max_speed_widths_per_s x time
   // unseen); a face cannot jump across the image between two sightings (paper 1, 6.3).
@@ -92,8 +95,11 @@ class MultiFaceTracker {
                                                      double size_ratio) const;
 
   // Advances every track to `image` (time `t` in seconds), then associates `detections` with
-  // the tracks and updates births, states and deaths.
-  void update(const cv::Mat& image, double t, const std::vector<Detection>& detections);
+  // the tracks and updates births, states and deaths. `support` are detections that may be
+  // associated with live tracks like the others but never start a track (a permissive region
+  // detector's: trusted where a track already is, not elsewhere).
+  void update(const cv::Mat& image, double t, const std::vector<Detection>& detections,
+              const std::vector<Detection>& support = {});
 
   // Starts a confirmed track on `box` (the eval's --init gt); returns its id.
   int seed(const cv::Mat& image, double t, const cv::Rect2f& box);
@@ -117,7 +123,8 @@ class MultiFaceTracker {
   };
 
   void advance(const cv::Mat& image, double t);
-  void associate(const cv::Mat& image, double t, const std::vector<Detection>& detections);
+  void associate(const cv::Mat& image, double t, const std::vector<Detection>& detections,
+                 const std::vector<Detection>& support);
   void update_states(double t);
   void update_occlusion();
   Entry& birth(const cv::Mat& image, double t, const cv::Rect2f& box, float score);
