@@ -88,6 +88,32 @@ TEST(DefaultController, BodyTurnsToRecentreThePanAndTheHeadCompensates) {
   EXPECT_LT(max_error, 18.0) << max_error;     // the face stayed well in view (half-width 24.4°)
 }
 
+TEST(DefaultController, TheBodyKeepsAWalkingTargetInsideTheHeadsDeadBand) {
+  // The measured case behind most head reversals on `follow`: the head left 7.6° right of the
+  // body by its last move, the master 9° left of the image centre (1.4° from the body's axis)
+  // and walking further left at 5°/s. The body must turn and keep the face inside the head's
+  // dead band, so the head never has to move (on the body's bearing alone it did, after ~0.6 s).
+  c::ControllerParams p;
+  auto ctl = c::make_controller(p);
+  constexpr double kRad = std::numbers::pi / 180.0;
+  const double f = 160.0 / std::tan(p.hfov_deg / 2 * kRad);
+  double heading = 0.0, target = 1.4;  // world bearings, CCW +
+  const double pan = 7.6;              // head + = right, and it must stay there
+  double max_error = 0.0;
+  bool turned_left = false;
+  for (int i = 0; i < 60; ++i) {  // 3 s at 20 fps
+    const double ex = heading - pan - target;
+    max_error = std::max(max_error, std::abs(ex));
+    const auto out = ctl->step(at(i * 0.05, 160.0 + f * std::tan(ex * kRad), 120.0, 90.0, pan));
+    EXPECT_DOUBLE_EQ(out.pan_dps, 0.0) << "at " << i * 0.05 << " s, image error " << ex;
+    turned_left = turned_left || out.wheels == c::WheelCommand::left;
+    heading += (out.right - out.left) / 2.0 * p.full_scale_mps / (p.wheel_base_m / 2.0) / kRad * 0.05;
+    target += 5.0 * 0.05;
+  }
+  EXPECT_TRUE(turned_left);
+  EXPECT_LT(max_error, p.dead_band_exit_deg) << max_error;
+}
+
 TEST(DefaultController, SpeedFollowsDistanceErrorWithinTheAccelerationLimit) {
   c::ControllerParams p;
   auto ctl = c::make_controller(p);
@@ -133,6 +159,17 @@ TEST(PaperController, AppliesTheRules) {
   EXPECT_LT(out.left, 0.0);
   p.method = "bogus";
   EXPECT_THROW((void)c::make_controller(p), std::invalid_argument);
+}
+
+TEST(FollowStateMachine, FacesJudgedNotTheMasterKeepTheSearchGoing) {
+  c::FollowStateMachine sm;
+  c::StateObservation two = seen(2);
+  EXPECT_EQ(sm.update(two, 0.0), c::FollowState::acquiring);
+  two.ruled_out = 1;
+  EXPECT_EQ(sm.update(two, 0.5), c::FollowState::acquiring);  // one still being judged
+  two.ruled_out = 2;
+  EXPECT_EQ(sm.update(two, 1.0), c::FollowState::searching);
+  EXPECT_EQ(sm.reason(), "no face in view is the master");
 }
 
 TEST(FollowStateMachine, Transitions) {

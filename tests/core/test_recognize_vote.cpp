@@ -32,6 +32,18 @@ TEST(IdentityVote, OneBadFrameNeverFlipsTheIdentity) {
   EXPECT_DOUBLE_EQ(v.share(), 0.8);
 }
 
+TEST(IdentityVote, DissentCountsTheLatestResultsAgainstTheIdentity) {
+  IdentityVote v(VoteParams{10, 3});
+  for (int i = 0; i < 6; ++i) v.add(7);
+  EXPECT_EQ(v.dissent(), 0);
+  v.add(kStranger);
+  v.add(9);
+  EXPECT_EQ(v.current(), 7);  // the vote has not turned...
+  EXPECT_EQ(v.dissent(), 2);  // ...but the face has stopped looking like 7
+  v.add(7);
+  EXPECT_EQ(v.dissent(), 0);
+}
+
 TEST(IdentityVote, StrangerVotesCountAndCanOutvote) {
   IdentityVote v(VoteParams{10, 3});
   for (int i = 0; i < 6; ++i) v.add(7);

@@ -118,10 +118,11 @@ TEST(ControlLoop, AMasterTrackSeenBeatsOneOnlyPredicted) {
   f.tracks.push_back(predicted);
   r.loop->on_frame(f);
   EXPECT_EQ(r.loop->snapshot()["target_track"], 3);
-  f.tracks.erase(f.tracks.begin());  // with nothing seen, the prediction is still followed
+  f.tracks.erase(f.tracks.begin());  // with nothing seen, the prediction is not followed: hold
   f.t = 0.1;
   r.loop->on_frame(f);
-  EXPECT_EQ(r.loop->snapshot()["target_track"], 4);
+  EXPECT_EQ(r.loop->snapshot()["target_track"], nullptr);
+  EXPECT_EQ(r.loop->snapshot()["reason"], "holding: master track 4 occluded");
 }
 
 TEST(ControlLoop, EStopStopsTheWheelsInEveryState) {

@@ -48,14 +48,18 @@ FollowState FollowStateMachine::update(const StateObservation& obs, double t) {
       return state_;
     }
     track_.reset();
-    enter(obs.faces > 0 ? FollowState::acquiring : FollowState::searching, t);
+    enter(obs.faces > obs.ruled_out ? FollowState::acquiring : FollowState::searching, t);
     reason_ = "master not found again within the lost timeout";
     return state_;
   }
   track_.reset();
-  if (obs.faces > 0) {
+  if (obs.faces > obs.ruled_out) {
     enter(FollowState::acquiring, t);
     reason_ = "face in view, identity vote running";
+  } else if (obs.faces > 0) {
+    // Staring at people who are not the master never finds the master: sweep on past them.
+    enter(FollowState::searching, t);
+    reason_ = "no face in view is the master";
   } else {
     enter(FollowState::searching, t);
     reason_ = "no face in view";

@@ -66,6 +66,7 @@ void RecognitionStage::process(const Frame& frame, FrameResult& result) {
     id.votes = state.vote.votes();
     id.window = state.vote.cast();
     id.share = state.vote.share();
+    id.dissent = state.vote.dissent();
     id.distance = state.distance;
     track.identity = std::move(id);
   }

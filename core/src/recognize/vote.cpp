@@ -14,6 +14,11 @@ int IdentityVote::count(const std::optional<std::int64_t>& who) const {
   return static_cast<int>(std::count(results_.begin(), results_.end(), who));
 }
 
+int IdentityVote::dissent() const {
+  const auto agreeing = std::find(results_.rbegin(), results_.rend(), current_);
+  return static_cast<int>(agreeing - results_.rbegin());
+}
+
 void IdentityVote::add(std::optional<std::int64_t> person) {
   results_.push_back(person);
   if (static_cast<int>(results_.size()) > params_.window) results_.pop_front();

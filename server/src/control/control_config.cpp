@@ -23,6 +23,12 @@ ControlParams parse_control_config(const nlohmann::json& control, ControlParams 
   r.millis("max_manual_duration_ms", p.max_manual_duration, 100, 60000);
   r.number("lost_timeout_s", p.states.lost_timeout_s, 0, 120);
   r.number("search_pan_dps", p.search_pan_dps, 0, 80);
+  r.section("target", [&](SectionReader& tg) {
+    tg.integer("max_dissent", p.target.max_dissent, 1, 100);
+    tg.integer("reconfirm_votes", p.target.reconfirm_votes, 1, 100);
+    tg.number("acquire_look_s", p.target.acquire_look_s, 0, 60);
+    tg.number("acquire_pan_dps", p.acquire_pan_dps, 0, 80);
+  });
   r.section("pd", [&](SectionReader& pd) {
     pd.number("pan_kp", c.pan_kp, 0, 50);
     pd.number("pan_kd", c.pan_kd, 0, 10);

@@ -33,16 +33,12 @@ std::optional<ControlMode> control_mode_from_string(std::string_view s) {
 
 namespace {
 
-bool live(const core::Track& t) { return t.state != core::TrackState::lost; }
-
-double area(const core::Track& t) { return static_cast<double>(t.box.width) * t.box.height; }
-
 }  // namespace
 
 struct ControlLoop::Impl {
   Impl(std::shared_ptr<ControlDevices> d, ControlParams p)
       : owned(std::move(d)), devices(*owned), params(std::move(p)), controller(ctl::make_controller(params.controller)),
-        states(params.states), mode(params.mode) {}
+        states(params.states), picker(params.target), mode(params.mode) {}
 
   std::shared_ptr<ControlDevices> owned;
   ControlDevices& devices;
@@ -51,6 +47,7 @@ struct ControlLoop::Impl {
   mutable std::mutex mu;  // everything below
   std::unique_ptr<ctl::Controller> controller;
   ctl::FollowStateMachine states;
+  TargetPicker picker;
   ControlMode mode;
   std::optional<int> designated;
   std::optional<Clock::time_point> last_frame;
@@ -73,28 +70,6 @@ struct ControlLoop::Impl {
 
   // --- frame path ---------------------------------------------------------------------------
 
-  // The master's (or designated, or nearest when allowed) live track. Of several tracks named
-  // master, one seen in this frame beats one the tracker only predicts (occluded): a predicted
-  // box drifts on with its last velocity, onto whoever stands there now (measured on the crowd
-  // scenario: an occluded master track sliding down onto a guest, picked for being larger).
-  std::optional<core::Track> pick_target(const core::FrameResult& f) const {
-    const core::Track* best = nullptr;
-    const auto better = [](const core::Track& a, const core::Track& b) {
-      const bool seen_a = a.state != core::TrackState::occluded, seen_b = b.state != core::TrackState::occluded;
-      return seen_a != seen_b ? seen_a : area(a) > area(b);
-    };
-    for (const auto& t : f.tracks) {
-      if (!live(t)) continue;
-      if (designated ? t.id == *designated : t.identity.role == core::Role::master) {
-        if (!best || better(t, *best)) best = &t;
-      }
-    }
-    if (!best && !designated && params.follow_nearest)
-      for (const auto& t : f.tracks)
-        if (live(t) && (!best || area(t) > area(*best))) best = &t;
-    return best ? std::optional(*best) : std::nullopt;
-  }
-
   void frame(const core::FrameResult& f) {
     std::lock_guard lock(mu);
     last_frame = params.clock();
@@ -105,14 +80,14 @@ struct ControlLoop::Impl {
     const auto ptz = devices.ptz_position();
     const double pan = ptz.pan_deg.value_or(0.0);
     const double tilt = ptz.tilt_deg.value_or(0.0);
-    const auto target = pick_target(f);
-    int faces = 0;
-    for (const auto& t : f.tracks) faces += live(t) ? 1 : 0;
+    const TargetChoice choice = picker.pick(f, designated, params.follow_nearest);
+    const auto& target = choice.target;
 
     std::optional<std::string> fault = devices.link_fault();
     ctl::StateObservation obs{.auto_mode = mode == ControlMode::automatic && !fault,
                               .idle_reason = fault ? fault : std::optional<std::string>(std::string("mode ") + to_string(mode)),
-                              .faces = faces,
+                              .faces = choice.faces,
+                              .ruled_out = choice.ruled_out,
                               .target_track = target ? std::optional(target->id) : std::nullopt};
     const auto state = states.update(obs, f.t);
 
@@ -125,13 +100,16 @@ struct ControlLoop::Impl {
       controller->reset();
     } else if (mode == ControlMode::automatic) {
       safety_reason.reset();
-      out = decide(f, state, target, pan, tilt, distance_cm, obstacle);
+      out = decide(f, state, choice, pan, tilt, distance_cm, obstacle);
       devices.ptz_drive(out.pan_dps, out.tilt_dps);
       devices.set_wheels(out.left, out.right);
     } else {
       out = commanded();  // manual or stopped: report what the head and wheels were told last
     }
     last = message(state, target, distance_cm, out, obstacle, pan, tilt);
+    if (choice.held && mode == ControlMode::automatic && !safety_reason)
+      last["reason"] = "holding: master track " + std::to_string(choice.held->id) +
+                       (choice.held->state == core::TrackState::occluded ? " occluded" : " identity not re-confirmed");
   }
 
   ctl::ControlOutput commanded() {
@@ -143,8 +121,9 @@ struct ControlLoop::Impl {
     return out;
   }
 
-  ctl::ControlOutput decide(const core::FrameResult& f, ctl::FollowState state, const std::optional<core::Track>& target,
-                            double pan, double tilt, std::optional<double>& distance_cm, ctl::ObstacleDecision& obstacle) {
+  ctl::ControlOutput decide(const core::FrameResult& f, ctl::FollowState state, const TargetChoice& choice, double pan,
+                            double tilt, std::optional<double>& distance_cm, ctl::ObstacleDecision& obstacle) {
+    const auto& target = choice.target;
     ctl::ControlInput in{.t = f.t, .target = std::nullopt, .pan_deg = pan, .tilt_deg = tilt};
     std::optional<double> bearing;
     if (target) {
@@ -177,6 +156,20 @@ struct ControlLoop::Impl {
       out.tilt_dps =
           std::abs(tilt_error) < 1.0 ? 0.0 : std::clamp(2.0 * tilt_error, -params.search_pan_dps, params.search_pan_dps);
       out.ptz = out.pan_dps > 0 ? ctl::PtzCommand::right : out.pan_dps < 0 ? ctl::PtzCommand::left : ctl::PtzCommand::none;
+    } else if (state == ctl::FollowState::acquiring && choice.candidate) {
+      // The face whose identity is being voted comes into the head's dead band (head only, the
+      // body holds): at the image edge the detector's box cuts the face, and half a face is never
+      // recognised. Within the band the head stays still: every move it need not make is one
+      // that may have to be reversed.
+      const auto& c = choice.candidate->box;
+      const double band = params.controller.dead_band_exit_deg;
+      const auto aim = [&](double error_deg) {
+        return std::abs(error_deg) <= band ? 0.0
+                                           : std::clamp(3.0 * error_deg, -params.acquire_pan_dps, params.acquire_pan_dps);
+      };
+      out.pan_dps = aim(ctl::pixel_to_angle_deg(c.x + c.width / 2.0, f.width, params.controller.hfov_deg));
+      out.tilt_dps = aim(-ctl::pixel_to_angle_deg(c.y + c.height / 2.0, f.height, params.controller.vfov_deg));
+      out.ptz = ctl::ptz_command_of(out.pan_dps, out.tilt_dps);
     }
     if (const auto sonar = devices.sonar_nearest()) {
       obstacle = ctl::assess_obstacles(*sonar, bearing, params.obstacles);

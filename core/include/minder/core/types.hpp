@@ -46,6 +46,7 @@ struct Identity {
   int votes = 0;        // votes behind the current answer
   int window = 0;       // votes cast so far in the window (at most the vote length)
   double share = 0.0;   // votes / window
+  int dissent = 0;      // the latest results in a row against the current answer (0: the latest agreed)
   std::optional<double> distance;  // distance of the latest match, when there was one
 };
 

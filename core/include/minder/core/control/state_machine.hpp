@@ -1,7 +1,7 @@
 // The follow behaviour's state machine, one update per processed frame:
 //   idle       not in auto mode (manual, stopped, e-stop) — nothing moves by itself;
-//   searching  no face in view: slow pan sweep;
-//   acquiring  a face is in view but no track is the master yet (identity vote running);
+//   searching  no face in view, or only faces already judged not to be the master: slow pan sweep;
+//   acquiring  a face is in view that has not been judged yet (identity vote running);
 //   following  the master (or the designated track) is in view;
 //   lost       the master left the view: hold position, look where it left;
 //   → searching after `lost_timeout_s` in lost.
@@ -26,6 +26,7 @@ struct StateObservation {
   bool auto_mode = true;
   std::optional<std::string> idle_reason;  // why not auto (when auto_mode is false)
   int faces = 0;                           // live tracks in view
+  int ruled_out = 0;                       // of those, judged not to be the master (0..faces)
   std::optional<int> target_track;         // the master's track on this frame
 };
 

@@ -27,6 +27,10 @@ class IdentityVote {
   [[nodiscard]] const std::optional<std::int64_t>& current() const { return current_; }
   [[nodiscard]] int votes() const { return count(current_); }  // behind current()
   [[nodiscard]] int cast() const { return static_cast<int>(results_.size()); }
+  // The newest results in a row that differ from current(): how long the face in the box has
+  // stopped looking like the decided identity (a swap at a crossing shows here before the vote
+  // turns).
+  [[nodiscard]] int dissent() const;
   [[nodiscard]] double share() const {
     return results_.empty() ? 0.0 : static_cast<double>(votes()) / static_cast<double>(cast());
   }

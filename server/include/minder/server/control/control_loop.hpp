@@ -1,9 +1,11 @@
 // ControlLoop — the follow behaviour between perception and the robot's devices.
 //
-// Fed every processed frame (on_frame, from the perception strand), it picks the target (a track
-// whose identity is the master, or the track designated with set_target_track(); with neither it
-// moves only when `follow_nearest` is set), runs the state machine and the configured controller
-// (core/control), applies the sonar obstacle logic and sends the commands through hw::Devices.
+// Fed every processed frame (on_frame, from the perception strand), it picks the target
+// (TargetPicker: a seen track whose identity is the master and whose evidence agrees, or the
+// track designated with set_target_track(); with neither it moves only when `follow_nearest` is
+// set; a master track not trusted on a frame holds the robot), runs the state machine and the
+// configured controller (core/control), applies the sonar obstacle logic and sends the commands
+// through hw::Devices. While acquiring, the head centres the face whose identity is being voted.
 //
 // Modes: auto (the behaviour above), manual (only manual_ptz / manual_wheels move the robot),
 // stopped (nothing moves). e_stop() works in every state: safe stop, mode stopped.
@@ -30,6 +32,7 @@
 #include <minder/core/control/state_machine.hpp>
 #include <minder/core/control/velocity_bound.hpp>
 #include <minder/core/types.hpp>
+#include <minder/server/control/target_picker.hpp>
 
 namespace minder::hw {
 class Devices;
@@ -49,6 +52,7 @@ struct ControlParams {
   core::control::ObstacleParams obstacles{};
   core::control::StateMachineParams states{};
   core::control::VelocityBoundParams velocity{};
+  TargetPickerParams target{};                    // which track may be followed, which face looked at
   ControlMode mode = ControlMode::automatic;      // at start
   bool follow_nearest = false;                    // with no master: follow the largest face
   std::chrono::milliseconds stall_timeout{300};   // no processed frame for this long: stop
@@ -58,6 +62,7 @@ struct ControlParams {
   double search_pan_dps = 12.0;                   // searching sweep / lost look-around speed
   double search_pan_limit_deg = 60.0;
   double search_tilt_deg = 12.0;                  // searching / lost: faces of people standing 1-2 m away
+  double acquire_pan_dps = 30.0;                  // acquiring: head speed toward the face being judged
   double manual_max_pan_dps = 80.0, manual_max_tilt_dps = 50.0;
   // The time the stall, stale-laser and manual-duration checks run on: real time, or a simulated
   // robot's world clock (so a faster-than-real-time run sees the same timeouts in its own time).

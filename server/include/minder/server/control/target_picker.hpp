@@ -1,0 +1,68 @@
+// TargetPicker — which track the robot may move toward on a frame, and which face the head should
+// look at while no track is the master yet. Part of ControlLoop; separate so its rules can be
+// tested on plain FrameResults.
+//
+// The target is the master's track (or the designated track, or with `follow_nearest` the
+// largest face), but only one the robot can trust on this frame:
+//  - seen by the detector now: an `occluded` track is only the tracker's prediction, which
+//    slides on with its last velocity onto whoever stands there (measured on `crowd`: a master
+//    track predicted through a crossing, its box drifting onto the passer-by's face);
+//  - for a track named master: its identity evidence agrees. `max_dissent` results in a row
+//    against the master (the face in the box stopped looking like the master: a swap at a
+//    crossing shows here before the vote turns) suspend it, and so does a frame unseen; a
+//    suspended track is followed again after `reconfirm_votes` agreeing results in a row.
+// A master track that fails these is `held`: the robot stops and waits rather than guess.
+//
+// Acquiring: every live face that is not the master gets up to `acquire_look_s` of the head's
+// attention (`candidate`: centred, so recognition sees the whole face and not half a face at the
+// image edge); after that it is `ruled_out`, and with only such faces in view the search goes on.
+//
+// Keeps per-track state between frames (frames in non-decreasing time). Not thread-safe: one
+// owner (ControlLoop, under its mutex).
+#pragma once
+
+#include <map>
+#include <optional>
+
+#include <minder/core/types.hpp>
+
+namespace minder::server {
+
+struct TargetPickerParams {
+  int max_dissent = 2;          // results in a row against the master that suspend its track
+  int reconfirm_votes = 2;      // agreeing results in a row that end a suspension
+  double acquire_look_s = 1.5;  // head time an unnamed face gets before it is ruled out
+};
+
+struct TargetChoice {
+  std::optional<core::Track> target;     // move toward this one
+  std::optional<core::Track> held;       // a master track not trusted on this frame (no target then)
+  std::optional<core::Track> candidate;  // no target: the face to look at for its identity
+  int faces = 0;                         // live tracks
+  int ruled_out = 0;                     // of those, looked at long enough: not the master
+};
+
+class TargetPicker {
+ public:
+  explicit TargetPicker(TargetPickerParams p = {}) : params_(p) {}
+
+  // `designated`: the track set by PUT /api/v1/master (nullopt = the recognised master).
+  [[nodiscard]] TargetChoice pick(const core::FrameResult& frame, std::optional<int> designated, bool follow_nearest);
+  void reset();  // forget every track (a new run, an e-stop)
+
+ private:
+  struct TrackTrust {
+    int agreeing = 0;        // latest results in a row for the master
+    bool suspended = false;  // unseen or dissenting since it was last trusted
+    double looked_s = 0.0;   // head time spent on it as the acquiring candidate
+  };
+  // Updates `trust` with this frame's evidence; whether the track may be followed now.
+  [[nodiscard]] bool trusted_master(const core::Track& t, TrackTrust& trust) const;
+
+  TargetPickerParams params_;
+  std::map<int, TrackTrust> tracks_;
+  std::optional<int> candidate_;  // sticky: the head finishes one face before the next
+  std::optional<double> last_t_;
+};
+
+}  // namespace minder::server

@@ -1,0 +1,84 @@
+#include <minder/server/control/target_picker.hpp>
+
+#include <algorithm>
+#include <set>
+
+namespace minder::server {
+namespace {
+
+bool live(const core::Track& t) { return t.state != core::TrackState::lost; }
+bool seen(const core::Track& t) { return live(t) && t.state != core::TrackState::occluded; }
+double area(const core::Track& t) { return static_cast<double>(t.box.width) * t.box.height; }
+
+}  // namespace
+
+bool TargetPicker::trusted_master(const core::Track& t, TrackTrust& trust) const {
+  if (t.identity.role != core::Role::master) {
+    // The vote itself named this track master on evidence from this face; a track that turns
+    // master starts trusted. Nothing carries over from before.
+    trust.agreeing = 0, trust.suspended = false;
+    return false;
+  }
+  if (!seen(t) || t.identity.dissent > 0) trust.agreeing = 0;
+  else ++trust.agreeing;
+  if (!seen(t) || t.identity.dissent >= params_.max_dissent) trust.suspended = true;
+  if (trust.suspended && trust.agreeing >= params_.reconfirm_votes) trust.suspended = false;
+  return !trust.suspended;
+}
+
+TargetChoice TargetPicker::pick(const core::FrameResult& f, std::optional<int> designated, bool follow_nearest) {
+  const double dt = last_t_ ? std::clamp(f.t - *last_t_, 0.0, 0.5) : 0.0;
+  last_t_ = f.t;
+  TargetChoice out;
+  std::set<int> alive;
+  const core::Track* target = nullptr;
+  const core::Track* held = nullptr;
+  const auto larger = [](const core::Track* best, const core::Track& t) { return !best || area(t) > area(*best); };
+  for (const auto& t : f.tracks) {
+    if (!live(t)) continue;
+    alive.insert(t.id);
+    ++out.faces;
+    TrackTrust& trust = tracks_[t.id];
+    const bool trusted = trusted_master(t, trust);
+    if (designated) {
+      if (t.id == *designated) (seen(t) ? target : held) = &t;
+    } else if (t.identity.role == core::Role::master) {
+      if (trusted && larger(target, t)) target = &t;
+      if (!trusted && larger(held, t)) held = &t;
+    }
+    if (t.identity.role != core::Role::master && trust.looked_s >= params_.acquire_look_s) ++out.ruled_out;
+  }
+  std::erase_if(tracks_, [&](const auto& kv) { return !alive.count(kv.first); });
+  if (!target && !designated && !held && follow_nearest)
+    for (const auto& t : f.tracks)
+      if (seen(t) && larger(target, t)) target = &t;
+  if (target) out.target = *target;
+  else if (held) out.held = *held;
+
+  // Acquiring: one face at a time, the one already being looked at first, else the largest.
+  const core::Track* candidate = nullptr;
+  if (!target && !held) {
+    for (const auto& t : f.tracks) {
+      if (!seen(t) || t.identity.role == core::Role::master || tracks_[t.id].looked_s >= params_.acquire_look_s) continue;
+      if (candidate_ == t.id) {
+        candidate = &t;
+        break;
+      }
+      if (larger(candidate, t)) candidate = &t;
+    }
+  }
+  candidate_ = candidate ? std::optional(candidate->id) : std::nullopt;
+  if (candidate) {
+    tracks_[candidate->id].looked_s += dt;
+    out.candidate = *candidate;
+  }
+  return out;
+}
+
+void TargetPicker::reset() {
+  tracks_.clear();
+  candidate_.reset();
+  last_t_.reset();
+}
+
+}  // namespace minder::server

@@ -1,0 +1,115 @@
+// TargetPicker on hand-made frames: the robot never moves toward a master track it cannot trust
+// on this frame (only predicted, or its face no longer recognised as the master) until the
+// identity re-confirms; while acquiring, each unnamed face gets the head for a bounded time and
+// is then ruled out.
+#include <gtest/gtest.h>
+
+#include <minder/server/control/target_picker.hpp>
+
+namespace minder::server {
+namespace {
+
+core::Track track(int id, core::Role role, float x, float size = 40.f) {
+  core::Track t;
+  t.id = id;
+  t.box = cv::Rect2f(x, 100.f, size, size);
+  t.state = core::TrackState::confirmed;
+  t.identity.role = role;
+  return t;
+}
+
+core::FrameResult frame(double t, std::vector<core::Track> tracks) {
+  core::FrameResult f;
+  f.t = t;
+  f.width = 320;
+  f.height = 240;
+  f.tracks = std::move(tracks);
+  return f;
+}
+
+TEST(TargetPicker, AMasterTrackOnlyPredictedIsHeldNotFollowed) {
+  TargetPicker p;
+  auto m = track(3, core::Role::master, 140.f);
+  EXPECT_EQ(p.pick(frame(0.05, {m}), std::nullopt, false).target->id, 3);
+  m.state = core::TrackState::occluded;  // the measured case: the prediction slides onto a passer-by
+  const auto c = p.pick(frame(0.10, {m}), std::nullopt, false);
+  EXPECT_FALSE(c.target);
+  ASSERT_TRUE(c.held);
+  EXPECT_EQ(c.held->id, 3);
+  EXPECT_FALSE(c.candidate);  // holding: the head does not go looking at other faces either
+}
+
+TEST(TargetPicker, AfterAnOcclusionTheMasterReconfirmsBeforeItIsFollowed) {
+  TargetPicker p;  // reconfirm_votes 2
+  auto m = track(3, core::Role::master, 140.f);
+  (void)p.pick(frame(0.05, {m}), std::nullopt, false);
+  m.state = core::TrackState::occluded;
+  (void)p.pick(frame(0.10, {m}), std::nullopt, false);
+  m.state = core::TrackState::confirmed;  // seen again: whose face is in the box now?
+  EXPECT_TRUE(p.pick(frame(0.15, {m}), std::nullopt, false).held);
+  EXPECT_EQ(p.pick(frame(0.20, {m}), std::nullopt, false).target->id, 3);
+}
+
+TEST(TargetPicker, DissentingResultsSuspendTheMasterTrack) {
+  TargetPickerParams params;
+  params.max_dissent = 2;
+  params.reconfirm_votes = 2;
+  TargetPicker p(params);
+  auto m = track(3, core::Role::master, 140.f);
+  EXPECT_TRUE(p.pick(frame(0.05, {m}), std::nullopt, false).target);
+  m.identity.dissent = 1;  // one unrecognised frame is noise: still followed
+  EXPECT_TRUE(p.pick(frame(0.10, {m}), std::nullopt, false).target);
+  m.identity.dissent = 2;  // the vote still says master, the face in the box does not
+  EXPECT_TRUE(p.pick(frame(0.15, {m}), std::nullopt, false).held);
+  m.identity.dissent = 0;
+  EXPECT_TRUE(p.pick(frame(0.20, {m}), std::nullopt, false).held);
+  EXPECT_TRUE(p.pick(frame(0.25, {m}), std::nullopt, false).target);
+}
+
+TEST(TargetPicker, ATrackTheVoteNamesMasterIsFollowedAtOnce) {
+  TargetPicker p;
+  auto t = track(5, core::Role::stranger, 140.f);
+  t.identity.dissent = 3;  // master results against the stranger answer, before the vote turned
+  EXPECT_FALSE(p.pick(frame(0.05, {t}), std::nullopt, false).target);
+  t.identity.role = core::Role::master;
+  t.identity.dissent = 0;
+  EXPECT_EQ(p.pick(frame(0.10, {t}), std::nullopt, false).target->id, 5);
+}
+
+TEST(TargetPicker, AcquiringLooksAtEachFaceInTurnThenRulesItOut) {
+  TargetPickerParams params;
+  params.acquire_look_s = 0.5;
+  TargetPicker p(params);
+  const auto big = track(1, core::Role::stranger, 40.f, 50.f), small = track(2, core::Role::known, 220.f, 30.f);
+  double t = 0.0;
+  std::vector<int> looked;
+  TargetChoice c;
+  for (int i = 0; i < 40; ++i) {
+    c = p.pick(frame(t += 0.05, {big, small}), std::nullopt, false);
+    EXPECT_FALSE(c.target);
+    EXPECT_EQ(c.faces, 2);
+    if (c.candidate && (looked.empty() || looked.back() != c.candidate->id)) looked.push_back(c.candidate->id);
+  }
+  EXPECT_EQ(looked, (std::vector<int>{1, 2}));  // the larger first, each once
+  EXPECT_FALSE(c.candidate);
+  EXPECT_EQ(c.ruled_out, 2);
+  // A new face is judged in its turn.
+  c = p.pick(frame(t += 0.05, {big, small, track(4, core::Role::stranger, 150.f)}), std::nullopt, false);
+  ASSERT_TRUE(c.candidate);
+  EXPECT_EQ(c.candidate->id, 4);
+  EXPECT_EQ(c.ruled_out, 2);
+}
+
+TEST(TargetPicker, TheDesignatedTrackIsFollowedOnlyWhenSeen) {
+  TargetPicker p;
+  auto s = track(8, core::Role::stranger, 140.f);
+  const auto m = track(3, core::Role::master, 40.f);
+  EXPECT_EQ(p.pick(frame(0.05, {m, s}), 8, false).target->id, 8);
+  s.state = core::TrackState::occluded;
+  const auto c = p.pick(frame(0.10, {m, s}), 8, false);
+  EXPECT_FALSE(c.target);
+  EXPECT_EQ(c.held->id, 8);
+}
+
+}  // namespace
+}  // namespace minder::server
