@@ -41,16 +41,25 @@ nlohmann::json run(const minder::eval::Args& args) {
     trace.open(args.str("trace"));
     if (!trace) throw UsageError("--trace: cannot write " + args.str("trace"));
     p.on_frame = [&trace](const minder::server::sim::World& w, const minder::core::FrameResult& f,
-                          const nlohmann::json& control) {
+                          const nlohmann::json& control, const std::vector<std::optional<std::size_t>>& who) {
       nlohmann::json people = nlohmann::json::array();
       for (const auto& q : w.people())
         people.push_back({{"name", q.name}, {"x", q.x}, {"y", q.y}, {"distance_m", w.distance_to(q)},
                           {"bearing_deg", w.bearing_to(q)}});
       nlohmann::json tracks = nlohmann::json::array();
-      for (const auto& t : f.tracks)
-        tracks.push_back({{"id", t.id}, {"box", {t.box.x, t.box.y, t.box.width, t.box.height}},
-                          {"state", static_cast<int>(t.state)}, {"role", static_cast<int>(t.identity.role)},
-                          {"votes", t.identity.votes}, {"distance", t.identity.distance ? nlohmann::json(*t.identity.distance) : nlohmann::json()}});
+      for (std::size_t i = 0; i < f.tracks.size(); ++i) {
+        const auto& t = f.tracks[i];
+        const auto& id = t.identity;
+        tracks.push_back({{"id", t.id},
+                          {"person", who[i] ? nlohmann::json(w.people()[*who[i]].name) : nlohmann::json()},
+                          {"box", {t.box.x, t.box.y, t.box.width, t.box.height}},
+                          {"state", static_cast<int>(t.state)},
+                          {"role", static_cast<int>(id.role)},
+                          {"name", id.name ? nlohmann::json(*id.name) : nlohmann::json()},
+                          {"votes", id.votes},
+                          {"window", id.window},
+                          {"distance", id.distance ? nlohmann::json(*id.distance) : nlohmann::json()}});
+      }
       trace << nlohmann::json{{"t", w.time()}, {"robot", {w.robot().x, w.robot().y, w.robot().heading_deg}},
                               {"people", people}, {"detections", f.detections.size()}, {"tracks", tracks},
                               {"control", control}}

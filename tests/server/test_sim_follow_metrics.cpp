@@ -51,5 +51,31 @@ TEST(FollowMetrics, AVisibleFaceIsItsOwnPerson) {
   EXPECT_EQ(metrics.person_in(w, head, box_at(*stranger, side)), 1u);
 }
 
+TEST(FollowMetrics, TheMasterIsInViewOnceTheWholeFaceIs) {
+  // The master 1.25 m away, 23° to the left with the head straight: the face's centre projects
+  // into the image but half the face is cut off by its edge, where no detector finds it. The
+  // time to the first identity counts from the frame that shows the whole face (head turned).
+  World w(WorldParams{}, Pose{0.8, 0.0, 0.0}, {standing("master", true, 0.8 + 1.15, 0.49, 1.7)});
+  const CameraModel cam;
+  FollowMetrics metrics(cam);
+  const HeadPose straight{0.0, 10.0}, turned{-10.0, 10.0};  // pan + = right
+  const auto cut = project(w, straight, w.people()[0].x, w.people()[0].y, face_centre_height(w.people()[0]), cam);
+  ASSERT_TRUE(cut && cut->inside(cam));  // the premise: the centre is in the image
+  const nlohmann::json no_target = {{"target_track", nullptr}};
+  w.step(0.05, 0.0, 0.0);
+  metrics.observe(w, straight, core::FrameResult{}, no_target, 0.05);
+  w.step(0.05, 0.0, 0.0);
+  const auto whole = project(w, turned, w.people()[0].x, w.people()[0].y, face_centre_height(w.people()[0]), cam);
+  ASSERT_TRUE(whole);
+  core::FrameResult seen;
+  core::Track t;
+  t.box = box_at(*whole, static_cast<float>(kFaceCropM * kFaceBoxShareOfCrop * whole->pixels_per_m));
+  t.state = core::TrackState::confirmed;
+  t.identity.role = core::Role::master;
+  seen.tracks.push_back(t);
+  metrics.observe(w, turned, seen, no_target, 0.05);
+  EXPECT_DOUBLE_EQ(metrics.summary(0, 0)["time_to_first_identity_ms"].get<double>(), 0.0);
+}
+
 }  // namespace
 }  // namespace minder::server::sim

@@ -18,6 +18,11 @@ bool faces_robot(const World& w, const Person& p) {
 
 }  // namespace
 
+bool FollowMetrics::whole_face_inside(const Projection& face) const {
+  const double half = kFaceCropM * kFaceBoxShareOfCrop * face.pixels_per_m / 2.0;
+  return face.u - half >= 0 && face.u + half <= camera_.width && face.v - half >= 0 && face.v + half <= camera_.height;
+}
+
 std::optional<std::size_t> FollowMetrics::person_in(const World& w, const HeadPose& head, const cv::Rect2f& box) const {
   std::optional<std::size_t> best;
   double best_d = 0.0;
@@ -60,8 +65,11 @@ void FollowMetrics::observe(const World& w, const HeadPose& head, const core::Fr
   if (!master) return;
   const Person& m = w.people()[*master];
   if (!in_view_t_ && w.present(m) && faces_robot(w, m)) {
+    // In view: the camera shows the whole face, as the renderer draws it. A face cut by the
+    // image edge or drawn over by a nearer person cannot be recognised, and the robot cannot be
+    // late for it (the projection of its centre alone counted both, measured on `crowd`).
     const auto f = project(w, head, m.x, m.y, face_centre_height(m), camera_);
-    if (f && f->inside(camera_)) in_view_t_ = t_;
+    if (f && whole_face_inside(*f) && !hidden(w, head, *master, *f)) in_view_t_ = t_;
   }
   if (!first_identity_t_)
     for (const auto& tr : r.tracks)

@@ -112,7 +112,11 @@ FollowRunResult run_follow(const FollowRunParams& params) {
       loop.on_frame(r);
       const json decision = loop.snapshot();
       metrics.observe(w, head, r, decision, dt);
-      if (params.on_frame) params.on_frame(w, r, decision);
+      if (params.on_frame) {
+        std::vector<std::optional<std::size_t>> who;
+        for (const auto& t : r.tracks) who.push_back(metrics.person_in(w, head, t.box));
+        params.on_frame(w, r, decision, who);
+      }
       rig->settle();  // the commands reach the simulators before the next step
     }
     out.summary = json{{"scenario", params.scenario}, {"seed", params.seed}, {"duration_s", rig->robot().world().time()},

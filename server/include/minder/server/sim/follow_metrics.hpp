@@ -2,7 +2,9 @@
 // shown to perception): each frame's tracks are matched to the people whose faces project into
 // them, and the control decision to the person it targeted.
 //
-//   time_to_first_identity_ms  master's face first in view → first track of the master named master
+//   time_to_first_identity_ms  master's face first in view (the whole face box inside the image,
+//                              not hidden behind a nearer person) → first track of the master
+//                              named master
 //   time_in_band               share of the time after that with the master 60–120 cm away (paper 1)
 //   mean_distance_cm           robot front to the master's body, after the first identity
 //   target_lost_s              after the first identity, time with no target (or not the master)
@@ -43,6 +45,7 @@ class FollowMetrics {
 
  private:
   [[nodiscard]] bool hidden(const World& world, const HeadPose& head, std::size_t person, const Projection& face) const;
+  [[nodiscard]] bool whole_face_inside(const Projection& face) const;  // the face's box, as drawn
 
   CameraModel camera_;
   double t_ = 0.0;

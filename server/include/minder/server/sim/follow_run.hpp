@@ -12,6 +12,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -26,8 +27,12 @@ struct FollowRunParams {
   double duration_s = 60.0;             // simulated
   std::string control = "default";      // control.method
   nlohmann::json config_patch = nlohmann::json::object();
-  // Called after every frame's decision (tracing, debugging): ground truth, perception, control.
-  std::function<void(const World&, const core::FrameResult&, const nlohmann::json& control)> on_frame;
+  // Called after every frame's decision (tracing, debugging): ground truth, perception, control,
+  // and for each of the result's tracks the person (index in World::people) whose face is in its
+  // box, as FollowMetrics scores it.
+  std::function<void(const World&, const core::FrameResult&, const nlohmann::json& control,
+                     const std::vector<std::optional<std::size_t>>& track_people)>
+      on_frame;
 };
 
 struct FollowRunResult {
