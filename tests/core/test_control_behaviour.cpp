@@ -85,7 +85,9 @@ TEST(DefaultController, BodyTurnsToRecentreThePanAndTheHeadCompensates) {
   EXPECT_GT(head_sign, 0);                     // the head swung back toward centre
   EXPECT_LT(std::abs(pan), 12.0) << pan;       // from 30°
   EXPECT_GT(heading, 18.0) << heading;         // the body faces the target
-  EXPECT_LT(max_error, 18.0) << max_error;     // the face stayed well in view (half-width 24.4°)
+  // The face stayed well in view (half-width 24.4°). With the body at 3°/s per ° (was 1.2) it
+  // swings to 18.5° before the head catches it, 6° inside the image edge.
+  EXPECT_LT(max_error, 19.0) << max_error;
 }
 
 TEST(DefaultController, TheBodyKeepsAWalkingTargetInsideTheHeadsDeadBand) {

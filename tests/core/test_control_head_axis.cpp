@@ -91,7 +91,9 @@ TEST(DefaultController, BoxJitterDoesNotReverseTheHead) {
   // turns right and the moving head compensates, so the head's PD and the compensation nearly
   // cancel: without the filter, the slowest-step floor and the dwell, the small sum flips sign
   // with the jitter. (13° off centre, the head at 14°: kp·13 ≈ body_kp·(13 + 14).)
-  c::ControllerParams raw;
+  c::ControllerParams measured;
+  measured.body_kp = 1.2;  // the body gain of the measurement, which makes the two nearly cancel
+  c::ControllerParams raw = measured;
   raw.target_filter_s = 0.0, raw.min_pan_dps = raw.min_tilt_dps = 0.0, raw.reverse_dwell_s = 0.0;
   const double x13 = 160.0 + 160.0 / std::tan(raw.hfov_deg / 2 * std::numbers::pi / 180.0) * std::tan(13.0 * std::numbers::pi / 180.0);
   const auto pan_reversals = [x13](const c::ControllerParams& p) {
@@ -107,7 +109,7 @@ TEST(DefaultController, BoxJitterDoesNotReverseTheHead) {
     }
     return sign_changes(pan);
   };
-  const int hunting = pan_reversals(raw), steady = pan_reversals(c::ControllerParams{});
+  const int hunting = pan_reversals(raw), steady = pan_reversals(measured);
   EXPECT_GE(hunting, 10);
   EXPECT_EQ(steady, 0);
 }

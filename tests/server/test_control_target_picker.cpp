@@ -50,20 +50,31 @@ TEST(TargetPicker, AfterAnOcclusionTheMasterReconfirmsBeforeItIsFollowed) {
   EXPECT_EQ(p.pick(frame(0.20, {m}), std::nullopt, false).target->id, 3);
 }
 
-TEST(TargetPicker, DissentingResultsSuspendTheMasterTrack) {
+TEST(TargetPicker, DissentingResultsAtACrossingSuspendTheMasterTrack) {
   TargetPickerParams params;
   params.max_dissent = 2;
   params.reconfirm_votes = 2;
   TargetPicker p(params);
   auto m = track(3, core::Role::master, 140.f);
-  EXPECT_TRUE(p.pick(frame(0.05, {m}), std::nullopt, false).target);
+  const auto passer_by = track(6, core::Role::stranger, 180.f);  // one face width beside the master's
+  EXPECT_TRUE(p.pick(frame(0.05, {m, passer_by}), std::nullopt, false).target);
   m.identity.dissent = 1;  // one unrecognised frame is noise: still followed
-  EXPECT_TRUE(p.pick(frame(0.10, {m}), std::nullopt, false).target);
+  EXPECT_TRUE(p.pick(frame(0.10, {m, passer_by}), std::nullopt, false).target);
   m.identity.dissent = 2;  // the vote still says master, the face in the box does not
-  EXPECT_TRUE(p.pick(frame(0.15, {m}), std::nullopt, false).held);
+  EXPECT_TRUE(p.pick(frame(0.15, {m, passer_by}), std::nullopt, false).held);
   m.identity.dissent = 0;
-  EXPECT_TRUE(p.pick(frame(0.20, {m}), std::nullopt, false).held);
-  EXPECT_TRUE(p.pick(frame(0.25, {m}), std::nullopt, false).target);
+  EXPECT_TRUE(p.pick(frame(0.20, {m, passer_by}), std::nullopt, false).held);
+  EXPECT_TRUE(p.pick(frame(0.25, {m, passer_by}), std::nullopt, false).target);
+}
+
+TEST(TargetPicker, AFaceAloneIsNotHeldForBeingBrieflyUnrecognised) {
+  // Nobody near the master's face: no swap is possible, and a small face misses a few results
+  // in a row. Holding for that let the master walk out of recognition range.
+  TargetPicker p;
+  auto m = track(3, core::Role::master, 140.f);
+  const auto far_away = track(6, core::Role::stranger, 10.f);
+  m.identity.dissent = 4;
+  EXPECT_TRUE(p.pick(frame(0.05, {m, far_away}), std::nullopt, false).target);
 }
 
 TEST(TargetPicker, ATrackTheVoteNamesMasterIsFollowedAtOnce) {

@@ -2,7 +2,8 @@
 // production perception pipeline (detection, tracking, recognition of the auto-enrolled master),
 // the ControlLoop and the serial drivers over the device simulators, in lockstep with the world.
 // Seconds of simulated time: the robot must have named the master, end within paper 1's
-// 60–120 cm band, never touch anything and never follow anyone else.
+// 60–120 cm band, never touch anything and never follow anyone else; in a crowd, find the master
+// among other faces and follow nobody else.
 #include <gtest/gtest.h>
 
 #include <minder/server/sim/follow_run.hpp>
@@ -27,6 +28,21 @@ TEST(SimFollowRun, EndsInTheBandWithoutCollisions) {
   EXPECT_EQ(r.world->collisions(), 0u) << r.summary.dump();
   EXPECT_NE(r.summary["time_to_first_identity_ms"], nullptr) << r.summary.dump();
   EXPECT_EQ(r.summary["followed_wrong_person_s"].get<double>(), 0.0) << r.summary.dump();
+}
+
+TEST(SimFollowRun, CrowdFindsTheMasterPastOtherFacesAndFollowsNobodyElse) {
+  // Seed 3: the first face the search sweep meets is a guest's. Staring at it (acquiring, the
+  // head still) the robot never found the master; the sweep must go on past faces judged not
+  // to be the master, and the passer-by crossing at ~9 s must never be followed.
+  FollowRunParams p;
+  p.scenario = "crowd";
+  p.seed = 3;
+  p.duration_s = 16.0;
+  p.config_patch = {{"attention", {{"enabled", false}}}};
+  const FollowRunResult r = run_follow(p);
+  EXPECT_NE(r.summary["time_to_first_identity_ms"], nullptr) << r.summary.dump();
+  EXPECT_EQ(r.summary["followed_wrong_person_s"].get<double>(), 0.0) << r.summary.dump();
+  EXPECT_EQ(r.summary["collisions"].get<int>(), 0) << r.summary.dump();
 }
 
 }  // namespace

@@ -70,8 +70,17 @@ class DefaultController final : public Controller {
       pan = pan_.step(ex, dt, pan_params_);
       tilt = tilt_.step(ey, dt, tilt_params_);
       const double bearing = -(in.pan_deg + *pan_.filtered());  // target relative to the body, CCW +
-      if (std::abs(bearing) > p_.body_dead_band_deg)
-        want_turn = std::clamp(p_.body_kp * bearing, -p_.max_turn_dps, p_.max_turn_dps);
+      // The body turns to face the target, which brings the pan back to centre. While the head
+      // holds still, the body also keeps the target from drifting out of the head's dead band:
+      // it turns on the image error when that is the larger. (On the bearing alone, with the pan
+      // left off-centre by the last head move, the image error grew past the dead band while the
+      // bearing was still inside the body's, and the head moved again, the other way whenever
+      // the master had changed sides: most of the head's reversals, measured on `follow`.)
+      const double image_error = -*pan_.filtered();
+      const double body_error =
+          !pan_.active() && std::abs(image_error) > std::abs(bearing) ? image_error : bearing;
+      if (std::abs(body_error) > p_.body_dead_band_deg)
+        want_turn = std::clamp(p_.body_kp * body_error, -p_.max_turn_dps, p_.max_turn_dps);
       if (v.distance_cm) {
         const double err = *v.distance_cm - p_.target_distance_cm;
         if (std::abs(err) > p_.distance_dead_band_cm)

@@ -1,6 +1,7 @@
 #include <minder/server/control/target_picker.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 namespace minder::server {
@@ -10,9 +11,20 @@ bool live(const core::Track& t) { return t.state != core::TrackState::lost; }
 bool seen(const core::Track& t) { return live(t) && t.state != core::TrackState::occluded; }
 double area(const core::Track& t) { return static_cast<double>(t.box.width) * t.box.height; }
 
+// Whether another live track's face is within `widths` face widths of t's (centre to centre).
+bool crossing(const core::Track& t, const std::vector<core::Track>& all, double widths) {
+  const cv::Point2f c(t.box.x + t.box.width / 2, t.box.y + t.box.height / 2);
+  for (const auto& o : all) {
+    if (o.id == t.id || !live(o)) continue;
+    const cv::Point2f d = cv::Point2f(o.box.x + o.box.width / 2, o.box.y + o.box.height / 2) - c;
+    if (std::hypot(d.x, d.y) < widths * (t.box.width + o.box.width) / 2) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
-bool TargetPicker::trusted_master(const core::Track& t, TrackTrust& trust) const {
+bool TargetPicker::trusted_master(const core::Track& t, bool crossing, TrackTrust& trust) const {
   if (t.identity.role != core::Role::master) {
     // The vote itself named this track master on evidence from this face; a track that turns
     // master starts trusted. Nothing carries over from before.
@@ -21,7 +33,7 @@ bool TargetPicker::trusted_master(const core::Track& t, TrackTrust& trust) const
   }
   if (!seen(t) || t.identity.dissent > 0) trust.agreeing = 0;
   else ++trust.agreeing;
-  if (!seen(t) || t.identity.dissent >= params_.max_dissent) trust.suspended = true;
+  if (!seen(t) || (crossing && t.identity.dissent >= params_.max_dissent)) trust.suspended = true;
   if (trust.suspended && trust.agreeing >= params_.reconfirm_votes) trust.suspended = false;
   return !trust.suspended;
 }
@@ -39,7 +51,7 @@ TargetChoice TargetPicker::pick(const core::FrameResult& f, std::optional<int> d
     alive.insert(t.id);
     ++out.faces;
     TrackTrust& trust = tracks_[t.id];
-    const bool trusted = trusted_master(t, trust);
+    const bool trusted = trusted_master(t, crossing(t, f.tracks, params_.crossing_widths), trust);
     if (designated) {
       if (t.id == *designated) (seen(t) ? target : held) = &t;
     } else if (t.identity.role == core::Role::master) {

@@ -2,9 +2,10 @@
 //
 // `paper`: Eq. 31–33 as bang-bang commands at fixed speeds (turning wins over distance).
 // `default`: PD pan/tilt on the low-pass filtered target position with a hysteresis dead band
-// (no hunting, no constant re-centring), the body turning to bring the pan back to centre (the
-// head still on the body inside its dead band, compensating the body's rotation while it moves:
-// head and body never fight), head speeds below the
+// (no hunting, no constant re-centring), the body turning to bring the pan back to centre and,
+// while the head holds still, to keep the target inside the head's dead band (the head still on
+// the body inside its dead band, compensating the body's rotation while it moves: head and body
+// never fight), head speeds below the
 // head's slowest step dropped and a minimum dwell before a head axis reverses (head_axis.hpp),
 // forward speed proportional to the distance error outside a dead band, acceleration limits on
 // the body's linear and angular speed.
@@ -36,8 +37,11 @@ struct ControllerParams {
   double target_filter_s = 0.15;          // low-pass on the target's angles (detector box jitter)
   double min_pan_dps = 3.3, min_tilt_dps = 2.5;  // the head's slowest step (EVI-D30): slower = still
   double reverse_dwell_s = 0.5;           // a head direction is held this long before it may reverse
-  double body_kp = 1.2;                   // body turn rate (°/s) per ° of target bearing
-  double body_dead_band_deg = 6.0;
+  // The body turn rate (°/s) per ° of target bearing, or of image offset while the head holds
+  // still (the larger). 3 and 3° (were 1.2 and 6°): the body keeps a walking master inside the
+  // head's dead band, so the head moves less and reverses less (measured: minder-eval follow).
+  double body_kp = 3.0;
+  double body_dead_band_deg = 3.0;
   double max_turn_dps = 60.0;
   double target_distance_cm = 90.0;       // the middle of paper 1's 60–120 cm band
   double distance_dead_band_cm = 12.0;

@@ -7,10 +7,12 @@
 //  - seen by the detector now: an `occluded` track is only the tracker's prediction, which
 //    slides on with its last velocity onto whoever stands there (measured on `crowd`: a master
 //    track predicted through a crossing, its box drifting onto the passer-by's face);
-//  - for a track named master: its identity evidence agrees. `max_dissent` results in a row
-//    against the master (the face in the box stopped looking like the master: a swap at a
-//    crossing shows here before the vote turns) suspend it, and so does a frame unseen; a
-//    suspended track is followed again after `reconfirm_votes` agreeing results in a row.
+//  - for a track named master: its identity evidence agrees. A frame unseen suspends it; so do
+//    `max_dissent` results in a row against the master while another face is within
+//    `crossing_widths` face widths (a swap at a crossing shows there before the vote turns; a
+//    face alone that is briefly not recognised at 30 px is noise, and holding for it let the
+//    master walk out of range, measured on `follow` seed 5). A suspended track is followed again
+//    after `reconfirm_votes` agreeing results in a row.
 // A master track that fails these is `held`: the robot stops and waits rather than guess.
 //
 // Acquiring: every live face that is not the master gets up to `acquire_look_s` of the head's
@@ -31,6 +33,7 @@ namespace minder::server {
 struct TargetPickerParams {
   int max_dissent = 2;          // results in a row against the master that suspend its track
   int reconfirm_votes = 2;      // agreeing results in a row that end a suspension
+  double crossing_widths = 2.0; // another face this close, centre to centre in face widths: a swap is possible
   double acquire_look_s = 1.5;  // head time an unnamed face gets before it is ruled out
 };
 
@@ -57,7 +60,7 @@ class TargetPicker {
     double looked_s = 0.0;   // head time spent on it as the acquiring candidate
   };
   // Updates `trust` with this frame's evidence; whether the track may be followed now.
-  [[nodiscard]] bool trusted_master(const core::Track& t, TrackTrust& trust) const;
+  [[nodiscard]] bool trusted_master(const core::Track& t, bool crossing, TrackTrust& trust) const;
 
   TargetPickerParams params_;
   std::map<int, TrackTrust> tracks_;
