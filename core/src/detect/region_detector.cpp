@@ -47,16 +47,24 @@ std::vector<Detection> RegionDetector::detect(const cv::Mat& image,
 
 std::vector<Detection> RegionDetector::detect(const cv::Mat& image, const std::vector<ScanSlice>& slices) {
   require_image(image);
-  const cv::Rect full(0, 0, image.cols, image.rows);
-  std::vector<Detection> all;
-  for (const ScanSlice& s : slices) {
-    const cv::Rect roi = s.roi & full;
-    if (roi.area() == 0) continue;
-    auto found = s.min_size > 0 || s.max_size > 0 ? detect_sized(image, roi, s.min_size, s.max_size)
+  std::vector<std::vector<Detection>> found;
+  found.reserve(slices.size());
+  for (const ScanSlice& s : slices) found.push_back(detect_slice(image, s));
+  return merge_slices(std::move(found));
+}
+
+std::vector<Detection> RegionDetector::detect_slice(const cv::Mat& image, const ScanSlice& slice) {
+  require_image(image);
+  const cv::Rect roi = slice.roi & cv::Rect(0, 0, image.cols, image.rows);
+  if (roi.area() == 0) return {};
+  return slice.min_size > 0 || slice.max_size > 0 ? detect_sized(image, roi, slice.min_size, slice.max_size)
                                                   : detect_roi(image, roi);
-    all.insert(all.end(), found.begin(), found.end());
-  }
-  return slices.size() > 1 ? suppress_overlaps(std::move(all), kDuplicateIou) : all;
+}
+
+std::vector<Detection> merge_slices(std::vector<std::vector<Detection>> per_slice) {
+  std::vector<Detection> all;
+  for (auto& found : per_slice) all.insert(all.end(), found.begin(), found.end());
+  return per_slice.size() > 1 ? suppress_overlaps(std::move(all), kDuplicateIou) : all;
 }
 
 std::vector<Detection> RegionDetector::detect_sized(const cv::Mat& image, const cv::Rect& roi, int /*min_size*/,

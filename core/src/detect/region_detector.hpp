@@ -13,6 +13,9 @@ class RegionDetector : public FaceDetector {
                                               const std::vector<cv::Rect>& regions) final;
   [[nodiscard]] std::vector<Detection> detect(const cv::Mat& image,
                                               const std::vector<ScanSlice>& slices) final;
+  // One slice's part of detect(image, slices): merge_slices over every slice's result, in the
+  // slices' order, is detect(image, slices) (DetectorPool runs the slices on several instances).
+  [[nodiscard]] std::vector<Detection> detect_slice(const cv::Mat& image, const ScanSlice& slice);
 
   // Faces inside `roi` (already clipped to `image`, non-empty), boxes in image coordinates.
   [[nodiscard]] virtual std::vector<Detection> detect_roi(const cv::Mat& image,
@@ -22,6 +25,9 @@ class RegionDetector : public FaceDetector {
   [[nodiscard]] virtual std::vector<Detection> detect_sized(const cv::Mat& image, const cv::Rect& roi,
                                                             int min_size, int max_size);
 };
+
+// detect(image, slices) from detect_slice's results, one per slice in order (empty ones too).
+[[nodiscard]] std::vector<Detection> merge_slices(std::vector<std::vector<Detection>> per_slice);
 
 // 8UC1 view or copy of a BGR or grey image.
 [[nodiscard]] cv::Mat to_grey(const cv::Mat& image);

@@ -24,14 +24,18 @@ double working_scale(int width, int working_width) {
 }  // namespace
 
 TrackingStage::TrackingStage(const TrackingStageParams& params)
-    : TrackingStage(create_face_detector(params.detector), params) {}
+    : TrackingStage(DetectorPool(create_face_detector(params.detector),
+                                 [detector = params.detector] { return create_face_detector(detector); }),
+                    params) {}
 
 TrackingStage::TrackingStage(std::unique_ptr<FaceDetector> detector, const TrackingStageParams& params)
-    : detector_(std::move(detector)),
+    : TrackingStage(DetectorPool(std::move(detector)), params) {}
+
+TrackingStage::TrackingStage(DetectorPool detectors, const TrackingStageParams& params)
+    : detectors_(std::move(detectors)),
       params_(params),
       tracker_(params.tracker),
       region_schedule_(params.region_detect_max_tracks, 1) {
-  if (!detector_) throw std::invalid_argument("tracking stage: no detector");
   if (params_.full_detect_interval < 1) throw std::invalid_argument("tracking stage: full_detect_interval < 1");
   if (params_.region_detect_interval < 0) throw std::invalid_argument("tracking stage: region_detect_interval < 0");
   if (params_.working_width < 0) throw std::invalid_argument("tracking stage: working_width < 0");
@@ -53,7 +57,7 @@ void TrackingStage::process(const Frame& frame, FrameResult& result) {
   // A frame-size change (a new source) abandons the sweep planned for the old size.
   if (image.size() != sweep_size_) next_slice_ = sweep_.size();
   if (due && next_slice_ == sweep_.size()) {
-    sweep_ = detector_->plan_sweep(image.size(), params_.full_detect_slices);
+    sweep_ = detectors_.primary().plan_sweep(image.size(), params_.full_detect_slices);
     sweep_size_ = image.size();
     next_slice_ = 0;
   }
@@ -63,12 +67,12 @@ void TrackingStage::process(const Frame& frame, FrameResult& result) {
   std::vector<Detection> detections;
   const auto start = std::chrono::steady_clock::now();
   if (sweeping) {
-    detections = detector_->detect(image, std::vector<ScanSlice>{sweep_[next_slice_++]});
+    detections = detectors_.detect(image, std::vector<ScanSlice>{sweep_[next_slice_++]});
   } else if (region) {
     std::vector<int> ids;
     for (const auto& t : live) ids.push_back(t.id);
     const auto slices = tracker_.search_slices(image.size(), region_schedule_.select(ids), params_.region_size_ratio);
-    if (!slices.empty()) detections = detector_->detect(image, slices);
+    if (!slices.empty()) detections = detectors_.detect(image, slices);
   }
   detection_ms_ += ms_since(start);
 

@@ -14,10 +14,14 @@
 // kept) once per frame, detection and tracking run on the small copy, and every box and
 // velocity is scaled back, so results are always in pixels of the frame given. The detector's
 // pixel sizes (min_size) then apply to the small copy. 0 = the frame as it is.
+// Threads: the search windows of a region frame are scanned in parallel, one detector instance
+// per thread (DetectorPool), with the same detections as one instance; the per-face tracker
+// steps run in parallel too (MultiFaceTracker).
 // Track::identity is left to the recognition stage, which keeps its votes per Track::id.
 // Not thread-safe: runs on the perception strand like every Stage.
 #pragma once
 
+#include <minder/core/detect/detector_pool.hpp>
 #include <minder/core/detect/params.hpp>
 #include <minder/core/face_detector.hpp>
 #include <minder/core/stage.hpp>
@@ -44,7 +48,8 @@ class TrackingStage final : public Stage {
  public:
   // Builds the detector with create_face_detector (throws std::invalid_argument on bad params).
   explicit TrackingStage(const TrackingStageParams& params);
-  // With a given detector (tests, evaluation); `detector` must not be null.
+  // With a given detector (tests, evaluation); `detector` must not be null. Its region scans
+  // run on this one instance.
   TrackingStage(std::unique_ptr<FaceDetector> detector, const TrackingStageParams& params);
 
   [[nodiscard]] std::string_view name() const override { return "tracking"; }
@@ -58,7 +63,9 @@ class TrackingStage final : public Stage {
   [[nodiscard]] double detection_ms() const { return detection_ms_; }
 
  private:
-  std::unique_ptr<FaceDetector> detector_;
+  TrackingStage(DetectorPool detectors, const TrackingStageParams& params);
+
+  DetectorPool detectors_;
   TrackingStageParams params_;
   MultiFaceTracker tracker_;
   RefreshScheduler region_schedule_;
