@@ -1,8 +1,10 @@
 #include <minder/core/recognize/recognition_stage.hpp>
 
+#include <minder/core/parallel.hpp>
 #include <minder/core/recognize/eye_finder.hpp>
 
 #include <set>
+#include <vector>
 #include <stdexcept>
 
 namespace minder::core::recognize {
@@ -32,23 +34,39 @@ std::optional<EyeCentres> RecognitionStage::eyes_for(const Frame& frame, const T
 void RecognitionStage::process(const Frame& frame, FrameResult& result) {
   const auto model = models_->load();  // one snapshot for the whole frame
   std::set<int> alive;
+  std::vector<Track*> live;
+  std::vector<Voting*> states;  // states[i] is live[i]'s
   for (Track& track : result.tracks) {
     if (track.state == TrackState::lost) continue;
     alive.insert(track.id);
-    const auto it = tracks_.try_emplace(track.id, Voting{IdentityVote(params_.vote), std::nullopt, std::nullopt, 0}).first;
-    Voting& state = it->second;
-    const bool visible = track.state != TrackState::occluded && !frame.image.empty() &&
-                         track.box.width >= params_.min_face_px && track.box.height >= params_.min_face_px;
-    if (visible) {
+    live.push_back(&track);
+    states.push_back(&tracks_.try_emplace(track.id, Voting{IdentityVote(params_.vote), std::nullopt, std::nullopt, 0})
+                           .first->second);
+  }
+  const auto visible = [&](const Track& track) {
+    return track.state != TrackState::occluded && !frame.image.empty() && track.box.width >= params_.min_face_px &&
+           track.box.height >= params_.min_face_px;
+  };
+  // Each face's crop, normalisation and match read the shared frame and the immutable model and
+  // write only their own slot (and their track's eye state), so faces run in parallel; the votes
+  // are then cast in track order, the same for any number of threads.
+  std::vector<std::optional<Match>> matches(live.size());
+  if (model->recognizer)
+    parallel_for_each_index(live.size(), [&](std::size_t i) {
+      if (!visible(*live[i])) return;
+      const NormalizeParams& np = model->recognizer->normalize();
+      const auto eyes = np.align_eyes ? eyes_for(frame, *live[i], *states[i]) : std::nullopt;
+      matches[i] = model->recognizer->predict(normalize_face(frame.image, live[i]->box, eyes, np));
+    });
+  for (std::size_t i = 0; i < live.size(); ++i) {
+    Track& track = *live[i];
+    Voting& state = *states[i];
+    if (visible(track)) {
       std::optional<std::int64_t> who;
       state.distance.reset();
-      if (model->recognizer) {
-        const NormalizeParams& np = model->recognizer->normalize();
-        const auto eyes = np.align_eyes ? eyes_for(frame, track, state) : std::nullopt;
-        const cv::Mat face = normalize_face(frame.image, track.box, eyes, np);
-        const Match m = model->recognizer->predict(face);
-        state.distance = m.distance;
-        if (m.label && model->people.count(*m.label)) who = *m.label;
+      if (const auto& m = matches[i]) {
+        state.distance = m->distance;
+        if (m->label && model->people.count(*m->label)) who = *m->label;
       }
       state.vote.add(who);
     }

@@ -13,7 +13,9 @@
 //
 // The model arrives through a shared ModelHolder (model_holder.hpp); a snapshot carries the
 // people and roles with the recogniser, so a role change is seen from the next frame on.
-// Not thread-safe, like every Stage: it runs on the perception strand.
+// The faces of one frame are normalised and matched in parallel on OpenCV's pool
+// (parallel_for_each_index); votes are cast in track order, so results do not depend on the
+// thread count. Not thread-safe, like every Stage: it runs on the perception strand.
 #pragma once
 
 #include <minder/core/attention/landmark_detector.hpp>
