@@ -1,12 +1,47 @@
 #include <minder/core/pipeline.hpp>
 
+#include <minder/core/parallel.hpp>
+
 #include <chrono>
 #include <exception>
+#include <optional>
 #include <string>
 
 namespace minder::core {
+namespace {
 
-void Pipeline::add(std::unique_ptr<Stage> stage) { stages_.push_back(std::move(stage)); }
+// Runs `stage`, returning its wall time and the failure it threw (if any). A failing stage costs
+// its own output for this frame, never the loop: later stages still see whatever the earlier
+// ones produced.
+StageTiming run_stage(Stage& stage, const Frame& frame, FrameResult& result, std::optional<std::string>& error) {
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    stage.process(frame, result);
+  } catch (const std::exception& e) {
+    error = std::string(stage.name()) + ": " + e.what();
+  }
+  const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - start;
+  return {std::string(stage.name()), took.count()};
+}
+
+}  // namespace
+
+void Pipeline::add(std::unique_ptr<Stage> stage) {
+  std::vector<std::unique_ptr<Stage>> step;
+  step.push_back(std::move(stage));
+  add_concurrent(std::move(step));
+}
+
+void Pipeline::add_concurrent(std::vector<std::unique_ptr<Stage>> stages) {
+  std::erase(stages, nullptr);
+  if (!stages.empty()) steps_.push_back(std::move(stages));
+}
+
+std::size_t Pipeline::size() const {
+  std::size_t n = 0;
+  for (const auto& step : steps_) n += step.size();
+  return n;
+}
 
 FrameResult Pipeline::run(const Frame& frame) {
   FrameResult result;
@@ -14,18 +49,16 @@ FrameResult Pipeline::run(const Frame& frame) {
   result.t = frame.t;
   result.width = frame.image.cols;
   result.height = frame.image.rows;
-  result.timings.reserve(stages_.size());
-  for (auto& stage : stages_) {
-    const auto start = std::chrono::steady_clock::now();
-    // A failing stage costs its own output for this frame, never the loop: later stages still
-    // see whatever the earlier ones produced.
-    try {
-      stage->process(frame, result);
-    } catch (const std::exception& e) {
-      result.errors.push_back(std::string(stage->name()) + ": " + e.what());
+  result.timings.reserve(size());
+  for (auto& step : steps_) {
+    std::vector<StageTiming> timings(step.size());
+    std::vector<std::optional<std::string>> errors(step.size());
+    parallel_for_each_index(step.size(),
+                            [&](std::size_t i) { timings[i] = run_stage(*step[i], frame, result, errors[i]); });
+    for (std::size_t i = 0; i < step.size(); ++i) {
+      result.timings.push_back(std::move(timings[i]));
+      if (errors[i]) result.errors.push_back(std::move(*errors[i]));
     }
-    const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - start;
-    result.timings.push_back({std::string(stage->name()), took.count()});
   }
   return result;
 }

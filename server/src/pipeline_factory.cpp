@@ -63,15 +63,20 @@ core::Pipeline build_pipeline(const nlohmann::json& config, PipelineServices& se
   });
   pipeline.add(std::move(tracking));
 
+  // Recognition writes only the tracks' identities and attention only reads their boxes, so the
+  // two run side by side (Pipeline::add_concurrent); the landmark detector they share is safe to.
+  std::vector<std::unique_ptr<core::Stage>> after_tracking;
   const auto recognition = parse_recognition_config(config.value("recognition", nlohmann::json::object()));
-  pipeline.add(std::make_unique<core::recognize::RecognitionStage>(
+  after_tracking.push_back(std::make_unique<core::recognize::RecognitionStage>(
       services.models, recognition.stage,
       recognition.recognizer.normalize.align_eyes ? shared_landmarks(config, services) : nullptr));
 
   const auto attention = attention_config_from_json(config.value("attention", nlohmann::json::object()));
   services.objects->set_scene_hfov_deg(attention.scene_hfov_deg);
   if (attention.enabled)
-    pipeline.add(core::attention::make_attention_stage(attention.stage, shared_landmarks(config, services), services.objects));
+    after_tracking.push_back(
+        core::attention::make_attention_stage(attention.stage, shared_landmarks(config, services), services.objects));
+  pipeline.add_concurrent(std::move(after_tracking));
   return pipeline;
 }
 

@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/core/utility.hpp>
+
+#include <chrono>
+#include <latch>
 #include <stdexcept>
+#include <thread>
 
 namespace {
 
@@ -48,3 +53,88 @@ TEST(Pipeline, AFailingStageIsRecordedAndLaterStagesStillRun) {
 }
 
 }  // namespace
+
+namespace {
+
+// Records the detections it saw when it started, then adds its own mark; with a latch, waits
+// (at most 10 s) until every stage of its group has started, which only concurrent stages can.
+class Marker final : public minder::core::Stage {
+ public:
+  Marker(std::string name, float mark, std::latch* started = nullptr)
+      : name_(std::move(name)), mark_(mark), started_(started) {}
+  std::string_view name() const override { return name_; }
+  void process(const Frame&, FrameResult& r) override {
+    seen_before = r.detections.size();
+    if (started_) {
+      started_->count_down();
+      const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+      while (!started_->try_wait() && std::chrono::steady_clock::now() < until) std::this_thread::yield();
+      met_the_others = started_->try_wait();
+    }
+    if (mark_ < 0) throw std::runtime_error("bad " + name_);
+  }
+  std::size_t seen_before = 0;
+  bool met_the_others = false;
+
+ private:
+  std::string name_;
+  float mark_;
+  std::latch* started_;
+};
+
+class Threads {
+ public:
+  explicit Threads(int n) : before_(cv::getNumThreads()) { cv::setNumThreads(n); }
+  ~Threads() { cv::setNumThreads(before_); }
+  Threads(const Threads&) = delete;
+  Threads& operator=(const Threads&) = delete;
+
+ private:
+  int before_;
+};
+
+}  // namespace
+
+TEST(Pipeline, AConcurrentGroupSeesEarlierStepsAndReportsInItsOrder) {
+  minder::core::Pipeline p;
+  p.add(std::make_unique<AddDetection>());
+  auto first = std::make_unique<Marker>("first", 1.f);
+  auto second = std::make_unique<Marker>("second", -1.f);  // throws
+  auto third = std::make_unique<Marker>("third", 1.f);
+  Marker *a = first.get(), *c = third.get();
+  std::vector<std::unique_ptr<minder::core::Stage>> group;
+  group.push_back(std::move(first));
+  group.push_back(std::move(second));
+  group.push_back(nullptr);
+  group.push_back(std::move(third));
+  p.add_concurrent(std::move(group));
+  p.add(std::make_unique<AddDetection>());
+  EXPECT_EQ(p.size(), 5u);
+  const Threads two(2);
+  const auto r = p.run(Frame{1, 0.0, cv::Mat(8, 8, CV_8UC1, cv::Scalar(0))});
+  EXPECT_EQ(a->seen_before, 1u);
+  EXPECT_EQ(c->seen_before, 1u);
+  ASSERT_EQ(r.timings.size(), 5u);
+  const std::vector<std::string> order{"add", "first", "second", "third", "add"};
+  for (std::size_t i = 0; i < order.size(); ++i) EXPECT_EQ(r.timings[i].stage, order[i]);
+  ASSERT_EQ(r.errors.size(), 1u);
+  EXPECT_EQ(r.errors[0], "second: bad second");
+  EXPECT_EQ(r.detections.size(), 2u);  // the stage after the group still ran
+}
+
+TEST(Pipeline, AConcurrentGroupRunsItsStagesAtOnceOnTwoThreads) {
+  std::latch started(2);
+  minder::core::Pipeline p;
+  auto first = std::make_unique<Marker>("first", 1.f, &started);
+  auto second = std::make_unique<Marker>("second", 1.f, &started);
+  Marker *a = first.get(), *b = second.get();
+  std::vector<std::unique_ptr<minder::core::Stage>> group;
+  group.push_back(std::move(first));
+  group.push_back(std::move(second));
+  p.add_concurrent(std::move(group));
+  const Threads two(2);
+  const auto r = p.run(Frame{1, 0.0, cv::Mat(8, 8, CV_8UC1, cv::Scalar(0))});
+  EXPECT_TRUE(r.errors.empty());
+  EXPECT_TRUE(a->met_the_others);
+  EXPECT_TRUE(b->met_the_others);
+}
