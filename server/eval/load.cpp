@@ -12,11 +12,19 @@
 // _under_load from the frame counters of GET /api/v1/status; slow_client_dropped as reported to
 // that client in its `dropped` messages; errors = failed connections, unexpected closes, messages
 // that are not JSON or lack seq/t, binary messages without a frame header, REST answers other
-// than 200; rss_mb at the end and rss_mb_max, sampled every 0.5 s of the loaded phase.
+// than 200; rss_mb at the end and rss_mb_max, sampled every 0.5 s of the loaded phase; config =
+// the server's effective sections for source, detector, attention and every section --config
+// names (GET /api/v1/config).
+//
+// --config JSON|FILE (as `pipeline --config`) is merged over this command's defaults (source,
+// detector, attention), so a profile such as bench/fast_profile.json is measured under load;
+// --source, --detector and --attention, when given, win over it.
 #include "command.hpp"
+#include "config_argument.hpp"
 #include "rss.hpp"
 
 #include <minder/server/app.hpp>
+#include <minder/server/config_error.hpp>
 #include <minder/server/metrics.hpp>
 
 #include <boost/asio/connect.hpp>
@@ -33,6 +41,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 namespace {
@@ -177,18 +186,34 @@ json run(const minder::eval::Args& args) {
   if (clients < 1 || clients > 1000) throw UsageError("--clients must be 1 to 1000");
   if (duration <= 0) throw UsageError("--duration must be positive");
   const double warmup = args.number_or("warmup", 2);
+  const json user_config = minder::eval::config_argument(args.str_or("config", ""));
 
   const auto dir = std::filesystem::temp_directory_path() / ("minder-load-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   minder::server::AppOptions o;
   o.data_dir = dir;
+  // Layers, lowest first: the schema defaults; this command's own defaults with --config merged
+  // over them (as minderd's config file); the flags given, and the listener and stream the
+  // measurement needs (as minderd's command line).
+  o.file_config = {{"source", {{"spec", "synthetic?width=640&height=480&fps=30"}}},
+                   {"detector", {{"method", "haar"}}},
+                   {"attention", {{"enabled", false}}}};
+  o.file_config.merge_patch(user_config);
   o.cli_config = {{"api", {{"listen", "127.0.0.1:0"}, {"max_connections", clients + 16}}},
-                  {"source", {{"spec", args.str_or("source", "synthetic?width=640&height=480&fps=30")}}},
-                  {"detector", {{"method", args.str_or("detector", "haar")}}},
-                  {"attention", {{"enabled", args.has("attention")}}},
                   {"stream", {{"max_frame_fps", 30}}},
                   {"log_level", "warn"}};
-  minder::server::App app(std::move(o));
+  if (args.has("source")) o.cli_config["source"]["spec"] = args.str("source");
+  if (args.has("detector")) o.cli_config["detector"]["method"] = args.str("detector");
+  if (args.has("attention")) o.cli_config["attention"]["enabled"] = true;
+  const json reported = o.file_config;  // its sections are echoed as the server applied them
+  std::optional<minder::server::App> built;
+  try {
+    built.emplace(std::move(o));
+  } catch (const minder::server::ConfigError& e) {
+    std::filesystem::remove_all(dir);
+    throw UsageError(std::string("config: ") + e.what());
+  }
+  minder::server::App& app = *built;
   app.start();
   std::thread server([&app] { app.run(); });
   const tcp::endpoint ep = app.endpoint();
@@ -245,6 +270,9 @@ json run(const minder::eval::Args& args) {
   const double loaded_s = std::chrono::duration<double>(loaded_end.at - loaded_start.at).count();
   const double rss_end = rss_mb();
   const json status = json::parse(get(ep, "/api/v1/status").body());
+  const json effective = json::parse(get(ep, "/api/v1/config").body());
+  json applied = json::object();
+  for (const auto& [key, value] : reported.items()) applied[key] = effective.value(key, json());
 
   polling = false;
   poller.join();
@@ -276,13 +304,15 @@ json run(const minder::eval::Args& args) {
           {"errors", errors_under_load},
           {"errors_at_shutdown", totals.errors.load() - errors_under_load},
           {"rss_mb", std::round(rss_end * 10) / 10},
-          {"rss_mb_max", std::round(rss_max * 10) / 10}};
+          {"rss_mb_max", std::round(rss_max * 10) / 10},
+          {"config", applied}};
 }
 
 const minder::eval::Registration kLoad{{
     "load",
-    "[--clients N] [--duration S] [--slow-ms MS] [--source SPEC] [--detector METHOD] [--warmup S] [--attention]",
-    {"clients", "duration", "slow-ms", "source", "detector", "warmup"},
+    "[--clients N] [--duration S] [--slow-ms MS] [--source SPEC] [--detector METHOD] [--warmup S] [--attention] "
+    "[--config JSON|FILE]",
+    {"clients", "duration", "slow-ms", "source", "detector", "warmup", "config"},
     {"attention"},
     run,
 }};

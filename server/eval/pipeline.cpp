@@ -9,7 +9,10 @@
 // and --scale resizing are outside every timing. --threads sets OpenCV's thread count, which the
 // core's per-track loops share with OpenCV's own parallel code (both pipeline and baseline).
 // --duration-s loops the sequence (frame time keeps increasing) for a long-run memory check.
+// cpu_ms_per_frame is the process CPU time (every thread) over the timed spans, for either clock:
+// with --threads 2 on a busy machine it tells the work done from the waiting.
 #include "command.hpp"
+#include "config_argument.hpp"
 #include "face_dataset.hpp"
 #include "rss.hpp"
 #include "sequence.hpp"
@@ -19,7 +22,6 @@
 #include <minder/core/detect/factory.hpp>
 #include <minder/core/track/metrics.hpp>
 #include <minder/core/track/nearest_box_tracker.hpp>
-#include <minder/server/config/config_store.hpp>
 #include <minder/server/config/recognition_config.hpp>
 #include <minder/server/config/schema.hpp>
 #include <minder/server/control/control_config.hpp>
@@ -64,19 +66,9 @@ double now_ms(bool cpu) {
   return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
 }
 
-// `--config`: a JSON object or the path of a file holding one, merged over the schema defaults
-// and validated like minderd's config.
+// `--config` merged over the schema defaults and validated like minderd's config.
 json effective_config(const std::string& text) {
-  json user = json::object();
-  if (!text.empty()) {
-    if (text.front() == '{') {
-      user = json::parse(text, nullptr, false);
-      if (user.is_discarded()) throw UsageError("--config: not valid JSON");
-    } else {
-      user = minder::server::load_config_file(text);
-    }
-  }
-  json config = minder::server::with_defaults(minder::server::config_schema(), user);
+  json config = minder::server::with_defaults(minder::server::config_schema(), minder::eval::config_argument(text));
   minder::server::validate(minder::server::config_schema(), config);
   return config;
 }
@@ -156,6 +148,7 @@ struct Timings {
   std::vector<double> latency_ms;
   std::map<std::string, double> stage_ms;  // summed
   double total_ms = 0.0;
+  double cpu_ms = 0.0;  // process CPU time over the same spans (all threads), whatever the clock
 };
 
 json per_stage(const Timings& t, double frames) {
@@ -219,6 +212,7 @@ json run(const minder::eval::Args& args) {
       const core::Frame frame{static_cast<std::uint64_t>(frames), static_cast<double>(frames) / fps, image};
       ++frames;
 
+      const double cpu_start = now_ms(true);
       double start = now_ms(use_cpu_clock);
       const core::FrameResult result = pipeline.run(frame);
       const double control_start = now_ms(use_cpu_clock);
@@ -227,6 +221,7 @@ json run(const minder::eval::Args& args) {
       std::size_t bytes = minder::server::tracks_message(result).dump().size();
       for (const auto& a : result.attention) bytes += minder::server::attention_message(result, a).dump().size();
       const double end = now_ms(use_cpu_clock);
+      timed.cpu_ms += now_ms(true) - cpu_start;
       const double control_ms = message_start - control_start, message_ms = end - message_start;
       const double latency = end - start;
       timed.latency_ms.push_back(latency);
@@ -276,6 +271,7 @@ json run(const minder::eval::Args& args) {
               {"latency_ms_p99", minder::server::percentile(timed.latency_ms, 0.99)},
               {"latency_ms_max", minder::server::percentile(timed.latency_ms, 1.0)},
               {"per_stage_ms", per_stage(timed, n)},
+              {"cpu_ms_per_frame", timed.cpu_ms / n},
               {"rss_mb", rss_mb()},
               {"rss_start_mb", rss_start},
               {"rss_after_first_pass_mb", rss_after_first_pass},
