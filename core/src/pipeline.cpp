@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <exception>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -53,8 +54,13 @@ FrameResult Pipeline::run(const Frame& frame) {
   for (auto& step : steps_) {
     std::vector<StageTiming> timings(step.size());
     std::vector<std::optional<std::string>> errors(step.size());
-    parallel_for_each_index(step.size(),
-                            [&](std::size_t i) { timings[i] = run_stage(*step[i], frame, result, errors[i]); });
+    std::vector<std::function<void()>> tasks;
+    for (std::size_t i = 0; i < step.size(); ++i)
+      tasks.push_back([&, i] { timings[i] = run_stage(*step[i], frame, result, errors[i]); });
+    // A lone stage keeps OpenCV's pool for its own loops; a group shares its threads between its
+    // stages and their per-face loops (run_concurrently).
+    if (tasks.size() == 1) tasks.front()();
+    else run_concurrently(tasks);
     for (std::size_t i = 0; i < step.size(); ++i) {
       result.timings.push_back(std::move(timings[i]));
       if (errors[i]) result.errors.push_back(std::move(*errors[i]));

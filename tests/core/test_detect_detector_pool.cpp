@@ -6,6 +6,8 @@
 #include <minder/core/detect/factory.hpp>
 #include <minder/core/source/drawn_face.hpp>
 
+#include "support/opencv_threads.hpp"
+
 #include <gtest/gtest.h>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
@@ -14,17 +16,7 @@ namespace mc = minder::core;
 
 namespace {
 
-// OpenCV's thread count for one test, restored after it.
-class Threads {
- public:
-  explicit Threads(int n) : before_(cv::getNumThreads()) { cv::setNumThreads(n); }
-  ~Threads() { cv::setNumThreads(before_); }
-  Threads(const Threads&) = delete;
-  Threads& operator=(const Threads&) = delete;
-
- private:
-  int before_;
-};
+using Threads = minder::test::OpenCvThreads;
 
 constexpr int kFace = 70;
 const std::vector<cv::Point> kCentres{{90, 110}, {250, 110}, {420, 120}, {560, 110}, {160, 330}, {470, 340}};

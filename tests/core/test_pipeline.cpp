@@ -1,5 +1,7 @@
 #include <minder/core/pipeline.hpp>
 
+#include "support/opencv_threads.hpp"
+
 #include <gtest/gtest.h>
 
 #include <opencv2/core/utility.hpp>
@@ -56,12 +58,13 @@ TEST(Pipeline, AFailingStageIsRecordedAndLaterStagesStillRun) {
 
 namespace {
 
-// Records the detections it saw when it started, then adds its own mark; with a latch, waits
-// (at most 10 s) until every stage of its group has started, which only concurrent stages can.
+// Records how many detections it saw (the earlier steps' output) and throws if told to; with a
+// latch, waits (at most 10 s) until every stage of its group has started, which only concurrent
+// stages can.
 class Marker final : public minder::core::Stage {
  public:
-  Marker(std::string name, float mark, std::latch* started = nullptr)
-      : name_(std::move(name)), mark_(mark), started_(started) {}
+  Marker(std::string name, bool fails, std::latch* started = nullptr)
+      : name_(std::move(name)), fails_(fails), started_(started) {}
   std::string_view name() const override { return name_; }
   void process(const Frame&, FrameResult& r) override {
     seen_before = r.detections.size();
@@ -71,36 +74,27 @@ class Marker final : public minder::core::Stage {
       while (!started_->try_wait() && std::chrono::steady_clock::now() < until) std::this_thread::yield();
       met_the_others = started_->try_wait();
     }
-    if (mark_ < 0) throw std::runtime_error("bad " + name_);
+    if (fails_) throw std::runtime_error("bad " + name_);
   }
   std::size_t seen_before = 0;
   bool met_the_others = false;
 
  private:
   std::string name_;
-  float mark_;
+  bool fails_;
   std::latch* started_;
 };
 
-class Threads {
- public:
-  explicit Threads(int n) : before_(cv::getNumThreads()) { cv::setNumThreads(n); }
-  ~Threads() { cv::setNumThreads(before_); }
-  Threads(const Threads&) = delete;
-  Threads& operator=(const Threads&) = delete;
-
- private:
-  int before_;
-};
+using Threads = minder::test::OpenCvThreads;
 
 }  // namespace
 
 TEST(Pipeline, AConcurrentGroupSeesEarlierStepsAndReportsInItsOrder) {
   minder::core::Pipeline p;
   p.add(std::make_unique<AddDetection>());
-  auto first = std::make_unique<Marker>("first", 1.f);
-  auto second = std::make_unique<Marker>("second", -1.f);  // throws
-  auto third = std::make_unique<Marker>("third", 1.f);
+  auto first = std::make_unique<Marker>("first", false);
+  auto second = std::make_unique<Marker>("second", true);
+  auto third = std::make_unique<Marker>("third", false);
   Marker *a = first.get(), *c = third.get();
   std::vector<std::unique_ptr<minder::core::Stage>> group;
   group.push_back(std::move(first));
@@ -125,8 +119,8 @@ TEST(Pipeline, AConcurrentGroupSeesEarlierStepsAndReportsInItsOrder) {
 TEST(Pipeline, AConcurrentGroupRunsItsStagesAtOnceOnTwoThreads) {
   std::latch started(2);
   minder::core::Pipeline p;
-  auto first = std::make_unique<Marker>("first", 1.f, &started);
-  auto second = std::make_unique<Marker>("second", 1.f, &started);
+  auto first = std::make_unique<Marker>("first", false, &started);
+  auto second = std::make_unique<Marker>("second", false, &started);
   Marker *a = first.get(), *b = second.get();
   std::vector<std::unique_ptr<minder::core::Stage>> group;
   group.push_back(std::move(first));

@@ -11,9 +11,9 @@
 #include <minder/server/pipeline_factory.hpp>
 
 #include "support/face_patterns.hpp"
+#include "support/opencv_threads.hpp"
 
 #include <gtest/gtest.h>
-#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace {
@@ -48,8 +48,7 @@ std::shared_ptr<const rec::RecognitionModel> gallery(const json& config) {
 }
 
 std::vector<core::FrameResult> run(int threads, const json& user, int frames) {
-  const int before = cv::getNumThreads();
-  cv::setNumThreads(threads);
+  const minder::test::OpenCvThreads scope(threads);
   const json config = minder::server::with_defaults(minder::server::config_schema(), user);
   // The landmark model (dlib's, 100 MB) is loaded once for every run: it keeps no state.
   static minder::server::PipelineServices shared;
@@ -62,7 +61,6 @@ std::vector<core::FrameResult> run(int threads, const json& user, int frames) {
   shared.landmarks_config = services.landmarks_config;
   std::vector<core::FrameResult> out;
   for (int k = 0; k < frames; ++k) out.push_back(pipeline.run(core::Frame{static_cast<std::uint64_t>(k), k / 30.0, frame(k)}));
-  cv::setNumThreads(before);
   return out;
 }
 

@@ -1,5 +1,7 @@
 // An ordered list of steps run on each frame, timing each stage. A step is one stage, or a group
-// of stages that run concurrently on OpenCV's pool (parallel_for_each_index, cv::setNumThreads).
+// of stages that run concurrently on OpenCV's pool (run_concurrently, cv::setNumThreads): the
+// per-face loops of the group's stages are shared among its threads, so a thread whose stage
+// ends first helps with the other's faces.
 // Not thread-safe: one frame at a time (the server runs it on one strand). A stage that throws
 // is recorded in FrameResult::errors and does not stop the stages after it.
 //
