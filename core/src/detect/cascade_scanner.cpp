@@ -1,20 +1,28 @@
 #include "cascade_scanner.hpp"
 
+#include "cascade_prefix.hpp"
+
 #include <minder/core/detect/grouping.hpp>
 
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 
 namespace minder::core::detail {
 
-CascadeScanner::CascadeScanner(const std::string& path) {
+CascadeScanner::CascadeScanner(const std::string& path, int coarse_stages) {
   if (!std::filesystem::is_regular_file(path))
     throw std::invalid_argument("cascade file not found: " + path);
   if (!cascade_.load(path)) throw std::invalid_argument("not a readable cascade: " + path);
+  if (coarse_stages < 0) throw std::invalid_argument("coarse stages must be >= 0");
+  if (coarse_stages > 0) {
+    fine_.emplace(path);
+    coarse_ = load_cascade_prefix(path, coarse_stages);
+  }
 }
 
 std::vector<Detection> CascadeScanner::scan(const cv::Mat& grey, const ScanParams& p) {
@@ -36,6 +44,7 @@ std::vector<Detection> CascadeScanner::scan(const cv::Mat& grey, const ScanParam
 
 std::vector<cv::Rect> CascadeScanner::raw_hits(const cv::Mat& grey, const ScanParams& p) {
   if (p.octaves) return octave_hits(grey, p);
+  if (!coarse_.empty()) return coarse_fine_hits(grey, p);
   const cv::Size min_size(p.min_size, p.min_size);
   const cv::Size max_size = p.max_size > 0 ? cv::Size(p.max_size, p.max_size) : cv::Size();
   // min_neighbors = 0 switches OpenCV's grouping off and returns every accepted window.
@@ -70,6 +79,63 @@ std::vector<cv::Rect> CascadeScanner::octave_hits(const cv::Mat& grey, const Sca
     cascade_.detectMultiScale(octave, found, step, 0, 0, level, level);
     const int k = 1 << halvings;
     for (const cv::Rect& r : found) hits.emplace_back(r.x * k, r.y * k, r.width * k, r.height * k);
+  }
+  return hits;
+}
+
+std::vector<cv::Point> CascadeScanner::level_hits(cv::CascadeClassifier& cascade, const cv::Mat& image) {
+  const cv::Size window = cascade_.getOriginalWindowSize();
+  std::vector<cv::Point> out;
+  if (image.cols < window.width || image.rows < window.height) return out;
+  // Window = the cascade's own: only factor 1 is scanned, on the image as it is.
+  std::vector<cv::Rect> found;
+  cascade.detectMultiScale(image, found, 1.1, 0, 0, window, window);
+  for (const cv::Rect& r : found) out.push_back(r.tl());
+  return out;
+}
+
+std::vector<cv::Point> CascadeScanner::refine_level(const cv::Mat& level) {
+  const cv::Size window = cascade_.getOriginalWindowSize();
+  // Corners to try with the whole cascade: the 3 x 3 pixels around each coarse hit, each once.
+  cv::Mat todo = cv::Mat::zeros(level.rows - window.height + 1, level.cols - window.width + 1, CV_8UC1);
+  for (const cv::Point& c : level_hits(coarse_, level))
+    cv::rectangle(todo, cv::Rect(c.x - 1, c.y - 1, 3, 3), cv::Scalar(255), cv::FILLED);
+  // Evaluated one window at a time: detectMultiScale on small areas costs more in set-up than
+  // in windows, and after a window that fails the first stage it skips the next one.
+  cv::Mat sum;
+  cv::integral(level, sum, CV_32S);
+  std::vector<cv::Point> out;
+  for (int y = 0; y < todo.rows; ++y) {
+    const auto* row = todo.ptr<std::uint8_t>(y);
+    for (int x = 0; x < todo.cols; ++x)
+      if (row[x] != 0 && fine_->accepts(sum, {x, y})) out.emplace_back(x, y);
+  }
+  return out;
+}
+
+std::vector<cv::Rect> CascadeScanner::coarse_fine_hits(const cv::Mat& grey, const ScanParams& p) {
+  const cv::Size window = cascade_.getOriginalWindowSize();
+  const cv::Size max_object = p.max_size > 0 ? cv::Size(p.max_size, p.max_size) : grey.size();
+  std::vector<cv::Rect> hits;
+  // detectMultiScaleNoGrouping's levels: the same factors, sizes and rounding, each level's
+  // image resized from the frame with the bit-exact bilinear resize, which is what OpenCV 4.6
+  // does (checked window for window on dlib_faces; plain INTER_LINEAR differs in a few).
+  for (double factor = 1.0;; factor *= p.scale_factor) {
+    const cv::Size side(cvRound(window.width * factor), cvRound(window.height * factor));
+    if (side.width > max_object.width || side.height > max_object.height || side.width > grey.cols ||
+        side.height > grey.rows)
+      break;
+    if (side.width < p.min_size || side.height < p.min_size) continue;
+    const auto scale = static_cast<float>(factor);
+    const cv::Size level_size(cvRound(static_cast<float>(grey.cols) / scale),
+                              cvRound(static_cast<float>(grey.rows) / scale));
+    cv::Mat level;
+    cv::resize(grey, level, level_size, 1.0 / scale, 1.0 / scale, cv::INTER_LINEAR_EXACT);
+    if (level.cols < window.width || level.rows < window.height) break;
+    const std::vector<cv::Point> corners = scale >= 2.f ? refine_level(level) : level_hits(cascade_, level);
+    for (const cv::Point& c : corners)
+      hits.emplace_back(cvRound(static_cast<float>(c.x) * scale), cvRound(static_cast<float>(c.y) * scale),
+                        side.width, side.height);
   }
   return hits;
 }

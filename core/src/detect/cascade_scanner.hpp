@@ -2,11 +2,14 @@
 // detector and the fused detector. Not thread-safe (cv::CascadeClassifier is not).
 #pragma once
 
+#include "lbp_window_classifier.hpp"
+
 #include <minder/core/detect/params.hpp>
 #include <minder/core/types.hpp>
 
 #include <opencv2/objdetect.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,20 +32,38 @@ struct ScanParams {
 
 class CascadeScanner {
  public:
-  // Throws std::invalid_argument when the file is missing or not a cascade.
-  explicit CascadeScanner(const std::string& path);
+  // Throws std::invalid_argument when the file is missing or not a cascade, or when
+  // `coarse_stages` is not 0 or a stage count of that cascade (which must then be LBP).
+  // coarse_stages > 0: raw_hits scans each level of scale >= 2 coarse-to-fine (see raw_hits).
+  explicit CascadeScanner(const std::string& path, int coarse_stages = 0);
 
   // Faces in `grey` (8UC1), boxes in its coordinates.
   [[nodiscard]] std::vector<Detection> scan(const cv::Mat& grey, const ScanParams& params);
   // Every window the cascade accepts, ungrouped (scale_factor, sizes and octaves from `params`).
+  // Without octaves and with coarse stages: detectMultiScale's levels (the same factors and
+  // sizes, each level's image resized from the frame), levels of scale < 2 scanned as OpenCV
+  // scans them (every other pixel), and a level of scale >= 2 (where OpenCV visits every pixel
+  // but the one after a first-stage failure: most of a frame's windows) coarse-to-fine: the
+  // first `coarse_stages` stages on every other pixel, then the whole cascade
+  // (LbpWindowClassifier) on every pixel within one pixel of a window they accept. A window
+  // OpenCV accepts is lost only when none of its (up to 4) even-grid neighbours passes the
+  // coarse stages; windows OpenCV skips after a first-stage failure may be found in addition.
   [[nodiscard]] std::vector<cv::Rect> raw_hits(const cv::Mat& grey, const ScanParams& params);
   // The cascade's detection window (its smallest face), pixels.
   [[nodiscard]] cv::Size window() const { return cascade_.getOriginalWindowSize(); }
 
  private:
   [[nodiscard]] std::vector<cv::Rect> octave_hits(const cv::Mat& grey, const ScanParams& params);
+  [[nodiscard]] std::vector<cv::Rect> coarse_fine_hits(const cv::Mat& grey, const ScanParams& params);
+  // Window corners (in `level`'s pixels) the whole cascade accepts, among the pixels within one
+  // pixel of a corner the coarse cascade accepts on every other pixel.
+  [[nodiscard]] std::vector<cv::Point> refine_level(const cv::Mat& level);
+  // Corners the whole cascade accepts at every other pixel of `image` (scale 1: OpenCV's step 2).
+  [[nodiscard]] std::vector<cv::Point> level_hits(cv::CascadeClassifier& cascade, const cv::Mat& image);
 
   cv::CascadeClassifier cascade_;
+  cv::CascadeClassifier coarse_;  // empty = no coarse-to-fine scan
+  std::optional<LbpWindowClassifier> fine_;  // the whole cascade, window by window
 };
 
 // The [min, max] face size for a search over an image of `size`, from absolute and relative limits.

@@ -73,6 +73,8 @@ struct FusedParams {
   bool octave_scan = false;      // levels of scale >= 2 on halved copies: the same window step
                                  // relative to the face at every level (cascade_scanner.hpp);
                                  // 40% cheaper but lost 3 of 42 dlib_faces faces (README)
+  int coarse_stages = 0;         // > 0: levels of scale >= 2 scanned coarse-to-fine, these first
+                                 // cascade stages on every other pixel first (cascade_scanner.hpp)
   int min_neighbors = 0;         // 0 = every raw hit, grouped without a threshold; n = OpenCV grouping
   int min_size = 32;             // smallest face proposed, pixels of the original frame
   double min_size_fraction = 0.0;

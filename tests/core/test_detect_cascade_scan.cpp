@@ -1,0 +1,157 @@
+// The coarse-to-fine cascade scan's parts, checked against OpenCV itself on a composed image (a
+// drawn face, core/source/drawn_face.hpp, on clutter): the window-by-window LBP classifier
+// accepts exactly the windows OpenCV accepts, a cascade's first stages accept everything the
+// whole cascade accepts, and the coarse-to-fine scan finds what OpenCV's dense scan finds.
+// Internal parts of minder::core (core/src), reached by path: they have no public header.
+#include "../../core/src/detect/cascade_prefix.hpp"
+#include "../../core/src/detect/cascade_scanner.hpp"
+#include "../../core/src/detect/lbp_window_classifier.hpp"
+
+#include <minder/core/detect/factory.hpp>
+#include <minder/core/source/drawn_face.hpp>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <set>
+#include <tuple>
+
+namespace mc = minder::core;
+namespace md = minder::core::detail;
+
+namespace {
+
+const std::string kLbp = "/usr/share/opencv4/lbpcascades/lbpcascade_frontalface.xml";
+const std::string kHaar = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml";
+
+// Grey 8UC1 frame of clutter with drawn faces `side` pixels wide at `centres`.
+cv::Mat faces_on_clutter(cv::Size size, int side, const std::vector<cv::Point>& centres) {
+  cv::Mat img(size, CV_8UC3, cv::Scalar(90, 120, 60));
+  cv::RNG rng(11);
+  for (int i = 0; i < 60; ++i)
+    cv::rectangle(img, cv::Rect(rng.uniform(0, img.cols), rng.uniform(0, img.rows), rng.uniform(5, 40),
+                                rng.uniform(5, 40)),
+                  cv::Scalar(rng.uniform(0, 255), rng.uniform(0, 120), rng.uniform(0, 80)), -1);
+  for (const cv::Point& c : centres) mc::draw_face(img, c, side);
+  cv::Mat grey;
+  cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);
+  cv::equalizeHist(grey, grey);
+  return grey;
+}
+
+using Hit = std::tuple<int, int, int>;  // width, x, y
+std::set<Hit> as_set(const std::vector<cv::Rect>& rects) {
+  std::set<Hit> out;
+  for (const cv::Rect& r : rects) out.emplace(r.width, r.x, r.y);
+  return out;
+}
+
+// OpenCV's raw hits at the cascade's own window size on `image` (every other pixel).
+std::vector<cv::Rect> opencv_hits(cv::CascadeClassifier& cascade, const cv::Mat& image) {
+  std::vector<cv::Rect> found;
+  const cv::Size w = cascade.getOriginalWindowSize();
+  cascade.detectMultiScale(image, found, 1.1, 0, 0, w, w);
+  return found;
+}
+
+}  // namespace
+
+TEST(LbpWindowClassifier, AcceptsExactlyTheWindowsOpenCvAccepts) {
+  const cv::Mat img = faces_on_clutter({160, 120}, 30, {{80, 60}});
+  cv::CascadeClassifier cascade(kLbp);
+  const md::LbpWindowClassifier classifier(kLbp);
+  ASSERT_EQ(classifier.window(), cv::Size(24, 24));
+  cv::Mat sum;
+  cv::integral(img, sum, CV_32S);
+  int accepted = 0, tried = 0;
+  // Every corner on its own: OpenCV scanning a window-sized area evaluates that window only.
+  for (int y = 0; y + 24 <= img.rows; ++y)
+    for (int x = 0; x + 24 <= img.cols; ++x) {
+      const bool opencv = !opencv_hits(cascade, img(cv::Rect(x, y, 24, 24))).empty();
+      ASSERT_EQ(classifier.accepts(sum, {x, y}), opencv) << "corner " << x << "," << y;
+      accepted += opencv ? 1 : 0;
+      ++tried;
+    }
+  EXPECT_GT(accepted, 0);        // the face's windows were among them
+  EXPECT_LT(accepted, tried / 10);  // and most of the clutter was refused
+}
+
+TEST(LbpWindowClassifier, RefusesCascadesItCannotEvaluate) {
+  EXPECT_THROW(md::LbpWindowClassifier{kHaar}, std::invalid_argument);
+  EXPECT_THROW(md::LbpWindowClassifier{"/nonexistent.xml"}, std::invalid_argument);
+}
+
+TEST(CascadePrefix, FirstStagesAcceptEverythingTheWholeCascadeAccepts) {
+  const cv::Mat img = faces_on_clutter({200, 150}, 30, {{100, 75}});
+  const int stages = md::cascade_stage_count(kLbp);
+  ASSERT_EQ(stages, 20);
+  cv::CascadeClassifier whole(kLbp);
+  auto all = md::load_cascade_prefix(kLbp, stages);
+  auto first3 = md::load_cascade_prefix(kLbp, 3);
+  const auto full = as_set(opencv_hits(whole, img));
+  ASSERT_FALSE(full.empty());
+  EXPECT_EQ(as_set(opencv_hits(all, img)), full);  // rewritten in memory, nothing lost
+  const auto coarse = as_set(opencv_hits(first3, img));
+  EXPECT_TRUE(std::includes(coarse.begin(), coarse.end(), full.begin(), full.end()));
+  EXPECT_GT(coarse.size(), full.size());
+  EXPECT_THROW((void)md::load_cascade_prefix(kLbp, 0), std::invalid_argument);
+  EXPECT_THROW((void)md::load_cascade_prefix(kLbp, stages + 1), std::invalid_argument);
+  EXPECT_THROW((void)md::cascade_stage_count("/nonexistent.xml"), std::invalid_argument);
+}
+
+TEST(CascadeScanner, CoarseToFineKeepsOpenCvsSmallLevelsAndFindsTheLargeFaces) {
+  // A small face (levels of scale < 2, scanned as OpenCV scans them) and a large one (scale
+  // >= 2, coarse-to-fine).
+  const cv::Mat img = faces_on_clutter({480, 320}, 36, {{90, 90}});
+  cv::Mat frame = img.clone();
+  {
+    cv::Mat colour;
+    cv::cvtColor(frame, colour, cv::COLOR_GRAY2BGR);
+    mc::draw_face(colour, {330, 180}, 120);
+    cv::cvtColor(colour, frame, cv::COLOR_BGR2GRAY);
+  }
+  md::CascadeScanner dense(kLbp), coarse_fine(kLbp, 3);
+  const md::ScanParams p{mc::HaarGrouping::opencv, 1.25, 0, 0.0, 32, 0, false};
+  const auto a = dense.raw_hits(frame, p), b = coarse_fine.raw_hits(frame, p);
+  // Below scale 2 (windows < 48 px) the two scans are the same scan.
+  const auto small = [](const std::vector<cv::Rect>& hits) {
+    std::vector<cv::Rect> out;
+    std::copy_if(hits.begin(), hits.end(), std::back_inserter(out), [](const cv::Rect& r) { return r.width < 48; });
+    return as_set(out);
+  };
+  ASSERT_FALSE(small(a).empty());
+  EXPECT_EQ(small(b), small(a));
+  // Above it, the large face is found.
+  const cv::Rect large_face(330 - 60, 180 - 60, 120, 120);
+  const auto on_large = [&](const std::vector<cv::Rect>& hits) {
+    return std::count_if(hits.begin(), hits.end(), [&](const cv::Rect& r) {
+      return r.width >= 48 && (r & large_face).area() > r.area() / 2;
+    });
+  };
+  ASSERT_GT(on_large(a), 0);
+  EXPECT_GT(on_large(b), 0);
+  EXPECT_THROW(md::CascadeScanner(kHaar, 3), std::invalid_argument);  // needs an LBP cascade
+  EXPECT_THROW(md::CascadeScanner(kLbp, 21), std::invalid_argument);
+}
+
+TEST(FusedDetector, CoarseToFineProposalsConfirmTheComposedFaces) {
+  cv::Mat img(360, 480, CV_8UC3, cv::Scalar(90, 120, 60));
+  mc::draw_face(img, {120, 150}, 60);
+  mc::draw_face(img, {340, 170}, 130);
+  mc::DetectorParams p;
+  p.fused.coarse_stages = 3;
+  auto det = mc::create_face_detector(p);
+  cv::Mat grey;
+  cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);
+  for (const cv::Mat& frame : {img, grey}) {
+    const auto found = det->detect(frame);
+    EXPECT_EQ(found.size(), 2u);
+    for (cv::Point c : {cv::Point(120, 150), cv::Point(340, 170)})
+      EXPECT_TRUE(std::any_of(found.begin(), found.end(), [&](const mc::Detection& d) {
+        return d.box.contains(cv::Point2f(static_cast<float>(c.x), static_cast<float>(c.y)));
+      }));
+  }
+  p.fused.coarse_stages = -1;
+  EXPECT_THROW((void)mc::create_face_detector(p), std::invalid_argument);
+}
