@@ -14,6 +14,14 @@
 
 namespace minder::core::detail {
 
+namespace {
+// Coarse-to-fine: the whole cascade is tried on every corner this many pixels (of the level)
+// or fewer from a corner the coarse stages accept. 1 reaches every corner next to the coarse
+// grid; 2 also the grid's next cells, where the coarse stages may have failed (measured: 1
+// lost a dlib_faces face, 2008_007676.jpg, that OpenCV's dense scan finds).
+constexpr int kRefineRadius = 2;
+}  // namespace
+
 CascadeScanner::CascadeScanner(const std::string& path, int coarse_stages) {
   if (!std::filesystem::is_regular_file(path))
     throw std::invalid_argument("cascade file not found: " + path);
@@ -96,10 +104,11 @@ std::vector<cv::Point> CascadeScanner::level_hits(cv::CascadeClassifier& cascade
 
 std::vector<cv::Point> CascadeScanner::refine_level(const cv::Mat& level) {
   const cv::Size window = cascade_.getOriginalWindowSize();
-  // Corners to try with the whole cascade: the 3 x 3 pixels around each coarse hit, each once.
+  // Corners to try with the whole cascade: the pixels around each coarse hit, each once.
   cv::Mat todo = cv::Mat::zeros(level.rows - window.height + 1, level.cols - window.width + 1, CV_8UC1);
   for (const cv::Point& c : level_hits(coarse_, level))
-    cv::rectangle(todo, cv::Rect(c.x - 1, c.y - 1, 3, 3), cv::Scalar(255), cv::FILLED);
+    cv::rectangle(todo, cv::Rect(c.x - kRefineRadius, c.y - kRefineRadius, 2 * kRefineRadius + 1, 2 * kRefineRadius + 1),
+                  cv::Scalar(255), cv::FILLED);
   // Evaluated one window at a time: detectMultiScale on small areas costs more in set-up than
   // in windows, and after a window that fails the first stage it skips the next one.
   cv::Mat sum;

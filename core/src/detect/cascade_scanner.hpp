@@ -45,9 +45,9 @@ class CascadeScanner {
   // scans them (every other pixel), and a level of scale >= 2 (where OpenCV visits every pixel
   // but the one after a first-stage failure: most of a frame's windows) coarse-to-fine: the
   // first `coarse_stages` stages on every other pixel, then the whole cascade
-  // (LbpWindowClassifier) on every pixel within one pixel of a window they accept. A window
-  // OpenCV accepts is lost only when none of its (up to 4) even-grid neighbours passes the
-  // coarse stages; windows OpenCV skips after a first-stage failure may be found in addition.
+  // (LbpWindowClassifier) on every pixel within two pixels of a window they accept. A window
+  // OpenCV accepts is lost only when no even-grid corner that near passes the coarse stages;
+  // windows OpenCV skips after a first-stage failure may be found in addition.
   [[nodiscard]] std::vector<cv::Rect> raw_hits(const cv::Mat& grey, const ScanParams& params);
   // The cascade's detection window (its smallest face), pixels.
   [[nodiscard]] cv::Size window() const { return cascade_.getOriginalWindowSize(); }
@@ -55,8 +55,8 @@ class CascadeScanner {
  private:
   [[nodiscard]] std::vector<cv::Rect> octave_hits(const cv::Mat& grey, const ScanParams& params);
   [[nodiscard]] std::vector<cv::Rect> coarse_fine_hits(const cv::Mat& grey, const ScanParams& params);
-  // Window corners (in `level`'s pixels) the whole cascade accepts, among the pixels within one
-  // pixel of a corner the coarse cascade accepts on every other pixel.
+  // Window corners (in `level`'s pixels) the whole cascade accepts, among the pixels near a
+  // corner the coarse cascade accepts on every other pixel.
   [[nodiscard]] std::vector<cv::Point> refine_level(const cv::Mat& level);
   // Corners the whole cascade accepts at every other pixel of `image` (scale 1: OpenCV's step 2).
   [[nodiscard]] std::vector<cv::Point> level_hits(cv::CascadeClassifier& cascade, const cv::Mat& image);

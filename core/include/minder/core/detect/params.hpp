@@ -73,8 +73,9 @@ struct FusedParams {
   bool octave_scan = false;      // levels of scale >= 2 on halved copies: the same window step
                                  // relative to the face at every level (cascade_scanner.hpp);
                                  // 40% cheaper but lost 3 of 42 dlib_faces faces (README)
-  int coarse_stages = 0;         // > 0: levels of scale >= 2 scanned coarse-to-fine, these first
-                                 // cascade stages on every other pixel first (cascade_scanner.hpp)
+  int coarse_stages = 8;         // > 0: levels of scale >= 2 scanned coarse-to-fine, these first
+                                 // cascade stages on every other pixel first (cascade_scanner.hpp);
+                                 // 0 = OpenCV's dense scan. 8: a third cheaper, same faces (README)
   int min_neighbors = 0;         // 0 = every raw hit, grouped without a threshold; n = OpenCV grouping
   int min_size = 32;             // smallest face proposed, pixels of the original frame
   double min_size_fraction = 0.0;
@@ -83,7 +84,8 @@ struct FusedParams {
   double max_search_share = 0.5; // colour frames: scan only around skin while it covers less
   double verify_margin = 0.2;    // crop around a proposal for the verifier, in face widths
   int verify_size = 85;          // the crop is scaled so the proposal is this wide
-  int verify_levels = 2;         // HOG pyramid levels scanned in the crop (0 = all)
+  int verify_levels = 1;         // HOG pyramid levels scanned in the crop (0 = all); 1 = the
+                                 // proposal's own scale: the same faces as 2 on dlib_faces (README)
   double verify_min_score = 0.0; // verifier's SVM margin needed to confirm (dlib's own threshold)
 };
 
