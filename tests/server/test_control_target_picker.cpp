@@ -67,6 +67,23 @@ TEST(TargetPicker, DissentingResultsAtACrossingSuspendTheMasterTrack) {
   EXPECT_TRUE(p.pick(frame(0.25, {m, passer_by}), std::nullopt, false).target);
 }
 
+TEST(TargetPicker, AMasterBoxThatJumpsIsHeldUntilItReconfirms) {
+  TargetPicker p;  // max_box_jump 0.4, reconfirm_votes 2
+  auto m = track(3, core::Role::master, 140.f, 40.f);
+  EXPECT_TRUE(p.pick(frame(0.05, {m}), std::nullopt, false).target);
+  m.box.x += 6.f;  // a walking face: 0.15 widths in a frame
+  EXPECT_TRUE(p.pick(frame(0.10, {m}), std::nullopt, false).target);
+  // The measured case: for one frame the box sits on a face far behind, a third the size.
+  m.box = cv::Rect2f(160.f, 110.f, 14.f, 14.f);
+  EXPECT_TRUE(p.pick(frame(0.15, {m}), std::nullopt, false).held);
+  m.box = cv::Rect2f(146.f, 100.f, 40.f, 40.f);  // back on the master: a jump again
+  EXPECT_TRUE(p.pick(frame(0.20, {m}), std::nullopt, false).held);
+  EXPECT_TRUE(p.pick(frame(0.25, {m}), std::nullopt, false).held);  // one agreeing result
+  EXPECT_TRUE(p.pick(frame(0.30, {m}), std::nullopt, false).target);
+  m.box.x += 40.f;  // a leap of a face width, same size
+  EXPECT_TRUE(p.pick(frame(0.35, {m}), std::nullopt, false).held);
+}
+
 TEST(TargetPicker, AFaceAloneIsNotHeldForBeingBrieflyUnrecognised) {
   // Nobody near the master's face: no swap is possible, and a small face misses a few results
   // in a row. Holding for that let the master walk out of recognition range.

@@ -27,6 +27,7 @@ ControlParams parse_control_config(const nlohmann::json& control, ControlParams 
     tg.integer("max_dissent", p.target.max_dissent, 1, 100);
     tg.integer("reconfirm_votes", p.target.reconfirm_votes, 1, 100);
     tg.number("crossing_widths", p.target.crossing_widths, 0, 100);
+    tg.number("max_box_jump", p.target.max_box_jump, 0, 100);
     tg.number("acquire_look_s", p.target.acquire_look_s, 0, 60);
     tg.number("acquire_pan_dps", p.acquire_pan_dps, 0, 80);
   });

@@ -22,18 +22,29 @@ bool crossing(const core::Track& t, const std::vector<core::Track>& all, double 
   return false;
 }
 
+// How far a box moved between two frames: centre displacement in face widths, or the log of the
+// width ratio, whichever is larger (a face does not double in size, or leap a face width, in 50 ms).
+double box_jump(const cv::Rect2f& from, const cv::Rect2f& to) {
+  if (from.width <= 0.f || to.width <= 0.f) return 0.0;
+  const cv::Point2f d = (to.tl() + cv::Point2f(to.width / 2, to.height / 2)) -
+                        (from.tl() + cv::Point2f(from.width / 2, from.height / 2));
+  return std::max(std::hypot(d.x, d.y) / from.width, std::abs(std::log(to.width / from.width)));
+}
+
 }  // namespace
 
 bool TargetPicker::trusted_master(const core::Track& t, bool crossing, TrackTrust& trust) const {
+  const bool jumped = trust.last_box && box_jump(*trust.last_box, t.box) > params_.max_box_jump;
+  trust.last_box = t.box;
   if (t.identity.role != core::Role::master) {
     // The vote itself named this track master on evidence from this face; a track that turns
     // master starts trusted. Nothing carries over from before.
     trust.agreeing = 0, trust.suspended = false;
     return false;
   }
-  if (!seen(t) || t.identity.dissent > 0) trust.agreeing = 0;
+  if (!seen(t) || jumped || t.identity.dissent > 0) trust.agreeing = 0;
   else ++trust.agreeing;
-  if (!seen(t) || (crossing && t.identity.dissent >= params_.max_dissent)) trust.suspended = true;
+  if (!seen(t) || jumped || (crossing && t.identity.dissent >= params_.max_dissent)) trust.suspended = true;
   if (trust.suspended && trust.agreeing >= params_.reconfirm_votes) trust.suspended = false;
   return !trust.suspended;
 }

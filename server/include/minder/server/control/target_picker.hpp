@@ -12,7 +12,11 @@
 //    `crossing_widths` face widths (a swap at a crossing shows there before the vote turns; a
 //    face alone that is briefly not recognised at 30 px is noise, and holding for it let the
 //    master walk out of range, measured on `follow` seed 5). A suspended track is followed again
-//    after `reconfirm_votes` agreeing results in a row.
+//    after `reconfirm_votes` agreeing results in a row;
+//  - its box moved plausibly since the last frame: a jump of more than `max_box_jump` (centre
+//    displacement in face widths, or the log of the width ratio) suspends it too (measured on
+//    `crowd` seed 3: the master's box jumped for one frame onto the face of a guest standing
+//    3.5 m behind, seen and still named master, before recognition disagreed).
 // A master track that fails these is `held`: the robot stops and waits rather than guess.
 //
 // Acquiring: every live face that is not the master gets up to `acquire_look_s` of the head's
@@ -35,6 +39,7 @@ struct TargetPickerParams {
   int reconfirm_votes = 2;      // agreeing results in a row that end a suspension
   double crossing_widths = 2.0; // another face this close, centre to centre in face widths: a swap is possible
   double acquire_look_s = 1.5;  // head time an unnamed face gets before it is ruled out
+  double max_box_jump = 0.4;    // larger box moves between frames suspend a master track
 };
 
 struct TargetChoice {
@@ -58,6 +63,7 @@ class TargetPicker {
     int agreeing = 0;        // latest results in a row for the master
     bool suspended = false;  // unseen or dissenting since it was last trusted
     double looked_s = 0.0;   // head time spent on it as the acquiring candidate
+    std::optional<cv::Rect2f> last_box;  // the previous frame's box
   };
   // Updates `trust` with this frame's evidence; whether the track may be followed now.
   [[nodiscard]] bool trusted_master(const core::Track& t, bool crossing, TrackTrust& trust) const;
