@@ -32,7 +32,12 @@ async function open_in_mode(mode) {
 }
 
 describe('robot control (simulated PTZ head and motors)', () => {
-  before(async () => { server = await start_server({ config: { ...kTestConfig, devices: { ptz: { driver: 'sim' }, motors: { driver: 'sim' } } } }); });
+  // The auto controller keeps the head still here (no search sweep, no turning to look at the
+  // unnamed faces of the synthetic source), so any motion in auto mode would be the refused pad's.
+  const quiet_head = { search_pan_dps: 0, target: { acquire_pan_dps: 0 } };
+  before(async () => {
+    server = await start_server({ config: { ...kTestConfig, control: quiet_head, devices: { ptz: { driver: 'sim' }, motors: { driver: 'sim' } } } });
+  });
   after(async () => { await server?.stop(); });
 
   test('manual PTZ and wheel pads: press and hold drives, release stops', async () => {
