@@ -43,9 +43,9 @@ struct Scene {
 
 cv::Point2d centre(const cv::Rect& r) { return {r.x + r.width / 2.0, r.y + r.height / 2.0}; }
 
-// Both filters over `frames` frames; fails the test where their centres differ by more than 1 px
-// (measured: identical boxes on both sequences here).
-void expect_like_opencv_kcf(const Scene& scene, int frames) {
+// Both filters over `frames` frames; fails the test where their centres differ by more than
+// `tolerance_px` (measured: identical boxes where both windows have the same size).
+void expect_like_opencv_kcf(const Scene& scene, int frames, double tolerance_px) {
   cv::TrackerKCF::Params params;
   params.desc_pca = cv::TrackerKCF::GRAY;
   params.desc_npca = cv::TrackerKCF::GRAY;
@@ -66,7 +66,7 @@ void expect_like_opencv_kcf(const Scene& scene, int frames) {
     const std::optional<cv::Rect> found = own.update(grey);
     ASSERT_TRUE(found.has_value()) << "frame " << k;
     const cv::Point2d d = centre(*found) - centre(expected);
-    EXPECT_LE(std::hypot(d.x, d.y), 1.0) << "frame " << k;
+    EXPECT_LE(std::hypot(d.x, d.y), tolerance_px) << "frame " << k;
     EXPECT_EQ(found->size(), scene.patch) << "frame " << k;
   }
   // And both follow the patch (the reference is not itself lost).
@@ -78,7 +78,7 @@ void expect_like_opencv_kcf(const Scene& scene, int frames) {
 }
 
 TEST(GreyKcf, FollowsAMovingPatchLikeOpenCvKcf) {
-  expect_like_opencv_kcf(Scene{}, 60);
+  expect_like_opencv_kcf(Scene{}, 60, 0.0);
 }
 
 TEST(GreyKcf, FollowsALargePatchAtHalfResolutionLikeOpenCvKcf) {
@@ -86,7 +86,15 @@ TEST(GreyKcf, FollowsALargePatchAtHalfResolutionLikeOpenCvKcf) {
   scene.patch = {90, 100};
   scene.start = {70.f, 120.f};
   scene.step = {2.f, -0.5f};
-  expect_like_opencv_kcf(scene, 50);
+  expect_like_opencv_kcf(scene, 50, 0.0);
+}
+
+TEST(GreyKcf, FollowsLikeOpenCvKcfWithARoundedWindow) {
+  Scene scene;  // OpenCV's window is 82 x 98 (41 = prime, 49 = 7 x 7); this one is 81 x 100
+  scene.patch = {41, 49};
+  // An odd window puts the label's peak between two pixels: the answers differ by up to 2 px
+  // on some frames, but neither filter drifts off the patch.
+  expect_like_opencv_kcf(scene, 60, 2.0);
 }
 
 TEST(GreyKcf, AnswersTheSameInsideALargerFrame) {

@@ -6,7 +6,8 @@
 // copied or kept between frames.
 //
 // Same rules as OpenCV's KCF: a box larger than `max_patch_area` pixels is tracked on a
-// half-resolution copy of its window; the window is 2x the box; the label is a Gaussian of
+// half-resolution copy of its window; the window is 2x the box (rounded to the nearest size
+// the DFT factors well: OpenCV's is exactly 2x); the label is a Gaussian of
 // sqrt(box area) * `output_sigma_factor`; numerator and denominator of the filter are learnt
 // separately at `interp_factor` per frame; the box keeps its start size. The first update()
 // takes the first sample at the start box and returns it; each later update() searches the
@@ -14,8 +15,9 @@
 // `min_response` is a failure: nothing moves or learns, and the next update() searches again
 // from the same place. Differences to OpenCV's: single-precision arithmetic, one feature channel
 // instead of the same grey channel twice (compressed and uncompressed: the kernel is the same),
-// the model's spectrum updated by linearity instead of re-transformed (measured within 1 px of
-// OpenCV's KCF, tests/core/test_track_grey_kcf.cpp).
+// the model's spectrum updated by linearity instead of re-transformed, and the window's size
+// (tests/core/test_track_grey_kcf.cpp: the same boxes as OpenCV's KCF where the window sizes
+// agree, within 2 px where they do not).
 // Deterministic. Not thread-safe: one instance per target.
 #pragma once
 
@@ -53,6 +55,7 @@ class GreyKcf {
   GreyKcfParams p_;
   int factor_ = 1;        // frame pixels per window pixel (1 or 2)
   cv::Rect2d roi_;        // the padded window, in window pixels
+  cv::Size box_size_;     // the start box's, in frame pixels
   double label_coeff_ = 0.0;
   cv::Mat hann_;          // CV_32F, the window's size
   cv::Mat yf_;            // spectrum of the label, CV_32FC2
