@@ -4,6 +4,9 @@
 // --init detect (default): the system starts with no help; frames before the first track are
 // lost. --init gt: one confirmed track is seeded from the first annotated box, after which the
 // system runs as usual (detections still correct and revive it).
+// Times (wall): ms_per_frame = the whole stage; tracking_ms_per_frame = the tracker alone;
+// silent_tracking_ms_per_frame = the tracker alone on the frames with tracks and no detection
+// (where the silence bridge runs).
 #include "command.hpp"
 #include "sequence.hpp"
 
@@ -50,6 +53,8 @@ nlohmann::json run(const minder::eval::Args& args) {
   track::SingleTargetScore score;
   bool seeded = false;
   double total_ms = 0.0;
+  double silent_ms = 0.0;  // the tracker's time on frames with tracks but no detection
+  long long silent_frames = 0;
   for (long long k = first; k <= last; ++k) {
     const std::string path = frame_path(pattern, k);
     minder::core::Frame frame{static_cast<std::uint64_t>(k - first), static_cast<double>(k - first) / fps,
@@ -61,9 +66,15 @@ nlohmann::json run(const minder::eval::Args& args) {
       seeded = true;
     }
     minder::core::FrameResult result;
+    const double tracking_before = stage.tracking_ms();
     const auto start = std::chrono::steady_clock::now();
     stage.process(frame, result);
     total_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    // Tracking alone, where the detector is silent: what the silence bridge costs.
+    if (result.detections.empty() && !result.tracks.empty()) {
+      silent_ms += stage.tracking_ms() - tracking_before;
+      ++silent_frames;
+    }
     score.add(truth, result.tracks);
     if (dump.is_open()) {
       const cv::Rect2f g = truth.value_or(cv::Rect2f());
@@ -93,6 +104,8 @@ nlohmann::json run(const minder::eval::Args& args) {
           {"ms_per_frame", total_ms / n},
           {"tracking_ms_per_frame", stage.tracking_ms() / n},
           {"detection_ms_per_frame", stage.detection_ms() / n},
+          {"silent_frames", silent_frames},
+          {"silent_tracking_ms_per_frame", silent_frames > 0 ? silent_ms / static_cast<double>(silent_frames) : 0.0},
           {"tracker", method},
           {"init", init},
           {"detector", std::string(minder::core::to_string(params.detector.method))}};
