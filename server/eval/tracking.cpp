@@ -105,7 +105,8 @@ nlohmann::json run(const minder::eval::Args& args) {
           {"tracking_ms_per_frame", stage.tracking_ms() / n},
           {"detection_ms_per_frame", stage.detection_ms() / n},
           {"silent_frames", silent_frames},
-          {"silent_tracking_ms_per_frame", silent_frames > 0 ? silent_ms / static_cast<double>(silent_frames) : 0.0},
+          {"silent_tracking_ms_per_frame",
+           silent_frames > 0 ? silent_ms / static_cast<double>(silent_frames) : 0.0},
           {"tracker", method},
           {"init", init},
           {"detector", std::string(minder::core::to_string(params.detector.method))}};

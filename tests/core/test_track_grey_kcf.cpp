@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 namespace {
 
@@ -144,6 +145,17 @@ TEST(GreyKcf, ReportsAVanishedPatchAsLostAndStaysPut) {
   const std::optional<cv::Rect> again = filter.update(scene.render(20));
   ASSERT_TRUE(again.has_value());
   EXPECT_LE(std::abs(again->x - last->x) + std::abs(again->y - last->y), 1);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(GreyKcf, RefusesATinyBoxAndAFrameItCannotRead) {
+  EXPECT_THROW(track::GreyKcf(cv::Rect(0, 0, 1, 5)), std::invalid_argument);
+  track::GreyKcf filter(cv::Rect(10, 10, 20, 20));
+  EXPECT_THROW((void)filter.update(cv::Mat(64, 64, CV_32FC1, cv::Scalar(0.5))), std::invalid_argument);
+  EXPECT_TRUE(filter.update(cv::Mat(64, 64, CV_8UC1, cv::Scalar(90))).has_value());  // still usable
 }
 
 }  // namespace

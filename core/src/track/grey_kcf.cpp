@@ -2,8 +2,8 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace minder::core::track {
 namespace {
@@ -37,6 +37,7 @@ int nearest_fast_size(int n) {
 }  // namespace
 
 GreyKcf::GreyKcf(const cv::Rect& box, const GreyKcfParams& params) : p_(params) {
+  if (box.width < 2 || box.height < 2) throw std::invalid_argument("GreyKcf: the box is smaller than 2x2");
   // The label's bandwidth is taken from the box in frame pixels before any halving, as
   // OpenCV's KCF does (so a halved window gets a label twice as wide in its own pixels).
   const double output_sigma = std::sqrt(static_cast<double>(box.area())) * p_.output_sigma_factor;
@@ -75,20 +76,17 @@ bool GreyKcf::sample(const cv::Mat& image, cv::Mat& features) {
   const cv::Rect window(cvRound(roi_.x), cvRound(roi_.y), hann_.cols, hann_.rows);
   const cv::Rect inner = window & cv::Rect(0, 0, image.cols / factor_, image.rows / factor_);
   if (inner.empty()) return false;
-  // Only the window is cut and converted: the frame itself is never copied.
-  crop_ = image(cv::Rect(inner.x * factor_, inner.y * factor_, inner.width * factor_, inner.height * factor_));
-  if (crop_.channels() == 1) {
-    grey_ = crop_;
-  } else {
-    cv::cvtColor(crop_, grey_, crop_.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
-  }
-  if (factor_ == 2) {
-    cv::resize(grey_, small_, inner.size(), 0, 0, cv::INTER_LINEAR);
-  } else {
-    small_ = grey_;
-  }
+  // Only the window is cut and converted: the frame itself is never copied. (Locals: a header
+  // kept in a member would hold on to the caller's frame.)
+  const cv::Mat crop =
+      image(cv::Rect(inner.x * factor_, inner.y * factor_, inner.width * factor_, inner.height * factor_));
+  cv::Mat grey = crop;
+  if (crop.channels() != 1)
+    cv::cvtColor(crop, grey, crop.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
+  cv::Mat small = grey;
+  if (factor_ == 2) cv::resize(grey, small, inner.size(), 0, 0, cv::INTER_LINEAR);
   // Outside the frame the window repeats its border pixels, as OpenCV's KCF pads it.
-  cv::copyMakeBorder(small_, patch_, inner.y - window.y, window.br().y - inner.br().y, inner.x - window.x,
+  cv::copyMakeBorder(small, patch_, inner.y - window.y, window.br().y - inner.br().y, inner.x - window.x,
                      window.br().x - inner.br().x, cv::BORDER_REPLICATE);
   patch_.convertTo(features, CV_32F, 1.0 / 255.0, -0.5);
   cv::multiply(features, hann_, features);
@@ -134,6 +132,8 @@ void GreyKcf::train(const cv::Mat& x) {
 }
 
 std::optional<cv::Rect> GreyKcf::update(const cv::Mat& image) {
+  if (image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3 && image.channels() != 4))
+    throw std::invalid_argument("GreyKcf: the frame is not 8-bit grey, BGR or BGRA");
   if (frames_ > 0) {
     if (!sample(image, x_)) return std::nullopt;
     cv::dft(x_, xf_, cv::DFT_COMPLEX_OUTPUT);

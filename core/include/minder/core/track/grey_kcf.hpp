@@ -38,11 +38,12 @@ struct GreyKcfParams {
 
 class GreyKcf {
  public:
-  // `box` in pixels of the frames to come, at least 2x2 (the caller keeps it inside them).
+  // `box` in pixels of the frames to come, at least 2x2 (else std::invalid_argument; the caller
+  // keeps it inside them).
   explicit GreyKcf(const cv::Rect& box, const GreyKcfParams& params = {});
 
-  // One frame (grey, BGR or BGRA, 8 bit). nullopt: the response peak was below min_response,
-  // or the window lies wholly outside the frame.
+  // One frame (grey, BGR or BGRA, 8 bit; anything else: std::invalid_argument). nullopt: the
+  // response peak was below min_response, or the window lies wholly outside the frame.
   [[nodiscard]] std::optional<cv::Rect> update(const cv::Mat& image);
 
  private:
@@ -63,7 +64,7 @@ class GreyKcf {
   cv::Mat num_, den_;     // the filter's numerator and denominator spectra
   int frames_ = 0;
   // Scratch, kept to reuse its allocation.
-  cv::Mat crop_, grey_, small_, patch_, x_, xf_, xy_, kf_, spec_, response_;
+  cv::Mat patch_, x_, xf_, xy_, kf_, spec_, response_;
 };
 
 }  // namespace minder::core::track
