@@ -70,7 +70,7 @@ void expect_like_opencv_kcf(const Scene& scene, int frames, double tolerance_px)
     EXPECT_LE(std::hypot(d.x, d.y), tolerance_px) << "frame " << k;
     EXPECT_EQ(found->size(), scene.patch) << "frame " << k;
   }
-  // And both follow the patch (the reference is not itself lost).
+  // And it is on the patch: agreeing with the reference is not agreeing on a lost target.
   const cv::Point2f last = scene.centre_at(frames);
   const std::optional<cv::Rect> final_box = own.update(scene.render(frames + 1));
   ASSERT_TRUE(final_box.has_value());
