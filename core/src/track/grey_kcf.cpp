@@ -76,17 +76,23 @@ bool GreyKcf::sample(const cv::Mat& image, cv::Mat& features) {
   const cv::Rect window(cvRound(roi_.x), cvRound(roi_.y), hann_.cols, hann_.rows);
   const cv::Rect inner = window & cv::Rect(0, 0, image.cols / factor_, image.rows / factor_);
   if (inner.empty()) return false;
-  // Only the window is cut and converted: the frame itself is never copied. (Locals: a header
-  // kept in a member would hold on to the caller's frame.)
+  // Only the window is cut and converted: the frame itself is never copied. The members own
+  // their buffers (reused from frame to frame); the crop is a local header, as a member would
+  // hold on to the caller's frame.
   const cv::Mat crop =
       image(cv::Rect(inner.x * factor_, inner.y * factor_, inner.width * factor_, inner.height * factor_));
-  cv::Mat grey = crop;
-  if (crop.channels() != 1)
-    cv::cvtColor(crop, grey, crop.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
-  cv::Mat small = grey;
-  if (factor_ == 2) cv::resize(grey, small, inner.size(), 0, 0, cv::INTER_LINEAR);
+  const cv::Mat* grey = &crop;
+  if (crop.channels() != 1) {
+    cv::cvtColor(crop, grey_, crop.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
+    grey = &grey_;
+  }
+  const cv::Mat* small = grey;
+  if (factor_ == 2) {
+    cv::resize(*grey, small_, inner.size(), 0, 0, cv::INTER_LINEAR);
+    small = &small_;
+  }
   // Outside the frame the window repeats its border pixels, as OpenCV's KCF pads it.
-  cv::copyMakeBorder(small, patch_, inner.y - window.y, window.br().y - inner.br().y, inner.x - window.x,
+  cv::copyMakeBorder(*small, patch_, inner.y - window.y, window.br().y - inner.br().y, inner.x - window.x,
                      window.br().x - inner.br().x, cv::BORDER_REPLICATE);
   patch_.convertTo(features, CV_32F, 1.0 / 255.0, -0.5);
   cv::multiply(features, hann_, features);
@@ -117,16 +123,15 @@ void GreyKcf::train(const cv::Mat& x) {
     blend(zf_, xf_, p_.interp_factor);  // the transform is linear: the model's spectrum blends alike
   }
   kernel(xf_, xx, xf_, xx, kf_);
-  cv::Mat num, den;
-  cv::mulSpectrums(yf_, kf_, num, 0);
-  cv::Mat kf_lambda = kf_ + cv::Scalar(p_.lambda, 0.0);
-  cv::mulSpectrums(kf_, kf_lambda, den, 0);
+  cv::mulSpectrums(yf_, kf_, new_num_, 0);
+  cv::add(kf_, cv::Scalar(p_.lambda, 0.0), spec_);
+  cv::mulSpectrums(kf_, spec_, new_den_, 0);
   if (frames_ == 0) {
-    num_ = num;
-    den_ = den;
+    new_num_.copyTo(num_);
+    new_den_.copyTo(den_);
   } else {
-    blend(num_, num, p_.interp_factor);
-    blend(den_, den, p_.interp_factor);
+    blend(num_, new_num_, p_.interp_factor);
+    blend(den_, new_den_, p_.interp_factor);
   }
   ++frames_;
 }
