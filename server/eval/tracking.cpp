@@ -6,7 +6,8 @@
 // system runs as usual (detections still correct and revive it).
 // Times (wall): ms_per_frame = the whole stage; tracking_ms_per_frame = the tracker alone;
 // silent_tracking_ms_per_frame = the tracker alone on the frames with tracks and no detection
-// (where the silence bridge runs).
+// (where the silence bridge runs); silent_tracking_cpu_ms_per_frame = the same in process CPU
+// time (the tracker's share of the stage's wall time on those frames times the stage's CPU time).
 #include "command.hpp"
 #include "sequence.hpp"
 
@@ -16,7 +17,9 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 
@@ -53,7 +56,9 @@ nlohmann::json run(const minder::eval::Args& args) {
   track::SingleTargetScore score;
   bool seeded = false;
   double total_ms = 0.0;
-  double silent_ms = 0.0;  // the tracker's time on frames with tracks but no detection
+  // Frames with tracks but no detection: the tracker's wall time, and the whole stage's wall and
+  // process CPU time (a shared machine inflates the wall clock).
+  double silent_ms = 0.0, silent_stage_ms = 0.0, silent_stage_cpu_ms = 0.0;
   long long silent_frames = 0;
   for (long long k = first; k <= last; ++k) {
     const std::string path = frame_path(pattern, k);
@@ -67,12 +72,16 @@ nlohmann::json run(const minder::eval::Args& args) {
     }
     minder::core::FrameResult result;
     const double tracking_before = stage.tracking_ms();
+    const std::clock_t cpu_start = std::clock();
     const auto start = std::chrono::steady_clock::now();
     stage.process(frame, result);
-    total_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    total_ms += ms;
     // Tracking alone, where the detector is silent: what the silence bridge costs.
     if (result.detections.empty() && !result.tracks.empty()) {
       silent_ms += stage.tracking_ms() - tracking_before;
+      silent_stage_ms += ms;
+      silent_stage_cpu_ms += 1000.0 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
       ++silent_frames;
     }
     score.add(truth, result.tracks);
@@ -91,6 +100,7 @@ nlohmann::json run(const minder::eval::Args& args) {
   }
   const auto r = score.result();
   const double n = static_cast<double>(r.frames);
+  const double silent_n = static_cast<double>(std::max(1LL, silent_frames));
   return {{"frames", r.frames},
           {"annotated", r.annotated},
           {"success_rate_iou50", r.success_rate_iou50},
@@ -105,8 +115,10 @@ nlohmann::json run(const minder::eval::Args& args) {
           {"tracking_ms_per_frame", stage.tracking_ms() / n},
           {"detection_ms_per_frame", stage.detection_ms() / n},
           {"silent_frames", silent_frames},
-          {"silent_tracking_ms_per_frame",
-           silent_frames > 0 ? silent_ms / static_cast<double>(silent_frames) : 0.0},
+          {"silent_tracking_ms_per_frame", silent_ms / silent_n},
+          // The tracker's share of the stage's wall time, applied to the stage's CPU time.
+          {"silent_tracking_cpu_ms_per_frame",
+           silent_stage_ms > 0.0 ? silent_stage_cpu_ms * (silent_ms / silent_stage_ms) / silent_n : 0.0},
           {"tracker", method},
           {"init", init},
           {"detector", std::string(minder::core::to_string(params.detector.method))}};
