@@ -4,6 +4,10 @@
 // --init detect (default): the system starts with no help; frames before the first track are
 // lost. --init gt: one confirmed track is seeded from the first annotated box, after which the
 // system runs as usual (detections still correct and revive it).
+// Times (wall): ms_per_frame = the whole stage; tracking_ms_per_frame = the tracker alone;
+// silent_tracking_ms_per_frame = the tracker alone on the frames with tracks and no detection
+// (where the silence bridge runs); silent_tracking_cpu_ms_per_frame = the same in process CPU
+// time (the tracker's share of the stage's wall time on those frames times the stage's CPU time).
 #include "command.hpp"
 #include "sequence.hpp"
 
@@ -13,7 +17,9 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 
@@ -50,6 +56,10 @@ nlohmann::json run(const minder::eval::Args& args) {
   track::SingleTargetScore score;
   bool seeded = false;
   double total_ms = 0.0;
+  // Frames with tracks but no detection: the tracker's wall time, and the whole stage's wall and
+  // process CPU time (a shared machine inflates the wall clock).
+  double silent_ms = 0.0, silent_stage_ms = 0.0, silent_stage_cpu_ms = 0.0;
+  long long silent_frames = 0;
   for (long long k = first; k <= last; ++k) {
     const std::string path = frame_path(pattern, k);
     minder::core::Frame frame{static_cast<std::uint64_t>(k - first), static_cast<double>(k - first) / fps,
@@ -61,9 +71,19 @@ nlohmann::json run(const minder::eval::Args& args) {
       seeded = true;
     }
     minder::core::FrameResult result;
+    const double tracking_before = stage.tracking_ms();
+    const std::clock_t cpu_start = std::clock();
     const auto start = std::chrono::steady_clock::now();
     stage.process(frame, result);
-    total_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    total_ms += ms;
+    // Tracking alone, where the detector is silent: what the silence bridge costs.
+    if (result.detections.empty() && !result.tracks.empty()) {
+      silent_ms += stage.tracking_ms() - tracking_before;
+      silent_stage_ms += ms;
+      silent_stage_cpu_ms += 1000.0 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+      ++silent_frames;
+    }
     score.add(truth, result.tracks);
     if (dump.is_open()) {
       const cv::Rect2f g = truth.value_or(cv::Rect2f());
@@ -80,6 +100,7 @@ nlohmann::json run(const minder::eval::Args& args) {
   }
   const auto r = score.result();
   const double n = static_cast<double>(r.frames);
+  const double silent_n = static_cast<double>(std::max(1LL, silent_frames));
   return {{"frames", r.frames},
           {"annotated", r.annotated},
           {"success_rate_iou50", r.success_rate_iou50},
@@ -93,6 +114,11 @@ nlohmann::json run(const minder::eval::Args& args) {
           {"ms_per_frame", total_ms / n},
           {"tracking_ms_per_frame", stage.tracking_ms() / n},
           {"detection_ms_per_frame", stage.detection_ms() / n},
+          {"silent_frames", silent_frames},
+          {"silent_tracking_ms_per_frame", silent_ms / silent_n},
+          // The tracker's share of the stage's wall time, applied to the stage's CPU time.
+          {"silent_tracking_cpu_ms_per_frame",
+           silent_stage_ms > 0.0 ? silent_stage_cpu_ms * (silent_ms / silent_stage_ms) / silent_n : 0.0},
           {"tracker", method},
           {"init", init},
           {"detector", std::string(minder::core::to_string(params.detector.method))}};
