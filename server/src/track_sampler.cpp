@@ -1,5 +1,7 @@
 #include <minder/server/track_sampler.hpp>
 
+#include <minder/core/track/face_box.hpp>
+
 #include <opencv2/imgcodecs.hpp>
 
 namespace minder::server {
@@ -25,11 +27,13 @@ void TrackSampler::on_frame(const core::Frame& frame, const core::FrameResult& r
       p.last_seen_t = result.t;
       // Every other frame, so the samples are not near-copies of one another.
       if (p.frames_seen++ % kStride == 0) {
-        auto crop = enrolment_.crop_from_frame(frame.image, track->box);
+        // The face ellipse's box, the face itself like a photo's detector box (Track::box is looser).
+        const cv::Rect2f region = core::track::face_region(*track);
+        auto crop = enrolment_.crop_from_frame(frame.image, region);
         if (auto* face = std::get_if<cv::Mat>(&crop)) {
           gallery::NewSample s;
           std::vector<uchar> png;
-          const cv::Rect r = cv::Rect(track->box) & cv::Rect(0, 0, frame.image.cols, frame.image.rows);
+          const cv::Rect r = cv::Rect(region) & cv::Rect(0, 0, frame.image.cols, frame.image.rows);
           cv::imencode(".png", frame.image(r), png);
           s.image.assign(png.begin(), png.end());
           s.content_type = "image/png";

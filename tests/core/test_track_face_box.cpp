@@ -1,6 +1,9 @@
-// The track box convention (face_box.hpp): the mapping itself, and its defaults re-derived from
-// the dlib_faces jaw landmarks the way the header documents (skipped without ../shared/data).
+// The box conventions (face_box.hpp): the mappings and their inverses, the reported head box
+// against the face ellipse, and kJawEllipse re-derived from the dlib_faces jaw landmarks the way
+// the header documents (skipped without ../shared/data). The reported box's constants were
+// measured on the tracking sequences; test_core_track_regression pins what they give.
 #include <minder/core/track/face_box.hpp>
+#include <minder/core/track/tracker.hpp>
 
 #include <support/shared_data.hpp>
 
@@ -16,14 +19,27 @@ namespace {
 
 namespace track = minder::core::track;
 
-TEST(FaceBox, DefaultIsAnUprightEllipseBoxTallerThanWide) {
+TEST(FaceBox, JawEllipseIsAnUprightEllipseBoxTallerThanWide) {
   const cv::Rect2f det{100, 50, 80, 80};
-  const cv::Rect2f face = track::face_box_of(det, {});
+  const cv::Rect2f face = track::face_box_of(det, track::kJawEllipse);
   EXPECT_GT(face.height, face.width * 1.1f);
   EXPECT_NEAR(face.width, 0.916 * 80, 1e-3);
   EXPECT_NEAR(face.height, 1.045 * 80, 1e-3);
   EXPECT_NEAR(face.x + face.width / 2, 140 + 0.027 * 80, 1e-3);
   EXPECT_NEAR(face.y + face.height / 2, 90 + 0.003 * 80, 1e-3);
+}
+
+// The reported box is a head box: it holds the face ellipse and reaches above it (forehead,
+// hair), and the followed region lies between the two.
+TEST(FaceBox, ReportedBoxHoldsTheFaceEllipseAndTheFollowedRegion) {
+  const cv::Rect2f det{100, 50, 80, 80};
+  const cv::Rect2f face = track::face_box_of(det, track::kJawEllipse);
+  const cv::Rect2f reported = track::face_box_of(det, track::TrackerParams{}.face_box);
+  const cv::Rect2f followed = track::face_box_of(det, track::TrackerParams{}.follow_box);
+  EXPECT_EQ(reported & face, face);
+  EXPECT_LT(reported.y, face.y - 0.1f * 80);
+  EXPECT_GT(followed.area(), face.area());
+  EXPECT_LT(followed.area(), reported.area());
 }
 
 TEST(FaceBox, IdentityParamsKeepTheDetectorBox) {
@@ -38,6 +54,39 @@ TEST(FaceBox, IdentityParamsKeepTheDetectorBox) {
 TEST(FaceBox, DetectorWidthInvertsTheMapping) {
   const track::FaceBoxParams p{0.1, -0.05, 0.8, 1.3};
   EXPECT_NEAR(track::detector_width_of(track::face_box_of({0, 0, 64, 64}, p), p), 64.0, 1e-3);
+}
+
+TEST(FaceBox, DetectorBoxInvertsTheMapping) {
+  const track::FaceBoxParams p{0.1, -0.05, 0.8, 1.3};
+  const cv::Rect2f det{12, 30, 64, 64};
+  const cv::Rect2f back = track::detector_box_of(track::face_box_of(det, p), p);
+  EXPECT_NEAR(back.x, det.x, 1e-3);
+  EXPECT_NEAR(back.y, det.y, 1e-3);
+  EXPECT_NEAR(back.width, det.width, 1e-3);
+  EXPECT_NEAR(back.height, det.height, 1e-3);
+}
+
+TEST(FaceBox, ConvertBoxGoesThroughTheDetectorBox) {
+  const track::FaceBoxParams from{0.1, -0.05, 0.8, 1.3};
+  const track::FaceBoxParams to{-0.2, 0.1, 1.5, 1.1};
+  const cv::Rect2f det{40, 20, 50, 50};
+  const cv::Rect2f direct = track::face_box_of(det, to);
+  const cv::Rect2f converted = track::convert_box(track::face_box_of(det, from), from, to);
+  EXPECT_NEAR(converted.x, direct.x, 1e-3);
+  EXPECT_NEAR(converted.y, direct.y, 1e-3);
+  EXPECT_NEAR(converted.width, direct.width, 1e-3);
+  EXPECT_NEAR(converted.height, direct.height, 1e-3);
+}
+
+TEST(FaceBox, FaceRegionIsTheEllipsesBox) {
+  minder::core::Track t;
+  t.box = {0, 0, 200, 200};
+  t.ellipse = {{50, 60}, {30, 40}, 0.f};
+  const cv::Rect2f r = track::face_region(t);
+  EXPECT_FLOAT_EQ(r.x, 35);
+  EXPECT_FLOAT_EQ(r.y, 40);
+  EXPECT_FLOAT_EQ(r.width, 30);
+  EXPECT_FLOAT_EQ(r.height, 40);
 }
 
 // Upright ellipse A x^2 + C y^2 + D x + E y = 1 least-squares through the 17 jaw points, in
@@ -67,7 +116,7 @@ double upper_median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-TEST(FaceBox, DefaultsAreTheMedianJawEllipseOfTheDlibFaces) {
+TEST(FaceBox, JawEllipseIsTheMedianJawEllipseOfTheDlibFaces) {
   MINDER_REQUIRE_SHARED_DATA(dir, "detection/dlib_faces");
   std::ifstream in(dir / "gt_landmarks68.csv");
   std::string line;
@@ -94,7 +143,7 @@ TEST(FaceBox, DefaultsAreTheMedianJawEllipseOfTheDlibFaces) {
     }
   }
   ASSERT_GE(cx.size(), 40u);
-  const track::FaceBoxParams p;
+  const track::FaceBoxParams p = track::kJawEllipse;
   EXPECT_NEAR(upper_median(cx), p.offset_x, 0.005);
   EXPECT_NEAR(upper_median(cy), p.offset_y, 0.005);
   EXPECT_NEAR(upper_median(w), p.width, 0.005);

@@ -74,6 +74,7 @@ struct SilentRun {
 
 SilentRun run_silent(double bridge_gain) {
   track::ParticleFilterParams p;
+  p.scale_noise = 0.03;  // the particles jitter the scale (off by default), so the bridge has a size to hold
   p.bridge_gain = bridge_gain;
   p.bridge_after_s = 0.0;  // from the first silent frame: the box trails by one frame's motion
   auto pf = track::make_particle_filter(p, 5);

@@ -112,11 +112,13 @@ TEST(TrackingStage, WorkingWidthDetectsOnASmallCopyAndReportsFramePixels) {
   for (const auto& s : log.sizes) EXPECT_EQ(s, cv::Size(320, 240));
   ASSERT_EQ(last.tracks.size(), 1u);
   EXPECT_EQ(last.tracks[0].state, TrackState::confirmed);
-  // In frame pixels, in the track box convention (the face ellipse's box of the detection).
-  const cv::Rect2f face = track::face_box_of(faces[0], p.tracker.face_box);
-  EXPECT_NEAR(last.tracks[0].box.x, face.x, 6.f);
-  EXPECT_NEAR(last.tracks[0].box.width, face.width, 6.f);
+  // In frame pixels, in the reported box convention; the ellipse is the face ellipse.
+  const cv::Rect2f box = track::face_box_of(faces[0], p.tracker.face_box);
+  const cv::Rect2f face = track::face_box_of(faces[0], track::kJawEllipse);
+  EXPECT_NEAR(last.tracks[0].box.x, box.x, 6.f);
+  EXPECT_NEAR(last.tracks[0].box.width, box.width, 6.f);
   EXPECT_NEAR(last.tracks[0].ellipse.center.x, face.x + face.width / 2, 6.f);
+  EXPECT_NEAR(last.tracks[0].ellipse.axes.width, face.width, 6.f);
 }
 
 TEST(TrackingStage, WithoutWorkingWidthTheDetectorSeesTheFrame) {

@@ -2,6 +2,7 @@
 
 #include <minder/core/attention/dwell.hpp>
 #include <minder/core/parallel.hpp>
+#include <minder/core/track/face_box.hpp>
 #include <minder/core/track/refresh_scheduler.hpp>
 
 #include <opencv2/imgproc.hpp>
@@ -60,7 +61,8 @@ class AttentionStage final : public Stage {
     std::vector<std::optional<HeadPose>> poses(fitted.size());
     std::vector<std::optional<Landmarks>> points(fitted.size());
     const auto fit = [&](std::size_t i) {
-      points[i] = landmarks_->fit(grey, fitted[i]->box);
+      // The face ellipse's box: the fitters expect a face detector's box, not the looser Track::box.
+      points[i] = landmarks_->fit(grey, track::face_region(*fitted[i]));
       if (points[i]) poses[i] = estimate_head_pose(*points[i], k);
     };
     if (landmarks_->concurrent_fit()) parallel_for_each_index(fitted.size(), fit);

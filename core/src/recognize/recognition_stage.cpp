@@ -2,6 +2,7 @@
 
 #include <minder/core/parallel.hpp>
 #include <minder/core/recognize/eye_finder.hpp>
+#include <minder/core/track/face_box.hpp>
 
 #include <set>
 #include <vector>
@@ -22,13 +23,14 @@ RecognitionStage::RecognitionStage(std::shared_ptr<const ModelHolder> models, Re
 // face closely enough over a few frames.
 std::optional<EyeCentres> RecognitionStage::eyes_for(const Frame& frame, const Track& track, Voting& state) {
   if (!landmarks_) return std::nullopt;
+  const cv::Rect2f face = core::track::face_region(track);
   if (state.frames_since_fit == 0) {
-    const auto eyes = find_eyes(frame.image, track.box, *landmarks_);
-    state.eyes_in_box = eyes ? std::optional(eyes_in_box(*eyes, track.box)) : std::nullopt;
+    const auto eyes = find_eyes(frame.image, face, *landmarks_);
+    state.eyes_in_box = eyes ? std::optional(eyes_in_box(*eyes, face)) : std::nullopt;
   }
   state.frames_since_fit = (state.frames_since_fit + 1) % params_.align_interval;
   if (!state.eyes_in_box) return std::nullopt;
-  return eyes_from_box(*state.eyes_in_box, track.box);
+  return eyes_from_box(*state.eyes_in_box, face);
 }
 
 void RecognitionStage::process(const Frame& frame, FrameResult& result) {
@@ -44,8 +46,9 @@ void RecognitionStage::process(const Frame& frame, FrameResult& result) {
                            .first->second);
   }
   const auto visible = [&](const Track& track) {
-    return track.state != TrackState::occluded && !frame.image.empty() && track.box.width >= params_.min_face_px &&
-           track.box.height >= params_.min_face_px;
+    const cv::Rect2f face = core::track::face_region(track);
+    return track.state != TrackState::occluded && !frame.image.empty() && face.width >= params_.min_face_px &&
+           face.height >= params_.min_face_px;
   };
   // Each face's crop, normalisation and match read the shared frame and the immutable model and
   // write only their own slot (and their track's eye state), so faces run in parallel; the votes
@@ -56,7 +59,9 @@ void RecognitionStage::process(const Frame& frame, FrameResult& result) {
       if (!visible(*live[i])) return;
       const NormalizeParams& np = model->recognizer->normalize();
       const auto eyes = np.align_eyes ? eyes_for(frame, *live[i], *states[i]) : std::nullopt;
-      matches[i] = model->recognizer->predict(normalize_face(frame.image, live[i]->box, eyes, np));
+      // The face ellipse's box, not the looser reported box: the crops the models were trained
+      // and enrolled on are face boxes (detector boxes, track_sampler's face regions).
+      matches[i] = model->recognizer->predict(normalize_face(frame.image, core::track::face_region(*live[i]), eyes, np));
     });
   for (std::size_t i = 0; i < live.size(); ++i) {
     Track& track = *live[i];

@@ -12,8 +12,25 @@ cv::Rect2f face_box_of(const cv::Rect2f& detection, const FaceBoxParams& p) {
           static_cast<float>(h)};
 }
 
+cv::Rect2f detector_box_of(const cv::Rect2f& box, const FaceBoxParams& p) {
+  const double d = detector_width_of(box, p);
+  const double cx = box.x + box.width / 2.0 - p.offset_x * d;
+  const double cy = box.y + box.height / 2.0 - p.offset_y * d;
+  return {static_cast<float>(cx - d / 2), static_cast<float>(cy - d / 2), static_cast<float>(d),
+          static_cast<float>(d)};
+}
+
+cv::Rect2f convert_box(const cv::Rect2f& box, const FaceBoxParams& from, const FaceBoxParams& to) {
+  return face_box_of(detector_box_of(box, from), to);
+}
+
 double detector_width_of(const cv::Rect2f& face, const FaceBoxParams& p) {
   return p.width > 0.0 ? face.width / p.width : face.width;
+}
+
+cv::Rect2f face_region(const Track& track) {
+  const Ellipse& e = track.ellipse;
+  return {e.center.x - e.axes.width / 2, e.center.y - e.axes.height / 2, e.axes.width, e.axes.height};
 }
 
 }  // namespace minder::core::track

@@ -72,7 +72,7 @@ std::vector<ScanSlice> MultiFaceTracker::search_slices(const cv::Size& image, co
     if (r.area() == 0) continue;
     ScanSlice slice{r};
     if (size_ratio > 0.0) {
-      const double detector_width = detector_width_of(e.track.box, params_.face_box);
+      const double detector_width = detector_width_of(e.track.box, params_.follow_box);
       slice.min_size = std::max(1, static_cast<int>(std::floor(detector_width / size_ratio)));
       slice.max_size = static_cast<int>(std::ceil(detector_width * size_ratio));
     }
@@ -92,7 +92,7 @@ void MultiFaceTracker::update(const cv::Mat& image, double t, const std::vector<
 }
 
 int MultiFaceTracker::seed(const cv::Mat& image, double t, const cv::Rect2f& box) {
-  Entry& e = birth(image, t, box, 1.f);
+  Entry& e = birth(image, t, convert_box(box, params_.face_box, params_.follow_box), 1.f);
   e.hits = params_.confirm_hits;
   e.track.state = TrackState::confirmed;
   return e.track.id;
@@ -103,7 +103,7 @@ MultiFaceTracker::Entry& MultiFaceTracker::birth(const cv::Mat& image, double t,
   Entry e;
   e.track.id = next_id_++;
   e.track.box = box;
-  e.track.ellipse = inscribed(box);
+  e.track.ellipse = inscribed(convert_box(box, params_.follow_box, kJawEllipse));
   e.track.score = score;
   e.track.state = TrackState::tentative;
   e.target = make_target(params_, e.track.id);
@@ -137,12 +137,12 @@ void MultiFaceTracker::advance(const cv::Mat& image, double t) {
 
 void MultiFaceTracker::associate(const cv::Mat& image, double t, const std::vector<Detection>& detections,
                                  const std::vector<Detection>& support) {
-  // From here on a detection's box is its face box: tracks live in the face-ellipse convention.
+  // From here on a detection's box is its followed region: tracks live in that convention.
   std::vector<Detection> dets;
   const auto take = [&](const std::vector<Detection>& from) {
     for (Detection d : from)
       if (d.score >= params_.min_detection_score && d.box.area() > 0) {
-        d.box = face_box_of(d.box, params_.face_box);
+        d.box = face_box_of(d.box, params_.follow_box);
         dets.push_back(d);
       }
   };
@@ -221,7 +221,7 @@ void MultiFaceTracker::update_states(double t) {
     if (e.track.state == TrackState::tentative) return t - e.born_t > params_.tentative_timeout_s;
     return t - e.last_seen_t > params_.max_unseen_s;
   });
-  for (auto& e : entries_) e.track.ellipse = inscribed(e.track.box);
+  for (auto& e : entries_) e.track.ellipse = inscribed(convert_box(e.track.box, params_.follow_box, kJawEllipse));
 }
 
 void MultiFaceTracker::update_occlusion() {
@@ -235,10 +235,15 @@ void MultiFaceTracker::update_occlusion() {
     }
 }
 
+Track MultiFaceTracker::reported(Track track) const {
+  track.box = convert_box(track.box, params_.follow_box, params_.face_box);
+  return track;
+}
+
 std::vector<Track> MultiFaceTracker::tracks() const {
   std::vector<Track> out;
   out.reserve(entries_.size());
-  for (const auto& e : entries_) out.push_back(e.track);
+  for (const auto& e : entries_) out.push_back(reported(e.track));
   return out;
 }
 
@@ -247,7 +252,7 @@ TrackerSnapshot MultiFaceTracker::snapshot() const {
   s.next_id = next_id_;
   s.frames = frames_;
   for (const auto& e : entries_)
-    s.tracks.push_back({e.track, e.target->snapshot(), e.born_t, e.last_seen_t, e.last_detected_t, e.hits, e.following});
+    s.tracks.push_back({reported(e.track), e.target->snapshot(), e.born_t, e.last_seen_t, e.last_detected_t, e.hits, e.following});
   return s;
 }
 

@@ -122,6 +122,7 @@ track::TrackingStageParams parse_tracker_config(const json& tracker, track::Trac
   s.number("occlusion_distance", t.occlusion_distance, 0.0, kInf);
   s.number("search_scale", t.search_scale, 1.0, 10.0);
   s.section("face_box", [&](SectionReader& f) { read_face_box(f, t.face_box); });
+  s.section("follow_box", [&](SectionReader& f) { read_face_box(f, t.follow_box); });
   s.section("pf", [&](SectionReader& pf) { read_pf(pf, t.pf); });
   s.section("camshift", [&](SectionReader& c) { read_camshift(c, t.camshift); });
   s.section("csrt", [&](SectionReader& c) { read_csrt(c, t.csrt); });

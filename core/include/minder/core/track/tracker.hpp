@@ -7,9 +7,11 @@
 // Use per frame: regions = search_regions() (or search_slices()); detections = full frame ?
 // detector(image) : detector(image, regions); update(image, t, detections). Detections are INPUT, so any source
 // (a detector, a test) can drive it. Ids start at 1 and are never reused.
-// Box convention (face_box.hpp): a track's box is the bounding box of its face ellipse, mapped
-// from the detector's box by `face_box` on association; the ellipse is the one inscribed in the
-// box. Region slices ask the detector for its own box size (detector_width_of).
+// Box conventions (face_box.hpp): detections are mapped into `follow_box` on association, and
+// the per-face tracker, association, gates and search windows all work on that region. Only
+// what is reported (tracks(), snapshot().tracks[].track, seed()'s box) is in `face_box`, so the
+// reported convention never changes how a face is followed. Track::ellipse is the face ellipse
+// (kJawEllipse). Region slices ask the detector for its own box size (detector_width_of).
 // Identity: the tracker never writes Track::identity; the recognition stage keeps its per-id
 // votes keyed by Track::id, which stays with the face for the track's life.
 // Deterministic for a given seed (whatever the thread count: each face has its own random
@@ -43,7 +45,8 @@ struct TrackerParams {
   ParticleFilterParams pf;
   CamshiftParams camshift;
   CorrelationParams csrt;
-  FaceBoxParams face_box;            // detector box -> track box (identity: 0, 0, 1, 1)
+  FaceBoxParams face_box;            // detector box -> reported Track::box (identity: 0, 0, 1, 1)
+  FaceBoxParams follow_box{0.027, 0.003, 1.145, 1.306};  // detector box -> followed region (kJawEllipse x 1.25)
   std::uint64_t seed = 1;
   int confirm_hits = 2;              // detections that make a tentative track confirmed
   double tentative_timeout_s = 0.5;  // a tentative track not confirmed by then is dropped
@@ -101,7 +104,8 @@ class MultiFaceTracker {
   void update(const cv::Mat& image, double t, const std::vector<Detection>& detections,
               const std::vector<Detection>& support = {});
 
-  // Starts a confirmed track on `box` (the eval's --init gt); returns its id.
+  // Starts a confirmed track on `box`, given in the reported convention (`face_box`; the
+  // eval's --init gt); returns its id.
   int seed(const cv::Mat& image, double t, const cv::Rect2f& box);
 
   // Tracks that are not dead, in id order.
@@ -128,6 +132,7 @@ class MultiFaceTracker {
   void update_states(double t);
   void update_occlusion();
   Entry& birth(const cv::Mat& image, double t, const cv::Rect2f& box, float score);
+  [[nodiscard]] Track reported(Track track) const;  // the box from follow_box into face_box
 
   TrackerParams params_;
   std::vector<Entry> entries_;
