@@ -53,7 +53,8 @@ Track track_at(int id, const cv::Vec3d& pos) {
   t.state = TrackState::confirmed;
   const float u = static_cast<float>(kCamera.fx * pos[0] / pos[2] + kCamera.cx);
   const float v = static_cast<float>(kCamera.fy * pos[1] / pos[2] + kCamera.cy);
-  t.box = {u - 40.f, v - 40.f, 80.f, 80.f};
+  t.box = {u - 50.f, v - 60.f, 100.f, 110.f};  // the reported (head) box around the face
+  t.ellipse = {{u, v}, {80.f, 80.f}, 0.f};       // the face the landmarks are fitted in
   return t;
 }
 

@@ -50,7 +50,8 @@ FrameResult tracks_for(const Frame& f) {
   for (auto [id, x] : {std::pair{1, 10.f}, {2, 100.f}, {3, 180.f}}) {
     Track t;
     t.id = id;
-    t.box = {x, 10, 46, 56};
+    t.box = {x - 10, 0, 66, 76};  // the reported (head) box around the face
+    t.ellipse = {{x + 23, 38}, {46, 56}, 0.f};  // the face the stage crops: its box is x, 10, 46, 56
     t.state = minder::core::TrackState::confirmed;
     r.tracks.push_back(t);
   }

@@ -1,10 +1,8 @@
-// Regression of the full tracking stage (particle filter) on 100-frame slices of the shared MIL
-// sequences, each with the detector that serves it best, so the test follows the tracker: the
-// fused default's LBP proposals find fewer of FaceOcc2's grey, book-occluded faces (frames 8-107:
-// success 0.87 against 0.99 with Haar), while on David Haar switches ids (6) and fused does not.
-// The whole of FaceOcc2 with the default detector pins the detector-silence bridge: the fused
-// detector finds nothing from about frame 340 on (book, hat, turned head), so the frames after
-// it are the particle filter's and its KCF bridge's alone.
+// Regression of the full tracking stage (particle filter) on the shared MIL sequences with the
+// default fused detector: a 100-frame slice of each, and both whole sequences. The whole of
+// FaceOcc2 pins the detector-silence bridge: the fused detector finds nothing from about frame
+// 340 on (book, hat, turned head), so the frames after it are the particle filter's and its KCF
+// bridge's alone. The whole of David pins the reported head box against MIL's loose fixed box.
 // Skipped when ../shared/data is absent.
 #include <minder/core/track/metrics.hpp>
 #include <minder/core/track/tracking_stage.hpp>
@@ -39,11 +37,9 @@ std::vector<std::optional<cv::Rect2f>> read_gt(const std::filesystem::path& p) {
 }
 
 track::SingleTargetResult run(const std::filesystem::path& dir, const std::string& gt_file, int first, int last,
-                              int gt_first, minder::core::DetectorMethod method) {
+                              int gt_first) {
   const auto gt = read_gt(dir / gt_file);
-  track::TrackingStageParams params;
-  params.detector.method = method;
-  track::TrackingStage stage{params};
+  track::TrackingStage stage{track::TrackingStageParams{}};
   track::SingleTargetScore score;
   for (int k = first; k <= last; ++k) {
     char name[32];
@@ -60,31 +56,45 @@ track::SingleTargetResult run(const std::filesystem::path& dir, const std::strin
   return score.result();
 }
 
+void expect_at_least(const track::SingleTargetResult& r, double success, double precision) {
+  EXPECT_GE(r.success_rate_iou50, success);
+  EXPECT_GE(r.precision_20px, precision);
+  EXPECT_EQ(r.id_switches, 0);
+}
+
 TEST(TrackingRegression, FaceOcc2First100Frames) {
   MINDER_REQUIRE_SHARED_DATA(dir, "tracking/mil_faceocc2");
-  const auto r = run(dir, "faceocc2_otb_gt_perframe.txt", 8, 107, 8, minder::core::DetectorMethod::haar);
+  const auto r = run(dir, "faceocc2_otb_gt_perframe.txt", 8, 107, 8);
   EXPECT_EQ(r.annotated, 100);
-  // 0.87: the face box convention is derived for the fused detector's (dlib's) boxes, and
-  // Haar's are looser (0.93 with the identity convention); centre precision is 0.99.
-  EXPECT_GE(r.success_rate_iou50, 0.85);
-  EXPECT_GE(r.precision_20px, 0.9);
-  EXPECT_EQ(r.id_switches, 0);
+  // Measured 0.92 / 0.90. Haar served this slice while the box was the face ellipse; the head
+  // box is placed relative to the fused detector's (dlib's) boxes, and Haar's are looser, so
+  // with Haar the box is too big (success 0.07, precision 0.87, 3 switches; README, Tracking).
+  expect_at_least(r, 0.88, 0.85);
 }
 
 TEST(TrackingRegression, FaceOcc2WholeSequenceThroughDetectorSilence) {
   MINDER_REQUIRE_SHARED_DATA(dir, "tracking/mil_faceocc2");
-  const auto r = run(dir, "faceocc2_otb_gt_perframe.txt", 8, 819, 8, minder::core::DetectorMethod::fused);
+  const auto r = run(dir, "faceocc2_otb_gt_perframe.txt", 8, 819, 8);
   EXPECT_EQ(r.annotated, 812);
-  EXPECT_GE(r.success_rate_iou50, 0.93);  // measured 0.973 (0.571 without the bridge and face box)
-  // 0.871 with the coarse-to-fine fused detector, 0.985 with the previous one: the bridge keeps
-  // the box on the face (IoU) but its centre trails by more than 20 px on some silent frames.
-  EXPECT_GE(r.precision_20px, 0.85);
-  EXPECT_EQ(r.id_switches, 0);
+  // Measured 0.957 / 0.988 with the head box (0.973 / 0.871 with the face-ellipse box before;
+  // 0.571 / 0.533 without the bridge and face box). Seeds 2 and 3 give 0.905 and 0.908: the
+  // hat (frames 560-640, where OTB's box shrinks while the detector is silent) and the book
+  // (400-560, where the bridge trails the visible half of the face) decide it.
+  expect_at_least(r, 0.93, 0.95);
+}
+
+TEST(TrackingRegression, DavidWholeSequence) {
+  MINDER_REQUIRE_SHARED_DATA(dir, "tracking/mil_david");
+  const auto r = run(dir, "david_gt.txt", 1, 462, 1);
+  EXPECT_EQ(r.annotated, 93);
+  // Measured 0.957 / 0.968 with the head box (0.226 with the face-ellipse box: MIL's fixed
+  // 75x97 box is much looser than the face when David is far away).
+  expect_at_least(r, 0.93, 0.94);
 }
 
 TEST(TrackingRegression, DavidFirst100Frames) {
   MINDER_REQUIRE_SHARED_DATA(dir, "tracking/mil_david");
-  const auto r = run(dir, "david_gt.txt", 1, 100, 1, minder::core::DetectorMethod::fused);
+  const auto r = run(dir, "david_gt.txt", 1, 100, 1);
   EXPECT_EQ(r.annotated, 20);
   EXPECT_GE(r.precision_20px, 0.9);
   EXPECT_EQ(r.id_switches, 0);

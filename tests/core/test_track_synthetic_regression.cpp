@@ -5,6 +5,7 @@
 // 1 crosses a face behind one that only the Haar region scan confirms. Skipped when
 // ../shared/data is absent.
 #include <minder/core/track/face_photos.hpp>
+#include <minder/core/track/face_box.hpp>
 #include <minder/core/track/metrics.hpp>
 #include <minder/core/track/synthetic_scene.hpp>
 #include <minder/core/track/tracking_stage.hpp>
@@ -28,9 +29,11 @@ track::CardinalityResult run(const std::filesystem::path& dir, track::SceneType 
   track::TrackingStage stage(p);
   track::CardinalityScore score;
   for (int k = 0; k < sp.frames; ++k) {
-    const track::SceneFrame f = scene.render(k);
+    track::SceneFrame f = scene.render(k);
     minder::core::FrameResult result;
     stage.process({static_cast<std::uint64_t>(k), f.t, f.image}, result);
+    // The truth (dlib boxes) in the reported convention, as minder-eval tracking-synth scores it.
+    for (auto& g : f.faces) g.box = track::face_box_of(g.box, p.tracker.face_box);
     score.add(f.faces, result.tracks);
   }
   return score.result();
