@@ -1,4 +1,4 @@
-// The tracker section's keys: the box convention (tracker.face_box), the particle filter's silence
+// The tracker section's keys: the box conventions (tracker.face_box, tracker.follow_box), the particle filter's silence
 // bridge and scale smoothing (tracker.pf.*), the second region detector and max_undetected_s.
 #include <minder/server/config/tracker_config.hpp>
 #include <minder/server/config_error.hpp>
@@ -23,11 +23,15 @@ std::string error_key(const json& section) {
 TEST(TrackerConfig, ReadsTheFaceBoxAndTheBridgeKeys) {
   const auto p = ms::parse_tracker_config(json::parse(
       R"({"face_box":{"offset_x":0,"offset_y":-0.1,"width":1,"height":1.3},
+          "follow_box":{"offset_x":0.02,"width":1.1,"height":1.2},
           "pf":{"bridge_gain":0,"bridge_after_s":0.5,"detection_size_gain":1}})"));
   EXPECT_DOUBLE_EQ(p.tracker.face_box.offset_x, 0.0);
   EXPECT_DOUBLE_EQ(p.tracker.face_box.offset_y, -0.1);
   EXPECT_DOUBLE_EQ(p.tracker.face_box.width, 1.0);
   EXPECT_DOUBLE_EQ(p.tracker.face_box.height, 1.3);
+  EXPECT_DOUBLE_EQ(p.tracker.follow_box.offset_x, 0.02);
+  EXPECT_DOUBLE_EQ(p.tracker.follow_box.width, 1.1);
+  EXPECT_DOUBLE_EQ(p.tracker.follow_box.height, 1.2);
   EXPECT_DOUBLE_EQ(p.tracker.pf.bridge_gain, 0.0);
   EXPECT_DOUBLE_EQ(p.tracker.pf.bridge_after_s, 0.5);
   EXPECT_DOUBLE_EQ(p.tracker.pf.detection_size_gain, 1.0);
@@ -38,6 +42,7 @@ TEST(TrackerConfig, EmptySectionKeepsTheCoreDefaults) {
   const minder::core::track::TrackerParams d;
   EXPECT_DOUBLE_EQ(p.tracker.face_box.width, d.face_box.width);
   EXPECT_DOUBLE_EQ(p.tracker.face_box.height, d.face_box.height);
+  EXPECT_DOUBLE_EQ(p.tracker.follow_box.width, d.follow_box.width);
   EXPECT_DOUBLE_EQ(p.tracker.pf.bridge_gain, d.pf.bridge_gain);
 }
 
@@ -45,6 +50,7 @@ TEST(TrackerConfig, RejectsABadFaceBoxOrBridgeNamingTheKey) {
   EXPECT_EQ(error_key(json::parse(R"({"face_box":{"width":0}})")), "tracker.face_box.width");
   EXPECT_EQ(error_key(json::parse(R"({"face_box":{"height":-1}})")), "tracker.face_box.height");
   EXPECT_EQ(error_key(json::parse(R"({"face_box":{"aspect":1.2}})")), "tracker.face_box.aspect");
+  EXPECT_EQ(error_key(json::parse(R"({"follow_box":{"width":0}})")), "tracker.follow_box.width");
   EXPECT_EQ(error_key(json::parse(R"({"pf":{"bridge_gain":1.5}})")), "tracker.pf.bridge_gain");
   EXPECT_EQ(error_key(json::parse(R"({"pf":{"bridge_after_s":-1}})")), "tracker.pf.bridge_after_s");
 }
