@@ -32,20 +32,25 @@ detail::RegionDetector& DetectorPool::add_instance() {
   return *r;
 }
 
-std::vector<Detection> DetectorPool::detect(const cv::Mat& image, const std::vector<ScanSlice>& slices) {
+bool DetectorPool::spread(const cv::Mat& image, std::size_t slices) {
   const auto threads = static_cast<std::size_t>(std::max(1, cv::getNumThreads()));
-  const std::size_t want = std::min(threads, slices.size());
-  if (!factory_ || want < 2 || !region_detector(primary())) return primary().detect(image, slices);
+  const std::size_t want = std::min(threads, slices);
+  if (!factory_ || want < 2 || !region_detector(primary())) return false;
   detail::require_image(image);  // the same error as one instance gives, before any work starts
   while (instances_.size() < want) add_instance();
+  return true;
+}
+
+template <class Result, class One>
+std::vector<Result> DetectorPool::per_slice(std::size_t slices, One one) {
   std::vector<detail::RegionDetector*> idle;
   for (const auto& d : instances_) idle.push_back(region_detector(*d));
 
   // Which instance scans which slice does not matter (a detector keeps no state between calls),
   // so the slices are taken first come, first served: a large window does not hold up the rest.
   std::mutex mutex;
-  std::vector<std::vector<Detection>> found(slices.size());
-  parallel_for_each_index(slices.size(), [&](std::size_t i) {
+  std::vector<Result> found(slices);
+  parallel_for_each_index(slices, [&](std::size_t i) {
     detail::RegionDetector* detector = nullptr;
     {
       const std::lock_guard lock(mutex);
@@ -63,9 +68,21 @@ std::vector<Detection> DetectorPool::detect(const cv::Mat& image, const std::vec
         idle.push_back(detector);
       }
     } give_back{mutex, idle, detector};
-    found[i] = detector->detect_slice(image, slices[i]);
+    found[i] = one(*detector, i);
   });
-  return detail::merge_slices(std::move(found));
+  return found;
+}
+
+std::vector<Detection> DetectorPool::detect(const cv::Mat& image, const std::vector<ScanSlice>& slices) {
+  if (!spread(image, slices.size())) return primary().detect(image, slices);
+  return detail::merge_slices(per_slice<std::vector<Detection>>(
+      slices.size(), [&](detail::RegionDetector& d, std::size_t i) { return d.detect_slice(image, slices[i]); }));
+}
+
+ScanResult DetectorPool::scan(const cv::Mat& image, const std::vector<ScanSlice>& slices) {
+  if (!spread(image, slices.size())) return primary().scan(image, slices);
+  return detail::merge_scans(per_slice<ScanResult>(
+      slices.size(), [&](detail::RegionDetector& d, std::size_t i) { return d.scan_slice(image, slices[i]); }));
 }
 
 }  // namespace minder::core

@@ -11,6 +11,10 @@ std::vector<Detection> FaceDetector::detect(const cv::Mat& image, const std::vec
   return detect(image, regions);
 }
 
+ScanResult FaceDetector::scan(const cv::Mat& image, const std::vector<ScanSlice>& slices) {
+  return {detect(image, slices), {}};
+}
+
 std::vector<ScanSlice> FaceDetector::plan_sweep(cv::Size size, int /*pieces*/) const {
   return {ScanSlice{cv::Rect(0, 0, size.width, size.height)}};
 }

@@ -26,6 +26,13 @@ constexpr double kGroupEps = 0.2;
 // The UV nonlinear region reaches down to grey (U = V = 0), so walls and shadows pass it; for
 // choosing where to search, skin must also be measurably red (V above this).
 constexpr double kWindowMinV = 4.0;
+// The candidate cascade's scan: OpenCV's defaults for Haar (step 1.1, 3 neighbours).
+constexpr double kCandidateScaleFactor = 1.1;
+// candidate_to_verifier_box: centre shift (candidate widths) and width ratio, verifier / candidate
+// cascade, the medians over the faces both found (see the README).
+constexpr float kVerifierShiftX = -0.030f;
+constexpr float kVerifierShiftY = 0.006f;
+constexpr float kVerifierWidth = 0.859f;
 
 bool is_window_skin(const cv::Vec3b& px) {
   const Yuv c = bgr_to_yuv(px[0], px[1], px[2]);
@@ -59,6 +66,12 @@ double centre_skin_share(const cv::Mat& bgr, const cv::Rect2f& box) {
   return static_cast<double>(skin) / centre.area();
 }
 
+cv::Rect2f candidate_to_verifier_box(const cv::Rect2f& p) {
+  const float w = kVerifierWidth * p.width;
+  const float cx = p.x + p.width * (0.5f + kVerifierShiftX), cy = p.y + p.height * 0.5f + p.width * kVerifierShiftY;
+  return {cx - w / 2, cy - w / 2, w, w};
+}
+
 cv::Rect2f unscale_box(const cv::Rect2f& box, double scale, cv::Point2f offset) {
   const auto inv = static_cast<float>(1.0 / scale);
   return {box.x * inv + offset.x, box.y * inv + offset.y, box.width * inv, box.height * inv};
@@ -84,7 +97,9 @@ const FusedParams& checked(const FusedParams& params) {
 }  // namespace
 
 FusedDetector::FusedDetector(const FusedParams& params)
-    : params_(checked(params)), proposer_(params.cascade, params.coarse_stages), verifier_(params.verify_levels) {}
+    : params_(checked(params)), proposer_(params.cascade, params.coarse_stages), verifier_(params.verify_levels) {
+  if (!params_.candidate_cascade.empty()) second_.emplace(params_.candidate_cascade);
+}
 
 std::optional<Detection> FusedDetector::verify(const cv::Mat& image, const cv::Rect2f& box) {
   // The crop comes from the whole image, not the scanned region: a face at a region's (or a
@@ -159,18 +174,33 @@ std::vector<cv::Rect> FusedDetector::search_windows(const cv::Mat& bgr, int min_
 
 std::vector<Detection> FusedDetector::propose(const cv::Mat& small, const cv::Rect& window,
                                               int min_face, int max_face) {
+  // min_neighbors 0: every accepted window, a lone one too, grouped by similarity (more recall
+  // than OpenCV's grouping, which needs several neighbours; the verifier removes the clutter).
+  return scan_window(small, window, min_face, max_face, [&](const cv::Mat& grey, const ScanParams& scan) {
+    return params_.min_neighbors == 0 ? group_similar(proposer_.raw_hits(grey, scan), kGroupEps)
+                                      : proposer_.scan(grey, scan);
+  }, params_.scale_factor, params_.min_neighbors);
+}
+
+std::vector<Detection> FusedDetector::candidate_hits(const cv::Mat& small, const cv::Rect& window, int min_face,
+                                                     int max_face) {
+  std::vector<Detection> found = scan_window(small, window, min_face, max_face, [&](const cv::Mat& grey, const ScanParams& scan) {
+    return second_->scan(grey, scan);
+  }, kCandidateScaleFactor, params_.candidate_min_neighbors);
+  for (Detection& d : found) d.box = candidate_to_verifier_box(d.box);
+  return found;
+}
+
+template <class Scan>
+std::vector<Detection> FusedDetector::scan_window(const cv::Mat& small, const cv::Rect& window, int min_face,
+                                                  int max_face, Scan scan_grey, double scale_factor, int min_neighbors) {
   const double s = params_.proposal_scale;
   const cv::Rect sw = scale_rect(window, s) & cv::Rect(0, 0, small.cols, small.rows);
   const int lo = std::max(1, static_cast<int>(std::lround(min_face * s)));
   const int hi = std::min({static_cast<int>(std::lround(max_face * s)), sw.width, sw.height});
   if (sw.width < lo || sw.height < lo || hi < lo) return {};
-  // min_neighbors 0: every accepted window, a lone one too, grouped by similarity (more recall
-  // than OpenCV's grouping, which needs several neighbours; the verifier removes the clutter).
-  const ScanParams scan{HaarGrouping::opencv, params_.scale_factor, params_.min_neighbors, 0.0, lo, hi,
-                        params_.octave_scan};
-  std::vector<Detection> found = params_.min_neighbors == 0
-                                     ? group_similar(proposer_.raw_hits(small(sw), scan), kGroupEps)
-                                     : proposer_.scan(small(sw), scan);
+  const ScanParams scan{HaarGrouping::opencv, scale_factor, min_neighbors, 0.0, lo, hi, params_.octave_scan};
+  std::vector<Detection> found = scan_grey(small(sw), scan);
   for (Detection& d : found) d.box = unscale_box(d.box + cv::Point2f(sw.tl()), s, {0.f, 0.f});
   return found;
 }
@@ -188,6 +218,18 @@ std::vector<Detection> FusedDetector::detect_roi(const cv::Mat& image, const cv:
 
 std::vector<Detection> FusedDetector::detect_sized(const cv::Mat& image, const cv::Rect& roi, int min_size,
                                                    int max_size) {
+  return run(image, roi, min_size, max_size, nullptr);
+}
+
+ScanResult FusedDetector::scan_sized(const cv::Mat& image, const cv::Rect& roi, int min_size, int max_size) {
+  ScanResult out;
+  std::vector<Detection>* candidates = second_ ? &out.candidates : nullptr;
+  out.faces = run(image, roi, min_size, max_size, candidates);
+  return out;
+}
+
+std::vector<Detection> FusedDetector::run(const cv::Mat& image, const cv::Rect& roi, int min_size, int max_size,
+                                          std::vector<Detection>* candidates) {
   const cv::Mat region = image(roi);
   auto [lo, hi] = face_size_limits(image.size(), params_.min_size, params_.min_size_fraction,
                                    params_.max_size_fraction);
@@ -217,8 +259,24 @@ std::vector<Detection> FusedDetector::detect_sized(const cv::Mat& image, const c
       if (colour && centre_skin_share(image, p.box) < params_.min_skin_share) continue;
       if (auto v = verify(image, p.box)) confirmed.push_back(*v);
     }
+    // Candidates need the skin cue: on grey frames a cascade hit alone is too weak a hint.
+    if (!candidates || !colour) continue;
+    for (Detection& c : candidate_hits(equalised, w, lo, hi)) {
+      c.box += origin;
+      if (centre_skin_share(image, c.box) >= params_.min_skin_share) candidates->push_back(c);
+    }
   }
-  return suppress_overlaps(std::move(confirmed), kDuplicateIou);
+  confirmed = suppress_overlaps(std::move(confirmed), kDuplicateIou);
+  if (candidates) {
+    // A proposal refused before a better one of the same face was confirmed is that face.
+    *candidates = suppress_overlaps(std::move(*candidates), kDuplicateIou);
+    std::erase_if(*candidates, [&](const Detection& c) {
+      return std::any_of(confirmed.begin(), confirmed.end(), [&](const Detection& f) {
+        return iou(f.box, c.box) > kDuplicateIou || f.box.contains((c.box.tl() + c.box.br()) * 0.5f);
+      });
+    });
+  }
+  return confirmed;
 }
 
 }  // namespace minder::core::detail

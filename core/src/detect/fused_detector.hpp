@@ -27,6 +27,11 @@ namespace minder::core::detail {
 //     known, so the few levels around it are all that need scanning; the two detectors' errors
 //     are largely independent (local binary patterns vs gradient orientation).
 // Box = the verifier's (tight, like the ground truth), score = verifier's margin mapped to (0,1).
+// Candidates (scan, colour frames only): a second cascade (`candidate_cascade`, Haar frontal by
+// default: it accepts faces turned a little, which neither the LBP proposer nor dlib's HOG does)
+// scans the same search windows; its faces with enough centre skin that overlap no confirmed
+// face are the candidates, boxes mapped to the verifier's convention (candidate_to_verifier_box).
+// On grey frames there is no skin cue and no candidate. detect() skips this step.
 // Not thread-safe.
 class FusedDetector final : public RegionDetector {
  public:
@@ -36,6 +41,7 @@ class FusedDetector final : public RegionDetector {
   [[nodiscard]] std::vector<Detection> detect_roi(const cv::Mat& image, const cv::Rect& roi) override;
   [[nodiscard]] std::vector<Detection> detect_sized(const cv::Mat& image, const cv::Rect& roi, int min_size,
                                                     int max_size) override;
+  [[nodiscard]] ScanResult scan_sized(const cv::Mat& image, const cv::Rect& roi, int min_size, int max_size) override;
   // Scale levels grouped into slices of similar cascade cost (windows scanned), from the largest
   // faces (cheap, many levels in one whole-frame slice) to the smallest (one level cut into
   // overlapping horizontal bands, each as tall as a face more than its share); see the .cpp.
@@ -47,11 +53,27 @@ class FusedDetector final : public RegionDetector {
                                                int min_face, int max_face);
   // `box` in `image` coordinates (BGR or grey, the whole image).
   [[nodiscard]] std::optional<Detection> verify(const cv::Mat& image, const cv::Rect2f& box);
+  // The candidate cascade's faces in `window`, in the verifier's convention.
+  [[nodiscard]] std::vector<Detection> candidate_hits(const cv::Mat& small, const cv::Rect& window, int min_face,
+                                                      int max_face);
+  // `scan_grey(grey, params)` over `window` of the `proposal_scale` copy `small`, faces
+  // min_face..max_face wide, boxes mapped back to the full image.
+  template <class Scan>
+  std::vector<Detection> scan_window(const cv::Mat& small, const cv::Rect& window, int min_face, int max_face,
+                                     Scan scan_grey, double scale_factor, int min_neighbors);
+  // detect_sized; with `candidates`, the candidate cascade's faces go there.
+  [[nodiscard]] std::vector<Detection> run(const cv::Mat& image, const cv::Rect& roi, int min_size, int max_size,
+                                           std::vector<Detection>* candidates);
 
   FusedParams params_;
   CascadeScanner proposer_;
   HogScanner verifier_;
+  std::optional<CascadeScanner> second_;  // the candidate cascade, when configured
 };
+
+// A candidate cascade's box in the verifier's (dlib's) convention, a square: the median relation
+// of the two boxes over the faces both found (see the .cpp).
+[[nodiscard]] cv::Rect2f candidate_to_verifier_box(const cv::Rect2f& box);
 
 // Skin share (UV nonlinear rule) of the central half of `box` in a BGR image: cheeks, nose and
 // mouth, not hair or background. 0 when the box misses the image.

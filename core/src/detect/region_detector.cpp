@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace minder::core::detail {
@@ -65,6 +66,42 @@ std::vector<Detection> merge_slices(std::vector<std::vector<Detection>> per_slic
   std::vector<Detection> all;
   for (auto& found : per_slice) all.insert(all.end(), found.begin(), found.end());
   return per_slice.size() > 1 ? suppress_overlaps(std::move(all), kDuplicateIou) : all;
+}
+
+ScanResult RegionDetector::scan(const cv::Mat& image, const std::vector<ScanSlice>& slices) {
+  require_image(image);
+  std::vector<ScanResult> found;
+  found.reserve(slices.size());
+  for (const ScanSlice& s : slices) found.push_back(scan_slice(image, s));
+  return merge_scans(std::move(found));
+}
+
+ScanResult RegionDetector::scan_slice(const cv::Mat& image, const ScanSlice& slice) {
+  require_image(image);
+  const cv::Rect roi = slice.roi & cv::Rect(0, 0, image.cols, image.rows);
+  if (roi.area() == 0) return {};
+  return scan_sized(image, roi, slice.min_size, slice.max_size);
+}
+
+ScanResult merge_scans(std::vector<ScanResult> per_slice) {
+  std::vector<std::vector<Detection>> faces, candidates;
+  for (ScanResult& r : per_slice) {
+    faces.push_back(std::move(r.faces));
+    candidates.push_back(std::move(r.candidates));
+  }
+  ScanResult out{merge_slices(std::move(faces)), merge_slices(std::move(candidates))};
+  // A slice may see as a candidate a face another slice confirmed (cut by its edge, or outside
+  // its size bounds): the face wins.
+  std::erase_if(out.candidates, [&](const Detection& c) {
+    return std::any_of(out.faces.begin(), out.faces.end(), [&](const Detection& f) {
+      return iou(f.box, c.box) > kDuplicateIou || f.box.contains((c.box.tl() + c.box.br()) * 0.5f);
+    });
+  });
+  return out;
+}
+
+ScanResult RegionDetector::scan_sized(const cv::Mat& image, const cv::Rect& roi, int min_size, int max_size) {
+  return {min_size > 0 || max_size > 0 ? detect_sized(image, roi, min_size, max_size) : detect_roi(image, roi), {}};
 }
 
 std::vector<Detection> RegionDetector::detect_sized(const cv::Mat& image, const cv::Rect& roi, int /*min_size*/,

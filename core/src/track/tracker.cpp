@@ -82,9 +82,12 @@ std::vector<ScanSlice> MultiFaceTracker::search_slices(const cv::Size& image, co
 }
 
 void MultiFaceTracker::update(const cv::Mat& image, double t, const std::vector<Detection>& detections,
-                              const std::vector<Detection>& support) {
+                              const std::vector<Detection>& support, const std::vector<Detection>& candidates) {
   advance(image, t);
-  associate(image, t, detections, support);
+  // A provisional track unseen for longer than max_gap_s is gone before this frame's sightings
+  // are associated: a sighting after a longer gap starts again from one hit.
+  std::erase_if(entries_, [&](const Entry& e) { return e.provisional && t - e.last_detected_t > params_.candidates.max_gap_s; });
+  associate(image, t, detections, support, params_.candidates.enabled ? candidates : std::vector<Detection>{});
   update_states(t);
   update_occlusion();
   ++frames_;
@@ -136,25 +139,46 @@ void MultiFaceTracker::advance(const cv::Mat& image, double t) {
 }
 
 void MultiFaceTracker::associate(const cv::Mat& image, double t, const std::vector<Detection>& detections,
-                                 const std::vector<Detection>& support) {
+                                 const std::vector<Detection>& support, const std::vector<Detection>& candidates) {
   // From here on a detection's box is its face box: tracks live in the face-ellipse convention.
-  std::vector<Detection> dets;
-  const auto take = [&](const std::vector<Detection>& from) {
+  const auto take = [&](std::vector<Detection>& to, const std::vector<Detection>& from) {
     for (Detection d : from)
       if (d.score >= params_.min_detection_score && d.box.area() > 0) {
         d.box = face_box_of(d.box, params_.face_box);
-        dets.push_back(d);
+        to.push_back(d);
       }
   };
-  take(detections);
+  std::vector<Detection> dets;
+  take(dets, detections);
   const std::size_t may_birth = dets.size();  // dets[may_birth..] are support only
-  take(support);
-  if (dets.empty()) return;
+  take(dets, support);
+  std::vector<Detection> cands;
+  take(cands, candidates);
 
+  const std::size_t existing = entries_.size();
+  std::vector<bool> open(existing, true);
+  const std::vector<bool> used = match(image, t, dets, open, true);
+  for (std::size_t j = 0; j < may_birth; ++j)
+    if (!used[j] && !overlaps_track(dets[j].box, existing)) birth(image, t, dets[j].box, dets[j].score);
+  if (cands.empty()) return;
+
+  // Candidates second, for the tracks no detection took: a detection is the better evidence.
+  const std::vector<bool> taken = match(image, t, cands, open, false);
+  const std::size_t before = entries_.size();
+  for (std::size_t j = 0; j < cands.size(); ++j)
+    if (!taken[j] && !overlaps_track(cands[j].box, entries_.size())) birth(image, t, cands[j].box, cands[j].score);
+  for (std::size_t i = before; i < entries_.size(); ++i) entries_[i].provisional = true;
+}
+
+std::vector<bool> MultiFaceTracker::match(const cv::Mat& image, double t, const std::vector<Detection>& dets,
+                                          std::vector<bool>& open, bool verified) {
+  std::vector<bool> used(dets.size(), false);
+  if (dets.empty()) return used;
   const double inf = std::numeric_limits<double>::infinity();
-  std::vector<std::vector<double>> cost(entries_.size(), std::vector<double>(dets.size(), inf));
-  std::vector<std::vector<double>> app(entries_.size(), std::vector<double>(dets.size(), 0.0));
-  for (std::size_t i = 0; i < entries_.size(); ++i) {
+  std::vector<std::vector<double>> cost(open.size(), std::vector<double>(dets.size(), inf));
+  std::vector<std::vector<double>> app(open.size(), std::vector<double>(dets.size(), 0.0));
+  for (std::size_t i = 0; i < open.size(); ++i) {
+    if (!open[i]) continue;
     const Entry& e = entries_[i];
     const double unseen = std::max(0.0, t - e.last_seen_t);
     const double radius = e.track.box.width * (params_.gate_widths + params_.max_speed_widths_per_s * unseen);
@@ -166,14 +190,14 @@ void MultiFaceTracker::associate(const cv::Mat& image, double t, const std::vect
                    dist / std::max(1.0, radius);
     }
   }
-  const auto match = assign(cost, std::numeric_limits<double>::max());
+  const auto assigned = assign(cost, std::numeric_limits<double>::max());
 
-  std::vector<bool> used(dets.size(), false);
-  for (std::size_t i = 0; i < entries_.size(); ++i) {
-    if (!match[i]) continue;
-    const auto j = static_cast<std::size_t>(*match[i]);
+  for (std::size_t i = 0; i < open.size(); ++i) {
+    if (!assigned[i]) continue;
+    const auto j = static_cast<std::size_t>(*assigned[i]);
     Entry& e = entries_[i];
     used[j] = true;
+    open[i] = false;
     // In occlusion mode a detection that does not look like this face is the one in front.
     if (e.occlusion && app[i][j] < params_.pf.visible_similarity && params_.method == TrackerMethod::pf) continue;
     if (e.following) {
@@ -187,24 +211,27 @@ void MultiFaceTracker::associate(const cv::Mat& image, double t, const std::vect
     e.visible = true;
     e.last_seen_t = e.last_detected_t = t;
     ++e.hits;
+    if (verified) e.provisional = false;
   }
+  return used;
+}
 
-  const std::size_t existing = entries_.size();
-  for (std::size_t j = 0; j < may_birth; ++j) {
-    if (used[j]) continue;
-    bool overlaps = false;
-    for (std::size_t i = 0; i < existing; ++i) {
-      const cv::Rect2f& b = entries_[i].track.box;
-      if (iou(b, dets[j].box) > params_.birth_max_iou || b.contains(centre(dets[j].box))) overlaps = true;
-    }
-    if (!overlaps) birth(image, t, dets[j].box, dets[j].score);
+bool MultiFaceTracker::overlaps_track(const cv::Rect2f& box, std::size_t entries) const {
+  for (std::size_t i = 0; i < entries; ++i) {
+    const cv::Rect2f& b = entries_[i].track.box;
+    if (iou(b, box) > params_.birth_max_iou || b.contains(centre(box))) return true;
   }
+  return false;
 }
 
 void MultiFaceTracker::update_states(double t) {
   for (auto& e : entries_) {
     if (e.track.state == TrackState::tentative) {
-      if (e.hits >= params_.confirm_hits) e.track.state = TrackState::confirmed;
+      const int needed = e.provisional ? params_.candidates.confirm_hits : params_.confirm_hits;
+      if (e.hits >= needed) {
+        e.track.state = TrackState::confirmed;
+        e.provisional = false;
+      }
       continue;
     }
     const double unseen = t - e.last_seen_t;
@@ -218,6 +245,8 @@ void MultiFaceTracker::update_states(double t) {
     }
   }
   std::erase_if(entries_, [&](const Entry& e) {
+    // A provisional track must be seen again and again (each sighting a hit) to stay.
+    if (e.provisional) return t - e.born_t > params_.candidates.timeout_s;
     if (e.track.state == TrackState::tentative) return t - e.born_t > params_.tentative_timeout_s;
     return t - e.last_seen_t > params_.max_unseen_s;
   });
@@ -247,7 +276,8 @@ TrackerSnapshot MultiFaceTracker::snapshot() const {
   s.next_id = next_id_;
   s.frames = frames_;
   for (const auto& e : entries_)
-    s.tracks.push_back({e.track, e.target->snapshot(), e.born_t, e.last_seen_t, e.last_detected_t, e.hits, e.following});
+    s.tracks.push_back(
+        {e.track, e.target->snapshot(), e.born_t, e.last_seen_t, e.last_detected_t, e.hits, e.following, e.provisional});
   return s;
 }
 

@@ -12,6 +12,9 @@
 namespace minder::core::track {
 namespace {
 
+// Region windows searched for candidates look for faces of the track's size, within this factor.
+constexpr double kCandidateSizeRatio = 1.5;
+
 double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
@@ -80,28 +83,47 @@ void TrackingStage::process(const Frame& frame, FrameResult& result) {
   const bool region = !sweeping && params_.region_detect_interval > 0 && k % params_.region_detect_interval == 0;
 
   std::vector<Detection> detections;
-  std::vector<Detection> support;  // the region detector's: may confirm live tracks, never birth
+  std::vector<Detection> support;     // the region detector's: may confirm live tracks, never birth
+  std::vector<Detection> candidates;  // the detector's unconfirmed faces, when the tracker uses them
+  const bool with_candidates = params_.tracker.candidates.enabled;
   const auto start = std::chrono::steady_clock::now();
   if (sweeping) {
-    detections = detectors_.detect(image, std::vector<ScanSlice>{sweep_[next_slice_++]});
+    const std::vector<ScanSlice> slice{sweep_[next_slice_++]};
+    if (with_candidates) {
+      ScanResult found = detectors_.scan(image, slice);
+      detections = std::move(found.faces);
+      candidates = std::move(found.candidates);
+    } else {
+      detections = detectors_.detect(image, slice);
+    }
   } else if (region) {
     std::vector<int> ids;
     for (const auto& t : live) ids.push_back(t.id);
-    const auto slices = tracker_.search_slices(image.size(), region_schedule_.select(ids), params_.region_size_ratio);
+    const auto chosen = region_schedule_.select(ids);
+    const auto slices = tracker_.search_slices(image.size(), chosen, params_.region_size_ratio);
     if (!slices.empty()) detections = detectors_.detect(image, slices);
+    // The windows in which the detector confirmed nothing: a live track says a face is there.
+    const auto bare = [&](std::vector<ScanSlice> from) {
+      std::erase_if(from, [&](const ScanSlice& sl) {
+        return std::any_of(detections.begin(), detections.end(),
+                           [&](const Detection& d) { return sl.roi.contains(cv::Point(centre(d.box))); });
+      });
+      return from;
+    };
+    if (with_candidates) {
+      // Candidates of the track's own size only: the cascade's cost is in its many levels.
+      const auto sized = bare(tracker_.search_slices(image.size(), chosen, kCandidateSizeRatio));
+      if (!sized.empty()) candidates = detectors_.scan(image, sized).candidates;
+    }
     if (region_detector_) {
-      std::vector<ScanSlice> bare;
-      for (const ScanSlice& sl : slices)
-        if (std::none_of(detections.begin(), detections.end(),
-                         [&](const Detection& d) { return sl.roi.contains(cv::Point(centre(d.box))); }))
-          bare.push_back(sl);
-      if (!bare.empty()) support = region_detector_->detect(image, bare);
+      const auto windows = bare(slices);
+      if (!windows.empty()) support = region_detector_->detect(image, windows);
     }
   }
   detection_ms_ += ms_since(start);
 
   const auto track_start = std::chrono::steady_clock::now();
-  tracker_.update(image, frame.t, detections, support);
+  tracker_.update(image, frame.t, detections, support, candidates);
   tracking_ms_ += ms_since(track_start);
 
   const auto up = static_cast<float>(1.0 / s);

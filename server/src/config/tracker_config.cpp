@@ -65,6 +65,13 @@ void read_face_box(SectionReader& s, track::FaceBoxParams& p) {
   s.number("height", p.height, 0.0, 4.0, kAbove);
 }
 
+void read_candidates(SectionReader& s, track::CandidateBirthParams& p) {
+  s.boolean("enabled", p.enabled);
+  s.integer("confirm_hits", p.confirm_hits, 1, 1000);
+  s.number("max_gap_s", p.max_gap_s, 0.0, kInf, kAbove);
+  s.number("timeout_s", p.timeout_s, 0.0, kInf, kAbove);
+}
+
 void read_csrt(SectionReader& s, track::CorrelationParams& p) {
   s.number("detection_gain", p.detection_gain, 0.0, 1.0);
   s.number("detection_adapt", p.detection_adapt, 0.0, 1.0);
@@ -121,6 +128,7 @@ track::TrackingStageParams parse_tracker_config(const json& tracker, track::Trac
   s.number("birth_max_iou", t.birth_max_iou, 0.0, 1.0);
   s.number("occlusion_distance", t.occlusion_distance, 0.0, kInf);
   s.number("search_scale", t.search_scale, 1.0, 10.0);
+  s.section("candidates", [&](SectionReader& c) { read_candidates(c, t.candidates); });
   s.section("face_box", [&](SectionReader& f) { read_face_box(f, t.face_box); });
   s.section("pf", [&](SectionReader& pf) { read_pf(pf, t.pf); });
   s.section("camshift", [&](SectionReader& c) { read_camshift(c, t.camshift); });

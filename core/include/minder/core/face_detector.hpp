@@ -19,6 +19,16 @@ struct ScanSlice {
   int max_size = 0;
 };
 
+// What one scan found. `faces` are what detect() reports. `candidates` are places where the
+// method saw a face it could not confirm (the fused detector: a cascade proposal its verifier
+// refused but a second cascade accepted on the proposal's crop), in the faces' box convention,
+// none overlapping a reported face. A candidate is not a face: trust one only when it recurs
+// (the tracker's candidate births, track/candidate_births.hpp). Most methods report none.
+struct ScanResult {
+  std::vector<Detection> faces;
+  std::vector<Detection> candidates;
+};
+
 class FaceDetector {
  public:
   virtual ~FaceDetector() = default;
@@ -33,6 +43,8 @@ class FaceDetector {
   // (one slice covering the whole image is detect(image)).
   [[nodiscard]] virtual std::vector<Detection> detect(const cv::Mat& image,
                                                       const std::vector<ScanSlice>& slices);
+  // detect(image, slices) and the candidates of the same scan. Default: no candidates.
+  [[nodiscard]] virtual ScanResult scan(const cv::Mat& image, const std::vector<ScanSlice>& slices);
   // A full scan of an image of `size` cut into at most `pieces` slices of similar cost that
   // together cover every position and face size detect(image) covers, so that one slice per
   // frame spreads the scan over several frames (a face on a slice border may be found twice).

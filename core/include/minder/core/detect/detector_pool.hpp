@@ -33,11 +33,18 @@ class DetectorPool {
   [[nodiscard]] const FaceDetector& primary() const { return *instances_.front(); }
   // primary().detect(image, slices), its slices spread over the instances.
   [[nodiscard]] std::vector<Detection> detect(const cv::Mat& image, const std::vector<ScanSlice>& slices);
+  // primary().scan(image, slices) (faces and candidates), spread the same way.
+  [[nodiscard]] ScanResult scan(const cv::Mat& image, const std::vector<ScanSlice>& slices);
   // Instances built so far (the primary included).
   [[nodiscard]] std::size_t size() const { return instances_.size(); }
 
  private:
   detail::RegionDetector& add_instance();  // from the factory; throws std::logic_error for another kind
+  // Whether the slices are spread at all; if so, instances for them exist afterwards.
+  bool spread(const cv::Mat& image, std::size_t slices);
+  // `one(detector, i)` for every slice i, each on an instance no other slice holds meanwhile.
+  template <class Result, class One>
+  std::vector<Result> per_slice(std::size_t slices, One one);
 
   std::vector<std::unique_ptr<FaceDetector>> instances_;
   Factory factory_;

@@ -87,6 +87,10 @@ struct FusedParams {
   int verify_levels = 1;         // HOG pyramid levels scanned in the crop (0 = all); 1 = the
                                  // proposal's own scale: the same faces as 2 on dlib_faces (README)
   double verify_min_score = 0.0; // verifier's SVM margin needed to confirm (dlib's own threshold)
+  // Candidates (FaceDetector::scan only, colour frames): this cascade scans the search windows
+  // too; its faces that the verifier did not confirm are candidates ("" = none).
+  std::string candidate_cascade = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml";
+  int candidate_min_neighbors = 3;  // that scan's OpenCV grouping threshold
 };
 
 struct DetectorParams {

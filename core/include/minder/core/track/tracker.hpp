@@ -38,6 +38,21 @@ enum class TrackerMethod { pf, camshift, csrt };
 [[nodiscard]] std::optional<TrackerMethod> tracker_method_from_string(std::string_view s);
 [[nodiscard]] std::string_view to_string(TrackState s);
 
+// Births from detector candidates (FaceDetector::scan's `candidates`: faces the detector saw
+// but could not confirm). An unmatched candidate that overlaps no live track starts a
+// provisional track (tentative, `provisional` in the snapshot), which is followed and searched
+// like any other. It is confirmed only by persistence: `confirm_hits` sightings (candidates or
+// detections associated through the usual speed gate, i.e. plausible motion), each within
+// `max_gap_s` of the previous one; a longer gap, or `timeout_s` without confirmation, drops it.
+// A detection associated with it makes it an ordinary track. Candidates also correct the live
+// tracks no detection corrected on that frame.
+struct CandidateBirthParams {
+  bool enabled = true;
+  int confirm_hits = 4;
+  double max_gap_s = 0.2;
+  double timeout_s = 1.0;
+};
+
 struct TrackerParams {
   TrackerMethod method = TrackerMethod::pf;
   ParticleFilterParams pf;
@@ -61,6 +76,7 @@ struct TrackerParams {
   double birth_max_iou = 0.2;        // a detection overlapping a live track more never births
   double occlusion_distance = 1.2;   // centres closer than this x mean width: occlusion mode
   double search_scale = 2.2;         // region-detection window = box scaled by this
+  CandidateBirthParams candidates;
 };
 
 // A track's full state, for inspection (GET /api/v1/tracks carries `track`).
@@ -72,6 +88,7 @@ struct TrackSnapshot {
   double last_detected_t = 0.0;
   int hits = 0;
   bool following = true;  // false = handed back to detection (lost, or CAMSHIFT gave up)
+  bool provisional = false;  // born from candidates and not yet confirmed by persistence
 };
 
 struct TrackerSnapshot {
@@ -97,9 +114,11 @@ class MultiFaceTracker {
   // Advances every track to `image` (time `t` in seconds), then associates `detections` with
   // the tracks and updates births, states and deaths. `support` are detections that may be
   // associated with live tracks like the others but never start a track (a permissive region
-  // detector's: trusted where a track already is, not elsewhere).
+  // detector's: trusted where a track already is, not elsewhere). `candidates` (the detector's
+  // unconfirmed faces) are associated after both with the tracks left over, and may start
+  // provisional tracks (CandidateBirthParams; ignored when not enabled).
   void update(const cv::Mat& image, double t, const std::vector<Detection>& detections,
-              const std::vector<Detection>& support = {});
+              const std::vector<Detection>& support = {}, const std::vector<Detection>& candidates = {});
 
   // Starts a confirmed track on `box` (the eval's --init gt); returns its id.
   int seed(const cv::Mat& image, double t, const cv::Rect2f& box);
@@ -120,11 +139,20 @@ class MultiFaceTracker {
     bool following = true;
     bool visible = true;
     bool occlusion = false;  // another face is near: the next step runs in occlusion mode
+    bool provisional = false;  // a candidate birth not yet confirmed (CandidateBirthParams)
   };
 
   void advance(const cv::Mat& image, double t);
   void associate(const cv::Mat& image, double t, const std::vector<Detection>& detections,
-                 const std::vector<Detection>& support);
+                 const std::vector<Detection>& support, const std::vector<Detection>& candidates);
+  // Gated global assignment of `dets` (face boxes) to the entries flagged in `open`, and each
+  // matched entry corrected; returns which detections were used and clears `open` for the
+  // entries matched. `verified`: the detections are confirmed faces (a provisional entry they
+  // match becomes ordinary).
+  std::vector<bool> match(const cv::Mat& image, double t, const std::vector<Detection>& dets,
+                          std::vector<bool>& open, bool verified);
+  // Whether `box` overlaps a live track too much to be a new face.
+  [[nodiscard]] bool overlaps_track(const cv::Rect2f& box, std::size_t entries) const;
   void update_states(double t);
   void update_occlusion();
   Entry& birth(const cv::Mat& image, double t, const cv::Rect2f& box, float score);

@@ -15,6 +15,11 @@
 // says a face is there, so a more permissive method may confirm it where the detector cannot.
 // Its detections may correct live tracks but never start one (MultiFaceTracker::update's
 // `support`); they are reported in FrameResult::detections too. Empty = no second scan.
+// With `tracker.candidates.enabled` the tracker also gets the detector's candidates (faces it saw
+// but could not confirm, FaceDetector::scan), which may start provisional tracks
+// (CandidateBirthParams): from every full-scan slice, and on region frames from the windows in
+// which the detector confirmed nothing, scanned again for faces of the track's size (x/÷ 1.5).
+// They are not reported in FrameResult::detections.
 // Working resolution: with `working_width` > 0 a wider frame is downscaled to that width (aspect
 // kept) once per frame, detection and tracking run on the small copy, and every box and
 // velocity is scaled back, so results are always in pixels of the frame given. The detector's

@@ -1,0 +1,67 @@
+// FaceDetector::scan's candidates, on the synthetic scene of a face the fused detector's verifier
+// refuses (dlib_faces 2007_007763.jpg 381,89: a turned face; type A seed 2): detect() finds it on
+// almost no frame, scan() reports it as a candidate on most of them, never on grey frames, and
+// never where a face is confirmed. Skipped when ../shared/data is absent.
+#include <minder/core/detect/factory.hpp>
+#include <minder/core/detect/grouping.hpp>
+#include <minder/core/track/face_photos.hpp>
+#include <minder/core/track/synthetic_scene.hpp>
+
+#include <support/shared_data.hpp>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+namespace {
+
+namespace mc = minder::core;
+namespace track = minder::core::track;
+
+constexpr int kFrames = 30;
+
+bool near(const std::vector<mc::Detection>& found, const cv::Rect2f& truth) {
+  return std::any_of(found.begin(), found.end(), [&](const mc::Detection& d) { return mc::iou(d.box, truth) >= 0.3f; });
+}
+
+TEST(FusedCandidates, AFaceTheVerifierRefusesIsACandidateOnColourFramesOnly) {
+  MINDER_REQUIRE_SHARED_DATA(dir, "detection/dlib_faces");
+  track::SceneParams sp;
+  sp.type = track::SceneType::A;
+  sp.seed = 2;
+  const auto photos = track::load_face_photos(dir, dir / "gt_boxes.csv");
+  const track::SyntheticScene scene(photos.faces, sp);
+  ASSERT_EQ(photos.labels[scene.photo_indices().at(0)], "2007_007763.jpg 381,89,45,44");
+  const auto detector = mc::create_face_detector(mc::DetectorParams{});
+  const std::vector<mc::ScanSlice> whole{{cv::Rect(cv::Point(), scene.size())}};
+  int detected = 0, candidate = 0;
+  for (int k = 0; k < kFrames; ++k) {
+    const track::SceneFrame f = scene.render(k);
+    const cv::Rect2f truth = f.faces.at(0).box;
+    const mc::ScanResult found = detector->scan(f.image, whole);
+    // scan's faces are detect's, and a candidate never sits on a confirmed face.
+    ASSERT_EQ(found.faces.size(), detector->detect(f.image).size());
+    for (const auto& c : found.candidates)
+      for (const auto& d : found.faces) EXPECT_LE(mc::iou(c.box, d.box), 0.4f);
+    detected += near(found.faces, truth);
+    candidate += near(found.candidates, truth);
+    cv::Mat grey;
+    cv::cvtColor(f.image, grey, cv::COLOR_BGR2GRAY);
+    EXPECT_TRUE(detector->scan(grey, whole).candidates.empty()) << "frame " << k;
+  }
+  EXPECT_LE(detected, 3);                    // measured 1 of 30
+  EXPECT_GE(candidate, kFrames / 2);         // measured 22 of 30
+}
+
+TEST(FusedCandidates, WithoutACandidateCascadeThereAreNone) {
+  MINDER_REQUIRE_SHARED_DATA(dir, "detection/dlib_faces");
+  track::SceneParams sp;
+  sp.seed = 2;
+  const track::SyntheticScene scene(track::load_face_photos(dir, dir / "gt_boxes.csv").faces, sp);
+  mc::DetectorParams params;
+  params.fused.candidate_cascade.clear();
+  const auto detector = mc::create_face_detector(params);
+  for (int k = 0; k < 5; ++k)
+    EXPECT_TRUE(detector->scan(scene.render(k).image, {{cv::Rect(cv::Point(), scene.size())}}).candidates.empty());
+}
+
+}  // namespace
