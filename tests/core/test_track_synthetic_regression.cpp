@@ -37,32 +37,31 @@ track::CardinalityResult run(const std::filesystem::path& dir, track::SceneType 
   return score.result();
 }
 
+// Every scene here must keep its identities through the whole run.
+void expect_at_least(const track::CardinalityResult& r, double min_mc, double max_fc) {
+  EXPECT_GE(r.mc, min_mc);
+  EXPECT_LE(r.fc, max_fc);
+  EXPECT_EQ(r.id_switches, 0);
+}
+
 TEST(SyntheticTrackingRegression, TypeBSeed3ThreeFacesWithoutOverlap) {
   MINDER_REQUIRE_SHARED_DATA(dir, "detection/dlib_faces");
-  const auto r = run(dir, track::SceneType::B, 3, {});
-  EXPECT_GE(r.mc, 0.97);  // measured 0.983-0.991 (0.984 with candidate births)
-  EXPECT_LE(r.fc, 0.025);  // 0.006-0.013 (0.011)
-  EXPECT_EQ(r.id_switches, 0);
+  // measured mc 0.983-0.991, fc 0.006-0.013 (0.984 / 0.011 with candidate births)
+  expect_at_least(run(dir, track::SceneType::B, 3, {}), 0.97, 0.025);
 }
 
 // B seed 1's face 1 (2008_002079.jpg 122,134, slightly turned) is one the verifier refuses:
 // only the candidate births start its track (without them it is found at frame 150, mc 0.83).
 TEST(SyntheticTrackingRegression, TypeBSeed1AFaceOnlyTheCandidatesFind) {
   MINDER_REQUIRE_SHARED_DATA(dir, "detection/dlib_faces");
-  const auto r = run(dir, track::SceneType::B, 1, {});
-  EXPECT_GE(r.mc, 0.97);  // measured 0.988
-  EXPECT_LE(r.fc, 0.02);   // 0.009
-  EXPECT_EQ(r.id_switches, 0);
+  expect_at_least(run(dir, track::SceneType::B, 1, {}), 0.97, 0.02);  // measured 0.988 / 0.009
 }
 
 // C seed 1: that face passes in front of a tracked one; with its own track, occlusion mode sees
 // the crossing and no identity swaps (without candidate births: 2 switches).
 TEST(SyntheticTrackingRegression, TypeCSeed1CrossingsWithCandidateBirths) {
   MINDER_REQUIRE_SHARED_DATA(dir, "detection/dlib_faces");
-  const auto r = run(dir, track::SceneType::C, 1, {});
-  EXPECT_GE(r.mc, 0.95);  // measured 0.977
-  EXPECT_LE(r.fc, 0.05);   // 0.035
-  EXPECT_EQ(r.id_switches, 0);
+  expect_at_least(run(dir, track::SceneType::C, 1, {}), 0.95, 0.05);  // measured 0.977 / 0.035
 }
 
 TEST(SyntheticTrackingRegression, TypeCSeed1CrossingsWithTheHaarRegionScan) {
@@ -70,10 +69,8 @@ TEST(SyntheticTrackingRegression, TypeCSeed1CrossingsWithTheHaarRegionScan) {
   track::TrackingStageParams p;
   p.region_detector = minder::core::DetectorMethod::haar;
   p.tracker.candidates.enabled = false;  // the path measured before candidate births (with them: fc 0.28, 8 switches)
-  const auto r = run(dir, track::SceneType::C, 1, p);
-  EXPECT_GE(r.mc, 0.95);  // measured 0.965-0.975 (with the face-ellipse box convention)
-  EXPECT_LE(r.fc, 0.06);   // 0.038-0.045
-  EXPECT_EQ(r.id_switches, 0);
+  // measured mc 0.965-0.975, fc 0.038-0.045 (with the face-ellipse box convention)
+  expect_at_least(run(dir, track::SceneType::C, 1, p), 0.95, 0.06);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // The tracker section's keys: the box convention (tracker.face_box), the particle filter's silence
-// bridge and scale smoothing (tracker.pf.*), the second region detector and max_undetected_s.
+// bridge and scale smoothing (tracker.pf.*), the second region detector, max_undetected_s and the
+// candidate births (tracker.candidates).
 #include <minder/server/config/tracker_config.hpp>
 #include <minder/server/config_error.hpp>
 
@@ -65,6 +66,25 @@ TEST(TrackerConfig, MaxUndetectedIsOffByDefaultAndNeverNegative) {
   EXPECT_EQ(ms::parse_tracker_config(json::object()).tracker.max_undetected_s, 0.0);
   EXPECT_EQ(ms::parse_tracker_config({{"max_undetected_s", 1.5}}).tracker.max_undetected_s, 1.5);
   EXPECT_EQ(error_key({{"max_undetected_s", -1}}), "tracker.max_undetected_s");
+}
+
+TEST(TrackerConfig, CandidateBirthsAreOnByDefaultAndEveryKeyIsRead) {
+  EXPECT_TRUE(ms::parse_tracker_config(json::object()).tracker.candidates.enabled);
+  const auto c = ms::parse_tracker_config(json::parse(
+                                              R"({"candidates":{"enabled":false,"confirm_hits":6,"max_gap_s":0.3,"timeout_s":2}})"))
+                     .tracker.candidates;
+  EXPECT_FALSE(c.enabled);
+  EXPECT_EQ(c.confirm_hits, 6);
+  EXPECT_DOUBLE_EQ(c.max_gap_s, 0.3);
+  EXPECT_DOUBLE_EQ(c.timeout_s, 2.0);
+}
+
+TEST(TrackerConfig, BadCandidateKeysNameTheirKey) {
+  EXPECT_EQ(error_key({{"candidates", {{"confirm_hits", 0}}}}), "tracker.candidates.confirm_hits");
+  EXPECT_EQ(error_key({{"candidates", {{"max_gap_s", 0}}}}), "tracker.candidates.max_gap_s");
+  EXPECT_EQ(error_key({{"candidates", {{"timeout_s", -1}}}}), "tracker.candidates.timeout_s");
+  EXPECT_EQ(error_key({{"candidates", {{"enabled", "yes"}}}}), "tracker.candidates.enabled");
+  EXPECT_EQ(error_key({{"candidates", {{"births", true}}}}), "tracker.candidates.births");
 }
 
 }  // namespace
