@@ -268,7 +268,7 @@ std::vector<Detection> FusedDetector::run(const cv::Mat& image, const cv::Rect& 
   }
   confirmed = suppress_overlaps(std::move(confirmed), kDuplicateIou);
   if (candidates) {
-    // A proposal refused before a better one of the same face was confirmed is that face.
+    // The candidate cascade finds most confirmed faces too: those are faces, not candidates.
     *candidates = suppress_overlaps(std::move(*candidates), kDuplicateIou);
     std::erase_if(*candidates, [&](const Detection& c) {
       return std::any_of(confirmed.begin(), confirmed.end(), [&](const Detection& f) {

@@ -20,10 +20,10 @@ struct ScanSlice {
 };
 
 // What one scan found. `faces` are what detect() reports. `candidates` are places where the
-// method saw a face it could not confirm (the fused detector: a cascade proposal its verifier
-// refused but a second cascade accepted on the proposal's crop), in the faces' box convention,
-// none overlapping a reported face. A candidate is not a face: trust one only when it recurs
-// (the tracker's candidate births, track/candidate_births.hpp). Most methods report none.
+// method saw a face it could not confirm (the fused detector, on colour frames: a face its
+// second cascade found with enough skin that the verifier did not confirm), in the faces' box
+// convention, none overlapping a reported face. A candidate is not a face: trust one only when it recurs
+// (the tracker's candidate births, CandidateBirthParams in track/tracker.hpp). Most methods report none.
 struct ScanResult {
   std::vector<Detection> faces;
   std::vector<Detection> candidates;
