@@ -1,10 +1,11 @@
 // The coarse-to-fine cascade scan's parts, checked against OpenCV itself on a composed image (a
 // drawn face, core/source/drawn_face.hpp, on clutter): the window-by-window LBP classifier
-// accepts exactly the windows OpenCV accepts, a cascade's first stages accept everything the
-// whole cascade accepts, and the coarse-to-fine scan finds what OpenCV's dense scan finds.
+// accepts exactly the windows OpenCV accepts, its grid scan is OpenCV's scan of a level, a
+// cascade's first stages accept everything the whole cascade accepts, and the coarse-to-fine
+// scan finds what OpenCV's dense scan finds.
 // Internal parts of minder::core (core/src), reached by path: they have no public header.
-#include "../../core/src/detect/cascade_prefix.hpp"
 #include "../../core/src/detect/cascade_scanner.hpp"
+#include "../../core/src/detect/lbp_grid_scan.hpp"
 #include "../../core/src/detect/lbp_window_classifier.hpp"
 
 #include <minder/core/detect/factory.hpp>
@@ -82,22 +83,60 @@ TEST(LbpWindowClassifier, RefusesCascadesItCannotEvaluate) {
   EXPECT_THROW(md::LbpWindowClassifier{"/nonexistent.xml"}, std::invalid_argument);
 }
 
-TEST(CascadePrefix, FirstStagesAcceptEverythingTheWholeCascadeAccepts) {
+std::set<Hit> as_set(const std::vector<cv::Point>& corners, int scale, int width) {
+  std::set<Hit> out;
+  for (const cv::Point& c : corners) out.emplace(width, c.x * scale, c.y * scale);
+  return out;
+}
+
+TEST(LbpGridScan, EveryStageOnOpenCvsGridIsOpenCvsScanOfALevel) {
+  const cv::Mat img = faces_on_clutter({160, 120}, 30, {{80, 60}});
+  cv::CascadeClassifier cascade(kLbp);
+  const md::LbpWindowClassifier classifier(kLbp);
+  const cv::Size w = classifier.window();
+  cv::Mat sum;
+  // Scale 1: OpenCV steps 2 pixels (skipping the one after a first-stage failure).
+  cv::integral(img, sum, CV_32S);
+  const auto at_scale_1 = as_set(opencv_hits(cascade, img));
+  ASSERT_FALSE(at_scale_1.empty());
+  EXPECT_EQ(as_set(md::grid_hits(classifier.bind(sum), img.size(), w, 2, 0), 1, w.width), at_scale_1);
+  // Scale 2 (the same frame doubled): OpenCV steps 1 pixel on the frame resized to half
+  // (bit-exact bilinear).
+  cv::Mat doubled, level;
+  cv::resize(img, doubled, {}, 2.0, 2.0, cv::INTER_LINEAR);
+  std::vector<cv::Rect> found;
+  cascade.detectMultiScale(doubled, found, 2.0, 0, 0, w * 2, w * 2);
+  cv::resize(doubled, level, {img.cols, img.rows}, 0.5, 0.5, cv::INTER_LINEAR_EXACT);
+  cv::integral(level, sum, CV_32S);
+  ASSERT_FALSE(found.empty());
+  EXPECT_EQ(as_set(md::grid_hits(classifier.bind(sum), level.size(), w, 1, 0), 2, 2 * w.width), as_set(found));
+}
+
+TEST(LbpGridScan, FirstStagesAcceptEverythingAndRefiningThemFindsTheWholeCascadesWindows) {
   const cv::Mat img = faces_on_clutter({200, 150}, 30, {{100, 75}});
-  const int stages = md::cascade_stage_count(kLbp);
-  ASSERT_EQ(stages, 20);
-  cv::CascadeClassifier whole(kLbp);
-  auto all = md::load_cascade_prefix(kLbp, stages);
-  auto first3 = md::load_cascade_prefix(kLbp, 3);
-  const auto full = as_set(opencv_hits(whole, img));
+  const md::LbpWindowClassifier classifier(kLbp);
+  ASSERT_EQ(classifier.stage_count(), 20);
+  const cv::Size w = classifier.window();
+  cv::Mat sum;
+  cv::integral(img, sum, CV_32S);
+  const auto cascade = classifier.bind(sum);
+  const auto full = md::grid_hits(cascade, img.size(), w, 2, 0);
+  const auto first3 = md::grid_hits(cascade, img.size(), w, 2, 3);
   ASSERT_FALSE(full.empty());
-  EXPECT_EQ(as_set(opencv_hits(all, img)), full);  // rewritten in memory, nothing lost
-  const auto coarse = as_set(opencv_hits(first3, img));
-  EXPECT_TRUE(std::includes(coarse.begin(), coarse.end(), full.begin(), full.end()));
-  EXPECT_GT(coarse.size(), full.size());
-  EXPECT_THROW((void)md::load_cascade_prefix(kLbp, 0), std::invalid_argument);
-  EXPECT_THROW((void)md::load_cascade_prefix(kLbp, stages + 1), std::invalid_argument);
-  EXPECT_THROW((void)md::cascade_stage_count("/nonexistent.xml"), std::invalid_argument);
+  const auto f = as_set(full, 1, 24), c = as_set(first3, 1, 24);
+  EXPECT_TRUE(std::includes(c.begin(), c.end(), f.begin(), f.end()));
+  EXPECT_GT(c.size(), f.size());
+  EXPECT_EQ(as_set(md::grid_hits(cascade, img.size(), w, 2, 20), 1, 24), f);  // every stage = 0
+  // Radius 0 on the same grid: the whole cascade on exactly the coarse corners.
+  EXPECT_EQ(as_set(md::refine_hits(cascade, img.size(), w, first3, 0, 2), 1, 24), f);
+  // Radius 2 on every pixel: those and more, each corner once, all accepted by the whole cascade.
+  const auto refined = md::refine_hits(cascade, img.size(), w, first3, 2, 1);
+  const auto r = as_set(refined, 1, 24);
+  EXPECT_EQ(r.size(), refined.size());
+  EXPECT_TRUE(std::includes(r.begin(), r.end(), f.begin(), f.end()));
+  EXPECT_GT(r.size(), f.size());
+  for (const cv::Point& p : refined) EXPECT_EQ(cascade.stages_passed(p), 20);
+  EXPECT_TRUE(md::refine_hits(cascade, img.size(), w, {}, 2, 1).empty());
 }
 
 TEST(CascadeScanner, CoarseToFineKeepsOpenCvsSmallLevelsAndFindsTheLargeFaces) {

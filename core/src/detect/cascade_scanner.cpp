@@ -1,6 +1,6 @@
 #include "cascade_scanner.hpp"
 
-#include "cascade_prefix.hpp"
+#include "lbp_grid_scan.hpp"
 
 #include <minder/core/detect/grouping.hpp>
 
@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 
@@ -29,7 +28,10 @@ CascadeScanner::CascadeScanner(const std::string& path, int coarse_stages) {
   if (coarse_stages < 0) throw std::invalid_argument("coarse stages must be >= 0");
   if (coarse_stages > 0) {
     fine_.emplace(path);
-    coarse_ = load_cascade_prefix(path, coarse_stages);
+    if (coarse_stages > fine_->stage_count())
+      throw std::invalid_argument("coarse stages must be at most the cascade's " +
+                                  std::to_string(fine_->stage_count()));
+    coarse_stages_ = coarse_stages;
   }
 }
 
@@ -52,7 +54,7 @@ std::vector<Detection> CascadeScanner::scan(const cv::Mat& grey, const ScanParam
 
 std::vector<cv::Rect> CascadeScanner::raw_hits(const cv::Mat& grey, const ScanParams& p) {
   if (p.octaves) return octave_hits(grey, p);
-  if (!coarse_.empty()) return coarse_fine_hits(grey, p);
+  if (fine_) return coarse_fine_hits(grey, p);
   const cv::Size min_size(p.min_size, p.min_size);
   const cv::Size max_size = p.max_size > 0 ? cv::Size(p.max_size, p.max_size) : cv::Size();
   // min_neighbors = 0 switches OpenCV's grouping off and returns every accepted window.
@@ -91,35 +93,27 @@ std::vector<cv::Rect> CascadeScanner::octave_hits(const cv::Mat& grey, const Sca
   return hits;
 }
 
-std::vector<cv::Point> CascadeScanner::level_hits(cv::CascadeClassifier& cascade, const cv::Mat& image) {
+std::vector<cv::Point> CascadeScanner::level_hits(const cv::Mat& image) {
   const cv::Size window = cascade_.getOriginalWindowSize();
   std::vector<cv::Point> out;
   if (image.cols < window.width || image.rows < window.height) return out;
   // Window = the cascade's own: only factor 1 is scanned, on the image as it is.
   std::vector<cv::Rect> found;
-  cascade.detectMultiScale(image, found, 1.1, 0, 0, window, window);
+  cascade_.detectMultiScale(image, found, 1.1, 0, 0, window, window);
   for (const cv::Rect& r : found) out.push_back(r.tl());
   return out;
 }
 
 std::vector<cv::Point> CascadeScanner::refine_level(const cv::Mat& level) {
-  const cv::Size window = cascade_.getOriginalWindowSize();
-  // Corners to try with the whole cascade: the pixels around each coarse hit, each once.
-  cv::Mat todo = cv::Mat::zeros(level.rows - window.height + 1, level.cols - window.width + 1, CV_8UC1);
-  for (const cv::Point& c : level_hits(coarse_, level))
-    cv::rectangle(todo, cv::Rect(c.x - kRefineRadius, c.y - kRefineRadius, 2 * kRefineRadius + 1, 2 * kRefineRadius + 1),
-                  cv::Scalar(255), cv::FILLED);
-  // Evaluated one window at a time: detectMultiScale on small areas costs more in set-up than
-  // in windows, and after a window that fails the first stage it skips the next one.
+  // Both passes on one integral image and one bound evaluator: the coarse stages on OpenCV's
+  // every-other-pixel grid (with its skip after a first-stage failure), then the whole cascade
+  // on every pixel near a corner they accept.
   cv::Mat sum;
   cv::integral(level, sum, CV_32S);
-  std::vector<cv::Point> out;
-  for (int y = 0; y < todo.rows; ++y) {
-    const auto* row = todo.ptr<std::uint8_t>(y);
-    for (int x = 0; x < todo.cols; ++x)
-      if (row[x] != 0 && fine_->accepts(sum, {x, y})) out.emplace_back(x, y);
-  }
-  return out;
+  const LbpWindowClassifier::Bound cascade = fine_->bind(sum);
+  const cv::Size window = fine_->window();
+  return refine_hits(cascade, level.size(), window, grid_hits(cascade, level.size(), window, 2, coarse_stages_),
+                     kRefineRadius, 1);
 }
 
 std::vector<cv::Rect> CascadeScanner::coarse_fine_hits(const cv::Mat& grey, const ScanParams& p) {
@@ -141,7 +135,7 @@ std::vector<cv::Rect> CascadeScanner::coarse_fine_hits(const cv::Mat& grey, cons
     cv::Mat level;
     cv::resize(grey, level, level_size, 1.0 / scale, 1.0 / scale, cv::INTER_LINEAR_EXACT);
     if (level.cols < window.width || level.rows < window.height) break;
-    const std::vector<cv::Point> corners = scale >= 2.f ? refine_level(level) : level_hits(cascade_, level);
+    const std::vector<cv::Point> corners = scale >= 2.f ? refine_level(level) : level_hits(level);
     for (const cv::Point& c : corners)
       hits.emplace_back(cvRound(static_cast<float>(c.x) * scale), cvRound(static_cast<float>(c.y) * scale),
                         side.width, side.height);

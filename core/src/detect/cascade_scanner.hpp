@@ -43,9 +43,10 @@ class CascadeScanner {
   // Without octaves and with coarse stages: detectMultiScale's levels (the same factors and
   // sizes, each level's image resized from the frame), levels of scale < 2 scanned as OpenCV
   // scans them (every other pixel), and a level of scale >= 2 (where OpenCV visits every pixel
-  // but the one after a first-stage failure: most of a frame's windows) coarse-to-fine: the
-  // first `coarse_stages` stages on every other pixel, then the whole cascade
-  // (LbpWindowClassifier) on every pixel within two pixels of a window they accept. A window
+  // but the one after a first-stage failure: most of a frame's windows) coarse-to-fine on
+  // LbpWindowClassifier's evaluator (lbp_grid_scan.hpp): the first `coarse_stages` stages on
+  // every other pixel, then the whole cascade on every pixel within two pixels of a window
+  // they accept. A window
   // OpenCV accepts is lost only when no even-grid corner that near passes the coarse stages;
   // windows OpenCV skips after a first-stage failure may be found in addition.
   [[nodiscard]] std::vector<cv::Rect> raw_hits(const cv::Mat& grey, const ScanParams& params);
@@ -59,11 +60,11 @@ class CascadeScanner {
   // corner the coarse cascade accepts on every other pixel.
   [[nodiscard]] std::vector<cv::Point> refine_level(const cv::Mat& level);
   // Corners the whole cascade accepts at every other pixel of `image` (scale 1: OpenCV's step 2).
-  [[nodiscard]] std::vector<cv::Point> level_hits(cv::CascadeClassifier& cascade, const cv::Mat& image);
+  [[nodiscard]] std::vector<cv::Point> level_hits(const cv::Mat& image);
 
   cv::CascadeClassifier cascade_;
-  cv::CascadeClassifier coarse_;  // empty = no coarse-to-fine scan
-  std::optional<LbpWindowClassifier> fine_;  // the whole cascade, window by window
+  std::optional<LbpWindowClassifier> fine_;  // empty = no coarse-to-fine scan
+  int coarse_stages_ = 0;
 };
 
 // The [min, max] face size for a search over an image of `size`, from absolute and relative limits.

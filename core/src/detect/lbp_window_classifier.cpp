@@ -1,5 +1,6 @@
 #include "lbp_window_classifier.hpp"
 
+#include <algorithm>
 #include <array>
 #include <stdexcept>
 
@@ -45,33 +46,41 @@ LbpWindowClassifier::LbpWindowClassifier(const std::string& path) {
   if (stages_.empty()) throw std::invalid_argument("cascade without stages: " + path);
 }
 
-bool LbpWindowClassifier::accepts(const cv::Mat& sum, cv::Point corner) const {
-  const auto code = [&](const cv::Rect& f) {
-    // The 4 x 4 corner points of the 3 x 3 blocks; block (i, j) = its four corners combined.
-    std::array<int, 16> p{};
-    for (int j = 0; j < 4; ++j) {
-      const int* row = sum.ptr<int>(corner.y + f.y + j * f.height);
-      for (int i = 0; i < 4; ++i) p[static_cast<std::size_t>(j * 4 + i)] = row[corner.x + f.x + i * f.width];
-    }
-    const auto block = [&](int i, int j) {
-      const auto k = static_cast<std::size_t>(j * 4 + i);
-      return p[k] - p[k + 1] - p[k + 4] + p[k + 5];
-    };
-    const int c = block(1, 1);
+LbpWindowClassifier::Bound LbpWindowClassifier::bind(const cv::Mat& sum) const {
+  CV_Assert(sum.type() == CV_32SC1);
+  const int step = static_cast<int>(sum.step1());
+  std::vector<std::array<int, 16>> offsets(features_.size());
+  for (std::size_t k = 0; k < features_.size(); ++k) {
+    const cv::Rect& f = features_[k];
+    // The 4 x 4 corner points of the feature's 3 x 3 blocks, row by row.
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 4; ++i)
+        offsets[k][static_cast<std::size_t>(j * 4 + i)] = (f.y + j * f.height) * step + f.x + i * f.width;
+  }
+  return Bound(sum, stages_, std::move(offsets));
+}
+
+int LbpWindowClassifier::Bound::stages_passed(cv::Point corner, int max_stages) const {
+  const int* origin = sum_.ptr<int>(corner.y) + corner.x;
+  const auto code = [origin](const std::array<int, 16>& o) {
+    const auto block = [&](std::size_t k) { return origin[o[k]] - origin[o[k + 1]] - origin[o[k + 4]] + origin[o[k + 5]]; };
+    const int c = block(5);
     // Clockwise from the top-left block, most significant bit first, as OpenCV numbers them.
-    return (block(0, 0) >= c ? 128 : 0) | (block(1, 0) >= c ? 64 : 0) | (block(2, 0) >= c ? 32 : 0) |
-           (block(2, 1) >= c ? 16 : 0) | (block(2, 2) >= c ? 8 : 0) | (block(1, 2) >= c ? 4 : 0) |
-           (block(0, 2) >= c ? 2 : 0) | (block(0, 1) >= c ? 1 : 0);
+    return (block(0) >= c ? 128 : 0) | (block(1) >= c ? 64 : 0) | (block(2) >= c ? 32 : 0) |
+           (block(6) >= c ? 16 : 0) | (block(10) >= c ? 8 : 0) | (block(9) >= c ? 4 : 0) |
+           (block(8) >= c ? 2 : 0) | (block(4) >= c ? 1 : 0);
   };
-  for (const Stage& stage : stages_) {
+  const int n = max_stages > 0 ? std::min(max_stages, stage_count()) : stage_count();
+  for (int si = 0; si < n; ++si) {
+    const Stage& stage = (*stages_)[static_cast<std::size_t>(si)];
     float total = 0.f;
     for (const Stump& s : stage.stumps) {
-      const int c = code(features_[static_cast<std::size_t>(s.feature)]);
+      const int c = code(offsets_[static_cast<std::size_t>(s.feature)]);
       total += (s.subset[static_cast<std::size_t>(c >> 5)] & (1 << (c & 31))) ? s.left : s.right;
     }
-    if (total < stage.threshold) return false;
+    if (total < stage.threshold) return si;
   }
-  return true;
+  return n;
 }
 
 }  // namespace minder::core::detail
