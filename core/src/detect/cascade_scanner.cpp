@@ -14,25 +14,25 @@
 namespace minder::core::detail {
 
 namespace {
-// Coarse-to-fine: the whole cascade is tried on every corner this many pixels (of the level)
-// or fewer from a corner the coarse stages accept. 1 reaches every corner next to the coarse
-// grid; 2 also the grid's next cells, where the coarse stages may have failed (measured: 1
-// lost a dlib_faces face, 2008_007676.jpg, that OpenCV's dense scan finds).
-constexpr int kRefineRadius = 2;
+// Coarse-to-fine: the whole cascade is tried on every corner of OpenCV's grid this many grid
+// steps or fewer from a corner the coarse stages accept (on a level of scale >= 2 a step is a
+// pixel, below 2 two pixels). 1 reaches every corner next to the coarse grid; 2 also the grid's
+// next cells, where the coarse stages may have failed (measured: 1 lost a dlib_faces face,
+// 2008_007676.jpg, that OpenCV's dense scan finds; below scale 2, 1 step found the same faces).
+constexpr int kRefineSteps = 2;
 }  // namespace
 
-CascadeScanner::CascadeScanner(const std::string& path, int coarse_stages) {
+CascadeScanner::CascadeScanner(const std::string& path, int coarse_stages, int small_coarse_stages) {
   if (!std::filesystem::is_regular_file(path))
     throw std::invalid_argument("cascade file not found: " + path);
   if (!cascade_.load(path)) throw std::invalid_argument("not a readable cascade: " + path);
-  if (coarse_stages < 0) throw std::invalid_argument("coarse stages must be >= 0");
-  if (coarse_stages > 0) {
-    fine_.emplace(path);
-    if (coarse_stages > fine_->stage_count())
-      throw std::invalid_argument("coarse stages must be at most the cascade's " +
-                                  std::to_string(fine_->stage_count()));
-    coarse_stages_ = coarse_stages;
-  }
+  if (coarse_stages < 0 || small_coarse_stages < 0) throw std::invalid_argument("coarse stages must be >= 0");
+  if (coarse_stages == 0 && small_coarse_stages == 0) return;
+  fine_.emplace(path);
+  if (std::max(coarse_stages, small_coarse_stages) > fine_->stage_count())
+    throw std::invalid_argument("coarse stages must be at most the cascade's " + std::to_string(fine_->stage_count()));
+  coarse_stages_ = coarse_stages;
+  small_coarse_stages_ = small_coarse_stages;
 }
 
 std::vector<Detection> CascadeScanner::scan(const cv::Mat& grey, const ScanParams& p) {
@@ -93,27 +93,17 @@ std::vector<cv::Rect> CascadeScanner::octave_hits(const cv::Mat& grey, const Sca
   return hits;
 }
 
-std::vector<cv::Point> CascadeScanner::level_hits(const cv::Mat& image) {
-  const cv::Size window = cascade_.getOriginalWindowSize();
-  std::vector<cv::Point> out;
-  if (image.cols < window.width || image.rows < window.height) return out;
-  // Window = the cascade's own: only factor 1 is scanned, on the image as it is.
-  std::vector<cv::Rect> found;
-  cascade_.detectMultiScale(image, found, 1.1, 0, 0, window, window);
-  for (const cv::Rect& r : found) out.push_back(r.tl());
-  return out;
-}
-
-std::vector<cv::Point> CascadeScanner::refine_level(const cv::Mat& level) {
-  // Both passes on one integral image and one bound evaluator: the coarse stages on OpenCV's
-  // every-other-pixel grid (with its skip after a first-stage failure), then the whole cascade
-  // on every pixel near a corner they accept.
+std::vector<cv::Point> CascadeScanner::level_corners(const cv::Mat& level, int grid, int stages) const {
   cv::Mat sum;
   cv::integral(level, sum, CV_32S);
   const LbpWindowClassifier::Bound cascade = fine_->bind(sum);
   const cv::Size window = fine_->window();
-  return refine_hits(cascade, level.size(), window, grid_hits(cascade, level.size(), window, 2, coarse_stages_),
-                     kRefineRadius, 1);
+  if (stages == 0) return grid_hits(cascade, level.size(), window, grid, 0);  // OpenCV's own scan
+  // Both passes on one integral image and one bound evaluator: the coarse stages on every other
+  // corner of OpenCV's grid (with its skip after a first-stage failure), then the whole cascade
+  // on OpenCV's grid within two of its steps of a corner they accept.
+  return refine_hits(cascade, level.size(), window, grid_hits(cascade, level.size(), window, 2 * grid, stages),
+                     kRefineSteps * grid, grid);
 }
 
 std::vector<cv::Rect> CascadeScanner::coarse_fine_hits(const cv::Mat& grey, const ScanParams& p) {
@@ -135,7 +125,9 @@ std::vector<cv::Rect> CascadeScanner::coarse_fine_hits(const cv::Mat& grey, cons
     cv::Mat level;
     cv::resize(grey, level, level_size, 1.0 / scale, 1.0 / scale, cv::INTER_LINEAR_EXACT);
     if (level.cols < window.width || level.rows < window.height) break;
-    const std::vector<cv::Point> corners = scale >= 2.f ? refine_level(level) : level_hits(level);
+    // OpenCV's grid: 2 pixels of the level below scale 2, 1 pixel from 2 up.
+    const std::vector<cv::Point> corners =
+        scale >= 2.f ? level_corners(level, 1, coarse_stages_) : level_corners(level, 2, small_coarse_stages_);
     for (const cv::Point& c : corners)
       hits.emplace_back(cvRound(static_cast<float>(c.x) * scale), cvRound(static_cast<float>(c.y) * scale),
                         side.width, side.height);

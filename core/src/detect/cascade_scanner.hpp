@@ -33,22 +33,23 @@ struct ScanParams {
 class CascadeScanner {
  public:
   // Throws std::invalid_argument when the file is missing or not a cascade, or when
-  // `coarse_stages` is not 0 or a stage count of that cascade (which must then be LBP).
-  // coarse_stages > 0: raw_hits scans each level of scale >= 2 coarse-to-fine (see raw_hits).
-  explicit CascadeScanner(const std::string& path, int coarse_stages = 0);
+  // `coarse_stages` or `small_coarse_stages` is not 0 or a stage count of that cascade (which
+  // must then be LBP). coarse_stages > 0: raw_hits scans each level of scale >= 2 coarse-to-fine;
+  // small_coarse_stages > 0: each level below scale 2 likewise (see raw_hits).
+  explicit CascadeScanner(const std::string& path, int coarse_stages = 0, int small_coarse_stages = 0);
 
   // Faces in `grey` (8UC1), boxes in its coordinates.
   [[nodiscard]] std::vector<Detection> scan(const cv::Mat& grey, const ScanParams& params);
   // Every window the cascade accepts, ungrouped (scale_factor, sizes and octaves from `params`).
   // Without octaves and with coarse stages: detectMultiScale's levels (the same factors and
-  // sizes, each level's image resized from the frame), levels of scale < 2 scanned as OpenCV
-  // scans them (every other pixel), and a level of scale >= 2 (where OpenCV visits every pixel
-  // but the one after a first-stage failure: most of a frame's windows) coarse-to-fine on
-  // LbpWindowClassifier's evaluator (lbp_grid_scan.hpp): the first `coarse_stages` stages on
-  // every other pixel, then the whole cascade on every pixel within two pixels of a window
-  // they accept. A window
-  // OpenCV accepts is lost only when no even-grid corner that near passes the coarse stages;
-  // windows OpenCV skips after a first-stage failure may be found in addition.
+  // sizes, each level's image resized from the frame), each scanned on LbpWindowClassifier's
+  // evaluator (lbp_grid_scan.hpp) on OpenCV's grid for that level (every other pixel below
+  // scale 2, every pixel from 2 up, where most of a frame's windows are) and, where that
+  // level's coarse stages are n > 0, coarse-to-fine: the first n stages on every other corner
+  // of that grid, then the whole cascade on the grid within two of its steps of a corner they
+  // accept (n = 0: the whole cascade on the grid, exactly OpenCV's scan). A window OpenCV
+  // accepts is lost only when no coarse corner that near passes the first n stages; windows
+  // OpenCV skips after a first-stage failure may be found in addition.
   [[nodiscard]] std::vector<cv::Rect> raw_hits(const cv::Mat& grey, const ScanParams& params);
   // The cascade's detection window (its smallest face), pixels.
   [[nodiscard]] cv::Size window() const { return cascade_.getOriginalWindowSize(); }
@@ -56,15 +57,13 @@ class CascadeScanner {
  private:
   [[nodiscard]] std::vector<cv::Rect> octave_hits(const cv::Mat& grey, const ScanParams& params);
   [[nodiscard]] std::vector<cv::Rect> coarse_fine_hits(const cv::Mat& grey, const ScanParams& params);
-  // Window corners (in `level`'s pixels) the whole cascade accepts, among the pixels near a
-  // corner the coarse cascade accepts on every other pixel.
-  [[nodiscard]] std::vector<cv::Point> refine_level(const cv::Mat& level);
-  // Corners the whole cascade accepts at every other pixel of `image` (scale 1: OpenCV's step 2).
-  [[nodiscard]] std::vector<cv::Point> level_hits(const cv::Mat& image);
+  // Window corners (in `level`'s pixels) the whole cascade accepts on the `grid`-pixel grid,
+  // coarse-to-fine with `stages` coarse stages (0 = every corner of the grid).
+  [[nodiscard]] std::vector<cv::Point> level_corners(const cv::Mat& level, int grid, int stages) const;
 
   cv::CascadeClassifier cascade_;
   std::optional<LbpWindowClassifier> fine_;  // empty = no coarse-to-fine scan
-  int coarse_stages_ = 0;
+  int coarse_stages_ = 0, small_coarse_stages_ = 0;  // levels of scale >= 2 / below 2
 };
 
 // The [min, max] face size for a search over an image of `size`, from absolute and relative limits.

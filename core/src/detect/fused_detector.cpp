@@ -84,7 +84,7 @@ const FusedParams& checked(const FusedParams& params) {
 }  // namespace
 
 FusedDetector::FusedDetector(const FusedParams& params)
-    : params_(checked(params)), proposer_(params.cascade, params.coarse_stages), verifier_(params.verify_levels) {}
+    : params_(checked(params)), proposer_(params.cascade, params.coarse_stages, params.small_coarse_stages), verifier_(params.verify_levels) {}
 
 std::optional<Detection> FusedDetector::verify(const cv::Mat& image, const cv::Rect2f& box) {
   // The crop comes from the whole image, not the scanned region: a face at a region's (or a

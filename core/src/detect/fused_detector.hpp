@@ -19,7 +19,8 @@ namespace minder::core::detail {
 //  2. The cascade (LBP frontal by default: a quarter of Haar's cost) proposes: every window it
 //     accepts, clustered by paper 1's grouping (min_neighbors = 0), or OpenCV's grouping.
 //     Proposals are mapped back to full-resolution coordinates. With `coarse_stages` the levels
-//     of faces >= twice the window are scanned coarse-to-fine (CascadeScanner::raw_hits).
+//     of faces >= twice the window are scanned coarse-to-fine, with `small_coarse_stages` the
+//     smaller ones too (CascadeScanner::raw_hits).
 //  3. On colour frames a proposal whose centre holds too little skin is refused outright.
 //  4. The survivor's neighbourhood is cropped from the full-resolution image, scaled so the
 //     proposal is `verify_size` wide, and dlib's HOG detector scans only `verify_levels`

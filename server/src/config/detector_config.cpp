@@ -52,6 +52,7 @@ void read_fused(SectionReader& s, core::FusedParams& p) {
   s.number("scale_factor", p.scale_factor, 1.01, 2.0);
   s.boolean("octave_scan", p.octave_scan);
   s.integer("coarse_stages", p.coarse_stages, 0, 1000);
+  s.integer("small_coarse_stages", p.small_coarse_stages, 0, 1000);
   s.integer("min_neighbors", p.min_neighbors, 0, 100);
   s.integer("min_size", p.min_size, 1, 4096);
   s.number("min_size_fraction", p.min_size_fraction, 0.0, 1.0);
