@@ -211,11 +211,8 @@ std::vector<Detection> FusedDetector::detect_sized(const cv::Mat& image, const c
               [](const Detection& a, const Detection& b) { return a.score > b.score; });
     for (Detection& p : proposals) {
       p.box += origin;
-      // The face a proposal is on may be confirmed already, by a proposal of a neighbouring
-      // scale: its tight box then overlaps this looser one little, but would confirm it.
-      if (std::any_of(confirmed.begin(), confirmed.end(), [&](const Detection& c) {
-            return iou(c.box, p.box) > kAlreadyConfirmedIou || confirms(c.box, p.box);
-          }))
+      if (std::any_of(confirmed.begin(), confirmed.end(),
+                      [&](const Detection& c) { return iou(c.box, p.box) > kAlreadyConfirmedIou; }))
         continue;
       if (colour && centre_skin_share(image, p.box) < params_.min_skin_share) continue;
       if (auto v = verify(image, p.box)) confirmed.push_back(*v);
