@@ -15,6 +15,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <tuple>
 
@@ -172,6 +173,32 @@ TEST(CascadeScanner, CoarseToFineKeepsOpenCvsSmallLevelsAndFindsTheLargeFaces) {
   EXPECT_GT(on_large(b), 0);
   EXPECT_THROW(md::CascadeScanner(kHaar, 3), std::invalid_argument);  // needs an LBP cascade
   EXPECT_THROW(md::CascadeScanner(kLbp, 21), std::invalid_argument);
+}
+
+TEST(CascadeScanner, SmallLevelsCoarseToFineStillFindTheSmallFace) {
+  // Lossy by design (a face OpenCV accepts at one corner may have no coarse corner near it that
+  // passes the coarse stages: a second face drawn at (330, 200) here is lost), so one face.
+  const cv::Mat frame = faces_on_clutter({480, 320}, 36, {{90, 90}});
+  md::CascadeScanner dense(kLbp), small_too(kLbp, 3, 4);
+  const md::ScanParams p{mc::HaarGrouping::opencv, 1.25, 0, 0.0, 32, 47, false};  // levels below scale 2 only
+  const auto a = dense.raw_hits(frame, p), b = small_too.raw_hits(frame, p);
+  for (const cv::Point& c : {cv::Point(90, 90)}) {
+    const auto on_face = [&](const std::vector<cv::Rect>& hits) {
+      return std::count_if(hits.begin(), hits.end(), [&](const cv::Rect& r) { return r.contains(c); });
+    };
+    ASSERT_GT(on_face(a), 0);
+    EXPECT_GT(on_face(b), 0) << "face at " << c;
+  }
+  // Every window it reports lies on OpenCV's grid of its level (even corners of that level).
+  ASSERT_FALSE(b.empty());
+  for (const cv::Rect& r : b) {
+    const double scale = std::pow(1.25, std::round(std::log(r.width / 24.0) / std::log(1.25)));
+    EXPECT_EQ(cvRound(r.x / scale) % 2, 0);
+    EXPECT_EQ(cvRound(r.y / scale) % 2, 0);
+  }
+  EXPECT_LE(b.size(), a.size() + 4);  // a few windows OpenCV skipped may come in addition
+  EXPECT_THROW(md::CascadeScanner(kLbp, 0, 21), std::invalid_argument);
+  EXPECT_THROW(md::CascadeScanner(kLbp, 0, -1), std::invalid_argument);
 }
 
 TEST(FusedDetector, CoarseToFineProposalsConfirmTheComposedFaces) {
