@@ -18,7 +18,8 @@ namespace {
 // steps or fewer from a corner the coarse stages accept (on a level of scale >= 2 a step is a
 // pixel, below 2 two pixels). 1 reaches every corner next to the coarse grid; 2 also the grid's
 // next cells, where the coarse stages may have failed (measured: 1 lost a dlib_faces face,
-// 2008_007676.jpg, that OpenCV's dense scan finds; below scale 2, 1 step found the same faces).
+// 2008_007676.jpg, that OpenCV's dense scan finds; below scale 2, 1 step found the same faces
+// with 4 coarse stages).
 constexpr int kRefineSteps = 2;
 }  // namespace
 
