@@ -97,7 +97,9 @@ const FusedParams& checked(const FusedParams& params) {
 }  // namespace
 
 FusedDetector::FusedDetector(const FusedParams& params)
-    : params_(checked(params)), proposer_(params.cascade, params.coarse_stages), verifier_(params.verify_levels) {
+    : params_(checked(params)),
+      proposer_(params.cascade, params.coarse_stages, params.small_coarse_stages),
+      verifier_(params.verify_levels) {
   if (!params_.candidate_cascade.empty()) second_.emplace(params_.candidate_cascade);
 }
 
