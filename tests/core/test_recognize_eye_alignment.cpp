@@ -102,7 +102,10 @@ FrameResult tracks_off_by(const Frame& f, float dx, float dy) {
   for (int i = 0; i < 3; ++i) {
     Track t;
     t.id = i + 1;
-    t.box = cv::Rect2f(kPlaces[i]) + cv::Point2f(dx, dy);
+    // The stage crops the face ellipse's box (track::face_region), not the looser reported box.
+    const cv::Rect2f face = cv::Rect2f(kPlaces[i]) + cv::Point2f(dx, dy);
+    t.ellipse = {{face.x + face.width / 2, face.y + face.height / 2}, face.size(), 0.f};
+    t.box = {face.x - 10, face.y - 10, face.width + 20, face.height + 20};
     t.state = minder::core::TrackState::confirmed;
     r.tracks.push_back(t);
   }

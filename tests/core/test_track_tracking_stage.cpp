@@ -257,7 +257,7 @@ TEST(TrackingStage, RegionDetectorScansOnlyWindowsTheDetectorFoundNothingInAndNe
   }
   EXPECT_TRUE(region_log.regions.empty()) << "A's window held a detection: no second scan";
   ASSERT_EQ(r.tracks.size(), 1u) << "B, seen only by the region detector, never starts a track";
-  EXPECT_NEAR(r.tracks[0].box.x, a.x, 5.f);
+  EXPECT_NEAR(r.tracks[0].box.x, track::face_box_of(a, p.tracker.face_box).x, 5.f);
 }
 
 TEST(TrackingStage, RegionDetectorKeepsATrackTheDetectorLosesDetected) {
