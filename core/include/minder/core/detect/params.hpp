@@ -76,10 +76,11 @@ struct FusedParams {
   int coarse_stages = 8;         // > 0: levels of scale >= 2 scanned coarse-to-fine, these first
                                  // cascade stages on every other pixel first (cascade_scanner.hpp);
                                  // 0 = OpenCV's dense scan. 8: a third cheaper, same faces (README)
-  int small_coarse_stages = 3;   // > 0: the levels below scale 2 likewise, these first stages on
+  int small_coarse_stages = 0;   // > 0: the levels below scale 2 likewise, these first stages on
                                  // every 4th pixel, then the whole cascade on OpenCV's 2-pixel
-                                 // grid near them; 0 = OpenCV's scan. 3: same faces and tracks;
-                                 // 4 cost a synthetic id switch, 6 lost 2 faces (README)
+                                 // grid near them; 0 = OpenCV's grid, every window. 3: same
+                                 // dlib_faces faces, 0.7 ms cheaper, but it misses small faces in
+                                 // synthetic crossings (4 id switches on C seeds 1 and 3; README)
   int min_neighbors = 0;         // 0 = every raw hit, grouped without a threshold; n = OpenCV grouping
   int min_size = 32;             // smallest face proposed, pixels of the original frame
   double min_size_fraction = 0.0;
