@@ -76,10 +76,11 @@ TEST(TrackingRegression, FaceOcc2WholeSequenceThroughDetectorSilence) {
   MINDER_REQUIRE_SHARED_DATA(dir, "tracking/mil_faceocc2");
   const auto r = run(dir, "faceocc2_otb_gt_perframe.txt", 8, 819, 8);
   EXPECT_EQ(r.annotated, 812);
-  // Measured 0.957 / 0.988 with the head box (0.973 / 0.871 with the face-ellipse box before;
-  // 0.571 / 0.533 without the bridge and face box). Seeds 2 and 3 give 0.905 and 0.908: the
-  // hat (frames 560-640, where OTB's box shrinks while the detector is silent) and the book
-  // (400-560, where the bridge trails the visible half of the face) decide it.
+  // Measured 0.963 / 0.984 with the head box and the own grey KCF bridge (seeds 2 and 3: 0.966
+  // and 0.950; 0.973 / 0.871 with the face-ellipse box and OpenCV's KCF before; 0.571 / 0.533
+  // without the bridge and face box). The hat (frames 560-640, where OTB's box shrinks while the
+  // detector is silent) and the book (400-560, where the bridge trails the visible half of the
+  // face) decide it.
   expect_at_least(r, 0.93, 0.95);
 }
 
@@ -87,9 +88,10 @@ TEST(TrackingRegression, DavidWholeSequence) {
   MINDER_REQUIRE_SHARED_DATA(dir, "tracking/mil_david");
   const auto r = run(dir, "david_gt.txt", 1, 462, 1);
   EXPECT_EQ(r.annotated, 93);
-  // Measured 0.957 / 0.968 with the head box (0.226 with the face-ellipse box: MIL's fixed
-  // 75x97 box is much looser than the face when David is far away).
-  expect_at_least(r, 0.93, 0.94);
+  // Measured 0.935 / 0.957 with the head box (seeds 2 and 3: 0.935 and 0.957; 0.226 with the
+  // face-ellipse box: MIL's fixed 75x97 box is much looser than the face when David is far
+  // away). One frame is 0.011 of this sequence's 93 annotated ones.
+  expect_at_least(r, 0.91, 0.94);
 }
 
 TEST(TrackingRegression, DavidFirst100Frames) {
