@@ -33,11 +33,19 @@ std::unique_ptr<FaceDetector> make_region_detector(const TrackingStageParams& pa
   return create_face_detector(p);
 }
 
+// The stage's detector settings: without candidate births the fused detector need not load
+// (nor run) its candidate cascade.
+DetectorParams scanning_params(const TrackingStageParams& params) {
+  DetectorParams p = params.detector;
+  if (!params.tracker.candidates.enabled) p.fused.candidate_cascade.clear();
+  return p;
+}
+
 }  // namespace
 
 TrackingStage::TrackingStage(const TrackingStageParams& params)
-    : TrackingStage(DetectorPool(create_face_detector(params.detector),
-                                 [detector = params.detector] { return create_face_detector(detector); }),
+    : TrackingStage(DetectorPool(create_face_detector(scanning_params(params)),
+                                 [detector = scanning_params(params)] { return create_face_detector(detector); }),
                     make_region_detector(params), params) {}
 
 TrackingStage::TrackingStage(std::unique_ptr<FaceDetector> detector, const TrackingStageParams& params)
