@@ -19,6 +19,13 @@ namespace {
 
 namespace track = minder::core::track;
 
+void expect_box_near(const cv::Rect2f& actual, const cv::Rect2f& expected, float tolerance) {
+  EXPECT_NEAR(actual.x, expected.x, tolerance);
+  EXPECT_NEAR(actual.y, expected.y, tolerance);
+  EXPECT_NEAR(actual.width, expected.width, tolerance);
+  EXPECT_NEAR(actual.height, expected.height, tolerance);
+}
+
 TEST(FaceBox, JawEllipseIsAnUprightEllipseBoxTallerThanWide) {
   const cv::Rect2f det{100, 50, 80, 80};
   const cv::Rect2f face = track::face_box_of(det, track::kJawEllipse);
@@ -45,10 +52,7 @@ TEST(FaceBox, ReportedBoxHoldsTheFaceEllipseAndTheFollowedRegion) {
 TEST(FaceBox, IdentityParamsKeepTheDetectorBox) {
   const cv::Rect2f det{10, 20, 30, 30};
   const cv::Rect2f face = track::face_box_of(det, {0.0, 0.0, 1.0, 1.0});
-  EXPECT_NEAR(face.x, det.x, 1e-4);
-  EXPECT_NEAR(face.y, det.y, 1e-4);
-  EXPECT_NEAR(face.width, det.width, 1e-4);
-  EXPECT_NEAR(face.height, det.height, 1e-4);
+  expect_box_near(face, det, 1e-4f);
 }
 
 TEST(FaceBox, DetectorWidthInvertsTheMapping) {
@@ -60,10 +64,7 @@ TEST(FaceBox, DetectorBoxInvertsTheMapping) {
   const track::FaceBoxParams p{0.1, -0.05, 0.8, 1.3};
   const cv::Rect2f det{12, 30, 64, 64};
   const cv::Rect2f back = track::detector_box_of(track::face_box_of(det, p), p);
-  EXPECT_NEAR(back.x, det.x, 1e-3);
-  EXPECT_NEAR(back.y, det.y, 1e-3);
-  EXPECT_NEAR(back.width, det.width, 1e-3);
-  EXPECT_NEAR(back.height, det.height, 1e-3);
+  expect_box_near(back, det, 1e-3f);
 }
 
 TEST(FaceBox, ConvertBoxGoesThroughTheDetectorBox) {
@@ -72,10 +73,7 @@ TEST(FaceBox, ConvertBoxGoesThroughTheDetectorBox) {
   const cv::Rect2f det{40, 20, 50, 50};
   const cv::Rect2f direct = track::face_box_of(det, to);
   const cv::Rect2f converted = track::convert_box(track::face_box_of(det, from), from, to);
-  EXPECT_NEAR(converted.x, direct.x, 1e-3);
-  EXPECT_NEAR(converted.y, direct.y, 1e-3);
-  EXPECT_NEAR(converted.width, direct.width, 1e-3);
-  EXPECT_NEAR(converted.height, direct.height, 1e-3);
+  expect_box_near(converted, direct, 1e-3f);
 }
 
 TEST(FaceBox, FaceRegionIsTheEllipsesBox) {
