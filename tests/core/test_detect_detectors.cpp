@@ -87,6 +87,7 @@ TEST(HaarDetector, EveryFrontalCascadeFindsTheComposedFaceUnderBothGroupings) {
       EXPECT_NEAR(faces[0].box.width, 80, 20) << file;
       EXPECT_GT(faces[0].score, 0.f);
       EXPECT_LT(faces[0].score, 1.f);
+      EXPECT_FALSE(faces[0].verified) << file;  // one cascade: a tracker waits for it to recur
     }
 }
 

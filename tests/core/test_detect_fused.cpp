@@ -106,7 +106,10 @@ TEST(FusedDetector, AcceptsTheSyntheticSourcesDrawnFaces) {
   for (; frames < 10; ++frames) {
     const auto frame = source->next();
     ASSERT_TRUE(frame.has_value());
-    found += static_cast<int>(det->detect(frame->image).size());
+    const auto faces = det->detect(frame->image);
+    found += static_cast<int>(faces.size());
+    // Every face it reports passed the verifier (the tracker confirms such births at once).
+    for (const auto& d : faces) EXPECT_TRUE(d.verified);
   }
   EXPECT_GE(found, 2 * frames - 2);  // both faces in (nearly) every frame
   EXPECT_LE(found, 2 * frames);      // and nothing else

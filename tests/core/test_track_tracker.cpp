@@ -140,6 +140,32 @@ TEST(MultiFaceTracker, BirthNeedsConfirmationAndDeathFollowsTimeUnseen) {
   EXPECT_EQ(seen.back(), TrackState::lost);
 }
 
+TEST(MultiFaceTracker, AVerifiedDetectionIsAConfirmedTrackOnItsFirstFrame) {
+  const std::vector<Disc> two{{{80, 120}, {0, 0}, 200, true}, {{240, 120}, {0, 0}, 150, false}};
+  const auto first_states = [&](const track::TrackerParams& params) {
+    track::MultiFaceTracker tracker(params);
+    // Disc 0 verified (the fused detector's faces), disc 1 from a single-stage method.
+    tracker.update(render(two, 0), 0.0, {{two[0].box(0), 0.9f, true}, {two[1].box(0), 0.9f, false}});
+    const auto tracks = tracker.tracks();
+    std::map<int, TrackState> by_disc;
+    for (int d = 0; d < 2; ++d)
+      for (const auto& t : tracks)
+        if (t.id == nearest_track(tracks, two[static_cast<std::size_t>(d)].at(0))) by_disc[d] = t.state;
+    return by_disc;
+  };
+  track::TrackerParams params;
+  params.confirm_hits = 2;
+  const auto on = first_states(params);
+  ASSERT_EQ(on.size(), 2u);
+  EXPECT_EQ(on.at(0), TrackState::confirmed);
+  EXPECT_EQ(on.at(1), TrackState::tentative);  // an unverified face must recur first
+  params.confirm_verified = false;
+  const auto off = first_states(params);
+  ASSERT_EQ(off.size(), 2u);
+  EXPECT_EQ(off.at(0), TrackState::tentative);
+  EXPECT_EQ(off.at(1), TrackState::tentative);
+}
+
 TEST(MultiFaceTracker, PlausibleSpeedGateRefusesAJumpAcrossTheImage) {
   const std::vector<Disc> left{{{40, 120}, {0, 0}, 200, true}};
   const std::vector<Disc> right{{{280, 120}, {0, 0}, 200, true}};

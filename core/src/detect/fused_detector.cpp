@@ -124,7 +124,7 @@ std::optional<Detection> FusedDetector::verify(const cv::Mat& image, const cv::R
     best = h;
   }
   if (!best) return std::nullopt;
-  return Detection{unscale_box(best->box, scale, cv::Point2f(crop.tl())), margin_to_score(best->score)};
+  return Detection{unscale_box(best->box, scale, cv::Point2f(crop.tl())), margin_to_score(best->score), true};
 }
 
 std::vector<cv::Rect> FusedDetector::search_windows(const cv::Mat& bgr, int min_face) const {

@@ -96,9 +96,13 @@ void MultiFaceTracker::update(const cv::Mat& image, double t, const std::vector<
 
 int MultiFaceTracker::seed(const cv::Mat& image, double t, const cv::Rect2f& box) {
   Entry& e = birth(image, t, convert_box(box, params_.face_box, params_.follow_box), 1.f);
-  e.hits = params_.confirm_hits;
-  e.track.state = TrackState::confirmed;
+  confirm(e);
   return e.track.id;
+}
+
+void MultiFaceTracker::confirm(Entry& e) const {
+  e.hits = std::max(e.hits, params_.confirm_hits);
+  e.track.state = TrackState::confirmed;
 }
 
 MultiFaceTracker::Entry& MultiFaceTracker::birth(const cv::Mat& image, double t, const cv::Rect2f& box,
@@ -158,8 +162,13 @@ void MultiFaceTracker::associate(const cv::Mat& image, double t, const std::vect
   const std::size_t existing = entries_.size();
   std::vector<bool> open(existing, true);
   const std::vector<bool> used = match(image, t, dets, open, true);
-  for (std::size_t j = 0; j < may_birth; ++j)
-    if (!used[j] && !overlaps_track(dets[j].box, existing)) birth(image, t, dets[j].box, dets[j].score);
+  for (std::size_t j = 0; j < may_birth; ++j) {
+    if (used[j] || overlaps_track(dets[j].box, existing)) continue;
+    Entry& born = birth(image, t, dets[j].box, dets[j].score);
+    // A verified face is a confirmed detection already: waiting for a second one only hides it
+    // (David's first frame). A single-stage method's face must recur first.
+    if (dets[j].verified && params_.confirm_verified) confirm(born);
+  }
   if (cands.empty()) return;
 
   // Candidates second, for the tracks no detection took: a detection is the better evidence.

@@ -117,6 +117,7 @@ track::TrackingStageParams parse_tracker_config(const json& tracker, track::Trac
            },
            "\"\" (none), haar, skin, dnn, hog, fused");
   s.integer("confirm_hits", t.confirm_hits, 1, 1000);
+  s.boolean("confirm_verified", t.confirm_verified);
   s.number("tentative_timeout_s", t.tentative_timeout_s, 0.0, kInf);
   s.number("lost_after_s", t.lost_after_s, 0.0, kInf);
   s.number("max_unseen_s", t.max_unseen_s, 0.0, kInf);

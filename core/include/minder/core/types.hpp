@@ -25,9 +25,12 @@ struct Frame {
 };
 
 // A face candidate from a detector. `score` is in [0, 1] where the method allows, higher = surer.
+// `verified`: a second, independent test confirmed the face (the fused detector's dlib HOG
+// verifier on an LBP proposal); a single-stage method's faces are not verified.
 struct Detection {
   cv::Rect2f box;
   float score = 0.f;
+  bool verified = false;
 };
 
 struct Ellipse {

@@ -64,6 +64,9 @@ struct TrackerParams {
   FaceBoxParams follow_box{0.027, 0.003, 1.145, 1.306};  // detector box -> followed region (kJawEllipse x 1.25)
   std::uint64_t seed = 1;
   int confirm_hits = 2;              // detections that make a tentative track confirmed
+  // A birth from a verified detection (Detection::verified: two independent tests agreed) is a
+  // confirmed track at once; an unverified method's births still need confirm_hits detections.
+  bool confirm_verified = true;
   double tentative_timeout_s = 0.5;  // a tentative track not confirmed by then is dropped
   double lost_after_s = 0.7;         // unseen this long: state lost (the tracker stops following)
   double max_unseen_s = 3.0;         // unseen this long: the track dies
@@ -160,6 +163,7 @@ class MultiFaceTracker {
   void update_states(double t);
   void update_occlusion();
   Entry& birth(const cv::Mat& image, double t, const cv::Rect2f& box, float score);
+  void confirm(Entry& e) const;  // a tentative entry becomes confirmed now
   [[nodiscard]] Track reported(Track track) const;  // the box from follow_box into face_box
 
   TrackerParams params_;
