@@ -72,11 +72,11 @@ struct SilentRun {
   bool visible = true;
 };
 
-SilentRun run_silent(double bridge_gain) {
+SilentRun run_silent(double bridge_gain, double bridge_after_s = 0.0) {
   track::ParticleFilterParams p;
   p.scale_noise = 0.03;  // the particles jitter the scale (off by default), so the bridge has a size to hold
   p.bridge_gain = bridge_gain;
-  p.bridge_after_s = 0.0;  // from the first silent frame: the box trails by one frame's motion
+  p.bridge_after_s = bridge_after_s;
   auto pf = track::make_particle_filter(p, 5);
   pf->reset(render(0), box_at(0), 0.0);
   SilentRun r;
@@ -96,6 +96,15 @@ TEST(ParticleFilterBridge, CarriesTheBoxThroughSilenceAtTheDetectedSize) {
   EXPECT_LT(r.centre_error, 4.0);
   EXPECT_FLOAT_EQ(r.size.width, kW);   // scale held: no detection measured a new one
   EXPECT_FLOAT_EQ(r.size.height, kH);
+  EXPECT_TRUE(r.visible);
+}
+
+// The filter samples the first silent frame even when it corrects only from bridge_after_s on:
+// sampled on frame 4 at frame 0's box it would learn the background 11 px behind the patch and
+// hold the box that far back for the whole silence (David, frames 146-171).
+TEST(ParticleFilterBridge, ALateCorrectionStillTrailsByOneFrameOnly) {
+  const SilentRun r = run_silent(0.8, 0.1);
+  EXPECT_LT(r.centre_error, 4.0);
   EXPECT_TRUE(r.visible);
 }
 

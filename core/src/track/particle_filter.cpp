@@ -98,8 +98,10 @@ class ParticleFilter final : public TargetTracker {
 
     if (occlusion) {
       bridge_.forget();
-    } else if (t - detected_t_ > p_.bridge_after_s) {
-      bridge(image, estimate, kept);
+    } else if (t > detected_t_) {
+      // The filter takes its first sample on the first silent frame, where the face is still
+      // about where it was detected; it corrects only from bridge_after_s on.
+      bridge(image, estimate, kept, t - detected_t_ > p_.bridge_after_s);
     }
 
     const Scored at_estimate = weigh({estimate}, maps, alpha).front();
@@ -182,14 +184,14 @@ class ParticleFilter final : public TargetTracker {
     return (1.0 - p_.alpha) * mc + p_.alpha * me;
   }
 
-  // Detector silence: pulls `estimate` onto the bridge's box and back to the last detected
-  // size (the particles' scale jitter would random-walk it), and moves the kept particles along
-  // (same shift, same size) so the next frame's search starts there. Nothing is touched when
-  // the bridge is off or has lost the face.
-  void bridge(const cv::Mat& image, cv::Rect2f& estimate, std::vector<cv::Rect2f>& kept) {
+  // Detector silence: steps the bridge on this frame and, with `pull`, pulls `estimate` onto its
+  // box and back to the last detected size (the particles' scale jitter would random-walk it),
+  // and moves the kept particles along (same shift, same size) so the next frame's search
+  // starts there. Nothing is touched when the bridge is off or has lost the face.
+  void bridge(const cv::Mat& image, cv::Rect2f& estimate, std::vector<cv::Rect2f>& kept, bool pull) {
     if (p_.bridge_gain <= 0.0) return;
     const std::optional<cv::Rect2f> found = bridge_.follow(image);
-    if (!found) return;
+    if (!found || !pull) return;
     const cv::Point2f delta = (centre(*found) - centre(estimate)) * static_cast<float>(p_.bridge_gain);
     estimate = at(centre(estimate) + delta, detected_size_.width, detected_size_.height);
     for (auto& k : kept) k = at(centre(k) + delta, detected_size_.width, detected_size_.height);

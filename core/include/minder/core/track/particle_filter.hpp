@@ -15,10 +15,13 @@
 // face is near, the tracker says so) the velocity is held (damped by `coast_damping`) and the
 // estimate stays within `occlusion_max_step` widths per frame of the prediction. The velocity
 // is measured on the detection-corrected positions.
-// Detector silence: once no detection has corrected the filter for `bridge_after_s`, a KCF
-// correlation filter set up from the last detection (SilenceBridge) pulls the estimate
-// `bridge_gain` of the way onto its box each frame, and the box keeps the size of the last
-// detection (the particles' scale jitter would otherwise random-walk it). Whether the face is
+// Detector silence: a KCF correlation filter set up from the last detection (SilenceBridge)
+// takes its first sample on the first frame no detection corrected (at the detection's box, so
+// it trails the face by one frame's motion, not by bridge_after_s of it), follows the face on
+// every further silent frame, and once no detection has corrected the filter for
+// `bridge_after_s` pulls the estimate `bridge_gain` of the way onto its box each frame; the box
+// keeps the size of the last detection (the particles' scale jitter would otherwise random-walk
+// it). Whether the face is
 // seen is still the face model's call, not the bridge's. Never in occlusion mode: there the
 // filter would latch onto the face in front, so the bridge is dropped until the next detection.
 // Detections pull the size only `detection_size_gain` of the way (the face's size changes
@@ -61,7 +64,7 @@ struct ParticleFilterParams {
   double detection_adapt = 0.3;      // from an associated detection
   double detection_gain = 0.8;       // how far a detection pulls the position onto itself
   double detection_size_gain = 0.3;  // how far a detection pulls the box size onto its own
-  double bridge_after_s = 0.1;       // no detection this long: the KCF bridge corrects the estimate
+  double bridge_after_s = 0.05;      // no detection this long: the KCF bridge corrects the estimate
   double bridge_gain = 0.8;          // how far the bridge's box pulls the estimate per frame (0 = off)
   double visible_similarity = 0.6;   // appearance at or above = the face is seen
   double coast_damping = 0.97;       // velocity factor per frame in occlusion mode

@@ -12,8 +12,9 @@
 // every further follow() runs one filter update and returns the filter's box (the remembered
 // size at the filter's peak), or nullopt when the filter reports a failure or has nothing to
 // follow. So the filter is re-initialised only from detections, never from its own output. The
-// box trails the face by its motion between the detection and the first silent frame (a few
-// pixels: the bridge starts a few frames after the last detection).
+// box trails the face by its motion between the detection and the first follow(), so the
+// particle filter calls follow() from the first silent frame on (one frame's motion), even
+// before it lets the bridge correct its estimate.
 // Deterministic. Not thread-safe: one instance per track.
 #pragma once
 
