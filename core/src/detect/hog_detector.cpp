@@ -9,8 +9,22 @@
 
 namespace minder::core::detail {
 
+namespace {
+
+// dlib decodes its detector from a compressed string on every get_frontal_face_detector() call,
+// which costs 0.15-0.3 s of CPU; a copy of the decoded filters costs nearly nothing. Decoded
+// once per process (a magic static: safe when two threads build scanners at once) and only ever
+// read, so concurrent copies are safe too. This matters beyond start-up: DetectorPool builds its
+// second instance on the first frame that scans two windows at once.
+const dlib::frontal_face_detector& decoded_frontal_detector() {
+  static const dlib::frontal_face_detector detector = dlib::get_frontal_face_detector();
+  return detector;
+}
+
+}  // namespace
+
 struct HogScanner::Impl {
-  dlib::frontal_face_detector detector = dlib::get_frontal_face_detector();
+  dlib::frontal_face_detector detector = decoded_frontal_detector();
 };
 
 HogScanner::HogScanner(int max_levels) : impl_(std::make_unique<Impl>()) {
