@@ -84,6 +84,12 @@ std::vector<ScanSlice> MultiFaceTracker::search_slices(const cv::Size& image, co
 void MultiFaceTracker::update(const cv::Mat& image, double t, const std::vector<Detection>& detections,
                               const std::vector<Detection>& support, const std::vector<Detection>& candidates) {
   advance(image, t);
+  apply_detections(image, t, detections, support, candidates);
+}
+
+void MultiFaceTracker::apply_detections(const cv::Mat& image, double t, const std::vector<Detection>& detections,
+                                        const std::vector<Detection>& support,
+                                        const std::vector<Detection>& candidates) {
   // A provisional track unseen for longer than max_gap_s is gone before this frame's sightings
   // are associated: a sighting after a longer gap starts again from one hit.
   std::erase_if(entries_, [&](const Entry& e) { return e.provisional && t - e.last_detected_t > params_.candidates.max_gap_s; });

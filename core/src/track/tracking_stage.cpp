@@ -1,6 +1,7 @@
 #include <minder/core/track/tracking_stage.hpp>
 
 #include <minder/core/detect/factory.hpp>
+#include <minder/core/parallel.hpp>
 #include <minder/core/track/metrics.hpp>
 
 #include <opencv2/imgproc.hpp>
@@ -90,48 +91,67 @@ void TrackingStage::process(const Frame& frame, FrameResult& result) {
   const bool sweeping = next_slice_ < sweep_.size();
   const bool region = !sweeping && params_.region_detect_interval > 0 && k % params_.region_detect_interval == 0;
 
-  std::vector<Detection> detections;
-  std::vector<Detection> support;     // the region detector's: may confirm live tracks, never birth
-  std::vector<Detection> candidates;  // the detector's unconfirmed faces, when the tracker uses them
+  // The windows come from the boxes before this frame's step: detection and the tracker's step
+  // then run side by side (run_concurrently; both only read the image), their per-window and
+  // per-face loops shared between the threads, so a sweep slice, which is one piece of work,
+  // no longer runs alone on one thread.
   const bool with_candidates = params_.tracker.candidates.enabled;
-  const auto start = std::chrono::steady_clock::now();
+  std::optional<ScanSlice> slice;
+  std::vector<ScanSlice> slices, sized;
   if (sweeping) {
-    const std::vector<ScanSlice> slice{sweep_[next_slice_++]};
-    if (with_candidates) {
-      ScanResult found = detectors_.scan(image, slice);
-      detections = std::move(found.faces);
-      candidates = std::move(found.candidates);
-    } else {
-      detections = detectors_.detect(image, slice);
-    }
+    slice = sweep_[next_slice_++];
   } else if (region) {
     std::vector<int> ids;
     for (const auto& t : live) ids.push_back(t.id);
     const auto chosen = region_schedule_.select(ids);
-    const auto slices = tracker_.search_slices(image.size(), chosen, params_.region_size_ratio);
-    if (!slices.empty()) detections = detectors_.detect(image, slices);
-    // The windows in which the detector confirmed nothing: a live track says a face is there.
-    const auto bare = [&](std::vector<ScanSlice> from) {
-      std::erase_if(from, [&](const ScanSlice& sl) {
-        return std::any_of(detections.begin(), detections.end(),
-                           [&](const Detection& d) { return sl.roi.contains(cv::Point(centre(d.box))); });
-      });
-      return from;
-    };
-    if (with_candidates) {
-      // Candidates of the track's own size only: the cascade's cost is in its many levels.
-      const auto sized = bare(tracker_.search_slices(image.size(), chosen, kCandidateSizeRatio));
-      if (!sized.empty()) candidates = detectors_.scan(image, sized).candidates;
-    }
-    if (region_detector_) {
-      const auto windows = bare(slices);
-      if (!windows.empty()) support = region_detector_->detect(image, windows);
-    }
+    slices = tracker_.search_slices(image.size(), chosen, params_.region_size_ratio);
+    // Candidates of the track's own size only: the cascade's cost is in its many levels.
+    if (with_candidates) sized = tracker_.search_slices(image.size(), chosen, kCandidateSizeRatio);
   }
-  detection_ms_ += ms_since(start);
+
+  std::vector<Detection> detections;
+  std::vector<Detection> support;     // the region detector's: may confirm live tracks, never birth
+  std::vector<Detection> candidates;  // the detector's unconfirmed faces, when the tracker uses them
+  const auto detect = [&] {
+    const auto start = std::chrono::steady_clock::now();
+    if (slice) {
+      if (with_candidates) {
+        ScanResult found = detectors_.scan(image, {*slice});
+        detections = std::move(found.faces);
+        candidates = std::move(found.candidates);
+      } else {
+        detections = detectors_.detect(image, {*slice});
+      }
+    } else if (region) {
+      if (!slices.empty()) detections = detectors_.detect(image, slices);
+      // The windows in which the detector confirmed nothing: a live track says a face is there.
+      const auto bare = [&](std::vector<ScanSlice> from) {
+        std::erase_if(from, [&](const ScanSlice& sl) {
+          return std::any_of(detections.begin(), detections.end(),
+                             [&](const Detection& d) { return sl.roi.contains(cv::Point(centre(d.box))); });
+        });
+        return from;
+      };
+      if (with_candidates) {
+        const auto windows = bare(sized);
+        if (!windows.empty()) candidates = detectors_.scan(image, windows).candidates;
+      }
+      if (region_detector_) {
+        const auto windows = bare(slices);
+        if (!windows.empty()) support = region_detector_->detect(image, windows);
+      }
+    }
+    detection_ms_ += ms_since(start);
+  };
+  const auto step = [&] {
+    const auto start = std::chrono::steady_clock::now();
+    tracker_.advance(image, frame.t);
+    tracking_ms_ += ms_since(start);
+  };
+  run_concurrently({detect, step});
 
   const auto track_start = std::chrono::steady_clock::now();
-  tracker_.update(image, frame.t, detections, support, candidates);
+  tracker_.apply_detections(image, frame.t, detections, support, candidates);
   tracking_ms_ += ms_since(track_start);
 
   const auto up = static_cast<float>(1.0 / s);

@@ -122,6 +122,12 @@ class MultiFaceTracker {
   // provisional tracks (CandidateBirthParams; ignored when not enabled).
   void update(const cv::Mat& image, double t, const std::vector<Detection>& detections,
               const std::vector<Detection>& support = {}, const std::vector<Detection>& candidates = {});
+  // update() in its two halves, for a caller that detects while the tracks advance (both read
+  // only the image; the search windows must be taken before advance moves the boxes):
+  // advance(image, t) then apply_detections(image, t, ...) is update(image, t, ...), exactly.
+  void advance(const cv::Mat& image, double t);
+  void apply_detections(const cv::Mat& image, double t, const std::vector<Detection>& detections,
+                        const std::vector<Detection>& support = {}, const std::vector<Detection>& candidates = {});
 
   // Starts a confirmed track on `box`, given in the reported convention (`face_box`; the
   // eval's --init gt); returns its id.
@@ -146,7 +152,6 @@ class MultiFaceTracker {
     bool provisional = false;  // a candidate birth not yet confirmed (CandidateBirthParams)
   };
 
-  void advance(const cv::Mat& image, double t);
   void associate(const cv::Mat& image, double t, const std::vector<Detection>& detections,
                  const std::vector<Detection>& support, const std::vector<Detection>& candidates);
   // Gated global assignment of `dets` (face boxes) to the entries flagged in `open`, and each
