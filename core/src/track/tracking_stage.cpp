@@ -93,8 +93,8 @@ void TrackingStage::process(const Frame& frame, FrameResult& result) {
 
   // The windows come from the boxes before this frame's step: detection and the tracker's step
   // then run side by side (run_concurrently; both only read the image), their per-window and
-  // per-face loops shared between the threads, so a sweep slice, which is one piece of work,
-  // no longer runs alone on one thread.
+  // per-face loops shared between the threads, so a slice of a sweep, which is one piece of
+  // work, no longer runs alone on one thread.
   const bool with_candidates = params_.tracker.candidates.enabled;
   std::optional<ScanSlice> slice;
   std::vector<ScanSlice> slices, sized;
@@ -148,7 +148,16 @@ void TrackingStage::process(const Frame& frame, FrameResult& result) {
     tracker_.advance(image, frame.t);
     tracking_ms_ += ms_since(start);
   };
-  run_concurrently({detect, step});
+  // A full scan in one piece (full_detect_slices 1) is the frame's big job: it keeps OpenCV's
+  // pool for its own loops (the candidate cascade splits its rows), which run serially inside
+  // ours; beside the steps it would leave the other thread idle (default config, 8 faces: 26
+  // against 31 fps on two threads). Either way one thread gives the same order.
+  if (slice && sweep_.size() == 1) {
+    detect();
+    step();
+  } else {
+    run_concurrently({detect, step});
+  }
 
   const auto track_start = std::chrono::steady_clock::now();
   tracker_.apply_detections(image, frame.t, detections, support, candidates);

@@ -24,9 +24,10 @@
 // kept) once per frame, detection and tracking run on the small copy, and every box and
 // velocity is scaled back, so results are always in pixels of the frame given. The detector's
 // pixel sizes (min_size) then apply to the small copy. 0 = the frame as it is.
-// Threads: a frame's detection (a sweep slice or the region windows) runs beside the tracker's
-// per-face steps (run_concurrently; the windows are taken from the boxes before the step, as
-// with one thread), then the detections are associated. The search windows are scanned one
+// Threads: a frame's detection (a slice of a sweep of several, or the region windows) runs
+// beside the tracker's per-face steps (run_concurrently; the windows are taken from the boxes
+// before the step, as with one thread), then the detections are associated; a full scan in one
+// piece runs before the steps, with OpenCV's pool for its own loops. The search windows are scanned one
 // detector instance per thread (DetectorPool), with the same detections as one instance, and
 // the windows and the faces' steps are shared out between the threads as they free up. The
 // result is the same for any thread count.
