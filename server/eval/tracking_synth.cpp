@@ -14,6 +14,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 
@@ -48,6 +49,18 @@ nlohmann::json run(const minder::eval::Args& args) {
   track::TrackingStage stage(params);
 
   if (args.has("write-frames")) std::filesystem::create_directories(args.str("write-frames"));
+  // Per frame one row per true face (its box scored against: the reported convention), per
+  // reported track and per detection (the detector's convention), for per-frame diagnosis.
+  std::ofstream dump;
+  if (args.has("dump")) {
+    dump.open(args.str("dump"));
+    if (!dump) throw UsageError("--dump: cannot write " + args.str("dump"));
+    dump << "frame,kind,id,state,x,y,w,h\n";
+  }
+  const auto row = [&](int k, const char* kind, int id, std::string_view state, const cv::Rect2f& b) {
+    dump << k << ',' << kind << ',' << id << ',' << state << ',' << b.x << ',' << b.y << ',' << b.width << ','
+         << b.height << '\n';
+  };
   track::CardinalityScore score;
   // Per face: visible frames on which a detection of this frame overlaps it at IoU >= 0.5 (the
   // scoring threshold), to tell detector misses from tracker misses.
@@ -65,6 +78,11 @@ nlohmann::json run(const minder::eval::Args& args) {
     std::vector<track::GroundTruthFace> truth = f.faces;
     for (auto& g : truth) g.box = track::face_box_of(g.box, params.tracker.face_box);
     score.add(truth, result.tracks);
+    if (dump.is_open()) {
+      for (const auto& g : truth) row(k, "face", g.id, g.visible ? "visible" : "hidden", g.box);
+      for (const auto& t : result.tracks) row(k, "track", t.id, track::to_string(t.state), t.box);
+      for (const auto& d : result.detections) row(k, "detection", 0, "", d.box);
+    }
     // Detections stay in the detector's convention: compared with the scene's own boxes.
     for (const auto& g : f.faces) {
       if (!g.visible) continue;
@@ -116,8 +134,9 @@ nlohmann::json run(const minder::eval::Args& args) {
 const minder::eval::Registration kTrackingSynth{{
     "tracking-synth",
     "--photos DIR --gt CSV --type A|B|C [--frames N] [--seed S] [--faces K] [--face-width PX] [--tracker pf|camshift|csrt] "
-    "[--detector METHOD] [--tracker-config JSON|FILE] [--write-frames DIR] [--per-face]",
-    {"photos", "gt", "type", "frames", "seed", "faces", "face-width", "tracker", "detector", "tracker-config", "write-frames"},
+    "[--detector METHOD] [--tracker-config JSON|FILE] [--write-frames DIR] [--dump CSV] [--per-face]",
+    {"photos", "gt", "type", "frames", "seed", "faces", "face-width", "tracker", "detector", "tracker-config", "write-frames",
+     "dump"},
     {"per-face"},
     run,
 }};

@@ -1,7 +1,8 @@
 // FaceDetector::scan's candidates, on the synthetic scene of a face the fused detector's verifier
 // refuses (dlib_faces 2007_007763.jpg 381,89: a turned face; type A seed 2): detect() finds it on
 // almost no frame, scan() reports it as a candidate on most of them, never on grey frames, and
-// never where a face is confirmed. Skipped when ../shared/data is absent.
+// never where a face is confirmed, and centred where the verifier puts the face (not on the
+// cascade's cheek-shifted box). Skipped when ../shared/data is absent.
 #include <minder/core/detect/factory.hpp>
 #include <minder/core/detect/grouping.hpp>
 #include <minder/core/track/face_photos.hpp>
@@ -11,6 +12,9 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
 
 namespace {
 
@@ -50,6 +54,37 @@ TEST(FusedCandidates, AFaceTheVerifierRefusesIsACandidateOnColourFramesOnly) {
   }
   EXPECT_LE(detected, 3);                    // measured 1 of 30
   EXPECT_GE(candidate, kFrames / 2);         // measured 22 of 30
+}
+
+// The cascade's box of this turned face, mapped by the frontal median, sits 0.24 dlib widths
+// toward the visible cheek; placed on the verifier's best (sub-threshold) window it is centred
+// on the annotation. Its size stays the mapped one (the verifier's window has a fixed size).
+TEST(FusedCandidates, ATurnedFacesCandidateIsCentredWhereTheVerifierPutsTheFace) {
+  MINDER_REQUIRE_SHARED_DATA(dir, "detection/dlib_faces");
+  track::SceneParams sp;
+  sp.type = track::SceneType::A;
+  sp.seed = 2;
+  const track::SyntheticScene scene(track::load_face_photos(dir, dir / "gt_boxes.csv").faces, sp);
+  const auto detector = mc::create_face_detector(mc::DetectorParams{});
+  std::vector<float> dx, dy, width;
+  for (int k = 0; k < kFrames; ++k) {
+    const track::SceneFrame f = scene.render(k);
+    const cv::Rect2f truth = f.faces.at(0).box;
+    for (const auto& c : detector->scan(f.image, {{cv::Rect(cv::Point(), scene.size())}}).candidates) {
+      if (mc::iou(c.box, truth) < 0.3f) continue;
+      dx.push_back((c.box.x + c.box.width / 2 - truth.x - truth.width / 2) / truth.width);
+      dy.push_back((c.box.y + c.box.height / 2 - truth.y - truth.height / 2) / truth.width);
+      width.push_back(c.box.width / truth.width);
+    }
+  }
+  ASSERT_GE(dx.size(), static_cast<std::size_t>(kFrames / 2));
+  const auto median = [](std::vector<float> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  EXPECT_LE(std::abs(median(dx)), 0.1f);  // measured -0.07; 0.24 with the mapped box alone
+  EXPECT_LE(std::abs(median(dy)), 0.1f);  // measured 0.004
+  EXPECT_NEAR(median(width), 0.89f, 0.05f);  // measured 0.89, with the mapped box alone too
 }
 
 TEST(FusedCandidates, WithoutACandidateCascadeThereAreNone) {

@@ -33,11 +33,19 @@ constexpr double kCandidateScaleFactor = 1.1;
 constexpr float kVerifierShiftX = -0.030f;
 constexpr float kVerifierShiftY = 0.006f;
 constexpr float kVerifierWidth = 0.859f;
+// placed_candidate: the verifier's SVM margin down to which its best window places a candidate.
+// dlib's own threshold is 0; a candidate is already a cascade hit with skin, so a weaker
+// verifier response only has to say where in it the face is. Measured on synthetic scenes
+// A/B/C seeds 1-3 (README): -0.6 and -1.5 differ from -1.0 by at most 0.007 mc, except that
+// -1.5 gives C seed 1 two id switches.
+constexpr double kPlacementMinMargin = -1.0;
 
 bool is_window_skin(const cv::Vec3b& px) {
   const Yuv c = bgr_to_yuv(px[0], px[1], px[2]);
   return c.v > kWindowMinV && skin_uv_nonlinear(c.u, c.v);
 }
+
+cv::Point2f centre_of(const cv::Rect2f& r) { return {r.x + r.width / 2, r.y + r.height / 2}; }
 
 bool confirms(const cv::Rect2f& hit, const cv::Rect2f& proposal) {
   const cv::Point2f c(hit.x + hit.width / 2, hit.y + hit.height / 2);
@@ -104,6 +112,24 @@ FusedDetector::FusedDetector(const FusedParams& params)
 }
 
 std::optional<Detection> FusedDetector::verify(const cv::Mat& image, const cv::Rect2f& box) {
+  return best_verifier_hit(image, box, params_.verify_min_score);
+}
+
+Detection FusedDetector::placed_candidate(const cv::Mat& image, Detection candidate) {
+  // The fixed cascade-to-dlib mapping is a median over frontal faces. On a turned face the
+  // cascade's box sits toward the visible cheek, away from where dlib (and its annotations) put
+  // the face: on dlib_faces 2007_007763.jpg 381,89 the mapped box is 0.24 dlib widths off. dlib's
+  // window at the candidate's scale, below its confirming margin, still peaks on the face.
+  // Only the centre is taken: with one pyramid level the window's size is fixed by the scan
+  // scale (about 0.86 of the box it is given), so it says nothing about the face's size, which
+  // stays the mapped one.
+  if (const auto hit = best_verifier_hit(image, candidate.box, kPlacementMinMargin))
+    candidate.box += centre_of(hit->box) - centre_of(candidate.box);
+  return candidate;
+}
+
+std::optional<Detection> FusedDetector::best_verifier_hit(const cv::Mat& image, const cv::Rect2f& box,
+                                                          double min_margin) {
   // The crop comes from the whole image, not the scanned region: a face at a region's (or a
   // sweep slice's) edge keeps the context the verifier was trained with.
   const float pad = static_cast<float>(params_.verify_margin) * box.width;
@@ -114,7 +140,7 @@ std::optional<Detection> FusedDetector::verify(const cv::Mat& image, const cv::R
   const double scale = params_.verify_size / static_cast<double>(box.width);
   cv::Mat patch;
   cv::resize(to_grey(image(crop)), patch, {}, scale, scale, scale < 1.0 ? cv::INTER_AREA : cv::INTER_LINEAR);
-  const auto hits = verifier_.scan(patch, 0, params_.verify_min_score);
+  const auto hits = verifier_.scan(patch, 0, min_margin);
   const cv::Rect2f local((box.x - crop.x) * static_cast<float>(scale),
                          (box.y - crop.y) * static_cast<float>(scale),
                          box.width * static_cast<float>(scale), box.height * static_cast<float>(scale));
@@ -265,7 +291,7 @@ std::vector<Detection> FusedDetector::run(const cv::Mat& image, const cv::Rect& 
     if (!candidates || !colour) continue;
     for (Detection& c : candidate_hits(equalised, w, lo, hi)) {
       c.box += origin;
-      if (centre_skin_share(image, c.box) >= params_.min_skin_share) candidates->push_back(c);
+      if (centre_skin_share(image, c.box) >= params_.min_skin_share) candidates->push_back(placed_candidate(image, c));
     }
   }
   confirmed = suppress_overlaps(std::move(confirmed), kDuplicateIou);

@@ -31,7 +31,9 @@ namespace minder::core::detail {
 // Candidates (scan, colour frames only): a second cascade (`candidate_cascade`, Haar frontal by
 // default: it accepts faces turned a little, which neither the LBP proposer nor dlib's HOG does)
 // scans the same search windows; its faces with enough centre skin that overlap no confirmed
-// face are the candidates, boxes mapped to the verifier's convention (candidate_to_verifier_box).
+// face are the candidates, boxes mapped to the verifier's convention (candidate_to_verifier_box)
+// and re-centred on the verifier's best window at their scale, even a sub-threshold one
+// (placed_candidate: on a turned face the cascade's box sits toward the visible cheek).
 // On grey frames there is no skin cue and no candidate. detect() skips this step.
 // Not thread-safe.
 class FusedDetector final : public RegionDetector {
@@ -54,6 +56,13 @@ class FusedDetector final : public RegionDetector {
                                                int min_face, int max_face);
   // `box` in `image` coordinates (BGR or grey, the whole image).
   [[nodiscard]] std::optional<Detection> verify(const cv::Mat& image, const cv::Rect2f& box);
+  // The verifier's strongest hit of margin >= `min_margin` that confirms `box` (centre inside,
+  // similar width), in `image` coordinates.
+  [[nodiscard]] std::optional<Detection> best_verifier_hit(const cv::Mat& image, const cv::Rect2f& box,
+                                                           double min_margin);
+  // `candidate` (in the verifier's convention) re-centred on the verifier's best window at its
+  // scale, even one below the confirming margin; its size is kept. Unchanged without any hit.
+  [[nodiscard]] Detection placed_candidate(const cv::Mat& image, Detection candidate);
   // The candidate cascade's faces in `window`, in the verifier's convention.
   [[nodiscard]] std::vector<Detection> candidate_hits(const cv::Mat& small, const cv::Rect& window, int min_face,
                                                       int max_face);
