@@ -3,7 +3,8 @@
 // figures minus a margin (runs vary by about 0.005 between identical invocations). Seeds are
 // chosen for what they exercise: B seed 3 has three faces the default detector finds; C seed
 // 1 crosses a face behind one that only the Haar region scan or the candidate births confirm;
-// B seed 1 holds a face only the candidate births start. Skipped when
+// B seed 1 holds a face only the candidate births start; A seed 2 a turned face followed on
+// its candidates alone. Skipped when
 // ../shared/data is absent.
 #include <minder/core/track/face_photos.hpp>
 #include <minder/core/track/face_box.hpp>
@@ -58,6 +59,14 @@ TEST(SyntheticTrackingRegression, TypeBSeed3ThreeFacesWithoutOverlap) {
 TEST(SyntheticTrackingRegression, TypeBSeed1AFaceOnlyTheCandidatesFind) {
   MINDER_REQUIRE_SHARED_DATA(dir, "detection/dlib_faces");
   expect_at_least(run(dir, track::SceneType::B, 1, {}), 0.97, 0.02);  // measured 0.988 / 0.009
+}
+
+// A seed 2's face (2007_007763.jpg 381,89, turned) is a candidate on almost every frame and
+// confirmed on almost none; its candidates are placed where the verifier puts the face, not
+// on the cascade's cheek-shifted box (before: mc 0.933, fc 0.043, a third of its frames off).
+TEST(SyntheticTrackingRegression, TypeASeed2ATurnedFaceFollowedOnItsCandidates) {
+  MINDER_REQUIRE_SHARED_DATA(dir, "detection/dlib_faces");
+  expect_at_least(run(dir, track::SceneType::A, 2, {}), 0.97, 0.01);  // measured 0.980 / 0.003
 }
 
 // C seed 1: that face passes in front of a tracked one; with its own track, occlusion mode sees
