@@ -48,8 +48,7 @@ bool is_window_skin(const cv::Vec3b& px) {
 cv::Point2f centre_of(const cv::Rect2f& r) { return {r.x + r.width / 2, r.y + r.height / 2}; }
 
 bool confirms(const cv::Rect2f& hit, const cv::Rect2f& proposal) {
-  const cv::Point2f c(hit.x + hit.width / 2, hit.y + hit.height / 2);
-  return proposal.contains(c) && hit.width < kConfirmSizeRatio * proposal.width &&
+  return proposal.contains(centre_of(hit)) && hit.width < kConfirmSizeRatio * proposal.width &&
          proposal.width < kConfirmSizeRatio * hit.width;
 }
 
@@ -120,7 +119,8 @@ Detection FusedDetector::placed_candidate(const cv::Mat& image, Detection candid
   // cascade's box sits toward the visible cheek, away from where dlib (and its annotations) put
   // the face: on dlib_faces 2007_007763.jpg 381,89 the mapped box is 0.24 dlib widths off. dlib's
   // window at the candidate's scale, below its confirming margin, still peaks on the face.
-  // Only the centre is taken: with one pyramid level the window's size is fixed by the scan
+  // The hit's centre lies inside the candidate's box (confirms), so the shift is bounded by
+  // half its size. Only the centre is taken: with one pyramid level the window's size is fixed by the scan
   // scale (about 0.86 of the box it is given), so it says nothing about the face's size, which
   // stays the mapped one.
   if (const auto hit = best_verifier_hit(image, candidate.box, kPlacementMinMargin))
