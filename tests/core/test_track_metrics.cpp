@@ -67,6 +67,20 @@ TEST(CardinalityScore, AHiddenFaceNeverTakesTheTrackOfTheFaceInFront) {
   EXPECT_EQ(r.R_prime, 1) << "track 1, off the hidden face, is a false report on that frame";
 }
 
+TEST(CardinalityScore, AFaceKeepsItsTrackWhileItStillOverlaps) {
+  // Face 1 in front of hidden face 0: both tracks overlap face 1 at IoU >= 0.5, and on the middle
+  // frame track 1 (face 0's, coasting behind) overlaps it a little better than track 2.
+  track::CardinalityScore score;
+  const cv::Rect2f f0{100, 100, 50, 50}, f1{104, 100, 50, 50}, away{300, 100, 50, 50};
+  score.add({{0, away, true}, {1, f1, true}}, {reported(1, away), reported(2, f1)});
+  score.add({{0, f0, false}, {1, f1, true}}, {reported(1, {103, 100, 50, 50}), reported(2, {112, 100, 50, 50})});
+  score.add({{0, away, true}, {1, f1, true}}, {reported(1, away), reported(2, f1)});
+  const auto r = score.result();
+  EXPECT_EQ(r.id_switches, 0) << "face 1 keeps track 2, which still overlaps it";
+  EXPECT_EQ(r.A_prime, 5);
+  EXPECT_EQ(r.R_prime, 0) << "track 1 on the hidden face it follows is no false report";
+}
+
 TEST(CardinalityScore, ASwapThroughACrossingIsCounted) {
   track::CardinalityScore score;
   const cv::Rect2f left{0, 0, 40, 40}, right{200, 0, 40, 40};

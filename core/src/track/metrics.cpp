@@ -83,15 +83,32 @@ void CardinalityScore::add(const std::vector<GroundTruthFace>& gt, const std::ve
   // Visible faces first, then the tracks left over against the hidden ones: during a crossing
   // the track of the face in front overlaps the hidden face too, and must not be taken from
   // the face it follows to excuse another track.
+  // A visible face keeps the track it had when it was last seen while that track still overlaps
+  // it at min_iou (CLEAR MOT's rule, Bernardin & Stiefelhagen 2008): otherwise two tracks over
+  // one face (the face in front and the one hidden behind it) would trade it frame by frame on
+  // IoU differences of a few pixels and count as identity switches no track made.
+  std::vector<std::optional<int>> kept(reported.size());
+  std::vector<bool> face_kept(gt.size(), false);
+  for (std::size_t j = 0; j < gt.size(); ++j) {
+    const auto last = last_track_of_face_.find(gt[j].id);
+    if (!gt[j].visible || last == last_track_of_face_.end()) continue;
+    for (std::size_t i = 0; i < reported.size(); ++i)
+      if (!kept[i] && reported[i]->id == last->second && iou(reported[i]->box, gt[j].box) >= min_iou_) {
+        kept[i] = static_cast<int>(j);
+        face_kept[j] = true;
+      }
+  }
   const double inf = std::numeric_limits<double>::infinity();
   const auto match_to = [&](bool visible, const std::vector<std::optional<int>>& taken) {
     std::vector<std::vector<double>> cost(reported.size(), std::vector<double>(gt.size(), inf));
     for (std::size_t i = 0; i < reported.size(); ++i)
       for (std::size_t j = 0; j < gt.size(); ++j)
-        if (!taken[i] && gt[j].visible == visible) cost[i][j] = 1.0 - iou(reported[i]->box, gt[j].box);
+        if (!taken[i] && !face_kept[j] && gt[j].visible == visible) cost[i][j] = 1.0 - iou(reported[i]->box, gt[j].box);
     return assign(cost, 1.0 - min_iou_);
   };
-  auto match = match_to(true, std::vector<std::optional<int>>(reported.size()));
+  auto match = match_to(true, kept);
+  for (std::size_t i = 0; i < reported.size(); ++i)
+    if (!match[i]) match[i] = kept[i];
   const auto hidden = match_to(false, match);
   for (std::size_t i = 0; i < reported.size(); ++i)
     if (!match[i]) match[i] = hidden[i];

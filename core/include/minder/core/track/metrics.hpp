@@ -78,8 +78,9 @@ struct CardinalityResult {
   std::map<int, FaceCardinality> faces;  // by GroundTruthFace::id
 };
 
-// Correspondence per frame: a global assignment of reported tracks to the visible GT faces with
-// IoU >= min_iou, then of the tracks left over to the hidden faces (so a track coasting over a
+// Correspondence per frame: a visible face keeps last frame's track while it still overlaps at
+// min_iou (CLEAR MOT), then a global assignment of the other reported tracks to the other visible
+// GT faces with IoU >= min_iou, then of the tracks left over to the hidden faces (so a track coasting over a
 // hidden face is not a false alarm, and a hidden face never takes the track of the face in
 // front of it). Identity switches are counted on visible frames only: a face's track id when
 // it is seen differs from the one it had when it was last seen.
