@@ -150,7 +150,9 @@ std::optional<Detection> FusedDetector::best_verifier_hit(const cv::Mat& image, 
     best = h;
   }
   if (!best) return std::nullopt;
-  return Detection{unscale_box(best->box, scale, cv::Point2f(crop.tl())), margin_to_score(best->score), true};
+  // Verified only at the confirming margin: a placement hit below it says where, not whether.
+  return Detection{unscale_box(best->box, scale, cv::Point2f(crop.tl())), margin_to_score(best->score),
+                   best->score >= params_.verify_min_score};
 }
 
 std::vector<cv::Rect> FusedDetector::search_windows(const cv::Mat& bgr, int min_face) const {
