@@ -120,6 +120,48 @@ TEST(CandidateBirths, CandidatesCorrectALiveTrackAndNeverDuplicateIt) {
   EXPECT_DOUBLE_EQ(snap.tracks[0].last_detected_t, 29 / kFps);
 }
 
+// Six sightings (candidates, or detections with `detected`), then 20 silent frames: the track's
+// boxes on the silent frames.
+std::vector<cv::Rect2f> silent_boxes(double bridge_gain, bool detected) {
+  track::TrackerParams params;
+  params.pf.bridge_gain = bridge_gain;
+  track::MultiFaceTracker tracker(params);
+  std::vector<cv::Rect2f> boxes;
+  for (int k = 0; k < 26; ++k) {
+    const std::vector<Detection> seen = k < 6 ? std::vector<Detection>{{disc_box(k), 0.9f}} : std::vector<Detection>{};
+    if (detected) tracker.update(frame(k), k / kFps, seen);
+    else tracker.update(frame(k), k / kFps, {}, {}, seen);
+    if (k >= 6 && !tracker.tracks().empty()) boxes.push_back(tracker.tracks().front().box);
+  }
+  return boxes;
+}
+
+TEST(CandidateBirths, ATrackOnlyCandidatesHaveSeenIsNotCarriedByTheBridge) {
+  // The control: on a detected track the bridge changes the silent frames' boxes.
+  ASSERT_NE(silent_boxes(0.8, true), silent_boxes(0.0, true));
+  // A track confirmed by candidates alone runs exactly as with the bridge off.
+  const auto with = silent_boxes(0.8, false);
+  EXPECT_EQ(with.size(), 20u);
+  EXPECT_EQ(with, silent_boxes(0.0, false));
+}
+
+TEST(CandidateBirths, ADetectionGivesACandidateBornTrackTheBridge) {
+  const auto run = [](double bridge_gain) {
+    track::TrackerParams params;
+    params.pf.bridge_gain = bridge_gain;
+    track::MultiFaceTracker tracker(params);
+    for (int k = 0; k < 5; ++k) tracker.update(frame(k), k / kFps, {}, {}, {{disc_box(k), 0.5f}});
+    tracker.update(frame(5), 5 / kFps, {{disc_box(5), 0.9f}});
+    std::vector<cv::Rect2f> boxes;
+    for (int k = 6; k < 26; ++k) {
+      tracker.update(frame(k), k / kFps, {});
+      boxes.push_back(tracker.tracks().at(0).box);
+    }
+    return boxes;
+  };
+  EXPECT_NE(run(0.8), run(0.0));
+}
+
 TEST(CandidateBirths, DisabledCandidatesAreIgnored) {
   track::TrackerParams params;
   params.candidates.enabled = false;

@@ -98,7 +98,7 @@ class ParticleFilter final : public TargetTracker {
 
     if (occlusion) {
       bridge_.forget();
-    } else if (t > detected_t_) {
+    } else if (bridge_allowed_ && t > detected_t_) {
       // The filter takes its first sample on the first silent frame, where the face is still
       // about where it was detected; it corrects only from bridge_after_s on.
       bridge(image, estimate, kept, t - detected_t_ > p_.bridge_after_s);
@@ -135,6 +135,11 @@ class ParticleFilter final : public TargetTracker {
     history_.push(centre(estimate));
     t_ = t;
     return TargetEstimate{estimate, appearance_, visible};
+  }
+
+  void allow_bridge(bool allowed) override {
+    bridge_allowed_ = allowed;
+    if (!allowed) bridge_.forget();
   }
 
   void correct(const cv::Mat& image, const cv::Rect2f& box, double t) override {
@@ -292,6 +297,7 @@ class ParticleFilter final : public TargetTracker {
   double appearance_ = 0.0;
   int passes_ = 0;
   bool occlusion_ = false;
+  bool bridge_allowed_ = true;
 };
 
 }  // namespace

@@ -182,7 +182,13 @@ void MultiFaceTracker::associate(const cv::Mat& image, double t, const std::vect
   const std::size_t before = entries_.size();
   for (std::size_t j = 0; j < cands.size(); ++j)
     if (!taken[j] && !overlaps_track(cands[j].box, entries_.size())) birth(image, t, cands[j].box, cands[j].score);
-  for (std::size_t i = before; i < entries_.size(); ++i) entries_[i].provisional = true;
+  for (std::size_t i = before; i < entries_.size(); ++i) {
+    entries_[i].provisional = true;
+    // No bridge until a detection confirms the face: four candidate sightings make a track, but
+    // a correlation filter would then hold it on the texture it started on for as long as the
+    // face model agrees (synthetic C seed 6: a track beside a face for 230 frames).
+    entries_[i].target->allow_bridge(false);
+  }
 }
 
 std::vector<bool> MultiFaceTracker::match(const cv::Mat& image, double t, const std::vector<Detection>& dets,
@@ -226,7 +232,10 @@ std::vector<bool> MultiFaceTracker::match(const cv::Mat& image, double t, const 
     e.visible = true;
     e.last_seen_t = e.last_detected_t = t;
     ++e.hits;
-    if (verified) e.provisional = false;
+    if (verified) {
+      e.provisional = false;
+      e.target->allow_bridge(true);
+    }
   }
   return used;
 }

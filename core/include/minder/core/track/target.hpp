@@ -47,6 +47,11 @@ class TargetTracker {
   // Similarity in [0, 1] of the face model to the image inside `box` (for association).
   [[nodiscard]] virtual double appearance_at(const cv::Mat& image, const cv::Rect2f& box) const = 0;
   [[nodiscard]] virtual TargetSnapshot snapshot() const = 0;
+  // Whether a correlation filter may carry the target through detector silence (trackers without
+  // one ignore it). The multi-face tracker withholds it from a track that only the detector's
+  // unconfirmed candidates have seen: a filter would hold such a track on whatever texture it
+  // started on.
+  virtual void allow_bridge(bool /*allowed*/) {}
 };
 
 }  // namespace minder::core::track
