@@ -192,7 +192,7 @@ void MultiFaceTracker::associate(const cv::Mat& image, double t, const std::vect
 }
 
 std::vector<bool> MultiFaceTracker::match(const cv::Mat& image, double t, const std::vector<Detection>& dets,
-                                          std::vector<bool>& open, bool verified) {
+                                          std::vector<bool>& open, bool are_detections) {
   std::vector<bool> used(dets.size(), false);
   if (dets.empty()) return used;
   const double inf = std::numeric_limits<double>::infinity();
@@ -232,7 +232,7 @@ std::vector<bool> MultiFaceTracker::match(const cv::Mat& image, double t, const 
     e.visible = true;
     e.last_seen_t = e.last_detected_t = t;
     ++e.hits;
-    if (verified) {
+    if (are_detections) {
       e.provisional = false;
       e.target->allow_bridge(true);
     }

@@ -159,10 +159,10 @@ class MultiFaceTracker {
                  const std::vector<Detection>& support, const std::vector<Detection>& candidates);
   // Gated global assignment of `dets` (face boxes) to the entries flagged in `open`, and each
   // matched entry corrected; returns which detections were used and clears `open` for the
-  // entries matched. `verified`: the detections are confirmed faces (a provisional entry they
-  // match becomes ordinary).
+  // entries matched. `are_detections`: `dets` are the detector's faces, not its candidates (a
+  // provisional entry they match becomes ordinary and may use the silence bridge).
   std::vector<bool> match(const cv::Mat& image, double t, const std::vector<Detection>& dets,
-                          std::vector<bool>& open, bool verified);
+                          std::vector<bool>& open, bool are_detections);
   // Whether `box` overlaps a live track too much to be a new face.
   [[nodiscard]] bool overlaps_track(const cv::Rect2f& box, std::size_t entries) const;
   void update_states(double t);
