@@ -86,11 +86,39 @@ TEST(MotionCue, TermsFromAHandComputedHistory) {
   EXPECT_NEAR(track::motion_cue(h, {2, 3}), 0.25 * 3.0 / adis + 0.6, 1e-12);
 }
 
+// A face moving right and a little up: every recorded orientation is a few degrees above
+// horizontal (negative: image y points down), in bin 1, next to bin 2's edge at 0 degrees.
+TEST(MotionCue, CentredVoteHasNoBinEdgeAtHorizontal) {
+  track::CentreHistory h(20);
+  for (int k = 0; k < 6; ++k) h.push({2.0 * k, -0.1 * k});
+  for (const double a : h.angles()) EXPECT_LT(a, 0.0);
+  const cv::Point2d mean = h.mean();
+  const cv::Point2d up = mean + cv::Point2d(4, -0.7);   // 10 degrees above horizontal
+  const cv::Point2d down = mean + cv::Point2d(4, 0.7);  // 10 degrees below
+  // The paper's bins: only the candidate on the history's side of the edge gets the vote, so
+  // the filter is pulled upward, and its upward estimates keep the history on that side.
+  EXPECT_NEAR(track::motion_terms(h, up, track::OrientationVote::bins).vote, 1.0, 1e-12);
+  EXPECT_NEAR(track::motion_terms(h, down, track::OrientationVote::bins).vote, 0.0, 1e-12);
+  // Centred: both are within 22.5 degrees of every past orientation.
+  EXPECT_NEAR(track::motion_terms(h, up, track::OrientationVote::centred).vote, 1.0, 1e-12);
+  EXPECT_NEAR(track::motion_terms(h, down, track::OrientationVote::centred).vote, 1.0, 1e-12);
+  // 25 degrees below horizontal is outside the window of orientations a few degrees above it.
+  EXPECT_NEAR(track::motion_terms(h, mean + cv::Point2d(3, 1.4), track::OrientationVote::centred).vote, 0.0, 1e-12);
+}
+
+TEST(MotionCue, CentredVoteTakesOrientationsModulo180) {
+  track::CentreHistory h(20);
+  for (int k = 0; k < 4; ++k) h.push({0.01 * k, 3.0 * k});  // straight down: about +89.8 degrees
+  // Straight up from the mean is -90 degrees, the same line of motion.
+  EXPECT_NEAR(track::motion_terms(h, h.mean() + cv::Point2d(0, -5), track::OrientationVote::centred).vote, 1.0, 1e-12);
+}
+
 TEST(MotionCue, HistoryKeepsTheLastNum) {
   track::CentreHistory h(3);
   for (int i = 0; i < 10; ++i) h.push({double(i), 0});
   EXPECT_EQ(h.size(), 3u);
   EXPECT_EQ(h.orientations().size(), 3u);
+  EXPECT_EQ(h.angles().size(), 3u);
   EXPECT_DOUBLE_EQ(h.mean().x, 8.0);
 }
 

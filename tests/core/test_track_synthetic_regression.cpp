@@ -76,6 +76,16 @@ TEST(SyntheticTrackingRegression, TypeCSeed1CrossingsWithCandidateBirths) {
   expect_at_least(run(dir, track::SceneType::C, 1, {}), 0.95, 0.05);  // measured 0.977 / 0.035
 }
 
+// C seed 2: the turned face 0 (2007_007763.jpg 381,89, a candidate-born track) passes behind
+// another face at frames 55-78 and 205-235. In occlusion mode the paper's orientation bins
+// steered its track upward (0.7 of the weight is the motion cue): 20 px above the face by frame
+// 72, and 20 `off` track-frames (main: mc 0.981, fc 0.025). With the centred vote in occlusion
+// mode it stays on the face's line: measured 0.989 / 0.000.
+TEST(SyntheticTrackingRegression, TypeCSeed2TheFaceBehindKeepsItsLine) {
+  MINDER_REQUIRE_SHARED_DATA(dir, "detection/dlib_faces");
+  expect_at_least(run(dir, track::SceneType::C, 2, {}), 0.97, 0.01);
+}
+
 TEST(SyntheticTrackingRegression, TypeCSeed1CrossingsWithTheHaarRegionScan) {
   MINDER_REQUIRE_SHARED_DATA(dir, "detection/dlib_faces");
   track::TrackingStageParams p;

@@ -25,22 +25,23 @@ double motion_likelihood(const MotionTerms& m) {
   return ratio * 0.35 + m.vote * 0.2 + 0.2;
 }
 
-int orientation_bin(cv::Point2d from_mean, cv::Point2d to) {
+double orientation_deg(cv::Point2d from_mean, cv::Point2d to) {
   const double dx = to.x - from_mean.x;
   const double dy = to.y - from_mean.y;
-  double deg = 0.0;
-  if (dx == 0.0) {
-    deg = dy >= 0.0 ? 90.0 : -90.0;
-  } else {
-    deg = std::atan(dy / dx) * 180.0 / std::numbers::pi;
-  }
-  return std::clamp(static_cast<int>(std::floor((deg + 90.0) / 45.0)), 0, 3);
+  if (dx == 0.0) return dy >= 0.0 ? 90.0 : -90.0;
+  return std::atan(dy / dx) * 180.0 / std::numbers::pi;
+}
+
+int orientation_bin(cv::Point2d from_mean, cv::Point2d to) {
+  return std::clamp(static_cast<int>(std::floor((orientation_deg(from_mean, to) + 90.0) / 45.0)), 0, 3);
 }
 
 void CentreHistory::push(cv::Point2d centre) {
   if (!centres_.empty()) {
     orientations_.push_back(orientation_bin(mean(), centre));
     if (orientations_.size() > capacity_) orientations_.pop_front();
+    angles_.push_back(orientation_deg(mean(), centre));
+    if (angles_.size() > capacity_) angles_.pop_front();
   }
   centres_.push_back(centre);
   if (centres_.size() > capacity_) centres_.pop_front();
@@ -49,6 +50,7 @@ void CentreHistory::push(cv::Point2d centre) {
 void CentreHistory::clear() {
   centres_.clear();
   orientations_.clear();
+  angles_.clear();
 }
 
 cv::Point2d CentreHistory::mean() const {
@@ -57,7 +59,7 @@ cv::Point2d CentreHistory::mean() const {
   return centres_.empty() ? sum : sum * (1.0 / double(centres_.size()));
 }
 
-MotionTerms motion_terms(const CentreHistory& history, cv::Point2d candidate) {
+MotionTerms motion_terms(const CentreHistory& history, cv::Point2d candidate, OrientationVote vote) {
   MotionTerms m;
   if (history.size() == 0) return m;
   const cv::Point2d a = history.mean();
@@ -66,16 +68,24 @@ MotionTerms motion_terms(const CentreHistory& history, cv::Point2d candidate) {
   m.adis /= double(history.size());
   const auto& past = history.orientations();
   if (!past.empty()) {
-    const int bin = orientation_bin(a, candidate);
-    const auto same = std::count(past.begin(), past.end(), bin);
+    long same = 0;
+    if (vote == OrientationVote::bins) {
+      same = std::count(past.begin(), past.end(), orientation_bin(a, candidate));
+    } else {
+      const double deg = orientation_deg(a, candidate);
+      same = std::count_if(history.angles().begin(), history.angles().end(), [&](double p) {
+        const double d = std::abs(p - deg);  // orientations are modulo 180: -89 and 89 agree
+        return std::min(d, 180.0 - d) < 22.5;
+      });
+    }
     m.vote = double(same) / double(past.size());
   }
   return m;
 }
 
-double motion_cue(const CentreHistory& history, cv::Point2d candidate) {
+double motion_cue(const CentreHistory& history, cv::Point2d candidate, OrientationVote vote) {
   if (history.size() == 0) return 1.0;
-  return std::clamp(motion_likelihood(motion_terms(history, candidate)), 0.0, 1.0);
+  return std::clamp(motion_likelihood(motion_terms(history, candidate, vote)), 0.0, 1.0);
 }
 
 double combine_cues(double colour, double edge, double motion, double alpha) {

@@ -228,7 +228,10 @@ class ParticleFilter final : public TargetTracker {
       const double mc = bhattacharyya(model_.colour, s.colour);
       const double me = bhattacharyya(model_.edge, s.edge);
       const cv::Point2f c = centre(b);
-      const double mv = motion_cue(history_, {c.x, c.y});
+      // In occlusion mode the motion cue carries most of the weight and the history is the
+      // filter's own estimates, so the paper's bin edges would steer the face behind sideways
+      // (cues.hpp, OrientationVote); outside it the face model leads and the paper's vote stays.
+      const double mv = motion_cue(history_, {c.x, c.y}, occlusion_ ? OrientationVote::centred : OrientationVote::bins);
       const double m = combine_cues(mc, me, mv, alpha);
       const double dis2 = std::max(0.0, 1.0 - m);  // Dis^2 with Dis = sqrt(1 - M)
       out.push_back({b, m, appearance(mc, me), norm * std::exp(-dis2 / (2.0 * p_.sigma * p_.sigma))});

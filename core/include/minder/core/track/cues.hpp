@@ -35,8 +35,13 @@ struct MotionTerms {
 // 45-degree bins 0..3 from -90. A vertical move (x = Ax) is +-90 (bin 3 or 0 by the sign of dy).
 [[nodiscard]] int orientation_bin(cv::Point2d from_mean, cv::Point2d to);
 
-// The last `capacity` centres of one target and the orientation bin each one had when it was
-// recorded (relative to the mean of the centres before it). Value type; copyable.
+// Orientation of Eq. (27) in degrees, unbinned: atan((y - Ay)/(x - Ax)) in [-90, 90]; a
+// vertical move is +-90 by the sign of dy.
+[[nodiscard]] double orientation_deg(cv::Point2d from_mean, cv::Point2d to);
+
+// The last `capacity` centres of one target and the orientation each one had when it was
+// recorded (relative to the mean of the centres before it), as a bin and in degrees. Value
+// type; copyable.
 class CentreHistory {
  public:
   explicit CentreHistory(std::size_t capacity = 20) : capacity_(capacity) {}
@@ -46,24 +51,39 @@ class CentreHistory {
   [[nodiscard]] std::size_t capacity() const { return capacity_; }
   [[nodiscard]] const std::deque<cv::Point2d>& centres() const { return centres_; }
   [[nodiscard]] const std::deque<int>& orientations() const { return orientations_; }
+  [[nodiscard]] const std::deque<double>& angles() const { return angles_; }  // same, in degrees
   [[nodiscard]] cv::Point2d mean() const;
 
  private:
   std::size_t capacity_;
   std::deque<cv::Point2d> centres_;
   std::deque<int> orientations_;  // one per centre that had predecessors
+  std::deque<double> angles_;     // the same orientations in degrees
 };
 
+// How the vote of Eq. (28) counts past orientations that agree with the candidate's.
+//   bins:    the paper's: those in the candidate's own fixed 45-degree bin (orientation_bin).
+//   centred: those within 22.5 degrees of the candidate's orientation (a 45-degree window
+//            centred on it, modulo 180). Fixed bins split a horizontal (or vertical or
+//            diagonal) motion at a bin edge: past orientations a little above and below
+//            horizontal fall in two bins, and whichever side holds more of them rewards
+//            candidates that drift that way, which then add more orientations on that side.
+//            The centred window is symmetric about every candidate, so it has no such edge.
+enum class OrientationVote { bins, centred };
+
 // Terms of Eq. (24)-(27) for a candidate centre against the history. The paper's vote is the
-// "majority voting on the corresponding orientation": here the share of past orientations in
-// the candidate's own bin, so it equals the largest share exactly when the candidate moves
-// the way the target mostly moved, and it still discriminates between candidates (the largest
-// share alone is the same number for every particle). Empty history: all terms 0.
-[[nodiscard]] MotionTerms motion_terms(const CentreHistory& history, cv::Point2d candidate);
+// "majority voting on the corresponding orientation": here the share of past orientations that
+// agree with the candidate's (`vote`), so it equals the largest share exactly when the
+// candidate moves the way the target mostly moved, and it still discriminates between
+// candidates (the largest share alone is the same number for every particle). Empty history:
+// all terms 0.
+[[nodiscard]] MotionTerms motion_terms(const CentreHistory& history, cv::Point2d candidate,
+                                       OrientationVote vote = OrientationVote::bins);
 
 // motion_likelihood(motion_terms(...)) clamped to [0, 1] so that it can enter M of Eq. (29).
 // An empty history (new target) gives 1: no motion evidence against any candidate.
-[[nodiscard]] double motion_cue(const CentreHistory& history, cv::Point2d candidate);
+[[nodiscard]] double motion_cue(const CentreHistory& history, cv::Point2d candidate,
+                                OrientationVote vote = OrientationVote::bins);
 
 // Eq. (29): M = (1 - alpha) beta Mc + alpha beta Me + (1 - beta) Mv with beta = 1 - alpha, so
 // M = beta^2 Mc + alpha beta Me + alpha Mv, a convex combination (weights sum to 1).
