@@ -73,7 +73,7 @@ TEST(SyntheticTrackingRegression, TypeASeed2ATurnedFaceFollowedOnItsCandidates) 
 // the crossing and no identity swaps (without candidate births: 2 switches).
 TEST(SyntheticTrackingRegression, TypeCSeed1CrossingsWithCandidateBirths) {
   MINDER_REQUIRE_SHARED_DATA(dir, "detection/dlib_faces");
-  expect_at_least(run(dir, track::SceneType::C, 1, {}), 0.95, 0.05);  // measured 0.977 / 0.035
+  expect_at_least(run(dir, track::SceneType::C, 1, {}), 0.95, 0.05);  // measured 0.995 / 0.016 (0.994 / 0.023 before the centred occlusion vote)
 }
 
 // C seed 2: the turned face 0 (2007_007763.jpg 381,89, a candidate-born track) passes behind
