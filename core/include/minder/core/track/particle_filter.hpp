@@ -13,8 +13,9 @@
 // in occlusion mode a hidden face (appearance below `visible_similarity`) coasts on its velocity
 // instead of following particles onto the face in front of it. In occlusion mode (another
 // face is near, the tracker says so) the velocity is held (damped by `coast_damping`) and the
-// estimate stays within `occlusion_max_step` widths per frame of the prediction. The velocity
-// is measured on the detection-corrected positions.
+// estimate stays within `occlusion_max_step` widths per frame of the prediction, and the
+// motion cue's orientation vote is the centred one instead of the paper's bins
+// (OrientationVote in cues.hpp). The velocity is measured on the detection-corrected positions.
 // Detector silence: a KCF correlation filter set up from the last detection (SilenceBridge)
 // takes its first sample on the first frame no detection corrected (at the detection's box, so
 // it trails the face by one frame's motion, not by bridge_after_s of it), follows the face on
