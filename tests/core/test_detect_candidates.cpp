@@ -2,7 +2,8 @@
 // refuses (dlib_faces 2007_007763.jpg 381,89: a turned face; type A seed 2): detect() finds it on
 // almost no frame, scan() reports it as a candidate on most of them, never on grey frames, and
 // never where a face is confirmed, and centred where the verifier puts the face (not on the
-// cascade's cheek-shifted box). Skipped when ../shared/data is absent.
+// cascade's cheek-shifted box); in synthetic B seed 2 it is found in the first full scans (the
+// candidate cascade's second grid of levels). Skipped when ../shared/data is absent.
 #include <minder/core/detect/factory.hpp>
 #include <minder/core/detect/grouping.hpp>
 #include <minder/core/track/face_photos.hpp>
@@ -85,6 +86,30 @@ TEST(FusedCandidates, ATurnedFacesCandidateIsCentredWhereTheVerifierPutsTheFace)
   EXPECT_LE(std::abs(median(dx)), 0.1f);  // measured -0.07; 0.24 with the mapped box alone
   EXPECT_LE(std::abs(median(dy)), 0.1f);  // measured 0.004
   EXPECT_NEAR(median(width), 0.89f, 0.05f);  // measured 0.89, with the mapped box alone too
+}
+
+// The same turned face in synthetic B seed 2 (with two other faces) falls between the candidate
+// cascade's levels at step 1.1: on frame 0, the tracker's first full scan, that grid gives it 3
+// raw hits, below its 3 neighbours. The second grid, offset by half a step, finds it; a window
+// around a live track (new_faces false) gets the plain one-grid search, which misses it. (Over
+// frames 0-29, whole-frame scans: two grids 20, one grid 17; frames 10-20 both miss it.)
+TEST(FusedCandidates, ATurnedFaceBetweenTheCascadesLevelsIsFoundInTheFirstFullScans) {
+  MINDER_REQUIRE_SHARED_DATA(dir, "detection/dlib_faces");
+  track::SceneParams sp;
+  sp.type = track::SceneType::B;
+  sp.seed = 2;
+  const auto photos = track::load_face_photos(dir, dir / "gt_boxes.csv");
+  const track::SyntheticScene scene(photos.faces, sp);
+  ASSERT_EQ(photos.labels[scene.photo_indices().at(0)], "2007_007763.jpg 381,89,45,44");
+  const auto detector = mc::create_face_detector(mc::DetectorParams{});
+  const cv::Rect frame(cv::Point(), scene.size());
+  const track::SceneFrame f = scene.render(0);
+  const auto face = std::find_if(f.faces.begin(), f.faces.end(), [](const auto& g) { return g.id == 0; });
+  ASSERT_NE(face, f.faces.end());
+  EXPECT_TRUE(near(detector->scan(f.image, {{frame}}).candidates, face->box));
+  mc::ScanSlice around_track{frame};
+  around_track.new_faces = false;
+  EXPECT_FALSE(near(detector->scan(f.image, {around_track}).candidates, face->box));
 }
 
 TEST(FusedCandidates, WithoutACandidateCascadeThereAreNone) {

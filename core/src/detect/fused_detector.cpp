@@ -28,6 +28,12 @@ constexpr double kGroupEps = 0.2;
 constexpr double kWindowMinV = 4.0;
 // The candidate cascade's scan: OpenCV's defaults for Haar (step 1.1, 3 neighbours).
 constexpr double kCandidateScaleFactor = 1.1;
+// ... on a second grid of levels halfway (geometrically) between those: a face whose size falls
+// between two levels of the first grid gets too few neighbours on either (README: dlib_faces
+// 2007_007763.jpg 381,89 in synthetic B seed 2 has 3 raw hits at step 1.1 on frame 0, below the
+// 3 neighbours). A finer step instead would change every candidate's box, and with it the
+// tracks of faces the first grid already finds (step 1.05 measured worse on synthetic C).
+const double kBetweenLevels = 1.0 / std::sqrt(kCandidateScaleFactor);
 // candidate_to_verifier_box: centre shift (candidate widths) and width ratio, verifier / candidate
 // cascade, the medians over the faces both found (see the README).
 constexpr float kVerifierShiftX = -0.030f;
@@ -114,7 +120,7 @@ std::optional<Detection> FusedDetector::verify(const cv::Mat& image, const cv::R
   return best_verifier_hit(image, box, params_.verify_min_score);
 }
 
-Detection FusedDetector::placed_candidate(const cv::Mat& image, Detection candidate) {
+std::optional<Detection> FusedDetector::placed_candidate(const cv::Mat& image, Detection candidate) {
   // The fixed cascade-to-dlib mapping is a median over frontal faces. On a turned face the
   // cascade's box sits toward the visible cheek, away from where dlib (and its annotations) put
   // the face: on dlib_faces 2007_007763.jpg 381,89 the mapped box is 0.24 dlib widths off. dlib's
@@ -123,8 +129,12 @@ Detection FusedDetector::placed_candidate(const cv::Mat& image, Detection candid
   // half its size. Only the centre is taken: with one pyramid level the window's size is fixed by the scan
   // scale (about 0.86 of the box it is given), so it says nothing about the face's size, which
   // stays the mapped one.
-  if (const auto hit = best_verifier_hit(image, candidate.box, kPlacementMinMargin))
-    candidate.box += centre_of(hit->box) - centre_of(candidate.box);
+  // No window even at that margin: the cascade hit is nothing the verifier sees as a face (a
+  // skin-coloured patch of background recurs as well as a face does, so persistence alone does
+  // not reject it). The caller drops such candidates where new faces are looked for.
+  const auto hit = best_verifier_hit(image, candidate.box, kPlacementMinMargin);
+  if (!hit) return std::nullopt;
+  candidate.box += centre_of(hit->box) - centre_of(candidate.box);
   return candidate;
 }
 
@@ -206,25 +216,34 @@ std::vector<Detection> FusedDetector::propose(const cv::Mat& small, const cv::Re
                                               int min_face, int max_face) {
   // min_neighbors 0: every accepted window, a lone one too, grouped by similarity (more recall
   // than OpenCV's grouping, which needs several neighbours; the verifier removes the clutter).
-  return scan_window(small, window, min_face, max_face, [&](const cv::Mat& grey, const ScanParams& scan) {
+  return scan_window(small, params_.proposal_scale, window, min_face, max_face, [&](const cv::Mat& grey, const ScanParams& scan) {
     return params_.min_neighbors == 0 ? group_similar(proposer_.raw_hits(grey, scan), kGroupEps)
                                       : proposer_.scan(grey, scan);
   }, params_.scale_factor, params_.min_neighbors);
 }
 
-std::vector<Detection> FusedDetector::candidate_hits(const cv::Mat& small, const cv::Rect& window, int min_face,
-                                                     int max_face) {
-  std::vector<Detection> found = scan_window(small, window, min_face, max_face, [&](const cv::Mat& grey, const ScanParams& scan) {
-    return second_->scan(grey, scan);
-  }, kCandidateScaleFactor, params_.candidate_min_neighbors);
+std::vector<Detection> FusedDetector::candidate_hits(const cv::Mat& small, const cv::Mat& between,
+                                                     const cv::Rect& window, int min_face, int max_face) {
+  const auto cascade = [&](const cv::Mat& grey, const ScanParams& scan) { return second_->scan(grey, scan); };
+  const double s = params_.proposal_scale;
+  std::vector<Detection> found = scan_window(small, s, window, min_face, max_face, cascade, kCandidateScaleFactor,
+                                             params_.candidate_min_neighbors);
+  // The second grid adds only faces the first missed: a face both find keeps the first grid's
+  // box, the one the verifier mapping was measured on.
+  if (!between.empty())
+    for (const Detection& d : scan_window(between, s * kBetweenLevels, window, min_face, max_face, cascade,
+                                        kCandidateScaleFactor, params_.candidate_min_neighbors))
+      if (std::none_of(found.begin(), found.end(), [&](const Detection& f) {
+            return iou(f.box, d.box) > kDuplicateIou || f.box.contains(centre_of(d.box));
+          }))
+        found.push_back(d);
   for (Detection& d : found) d.box = candidate_to_verifier_box(d.box);
   return found;
 }
 
 template <class Scan>
-std::vector<Detection> FusedDetector::scan_window(const cv::Mat& small, const cv::Rect& window, int min_face,
+std::vector<Detection> FusedDetector::scan_window(const cv::Mat& small, double s, const cv::Rect& window, int min_face,
                                                   int max_face, Scan scan_grey, double scale_factor, int min_neighbors) {
-  const double s = params_.proposal_scale;
   const cv::Rect sw = scale_rect(window, s) & cv::Rect(0, 0, small.cols, small.rows);
   const int lo = std::max(1, static_cast<int>(std::lround(min_face * s)));
   const int hi = std::min({static_cast<int>(std::lround(max_face * s)), sw.width, sw.height});
@@ -248,18 +267,19 @@ std::vector<Detection> FusedDetector::detect_roi(const cv::Mat& image, const cv:
 
 std::vector<Detection> FusedDetector::detect_sized(const cv::Mat& image, const cv::Rect& roi, int min_size,
                                                    int max_size) {
-  return run(image, roi, min_size, max_size, nullptr);
+  return run(image, roi, min_size, max_size, nullptr, false);
 }
 
-ScanResult FusedDetector::scan_sized(const cv::Mat& image, const cv::Rect& roi, int min_size, int max_size) {
+ScanResult FusedDetector::scan_sized(const cv::Mat& image, const cv::Rect& roi, int min_size, int max_size,
+                                     bool new_faces) {
   ScanResult out;
   std::vector<Detection>* candidates = second_ ? &out.candidates : nullptr;
-  out.faces = run(image, roi, min_size, max_size, candidates);
+  out.faces = run(image, roi, min_size, max_size, candidates, new_faces);
   return out;
 }
 
 std::vector<Detection> FusedDetector::run(const cv::Mat& image, const cv::Rect& roi, int min_size, int max_size,
-                                          std::vector<Detection>* candidates) {
+                                          std::vector<Detection>* candidates, bool new_faces) {
   const cv::Mat region = image(roi);
   auto [lo, hi] = face_size_limits(image.size(), params_.min_size, params_.min_size_fraction,
                                    params_.max_size_fraction);
@@ -276,6 +296,9 @@ std::vector<Detection> FusedDetector::run(const cv::Mat& image, const cv::Rect& 
   const std::vector<cv::Rect> windows =
       colour ? search_windows(region, lo) : std::vector<cv::Rect>{cv::Rect(0, 0, roi.width, roi.height)};
   const cv::Point2f origin(roi.tl());
+  // `equalised` at the candidate cascade's in-between levels, made when first needed; empty
+  // around live tracks, where those are not scanned.
+  cv::Mat between;
   std::vector<Detection> confirmed;
   for (const cv::Rect& w : windows) {
     std::vector<Detection> proposals = propose(equalised, w, lo, hi);
@@ -291,9 +314,14 @@ std::vector<Detection> FusedDetector::run(const cv::Mat& image, const cv::Rect& 
     }
     // Candidates need the skin cue: on grey frames a cascade hit alone is too weak a hint.
     if (!candidates || !colour) continue;
-    for (Detection& c : candidate_hits(equalised, w, lo, hi)) {
+    if (new_faces && between.empty())
+      cv::resize(equalised, between, {}, kBetweenLevels, kBetweenLevels, cv::INTER_LINEAR);
+    for (Detection& c : candidate_hits(equalised, between, w, lo, hi)) {
       c.box += origin;
-      if (centre_skin_share(image, c.box) >= params_.min_skin_share) candidates->push_back(placed_candidate(image, c));
+      if (centre_skin_share(image, c.box) < params_.min_skin_share) continue;
+      // Around a live track the candidate only corrects it: an unplaced one keeps its mapped box.
+      if (auto placed = placed_candidate(image, c)) candidates->push_back(*placed);
+      else if (!new_faces) candidates->push_back(c);
     }
   }
   confirmed = suppress_overlaps(std::move(confirmed), kDuplicateIou);

@@ -34,6 +34,10 @@ namespace minder::core::detail {
 // face are the candidates, boxes mapped to the verifier's convention (candidate_to_verifier_box)
 // and re-centred on the verifier's best window at their scale, even a sub-threshold one
 // (placed_candidate: on a turned face the cascade's box sits toward the visible cheek).
+// Where new faces are looked for (ScanSlice::new_faces, the tracker's full scans) the candidate
+// cascade also scans a second grid of levels, offset by half a step from the first, which adds
+// only the faces the first missed, and a candidate with no verifier window down to that margin
+// is dropped. In windows around live tracks the search stays the plain one.
 // On grey frames there is no skin cue and no candidate. detect() skips this step.
 // Not thread-safe.
 class FusedDetector final : public RegionDetector {
@@ -44,7 +48,8 @@ class FusedDetector final : public RegionDetector {
   [[nodiscard]] std::vector<Detection> detect_roi(const cv::Mat& image, const cv::Rect& roi) override;
   [[nodiscard]] std::vector<Detection> detect_sized(const cv::Mat& image, const cv::Rect& roi, int min_size,
                                                     int max_size) override;
-  [[nodiscard]] ScanResult scan_sized(const cv::Mat& image, const cv::Rect& roi, int min_size, int max_size) override;
+  [[nodiscard]] ScanResult scan_sized(const cv::Mat& image, const cv::Rect& roi, int min_size, int max_size,
+                                      bool new_faces) override;
   // Scale levels grouped into slices of similar cascade cost (windows scanned), from the largest
   // faces (cheap, many levels in one whole-frame slice) to the smallest (one level cut into
   // overlapping horizontal bands, each as tall as a face more than its share); see the .cpp.
@@ -61,19 +66,24 @@ class FusedDetector final : public RegionDetector {
   [[nodiscard]] std::optional<Detection> best_verifier_hit(const cv::Mat& image, const cv::Rect2f& box,
                                                            double min_margin);
   // `candidate` (in the verifier's convention) re-centred on the verifier's best window at its
-  // scale, even one below the confirming margin; its size is kept. Unchanged without any hit.
-  [[nodiscard]] Detection placed_candidate(const cv::Mat& image, Detection candidate);
-  // The candidate cascade's faces in `window`, in the verifier's convention.
-  [[nodiscard]] std::vector<Detection> candidate_hits(const cv::Mat& small, const cv::Rect& window, int min_face,
-                                                      int max_face);
-  // `scan_grey(grey, params)` over `window` of the `proposal_scale` copy `small`, faces
-  // min_face..max_face wide, boxes mapped back to the full image.
+  // scale, even one below the confirming margin; its size is kept. nullopt when the verifier has
+  // no window there even at that margin.
+  [[nodiscard]] std::optional<Detection> placed_candidate(const cv::Mat& image, Detection candidate);
+  // The candidate cascade's faces in `window`, in the verifier's convention: its scan of `small`
+  // (the proposal_scale copy), plus, when `between` is not empty, the faces only its scan of
+  // `between` finds (`small` resized so that its levels fall halfway between the first scan's).
+  [[nodiscard]] std::vector<Detection> candidate_hits(const cv::Mat& small, const cv::Mat& between,
+                                                      const cv::Rect& window, int min_face, int max_face);
+  // `scan_grey(grey, params)` over `window` (full-image coordinates) of `small`, a copy of the
+  // image resized by `scale`, faces min_face..max_face wide (full-image pixels), boxes mapped
+  // back to the full image.
   template <class Scan>
-  std::vector<Detection> scan_window(const cv::Mat& small, const cv::Rect& window, int min_face, int max_face,
-                                     Scan scan_grey, double scale_factor, int min_neighbors);
-  // detect_sized; with `candidates`, the candidate cascade's faces go there.
+  std::vector<Detection> scan_window(const cv::Mat& small, double scale, const cv::Rect& window, int min_face,
+                                     int max_face, Scan scan_grey, double scale_factor, int min_neighbors);
+  // detect_sized; with `candidates`, the candidate cascade's faces go there (`new_faces` as in
+  // ScanSlice).
   [[nodiscard]] std::vector<Detection> run(const cv::Mat& image, const cv::Rect& roi, int min_size, int max_size,
-                                           std::vector<Detection>* candidates);
+                                           std::vector<Detection>* candidates, bool new_faces);
 
   FusedParams params_;
   CascadeScanner proposer_;

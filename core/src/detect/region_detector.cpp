@@ -80,7 +80,7 @@ ScanResult RegionDetector::scan_slice(const cv::Mat& image, const ScanSlice& sli
   require_image(image);
   const cv::Rect roi = slice.roi & cv::Rect(0, 0, image.cols, image.rows);
   if (roi.area() == 0) return {};
-  return scan_sized(image, roi, slice.min_size, slice.max_size);
+  return scan_sized(image, roi, slice.min_size, slice.max_size, slice.new_faces);
 }
 
 ScanResult merge_scans(std::vector<ScanResult> per_slice) {
@@ -100,7 +100,8 @@ ScanResult merge_scans(std::vector<ScanResult> per_slice) {
   return out;
 }
 
-ScanResult RegionDetector::scan_sized(const cv::Mat& image, const cv::Rect& roi, int min_size, int max_size) {
+ScanResult RegionDetector::scan_sized(const cv::Mat& image, const cv::Rect& roi, int min_size, int max_size,
+                                      bool /*new_faces*/) {
   return {min_size > 0 || max_size > 0 ? detect_sized(image, roi, min_size, max_size) : detect_roi(image, roi), {}};
 }
 

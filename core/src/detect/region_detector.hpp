@@ -28,9 +28,10 @@ class RegionDetector : public FaceDetector {
   // own limit). Default: detect_roi, the bounds ignored.
   [[nodiscard]] virtual std::vector<Detection> detect_sized(const cv::Mat& image, const cv::Rect& roi,
                                                             int min_size, int max_size);
-  // detect_sized and the candidates of the same scan (face_detector.hpp, ScanResult). Default:
-  // detect_sized (detect_roi without bounds), no candidates.
-  [[nodiscard]] virtual ScanResult scan_sized(const cv::Mat& image, const cv::Rect& roi, int min_size, int max_size);
+  // detect_sized and the candidates of the same scan (face_detector.hpp, ScanResult; `new_faces`
+  // as in ScanSlice). Default: detect_sized (detect_roi without bounds), no candidates.
+  [[nodiscard]] virtual ScanResult scan_sized(const cv::Mat& image, const cv::Rect& roi, int min_size, int max_size,
+                                              bool new_faces);
 };
 
 // detect(image, slices) from detect_slice's results, one per slice in order (empty ones too).

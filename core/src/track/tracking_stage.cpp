@@ -106,7 +106,11 @@ void TrackingStage::process(const Frame& frame, FrameResult& result) {
     const auto chosen = region_schedule_.select(ids);
     slices = tracker_.search_slices(image.size(), chosen, params_.region_size_ratio);
     // Candidates of the track's own size only: the cascade's cost is in its many levels.
-    if (with_candidates) sized = tracker_.search_slices(image.size(), chosen, kCandidateSizeRatio);
+    // They look at a face a track already holds: the detector's light candidate search.
+    if (with_candidates) {
+      sized = tracker_.search_slices(image.size(), chosen, kCandidateSizeRatio);
+      for (ScanSlice& sl : sized) sl.new_faces = false;
+    }
   }
 
   std::vector<Detection> detections;

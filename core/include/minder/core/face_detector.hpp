@@ -13,10 +13,14 @@ namespace minder::core {
 // A part of the search: faces inside `roi` whose detector window is `min_size`..`max_size`
 // pixels wide (0 = the detector's own limit). The sizes are a bound a method that scans scales
 // uses to skip work; a method that cannot may report faces of other sizes too.
+// `new_faces` false: a window around a live track, scanned to correct that track rather than to
+// find faces no track holds; a method may search it more lightly (the fused detector's
+// candidates: one grid of cascade levels, no verifier check; fused_detector.hpp).
 struct ScanSlice {
   cv::Rect roi;
   int min_size = 0;
   int max_size = 0;
+  bool new_faces = true;
 };
 
 // What one scan found. `faces` are what detect() reports. `candidates` are places where the
