@@ -69,6 +69,13 @@ TEST(SyntheticTrackingRegression, TypeASeed2ATurnedFaceFollowedOnItsCandidates) 
   expect_at_least(run(dir, track::SceneType::A, 2, {}), 0.97, 0.01);  // measured 0.980 / 0.003
 }
 
+// B seed 2: the same face among two others falls between the candidate cascade's levels; the
+// second grid of the full scans finds it on frame 0 (before: born at frame 30, mc 0.963).
+TEST(SyntheticTrackingRegression, TypeBSeed2ATurnedFaceTrackedFromTheFirstFullScan) {
+  MINDER_REQUIRE_SHARED_DATA(dir, "detection/dlib_faces");
+  expect_at_least(run(dir, track::SceneType::B, 2, {}), 0.98, 0.01);  // measured 0.996 / 0
+}
+
 // C seed 1: that face passes in front of a tracked one; with its own track, occlusion mode sees
 // the crossing and no identity swaps (without candidate births: 2 switches).
 TEST(SyntheticTrackingRegression, TypeCSeed1CrossingsWithCandidateBirths) {
