@@ -110,6 +110,10 @@ TEST(FusedCandidates, ATurnedFaceBetweenTheCascadesLevelsIsFoundInTheFirstFullSc
   mc::ScanSlice around_track{frame};
   around_track.new_faces = false;
   EXPECT_FALSE(near(detector->scan(f.image, {around_track}).candidates, face->box));
+  // The second grid is what finds it: the first grid alone does not.
+  mc::DetectorParams one_grid;
+  one_grid.fused.candidate_between_levels = false;
+  EXPECT_FALSE(near(mc::create_face_detector(one_grid)->scan(f.image, {{frame}}).candidates, face->box));
 }
 
 TEST(FusedCandidates, WithoutACandidateCascadeThereAreNone) {

@@ -37,7 +37,7 @@ TEST(DetectorConfig, ReadsEveryMethodSection) {
     "skin": {"rule": "ycrcb", "median_kernel": 3, "min_ratio": 1.2},
     "dnn": {"config": null, "min_confidence": 0.6},
     "hog": {"upsample": 1},
-    "fused": {"min_skin_share": 0.2, "verify_size": 120}})"));
+    "fused": {"min_skin_share": 0.2, "verify_size": 120, "candidate_between_levels": false}})"));
   EXPECT_EQ(p.method, mc::DetectorMethod::dnn);
   EXPECT_EQ(p.dnn.model, "/m/face.pb");
   EXPECT_EQ(p.haar.grouping, mc::HaarGrouping::paper);
@@ -48,6 +48,7 @@ TEST(DetectorConfig, ReadsEveryMethodSection) {
   EXPECT_DOUBLE_EQ(p.dnn.min_confidence, 0.6);
   EXPECT_EQ(p.hog.upsample, 1);
   EXPECT_EQ(p.fused.verify_size, 120);
+  EXPECT_FALSE(p.fused.candidate_between_levels);
 }
 
 TEST(DetectorConfig, ErrorsNameTheDottedKey) {
@@ -86,4 +87,5 @@ TEST(DetectorConfig, SchemaDefaultsAgreeWithTheParamsDefaults) {
   EXPECT_DOUBLE_EQ(p.fused.verify_margin, d.fused.verify_margin);
   EXPECT_EQ(p.fused.verify_size, d.fused.verify_size);
   EXPECT_DOUBLE_EQ(p.fused.verify_min_score, d.fused.verify_min_score);
+  EXPECT_EQ(p.fused.candidate_between_levels, d.fused.candidate_between_levels);
 }

@@ -314,7 +314,7 @@ std::vector<Detection> FusedDetector::run(const cv::Mat& image, const cv::Rect& 
     }
     // Candidates need the skin cue: on grey frames a cascade hit alone is too weak a hint.
     if (!candidates || !colour) continue;
-    if (new_faces && between.empty())
+    if (new_faces && params_.candidate_between_levels && between.empty())
       cv::resize(equalised, between, {}, kBetweenLevels, kBetweenLevels, cv::INTER_LINEAR);
     for (Detection& c : candidate_hits(equalised, between, w, lo, hi)) {
       c.box += origin;

@@ -63,6 +63,7 @@ void read_fused(SectionReader& s, core::FusedParams& p) {
   s.integer("verify_size", p.verify_size, 80, 400);
   s.integer("verify_levels", p.verify_levels, 0, 10);
   s.number("verify_min_score", p.verify_min_score, -kInf, kInf);
+  s.boolean("candidate_between_levels", p.candidate_between_levels);
 }
 
 }  // namespace

@@ -96,6 +96,10 @@ struct FusedParams {
   // too; its faces that the verifier did not confirm are candidates ("" = none).
   std::string candidate_cascade = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml";
   int candidate_min_neighbors = 3;  // that scan's OpenCV grouping threshold
+  // Where new faces are looked for (full scans), that cascade also scans a second grid of levels
+  // halfway between its own, for faces whose size falls between two levels. Costs about one
+  // more candidate pass per full scan on colour frames (README).
+  bool candidate_between_levels = true;
 };
 
 struct DetectorParams {
