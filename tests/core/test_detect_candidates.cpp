@@ -16,6 +16,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <string>
 
 namespace {
 
@@ -28,14 +30,23 @@ bool near(const std::vector<mc::Detection>& found, const cv::Rect2f& truth) {
   return std::any_of(found.begin(), found.end(), [&](const mc::Detection& d) { return mc::iou(d.box, truth) >= 0.3f; });
 }
 
-TEST(FusedCandidates, AFaceTheVerifierRefusesIsACandidateOnColourFramesOnly) {
-  MINDER_REQUIRE_SHARED_DATA(dir, "detection/dlib_faces");
+// The synthetic scene `type`, seed 2, rendered from the dlib_faces photos in `dir`; `face0` gets
+// the photo label of its face 0 (the turned face these tests are about).
+track::SyntheticScene seed2_scene(const std::filesystem::path& dir, track::SceneType type, std::string& face0) {
   track::SceneParams sp;
-  sp.type = track::SceneType::A;
+  sp.type = type;
   sp.seed = 2;
   const auto photos = track::load_face_photos(dir, dir / "gt_boxes.csv");
-  const track::SyntheticScene scene(photos.faces, sp);
-  ASSERT_EQ(photos.labels[scene.photo_indices().at(0)], "2007_007763.jpg 381,89,45,44");
+  track::SyntheticScene scene(photos.faces, sp);
+  face0 = photos.labels[scene.photo_indices().at(0)];
+  return scene;
+}
+
+TEST(FusedCandidates, AFaceTheVerifierRefusesIsACandidateOnColourFramesOnly) {
+  MINDER_REQUIRE_SHARED_DATA(dir, "detection/dlib_faces");
+  std::string face0;
+  const track::SyntheticScene scene = seed2_scene(dir, track::SceneType::A, face0);
+  ASSERT_EQ(face0, "2007_007763.jpg 381,89,45,44");
   const auto detector = mc::create_face_detector(mc::DetectorParams{});
   const std::vector<mc::ScanSlice> whole{{cv::Rect(cv::Point(), scene.size())}};
   int detected = 0, candidate = 0;
@@ -62,10 +73,8 @@ TEST(FusedCandidates, AFaceTheVerifierRefusesIsACandidateOnColourFramesOnly) {
 // on the annotation. Its size stays the mapped one (the verifier's window has a fixed size).
 TEST(FusedCandidates, ATurnedFacesCandidateIsCentredWhereTheVerifierPutsTheFace) {
   MINDER_REQUIRE_SHARED_DATA(dir, "detection/dlib_faces");
-  track::SceneParams sp;
-  sp.type = track::SceneType::A;
-  sp.seed = 2;
-  const track::SyntheticScene scene(track::load_face_photos(dir, dir / "gt_boxes.csv").faces, sp);
+  std::string face0;
+  const track::SyntheticScene scene = seed2_scene(dir, track::SceneType::A, face0);
   const auto detector = mc::create_face_detector(mc::DetectorParams{});
   std::vector<float> dx, dy, width;
   for (int k = 0; k < kFrames; ++k) {
@@ -95,12 +104,9 @@ TEST(FusedCandidates, ATurnedFacesCandidateIsCentredWhereTheVerifierPutsTheFace)
 // frames 0-29, whole-frame scans: two grids 20, one grid 17; frames 10-20 both miss it.)
 TEST(FusedCandidates, ATurnedFaceBetweenTheCascadesLevelsIsFoundInTheFirstFullScans) {
   MINDER_REQUIRE_SHARED_DATA(dir, "detection/dlib_faces");
-  track::SceneParams sp;
-  sp.type = track::SceneType::B;
-  sp.seed = 2;
-  const auto photos = track::load_face_photos(dir, dir / "gt_boxes.csv");
-  const track::SyntheticScene scene(photos.faces, sp);
-  ASSERT_EQ(photos.labels[scene.photo_indices().at(0)], "2007_007763.jpg 381,89,45,44");
+  std::string face0;
+  const track::SyntheticScene scene = seed2_scene(dir, track::SceneType::B, face0);
+  ASSERT_EQ(face0, "2007_007763.jpg 381,89,45,44");
   const auto detector = mc::create_face_detector(mc::DetectorParams{});
   const cv::Rect frame(cv::Point(), scene.size());
   const track::SceneFrame f = scene.render(0);
@@ -118,9 +124,8 @@ TEST(FusedCandidates, ATurnedFaceBetweenTheCascadesLevelsIsFoundInTheFirstFullSc
 
 TEST(FusedCandidates, WithoutACandidateCascadeThereAreNone) {
   MINDER_REQUIRE_SHARED_DATA(dir, "detection/dlib_faces");
-  track::SceneParams sp;
-  sp.seed = 2;
-  const track::SyntheticScene scene(track::load_face_photos(dir, dir / "gt_boxes.csv").faces, sp);
+  std::string face0;
+  const track::SyntheticScene scene = seed2_scene(dir, track::SceneType::A, face0);
   mc::DetectorParams params;
   params.fused.candidate_cascade.clear();
   const auto detector = mc::create_face_detector(params);
