@@ -32,14 +32,14 @@ double orientation_deg(cv::Point2d from_mean, cv::Point2d to) {
   return std::atan(dy / dx) * 180.0 / std::numbers::pi;
 }
 
-int orientation_bin(cv::Point2d from_mean, cv::Point2d to) {
-  return std::clamp(static_cast<int>(std::floor((orientation_deg(from_mean, to) + 90.0) / 45.0)), 0, 3);
-}
+namespace {
+int bin_of(double deg) { return std::clamp(static_cast<int>(std::floor((deg + 90.0) / 45.0)), 0, 3); }
+}  // namespace
+
+int orientation_bin(cv::Point2d from_mean, cv::Point2d to) { return bin_of(orientation_deg(from_mean, to)); }
 
 void CentreHistory::push(cv::Point2d centre) {
   if (!centres_.empty()) {
-    orientations_.push_back(orientation_bin(mean(), centre));
-    if (orientations_.size() > capacity_) orientations_.pop_front();
     angles_.push_back(orientation_deg(mean(), centre));
     if (angles_.size() > capacity_) angles_.pop_front();
   }
@@ -49,8 +49,14 @@ void CentreHistory::push(cv::Point2d centre) {
 
 void CentreHistory::clear() {
   centres_.clear();
-  orientations_.clear();
   angles_.clear();
+}
+
+std::vector<int> CentreHistory::orientations() const {
+  std::vector<int> bins;
+  bins.reserve(angles_.size());
+  for (const double a : angles_) bins.push_back(bin_of(a));
+  return bins;
 }
 
 cv::Point2d CentreHistory::mean() const {
@@ -66,18 +72,15 @@ MotionTerms motion_terms(const CentreHistory& history, cv::Point2d candidate, Or
   m.dis = std::hypot(candidate.x - a.x, candidate.y - a.y);
   for (const auto& c : history.centres()) m.adis += std::hypot(candidate.x - c.x, candidate.y - c.y);
   m.adis /= double(history.size());
-  const auto& past = history.orientations();
+  const auto& past = history.angles();
   if (!past.empty()) {
-    long same = 0;
-    if (vote == OrientationVote::bins) {
-      same = std::count(past.begin(), past.end(), orientation_bin(a, candidate));
-    } else {
-      const double deg = orientation_deg(a, candidate);
-      same = std::count_if(history.angles().begin(), history.angles().end(), [&](double p) {
-        const double d = std::abs(p - deg);  // orientations are modulo 180: -89 and 89 agree
-        return std::min(d, 180.0 - d) < 22.5;
-      });
-    }
+    const double deg = orientation_deg(a, candidate);
+    const int bin = bin_of(deg);
+    const auto same = std::count_if(past.begin(), past.end(), [&](double p) {
+      if (vote == OrientationVote::bins) return bin_of(p) == bin;
+      const double d = std::abs(p - deg);  // orientations are modulo 180: -89 and 89 agree
+      return std::min(d, 180.0 - d) < 22.5;
+    });
     m.vote = double(same) / double(past.size());
   }
   return m;

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <deque>
 #include <span>
+#include <vector>
 
 namespace minder::core::track {
 
@@ -40,8 +41,8 @@ struct MotionTerms {
 [[nodiscard]] double orientation_deg(cv::Point2d from_mean, cv::Point2d to);
 
 // The last `capacity` centres of one target and the orientation each one had when it was
-// recorded (relative to the mean of the centres before it), as a bin and in degrees. Value
-// type; copyable.
+// recorded (relative to the mean of the centres before it), in degrees; orientations() gives
+// their bins. Value type; copyable.
 class CentreHistory {
  public:
   explicit CentreHistory(std::size_t capacity = 20) : capacity_(capacity) {}
@@ -50,15 +51,14 @@ class CentreHistory {
   [[nodiscard]] std::size_t size() const { return centres_.size(); }
   [[nodiscard]] std::size_t capacity() const { return capacity_; }
   [[nodiscard]] const std::deque<cv::Point2d>& centres() const { return centres_; }
-  [[nodiscard]] const std::deque<int>& orientations() const { return orientations_; }
-  [[nodiscard]] const std::deque<double>& angles() const { return angles_; }  // same, in degrees
+  [[nodiscard]] std::vector<int> orientations() const;  // the bins of angles()
+  [[nodiscard]] const std::deque<double>& angles() const { return angles_; }
   [[nodiscard]] cv::Point2d mean() const;
 
  private:
   std::size_t capacity_;
   std::deque<cv::Point2d> centres_;
-  std::deque<int> orientations_;  // one per centre that had predecessors
-  std::deque<double> angles_;     // the same orientations in degrees
+  std::deque<double> angles_;  // one orientation per centre that had predecessors
 };
 
 // How the vote of Eq. (28) counts past orientations that agree with the candidate's.
