@@ -29,6 +29,10 @@ minder_test_module(api minder::api)
 minder_test_module(server minder::server)
 add_subdirectory(web)
 
+# docs/configuration.md's reference tables are generated from server/config/schema/*.json.
+add_test(NAME docs_config_reference COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/gen-config-reference.py --check)
+set_tests_properties(docs_config_reference PROPERTIES LABELS docs TIMEOUT 60)
+
 # The replay tests inside the container image (docker/Dockerfile), with podman as root or with
 # docker (scripts/container-replay-test.sh picks one); skipped (77) without either. It builds the image (tens of minutes on a loaded 2-core machine), so it
 # also skips unless MINDER_CONTAINER_TESTS=1: `MINDER_CONTAINER_TESTS=1 ctest -L container`.
