@@ -12,7 +12,10 @@
 // ±--jitter degrees (default 3), pitch in ±10, roll in ±5 degrees. The 68 landmarks are the face
 // projected through the camera plus Gaussian pixel noise of --noise x the inter-ocular distance
 // (default 0.03, above the dlib NME measured on Helen), fresh on each of --frames frames (5) per
-// scene. Tracks are hand-made from the landmarks' bounding boxes. The landmark fitter is thereby
+// scene. Tracks are hand-made as the tracker reports them: the face ellipse (Track::ellipse) is the
+// landmarks' bounding box, Track::box that ellipse in the reported box convention. The stage fits
+// landmarks in track::face_region (the ellipse's box), so the rendered landmarks are keyed by that
+// box; a person-frame without an attention entry counts as `missing`. The landmark fitter is thereby
 // replaced by the rendering (its accuracy is measured by `headpose`); everything after it is the
 // production attention stage. Also reported: paper 3's three-object rule (pose class -> object)
 // on the same frames, which is only right for people straight in front of the middle object.
@@ -20,6 +23,7 @@
 
 #include <minder/core/attention/attention_stage.hpp>
 #include <minder/core/attention/head_pose.hpp>
+#include <minder/core/track/face_box.hpp>
 
 #include <opencv2/imgproc.hpp>
 
@@ -39,7 +43,7 @@ using minder::eval::UsageError;
 constexpr double kDeg = 180.0 / CV_PI;
 const char* const kRows[3] = {"left", "front", "right"};
 
-// Hands the stage the rendered landmarks of the track whose box it is asked about.
+// Hands the stage the rendered landmarks of the track whose face region it is asked about.
 class RenderedLandmarks final : public at::LandmarkDetector {
  public:
   std::vector<std::pair<cv::Rect2f, at::Landmarks>> faces;
@@ -140,8 +144,11 @@ nlohmann::json run(const minder::eval::Args& args) {
         mc::Track t;
         t.id = static_cast<int>(i) + 1;
         t.state = mc::TrackState::confirmed;
-        t.box = cv::boundingRect(std::vector<cv::Point2f>(pts.begin(), pts.end()));
-        landmarks->faces.emplace_back(t.box, pts);
+        const cv::Rect2f face = cv::boundingRect(std::vector<cv::Point2f>(pts.begin(), pts.end()));
+        t.ellipse.center = (face.tl() + face.br()) * 0.5f;
+        t.ellipse.axes = face.size();
+        t.box = mc::track::convert_box(face, mc::track::kJawEllipse, mc::track::FaceBoxParams{});
+        landmarks->faces.emplace_back(mc::track::face_region(t), pts);
         result.tracks.push_back(t);
       }
       stage->process(frame, result);
