@@ -75,7 +75,7 @@ class DefaultController final : public Controller {
       // it turns on the image error when that is the larger. (On the bearing alone, with the pan
       // left off-centre by the last head move, the image error grew past the dead band while the
       // bearing was still inside the body's, and the head moved again, the other way whenever
-      // the master had changed sides: most of the head's reversals, measured on `follow`.)
+      // the master had changed sides.)
       const double image_error = -*pan_.filtered();
       const double body_error =
           !pan_.active() && std::abs(image_error) > std::abs(bearing) ? image_error : bearing;

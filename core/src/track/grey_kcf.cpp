@@ -49,9 +49,8 @@ GreyKcf::GreyKcf(const cv::Rect& box, const GreyKcfParams& params) : p_(params) 
   }
   // The window is twice the box, rounded to the nearest size the DFT factors well (2, 3, 5): on
   // a size with a large prime factor (a 91 x 104 window: 7 x 13, 8 x 13) OpenCV's DFT takes its
-  // generic path, which cost more than the rest of a frame's tracking. Nearest rather than next
-  // larger: FaceOcc2 through the fast profile measured 0.984 success against 0.947 with the
-  // next larger size (0.966 with the exact 2x).
+  // generic path, which costs more than the rest of a frame's tracking. Nearest rather than next
+  // larger (or the exact 2x): it tracked best through long detector silences.
   const cv::Size size(nearest_fast_size(cvRound(roi.width * 2)), nearest_fast_size(cvRound(roi.height * 2)));
   roi_ = {roi.x + roi.width / 2 - size.width / 2.0, roi.y + roi.height / 2 - size.height / 2.0,
           static_cast<double>(size.width), static_cast<double>(size.height)};

@@ -107,7 +107,7 @@ class ParticleFilter final : public TargetTracker {
     const Scored at_estimate = weigh({estimate}, maps, alpha).front();
     appearance_ = at_estimate.appearance;
     // Only the face model says the face is seen: a bridge that followed something else (the
-    // face in front, the background) must not keep a track alive (synthetic C: fc 0.04 -> 0.29).
+    // face in front, the background) must not keep a track alive as a false report.
     const bool visible = appearance_ >= p_.visible_similarity;
     if (occlusion && !visible) {
       // A face hidden behind another: its particles would settle on the face in front (same

@@ -4,8 +4,8 @@ namespace minder::core::track {
 namespace {
 
 // The peak response below which the frame counts as a failure (OpenCV's KCF default is 0.5):
-// at 0.5 the filter gives up under FaceOcc2's hat, and a failed KCF never moves again
-// (README, Tracking).
+// at 0.5 the filter gives up under a partial occlusion (a hat over the face), and a failed KCF
+// never moves again.
 constexpr double kMinResponse = 0.2;
 
 // The filter needs its box inside the frame, and a few pixels to correlate.
@@ -28,12 +28,11 @@ std::optional<cv::Rect2f> SilenceBridge::follow(const cv::Mat& image) {
     if (!box_) return std::nullopt;
     const std::optional<cv::Rect> r = inside(*box_, frame_);
     if (!r) return std::nullopt;
-    // Grey features only (the shared sequences are grey): as OpenCV's KCF computed them here
-    // before (1.8 ms per update against 5.2 ms with colour names), now on the face's window
-    // alone. MOSSE (0.35 ms) stops moving for good once its peak drops under an occlusion (lost
-    // on FaceOcc2 from frame 317 on). The filter takes its first sample on this first silent
-    // frame at the detection's box; sampling the detection's own frame instead (so the box would
-    // not trail the face) measured worse on FaceOcc2 (0.83-0.89 success against 0.97).
+    // Grey features only: they work on grey cameras and cost far less than colour names. MOSSE
+    // is cheaper still but stops moving for good once its peak drops under an occlusion. The
+    // filter takes its first sample on this first silent frame at the detection's box; sampling
+    // the detection's own frame instead (so the box would not trail the face) tracked worse
+    // through long detector silences.
     GreyKcfParams params;
     params.min_response = kMinResponse;
     filter_.emplace(*r, params);

@@ -186,7 +186,7 @@ void MultiFaceTracker::associate(const cv::Mat& image, double t, const std::vect
     entries_[i].provisional = true;
     // No bridge until a detection confirms the face: four candidate sightings make a track, but
     // a correlation filter would then hold it on the texture it started on for as long as the
-    // face model agrees (synthetic C seed 6: a track beside a face for 230 frames).
+    // face model agrees, e.g. on background beside a face.
     entries_[i].target->allow_bridge(false);
   }
 }

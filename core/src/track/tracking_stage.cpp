@@ -94,7 +94,7 @@ void TrackingStage::process(const Frame& frame, FrameResult& result) {
   // The windows come from the boxes before this frame's step: detection and the tracker's step
   // then run side by side (run_concurrently; both only read the image), their per-window and
   // per-face loops shared between the threads, so a slice of a sweep, which is one piece of
-  // work, no longer runs alone on one thread.
+  // work, does not leave the other thread idle.
   const bool with_candidates = params_.tracker.candidates.enabled;
   std::optional<ScanSlice> slice;
   std::vector<ScanSlice> slices, sized;
@@ -154,8 +154,8 @@ void TrackingStage::process(const Frame& frame, FrameResult& result) {
   };
   // A full scan in one piece (full_detect_slices 1) is the frame's big job: it keeps OpenCV's
   // pool for its own loops (the candidate cascade splits its rows), which run serially inside
-  // ours; beside the steps it would leave the other thread idle (default config, 8 faces: 26
-  // against 31 fps on two threads). Either way one thread gives the same order.
+  // ours; beside the steps it would leave the other thread idle while the scan runs serially.
+  // Either way one thread gives the same order.
   if (slice && sweep_.size() == 1) {
     detect();
     step();

@@ -67,7 +67,7 @@ void FollowMetrics::observe(const World& w, const HeadPose& head, const core::Fr
   if (!in_view_t_ && w.present(m) && faces_robot(w, m)) {
     // In view: the camera shows the whole face, as the renderer draws it. A face cut by the
     // image edge or drawn over by a nearer person cannot be recognised, and the robot cannot be
-    // late for it (the projection of its centre alone counted both, measured on `crowd`).
+    // late for it (the projection of its centre alone would count both).
     const auto f = project(w, head, m.x, m.y, face_centre_height(m), camera_);
     if (f && whole_face_inside(*f) && !hidden(w, head, *master, *f)) in_view_t_ = t_;
   }

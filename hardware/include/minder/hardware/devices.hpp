@@ -137,7 +137,7 @@ class Devices {
   void ptz_zoom(double fraction);
   void set_wheels(double left, double right);
 
-  // The simulators behind "sim" drivers (nullptr otherwise), for the demo, tests and issue 8.
+  // The simulators behind "sim" drivers (nullptr otherwise), for the simulated robot and tests.
   [[nodiscard]] sim::Simulator<sim::ViscaDevice>* ptz_simulator();
   [[nodiscard]] sim::Simulator<sim::Scip2Device>* scip2_simulator();
   [[nodiscard]] sim::Simulator<sim::Lms200Device>* lms200_simulator();

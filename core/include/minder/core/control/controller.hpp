@@ -30,22 +30,22 @@ struct ControllerParams {
   double pan_kp = 2.5, pan_kd = 0.15;     // °/s per ° of error, °/s per °/s
   double tilt_kp = 2.0, tilt_kd = 0.1;
   // The head leaves the target alone while it is within 12° of the image centre (half the
-  // half-width: the face stays well in view) and the body turns toward it; measured on the
-  // simulated robot, 4°/7° had the head out and back on every step of the master.
+  // half-width: the face stays well in view) and the body turns toward it; a narrower band
+  // has the head out and back on every step of a walking master.
   double dead_band_deg = 6.0;             // inside: the head holds still
   double dead_band_exit_deg = 12.0;       // outside: the head starts moving (hysteresis)
   double target_filter_s = 0.15;          // low-pass on the target's angles (detector box jitter)
   double min_pan_dps = 3.3, min_tilt_dps = 2.5;  // the head's slowest step (EVI-D30): slower = still
   double reverse_dwell_s = 0.5;           // a head direction is held this long before it may reverse
   // The body turn rate (°/s) per ° of target bearing, or of image offset while the head holds
-  // still (the larger). 3 and 3° (were 1.2 and 6°): the body keeps a walking master inside the
-  // head's dead band, so the head moves less and reverses less (measured: minder-eval follow).
+  // still (the larger). With 3 and 3° the body keeps a walking master inside the head's dead
+  // band, so the head moves less and reverses less (minder-eval follow; docs/control.md).
   double body_kp = 3.0;
   double body_dead_band_deg = 3.0;
   double max_turn_dps = 60.0;
   double target_distance_cm = 90.0;       // the middle of paper 1's 60–120 cm band
   double distance_dead_band_cm = 12.0;
-  double speed_gain_per_cm = 0.03;        // forward speed (full scale) per cm of error (measured: minder-eval follow)
+  double speed_gain_per_cm = 0.03;        // forward speed (full scale) per cm of error (chosen with minder-eval follow)
   double max_speed = 1.0;                 // full scale: the master walks at 0.45 m/s
   double max_linear_accel = 1.5;          // full scale per second
   double max_angular_accel_dps2 = 180.0;

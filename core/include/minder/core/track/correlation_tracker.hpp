@@ -1,6 +1,6 @@
 // A correlation-filter face tracker (OpenCV's CSRT, opencv_contrib `tracking`) as a
 // TargetTracker, beside the particle filter and CAMSHIFT: not in the papers, measured against
-// them by `minder-eval tracking` (README, Tracking).
+// them by `minder-eval tracking` (docs/evaluation.md).
 //
 // reset() trains the filter on the face box; step() runs one filter update. When the filter
 // reports a failure (peak-to-sidelobe ratio below its threshold) the box
@@ -9,7 +9,7 @@
 // box `detection_gain` of the way onto an associated detection and retrains the filter there
 // (a correlation filter cannot be pulled onto a new position without retraining), unless the
 // detection agrees with the filter (IoU >= `retrain_below_iou`; the default 1 retrains on every
-// detection, which measured better on FaceOcc2 and no slower).
+// detection: retraining only on disagreement tracked no better and was not cheaper).
 // appearance_at() compares the colour/intensity and edge histograms of paper 1's cues (the face
 // model learnt on reset and adapted on corrections), so association costs are on the same
 // scale as the particle filter's. The box keeps the detection's aspect ratio.

@@ -11,8 +11,8 @@
 //   per-face tracker's cues and correlation filter see, what detections are associated in.
 // - the reported box (TrackerParams::face_box, FaceBoxParams' defaults): Track::box, the system's
 //   one box convention (API, control, evaluation). A head box looser than the face: chosen by
-//   measuring on the two tracking sequences (FaceOcc2's OTB boxes, David's MIL boxes; README,
-//   Tracking), not derived from landmarks.
+//   measuring on the two tracking sequences (FaceOcc2's OTB boxes, David's MIL boxes; see
+//   docs/perception.md), not derived from landmarks.
 // The detection stage's own boxes are not changed. Pure functions; thread-safe.
 #pragma once
 

@@ -63,8 +63,8 @@ class GreyKcf {
   cv::Mat z_, zf_;        // the model window and its spectrum
   cv::Mat num_, den_;     // the filter's numerator and denominator spectra
   int frames_ = 0;
-  // Scratch, kept to reuse its allocation (on this VM a fresh buffer per frame cost more in page
-  // faults than the filter's arithmetic).
+  // Scratch, kept to reuse its allocation (a fresh buffer per frame can cost more in page faults
+  // than the filter's arithmetic).
   cv::Mat grey_, small_, patch_, x_, xf_, xy_, kf_, spec_, response_, new_num_, new_den_;
 };
 

@@ -1,4 +1,4 @@
-// The naive baseline tracker of the pipeline benchmark (issue 12): no motion model, no
+// The naive baseline tracker of the pipeline benchmark (minder-eval pipeline): no motion model, no
 // appearance, no memory. Each frame, every detection takes the id of the nearest box of the
 // previous frame (greedy, nearest pair first) when their centres are within `gate_widths`
 // widths of the old box; any other detection starts a new id. A face with no detection on a

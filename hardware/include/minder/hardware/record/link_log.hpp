@@ -1,5 +1,5 @@
 // The byte log of one serial link in a recording: every chunk that crossed the link, in order, with
-// its direction and time. Format "minder link log" version 1 (little-endian, documented in README):
+// its direction and time. Format "minder link log" version 1 (little-endian, documented in docs/recording.md):
 //
 //   header  8 bytes "MINDLINK", u16 version (1), u16 n, n bytes device name (UTF-8)
 //   record  u8 direction (0 = host→device, 1 = device→host), u64 t_ns (since the recording

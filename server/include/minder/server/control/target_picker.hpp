@@ -5,18 +5,18 @@
 // The target is the master's track (or the designated track, or with `follow_nearest` the
 // largest face), but only one the robot can trust on this frame:
 //  - seen by the detector now: an `occluded` track is only the tracker's prediction, which
-//    slides on with its last velocity onto whoever stands there (measured on `crowd`: a master
-//    track predicted through a crossing, its box drifting onto the passer-by's face);
+//    slides on with its last velocity onto whoever stands there (a master track predicted
+//    through a crossing drifts onto the passer-by's face);
 //  - for a track named master: its identity evidence agrees. A frame unseen suspends it; so do
 //    `max_dissent` results in a row against the master while another face is within
 //    `crossing_widths` face widths (a swap at a crossing shows there before the vote turns; a
-//    face alone that is briefly not recognised at 30 px is noise, and holding for it let the
-//    master walk out of range, measured on `follow` seed 5). A suspended track is followed again
+//    face alone that is briefly not recognised at 30 px is noise, and holding for it would let
+//    the master walk out of recognition range). A suspended track is followed again
 //    after `reconfirm_votes` agreeing results in a row;
 //  - its box moved plausibly since the last frame: a jump of more than `max_box_jump` (centre
-//    displacement in face widths, or the log of the width ratio) suspends it too (measured on
-//    `crowd` seed 3: the master's box jumped for one frame onto the face of a guest standing
-//    3.5 m behind, seen and still named master, before recognition disagreed).
+//    displacement in face widths, or the log of the width ratio) suspends it too (the tracker's
+//    box can jump for a frame onto the face of someone standing behind, still seen and still
+//    named master, before recognition disagrees).
 // A master track that fails these is `held`: the robot stops and waits rather than guess.
 //
 // Acquiring: every live face that is not the master gets up to `acquire_look_s` of the head's

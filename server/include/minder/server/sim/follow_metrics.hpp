@@ -39,7 +39,7 @@ class FollowMetrics {
   // person (as the camera view draws them) are in no box.
   [[nodiscard]] std::optional<std::size_t> person_in(const World& world, const HeadPose& head, const cv::Rect2f& box) const;
 
-  // The JSON fields (without scenario/seed); e_stops as given.
+  // The output's JSON fields (without scenario/seed; docs/control.md); e_stops as given.
   [[nodiscard]] nlohmann::json summary(std::size_t collisions, std::uint64_t e_stops) const;
   [[nodiscard]] bool identified() const { return first_identity_t_.has_value(); }
 

@@ -36,7 +36,7 @@ struct FollowRunParams {
 };
 
 struct FollowRunResult {
-  // The JSON: scenario, seed, duration_s, then FollowMetrics', then `e_stop_reasons`
+  // The output's JSON: scenario, seed, duration_s, then FollowMetrics', then `e_stop_reasons`
   // ({reason: count} of every safe stop during the run; e_stops is their total).
   nlohmann::json summary;
   std::optional<World> world;  // at the end (ground truth)
