@@ -33,6 +33,24 @@ add_subdirectory(web)
 add_test(NAME docs_config_reference COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/gen-config-reference.py --check)
 set_tests_properties(docs_config_reference PROPERTIES LABELS docs TIMEOUT 60)
 
+# Every minder-eval subcommand on a small input against its documented target (scripts/eval-ci.py
+# defines the checks; docs/evaluation.md's "Checked in CI" tables are generated from their JSON in
+# build/eval). Skipped (77) when a check's shared data is absent.
+set(minder_eval_ci ${PROJECT_SOURCE_DIR}/scripts/eval-ci.py)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${minder_eval_ci})
+execute_process(COMMAND python3 ${minder_eval_ci} list OUTPUT_VARIABLE minder_eval_checks
+                COMMAND_ERROR_IS_FATAL ANY)
+string(REPLACE "\n" ";" minder_eval_checks "${minder_eval_checks}")
+add_test(NAME eval_coverage COMMAND python3 ${minder_eval_ci} coverage --eval $<TARGET_FILE:minder-eval>)
+set_tests_properties(eval_coverage PROPERTIES LABELS eval TIMEOUT 60)
+foreach(check IN LISTS minder_eval_checks)
+  if(check)
+    add_test(NAME eval_${check} COMMAND python3 ${minder_eval_ci} run ${check}
+             --eval $<TARGET_FILE:minder-eval> --out ${CMAKE_BINARY_DIR}/eval)
+    set_tests_properties(eval_${check} PROPERTIES LABELS eval SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endif()
+endforeach()
+
 # The replay tests inside the container image (docker/Dockerfile), with podman as root or with
 # docker (scripts/container-replay-test.sh picks one); skipped (77) without either. It builds the image (tens of minutes on a loaded 2-core machine), so it
 # also skips unless MINDER_CONTAINER_TESTS=1: `MINDER_CONTAINER_TESTS=1 ctest -L container`.
