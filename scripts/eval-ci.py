@@ -56,6 +56,22 @@ class Shown:
         self.label, self.value = label, value
 
 
+def tracking_check(what, sequence, first, last, gt, target=0.95):
+    """A real sequence from frame `first` to `last`, ground truth `gt` starting at `first`."""
+    return dict(
+        what=what,
+        needs=[sequence],
+        args=["tracking", "--frames", "{data}/" + sequence + "/imgs/img%05d.png", "--first", str(first),
+              "--last", str(last), "--gt", "{data}/" + sequence + "/" + gt, "--gt-first-frame", str(first)],
+        figures=[
+            Figure("frames", lambda r: r["frames"], ">", 0),
+            Figure("success@0.5", lambda r: r["success_rate_iou50"], ">=", target),
+            Figure("precision@20px", lambda r: r["precision_20px"], ">=", target),
+            Figure("id switches", lambda r: r["id_switches"], "==", 0),
+        ],
+    )
+
+
 CHECKS = {
     "version": dict(
         what="build and library versions",
@@ -129,30 +145,9 @@ CHECKS = {
         ],
         shown=[Shown("retrain ms (median)", lambda r: r["retrain_ms_median"])],
     ),
-    "tracking_faceocc2": dict(
-        what="FaceOcc2 frames 8-107 (OTB boxes), default config",
-        needs=[FACEOCC2],
-        args=["tracking", "--frames", "{data}/" + FACEOCC2 + "/imgs/img%05d.png", "--first", "8", "--last", "107",
-              "--gt", "{data}/" + FACEOCC2 + "/faceocc2_otb_gt_perframe.txt", "--gt-first-frame", "8"],
-        figures=[
-            Figure("frames", lambda r: r["frames"], ">", 0),
-            Figure("success@0.5", lambda r: r["success_rate_iou50"], ">=", 0.95),
-            Figure("precision@20px", lambda r: r["precision_20px"], ">=", 0.95),
-            Figure("id switches", lambda r: r["id_switches"], "==", 0),
-        ],
-    ),
-    "tracking_david": dict(
-        what="David, all 462 frames (MIL boxes), default config",
-        needs=[DAVID],
-        args=["tracking", "--frames", "{data}/" + DAVID + "/imgs/img%05d.png", "--first", "1", "--last", "462",
-              "--gt", "{data}/" + DAVID + "/david_gt.txt", "--gt-first-frame", "1"],
-        figures=[
-            Figure("frames", lambda r: r["frames"], ">", 0),
-            Figure("success@0.5", lambda r: r["success_rate_iou50"], ">=", 0.95),
-            Figure("precision@20px", lambda r: r["precision_20px"], ">=", 0.95),
-            Figure("id switches", lambda r: r["id_switches"], "==", 0),
-        ],
-    ),
+    "tracking_faceocc2": tracking_check("FaceOcc2 frames 8-107 (OTB boxes), default config", FACEOCC2,
+                                        8, 107, "faceocc2_otb_gt_perframe.txt"),
+    "tracking_david": tracking_check("David, all 462 frames (MIL boxes), default config", DAVID, 1, 462, "david_gt.txt"),
     "tracking_synth": dict(
         what="synthetic crossings (type C), 300 frames, seed 1",
         needs=[DLIB_FACES],

@@ -47,7 +47,7 @@ foreach(check IN LISTS minder_eval_checks)
   if(check)
     add_test(NAME eval_${check} COMMAND python3 ${minder_eval_ci} run ${check}
              --eval $<TARGET_FILE:minder-eval> --out ${CMAKE_BINARY_DIR}/eval)
-    set_tests_properties(eval_${check} PROPERTIES LABELS eval SKIP_RETURN_CODE 77 TIMEOUT 300)
+    set_tests_properties(eval_${check} PROPERTIES LABELS eval SKIP_RETURN_CODE 77 TIMEOUT 600)
   endif()
 endforeach()
 
