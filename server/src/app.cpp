@@ -18,6 +18,7 @@
 #include <minder/server/device_config.hpp>
 #include <minder/server/enrolment.hpp>
 #include <minder/server/track_sampler.hpp>
+#include <minder/server/strangers/stranger_book.hpp>
 #include <minder/server/event_log.hpp>
 #include <minder/server/frame_capture.hpp>
 #include <minder/server/frame_encoder.hpp>
@@ -100,6 +101,8 @@ struct App::Impl {
     enrolment = std::make_unique<Enrolment>(options.data_dir / "gallery.sqlite", services.models, ep,
                                             [this](const core::recognize::TrainingOutcome& outcome) { on_trained(outcome); });
     sampler = std::make_unique<TrackSampler>(*enrolment);
+    strangers = std::make_unique<StrangerBook>(
+        *enrolment, parse_recognition_config(c.value("recognition", json::object())).strangers);
     loop = std::make_unique<PerceptionLoop>(pool.get_executor(), [this](CapturedFrame& f) { process(f); });
     add_system_routes(*router, AppServices{config, control, [this] { return health(); }, [this] { return status(); },
                                            [this] { return latest_tracks(); }, [this] { return current_attention(); },
@@ -116,6 +119,7 @@ struct App::Impl {
                                               [this](int id, std::optional<core::recognize::Person> p) { correct_track(id, std::move(p)); },
                                               [this] { return follow_track(); },
                                               [this](std::optional<int> t) { set_follow_track(t); }});
+    add_stranger_routes(*router, StrangerServices{*enrolment, *strangers, enrol});
     router->set_fallback(api::static_files(find_web_root(c["api"]["web_root"])));
     server = std::make_unique<api::HttpServer>(
         ioc, api::parse_endpoint(c["api"]["listen"].get<std::string>()), router, broadcaster, policy_from(c),
@@ -133,6 +137,7 @@ struct App::Impl {
     core::FrameResult r = pipeline.run(cf.frame);
     apply_corrections(r);
     sampler->on_frame(cf.frame, r);
+    strangers->on_frame(cf.frame, r);
     const auto done = std::chrono::steady_clock::now();
     stats.on_processed(r, done);
     metrics.on_frame(r);
@@ -368,6 +373,13 @@ struct App::Impl {
       net::post(control, [this, after] { start_capture(after); });
     if (section_changed(before, after, "attention"))
       net::post(control, [this, after] { start_scene(after); });
+    if (section_changed(before, after, "recognition")) {
+      try {
+        strangers->set_params(parse_recognition_config(after["recognition"]).strangers);
+      } catch (const std::exception& e) {
+        MINDER_LOG(error, "strangers") << "kept the previous settings: " << e.what();
+      }
+    }
     if (pipeline_config_changed(before, after))
       net::post(loop->strand(), [this, after] {
         try {
@@ -515,6 +527,7 @@ struct App::Impl {
   std::optional<int> follow_target;
   std::unique_ptr<Enrolment> enrolment;
   std::unique_ptr<TrackSampler> sampler;
+  std::unique_ptr<StrangerBook> strangers;  // after the enrolment it writes to: destroyed first
   EventLog events;
   IdentityChanges identity_changes;  // perception strand only
   PeriodicTopics periodic_topics;    // perception strand only

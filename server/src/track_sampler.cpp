@@ -6,6 +6,18 @@
 
 namespace minder::server {
 
+gallery::NewSample sample_from_frame(const cv::Mat& image, const cv::Rect2f& region, cv::Mat crop, std::string source) {
+  gallery::NewSample s;
+  std::vector<uchar> png;
+  const cv::Rect r = cv::Rect(region) & cv::Rect(0, 0, image.cols, image.rows);
+  cv::imencode(".png", image(r), png);
+  s.image.assign(png.begin(), png.end());
+  s.content_type = "image/png";
+  s.crop = std::move(crop);
+  s.source = std::move(source);
+  return s;
+}
+
 void TrackSampler::request(int track_id, int count, Done done) {
   std::lock_guard lock(mutex_);
   incoming_.push_back({track_id, count, std::move(done), std::nullopt, 0, 0, {}});
@@ -30,17 +42,8 @@ void TrackSampler::on_frame(const core::Frame& frame, const core::FrameResult& r
         // The face ellipse's box, the face itself like a photo's detector box (Track::box is looser).
         const cv::Rect2f region = core::track::face_region(*track);
         auto crop = enrolment_.crop_from_frame(frame.image, region);
-        if (auto* face = std::get_if<cv::Mat>(&crop)) {
-          gallery::NewSample s;
-          std::vector<uchar> png;
-          const cv::Rect r = cv::Rect(region) & cv::Rect(0, 0, frame.image.cols, frame.image.rows);
-          cv::imencode(".png", frame.image(r), png);
-          s.image.assign(png.begin(), png.end());
-          s.content_type = "image/png";
-          s.crop = *face;
-          s.source = "track:" + std::to_string(p.track_id);
-          p.samples.push_back(std::move(s));
-        }
+        if (auto* face = std::get_if<cv::Mat>(&crop))
+          p.samples.push_back(sample_from_frame(frame.image, region, *face, "track:" + std::to_string(p.track_id)));
       }
     }
     std::optional<Outcome> finished;

@@ -7,6 +7,7 @@
 #include "support/http_client.hpp"
 
 #include <minder/core/source/drawn_face.hpp>
+#include <minder/server/gallery/gallery.hpp>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -83,6 +84,22 @@ TEST(OpenApi, DocumentsEveryRouteWithItsAccessAndNothingElse) {
     }
 }
 
+// Two strangers with a thumbnail each in a new data directory, as the server would have grouped them.
+std::filesystem::path data_dir_with_strangers() {
+  const auto dir = std::filesystem::temp_directory_path() / ("minder-openapi-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  minder::server::gallery::Gallery gallery(dir / "gallery.sqlite");
+  for (float d : {0.f, 1.f}) {
+    minder::server::gallery::StrangerSighting sighting;
+    sighting.group.centroid = {d, 1 - d};
+    sighting.group.members = 1;
+    sighting.seen = std::chrono::system_clock::now();
+    sighting.thumbnails.push_back({"\x89PNG", "image/png", cv::Mat(56, 46, CV_8U, cv::Scalar(0)), "test"});
+    gallery.create_stranger(sighting, 10, 6);
+  }
+  return dir;
+}
+
 std::string jpeg_with_face() {
   cv::Mat img(360, 480, CV_8UC3, cv::Scalar(90, 120, 60));
   minder::core::draw_face(img, cv::Point(240, 180), 110);
@@ -140,7 +157,8 @@ TEST(OpenApi, EveryDocumentedOperationAnswersWithItsDocumentedStatuses) {
   RunningApp app(json{{"source", {{"spec", "synthetic?width=640&height=480&fps=30"}}},
                       {"detector", {{"method", "haar"}}},
                       {"devices", {{"ptz", {{"driver", "sim"}}}, {"motors", {{"driver", "sim"}}}}},
-                      {"api", {{"token", kWrite}, {"read_token", kRead}, {"rate_limit_burst", 2000}}}});
+                      {"api", {{"token", kWrite}, {"read_token", kRead}, {"rate_limit_burst", 2000}}}},
+                 data_dir_with_strangers());
   const json doc = minder::server::openapi_document();
   Prober p(app.port(), doc);
   const std::string W = kWrite, R = kRead;
@@ -149,7 +167,7 @@ TEST(OpenApi, EveryDocumentedOperationAnswersWithItsDocumentedStatuses) {
   p.call("GET /api/v1/health", "/api/v1/health", 200, "");
   for (const char* path : {"/api/v1/status", "/api/v1/tracks", "/api/v1/attention", "/api/v1/events", "/api/v1/config",
                            "/api/v1/config/schema", "/api/v1/openapi.json", "/metrics", "/api/v1/objects",
-                           "/api/v1/devices", "/api/v1/people", "/api/v1/master"})
+                           "/api/v1/devices", "/api/v1/people", "/api/v1/master", "/api/v1/strangers"})
     p.call(std::string("GET ") + path, path, 200, R);
   p.call("GET /api/v1/events", "/api/v1/events?since=5", 200, R);
   p.call("GET /api/v1/events", "/api/v1/events?since=soon", 400, R);
@@ -251,6 +269,26 @@ TEST(OpenApi, EveryDocumentedOperationAnswersWithItsDocumentedStatuses) {
   p.call("PUT /api/v1/master", "/api/v1/master", 200, W, json{{"person_id", ada.json().value("id", 0)}}.dump());
   p.call("PUT /api/v1/master", "/api/v1/master", 400, W, json::object().dump());
   p.call("PUT /api/v1/master", "/api/v1/master", 404, W, json{{"track_id", 999999}}.dump());
+
+  // Strangers (the two in the data directory); Ada is the master by now.
+  const json strangers = p.client().get("/api/v1/strangers", {{"Authorization", "Bearer " + R}}).json()["strangers"];
+  ASSERT_EQ(strangers.size(), 2u);
+  const std::string kept = "/api/v1/strangers/" + std::to_string(strangers[0]["id"].get<int>());
+  const std::string enrolled = "/api/v1/strangers/" + std::to_string(strangers[1]["id"].get<int>());
+  p.call("GET /api/v1/strangers/{id}", kept, 200, R);
+  p.call("GET /api/v1/strangers/{id}", "/api/v1/strangers/999999", 404, R);
+  p.call("GET /api/v1/strangers/{id}/thumbnails/{tid}", strangers[0]["thumbnails"][0]["href"].get<std::string>(), 200, R);
+  p.call("GET /api/v1/strangers/{id}/thumbnails/{tid}", kept + "/thumbnails/999999", 404, R);
+  p.call("POST /api/v1/strangers/{id}/enrol", enrolled + "/enrol", 400, W, json{{"name", 3}}.dump());
+  p.call("POST /api/v1/strangers/{id}/enrol", enrolled + "/enrol", 409, W, json{{"name", "Ada"}}.dump());
+  p.call("POST /api/v1/strangers/{id}/enrol", enrolled + "/enrol", 415, W, "name=Zed", "text/plain");
+  p.call("POST /api/v1/strangers/{id}/enrol", "/api/v1/strangers/999999/enrol", 404, W, json{{"name", "Zed"}}.dump());
+  p.call("POST /api/v1/strangers/{id}/enrol", enrolled + "/enrol", 201, W, json{{"name", "Zed"}}.dump());
+  p.call("DELETE /api/v1/strangers/{id}", kept, 204, W);
+  p.call("DELETE /api/v1/strangers/{id}", kept, 404, W);
+  p.call("POST /api/v1/strangers/purge", "/api/v1/strangers/purge", 400, W, json{{"not_seen_for_days", "old"}}.dump());
+  p.call("POST /api/v1/strangers/purge", "/api/v1/strangers/purge", 415, W, "all", "text/plain");
+  p.call("POST /api/v1/strangers/purge", "/api/v1/strangers/purge", 200, W, json{{"not_seen_for_days", 1}}.dump());
 
   p.call("DELETE /api/v1/people/{id}/samples/{sid}", sample_path, 204, W);
   p.call("DELETE /api/v1/people/{id}/samples/{sid}", sample_path, 404, W);

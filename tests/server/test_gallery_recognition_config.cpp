@@ -67,6 +67,29 @@ TEST(RecognitionConfig, SchemaDefaultsMatchTheParser) {
   EXPECT_DOUBLE_EQ(c.recognizer.threshold.margin, d.recognizer.threshold.margin);
   EXPECT_EQ(c.stage.vote.min_votes, d.stage.vote.min_votes);
   EXPECT_EQ(c.recognizer.normalize.lighting, d.recognizer.normalize.lighting);
+  EXPECT_EQ(c.strangers.enabled, d.strangers.enabled);
+  EXPECT_DOUBLE_EQ(c.strangers.retention_days, d.strangers.retention_days);
+  EXPECT_EQ(c.strangers.max_strangers, d.strangers.max_strangers);
+  EXPECT_EQ(c.strangers.thumbnails_per_stranger, d.strangers.thumbnails_per_stranger);
+  EXPECT_EQ(c.strangers.crops_per_sighting, d.strangers.crops_per_sighting);
+  EXPECT_DOUBLE_EQ(c.strangers.grouping.max_distance, d.strangers.grouping.max_distance);
+}
+
+TEST(RecognitionConfig, ReadsTheStrangersSection) {
+  const auto c = parse_recognition_config(json::parse(
+      R"({"vote":{"window":7},"strangers":{"enabled":true,"retention_days":0.5,"max_strangers":3,
+          "thumbnails_per_stranger":2,"crops_per_sighting":1,"max_distance":0.4}})"));
+  EXPECT_TRUE(c.strangers.enabled);
+  EXPECT_DOUBLE_EQ(c.strangers.retention_days, 0.5);
+  EXPECT_EQ(c.strangers.max_strangers, 3);
+  EXPECT_EQ(c.strangers.thumbnails_per_stranger, 2);
+  EXPECT_EQ(c.strangers.crops_per_sighting, 1);
+  EXPECT_DOUBLE_EQ(c.strangers.grouping.max_distance, 0.4);
+  EXPECT_EQ(c.strangers.vote_window, 7);  // follows the vote
+  EXPECT_EQ(key_of(json::parse(R"({"strangers":{"enabled":"yes"}})")), "recognition.strangers.enabled");
+  EXPECT_EQ(key_of(json::parse(R"({"strangers":{"retention_days":0}})")), "recognition.strangers.retention_days");
+  EXPECT_EQ(key_of(json::parse(R"({"strangers":{"max_distance":3}})")), "recognition.strangers.max_distance");
+  EXPECT_EQ(key_of(json::parse(R"({"strangers":{"keep":true}})")), "recognition.strangers.keep");
 }
 
 }  // namespace

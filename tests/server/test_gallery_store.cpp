@@ -1,5 +1,7 @@
 #include <minder/server/gallery/gallery.hpp>
 
+#include "support/gallery_errors.hpp"
+
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -30,15 +32,7 @@ g::NewSample sample(int shade) {
   return {"\x89PNG-bytes-" + std::to_string(shade), "image/png", cv::Mat(56, 46, CV_8U, cv::Scalar(shade)), "upload"};
 }
 
-Kind kind_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const g::GalleryError& e) {
-    return e.kind;
-  }
-  ADD_FAILURE() << "no GalleryError thrown";
-  return Kind::storage;
-}
+constexpr auto kind_of = minder::test::gallery_error_of;
 
 TEST_F(GalleryTest, PersistsPeopleSamplesAndModelAcrossReopen) {
   std::int64_t ann = 0, sid = 0;

@@ -3,7 +3,7 @@
 // driven like a person would. Features whose endpoints the server does not have yet (404) are
 // skipped with the reason, never passed. The groups in the other modules register here too:
 // gallery.mjs (photos, gallery edits, identity corrections), control.mjs (manual pads, e-stop),
-// token.mjs (the token flow).
+// token.mjs (the token flow), strangers.mjs (grouped strangers, enrolling one).
 import assert from 'node:assert/strict';
 import { rmSync } from 'node:fs';
 import { after, before, describe, test } from 'node:test';
@@ -11,6 +11,7 @@ import { eventually, frames_drawn, kTestConfig, open_dashboard, screenshot_path,
 import './gallery.mjs';
 import './control.mjs';
 import './token.mjs';
+import './strangers.mjs';
 
 const canvas_digest = (page) => page.$eval('#video', (c) => {
   const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;

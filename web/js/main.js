@@ -10,6 +10,7 @@ import { robot_panel } from './panels/robot.js';
 import { devices_panel } from './panels/devices.js';
 import { performance_panel } from './panels/performance.js';
 import { Gallery } from './panels/gallery.js';
+import { Strangers } from './panels/strangers.js';
 import { enrolment } from './panels/enrol.js';
 import { ConfigForm } from './panels/config.js';
 
@@ -32,12 +33,13 @@ stream.addEventListener('state', (e) => {
 
 // Views.
 const gallery = new Gallery($('#view-gallery'), { toast });
+const strangers = new Strangers($('#view-gallery'), { toast, on_enrolled: () => gallery.refresh() });
 const config = new ConfigForm($('#view-settings'), { toast });
 function show_view(name) {
   for (const tab of document.querySelectorAll('.tabs [data-view]')) tab.setAttribute('aria-selected', String(tab.dataset.view === name));
   for (const view of document.querySelectorAll('.view')) view.hidden = view.id !== `view-${name}`;
   if (name === 'settings') config.load();
-  if (name === 'gallery') gallery.refresh();
+  if (name === 'gallery') { gallery.refresh(); strangers.refresh(); }
   history.replaceState(null, '', `#${name}`);
 }
 for (const tab of document.querySelectorAll('.tabs [data-view]')) tab.addEventListener('click', () => show_view(tab.dataset.view));

@@ -57,6 +57,15 @@ RecognitionConfig parse_recognition_config(const json& recognition, RecognitionC
     if (c.stage.vote.min_votes > c.stage.vote.window)
       v.fail("min_votes", "must not exceed recognition.vote.window");
   });
+  r.section("strangers", [&](SectionReader& s) {
+    s.boolean("enabled", c.strangers.enabled);
+    s.number("retention_days", c.strangers.retention_days, 0, 3650, kAbove);
+    s.integer("max_strangers", c.strangers.max_strangers, 1, 10000);
+    s.integer("thumbnails_per_stranger", c.strangers.thumbnails_per_stranger, 1, 50);
+    s.integer("crops_per_sighting", c.strangers.crops_per_sighting, 1, 20);
+    s.number("max_distance", c.strangers.grouping.max_distance, 0, 2, kAbove);
+  });
+  c.strangers.vote_window = c.stage.vote.window;
   r.number("min_face_px", c.stage.min_face_px, 1, 1000);
   r.integer("align_interval", c.stage.align_interval, 1, 1000);
   r.finish();

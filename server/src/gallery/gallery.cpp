@@ -1,16 +1,21 @@
 #include <minder/server/gallery/gallery.hpp>
 
+#include "gallery_detail.hpp"
+
 #include <opencv2/imgcodecs.hpp>
 
 #include <sqlite3.h>
 
+#include <iterator>
 #include <limits>
 
 namespace minder::server::gallery {
 
 namespace {
 
-using Kind = GalleryError::Kind;
+using detail::Kind;
+using detail::Statement;
+using detail::Transaction;
 
 constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS people (
@@ -34,74 +39,34 @@ CREATE TABLE IF NOT EXISTS model (
   created TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')));
 )sql";
 
+// Schema versions are PRAGMA user_version: 0 is kSchema alone (every gallery made before
+// versions were counted); kMigrations[i] takes a gallery from version i to i + 1.
+constexpr const char* kMigrations[] = {
+    // 1: anonymous people (strangers) and their thumbnails. AUTOINCREMENT: a deleted stranger's
+    // number is never given to another. `centroid` is the group's descriptor as native floats.
+    R"sql(
+CREATE TABLE strangers (
+  id         INTEGER PRIMARY KEY AUTOINCREMENT,
+  first_seen TEXT NOT NULL,
+  last_seen  TEXT NOT NULL,
+  times_seen INTEGER NOT NULL CHECK (times_seen > 0),
+  centroid   BLOB NOT NULL,
+  members    INTEGER NOT NULL CHECK (members > 0));
+CREATE INDEX strangers_last_seen ON strangers(last_seen);
+CREATE TABLE stranger_samples (
+  id           INTEGER PRIMARY KEY,
+  stranger_id  INTEGER NOT NULL REFERENCES strangers(id) ON DELETE CASCADE,
+  image        BLOB NOT NULL,
+  content_type TEXT NOT NULL,
+  crop         BLOB NOT NULL,
+  created      TEXT NOT NULL);
+CREATE INDEX stranger_samples_stranger ON stranger_samples(stranger_id);
+)sql",
+};
+constexpr int kSchemaVersion = static_cast<int>(std::size(kMigrations));
+
 std::string_view role_text(core::Role r) { return r == core::Role::master ? "master" : "known"; }
 core::Role role_of(std::string_view s) { return s == "master" ? core::Role::master : core::Role::known; }
-
-// One prepared statement; throws GalleryError(storage) on SQLite failures.
-class Statement {
- public:
-  Statement(sqlite3* db, const char* sql) : db_(db) {
-    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK) fail("prepare");
-  }
-  ~Statement() { sqlite3_finalize(stmt_); }
-  Statement(const Statement&) = delete;
-  Statement& operator=(const Statement&) = delete;
-
-  Statement& bind(int i, std::int64_t v) { return check(sqlite3_bind_int64(stmt_, i, v)); }
-  Statement& bind(int i, std::string_view v) {
-    return check(sqlite3_bind_text(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT));
-  }
-  Statement& bind_blob(int i, std::string_view v) {
-    return check(sqlite3_bind_blob(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT));
-  }
-  // true while a row is available; constraint violations become conflicts.
-  bool step() {
-    const int rc = sqlite3_step(stmt_);
-    if (rc == SQLITE_ROW) return true;
-    if (rc == SQLITE_DONE) return false;
-    if ((rc & 0xff) == SQLITE_CONSTRAINT) throw GalleryError(Kind::conflict, sqlite3_errmsg(db_));
-    fail("step");
-  }
-  std::int64_t integer(int col) const { return sqlite3_column_int64(stmt_, col); }
-  std::string text(int col) const {
-    const auto* p = reinterpret_cast<const char*>(sqlite3_column_blob(stmt_, col));
-    return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(stmt_, col))) : std::string();
-  }
-
- private:
-  Statement& check(int rc) {
-    if (rc != SQLITE_OK) fail("bind");
-    return *this;
-  }
-  [[noreturn]] void fail(const char* what) const {
-    throw GalleryError(Kind::storage, std::string("gallery ") + what + ": " + sqlite3_errmsg(db_));
-  }
-  sqlite3* db_;
-  sqlite3_stmt* stmt_ = nullptr;
-};
-
-// BEGIN IMMEDIATE ... COMMIT, rolled back unless commit() ran.
-class Transaction {
- public:
-  explicit Transaction(sqlite3* db) : db_(db) { run("BEGIN IMMEDIATE"); }
-  ~Transaction() {
-    if (!done_) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-  }
-  Transaction(const Transaction&) = delete;
-  Transaction& operator=(const Transaction&) = delete;
-  void commit() {
-    run("COMMIT");
-    done_ = true;
-  }
-
- private:
-  void run(const char* sql) {
-    if (sqlite3_exec(db_, sql, nullptr, nullptr, nullptr) != SQLITE_OK)
-      throw GalleryError(Kind::storage, std::string("gallery ") + sql + ": " + sqlite3_errmsg(db_));
-  }
-  sqlite3* db_;
-  bool done_ = false;
-};
 
 constexpr const char* kPersonColumns =
     "SELECT p.id, p.name, p.role, p.created, (SELECT count(*) FROM samples s WHERE s.person_id = p.id) "
@@ -129,6 +94,20 @@ GalleryError master_taken() {
 
 }  // namespace
 
+std::vector<std::string> detail::encoded_crops(const std::vector<NewSample>& samples) {
+  std::vector<std::string> crops;
+  for (const auto& sample : samples) {
+    if (sample.image.empty()) throw GalleryError(Kind::invalid, "sample image is empty");
+    if (sample.content_type.empty()) throw GalleryError(Kind::invalid, "sample needs a content type");
+    if (sample.crop.empty() || sample.crop.type() != CV_8UC1)
+      throw GalleryError(Kind::invalid, "sample crop must be a non-empty 8-bit grey image");
+    std::vector<unsigned char> png;
+    cv::imencode(".png", sample.crop, png);
+    crops.emplace_back(png.begin(), png.end());
+  }
+  return crops;
+}
+
 Gallery::Gallery(const std::filesystem::path& path) {
   std::error_code ec;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
@@ -143,7 +122,7 @@ Gallery::Gallery(const std::filesystem::path& path) {
     exec("PRAGMA journal_mode = WAL");
     exec("PRAGMA synchronous = FULL");
     exec("PRAGMA foreign_keys = ON");
-    exec(kSchema);
+    migrate();
   } catch (...) {
     sqlite3_close(db_);
     throw;
@@ -151,6 +130,22 @@ Gallery::Gallery(const std::filesystem::path& path) {
 }
 
 Gallery::~Gallery() { sqlite3_close(db_); }
+
+void Gallery::migrate() {
+  Transaction tx(db_);
+  int version = 0;
+  {
+    Statement s(db_, "PRAGMA user_version");
+    if (s.step()) version = static_cast<int>(s.integer(0));
+  }
+  if (version > kSchemaVersion)
+    throw GalleryError(Kind::storage, "gallery schema version " + std::to_string(version) +
+                                          " is newer than this program knows (" + std::to_string(kSchemaVersion) + ")");
+  exec(kSchema);  // version 0's tables, for a new file
+  for (; version < kSchemaVersion; ++version) exec(kMigrations[version]);
+  exec(("PRAGMA user_version = " + std::to_string(kSchemaVersion)).c_str());
+  tx.commit();
+}
 
 void Gallery::exec(const char* sql) {
   char* err = nullptr;
@@ -169,10 +164,16 @@ PersonRecord Gallery::get_person_locked(std::int64_t id) {
 }
 
 PersonRecord Gallery::create_person(const std::string& name, core::Role role) {
-  check_name(name);
-  check_role(role);
   std::lock_guard lk(mu_);
   Transaction tx(db_);
+  const PersonRecord p = create_person_locked(name, role);
+  tx.commit();
+  return p;
+}
+
+PersonRecord Gallery::create_person_locked(const std::string& name, core::Role role) {
+  check_name(name);
+  check_role(role);
   if (role == core::Role::master) {
     Statement m(db_, "SELECT 1 FROM people WHERE role = 'master'");
     if (m.step()) throw master_taken();
@@ -185,9 +186,7 @@ PersonRecord Gallery::create_person(const std::string& name, core::Role role) {
   Statement s(db_, "INSERT INTO people(name, role) VALUES (?, ?)");
   s.bind(1, name).bind(2, role_text(role));
   s.step();
-  const PersonRecord p = get_person_locked(sqlite3_last_insert_rowid(db_));
-  tx.commit();
-  return p;
+  return get_person_locked(sqlite3_last_insert_rowid(db_));
 }
 
 std::vector<PersonRecord> Gallery::list_people() {
@@ -245,16 +244,7 @@ void Gallery::delete_person(std::int64_t id) {
 std::vector<SampleRecord> Gallery::add_samples(std::int64_t person_id, const std::vector<NewSample>& samples) {
   if (samples.empty()) throw GalleryError(Kind::invalid, "no samples to add");
   // Encode before taking the lock: it is the slow part and needs no database.
-  std::vector<std::string> crops;
-  for (const auto& sample : samples) {
-    if (sample.image.empty()) throw GalleryError(Kind::invalid, "sample image is empty");
-    if (sample.content_type.empty()) throw GalleryError(Kind::invalid, "sample needs a content type");
-    if (sample.crop.empty() || sample.crop.type() != CV_8UC1)
-      throw GalleryError(Kind::invalid, "sample crop must be a non-empty 8-bit grey image");
-    std::vector<unsigned char> png;
-    cv::imencode(".png", sample.crop, png);
-    crops.emplace_back(png.begin(), png.end());
-  }
+  const std::vector<std::string> crops = detail::encoded_crops(samples);
   std::lock_guard lk(mu_);
   Transaction tx(db_);
   get_person_locked(person_id);

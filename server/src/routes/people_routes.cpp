@@ -3,6 +3,7 @@
 //   /api/v1/tracks/{id}/identity.
 // Gallery work (detection on uploads, SQLite writes with their fsync) runs on the enrolment
 // strand, never on an I/O thread; every change that matters to the model starts a retraining.
+#include "gallery_routes.hpp"
 #include "routes.hpp"
 #include "sample_uploads.hpp"
 
@@ -17,82 +18,20 @@ namespace minder::server {
 using api::Reply;
 using gallery::GalleryError;
 using nlohmann::json;
+using namespace gallery_routes;
 
 namespace {
 
-json person_json(const gallery::PersonRecord& p) {
-  return {{"id", p.id}, {"name", p.name}, {"role", to_string(p.role)}, {"created", p.created}, {"samples", p.samples}};
-}
-
 json sample_json(const gallery::SampleRecord& s) {
   return {{"id", s.id}, {"person_id", s.person_id}, {"content_type", s.content_type}, {"source", s.source}, {"created", s.created}};
-}
-
-ApiError bad_field(const std::string& field, const std::string& why) {
-  return ApiError(http::status::bad_request, "invalid_field", field + ": " + why, field);
-}
-
-ApiError from_gallery(const GalleryError& e) {
-  switch (e.kind) {
-    case GalleryError::Kind::not_found: return ApiError(http::status::not_found, "not_found", e.what());
-    case GalleryError::Kind::conflict: return ApiError(http::status::conflict, "conflict", e.what());
-    case GalleryError::Kind::invalid: return ApiError(http::status::bad_request, "invalid_field", e.what());
-    case GalleryError::Kind::storage: break;
-  }
-  return ApiError(http::status::internal_server_error, "storage", e.what());
 }
 
 ApiError from_rejection(const Rejection& r) {
   return ApiError(http::status::unprocessable_entity, r.code, r.message);
 }
 
-std::int64_t id_param(const Request& req, const char* name) {
-  const std::string& v = req.params.at(name);
-  try {
-    std::size_t used = 0;
-    const long long id = std::stoll(v, &used);
-    if (used == v.size() && id > 0) return id;
-  } catch (const std::exception&) {
-  }
-  throw ApiError(http::status::not_found, "not_found", std::string("no such ") + name + " '" + v + "'");
-}
-
-// A JSON object body whose keys are all in `allowed`.
-json object_body(const Request& req, const std::set<std::string>& allowed) {
-  const json body = req.json_body();
-  if (!body.is_object()) throw ApiError(http::status::bad_request, "bad_json", "the body must be a JSON object");
-  for (const auto& [k, v] : body.items())
-    if (!allowed.count(k)) throw bad_field(k, "unknown field");
-  return body;
-}
-
-std::optional<core::Role> role_field(const json& body) {
-  if (!body.contains("role")) return std::nullopt;
-  if (body["role"] == "master") return core::Role::master;
-  if (body["role"] == "known") return core::Role::known;
-  throw bad_field("role", "must be \"master\" or \"known\"");
-}
-
-// Runs `work` on the enrolment strand and replies with its response or its error.
 void on_strand(const PeopleServices& s, Reply reply, std::function<Response()> work) {
-  boost::asio::post(s.enrol, [reply = std::move(reply), work = std::move(work)] {
-    try {
-      reply(work());
-    } catch (const ApiError& e) {
-      reply(Response::error(e));
-    } catch (const GalleryError& e) {
-      reply(Response::error(from_gallery(e)));
-    } catch (const std::exception& e) {
-      reply(Response::error(ApiError(http::status::internal_server_error, "internal", e.what())));
-    }
-  });
-}
-
-Response no_content() {
-  Response r;
-  r.status = http::status::no_content;
-  r.content_type.clear();
-  return r;
+  gallery_routes::on_strand(s.enrol, std::move(reply), std::move(work));
 }
 
 }  // namespace
@@ -102,9 +41,7 @@ void add_people_routes(api::Router& router, PeopleServices s) {
 
   router.add(http::verb::post, "/api/v1/people", Access::write, [s, &enrol](Request req, Reply reply) {
     const json body = object_body(req, {"name", "role"});
-    if (!body.contains("name") || !body["name"].is_string()) throw bad_field("name", "is required and must be a string");
-    const std::string name = body["name"];
-    if (name.empty() || name.size() > 64) throw bad_field("name", "must be 1 to 64 characters");
+    const std::string name = name_field(body);
     const core::Role role = role_field(body).value_or(core::Role::known);
     on_strand(s, std::move(reply), [&enrol, name, role] {
       const auto p = enrol.gallery().create_person(name, role);

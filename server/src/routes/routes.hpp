@@ -7,6 +7,7 @@
 #include <minder/hardware/devices.hpp>
 #include <minder/server/enrolment.hpp>
 #include <minder/server/track_sampler.hpp>
+#include <minder/server/strangers/stranger_book.hpp>
 #include <minder/server/config/config_store.hpp>
 
 #include <boost/asio/any_io_executor.hpp>
@@ -56,6 +57,15 @@ struct PeopleServices {
 
 // /api/v1/people…, /api/v1/master, /api/v1/tracks/{id}/identity.
 void add_people_routes(api::Router& router, PeopleServices services);
+
+struct StrangerServices {
+  Enrolment& enrolment;
+  StrangerBook& book;
+  boost::asio::any_io_executor enrol;  // the people routes' strand
+};
+
+// /api/v1/strangers[/{id}[/thumbnails/{tid}|/enrol]|/purge].
+void add_stranger_routes(api::Router& router, StrangerServices services);
 
 // GET /api/v1/openapi.json and GET /metrics (Prometheus text; `metrics_text` renders it).
 void add_meta_routes(api::Router& router, std::function<std::string()> metrics_text);

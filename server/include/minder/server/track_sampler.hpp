@@ -22,6 +22,10 @@
 
 namespace minder::server {
 
+// A sample from a live frame: `crop` (normalised) with the frame's `region` as its PNG image.
+[[nodiscard]] gallery::NewSample sample_from_frame(const cv::Mat& image, const cv::Rect2f& region, cv::Mat crop,
+                                                   std::string source);
+
 class TrackSampler {
  public:
   struct Outcome {

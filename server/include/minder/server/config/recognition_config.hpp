@@ -7,6 +7,7 @@
 
 #include <minder/core/recognize/params.hpp>
 #include <minder/core/recognize/recognition_stage.hpp>
+#include <minder/server/strangers/stranger_params.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +16,7 @@ namespace minder::server {
 struct RecognitionConfig {
   core::recognize::RecognizerParams recognizer;
   core::recognize::RecognitionStageParams stage;
+  StrangerParams strangers;  // vote_window follows stage.vote.window
 };
 
 [[nodiscard]] RecognitionConfig parse_recognition_config(const nlohmann::json& recognition,

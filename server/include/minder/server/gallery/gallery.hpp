@@ -7,6 +7,15 @@
 // rates easily afford). Every mutating call is one transaction: it stores everything or
 // nothing. Foreign keys cascade: deleting a person deletes their samples.
 //
+// Strangers (recognition.strangers) are anonymous people the robot keeps seeing: a group of
+// unrecognised faces (core/recognize/stranger_groups.hpp) with its centroid, when it was first
+// and last seen, how many sightings it has and its newest thumbnails (a track's face crop,
+// kept as a sample would be). enrol_stranger() turns one into a person: its thumbnails become
+// the person's samples in the same transaction.
+//
+// Schema versions: PRAGMA user_version, migrated forward on open in one transaction; a gallery
+// written by an older program opens unchanged apart from the added tables.
+//
 // Invariants: person names are unique; at most one person has the role master (a partial
 // unique index; set_master() moves the role in one transaction).
 //
@@ -18,11 +27,14 @@
 #pragma once
 
 #include <minder/core/recognize/retrainer.hpp>
+#include <minder/core/recognize/stranger_groups.hpp>
 #include <minder/core/types.hpp>
 
 #include <opencv2/core.hpp>
 
+#include <chrono>
 #include <cstdint>
+#include <map>
 #include <filesystem>
 #include <mutex>
 #include <optional>
@@ -69,6 +81,21 @@ struct SampleImage {
   std::string content_type;
 };
 
+struct StrangerRecord {
+  std::int64_t id = 0;
+  std::string first_seen;  // ISO 8601 UTC
+  std::string last_seen;
+  int times_seen = 0;
+  std::vector<std::int64_t> thumbnails;  // sample ids, oldest first
+};
+
+// One sighting: the stranger's group after the face was merged, when, and its thumbnails.
+struct StrangerSighting {
+  core::recognize::StrangerGroup group;
+  std::chrono::system_clock::time_point seen;
+  std::vector<NewSample> thumbnails;
+};
+
 class Gallery {
  public:
   // Opens (creating if needed, with parent directories) the database at `path`.
@@ -104,8 +131,39 @@ class Gallery {
   // Every crop with its person id as label, and every person: the retraining input.
   [[nodiscard]] core::recognize::TrainingJob training_job();
 
+  // ---- strangers (gallery_strangers.cpp) ----
+  // Every stranger's group, by id: the grouping's state after a restart.
+  [[nodiscard]] std::map<std::int64_t, core::recognize::StrangerGroup> stranger_groups();
+  // A new stranger from its first sighting. When that makes more than `max_strangers`, the
+  // least recently seen others are deleted in the same transaction; their ids are returned.
+  struct CreatedStranger {
+    StrangerRecord stranger;
+    std::vector<std::int64_t> evicted;
+  };
+  CreatedStranger create_stranger(const StrangerSighting& sighting, int max_strangers, int max_thumbnails);
+  // Another sighting of stranger `id`: group, last_seen and times_seen updated, thumbnails
+  // added, keeping the newest `max_thumbnails`.
+  StrangerRecord add_sighting(std::int64_t id, const StrangerSighting& sighting, int max_thumbnails);
+  [[nodiscard]] std::vector<StrangerRecord> list_strangers();  // most recently seen first
+  [[nodiscard]] StrangerRecord get_stranger(std::int64_t id);
+  [[nodiscard]] SampleImage stranger_thumbnail(std::int64_t id, std::int64_t thumbnail_id);
+  void delete_stranger(std::int64_t id);
+  // Deletes every stranger last seen before `cutoff` (all of them without one); their ids.
+  std::vector<std::int64_t> purge_strangers(std::optional<std::chrono::system_clock::time_point> cutoff);
+  // Creates the person (create_person's rules) with the stranger's thumbnails as samples and
+  // deletes the stranger, in one transaction. invalid when the stranger has no thumbnail.
+  PersonRecord enrol_stranger(std::int64_t id, const std::string& name, core::Role role);
+  // The same into an existing person (one person split over several strangers).
+  PersonRecord enrol_stranger_as(std::int64_t id, std::int64_t person_id);
+
  private:
   PersonRecord get_person_locked(std::int64_t id);
+  PersonRecord create_person_locked(const std::string& name, core::Role role);
+  StrangerRecord get_stranger_locked(std::int64_t id);
+  PersonRecord move_thumbnails_locked(std::int64_t id, std::int64_t person_id);
+  void add_thumbnails_locked(std::int64_t id, const std::vector<NewSample>& thumbnails,
+                             const std::vector<std::string>& crops, int max_thumbnails);
+  void migrate();
   void exec(const char* sql);
 
   std::mutex mu_;
