@@ -101,8 +101,7 @@ struct App::Impl {
     enrolment = std::make_unique<Enrolment>(options.data_dir / "gallery.sqlite", services.models, ep,
                                             [this](const core::recognize::TrainingOutcome& outcome) { on_trained(outcome); });
     sampler = std::make_unique<TrackSampler>(*enrolment);
-    strangers = std::make_unique<StrangerBook>(
-        *enrolment, parse_recognition_config(c.value("recognition", json::object())).strangers);
+    strangers = std::make_unique<StrangerBook>(*enrolment, parse_recognition_config(c["recognition"]).strangers);
     loop = std::make_unique<PerceptionLoop>(pool.get_executor(), [this](CapturedFrame& f) { process(f); });
     add_system_routes(*router, AppServices{config, control, [this] { return health(); }, [this] { return status(); },
                                            [this] { return latest_tracks(); }, [this] { return current_attention(); },

@@ -108,6 +108,13 @@ std::vector<std::string> detail::encoded_crops(const std::vector<NewSample>& sam
   return crops;
 }
 
+SampleImage detail::image_row(sqlite3* db, const char* sql, std::int64_t a, std::int64_t b, const std::string& missing) {
+  Statement s(db, sql);
+  s.bind(1, a).bind(2, b);
+  if (!s.step()) throw GalleryError(Kind::not_found, missing);
+  return {s.text(0), s.text(1)};
+}
+
 Gallery::Gallery(const std::filesystem::path& path) {
   std::error_code ec;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
@@ -293,12 +300,8 @@ void Gallery::delete_sample(std::int64_t person_id, std::int64_t sample_id) {
 SampleImage Gallery::sample_image(std::int64_t person_id, std::int64_t sample_id) {
   std::lock_guard lk(mu_);
   get_person_locked(person_id);
-  Statement s(db_, "SELECT image, content_type FROM samples WHERE id = ? AND person_id = ?");
-  s.bind(1, sample_id).bind(2, person_id);
-  if (!s.step())
-    throw GalleryError(Kind::not_found, "person " + std::to_string(person_id) + " has no sample " +
-                                            std::to_string(sample_id));
-  return {s.text(0), s.text(1)};
+  return detail::image_row(db_, "SELECT image, content_type FROM samples WHERE id = ? AND person_id = ?", sample_id, person_id,
+                           "person " + std::to_string(person_id) + " has no sample " + std::to_string(sample_id));
 }
 
 void Gallery::set_master(std::optional<std::int64_t> person_id) {

@@ -83,6 +83,10 @@ class Transaction {
   bool done_ = false;
 };
 
+// The image and content type that `sql` (two ? parameters, bound to a and b) selects, or
+// GalleryError(not_found, missing).
+[[nodiscard]] SampleImage image_row(sqlite3* db, const char* sql, std::int64_t a, std::int64_t b, const std::string& missing);
+
 // Each sample's crop as PNG bytes, after checking the sample (GalleryError invalid otherwise).
 [[nodiscard]] std::vector<std::string> encoded_crops(const std::vector<NewSample>& samples);
 

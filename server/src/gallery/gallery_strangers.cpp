@@ -154,12 +154,8 @@ StrangerRecord Gallery::get_stranger(std::int64_t id) {
 SampleImage Gallery::stranger_thumbnail(std::int64_t id, std::int64_t thumbnail_id) {
   std::lock_guard lk(mu_);
   get_stranger_locked(id);
-  Statement s(db_, "SELECT image, content_type FROM stranger_samples WHERE id = ? AND stranger_id = ?");
-  s.bind(1, thumbnail_id).bind(2, id);
-  if (!s.step())
-    throw GalleryError(Kind::not_found,
-                       "stranger " + std::to_string(id) + " has no thumbnail " + std::to_string(thumbnail_id));
-  return {s.text(0), s.text(1)};
+  return detail::image_row(db_, "SELECT image, content_type FROM stranger_samples WHERE id = ? AND stranger_id = ?",
+                           thumbnail_id, id, "stranger " + std::to_string(id) + " has no thumbnail " + std::to_string(thumbnail_id));
 }
 
 void Gallery::delete_stranger(std::int64_t id) {

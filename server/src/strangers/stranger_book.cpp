@@ -61,7 +61,7 @@ bool StrangerBook::submit(std::vector<gallery::NewSample> crops) {
   {
     std::lock_guard lk(mu_);
     if (queue_.size() >= kMaxQueued) {
-      ++dropped_;
+      MINDER_LOG(warn, "strangers") << "a sighting was dropped: " << kMaxQueued << " are waiting to be stored";
       return false;
     }
     queue_.push_back(std::move(crops));
@@ -72,8 +72,9 @@ bool StrangerBook::submit(std::vector<gallery::NewSample> crops) {
 
 void StrangerBook::set_params(const StrangerParams& params) {
   std::lock_guard lk(mu_);
+  rec::StrangerGroups regrouped(params.grouping, groups_.groups());  // throws before anything changes
+  groups_ = std::move(regrouped);
   params_ = params;
-  groups_ = rec::StrangerGroups(params.grouping, groups_.groups());
 }
 
 StrangerParams StrangerBook::params() const {

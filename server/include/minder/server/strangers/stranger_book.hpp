@@ -12,7 +12,7 @@
 // (times_seen + 1, last_seen, centroid, thumbnails), otherwise a new stranger is created. The
 // crops are the thumbnails, the newest `thumbnails_per_stranger` kept. Retention: strangers not
 // seen for `retention_days` are deleted when the book starts and then every kPurgeInterval, on
-// the same thread. The queue holds kMaxQueued sightings; more are dropped (dropped()).
+// the same thread. The queue holds kMaxQueued sightings; more are dropped, with a warning.
 //
 // Thread-safety: on_frame() from the perception strand only; every other member from any thread.
 // The destructor stops the worker after the sighting it is storing.
@@ -24,7 +24,6 @@
 #include <minder/server/enrolment.hpp>
 #include <minder/server/strangers/stranger_params.hpp>
 
-#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -60,7 +59,6 @@ class StrangerBook {
   std::vector<std::int64_t> purge_expired();
   // Blocks until the queue is empty and no sighting is being stored (tests, shutdown).
   void wait_idle();
-  [[nodiscard]] std::uint64_t dropped() const { return dropped_.load(); }
 
  private:
   struct Watch {
@@ -81,7 +79,6 @@ class StrangerBook {
   std::deque<std::vector<gallery::NewSample>> queue_;  // guarded by mu_
   bool busy_ = true;                         // guarded by mu_; true until the start-up load is done
   std::condition_variable_any cv_;
-  std::atomic<std::uint64_t> dropped_{0};
   std::map<int, Watch> watches_;  // perception strand only
   std::jthread worker_;           // last: starts after, and stops before, the members it uses
 };
