@@ -5,6 +5,7 @@
 #include "support/http_client.hpp"
 
 #include <minder/server/gallery/gallery.hpp>
+#include <minder/server/strangers/stranger_params.hpp>
 
 #include <gtest/gtest.h>
 
@@ -35,8 +36,7 @@ class ApiStrangers : public ::testing::Test {
     std::vector<g::NewSample> samples;
     for (int i = 0; i < thumbs; ++i)
       samples.push_back({"\x89PNG-thumb-" + std::to_string(i), "image/png", cv::Mat(56, 46, CV_8U, cv::Scalar(10 * i)), "test"});
-    const auto seen = std::chrono::system_clock::now() - std::chrono::duration_cast<std::chrono::system_clock::duration>(
-                                                             std::chrono::duration<double, std::ratio<86400>>(days_ago));
+    const auto seen = std::chrono::system_clock::now() - minder::server::days_duration(days_ago);
     g::StrangerSighting sighting;
     sighting.group.centroid = {direction, 1 - direction};
     sighting.group.members = 1;
