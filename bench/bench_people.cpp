@@ -1,0 +1,36 @@
+// Laser people tracking: one scan through segmentation, leg rules and the person tracker, on a
+// simulated room with four walkers, a table and two chairs, for each configured scanner.
+#include <minder/core/people/person_tracker.hpp>
+#include <minder/core/people/simulated_people.hpp>
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+namespace people = minder::core::people;
+
+// Arg 0: the URG-04LX (682 beams, 10 Hz), 1: the LMS200 (361 beams, 5 Hz).
+void BM_PeopleTrackerScan(benchmark::State& state) {
+  people::PeopleSceneParams p;
+  p.laser = state.range(0) == 0 ? people::urg04lx() : people::lms200();
+  p.duration_s = 30.0;
+  const people::SimulatedPeopleScene scene(p);
+  std::vector<people::PlanarScan> scans;
+  for (int k = 0; k < scene.scans(); ++k) scans.push_back(scene.scan(k).scan);
+  people::PersonTracker tracker;
+  std::size_t k = 0;
+  double t0 = 0.0;
+  for (auto _ : state) {
+    // The scene is replayed with times running on, so the tracker keeps its tracks.
+    people::PlanarScan s = scans[k % scans.size()];
+    if (k % scans.size() == 0 && k > 0) t0 += scans.back().t_s + 1.0 / p.laser.rate_hz;
+    s.t_s += t0;
+    tracker.update(s);
+    benchmark::DoNotOptimize(tracker.tracks().data());
+    ++k;
+  }
+  state.SetLabel(p.laser.name);
+}
+BENCHMARK(BM_PeopleTrackerScan)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+}  // namespace

@@ -1,0 +1,108 @@
+#include <minder/core/people/segments.hpp>
+
+#include <cmath>
+
+namespace minder::core::people {
+
+std::vector<Segment> segment_scan(const PlanarScan& scan, const SegmentationParams& params) {
+  std::vector<Segment> out;
+  Segment current;
+  for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    const auto& r = scan.ranges_m[i];
+    if (!r || !std::isfinite(*r) || *r <= 0.f || *r > params.max_range_m) continue;
+    const double a = scan.bearing_rad(i);
+    const Eigen::Vector2d p{*r * std::cos(a), *r * std::sin(a)};
+    // A beam without echo between two echoes does not split a segment by itself: only the
+    // distance between the echoes does, so a leg with one dropped beam stays one leg.
+    if (!current.points.empty() && (p - current.points.back()).norm() > params.jump_m) {
+      out.push_back(std::move(current));
+      current = Segment{};
+    }
+    if (current.points.empty()) current.first_beam = i;
+    current.points.push_back(p);
+    current.last_beam = i;
+  }
+  if (!current.points.empty()) out.push_back(std::move(current));
+  return out;
+}
+
+namespace {
+
+// Mean distance of pts[begin, end) from the chord between the first and the last of them,
+// positive towards the sensor (the origin).
+double depth_of(const std::vector<Eigen::Vector2d>& pts, std::size_t begin, std::size_t end) {
+  const Eigen::Vector2d a = pts[begin], chord = pts[end - 1] - a;
+  const double width = chord.norm();
+  if (end - begin < 2 || width <= 0.0) return 0.0;
+  Eigen::Vector2d normal{-chord.y() / width, chord.x() / width};
+  if (normal.dot(-a) < 0.0) normal = -normal;
+  double depth = 0.0;
+  for (std::size_t i = begin; i < end; ++i) depth += (pts[i] - a).dot(normal);
+  return depth / static_cast<double>(end - begin);
+}
+
+// The leg's axis lies behind the visible arc: for a cylinder of radius r seen from afar, the
+// centroid of the echoes is about 0.2 r behind the front and the axis a further 0.8 r.
+LegDetection leg_at(const Eigen::Vector2d& centroid, double width_m, double max_single_width_m) {
+  const double radius = 0.5 * std::min(width_m, max_single_width_m);
+  const double range = centroid.norm();
+  const Eigen::Vector2d behind = range > 0.0 ? Eigen::Vector2d(centroid / range) : Eigen::Vector2d(1.0, 0.0);
+  return {centroid + 0.8 * radius * behind, width_m};
+}
+
+Eigen::Vector2d mean_of(const std::vector<Eigen::Vector2d>& pts, std::size_t begin, std::size_t end) {
+  Eigen::Vector2d m{0.0, 0.0};
+  for (std::size_t i = begin; i < end; ++i) m += pts[i];
+  return m / static_cast<double>(end - begin);
+}
+
+}  // namespace
+
+SegmentFeatures features_of(const Segment& segment) {
+  SegmentFeatures f;
+  const auto& pts = segment.points;
+  f.points = static_cast<int>(pts.size());
+  if (pts.empty()) return f;
+  for (const auto& p : pts) f.centroid += p;
+  f.centroid /= static_cast<double>(pts.size());
+  f.range_m = f.centroid.norm();
+  f.width_m = (pts.back() - pts.front()).norm();
+  f.depth_m = depth_of(pts, 0, pts.size());
+  const std::size_t half = pts.size() / 2;
+  f.half_depth_m = half == 0 ? 0.0 : std::min(depth_of(pts, 0, half), depth_of(pts, half, pts.size()));
+  return f;
+}
+
+LegShape classify(const SegmentFeatures& f, const LegRules& rules) {
+  if (f.points < rules.min_points) return LegShape::none;
+  if (f.width_m < rules.min_width_m || f.width_m > rules.max_pair_width_m) return LegShape::none;
+  if (f.width_m <= rules.max_single_width_m) {
+    const bool flat = f.width_m >= rules.flat_check_min_width_m && f.depth_m < rules.min_depth_ratio * f.width_m;
+    return flat ? LegShape::none : LegShape::one_leg;
+  }
+  return f.half_depth_m < rules.min_depth_ratio * 0.5 * f.width_m ? LegShape::none : LegShape::two_legs;
+}
+
+std::vector<LegDetection> detect_legs(const PlanarScan& scan, const SegmentationParams& seg, const LegRules& rules) {
+  std::vector<LegDetection> legs;
+  for (const auto& s : segment_scan(scan, seg)) {
+    const SegmentFeatures f = features_of(s);
+    switch (classify(f, rules)) {
+      case LegShape::none:
+        break;
+      case LegShape::one_leg:
+        legs.push_back(leg_at(f.centroid, f.width_m, rules.max_single_width_m));
+        break;
+      case LegShape::two_legs: {
+        const std::size_t half = s.points.size() / 2;
+        const double w = 0.5 * f.width_m;
+        legs.push_back(leg_at(mean_of(s.points, 0, half), w, rules.max_single_width_m));
+        legs.push_back(leg_at(mean_of(s.points, half, s.points.size()), w, rules.max_single_width_m));
+        break;
+      }
+    }
+  }
+  return legs;
+}
+
+}  // namespace minder::core::people

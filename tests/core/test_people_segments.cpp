@@ -1,0 +1,85 @@
+// Jump-distance segmentation and the leg rule set on scans rendered from placed cylinders and
+// walls, on both configured scanners' geometries.
+#include <minder/core/people/segments.hpp>
+#include <minder/core/people/simulated_people.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+namespace people = minder::core::people;
+
+people::Cylinder at(double range, double bearing_deg, double radius) {
+  const double a = bearing_deg * M_PI / 180.0;
+  return {{range * std::cos(a), range * std::sin(a)}, radius};
+}
+
+std::vector<people::SegmentFeatures> features(const people::PlanarScan& scan) {
+  std::vector<people::SegmentFeatures> out;
+  for (const auto& s : people::segment_scan(scan)) out.push_back(people::features_of(s));
+  return out;
+}
+
+class PeopleSegments : public ::testing::TestWithParam<people::SimulatedLaser> {};
+
+TEST_P(PeopleSegments, JumpDistanceSplitsObjectsAndKeepsEachWhole) {
+  const auto scan = people::render_cylinders(GetParam(), {at(2.0, 0.0, 0.06), at(2.0, 10.0, 0.06), at(3.0, -20.0, 0.2)}, 0.0);
+  const auto segs = people::segment_scan(scan);
+  ASSERT_EQ(segs.size(), 3u);
+  for (const auto& s : segs) EXPECT_GE(s.points.size(), 3u);
+}
+
+TEST_P(PeopleSegments, DroppedBeamInsideALegDoesNotSplitIt) {
+  auto scan = people::render_cylinders(GetParam(), {at(1.5, 0.0, 0.07)}, 0.0);
+  std::size_t first = 0;
+  while (!scan.ranges_m[first]) ++first;
+  scan.ranges_m[first + 2] = std::nullopt;
+  EXPECT_EQ(people::segment_scan(scan).size(), 1u);
+}
+
+TEST_P(PeopleSegments, LegIsOneLegAndTwoTouchingLegsAreTwo) {
+  const auto leg = features(people::render_cylinders(GetParam(), {at(2.0, 5.0, 0.06)}, 0.0));
+  ASSERT_EQ(leg.size(), 1u);
+  EXPECT_EQ(people::classify(leg[0]), people::LegShape::one_leg);
+  // Two legs side by side, touching: one segment that is split into two leg detections.
+  const auto pair = people::render_cylinders(GetParam(), {at(1.8, -1.9, 0.06), at(1.8, 1.9, 0.06)}, 0.0);
+  ASSERT_EQ(features(pair).size(), 1u);
+  EXPECT_EQ(people::classify(features(pair)[0]), people::LegShape::two_legs);
+  const auto legs = people::detect_legs(pair);
+  ASSERT_EQ(legs.size(), 2u);
+  EXPECT_NEAR((legs[0].position - legs[1].position).norm(), 0.12, 0.05);
+}
+
+TEST_P(PeopleSegments, ChairAndTableLegsAreNotLegs) {
+  for (const double radius : {0.015, 0.03}) {
+    const auto f = features(people::render_cylinders(GetParam(), {at(1.5, 0.0, radius)}, 0.0));
+    for (const auto& s : f) EXPECT_EQ(people::classify(s), people::LegShape::none) << "radius " << radius;
+  }
+}
+
+TEST_P(PeopleSegments, FlatWallPieceIsNotALeg) {
+  // A 0.2 m wide board square to the beam at 2 m, and one seen at 45 degrees.
+  for (const double slant : {0.0, 45.0}) {
+    people::PlanarScan scan;
+    scan.angle_increment_rad = GetParam().increment_deg * M_PI / 180.0;
+    scan.angle_min_rad = -0.2;
+    const double s = slant * M_PI / 180.0;
+    const Eigen::Vector2d centre{2.0, 0.0}, along{-std::sin(s), std::cos(s)}, normal{std::cos(s), std::sin(s)};
+    for (double a = scan.angle_min_rad; a <= 0.2; a += scan.angle_increment_rad) {
+      const Eigen::Vector2d dir{std::cos(a), std::sin(a)};
+      const double t = centre.dot(normal) / dir.dot(normal);
+      const bool on_board = std::abs((t * dir - centre).dot(along)) <= 0.1;
+      scan.ranges_m.push_back(on_board ? std::optional<float>(static_cast<float>(t)) : std::nullopt);
+    }
+    const auto f = features(scan);
+    ASSERT_EQ(f.size(), 1u);
+    EXPECT_EQ(people::classify(f[0]), people::LegShape::none) << "slant " << slant;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scanners, PeopleSegments, ::testing::Values(people::urg04lx(), people::lms200()),
+                         [](const ::testing::TestParamInfo<people::SimulatedLaser>& p) { return p.param.name; });
+
+}  // namespace
