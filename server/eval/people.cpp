@@ -170,6 +170,22 @@ nlohmann::json run(const minder::eval::Args& args) {
                              }));
       }
   }
+  if (rows.size() > 1) {
+    // The sum over the runs, as the benchmarks aggregate several bags.
+    Row total{"total", rows.front().protocol, {}, 0, 0.0};
+    for (const auto& row : rows) {
+      total.r.objects += row.r.objects;
+      total.r.matches += row.r.matches;
+      total.r.misses += row.r.misses;
+      total.r.false_positives += row.r.false_positives;
+      total.r.id_switches += row.r.id_switches;
+      total.r.distance_sum_m += row.r.distance_sum_m;
+      total.r.distance_count += row.r.distance_count;
+      total.scans += row.scans;
+      total.cpu_ms += row.cpu_ms;
+    }
+    rows.push_back(total);
+  }
   print_table(rows);
   nlohmann::json out = nlohmann::json::array();
   for (const auto& row : rows) out.push_back(to_json(row));
