@@ -79,6 +79,50 @@ TEST_P(PeopleSegments, FlatWallPieceIsNotALeg) {
   }
 }
 
+TEST_P(PeopleSegments, WallSeenBetweenTwoLegsIsNotALeg) {
+  // Two legs 0.18 m apart at 2 m in front of a wall at 4 m: the wall shows through the gap.
+  auto scan = people::render_cylinders(GetParam(), {{{2.0, 0.09}, 0.06}, {{2.0, -0.09}, 0.06}}, 0.0);
+  for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    const double a = scan.bearing_rad(i);
+    if (!scan.ranges_m[i] && std::abs(a) < 0.5) scan.ranges_m[i] = static_cast<float>(4.0 / std::cos(a));
+  }
+  const auto segs = people::segment_scan(scan);
+  int through_gap = 0;
+  for (const auto& s : segs) {
+    const auto f = people::features_of(s);
+    if (f.range_m > 3.0 && f.seen_through_gap) {
+      ++through_gap;
+      EXPECT_EQ(people::classify(f), people::LegShape::none);
+    }
+  }
+  EXPECT_EQ(through_gap, 1);
+  EXPECT_EQ(people::detect_legs(scan).size(), 2u);
+}
+
+TEST_P(PeopleSegments, WallRunAlongTheLineOfSightIsNotALeg) {
+  // A 0.11 m board along the line of sight (parallel to x, 0.5 m to the left, 1.0-1.11 m ahead),
+  // seen about 64 degrees off its normal: leg-wide and too narrow for the flatness rule, but a
+  // run away from the sensor.
+  people::PlanarScan scan;
+  scan.angle_increment_rad = GetParam().increment_deg * M_PI / 180.0;
+  scan.angle_min_rad = 0.3;
+  for (double a = scan.angle_min_rad; a <= 0.6; a += scan.angle_increment_rad) {
+    const double x = 0.5 / std::tan(a);
+    scan.ranges_m.push_back(x >= 1.0 && x <= 1.11 ? std::optional<float>(static_cast<float>(0.5 / std::sin(a)))
+                                                  : std::nullopt);
+  }
+  int legsized = 0;  // segments with enough points and a leg's width, were they facing the sensor
+  for (const auto& s : people::segment_scan(scan)) {
+    const auto f = people::features_of(s);
+    if (f.points >= 3 && f.width_m >= 0.07 && f.width_m < 0.10) {
+      ++legsized;
+      EXPECT_GT(f.obliquity, 0.7);
+    }
+    EXPECT_EQ(people::classify(f), people::LegShape::none);
+  }
+  EXPECT_GT(legsized, 0);
+}
+
 INSTANTIATE_TEST_SUITE_P(Scanners, PeopleSegments, ::testing::Values(people::urg04lx(), people::lms200()),
                          [](const ::testing::TestParamInfo<people::SimulatedLaser>& p) { return p.param.name; });
 

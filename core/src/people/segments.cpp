@@ -23,6 +23,13 @@ std::vector<Segment> segment_scan(const PlanarScan& scan, const SegmentationPara
     current.last_beam = i;
   }
   if (!current.points.empty()) out.push_back(std::move(current));
+  for (std::size_t k = 1; k < out.size(); ++k) {
+    auto &a = out[k - 1], &b = out[k];
+    if (b.first_beam - a.last_beam > 2) continue;
+    const double ra = a.points.back().norm(), rb = b.points.front().norm();
+    b.occluded_before = ra < rb;
+    a.occluded_after = rb < ra;
+  }
   return out;
 }
 
@@ -62,11 +69,14 @@ SegmentFeatures features_of(const Segment& segment) {
   SegmentFeatures f;
   const auto& pts = segment.points;
   f.points = static_cast<int>(pts.size());
+  f.seen_through_gap = segment.occluded_before && segment.occluded_after;
   if (pts.empty()) return f;
   for (const auto& p : pts) f.centroid += p;
   f.centroid /= static_cast<double>(pts.size());
   f.range_m = f.centroid.norm();
-  f.width_m = (pts.back() - pts.front()).norm();
+  const Eigen::Vector2d chord = pts.back() - pts.front();
+  f.width_m = chord.norm();
+  if (f.width_m > 0.0 && f.range_m > 0.0) f.obliquity = std::abs(chord.dot(f.centroid)) / (f.width_m * f.range_m);
   f.depth_m = depth_of(pts, 0, pts.size());
   const std::size_t half = pts.size() / 2;
   f.half_depth_m = half == 0 ? 0.0 : std::min(depth_of(pts, 0, half), depth_of(pts, half, pts.size()));
@@ -76,6 +86,7 @@ SegmentFeatures features_of(const Segment& segment) {
 LegShape classify(const SegmentFeatures& f, const LegRules& rules) {
   if (f.points < rules.min_points) return LegShape::none;
   if (f.width_m < rules.min_width_m || f.width_m > rules.max_pair_width_m) return LegShape::none;
+  if (f.obliquity > rules.max_obliquity || f.seen_through_gap) return LegShape::none;
   if (f.width_m <= rules.max_single_width_m) {
     const bool flat = f.width_m >= rules.flat_check_min_width_m && f.depth_m < rules.min_depth_ratio * f.width_m;
     return flat ? LegShape::none : LegShape::one_leg;

@@ -161,14 +161,18 @@ SimulatedPeopleScene::SimulatedPeopleScene(PeopleSceneParams params) : params_(s
   }
 }
 
+std::optional<double> range_to(const std::vector<Cylinder>& cylinders, double bearing_rad) {
+  const Eigen::Vector2d dir{std::cos(bearing_rad), std::sin(bearing_rad)};
+  std::optional<double> range;
+  for (const auto& c : cylinders)
+    if (const auto t = hit(dir, c); t && (!range || *t < *range)) range = *t;
+  return range;
+}
+
 PlanarScan render_cylinders(const SimulatedLaser& laser, const std::vector<Cylinder>& cylinders, double t_s) {
   PlanarScan scan = empty_scan(laser, t_s);
   for (std::size_t i = 0; i < beams_of(laser); ++i) {
-    const double a = scan.bearing_rad(i);
-    const Eigen::Vector2d dir{std::cos(a), std::sin(a)};
-    std::optional<double> range;
-    for (const auto& c : cylinders)
-      if (const auto t = hit(dir, c); t && (!range || *t < *range)) range = *t;
+    const auto range = range_to(cylinders, scan.bearing_rad(i));
     scan.ranges_m.push_back(range && *range <= laser.max_range_m ? std::optional<float>(static_cast<float>(*range))
                                                                  : std::nullopt);
   }

@@ -16,6 +16,10 @@ struct Segment {
   std::vector<Eigen::Vector2d> points;
   std::size_t first_beam = 0;
   std::size_t last_beam = 0;
+  // The neighbouring echo just outside this end (at most one beam without echo between) is
+  // closer to the sensor: something in front hides the segment's continuation there.
+  bool occluded_before = false;
+  bool occluded_after = false;
 };
 
 struct SegmentationParams {
@@ -32,6 +36,8 @@ struct SegmentFeatures {
   double width_m = 0.0;         // first to last point
   double depth_m = 0.0;         // mean distance of the points from that chord, towards the sensor positive
   double half_depth_m = 0.0;    // the smaller depth of the segment's two halves, each from its own chord
+  double obliquity = 0.0;       // |cos| of the angle between the chord and the line of sight (0 = faces the sensor)
+  bool seen_through_gap = false; // occluded at both ends: its true extent is unknown
   double range_m = 0.0;         // of the centroid
   Eigen::Vector2d centroid{0.0, 0.0};
 };
@@ -51,6 +57,10 @@ struct LegRules {
   // pair must bulge so in each half. Narrower segments are exempt: their arc is lost in the noise.
   double min_depth_ratio = 0.06;
   double flat_check_min_width_m = 0.10;
+  // A leg's visible arc faces the sensor; a run of echoes along the line of sight is a wall seen
+  // at a grazing angle, however short. Above this obliquity (45 deg off facing) it is not a leg.
+  double max_obliquity = 0.7;
+  // A segment hidden at both ends (a wall glimpsed between two legs) may be any width: not a leg.
 };
 
 enum class LegShape { none, one_leg, two_legs };

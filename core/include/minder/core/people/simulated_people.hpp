@@ -11,6 +11,7 @@
 #include <minder/core/people/scan.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,9 @@ struct Cylinder {
   Eigen::Vector2d centre{0.0, 0.0};  // sensor frame
   double radius = 0.0;
 };
+
+// Distance from the sensor to the nearest cylinder along the bearing; nullopt when none is hit.
+[[nodiscard]] std::optional<double> range_to(const std::vector<Cylinder>& cylinders, double bearing_rad);
 
 // One noiseless sweep of `laser` at time t_s over the cylinders alone (a beam that hits none
 // has no echo), for tests that place legs and furniture by hand.
