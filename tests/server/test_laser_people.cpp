@@ -46,7 +46,11 @@ std::vector<people::PersonTrack> track(hw::LaserDriver& laser, std::size_t scans
   return tracker.people();
 }
 
-void expect_the_person(const std::vector<people::PersonTrack>& found) {
+// Starts the laser, tracks ten of its scans, stops it: exactly the person is found.
+void expect_the_person(hw::LaserDriver& laser) {
+  laser.start();
+  const auto found = track(laser, 10);
+  laser.stop().wait();
   ASSERT_EQ(found.size(), 1u);
   EXPECT_LT((found[0].position - kPerson).norm(), 0.08);
 }
@@ -54,21 +58,15 @@ void expect_the_person(const std::vector<people::PersonTrack>& found) {
 TEST(LaserPeople, Scip2ScansShowThePerson) {
   minder::test::IoThread io;
   hw::sim::Scip2Sim sim({world, std::chrono::milliseconds(20)});
-  auto laser = hw::make_scip2_laser(io.executor(), hw::serial_port_opener(sim.path(), 19200), sim.path(), {},
-                                    minder::test::fast_link());
-  laser->start();
-  expect_the_person(track(*laser, 10));
-  laser->stop().wait();
+  expect_the_person(*hw::make_scip2_laser(io.executor(), hw::serial_port_opener(sim.path(), 19200), sim.path(), {},
+                                          minder::test::fast_link()));
 }
 
 TEST(LaserPeople, Lms200ScansShowThePerson) {
   minder::test::IoThread io;
   hw::sim::Lms200Sim sim({world, std::chrono::milliseconds(20)});
-  auto laser = hw::make_lms200_laser(io.executor(), hw::serial_port_opener(sim.path(), 9600), sim.path(), {},
-                                     minder::test::fast_link());
-  laser->start();
-  expect_the_person(track(*laser, 10));
-  laser->stop().wait();
+  expect_the_person(*hw::make_lms200_laser(io.executor(), hw::serial_port_opener(sim.path(), 9600), sim.path(), {},
+                                           minder::test::fast_link()));
 }
 
 TEST(LaserPeople, ConversionKeepsBearingsRangesAndTime) {

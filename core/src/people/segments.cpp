@@ -54,7 +54,7 @@ LegDetection leg_at(const Eigen::Vector2d& centroid, double width_m, double max_
   const double radius = 0.5 * std::min(width_m, max_single_width_m);
   const double range = centroid.norm();
   const Eigen::Vector2d behind = range > 0.0 ? Eigen::Vector2d(centroid / range) : Eigen::Vector2d(1.0, 0.0);
-  return {centroid + 0.8 * radius * behind, width_m};
+  return {centroid + 0.8 * radius * behind};
 }
 
 Eigen::Vector2d mean_of(const std::vector<Eigen::Vector2d>& pts, std::size_t begin, std::size_t end) {

@@ -71,7 +71,6 @@ enum class LegShape { none, one_leg, two_legs };
 // radius estimate), in the sensor frame.
 struct LegDetection {
   Eigen::Vector2d position{0.0, 0.0};
-  double width_m = 0.0;
 };
 
 // All leg detections of one scan: classified segments, merged two-leg segments split in halves.
