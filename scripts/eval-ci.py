@@ -40,6 +40,7 @@ ORL = "recognition/att_faces"
 YALEB = "recognition/yaleb_cropped_b01-b10"
 FACEOCC2 = "tracking/mil_faceocc2"
 DAVID = "tracking/mil_david"
+FOLLOWING = "laser/leg_tracker_benchmarks/person_following_outdoor_1"
 
 
 class Figure:
@@ -132,6 +133,18 @@ CHECKS = {
             Figure("classes", lambda r: r["classes"], ">", 0),
             Figure("rank-1 mean", lambda r: r["rank1_mean"], ">=", 0.95),
         ],
+    ),
+    "people": dict(
+        what="laser people tracking, the real outdoor following recording (6,179 labelled scans)",
+        needs=[FOLLOWING],
+        args=["people", "--scans", "{data}/" + FOLLOWING],
+        figures=[
+            Figure("labelled objects", lambda r: r["results"][0]["objects"], ">", 0),
+            Figure("correct matches", lambda r: r["results"][0]["matches"], ">=", 6100),
+            Figure("id switches", lambda r: r["results"][0]["id_switches"], "<=", 10),
+            Figure("MOTP (m)", lambda r: r["results"][0]["motp_m"], "<=", 0.09),
+        ],
+        shown=[Shown("ms per scan", lambda r: r["results"][0]["ms_per_scan"])],
     ),
     "strangers": dict(
         what="ORL, every image a sighting, seeds 1-3, default max_distance",
