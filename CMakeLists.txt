@@ -28,6 +28,10 @@ find_package(dlib REQUIRED)
 # /metrics: only the core (registry, metric types, text serializer); its config also asks for the
 # pull and push parts' dependencies, which the Debian package brings.
 find_package(prometheus-cpp REQUIRED CONFIG)
+# The MQTT bridge: libmosquitto's C API ships no CMake config; cmake/FindMosquitto.cmake wraps its
+# pkg-config file.
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+find_package(Mosquitto 2.0 REQUIRED)
 if(MINDER_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

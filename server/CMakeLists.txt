@@ -1,4 +1,5 @@
 # The composition root: config, wiring, and the executables minderd and minder-eval.
+add_subdirectory(mqtt)
 file(GLOB_RECURSE minder_server_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 # The config schema fragments (one per top-level key) are embedded into the binary. Each file is a
 # configure dependency, so editing a fragment regenerates the embedded copy.
@@ -47,7 +48,7 @@ std::string_view openapi_text() {
 add_library(minder_server STATIC ${minder_server_sources} ${minder_schema_cpp} ${minder_openapi_cpp})
 add_library(minder::server ALIAS minder_server)
 target_include_directories(minder_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(minder_server PUBLIC minder::api minder::hardware minder::core SQLite::SQLite3)
+target_link_libraries(minder_server PUBLIC minder::api minder::hardware minder::core minder::mqtt SQLite::SQLite3)
 target_link_libraries(minder_server PRIVATE prometheus-cpp::core)
 target_compile_definitions(minder_server PUBLIC MINDER_VERSION="${PROJECT_VERSION}")
 target_compile_definitions(minder_server PRIVATE

@@ -27,6 +27,8 @@ minder_test_module(core minder::core)
 minder_test_module(hardware minder::hardware)
 minder_test_module(api minder::api)
 minder_test_module(server minder::server)
+# The MQTT bridge against a real mosquitto broker; the tests' own client is libmosquitto too.
+minder_test_module(mqtt minder::server Mosquitto::Mosquitto)
 add_subdirectory(web)
 
 # The replay tests inside the container image (docker/Dockerfile), with podman as root or with

@@ -30,6 +30,15 @@ std::vector<std::shared_ptr<WsSession>> Broadcaster::snapshot() const {
 void Broadcaster::deliver(const StreamMessage& m) {
   // The lock covers only the copy: sessions are told outside it, each posting to its strand.
   for (const auto& s : snapshot()) s->deliver(m);
+  const auto taps = taps_.load();  // held: a range-for over *load() would outlive the pointer
+  for (const auto& tap : *taps) tap(m);
+}
+
+void Broadcaster::add_tap(Tap tap) {
+  std::lock_guard lock(mutex_);  // one writer at a time; readers take no broadcaster lock
+  auto taps = std::make_shared<std::vector<Tap>>(*taps_.load());
+  taps->push_back(std::move(tap));
+  taps_.store(std::move(taps));
 }
 
 void Broadcaster::publish(const std::string& topic, std::string json_text, std::uint64_t seq, double t,

@@ -25,10 +25,12 @@
 #include <minder/server/periodic_topics.hpp>
 #include <minder/server/log.hpp>
 #include <minder/server/metrics.hpp>
+#include <minder/server/mqtt_link.hpp>
 #include <minder/server/perception_loop.hpp>
 #include <minder/server/perception_stats.hpp>
 #include <minder/server/pipeline_factory.hpp>
 #include <minder/server/replay/replay_inputs.hpp>
+#include <minder/server/scene_events.hpp>
 #include <minder/server/scene_watcher.hpp>
 #include <minder/server/sim/sim_household.hpp>
 #include <minder/server/sim/sim_rig.hpp>
@@ -107,10 +109,7 @@ struct App::Impl {
     add_object_routes(*router, services.objects);
     add_device_routes(*router, [this] { return devices.load(); });
     add_meta_routes(*router, [this] { return metrics.render(metrics_state()); });
-    add_control_routes(*router, [this]() -> std::shared_ptr<ControlLoop> {
-      auto rc = robot_control.load();
-      return rc ? std::shared_ptr<ControlLoop>(rc, &rc->loop) : nullptr;
-    });
+    add_control_routes(*router, [this] { return control_loop(); });
     add_people_routes(*router, PeopleServices{*enrolment, *sampler, enrol,
                                               [this](int id) { return track_alive(id); },
                                               [this](int id, std::optional<core::recognize::Person> p) { correct_track(id, std::move(p)); },
@@ -123,7 +122,16 @@ struct App::Impl {
         api::ServerObservers{[this](const std::string& route, unsigned status, double) { metrics.on_request(route, status); },
                              [this](double capture_ms, double publish_ms) { metrics.on_delivered(capture_ms, publish_ms); }});
     frames.set_quality(c["stream"]["jpeg_quality"].get<int>(), c["stream"]["max_frame_width"].get<int>());
+    mqtt = std::make_unique<MqttLink>(MqttServices{[this] { return control_loop(); }, [this](int id) { return track_alive(id); },
+                                                   [this](std::optional<int> t) { set_follow_track(t); },
+                                                   &enrolment->gallery()});
+    broadcaster->add_tap([this](const api::StreamMessage& m) { mqtt->on_stream(m); });
     config.on_change([this](const json& before, const json& after) { on_config_change(before, after); });
+  }
+
+  std::shared_ptr<ControlLoop> control_loop() const {
+    auto rc = robot_control.load();
+    return rc ? std::shared_ptr<ControlLoop>(rc, &rc->loop) : nullptr;
   }
 
   // ---- perception strand ------------------------------------------------------------------
@@ -160,6 +168,8 @@ struct App::Impl {
       options.on_finished();
     for (const auto& e : r.attention_events)
       broadcaster->publish("events", events.append(attention_event_message(r, e)).dump(), r.seq, r.t, frame_captured);
+    for (auto& e : scene_events.on_frame(r, control_snapshot))
+      broadcaster->publish("events", events.append(std::move(e)).dump(), r.seq, r.t, frame_captured);
     publish_devices_and_status(r);
     stats.on_published(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cf.captured).count());
     frames.offer(cf.frame, r, frame_captured);
@@ -368,6 +378,14 @@ struct App::Impl {
       net::post(control, [this, after] { start_capture(after); });
     if (section_changed(before, after, "attention"))
       net::post(control, [this, after] { start_scene(after); });
+    if (section_changed(before, after, "mqtt"))
+      net::post(control, [this, after] {
+        try {
+          mqtt->configure(after["mqtt"]);
+        } catch (const std::exception& e) {
+          MINDER_LOG(error, "mqtt") << e.what();
+        }
+      });
     if (pipeline_config_changed(before, after))
       net::post(loop->strand(), [this, after] {
         try {
@@ -444,6 +462,7 @@ struct App::Impl {
     m.http_refused_connections = server->refused_connections();
     m.http_rate_limited = server->rate_limited();
     if (auto d = devices.load()) m.devices = d->link_states();
+    m.mqtt = mqtt->metrics();
     return m;
   }
 
@@ -517,6 +536,8 @@ struct App::Impl {
   std::unique_ptr<TrackSampler> sampler;
   EventLog events;
   IdentityChanges identity_changes;  // perception strand only
+  SceneEvents scene_events;          // perception strand only
+  std::unique_ptr<MqttLink> mqtt;    // fed by the broadcaster's tap; stopped in App::stop
   PeriodicTopics periodic_topics;    // perception strand only
   std::chrono::steady_clock::time_point frame_captured;  // perception strand only: the frame in process()
   std::chrono::steady_clock::time_point started;
@@ -543,6 +564,7 @@ void App::start() {
   if (impl_->sim_rig) impl_->enrol_sim_household();  // starts the capture when done
   else impl_->start_capture(c);
   impl_->start_scene(c);
+  impl_->mqtt->configure(c["mqtt"]);
   MINDER_LOG(info, "http") << "listening on http://" << endpoint();
 }
 
@@ -566,6 +588,7 @@ void App::stop() {
   // Safety first: wheels stopped and the PTZ halted before anything else goes away.
   impl_->robot_control.store(nullptr);
   if (auto d = impl_->devices.exchange(nullptr)) d->stop();
+  impl_->mqtt->stop();  // "offline" on the broker; commands no longer reach the robot
   impl_->server->stop();
   // Let the frame in flight finish: a marker posted to the perception strand runs after it.
   auto drained = std::make_shared<std::promise<void>>();

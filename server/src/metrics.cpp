@@ -174,6 +174,18 @@ std::string ServerMetrics::render(const MetricsState& s) const {
   f.single("minder_http_rate_limited_total", "Requests refused with 429 by the per-client rate limit", T::Counter,
            static_cast<double>(s.http_rate_limited));
 
+  f.single("minder_mqtt_connected", "1 while the MQTT bridge is connected to its broker (mqtt.url)", T::Gauge,
+           s.mqtt.connected ? 1 : 0);
+  f.single("minder_mqtt_connects_total", "Accepted connections to the MQTT broker, reconnects included", T::Counter,
+           static_cast<double>(s.mqtt.connects));
+  f.single("minder_mqtt_published_messages_total", "Messages handed to the MQTT broker link", T::Counter,
+           static_cast<double>(s.mqtt.published));
+  f.single("minder_mqtt_dropped_messages_total",
+           "MQTT messages dropped because the broker was away or slow and the bounded queue was full", T::Counter,
+           static_cast<double>(s.mqtt.dropped));
+  f.single("minder_mqtt_queued_messages", "MQTT messages waiting for the broker", T::Gauge,
+           static_cast<double>(s.mqtt.queued));
+
   auto& up = f.add("minder_device_link_up", "1 when the device link is connected", T::Gauge);
   auto& state = f.add("minder_device_link_state", "The device link's state (1 for the current one)", T::Gauge);
   auto& errors = f.add("minder_device_errors_total", "Device link failures, by kind", T::Counter);

@@ -3,6 +3,7 @@
 
 #include <minder/server/config/attention_config.hpp>
 #include <minder/server/config/detector_config.hpp>
+#include <minder/server/config/mqtt_config.hpp>
 #include <minder/server/config/recognition_config.hpp>
 #include <minder/server/config/tracker_config.hpp>
 #include <minder/server/device_config.hpp>
@@ -26,6 +27,7 @@ void check_semantics(const nlohmann::json& config) {
   (void)attention_config_from_json(config["attention"]);
   (void)devices_config_from_json(config["devices"]);
   (void)sim::parse_sim_config(config["sim"]);
+  (void)parse_mqtt_config(config["mqtt"]);
   try {
     if (const auto spec = config["source"]["spec"].get<std::string>(); !sim::is_sim_source(spec))
       (void)core::parse_source_spec(spec);

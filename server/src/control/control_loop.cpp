@@ -56,6 +56,7 @@ struct ControlLoop::Impl {
   double last_bearing = 0.0;  // of the target, when last seen (CCW +)
   double sweep_dir = 1.0;
   std::optional<std::string> safety_reason;  // latched reason of the last safety stop in auto
+  std::optional<std::string> e_stop_reason;  // why the last e-stop stopped the robot, until the mode changes
   std::uint64_t e_stops = 0;
   struct Manual {
     double left, right;
@@ -85,7 +86,9 @@ struct ControlLoop::Impl {
 
     std::optional<std::string> fault = devices.link_fault();
     ctl::StateObservation obs{.auto_mode = mode == ControlMode::automatic && !fault,
-                              .idle_reason = fault ? fault : std::optional<std::string>(std::string("mode ") + to_string(mode)),
+                              .idle_reason = fault           ? fault
+                                             : e_stop_reason ? e_stop_reason
+                                                             : std::optional<std::string>(std::string("mode ") + to_string(mode)),
                               .faces = choice.faces,
                               .ruled_out = choice.ruled_out,
                               .target_track = target ? std::optional(target->id) : std::nullopt};
@@ -287,6 +290,7 @@ void ControlLoop::e_stop(const std::string& why) {
   std::lock_guard lock(impl_->mu);
   ++impl_->e_stops;
   impl_->mode = ControlMode::stopped;
+  impl_->e_stop_reason = why;
   impl_->stop_all(why);
   impl_->last["state"] = "idle";
   impl_->last["reason"] = why;
@@ -296,7 +300,10 @@ ControlResult ControlLoop::set_mode(std::string_view name) {
   const auto m = control_mode_from_string(name);
   if (!m) return ControlError{422, "bad_mode", "mode must be auto, manual or stopped", "mode"};
   std::lock_guard lock(impl_->mu);
-  if (*m != impl_->mode) impl_->stop_all(std::string("mode ") + to_string(*m));
+  if (*m != impl_->mode) {
+    impl_->stop_all(std::string("mode ") + to_string(*m));
+    impl_->e_stop_reason.reset();
+  }
   impl_->mode = *m;
   impl_->last_frame.reset();  // the stall watchdog re-arms on the next frame
   return std::nullopt;

@@ -8,8 +8,9 @@
 namespace minder::server {
 
 nlohmann::json redacted_config(nlohmann::json config) {
-  for (const char* key : {"token", "read_token"})
-    if (config["api"].contains(key) && !config["api"][key].is_null()) config["api"][key] = "***";
+  for (const auto& [section, key] : {std::pair{"api", "token"}, {"api", "read_token"}, {"mqtt", "password"}})
+    if (config.contains(section) && config[section].contains(key) && !config[section][key].is_null())
+      config[section][key] = "***";
   return config;
 }
 

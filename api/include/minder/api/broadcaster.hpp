@@ -11,6 +11,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -61,6 +62,12 @@ class Broadcaster {
   // Tells every session to close (shutdown).
   void close_all();
 
+  // A listener told of every message (frames included) on the publisher's thread, after the
+  // sessions: other outlets of the stream (the MQTT bridge). It must return at once — enqueue,
+  // never do I/O. Taps stay for the broadcaster's lifetime.
+  using Tap = std::function<void(const StreamMessage&)>;
+  void add_tap(Tap tap);
+
  private:
   void deliver(const StreamMessage& m);
   std::vector<std::shared_ptr<WsSession>> snapshot() const;
@@ -72,6 +79,7 @@ class Broadcaster {
   mutable std::mutex mutex_;
   std::vector<Entry> sessions_;
   std::atomic<std::uint64_t> dropped_total_{0};
+  std::atomic<std::shared_ptr<const std::vector<Tap>>> taps_{std::make_shared<const std::vector<Tap>>()};
 };
 
 }  // namespace minder::api

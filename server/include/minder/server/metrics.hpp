@@ -21,6 +21,15 @@
 
 namespace minder::server {
 
+// The MQTT bridge's figures (all zero while it is off).
+struct MqttMetrics {
+  bool connected = false;
+  std::uint64_t connects = 0;
+  std::uint64_t published = 0;
+  std::uint64_t dropped = 0;  // pushed out of the offline queue, or not taken off the perception path
+  std::size_t queued = 0;     // waiting for the broker
+};
+
 // What render() reads from the running server at scrape time.
 struct MetricsState {
   double uptime_s = 0;
@@ -39,6 +48,7 @@ struct MetricsState {
   std::uint64_t http_refused_connections = 0;
   std::uint64_t http_rate_limited = 0;
   std::vector<hw::LinkState> devices;
+  MqttMetrics mqtt;
 };
 
 // Cumulative counts of a histogram, for figures computed over an interval (the load benchmark).

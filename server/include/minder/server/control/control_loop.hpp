@@ -8,7 +8,8 @@
 // through hw::Devices. While acquiring, the head centres the face whose identity is being voted.
 //
 // Modes: auto (the behaviour above), manual (only manual_ptz / manual_wheels move the robot),
-// stopped (nothing moves). e_stop() works in every state: safe stop, mode stopped.
+// stopped (nothing moves). e_stop() works in every state: safe stop, mode stopped; its reason
+// stays the `control` message's reason until the mode is changed.
 //
 // Safety: in auto mode a perception stall (no frame for `stall_timeout`), stale laser data, a
 // lost motors/PTZ link or destruction stop the wheels and the PTZ. Manual wheel commands run for a
