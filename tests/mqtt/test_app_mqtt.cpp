@@ -19,18 +19,26 @@ using minder::test::RunningApp;
 using nlohmann::json;
 using namespace std::chrono_literals;
 
-json with_mqtt(const MosquittoBroker& broker, bool commands) {
-  return {{"devices", {{"ptz", {{"driver", "sim"}}}, {"motors", {{"driver", "sim"}}}}},
-          {"mqtt", {{"url", broker.url()}, {"robot_id", "app"}, {"commands", commands}}}};
-}
+// A broker, the App on simulated devices bridged to it, and a client that has seen it online.
+struct BridgedApp {
+  explicit BridgedApp(bool commands)
+      : app(json{{"devices", {{"ptz", {{"driver", "sim"}}}, {"motors", {{"driver", "sim"}}}}},
+                 {"mqtt", {{"url", broker.url()}, {"robot_id", "app"}, {"commands", commands}}}}),
+        probe(broker.port(), "minder/app/#") {
+    online = probe.wait_payload("minder/app/availability", "online").has_value();
+  }
+  MosquittoBroker broker;
+  RunningApp app;
+  MqttProbe probe;
+  bool online = false;
+};
 
 TEST(AppMqtt, EStopAlwaysWorksAndOtherCommandsNeedPermission) {
-  if (!MosquittoBroker::available()) GTEST_SKIP() << "mosquitto is not installed (scripts/setup.sh)";
-  MosquittoBroker broker;
-  RunningApp app(with_mqtt(broker, false));
-  MqttProbe probe(broker.port(), "minder/app/#");
-  ASSERT_TRUE(probe.wait_for([](const MqttRecord& r) { return r.topic == "minder/app/availability" && r.payload == "online"; }));
-  HttpClient c(app.port());
+  MINDER_SKIP_WITHOUT_MOSQUITTO();
+  BridgedApp b(false);
+  ASSERT_TRUE(b.online);
+  auto& probe = b.probe;
+  HttpClient c(b.app.port());
 
   probe.publish("minder/app/cmd/mode", "manual");
   const auto refused = probe.wait_topic("minder/app/reply/mode");
@@ -71,16 +79,15 @@ TEST(AppMqtt, EStopAlwaysWorksAndOtherCommandsNeedPermission) {
 }
 
 TEST(AppMqtt, ModeCommandWithPermission) {
-  if (!MosquittoBroker::available()) GTEST_SKIP() << "mosquitto is not installed (scripts/setup.sh)";
-  MosquittoBroker broker;
-  RunningApp app(with_mqtt(broker, true));
-  MqttProbe probe(broker.port(), "minder/app/#");
-  ASSERT_TRUE(probe.wait_for([](const MqttRecord& r) { return r.topic == "minder/app/availability" && r.payload == "online"; }));
+  MINDER_SKIP_WITHOUT_MOSQUITTO();
+  BridgedApp b(true);
+  ASSERT_TRUE(b.online);
+  auto& probe = b.probe;
   probe.publish("minder/app/cmd/mode", R"({"mode":"manual"})");
   const auto reply = probe.wait_topic("minder/app/reply/mode");
   ASSERT_TRUE(reply);
   EXPECT_TRUE(json::parse(reply->payload)["ok"]) << reply->payload;
-  EXPECT_EQ(HttpClient(app.port()).get("/api/v1/control").json()["mode"], "manual");
+  EXPECT_EQ(HttpClient(b.app.port()).get("/api/v1/control").json()["mode"], "manual");
   probe.publish("minder/app/cmd/follow", R"({"track_id": 999})");
   const auto follow = probe.wait_topic("minder/app/reply/follow");
   ASSERT_TRUE(follow);
@@ -88,7 +95,7 @@ TEST(AppMqtt, ModeCommandWithPermission) {
 }
 
 TEST(AppMqtt, WithoutABrokerTheServerServesAndCountsWhatItCouldNotSend) {
-  if (!MosquittoBroker::available()) GTEST_SKIP() << "mosquitto is not installed (scripts/setup.sh)";
+  MINDER_SKIP_WITHOUT_MOSQUITTO();
   MosquittoBroker broker;
   broker.kill();  // a port where nobody listens
   RunningApp app(json{{"mqtt", {{"url", broker.url()}, {"robot_id", "alone"}, {"queue_limit", 10}, {"username", "robot"},

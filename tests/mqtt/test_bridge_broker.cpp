@@ -75,7 +75,7 @@ auto payload_is(const std::string& topic, const std::function<bool(const json&)>
 }
 
 TEST(MqttBridge, RetainedStateAndDiscoveryReachALateSubscriberAndEventsPassAsIs) {
-  if (!MosquittoBroker::available()) GTEST_SKIP() << "mosquitto is not installed (scripts/setup.sh)";
+  MINDER_SKIP_WITHOUT_MOSQUITTO();
   MosquittoBroker broker;
   Fixture f;
   Bridge bridge(params(broker, "r1"), f.hooks());
@@ -122,7 +122,7 @@ TEST(MqttBridge, RetainedStateAndDiscoveryReachALateSubscriberAndEventsPassAsIs)
 }
 
 TEST(MqttBridge, AnUnenrolledPersonLosesTheirEntity) {
-  if (!MosquittoBroker::available()) GTEST_SKIP() << "mosquitto is not installed (scripts/setup.sh)";
+  MINDER_SKIP_WITHOUT_MOSQUITTO();
   MosquittoBroker broker;
   Fixture f;
   Bridge bridge(params(broker, "r2"), f.hooks());
@@ -139,7 +139,7 @@ TEST(MqttBridge, AnUnenrolledPersonLosesTheirEntity) {
 }
 
 TEST(MqttBridge, CommandsNeedPermissionButTheEStopAlwaysWorks) {
-  if (!MosquittoBroker::available()) GTEST_SKIP() << "mosquitto is not installed (scripts/setup.sh)";
+  MINDER_SKIP_WITHOUT_MOSQUITTO();
   MosquittoBroker broker;
   for (const bool allowed : {false, true}) {
     Fixture f;
@@ -170,7 +170,7 @@ TEST(MqttBridge, CommandsNeedPermissionButTheEStopAlwaysWorks) {
 }
 
 TEST(MqttBridge, ReconnectsAfterABrokerRestartAndPublishesItsRetainedStateAgain) {
-  if (!MosquittoBroker::available()) GTEST_SKIP() << "mosquitto is not installed (scripts/setup.sh)";
+  MINDER_SKIP_WITHOUT_MOSQUITTO();
   MosquittoBroker broker;
   Fixture f;
   Bridge bridge(params(broker, "r3"), f.hooks());
@@ -193,7 +193,7 @@ TEST(MqttBridge, ReconnectsAfterABrokerRestartAndPublishesItsRetainedStateAgain)
 }
 
 TEST(MqttBridge, WhileTheBrokerIsAwayTheQueueIsBoundedAndDropsAreCounted) {
-  if (!MosquittoBroker::available()) GTEST_SKIP() << "mosquitto is not installed (scripts/setup.sh)";
+  MINDER_SKIP_WITHOUT_MOSQUITTO();
   MosquittoBroker broker;
   broker.kill();
   Fixture f;
@@ -211,7 +211,7 @@ TEST(MqttBridge, WhileTheBrokerIsAwayTheQueueIsBoundedAndDropsAreCounted) {
 }
 
 TEST(MqttBridge, AStalledBrokerFillsOnlyTheBoundedQueueAndTheNewestArriveWhenItResumes) {
-  if (!MosquittoBroker::available()) GTEST_SKIP() << "mosquitto is not installed (scripts/setup.sh)";
+  MINDER_SKIP_WITHOUT_MOSQUITTO();
   MosquittoBroker broker;
   Fixture f;
   auto p = params(broker, "r5");

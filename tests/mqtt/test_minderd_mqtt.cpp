@@ -15,7 +15,6 @@ namespace {
 using minder::test::ChildProcess;
 using minder::test::MosquittoBroker;
 using minder::test::MqttProbe;
-using minder::test::MqttRecord;
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
@@ -39,21 +38,28 @@ struct MinderdRun {
   std::unique_ptr<ChildProcess> process;
 };
 
-auto availability(const std::string& robot, const std::string& value) {
-  return [topic = "minder/" + robot + "/availability", value](const MqttRecord& r) { return r.topic == topic && r.payload == value; };
-}
+// A broker, a client on the robot's topics, and minderd running until it has said "online".
+struct Online {
+  explicit Online(const std::string& name)
+      : robot(name), probe(broker.port(), "minder/" + name + "/#"), run(broker, name) {
+    ok = probe.wait_payload(availability(), "online", 30s).has_value();
+  }
+  [[nodiscard]] std::string availability() const { return "minder/" + robot + "/availability"; }
+  std::string robot;
+  MosquittoBroker broker;
+  MqttProbe probe;
+  MinderdRun run;
+  bool ok = false;
+};
 
 TEST(MinderdMqtt, KilledWithSigkillTheBrokerPublishesTheLastWill) {
-  if (!MosquittoBroker::available()) GTEST_SKIP() << "mosquitto is not installed (scripts/setup.sh)";
-  MosquittoBroker broker;
-  MqttProbe probe(broker.port(), "minder/killed/#");
-  MinderdRun run(broker, "killed");
-  ASSERT_TRUE(probe.wait_for(availability("killed", "online"), 30s)) << run.process->err();
-  const auto seen = probe.size();
-  run.process->signal(SIGKILL);
-  const auto offline = probe.wait_for(availability("killed", "offline"), 10s, seen);
-  ASSERT_TRUE(offline);
-  MqttProbe late(broker.port(), "minder/killed/availability");
+  MINDER_SKIP_WITHOUT_MOSQUITTO();
+  Online o("killed");
+  ASSERT_TRUE(o.ok) << o.run.process->err();
+  const auto seen = o.probe.size();
+  o.run.process->signal(SIGKILL);
+  ASSERT_TRUE(o.probe.wait_payload(o.availability(), "offline", 10s, seen));
+  MqttProbe late(o.broker.port(), "minder/killed/availability");
   const auto retained = late.wait_topic("minder/killed/availability");
   ASSERT_TRUE(retained);
   EXPECT_EQ(retained->payload, "offline");
@@ -61,15 +67,13 @@ TEST(MinderdMqtt, KilledWithSigkillTheBrokerPublishesTheLastWill) {
 }
 
 TEST(MinderdMqtt, ACleanShutdownLeavesOffline) {
-  if (!MosquittoBroker::available()) GTEST_SKIP() << "mosquitto is not installed (scripts/setup.sh)";
-  MosquittoBroker broker;
-  MqttProbe probe(broker.port(), "minder/clean/#");
-  MinderdRun run(broker, "clean");
-  ASSERT_TRUE(probe.wait_for(availability("clean", "online"), 30s)) << run.process->err();
-  const auto seen = probe.size();
-  run.process->signal(SIGTERM);
-  EXPECT_EQ(run.process->wait(10s), 0) << run.process->err();
-  EXPECT_TRUE(probe.wait_for(availability("clean", "offline"), 5s, seen));
+  MINDER_SKIP_WITHOUT_MOSQUITTO();
+  Online o("clean");
+  ASSERT_TRUE(o.ok) << o.run.process->err();
+  const auto seen = o.probe.size();
+  o.run.process->signal(SIGTERM);
+  EXPECT_EQ(o.run.process->wait(10s), 0) << o.run.process->err();
+  EXPECT_TRUE(o.probe.wait_payload(o.availability(), "offline", 5s, seen));
 }
 
 }  // namespace

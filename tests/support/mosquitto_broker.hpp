@@ -7,6 +7,8 @@
 
 #include "support/child_process.hpp"
 
+#include <gtest/gtest.h>
+
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -19,6 +21,10 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+
+#define MINDER_SKIP_WITHOUT_MOSQUITTO()                  \
+  if (!::minder::test::MosquittoBroker::available()) \
+  GTEST_SKIP() << "mosquitto is not installed (scripts/setup.sh)"
 
 namespace minder::test {
 

@@ -74,6 +74,10 @@ class MqttProbe {
                                        std::size_t from = 0) {
     return wait_for([&](const MqttRecord& r) { return r.topic == topic; }, timeout, from);
   }
+  std::optional<MqttRecord> wait_payload(const std::string& topic, const std::string& payload,
+                                         std::chrono::milliseconds timeout = std::chrono::seconds(10), std::size_t from = 0) {
+    return wait_for([&](const MqttRecord& r) { return r.topic == topic && r.payload == payload; }, timeout, from);
+  }
   [[nodiscard]] std::size_t size() const {
     std::lock_guard lock(mu_);
     return records_.size();
