@@ -99,15 +99,28 @@ TEST(AppMqtt, WithoutABrokerTheServerServesAndCountsWhatItCouldNotSend) {
   MosquittoBroker broker;
   broker.kill();  // a port where nobody listens
   RunningApp app(json{{"mqtt", {{"url", broker.url()}, {"robot_id", "alone"}, {"queue_limit", 10}, {"username", "robot"},
-                                 {"password", "hunter22"}}}});
+                                 {"password", "hunter22"}, {"topics", {{"tracks", true}}}, {"tracks_max_hz", 30}}}});
   HttpClient c(app.port());
   EXPECT_EQ(c.get("/api/v1/health").json()["status"], "ok");
   const auto cfg = c.get("/api/v1/config");
   EXPECT_EQ(cfg.json()["mqtt"]["password"], "***");
   EXPECT_EQ(cfg.body.find("hunter22"), std::string::npos);
-  const std::string metrics = c.get("/metrics").body;
-  EXPECT_NE(metrics.find("minder_mqtt_connected 0"), std::string::npos);
-  EXPECT_NE(metrics.find("minder_mqtt_dropped_messages_total"), std::string::npos);
+  // Tracks at up to 30 a second overflow the 10-message queue: drops are counted, frames flow on.
+  const auto dropped = [&] {
+    const std::string m = c.get("/metrics").body;
+    const auto at = m.find("\nminder_mqtt_dropped_messages_total ");
+    return at == std::string::npos ? -1.0 : std::stod(m.substr(at + 36));
+  };
+  const auto end = std::chrono::steady_clock::now() + 20s;
+  while (dropped() <= 0 && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(100ms);
+  EXPECT_GT(dropped(), 0);
+  EXPECT_NE(c.get("/metrics").body.find("\nminder_mqtt_connected 0"), std::string::npos);
+  const auto processed = c.get("/api/v1/status").json()["frames"]["processed"].get<std::uint64_t>();
+  const auto later = std::chrono::steady_clock::now() + 10s;
+  while (c.get("/api/v1/status").json()["frames"]["processed"].get<std::uint64_t>() == processed &&
+         std::chrono::steady_clock::now() < later)
+    std::this_thread::sleep_for(50ms);
+  EXPECT_GT(c.get("/api/v1/status").json()["frames"]["processed"].get<std::uint64_t>(), processed);
 }
 
 }  // namespace

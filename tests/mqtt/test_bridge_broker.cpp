@@ -121,6 +121,50 @@ TEST(MqttBridge, RetainedStateAndDiscoveryReachALateSubscriberAndEventsPassAsIs)
   EXPECT_FALSE(late.wait_topic("minder/r1/tracks", 300ms)) << "tracks are off by default";
 }
 
+TEST(MqttBridge, TracksArePublishedOnlyWhenAskedAndAtTheCappedRate) {
+  MINDER_SKIP_WITHOUT_MOSQUITTO();
+  MosquittoBroker broker;
+  Fixture f;
+  auto p = params(broker, "tr");
+  p.topics.tracks = true;
+  p.tracks_max_hz = 1;
+  Bridge bridge(std::move(p), f.hooks());
+  bridge.start();
+  MqttProbe probe(broker.port(), "minder/tr/#");
+  ASSERT_TRUE(probe.wait_payload("minder/tr/availability", "online"));
+  constexpr int kBurst = 50;  // sent back to back: far less than a second
+  for (int i = 1; i <= kBurst; ++i) {
+    json m = tracks_with_ann();
+    m["seq"] = i;
+    bridge.on_stream("tracks", text(m));
+  }
+  const auto first = probe.wait_topic("minder/tr/tracks");
+  ASSERT_TRUE(first);
+  EXPECT_EQ(json::parse(first->payload)["seq"], 1);
+  std::this_thread::sleep_for(500ms);  // let anything else that was sent arrive
+  int received = 0;
+  for (const auto& r : probe.records()) received += r.topic == "minder/tr/tracks";
+  EXPECT_LT(received, 5) << "the burst was not capped";
+}
+
+TEST(MqttBridge, ConnectsOverTlsCheckingTheBrokersCertificate) {
+  if (!MosquittoBroker::tls_available()) GTEST_SKIP() << "mosquitto or openssl is not installed";
+  MosquittoBroker broker(MosquittoBroker::Listeners::plain_and_tls);
+  MqttProbe plain(broker.port(), "minder/#");
+  for (const bool trusted : {true, false}) {
+    Fixture f;
+    auto p = params(broker, trusted ? "tls" : "untrusted");
+    p.client.broker = {true, "127.0.0.1", broker.tls_port()};
+    if (trusted) p.client.tls.ca_file = broker.ca_file();  // else the system's CAs, which never signed it
+    Bridge bridge(std::move(p), f.hooks());
+    bridge.start();
+    const auto online = plain.wait_payload(trusted ? "minder/tls/availability" : "minder/untrusted/availability", "online",
+                                           trusted ? 10s : 1500ms);
+    EXPECT_EQ(online.has_value(), trusted);
+    EXPECT_EQ(bridge.counters().client.connected, trusted);
+  }
+}
+
 TEST(MqttBridge, AnUnenrolledPersonLosesTheirEntity) {
   MINDER_SKIP_WITHOUT_MOSQUITTO();
   MosquittoBroker broker;

@@ -1,8 +1,10 @@
 // A real Mosquitto broker (Debian's `mosquitto`, installed by scripts/setup.sh) on a free
 // loopback port, with its config in a temporary directory: anonymous access, no persistence.
-// pause() makes it a stalled broker; restart() kills it (SIGKILL: the broker loses every retained message, as a crashed broker
-// without persistence does) and starts it again on the same port. Tests call
-// GTEST_SKIP when available() is false. Not thread-safe.
+// With Listeners::plain_and_tls it also has a TLS listener (tls_port()) whose certificate,
+// for 127.0.0.1 and self-signed, is made by openssl at construction (ca_file() is it).
+// pause() makes it a stalled broker; restart() kills it (SIGKILL: the broker loses every
+// retained message, as a crashed broker without persistence does) and starts it again on the
+// same ports. Tests begin with MINDER_SKIP_WITHOUT_MOSQUITTO(). Not thread-safe.
 #pragma once
 
 #include "support/child_process.hpp"
@@ -33,15 +35,27 @@ class MosquittoBroker {
   static constexpr const char* kBinary = "/usr/sbin/mosquitto";
   [[nodiscard]] static bool available() { return std::filesystem::exists(kBinary); }
 
-  MosquittoBroker() : port_(free_port()) {
+  enum class Listeners { plain, plain_and_tls };
+  [[nodiscard]] static bool tls_available() { return available() && std::filesystem::exists("/usr/bin/openssl"); }
+
+  explicit MosquittoBroker(Listeners listeners = Listeners::plain) : port_(free_port()) {
     static int counter = 0;
     dir_ = std::filesystem::temp_directory_path() /
            ("minder-mosquitto-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
     std::filesystem::create_directories(dir_);
-    std::ofstream(dir_ / "mosquitto.conf") << "listener " << port_ << " 127.0.0.1\n"
-                                           << "allow_anonymous true\n"
-                                           << "persistence false\n"
-                                           << "log_dest stderr\n";
+    std::ofstream conf(dir_ / "mosquitto.conf");
+    conf << "listener " << port_ << " 127.0.0.1\n"
+         << "allow_anonymous true\n"
+         << "persistence false\n"
+         << "log_dest stderr\n";
+    if (listeners == Listeners::plain_and_tls) {
+      make_certificate();
+      tls_port_ = free_port();
+      conf << "listener " << tls_port_ << " 127.0.0.1\n"
+           << "certfile " << ca_file() << "\n"
+           << "keyfile " << (dir_ / "server.key").string() << "\n";
+    }
+    conf.close();
     start();
   }
   ~MosquittoBroker() {
@@ -51,6 +65,8 @@ class MosquittoBroker {
 
   [[nodiscard]] int port() const { return port_; }
   [[nodiscard]] std::string url() const { return "mqtt://127.0.0.1:" + std::to_string(port_); }
+  [[nodiscard]] int tls_port() const { return tls_port_; }
+  [[nodiscard]] std::string ca_file() const { return (dir_ / "server.pem").string(); }
 
   void kill() { process_.reset(); }  // ChildProcess' destructor sends SIGKILL and reaps
   void start() {
@@ -70,6 +86,15 @@ class MosquittoBroker {
   }
 
  private:
+  void make_certificate() {
+    ChildProcess openssl({"/usr/bin/openssl", "req", "-x509", "-newkey", "rsa:2048", "-nodes", "-days", "1", "-subj",
+                          "/CN=127.0.0.1", "-addext", "subjectAltName=IP:127.0.0.1", "-keyout",
+                          (dir_ / "server.key").string(), "-out", ca_file()});
+    if (openssl.wait(std::chrono::seconds(60)) != 0) throw std::runtime_error("openssl failed: " + openssl.err());
+    // The broker may drop root for its own user before it reads the key.
+    std::filesystem::permissions(dir_ / "server.key", std::filesystem::perms::owner_read | std::filesystem::perms::others_read |
+                                                          std::filesystem::perms::group_read);
+  }
   static int free_port() {
     const int s = ::socket(AF_INET, SOCK_STREAM, 0);
     sockaddr_in a{};
@@ -93,6 +118,7 @@ class MosquittoBroker {
   }
 
   int port_;
+  int tls_port_ = 0;
   std::filesystem::path dir_;
   std::unique_ptr<ChildProcess> process_;
 };

@@ -205,10 +205,10 @@ struct Client::Impl {
     thread.join();
     if (connected.load()) {
       // The thread is gone: finish on this one. The last message and DISCONNECT are written by
-      // a few loop rounds; a broker that has stopped reading gets no more than ~1 s.
+      // a few loop rounds; a broker that has stopped reading gets no more than half a second.
       if (last) send(*last);
       mosquitto_disconnect(mosq);
-      for (int i = 0; i < 10 && mosquitto_loop(mosq, 100, 1) == MOSQ_ERR_SUCCESS; ++i) {}
+      for (int i = 0; i < 5 && mosquitto_loop(mosq, 100, 1) == MOSQ_ERR_SUCCESS; ++i) {}
       connected.store(false);
     }
   }

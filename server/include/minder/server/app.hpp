@@ -1,6 +1,7 @@
 // The composition root: builds every part from the config and wires them together.
 //
 //   capture thread ──submit──▶ PerceptionLoop (pool strand: Pipeline) ──▶ Broadcaster ──▶ WebSocket sessions
+//                                                      │                         └──▶ MQTT bridge (its own threads; mqtt.url)
 //                                                      └──▶ JPEG encoder strand (only when watched)
 //   io_context threads: HTTP/WebSocket sessions, (later) serial device drivers
 //

@@ -16,7 +16,7 @@
 // runs on the network thread for every message received; it may call publish().
 //
 // stop() publishes its last message if connected (e.g. availability "offline", so a clean exit
-// reads the same as the will), disconnects, and joins the thread within about a second.
+// reads the same as the will), disconnects, and returns within about half a second.
 // Thread-safety: every public member is thread-safe.
 #pragma once
 
