@@ -94,6 +94,23 @@ TEST(AppMqtt, ModeCommandWithPermission) {
   EXPECT_EQ(json::parse(follow->payload)["error"]["code"], "not_found");
 }
 
+TEST(AppMqtt, AConfigPatchStartsAndStopsTheBridge) {
+  MINDER_SKIP_WITHOUT_MOSQUITTO();
+  MosquittoBroker broker;
+  RunningApp app;
+  MqttProbe probe(broker.port(), "minder/patched/#");
+  HttpClient c(app.port());
+  const auto on = c.patch_json("/api/v1/config", {{"mqtt", {{"url", broker.url()}, {"robot_id", "patched"}}}});
+  ASSERT_EQ(on.status, 200u) << on.body;
+  ASSERT_TRUE(probe.wait_payload("minder/patched/availability", "online"));
+  const auto bad = c.patch_json("/api/v1/config", {{"mqtt", {{"url", "mqtt://host:0"}}}});
+  EXPECT_EQ(bad.status, 400u);
+  EXPECT_EQ(bad.json()["error"]["field"], "mqtt.url");
+  const auto seen = probe.size();
+  ASSERT_EQ(c.patch_json("/api/v1/config", {{"mqtt", {{"url", nullptr}}}}).status, 200u);
+  EXPECT_TRUE(probe.wait_payload("minder/patched/availability", "offline", 10s, seen));
+}
+
 TEST(AppMqtt, WithoutABrokerTheServerServesAndCountsWhatItCouldNotSend) {
   MINDER_SKIP_WITHOUT_MOSQUITTO();
   MosquittoBroker broker;
