@@ -59,6 +59,13 @@ BridgeParams params(const MosquittoBroker& broker, const std::string& robot) {
   return p;
 }
 
+// A started bridge with the recorded hooks of its own Fixture.
+struct Bridged {
+  explicit Bridged(BridgeParams p) : bridge(std::move(p), f.hooks()) { bridge.start(); }
+  Fixture f;
+  Bridge bridge;
+};
+
 std::shared_ptr<const std::string> text(const json& j) { return std::make_shared<const std::string>(j.dump()); }
 
 json tracks_with_ann() {
@@ -77,9 +84,8 @@ auto payload_is(const std::string& topic, const std::function<bool(const json&)>
 TEST(MqttBridge, RetainedStateAndDiscoveryReachALateSubscriberAndEventsPassAsIs) {
   MINDER_SKIP_WITHOUT_MOSQUITTO();
   MosquittoBroker broker;
-  Fixture f;
-  Bridge bridge(params(broker, "r1"), f.hooks());
-  bridge.start();
+  Bridged b(params(broker, "r1"));
+  auto& bridge = b.bridge;
   bridge.on_stream("tracks", text(tracks_with_ann()));
   bridge.on_stream("frames", text({{"type", "frame"}}));  // not a bridge topic
   {
@@ -124,12 +130,11 @@ TEST(MqttBridge, RetainedStateAndDiscoveryReachALateSubscriberAndEventsPassAsIs)
 TEST(MqttBridge, TracksArePublishedOnlyWhenAskedAndAtTheCappedRate) {
   MINDER_SKIP_WITHOUT_MOSQUITTO();
   MosquittoBroker broker;
-  Fixture f;
   auto p = params(broker, "tr");
   p.topics.tracks = true;
   p.tracks_max_hz = 1;
-  Bridge bridge(std::move(p), f.hooks());
-  bridge.start();
+  Bridged b(std::move(p));
+  auto& bridge = b.bridge;
   MqttProbe probe(broker.port(), "minder/tr/#");
   ASSERT_TRUE(probe.wait_payload("minder/tr/availability", "online"));
   constexpr int kBurst = 50;  // sent back to back: far less than a second
@@ -152,12 +157,11 @@ TEST(MqttBridge, ConnectsOverTlsCheckingTheBrokersCertificate) {
   MosquittoBroker broker(MosquittoBroker::Listeners::plain_and_tls);
   MqttProbe plain(broker.port(), "minder/#");
   for (const bool trusted : {true, false}) {
-    Fixture f;
     auto p = params(broker, trusted ? "tls" : "untrusted");
     p.client.broker = {true, "127.0.0.1", broker.tls_port()};
     if (trusted) p.client.tls.ca_file = broker.ca_file();  // else the system's CAs, which never signed it
-    Bridge bridge(std::move(p), f.hooks());
-    bridge.start();
+    Bridged b(std::move(p));
+    auto& bridge = b.bridge;
     const auto online = plain.wait_payload(trusted ? "minder/tls/availability" : "minder/untrusted/availability", "online",
                                            trusted ? 10s : 1500ms);
     EXPECT_EQ(online.has_value(), trusted);
@@ -168,14 +172,12 @@ TEST(MqttBridge, ConnectsOverTlsCheckingTheBrokersCertificate) {
 TEST(MqttBridge, AnUnenrolledPersonLosesTheirEntity) {
   MINDER_SKIP_WITHOUT_MOSQUITTO();
   MosquittoBroker broker;
-  Fixture f;
-  Bridge bridge(params(broker, "r2"), f.hooks());
-  bridge.start();
+  Bridged b(params(broker, "r2"));
   MqttProbe ha(broker.port(), "homeassistant/sensor/minder_r2/person_5/config");
   ASSERT_TRUE(ha.wait_for([](const MqttRecord& r) { return !r.payload.empty(); }));
   {
-    std::lock_guard lock(f.mu);
-    f.people.clear();
+    std::lock_guard lock(b.f.mu);
+    b.f.people.clear();
   }
   ASSERT_TRUE(ha.wait_for([](const MqttRecord& r) { return r.payload.empty(); }));
   MqttProbe late(broker.port(), "homeassistant/#");
@@ -186,11 +188,9 @@ TEST(MqttBridge, CommandsNeedPermissionButTheEStopAlwaysWorks) {
   MINDER_SKIP_WITHOUT_MOSQUITTO();
   MosquittoBroker broker;
   for (const bool allowed : {false, true}) {
-    Fixture f;
     auto p = params(broker, allowed ? "open" : "closed");
     p.commands = allowed;
-    Bridge bridge(std::move(p), f.hooks());
-    bridge.start();
+    Bridged b(std::move(p));
     const std::string base = std::string("minder/") + (allowed ? "open" : "closed");
     MqttProbe probe(broker.port(), base + "/#");
     ASSERT_TRUE(probe.wait_topic(base + "/availability"));  // the bridge is connected and subscribed
@@ -207,18 +207,17 @@ TEST(MqttBridge, CommandsNeedPermissionButTheEStopAlwaysWorks) {
     const auto stop = probe.wait_topic(base + "/reply/estop");
     ASSERT_TRUE(stop);
     EXPECT_TRUE(json::parse(stop->payload)["ok"]);
-    std::lock_guard lock(f.mu);
-    EXPECT_EQ(f.estops.size(), 1u);
-    EXPECT_EQ(f.modes.size(), allowed ? 1u : 0u);
+    std::lock_guard lock(b.f.mu);
+    EXPECT_EQ(b.f.estops.size(), 1u);
+    EXPECT_EQ(b.f.modes.size(), allowed ? 1u : 0u);
   }
 }
 
 TEST(MqttBridge, ReconnectsAfterABrokerRestartAndPublishesItsRetainedStateAgain) {
   MINDER_SKIP_WITHOUT_MOSQUITTO();
   MosquittoBroker broker;
-  Fixture f;
-  Bridge bridge(params(broker, "r3"), f.hooks());
-  bridge.start();
+  Bridged b(params(broker, "r3"));
+  auto& bridge = b.bridge;
   bridge.on_stream("tracks", text(tracks_with_ann()));
   {
     MqttProbe probe(broker.port(), "minder/r3/state");
@@ -240,11 +239,10 @@ TEST(MqttBridge, WhileTheBrokerIsAwayTheQueueIsBoundedAndDropsAreCounted) {
   MINDER_SKIP_WITHOUT_MOSQUITTO();
   MosquittoBroker broker;
   broker.kill();
-  Fixture f;
   auto p = params(broker, "r4");
   p.client.queue_limit = 10;
-  Bridge bridge(std::move(p), f.hooks());
-  bridge.start();
+  Bridged b(std::move(p));
+  auto& bridge = b.bridge;
   for (int i = 1; i <= 100; ++i) bridge.on_stream("events", text({{"type", "event"}, {"kind", "identity"}, {"event_id", i}}));
   const auto end = std::chrono::steady_clock::now() + 10s;
   while (bridge.counters().client.dropped < 90 && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(20ms);
@@ -257,12 +255,11 @@ TEST(MqttBridge, WhileTheBrokerIsAwayTheQueueIsBoundedAndDropsAreCounted) {
 TEST(MqttBridge, AStalledBrokerFillsOnlyTheBoundedQueueAndTheNewestArriveWhenItResumes) {
   MINDER_SKIP_WITHOUT_MOSQUITTO();
   MosquittoBroker broker;
-  Fixture f;
   auto p = params(broker, "r5");
   p.client.queue_limit = 10;
   p.topics.discovery = false;
-  Bridge bridge(std::move(p), f.hooks());
-  bridge.start();
+  Bridged b(std::move(p));
+  auto& bridge = b.bridge;
   MqttProbe probe(broker.port(), "minder/r5/events");
   MqttProbe online(broker.port(), "minder/r5/availability");
   ASSERT_TRUE(online.wait_topic("minder/r5/availability"));
