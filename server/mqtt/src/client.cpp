@@ -65,13 +65,7 @@ struct Client::Impl {
     }
     mosquitto_connect_callback_set(mosq, [](mosquitto*, void* self, int rc) { static_cast<Impl*>(self)->connected_cb(rc); });
     mosquitto_disconnect_callback_set(mosq, [](mosquitto*, void* self, int) { static_cast<Impl*>(self)->disconnected_cb(); });
-    mosquitto_publish_callback_set(mosq, [](mosquitto*, void* self, int) {
-      auto& in_flight = static_cast<Impl*>(self)->in_flight;
-      // A QoS 1 message libmosquitto resends after a reconnect may be acknowledged after the
-      // count was reset: never below zero.
-      int n = in_flight.load();
-      while (n > 0 && !in_flight.compare_exchange_weak(n, n - 1)) {}
-    });
+    mosquitto_publish_callback_set(mosq, [](mosquitto*, void* self, int) { static_cast<Impl*>(self)->release_slot(); });
     mosquitto_message_callback_set(mosq, [](mosquitto*, void* self, const mosquitto_message* m) {
       auto* impl = static_cast<Impl*>(self);
       if (!impl->on_message || !m->topic) return;
@@ -123,7 +117,12 @@ struct Client::Impl {
     return false;
   }
 
-  void release_slot() { in_flight.fetch_sub(1); }
+  // Never below zero: the count is reset when the link drops, and a QoS 1 message libmosquitto
+  // resends after the reconnect is acknowledged later.
+  void release_slot() {
+    int n = in_flight.load();
+    while (n > 0 && !in_flight.compare_exchange_weak(n, n - 1)) {}
+  }
 
   void enqueue_locked(Message m) {
     if (waiting.size() >= params.queue_limit) {
