@@ -18,7 +18,7 @@ packages=(
   libsqlite3-dev
   libdlib-dev libdlib-data
   prometheus-cpp-dev
-  libmosquitto-dev mosquitto mosquitto-clients
+  libmosquitto-dev mosquitto mosquitto-clients openssl
   python3 python3-websockets curl
 )
 case ${1:-} in
