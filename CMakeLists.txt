@@ -25,6 +25,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(dlib REQUIRED)
+# SHA-256 for the API's token digests and fingerprints (libcrypto only, no TLS).
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 # /metrics: only the core (registry, metric types, text serializer); its config also asks for the
 # pull and push parts' dependencies, which the Debian package brings.
 find_package(prometheus-cpp REQUIRED CONFIG)

@@ -22,7 +22,7 @@ RUN apt-get update -q \
  && apt-get install -y -q --no-install-recommends \
       cmake g++ make pkg-config ccache \
       libboost1.81-dev libopencv-dev libopencv-contrib-dev \
-      libeigen3-dev nlohmann-json3-dev libsqlite3-dev libdlib-dev prometheus-cpp-dev \
+      libeigen3-dev nlohmann-json3-dev libsqlite3-dev libssl-dev libdlib-dev prometheus-cpp-dev \
       libblas-dev liblapack-dev \
  && apt-get clean && rm -rf /var/lib/apt/lists/*
 # Only the folders the executables are built from, so editing tests, scripts or goldens does not
@@ -57,7 +57,7 @@ RUN echo 'path-include=/usr/share/doc/libdlib19.1/examples/faces/*' > /etc/dpkg/
       libopencv-core406 libopencv-imgproc406 libopencv-imgcodecs406 libopencv-videoio406 \
       libopencv-objdetect406 libopencv-dnn406 libopencv-video406 libopencv-calib3d406 \
       libopencv-features2d406 libopencv-flann406 libopencv-contrib406 \
-      libdlib19.1 libsqlite3-0 libprometheus-cpp-core1.0 opencv-data libdlib-data \
+      libdlib19.1 libsqlite3-0 libssl3 libprometheus-cpp-core1.0 opencv-data libdlib-data \
  && apt-get clean && rm -rf /var/lib/apt/lists/*
 COPY --from=build /src/build/bin/minderd /src/build/bin/minder-eval /usr/local/bin/
 # The dashboard, where the server looks for it when installed (CMAKE_INSTALL_PREFIX above).

@@ -15,7 +15,7 @@ packages=(
   libopencv-dev libopencv-contrib-dev opencv-data
   libeigen3-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libsqlite3-dev
+  libsqlite3-dev libssl-dev
   libdlib-dev libdlib-data
   prometheus-cpp-dev
   python3 python3-websockets curl

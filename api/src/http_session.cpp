@@ -2,6 +2,8 @@
 
 #include "ws_session.hpp"
 
+#include <minder/api/host_check.hpp>
+
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/beast/websocket/rfc6455.hpp>
@@ -96,6 +98,8 @@ void HttpSession::on_read(beast::error_code ec, std::size_t) {
     return;
   }
   route_ = "other";
+  path_.clear();
+  caller_ = {};
   if (ec == beast::http::error::body_limit) {
     return send(Response::error(ApiError(beast::http::status::payload_too_large, "payload_too_large",
                                          "request body exceeds " + std::to_string(context_->policy().max_body_bytes) + " bytes")),
@@ -131,6 +135,7 @@ void HttpSession::handle(beast::http::request<beast::http::string_body>&& req) {
                 false);
   }
   route_ = context_->router->route_label(req.method(), request->path);
+  path_ = request->path;
   const ServerPolicy policy = context_->policy();
   request->max_json_depth = policy.max_json_depth;
   // Counted per client address before any work, upgrades and static files included.
@@ -142,6 +147,11 @@ void HttpSession::handle(beast::http::request<beast::http::string_body>&& req) {
     r.headers.emplace_back("Retry-After", std::to_string(static_cast<long long>(std::ceil(*wait))));
     return send(std::move(r), keep_alive);
   }
+  if (auto refused = misdirected(req, policy)) return send(std::move(*refused), false);
+  // Browsers cannot set headers on a WebSocket: the token may come as ?access_token= there.
+  if (!request->bearer && beast::websocket::is_upgrade(req) && request->query.count("access_token"))
+    request->bearer = request->query["access_token"];
+  caller_ = request->caller = context_->router->identify(request->bearer);
 
   if (beast::websocket::is_upgrade(req)) {
     if (request->path != "/api/v1/stream") {
@@ -150,15 +160,13 @@ void HttpSession::handle(beast::http::request<beast::http::string_body>&& req) {
                   false);
     }
     route_ = request->path;  // not a Router route, but a route all the same (metrics labels)
-    // Browsers cannot set headers on a WebSocket: the token may come as ?access_token=.
-    auto bearer = request->bearer;
-    if (!bearer && request->query.count("access_token")) bearer = request->query["access_token"];
-    if (!context_->router->authorised(Access::read, bearer)) {
-      return send(Response::error(ApiError(bearer ? beast::http::status::forbidden : beast::http::status::unauthorized,
-                                           bearer ? "forbidden" : "unauthorized", "the stream needs a valid token")),
+    if (!context_->router->permits(Access::read, caller_.role)) {
+      const bool sent = caller_.role != Role::none;
+      return send(Response::error(ApiError(sent ? beast::http::status::forbidden : beast::http::status::unauthorized,
+                                           sent ? "forbidden" : "unauthorized", "the stream needs a valid token")),
                   false);
     }
-    if (context_->observers.request) context_->observers.request(route_, 101, 0.0);
+    if (context_->observers.request) context_->observers.request({method_, route_, path_, caller_, 101, 0.0});
     std::make_shared<WsSession>(std::move(stream_), context_)->run(std::move(req));
     return;
   }
@@ -178,6 +186,22 @@ void HttpSession::handle(beast::http::request<beast::http::string_body>&& req) {
       self->send(std::move(r), keep_alive);
     });
   });
+}
+
+std::optional<Response> HttpSession::misdirected(const beast::http::request<beast::http::string_body>& req,
+                                                const ServerPolicy& policy) {
+  beast::error_code ec;
+  const auto local = stream_.socket().local_endpoint(ec).address();
+  const auto host = req[beast::http::field::host];
+  if (!host_allowed(host, local, policy.allowed_hosts))
+    return Response::error(ApiError(beast::http::status::misdirected_request, "misdirected_request",
+                                    "Host '" + std::string(host.substr(0, 100)) + "' does not name this server (api.allowed_hosts)"));
+  const auto origin = req.find(beast::http::field::origin);
+  if (origin != req.end() && !origin_allowed(origin->value(), local, policy.allowed_hosts, policy.cors_origins))
+    return Response::error(ApiError(beast::http::status::forbidden, "forbidden_origin",
+                                    "requests from pages on " + std::string(origin->value()) +
+                                        " are refused (api.cors_origins, api.allowed_hosts)"));
+  return std::nullopt;
 }
 
 void HttpSession::add_cors(Response& r) const {
@@ -203,7 +227,7 @@ void HttpSession::send(Response r, bool keep_alive) {
   response_ = res;
   if (context_->observers.request) {
     const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - started_;
-    context_->observers.request(route_, static_cast<unsigned>(r.status), took.count());
+    context_->observers.request({method_, route_, path_, caller_, static_cast<unsigned>(r.status), took.count()});
   }
   stream_.expires_after(std::chrono::seconds(30));
   beast::http::async_write(stream_, *res, beast::bind_front_handler(&HttpSession::on_write, shared_from_this(), keep_alive));

@@ -29,6 +29,9 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   void send(Response r, bool keep_alive);
   void on_write(bool keep_alive, boost::beast::error_code ec, std::size_t bytes);
   void add_cors(Response& r) const;
+  // 421 for a Host that does not name this server, 403 for a foreign Origin; nullopt = fine.
+  [[nodiscard]] std::optional<Response> misdirected(const boost::beast::http::request<boost::beast::http::string_body>& req,
+                                                    const ServerPolicy& policy);
 
   boost::beast::tcp_stream stream_;
   boost::beast::flat_buffer buffer_;
@@ -39,6 +42,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   bool counted_ = false;
   std::string origin_;
   std::string route_;
+  std::string path_;
+  Caller caller_;
   http::verb method_ = http::verb::get;
   std::chrono::steady_clock::time_point started_;
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <stdexcept>
 
 namespace minder::api {
 
@@ -87,7 +88,7 @@ Response Response::error(const ApiError& e) {
 }
 
 void Router::add(http::verb method, std::string pattern, Access access, Handler handler) {
-  Route r{method, pattern, split_path(pattern), access, std::move(handler)};
+  Route r{method, pattern, split_path(pattern), access, std::move(handler), {}};
   routes_.push_back(std::move(r));
 }
 
@@ -98,19 +99,28 @@ void Router::add_sync(http::verb method, std::string pattern, Access access, Syn
 
 void Router::set_fallback(Handler handler) { fallback_ = std::move(handler); }
 
-void Router::set_tokens(std::optional<std::string> write_token, std::optional<std::string> read_token) {
-  std::lock_guard lock(tokens_mutex_);
-  write_token_ = std::move(write_token);
-  read_token_ = std::move(read_token);
+void Router::set_access(AccessRules rules) {
+  std::lock_guard lock(access_mutex_);
+  access_ = std::move(rules);
 }
 
-bool Router::authorised(Access access, const std::optional<std::string>& bearer) const {
-  std::lock_guard lock(tokens_mutex_);
-  if (access == Access::open) return true;
-  const bool is_write = write_token_ && bearer && *bearer == *write_token_;
-  if (access == Access::write) return !write_token_ || is_write;
-  if (!read_token_) return true;
-  return is_write || (bearer && *bearer == *read_token_);
+Caller Router::identify(const std::optional<std::string>& bearer) const {
+  std::lock_guard lock(access_mutex_);
+  return access_.identify(bearer);
+}
+
+bool Router::permits(Access access, Role role) const {
+  std::lock_guard lock(access_mutex_);
+  return access_.permits(access, role);
+}
+
+void Router::accept_bodies(http::verb method, const std::string& pattern, std::vector<std::string> media_types) {
+  for (auto& r : routes_)
+    if (r.method == method && r.pattern == pattern) {
+      r.accepts = std::move(media_types);
+      return;
+    }
+  throw std::invalid_argument("no route " + std::string(http::to_string(method)) + " " + pattern);
 }
 
 bool Router::match(const Route& r, const std::vector<std::string>& segs, std::map<std::string, std::string>* params) {
@@ -157,10 +167,22 @@ void Router::dispatch(Request request, Reply reply) const {
       }
       throw ApiError(http::status::not_found, "not_found", "no such resource: " + request.path);
     }
-    if (!authorised(found->access, request.bearer)) {
-      if (!request.bearer)
+    if (!permits(found->access, request.caller.role)) {
+      if (request.caller.role == Role::none)
         throw ApiError(http::status::unauthorized, "unauthorized", "this request needs Authorization: Bearer TOKEN");
-      throw ApiError(http::status::forbidden, "forbidden", "the token does not allow this request");
+      throw ApiError(http::status::forbidden, "forbidden",
+                     request.caller.role == Role::read ? "the read token may not make changes"
+                                                       : "the token does not allow this request");
+    }
+    // A body only in a media type the operation takes, so a cross-site form (text/plain,
+    // multipart) cannot reach an operation that reads JSON.
+    if (!request.body.empty() &&
+        std::find(found->accepts.begin(), found->accepts.end(), request.content_type) == found->accepts.end()) {
+      std::string expected;
+      for (const auto& a : found->accepts) expected += (expected.empty() ? "" : ", ") + a;
+      throw ApiError(http::status::unsupported_media_type, "unsupported_media_type",
+                     found->accepts.empty() ? request.path + " takes no request body"
+                                            : "expected Content-Type: " + expected);
     }
     (void)match(*found, segs, &request.params);  // matched above; this pass fills the parameters
     found->handler(std::move(request), reply);

@@ -19,9 +19,11 @@ std::optional<std::string> effective_token(const json& config) {
   return config["api"]["token"].get<std::string>();
 }
 
-std::optional<std::string> read_token(const json& config) {
-  if (config["api"]["read_token"].is_null()) return std::nullopt;
-  return config["api"]["read_token"].get<std::string>();
+api::AccessRules access_rules(const json& config, bool network) {
+  const auto write = effective_token(config);
+  std::optional<std::string> read;
+  if (!config["api"]["read_token"].is_null()) read = config["api"]["read_token"].get<std::string>();
+  return api::AccessRules(write, read, network);
 }
 
 api::ServerPolicy policy_from(const json& c) {
@@ -32,6 +34,7 @@ api::ServerPolicy policy_from(const json& c) {
   p.ws_idle_timeout = std::chrono::milliseconds(static_cast<long long>(c["api"]["ws_idle_timeout_s"].get<double>() * 1000));
   p.max_frame_fps = c["stream"]["max_frame_fps"].get<double>();
   p.cors_origins = c["api"]["cors_origins"].get<std::vector<std::string>>();
+  p.allowed_hosts = c["api"]["allowed_hosts"].get<std::vector<std::string>>();
   p.rate_limit = {c["api"]["rate_limit_per_s"].get<double>(), c["api"]["rate_limit_burst"].get<double>()};
   p.max_json_depth = c["api"]["max_json_depth"].get<std::size_t>();
   p.ws_max_message_bytes = c["api"]["ws_max_message_bytes"].get<std::size_t>();

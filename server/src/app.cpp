@@ -7,6 +7,7 @@
 #include <minder/core/pipeline.hpp>
 #include <minder/core/source/frame_source.hpp>
 #include <minder/server/api_settings.hpp>
+#include <minder/server/audit_log.hpp>
 #include <minder/server/config_error.hpp>
 #include <minder/server/control/control_config.hpp>
 #include <minder/server/control/control_devices.hpp>
@@ -25,6 +26,7 @@
 #include <minder/server/periodic_topics.hpp>
 #include <minder/server/log.hpp>
 #include <minder/server/metrics.hpp>
+#include <minder/server/openapi.hpp>
 #include <minder/server/perception_loop.hpp>
 #include <minder/server/perception_stats.hpp>
 #include <minder/server/pipeline_factory.hpp>
@@ -79,6 +81,19 @@ bool section_changed(const json& a, const json& b, const char* key) {
   return a.value(key, json()) != b.value(key, json());
 }
 
+// Each operation takes a body only in the media types its OpenAPI requestBody lists.
+void accept_documented_bodies(api::Router& router) {
+  for (const auto& [path, item] : openapi_document()["paths"].items())
+    for (const auto& [method, op] : item.items()) {
+      if (!op.is_object() || !op.contains("requestBody")) continue;
+      std::vector<std::string> types;
+      for (const auto& [type, media] : op["requestBody"]["content"].items()) types.push_back(type);
+      std::string verb = method;
+      for (auto& ch : verb) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+      router.accept_bodies(boost::beast::http::string_to_verb(verb), path, std::move(types));
+    }
+}
+
 }  // namespace
 
 struct App::Impl {
@@ -90,11 +105,14 @@ struct App::Impl {
         enrol(net::make_strand(pool.get_executor())),
         router(std::make_shared<api::Router>()),
         broadcaster(std::make_shared<api::Broadcaster>()),
+        audit(options.data_dir / "audit.jsonl"),
         started(std::chrono::steady_clock::now()) {
     const json c = config.get();
+    const auto endpoint = api::parse_endpoint(c["api"]["listen"].get<std::string>());
+    network = !api::is_loopback(endpoint.address());
     if (options.record) recorder = std::make_unique<SessionRecorder>(*options.record, c);
     if (auto level = parse_log_level(c["log_level"].get<std::string>())) set_log_level(*level);
-    router->set_tokens(effective_token(c), read_token(c));
+    router->set_access(access_rules(c, network));
     pipeline = build_pipeline(c, services);
     const EnrolmentParams ep = enrolment_params(c, services);
     enrolment = std::make_unique<Enrolment>(options.data_dir / "gallery.sqlite", services.models, ep,
@@ -103,7 +121,8 @@ struct App::Impl {
     loop = std::make_unique<PerceptionLoop>(pool.get_executor(), [this](CapturedFrame& f) { process(f); });
     add_system_routes(*router, AppServices{config, control, [this] { return health(); }, [this] { return status(); },
                                            [this] { return latest_tracks(); }, [this] { return current_attention(); },
-                                           [this](std::uint64_t since) { return events.since(since); }});
+                                           [this](std::uint64_t since) { return events.since(since); },
+                                           [this](std::uint64_t since) { return audit.since(since); }});
     add_object_routes(*router, services.objects);
     add_device_routes(*router, [this] { return devices.load(); });
     add_meta_routes(*router, [this] { return metrics.render(metrics_state()); });
@@ -116,11 +135,14 @@ struct App::Impl {
                                               [this](int id, std::optional<core::recognize::Person> p) { correct_track(id, std::move(p)); },
                                               [this] { return follow_track(); },
                                               [this](std::optional<int> t) { set_follow_track(t); }});
+    accept_documented_bodies(*router);
     router->set_fallback(api::static_files(find_web_root(c["api"]["web_root"])));
     server = std::make_unique<api::HttpServer>(
-        ioc, api::parse_endpoint(c["api"]["listen"].get<std::string>()), router, broadcaster, policy_from(c),
-        [this] { return hello().dump(); },
-        api::ServerObservers{[this](const std::string& route, unsigned status, double) { metrics.on_request(route, status); },
+        ioc, endpoint, router, broadcaster, policy_from(c), [this] { return hello().dump(); },
+        api::ServerObservers{[this](const api::AnsweredRequest& r) {
+                               metrics.on_request(r.route, r.status);
+                               audit.record(r);
+                             },
                              [this](double capture_ms, double publish_ms) { metrics.on_delivered(capture_ms, publish_ms); }});
     frames.set_quality(c["stream"]["jpeg_quality"].get<int>(), c["stream"]["max_frame_width"].get<int>());
     config.on_change([this](const json& before, const json& after) { on_config_change(before, after); });
@@ -353,7 +375,7 @@ struct App::Impl {
 
   void on_config_change(const json& before, const json& after) {
     if (auto level = parse_log_level(after["log_level"].get<std::string>())) set_log_level(*level);
-    router->set_tokens(effective_token(after), read_token(after));
+    router->set_access(access_rules(after, network));
     server->set_policy(policy_from(after));
     frames.set_quality(after["stream"]["jpeg_quality"].get<int>(), after["stream"]["max_frame_width"].get<int>());
     if (section_changed(before, after, "devices") || section_changed(before, after, "control"))
@@ -492,6 +514,8 @@ struct App::Impl {
   net::strand<net::thread_pool::executor_type> enrol;
   std::shared_ptr<api::Router> router;
   std::shared_ptr<api::Broadcaster> broadcaster;
+  AuditLog audit;
+  bool network = false;  // bound beyond loopback: reads need a token (set once, at construction)
   FrameEncoder frames{net::make_strand(pool.get_executor()), broadcaster};  // joined with the pool in App::stop
   ServerMetrics metrics;  // before the server: its sessions report to it
   std::unique_ptr<api::HttpServer> server;

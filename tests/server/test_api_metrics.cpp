@@ -33,7 +33,7 @@ std::map<std::string, double> samples(const std::string& text) {
 
 TEST(ApiMetrics, ExposesFramesLatenciesClientsDevicesAndRequests) {
   RunningApp app(json{{"devices", {{"ptz", {{"driver", "sim"}}}}},
-                      {"api", {{"read_token", "read-token-1"}}},
+                      {"api", {{"token", "write-token-1"}, {"read_token", "read-token-1"}}},
                       {"detector", {{"method", "haar"}}}});  // quick to set up
   HttpClient c(app.port());
   const std::map<std::string, std::string> auth = {{"Authorization", "Bearer read-token-1"}};

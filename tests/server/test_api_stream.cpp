@@ -105,7 +105,7 @@ TEST(ApiStream, BadClientMessagesGetErrorsAndTheStreamGoesOn) {
 }
 
 TEST(ApiStream, StreamNeedsTheReadTokenWhenOneIsSet) {
-  RunningApp app(json{{"api", {{"read_token", "reader-token"}}}});
+  RunningApp app(json{{"api", {{"token", "writer-token"}, {"read_token", "reader-token"}}}});
   EXPECT_THROW(WsClient(app.port()), boost::system::system_error);
   WsClient by_query(app.port(), "/api/v1/stream?access_token=reader-token");
   EXPECT_EQ(by_query.read_type("hello")["type"], "hello");

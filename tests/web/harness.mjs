@@ -37,15 +37,17 @@ export const kTestConfig = {
 };
 
 /**
- * Starts minderd and resolves once it prints `listening on http://127.0.0.1:PORT`.
- * `port` 0 picks a free one; pass the previous port to restart on the same address.
+ * Starts minderd and resolves once it prints `listening on http://HOST:PORT`.
+ * `port` 0 picks a free one; pass the previous port to restart on the same address. `host` is
+ * the address it binds (0.0.0.0: every interface, so the server is private); the page and the
+ * REST calls reach it through 127.0.0.1 either way.
  */
-export async function start_server({ port = 0, data_dir, source = kTestSource, config = kTestConfig, token } = {}) {
+export async function start_server({ host = '127.0.0.1', port = 0, data_dir, source = kTestSource, config = kTestConfig, token } = {}) {
   const dir = data_dir ?? mkdtempSync(join(tmpdir(), 'minder-web-data-'));
   const config_file = join(dir, 'web-test-config.json');
   // This checkout's web/ is served whatever web root the minderd binary was built with.
   writeFileSync(config_file, JSON.stringify({ ...config, api: { ...config.api, web_root: kWebRoot } }));
-  const args = ['--listen', `127.0.0.1:${port}`, '--data-dir', dir, '--source', source, '--config', config_file, '--log-level', 'info'];
+  const args = ['--listen', `${host}:${port}`, '--data-dir', dir, '--source', source, '--config', config_file, '--log-level', 'info'];
   const child = spawn(kMinderd, args, { stdio: ['ignore', 'ignore', 'pipe'] });
   let log = '';
   const url = await new Promise((ok, fail) => {
@@ -56,8 +58,8 @@ export async function start_server({ port = 0, data_dir, source = kTestSource, c
     child.stderr.setEncoding('utf8');
     child.stderr.on('data', (chunk) => {
       log += chunk;
-      const m = /listening on (http:\/\/127\.0\.0\.1:(\d+))/.exec(log);
-      if (m) { clearTimeout(timer); ok(m[1]); }
+      const m = /listening on http:\/\/[^\s]+:(\d+)/.exec(log);
+      if (m) { clearTimeout(timer); ok(`http://127.0.0.1:${m[1]}`); }
     });
     child.on('exit', (code) => { clearTimeout(timer); fail(new Error(`minderd exited with ${code}:\n${log}`)); });
     child.on('error', (e) => { clearTimeout(timer); fail(new Error(`cannot start ${kMinderd}: ${e.message}`)); });

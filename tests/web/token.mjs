@@ -80,3 +80,36 @@ test('token: asked for, kept in this tab only, wrong and read-only tokens told a
     await page.close();
   } finally { await server.stop(); }
 });
+
+test('token: a server on every interface with only the write token is private, the page shell is not', async () => {
+  const server = await start_server({ host: '0.0.0.0', config: { ...kTestConfig, api: { ...kTestConfig.api, token: kWrite } }, token: kWrite });
+  const chromium = await browser();
+  try {
+    // The shell loads without a token; everything else needs one, reads too.
+    for (const path of ['/', '/index.html', '/js/main.js', '/css/app.css', '/favicon.svg']) {
+      const r = await fetch(`${server.url}${path}`);
+      assert.equal(r.status, 200, `${path} is served without a token`);
+    }
+    assert.equal((await server.api('GET', '/health', undefined, '')).status, 200);
+    for (const path of ['/people', '/config', '/status']) assert.equal((await server.api('GET', path, undefined, '')).status, 401, path);
+    assert.equal((await fetch(`${server.url}/metrics`)).status, 401, '/metrics');
+
+    const page = await chromium.page();
+    const sockets = [];
+    page.on('websocket', (ws) => sockets.push(ws.url()));
+    await page.goto(server.url);
+    await token_asked(page, /needs a token to watch/);
+    await enter_token(page, kWrite);
+    await page.waitForSelector('#connection[data-state=connected]');
+    assert.ok(await eventually(async () => (await frames_drawn(page)) >= 2), 'frames drawn with the token');
+    assert.ok(sockets.some((u) => u.includes(`access_token=${encodeURIComponent(kWrite)}`)), `the stream got the token: ${sockets}`);
+    assert.equal(await page.evaluate(() => sessionStorage.getItem('minder.token')), kWrite);
+
+    // Fetches carry it as a bearer.
+    const people = page.waitForRequest((r) => r.url().endsWith('/api/v1/people') && r.method() === 'GET');
+    await page.evaluate(() => window.minder.gallery.refresh());
+    assert.equal((await people).headers().authorization, `Bearer ${kWrite}`);
+    assert.deepEqual(page.errors ?? [], [], 'no uncaught page errors');
+    await page.close();
+  } finally { await server.stop(); }
+});

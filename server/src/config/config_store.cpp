@@ -97,7 +97,7 @@ json load_config_file(const std::filesystem::path& path) {
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
   const std::string tmp = path.string() + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);  // it may hold tokens
   if (fd < 0) throw_errno("open " + tmp);
   std::size_t done = 0;
   while (done < text.size()) {

@@ -10,9 +10,8 @@
 #include <minder/server/sim/sim_rig.hpp>
 
 #include <minder/api/http_server.hpp>
+#include <minder/server/api_settings.hpp>
 #include <minder/core/source/frame_source.hpp>
-
-#include <cstdlib>
 
 namespace minder::server {
 
@@ -38,12 +37,18 @@ void check_semantics(const nlohmann::json& config) {
   } catch (const std::invalid_argument& e) {
     throw ConfigError("api.listen", e.what());
   }
-  const char* env_token = std::getenv("MINDER_TOKEN");
-  const bool has_token = (env_token && *env_token) || !config["api"]["token"].is_null();
-  // Beyond loopback anyone on the network could drive the motors: refuse without a token.
-  if (!api::is_loopback(ep.address()) && !has_token)
+  const auto write_token = effective_token(config);  // MINDER_TOKEN or api.token
+  // Beyond loopback anyone on the network could watch the camera and drive the motors.
+  if (!api::is_loopback(ep.address()) && !write_token)
     throw ConfigError("api.listen", "listening on " + ep.address().to_string() +
                                         " (not loopback) needs api.token or MINDER_TOKEN to be set");
+  if (const auto& read = config["api"]["read_token"]; !read.is_null()) {
+    // A viewer token alone would leave nobody able to change anything.
+    if (!write_token)
+      throw ConfigError("api.read_token", "a read token needs api.token or MINDER_TOKEN (the write token) as well");
+    if (read.get<std::string>() == *write_token)
+      throw ConfigError("api.read_token", "must differ from the write token (api.token or MINDER_TOKEN)");
+  }
 }
 
 }  // namespace minder::server

@@ -32,9 +32,10 @@ struct AppServices {
   std::function<nlohmann::json()> tracks;     // the newest tracks message
   std::function<nlohmann::json()> attention;  // everyone's current attention
   std::function<nlohmann::json(std::uint64_t)> events_since;
+  std::function<nlohmann::json(std::uint64_t)> audit_since;  // the audit log's entries after N
 };
 
-// /api/v1/health, /status, /config (+ /schema), /tracks, /attention, /events.
+// /api/v1/health, /status, /config (+ /schema), /tracks, /attention, /events, /audit.
 void add_system_routes(api::Router& router, const AppServices& services);
 
 // /api/v1/objects and /api/v1/objects/{id}.

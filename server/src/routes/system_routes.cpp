@@ -13,6 +13,24 @@ nlohmann::json redacted_config(nlohmann::json config) {
   return config;
 }
 
+namespace {
+
+// ?since=N of the paged logs (events, audit): 0 when absent.
+std::uint64_t since_query(const Request& req) {
+  const auto it = req.query.find("since");
+  if (it == req.query.end()) return 0;
+  try {
+    std::size_t used = 0;
+    const auto since = std::stoull(it->second, &used);
+    if (used != it->second.size() || it->second.front() == '-') throw std::invalid_argument("since");
+    return since;
+  } catch (const std::exception&) {
+    throw ApiError(http::status::bad_request, "bad_query", "since must be a non-negative integer", "since");
+  }
+}
+
+}  // namespace
+
 void add_system_routes(api::Router& router, const AppServices& s) {
   router.add_sync(http::verb::get, "/api/v1/health", Access::open,
                   [h = s.health](const Request&) { return Response::json(h()); });
@@ -22,19 +40,10 @@ void add_system_routes(api::Router& router, const AppServices& s) {
                   [t = s.tracks](const Request&) { return Response::json(t()); });
   router.add_sync(http::verb::get, "/api/v1/attention", Access::read,
                   [a = s.attention](const Request&) { return Response::json(a()); });
-  router.add_sync(http::verb::get, "/api/v1/events", Access::read, [e = s.events_since](const Request& req) {
-    std::uint64_t since = 0;
-    if (auto it = req.query.find("since"); it != req.query.end()) {
-      try {
-        std::size_t used = 0;
-        since = std::stoull(it->second, &used);
-        if (used != it->second.size() || it->second.front() == '-') throw std::invalid_argument("since");
-      } catch (const std::exception&) {
-        throw ApiError(http::status::bad_request, "bad_query", "since must be a non-negative integer", "since");
-      }
-    }
-    return Response::json(e(since));
-  });
+  router.add_sync(http::verb::get, "/api/v1/events", Access::read,
+                  [e = s.events_since](const Request& req) { return Response::json(e(since_query(req))); });
+  router.add_sync(http::verb::get, "/api/v1/audit", Access::write,
+                  [a = s.audit_since](const Request& req) { return Response::json(a(since_query(req))); });
   router.add_sync(http::verb::get, "/api/v1/config", Access::read,
                   [&cfg = s.config](const Request&) { return Response::json(redacted_config(cfg.get())); });
   router.add_sync(http::verb::get, "/api/v1/config/schema", Access::read,

@@ -35,10 +35,21 @@ struct ServerPolicy {
   std::chrono::milliseconds ws_idle_timeout{15000};
   double max_frame_fps = 15.0;
   std::vector<std::string> cors_origins;
+  std::vector<std::string> allowed_hosts;  // Host names besides loopback and the connection's address
 };
 
-// Called once per answered HTTP request: route pattern (or "other"), status, duration.
-using RequestObserver = std::function<void(const std::string& route, unsigned status, double ms)>;
+// One answered HTTP request (or accepted WebSocket upgrade, status 101). `path` is the decoded
+// path without the query, which may carry ?access_token=.
+struct AnsweredRequest {
+  http::verb method = http::verb::get;
+  std::string route;  // the route pattern, or "other"
+  std::string path;
+  Caller caller;
+  unsigned status = 0;
+  double ms = 0.0;
+};
+// Called once per answered request, on the session's thread.
+using RequestObserver = std::function<void(const AnsweredRequest&)>;
 // Called when a telemetry message has been written to a client's socket: the milliseconds since
 // its frame was captured (frame-to-message latency: perception, publishing and queueing in the
 // session) and since it was published (the API's own share).

@@ -8,9 +8,10 @@
 // response) gives the client the documented error; any other exception becomes a 500.
 //
 // Thread-safety: routes are added before the server starts; dispatch() is const and may run on
-// many threads at once. The auth tokens may be changed at any time (set_tokens).
+// many threads at once. The access rules may be changed at any time (set_access).
 #pragma once
 
+#include <minder/api/access.hpp>
 #include <minder/api/error.hpp>
 
 #include <boost/beast/http/status.hpp>
@@ -37,6 +38,7 @@ struct Request {
   std::string content_type;                    // media type without parameters, lower case
   std::string content_type_full;               // the header as sent (multipart needs its boundary)
   std::optional<std::string> bearer;           // Authorization: Bearer … (or ?access_token= on streams)
+  Caller caller;                               // what the bearer is (Router::identify)
   std::string client;                          // remote address
   std::size_t max_json_depth = 32;             // api.max_json_depth
 
@@ -59,10 +61,6 @@ using Reply = std::function<void(Response)>;
 using Handler = std::function<void(Request, Reply)>;
 using SyncHandler = std::function<Response(const Request&)>;
 
-// open: never needs a token; read: needs the read or the write token when a read token is set;
-// write: needs the write token when one is set.
-enum class Access { open, read, write };
-
 struct RouteInfo {
   http::verb method;
   std::string pattern;
@@ -77,11 +75,16 @@ class Router {
   // Called for GET/HEAD requests outside /api/ that match no route (static files).
   void set_fallback(Handler handler);
 
-  void set_tokens(std::optional<std::string> write_token, std::optional<std::string> read_token);
-  // Whether a request with this bearer may use something that needs `access`.
-  [[nodiscard]] bool authorised(Access access, const std::optional<std::string>& bearer) const;
+  void set_access(AccessRules rules);
+  [[nodiscard]] Caller identify(const std::optional<std::string>& bearer) const;
+  [[nodiscard]] bool permits(Access access, Role role) const;
+  // The media types a route's request body may have (its OpenAPI requestBody); a route given none
+  // takes no body. Throws std::invalid_argument when no such route was added.
+  void accept_bodies(http::verb method, const std::string& pattern, std::vector<std::string> media_types);
 
-  // Finds the route, checks auth, calls the handler; every failure replies with the JSON error.
+  // Finds the route, checks the caller's access (request.caller: 401 without a token, 403 with
+  // one that does not allow it), then the body's media type (415), then calls the handler; every
+  // failure replies with the JSON error.
   void dispatch(Request request, Reply reply) const;
   // The route table, for the OpenAPI test, metrics and 405 answers.
   [[nodiscard]] std::vector<RouteInfo> routes() const;
@@ -95,15 +98,15 @@ class Router {
     std::vector<std::string> segments;
     Access access;
     Handler handler;
+    std::vector<std::string> accepts;  // media types of the body; empty = no body
   };
   [[nodiscard]] static bool match(const Route& r, const std::vector<std::string>& segs,
                                   std::map<std::string, std::string>* params);
 
   std::vector<Route> routes_;
   Handler fallback_;
-  mutable std::mutex tokens_mutex_;
-  std::optional<std::string> write_token_;
-  std::optional<std::string> read_token_;
+  mutable std::mutex access_mutex_;
+  AccessRules access_;
 };
 
 // Splits "/a/b/" into {"a","b"}.

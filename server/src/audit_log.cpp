@@ -1,0 +1,77 @@
+#include <minder/server/audit_log.hpp>
+
+#include <minder/server/log.hpp>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <stdexcept>
+
+namespace minder::server {
+
+namespace {
+
+std::string utc_now() {
+  const auto now = std::chrono::system_clock::now();
+  const std::time_t secs = std::chrono::system_clock::to_time_t(now);
+  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
+  std::tm tm{};
+  gmtime_r(&secs, &tm);
+  char text[40];
+  const std::size_t n = std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &tm);
+  char full[48];
+  std::snprintf(full, sizeof full, "%.*s.%03dZ", static_cast<int>(n), text, static_cast<int>(ms));
+  return full;
+}
+
+bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
+
+}  // namespace
+
+AuditLog::AuditLog(const std::filesystem::path& file, std::size_t capacity) : path_(file), recent_(capacity) {
+  {
+    std::ifstream in(file);
+    std::string line;
+    while (std::getline(in, line)) {
+      auto entry = nlohmann::json::parse(line, nullptr, false);
+      // A line torn by a power loss or a full disk is skipped; the rest stays readable.
+      if (!entry.is_discarded()) (void)recent_.append(std::move(entry));
+    }
+  }
+  fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0600);
+  if (fd_ < 0) throw std::runtime_error("cannot open the audit log " + file.string() + ": " + std::strerror(errno));
+}
+
+AuditLog::~AuditLog() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+bool AuditLog::audited(const api::AnsweredRequest& r) {
+  using api::http::verb;
+  if (r.method == verb::get || r.method == verb::head || r.method == verb::options) return false;
+  if (r.status == 401 || r.status == 403 || r.status == 429) return false;
+  return starts_with(r.route, "/api/v1/people") || r.route == "/api/v1/master" || r.route == "/api/v1/config" ||
+         r.route == "/api/v1/tracks/{id}/identity";
+}
+
+void AuditLog::record(const api::AnsweredRequest& r) {
+  if (!audited(r)) return;
+  nlohmann::json entry = {{"time", utc_now()},
+                          {"role", api::to_string(r.caller.role)},
+                          {"token", r.caller.fingerprint ? nlohmann::json(*r.caller.fingerprint) : nlohmann::json(nullptr)},
+                          {"method", std::string(api::http::to_string(r.method))},
+                          {"path", r.path},
+                          {"status", r.status}};
+  const std::string line = entry.dump() + "\n";
+  std::lock_guard lock(write_mutex_);
+  if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size()))
+    MINDER_LOG(error, "audit") << "could not append to " << path_.string() << ": " << std::strerror(errno);
+  (void)recent_.append(std::move(entry));
+}
+
+}  // namespace minder::server
