@@ -6,28 +6,13 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <chrono>
 #include <cstring>
-#include <ctime>
 #include <fstream>
 #include <stdexcept>
 
 namespace minder::server {
 
 namespace {
-
-std::string utc_now() {
-  const auto now = std::chrono::system_clock::now();
-  const std::time_t secs = std::chrono::system_clock::to_time_t(now);
-  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
-  std::tm tm{};
-  gmtime_r(&secs, &tm);
-  char text[40];
-  const std::size_t n = std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &tm);
-  char full[48];
-  std::snprintf(full, sizeof full, "%.*s.%03dZ", static_cast<int>(n), text, static_cast<int>(ms));
-  return full;
-}
 
 bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
 
@@ -61,7 +46,7 @@ bool AuditLog::audited(const api::AnsweredRequest& r) {
 
 void AuditLog::record(const api::AnsweredRequest& r) {
   if (!audited(r)) return;
-  nlohmann::json entry = {{"time", utc_now()},
+  nlohmann::json entry = {{"time", utc_timestamp()},
                           {"role", api::to_string(r.caller.role)},
                           {"token", r.caller.fingerprint ? nlohmann::json(*r.caller.fingerprint) : nlohmann::json(nullptr)},
                           {"method", std::string(api::http::to_string(r.method))},

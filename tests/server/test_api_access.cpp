@@ -17,19 +17,13 @@
 
 namespace {
 
+namespace http = boost::beast::http;
 using minder::test::HttpClient;
 using minder::test::HttpResult;
-using minder::test::RunningApp;
 using nlohmann::json;
-namespace http = boost::beast::http;
 
-const std::string kWrite = "write-token-1";
-const std::string kRead = "read-token-1";
-
-const std::map<std::string, std::string> kUpgrade = {{"Connection", "Upgrade"},
-                                                      {"Upgrade", "websocket"},
-                                                      {"Sec-WebSocket-Version", "13"},
-                                                      {"Sec-WebSocket-Key", "dGhlIHNhbXBsZSBub25jZQ=="}};
+const std::string kWrite = "write-token-walk";
+const std::string kRead = "read-token-walk";
 
 enum class Expect { through, unauthorized, forbidden };
 
@@ -61,7 +55,7 @@ HttpResult call(HttpClient& c, const json& doc, const std::string& key, const st
   std::map<std::string, std::string> headers;
   if (!token.empty()) headers["Authorization"] = "Bearer " + token;
   if (op.value("x-websocket", false)) {
-    headers.insert(kUpgrade.begin(), kUpgrade.end());
+    headers.insert(minder::test::kUpgradeHeaders.begin(), minder::test::kUpgradeHeaders.end());
     return c.request(http::verb::get, target, "", "", headers);
   }
   std::string body, type;
@@ -81,7 +75,7 @@ TEST_P(ApiAccess, EveryOperationAnswersEachCallerAsItsAccessLevelSays) {
   json api = {{"listen", s.listen}};
   if (s.write) api["token"] = *s.write;
   if (s.read) api["read_token"] = *s.read;
-  RunningApp app(json{{"api", api}, {"detector", {{"method", "haar"}}}});
+  minder::test::RunningApp app(json{{"api", api}, {"detector", {{"method", "haar"}}}});
   HttpClient c(app.port());
   const std::map<std::string, std::string> admin = s.write ? std::map<std::string, std::string>{{"Authorization", "Bearer " + kWrite}}
                                                            : std::map<std::string, std::string>{};

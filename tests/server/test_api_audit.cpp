@@ -13,14 +13,10 @@
 
 namespace {
 
+namespace http = boost::beast::http;
 using minder::test::HttpClient;
 using minder::test::RunningApp;
 using nlohmann::json;
-namespace http = boost::beast::http;
-
-const std::string kWrite = "write-token-audit-1";
-const std::string kRead = "read-token-audit-1";
-const std::string kNewRead = "read-token-audit-2";
 
 std::string file_text(const std::filesystem::path& p) {
   std::ifstream in(p);
@@ -33,6 +29,10 @@ std::vector<json> lines(const std::filesystem::path& p) {
   for (std::string line; std::getline(in, line);) out.push_back(json::parse(line));
   return out;
 }
+
+const std::string kWrite = "write-token-audit-1";
+const std::string kRead = "read-token-audit-1";
+const std::string kNewRead = "read-token-audit-2";
 
 TEST(ApiAudit, ChangesAreRecordedWithTheirCallerAndNoTokenIsWrittenAnywhere) {
   const auto dir = std::filesystem::temp_directory_path() / ("minder-audit-" + std::to_string(::getpid()));

@@ -153,6 +153,9 @@ TEST(OpenApi, EveryDocumentedOperationAnswersWithItsDocumentedStatuses) {
     p.call(std::string("GET ") + path, path, 200, R);
   p.call("GET /api/v1/events", "/api/v1/events?since=5", 200, R);
   p.call("GET /api/v1/events", "/api/v1/events?since=soon", 400, R);
+  p.call("GET /api/v1/audit", "/api/v1/audit", 200, W);
+  p.call("GET /api/v1/audit", "/api/v1/audit?since=soon", 400, W);
+  p.call("GET /api/v1/people", "/api/v1/people", 421, R, "", "", {{"Host", "evil.example"}});
   p.call("PATCH /api/v1/config", "/api/v1/config", 200, W, json{{"stream", {{"jpeg_quality", 70}}}}.dump());
   p.call("PATCH /api/v1/config", "/api/v1/config", 400, W, json{{"stream", {{"jpeg_quality", "high"}}}}.dump());
   p.call("PATCH /api/v1/config", "/api/v1/config", 415, W, "quality=70", "text/plain");
@@ -167,6 +170,7 @@ TEST(OpenApi, EveryDocumentedOperationAnswersWithItsDocumentedStatuses) {
   p.call("PATCH /api/v1/objects/{id}", object, 200, W, json{{"name", "front door"}}.dump());
   p.call("PATCH /api/v1/objects/{id}", object, 400, W, json{{"colour", "red"}}.dump());
   p.call("PATCH /api/v1/objects/{id}", "/api/v1/objects/nope", 404, W, json{{"name", "x"}}.dump());
+  p.call("DELETE /api/v1/objects/{id}", object, 415, W, "{}");
   p.call("DELETE /api/v1/objects/{id}", object, 204, W);
   p.call("DELETE /api/v1/objects/{id}", object, 404, W);
 
@@ -264,9 +268,7 @@ TEST(OpenApi, EveryDocumentedOperationAnswersWithItsDocumentedStatuses) {
     EXPECT_EQ(minder::test::shallow_mismatch(doc, doc["components"]["schemas"]["Hello"], hello), "") << hello.dump();
     p.record("GET /api/v1/stream", 101);
   }
-  const std::map<std::string, std::string> upgrade = {{"Connection", "Upgrade"}, {"Upgrade", "websocket"},
-                                                       {"Sec-WebSocket-Version", "13"},
-                                                       {"Sec-WebSocket-Key", "dGhlIHNhbXBsZSBub25jZQ=="}};
+  const auto& upgrade = minder::test::kUpgradeHeaders;
   p.call("GET /api/v1/stream", "/api/v1/stream", 401, "", "", "", upgrade);
   p.call("GET /api/v1/stream", "/api/v1/stream", 403, "wrong-token-9", "", "", upgrade);
 

@@ -9,16 +9,13 @@
 
 namespace {
 
+namespace http = boost::beast::http;
 using minder::test::HttpClient;
 using minder::test::HttpResult;
 using minder::test::RunningApp;
 using nlohmann::json;
-namespace http = boost::beast::http;
 
-const std::map<std::string, std::string> kUpgrade = {{"Connection", "Upgrade"},
-                                                      {"Upgrade", "websocket"},
-                                                      {"Sec-WebSocket-Version", "13"},
-                                                      {"Sec-WebSocket-Key", "dGhlIHNhbXBsZSBub25jZQ=="}};
+const auto& kUpgrade = minder::test::kUpgradeHeaders;
 
 void expect_error(const HttpResult& r, unsigned status, const std::string& code, const std::string& what) {
   EXPECT_EQ(r.status, status) << what << ": " << r.body;
@@ -105,8 +102,10 @@ TEST(ApiRequestGuards, BodiesInMediaTypesTheOperationDoesNotTakeGet415) {
                "DELETE with a body");
   expect_error(c.request(http::verb::get, "/api/v1/people", "{}", "application/json"), 415, "unsupported_media_type",
                "GET with a body");
-  expect_error(c.request(http::verb::post, "/api/v1/control/stop", "{}", "application/json"), 415, "unsupported_media_type",
-               "POST control/stop with a body");
+  expect_error(c.request(http::verb::post, "/api/v1/control/stop", "stop", "text/plain"), 415, "unsupported_media_type",
+               "POST control/stop with a text body");
+  // The stop takes the empty JSON object clients send out of habit: a stop is never refused for it.
+  EXPECT_NE(c.request(http::verb::post, "/api/v1/control/stop", "{}", "application/json").status, 415u);
   EXPECT_EQ(people(c), 1u);
 
   // Each operation's own types: merge-patch for the config, images for samples.

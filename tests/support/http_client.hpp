@@ -38,6 +38,12 @@ struct HttpResult {
   [[nodiscard]] nlohmann::json json() const { return nlohmann::json::parse(body); }
 };
 
+// The headers of a WebSocket upgrade, for sending one with HttpClient and reading its status.
+inline const std::map<std::string, std::string> kUpgradeHeaders = {{"Connection", "Upgrade"},
+                                                                   {"Upgrade", "websocket"},
+                                                                   {"Sec-WebSocket-Version", "13"},
+                                                                   {"Sec-WebSocket-Key", "dGhlIHNhbXBsZSBub25jZQ=="}};
+
 class HttpClient {
  public:
   explicit HttpClient(unsigned short port) : port_(port) {}

@@ -15,6 +15,8 @@ enum class LogLevel { trace, debug, info, warn, error, off };
 void set_log_level(LogLevel level);
 [[nodiscard]] bool log_enabled(LogLevel level);
 void log_line(LogLevel level, std::string_view component, std::string_view message);
+// The current time, UTC, ISO 8601 with milliseconds: "2026-05-01T12:00:00.123Z".
+[[nodiscard]] std::string utc_timestamp();
 
 }  // namespace minder::server
 
