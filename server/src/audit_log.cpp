@@ -19,17 +19,24 @@ bool starts_with(const std::string& s, const char* prefix) { return s.rfind(pref
 }  // namespace
 
 AuditLog::AuditLog(const std::filesystem::path& file, std::size_t capacity) : path_(file), recent_(capacity) {
+  std::error_code ignored;  // opening the file below reports what went wrong
+  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), ignored);
+  bool torn_end = false;
   {
     std::ifstream in(file);
     std::string line;
     while (std::getline(in, line)) {
+      torn_end = in.eof();  // the last line had no newline
       auto entry = nlohmann::json::parse(line, nullptr, false);
       // A line torn by a power loss or a full disk is skipped; the rest stays readable.
-      if (!entry.is_discarded()) (void)recent_.append(std::move(entry));
+      if (!entry.is_discarded() && !torn_end) (void)recent_.append(std::move(entry));
     }
   }
   fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0600);
   if (fd_ < 0) throw std::runtime_error("cannot open the audit log " + file.string() + ": " + std::strerror(errno));
+  // A torn last line is ended, so the next entry starts a line of its own.
+  if (torn_end && ::write(fd_, "\n", 1) != 1)
+    throw std::runtime_error("cannot write to the audit log " + file.string() + ": " + std::strerror(errno));
 }
 
 AuditLog::~AuditLog() {

@@ -98,6 +98,8 @@ TEST(ApiAudit, ChangesAreRecordedWithTheirCallerAndNoTokenIsWrittenAnywhere) {
   // The PATCHed read token is dropped: the fixture gives the write token in the command-line
   // layer, which is checked after the data directory's overrides.
   std::filesystem::remove(dir / "config.json");
+  // A line torn by a power loss at the end: skipped, and the next entry starts a line of its own.
+  std::ofstream(dir / "audit.jsonl", std::ios::app) << R"({"time":"torn)";
   {
     RunningApp app(json{{"api", {{"token", kWrite}}}, {"detector", {{"method", "haar"}}}}, dir);
     HttpClient c(app.port());
@@ -106,7 +108,13 @@ TEST(ApiAudit, ChangesAreRecordedWithTheirCallerAndNoTokenIsWrittenAnywhere) {
     const json page = c.get("/api/v1/audit", w).json();
     ASSERT_EQ(page["events"].size(), 6u) << page.dump();
     EXPECT_EQ(page["events"][5]["event_id"], 6);
-    EXPECT_EQ(lines(dir / "audit.jsonl").size(), 6u);
+    EXPECT_EQ(page["events"][5]["path"], "/api/v1/people");
+    EXPECT_NE(file_text(dir / "audit.jsonl").find("}\n{\"time\":\"torn\n{"), std::string::npos) << file_text(dir / "audit.jsonl");
+  }
+  {
+    RunningApp app(json{{"api", {{"token", kWrite}}}, {"detector", {{"method", "haar"}}}}, dir);
+    HttpClient c(app.port());
+    EXPECT_EQ(c.get("/api/v1/audit", {{"Authorization", "Bearer " + kWrite}}).json()["events"].size(), 6u);
   }
   std::filesystem::remove_all(dir);
 }

@@ -9,8 +9,9 @@
 // /metrics. Each line goes out in one write(2) on a file opened O_APPEND, so a crash of the
 // process leaves whole lines only.
 //
-// The newest entries are also kept in memory (an EventLog ring; an entry's event_id is its line
-// number in the file), read back from the file at start.
+// The newest entries are also kept in memory (an EventLog ring; an entry's event_id is its
+// position among the file's whole lines), read back from the file at start. A torn line (power
+// loss, full disk) is skipped, and a torn last line ended before the next entry is appended.
 //
 // Thread-safe.
 #pragma once
