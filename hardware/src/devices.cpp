@@ -3,12 +3,14 @@
 #include <chrono>
 #include <mutex>
 #include <stdexcept>
+#include <utility>
 
 #include <minder/hardware/serial_byte_port.hpp>
 #include <minder/hardware/sim/laser_devices.hpp>
 #include <minder/hardware/sim/rflex_device.hpp>
 #include <minder/hardware/sim/servo_device.hpp>
 #include <minder/hardware/sim/visca_device.hpp>
+#include <minder/hardware/sim/visca_ip_sim.hpp>
 
 namespace minder::hw {
 namespace {
@@ -34,13 +36,41 @@ void require(bool ok, const std::string& device, const std::string& driver) {
   if (!ok) throw std::invalid_argument("devices." + device + ".driver: unknown driver \"" + driver + "\"");
 }
 
+// The PTZ's opener and the label its link state shows.
+std::pair<PortOpener, std::string> ptz_opener(const PtzConfig& p) {
+  const std::string endpoint = p.host + ":" + std::to_string(p.net_port);
+  switch (p.transport) {
+    case PtzTransport::udp: return {visca_udp_opener(p.host, p.net_port, p.ip), "udp://" + endpoint};
+    case PtzTransport::tcp: return {tcp_opener(p.host, p.net_port, p.ip.connect_timeout), "tcp://" + endpoint};
+    case PtzTransport::serial: break;
+  }
+  return {serial_port_opener(p.port, p.baud), p.port};
+}
+
 }  // namespace
+
+const char* to_string(PtzTransport t) {
+  switch (t) {
+    case PtzTransport::serial: return "serial";
+    case PtzTransport::udp: return "udp";
+    case PtzTransport::tcp: return "tcp";
+  }
+  return "serial";
+}
+
+std::optional<PtzTransport> ptz_transport_from_string(std::string_view s) {
+  if (s == "serial") return PtzTransport::serial;
+  if (s == "udp") return PtzTransport::udp;
+  if (s == "tcp") return PtzTransport::tcp;
+  return std::nullopt;
+}
 
 struct Devices::Impl {
   DevicesConfig config;
   std::shared_ptr<SafetyHub> hub = std::make_shared<SafetyHub>();
 
   std::unique_ptr<sim::ViscaSim> visca_sim;
+  std::unique_ptr<sim::ViscaIpSim> visca_ip_sim;
   std::unique_ptr<sim::Scip2Sim> scip2_sim;
   std::unique_ptr<sim::Lms200Sim> lms200_sim;
   std::unique_ptr<sim::ServoSim> servo_sim;
@@ -63,10 +93,20 @@ struct Devices::Impl {
     if (config.sim_clock) host.clock = config.sim_clock;
     if (auto& p = config.ptz) {
       require(p->driver == "visca" || p->driver == "sim", "ptz", p->driver);
-      if (p->driver == "sim") {
-        visca_sim = std::make_unique<sim::ViscaSim>(sim::ViscaDevice::Params{p->visca.model, p->visca.address}, host);
+      const sim::ViscaDevice::Params head{p->visca.model, p->visca.address};
+      if (p->driver == "sim" && p->transport == PtzTransport::serial) {
+        visca_sim = std::make_unique<sim::ViscaSim>(head, host);
         p->port = visca_sim->path();
+      } else if (p->driver == "sim") {
+        sim::ViscaIpSimParams ip;
+        ip.transport = p->transport == PtzTransport::udp ? sim::IpTransport::udp : sim::IpTransport::tcp;
+        ip.clock = host.clock;
+        visca_ip_sim = std::make_unique<sim::ViscaIpSim>(head, ip);
+        p->host = "127.0.0.1";
+        p->net_port = visca_ip_sim->port();
       }
+      // Off a daisy chain there is no AddressSet / broadcast IF_Clear.
+      if (p->transport != PtzTransport::serial) p->visca.daisy_chain = false;
     }
     if (auto& l = config.laser) {
       require(l->driver == "scip2" || l->driver == "lms200" || l->driver == "sim", "laser", l->driver);
@@ -109,8 +149,11 @@ struct Devices::Impl {
       auto o = serial_port_opener(port, baud);
       return config.port_hook ? config.port_hook(device, std::move(o)) : o;
     };
-    if (const auto& p = config.ptz)
-      ptz = make_visca_ptz(ex, opener("ptz", p->port, p->baud), p->port, p->visca, link);
+    if (const auto& p = config.ptz) {
+      auto [o, label] = ptz_opener(*p);
+      ptz = make_visca_ptz(ex, config.port_hook ? config.port_hook("ptz", std::move(o)) : std::move(o), label, p->visca,
+                           link);
+    }
     if (const auto& l = config.laser) {
       const bool lms = l->driver == "lms200" || (l->driver == "sim" && l->sim_protocol == "lms200");
       laser = lms ? make_lms200_laser(ex, opener("laser", l->port, l->baud), l->port, l->lms200, link)
@@ -254,6 +297,7 @@ void Devices::set_wheels(double left, double right) {
 }
 
 sim::ViscaSim* Devices::ptz_simulator() { return impl_->visca_sim.get(); }
+sim::ViscaIpSim* Devices::ptz_ip_simulator() { return impl_->visca_ip_sim.get(); }
 sim::Scip2Sim* Devices::scip2_simulator() { return impl_->scip2_sim.get(); }
 sim::Lms200Sim* Devices::lms200_simulator() { return impl_->lms200_sim.get(); }
 sim::ServoSim* Devices::servo_simulator() { return impl_->servo_sim.get(); }

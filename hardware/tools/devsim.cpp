@@ -1,8 +1,11 @@
-// minder-devsim: one device simulator on a pty, standalone, so minderd (or any serial tool) can be
-// pointed at it. Prints the path it serves on stdout and runs until SIGINT/SIGTERM.
+// minder-devsim: one device simulator, standalone, so minderd (or any serial or VISCA tool) can be
+// pointed at it: on a pty (prints "<kind> <link> <pty>"), or for visca-ip a network camera on
+// 127.0.0.1 (prints "visca-ip udp|tcp 127.0.0.1 <port>"). Runs until SIGINT/SIGTERM.
 //
 //   minder-devsim visca|scip2|lms200|servo|rflex [--link PATH] [--model evi-d30|fcb-ex480c]
 //                 [--protocol pololu|minissc] [--rate R] [--verbose]
+//   minder-devsim visca-ip [--port N] [--tcp] [--model …] [--rate R] [--verbose]
+//                 [--drop-in P] [--drop-out P] [--duplicate P] [--reorder P] [--seed S]
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -16,6 +19,7 @@
 #include <minder/hardware/sim/rflex_device.hpp>
 #include <minder/hardware/sim/servo_device.hpp>
 #include <minder/hardware/sim/visca_device.hpp>
+#include <minder/hardware/sim/visca_ip_sim.hpp>
 
 namespace {
 
@@ -23,14 +27,21 @@ namespace sim = minder::hw::sim;
 
 int usage() {
   std::cerr << "usage: minder-devsim visca|scip2|lms200|servo|rflex [--link PATH] [--model evi-d30|fcb-ex480c]\n"
-               "                     [--protocol pololu|minissc] [--rate R] [--verbose]\n";
+               "                     [--protocol pololu|minissc] [--rate R] [--verbose]\n"
+               "       minder-devsim visca-ip [--port N] [--tcp] [--model evi-d30|fcb-ex480c] [--rate R] [--verbose]\n"
+               "                     [--drop-in P] [--drop-out P] [--duplicate P] [--reorder P] [--seed S]\n";
   return 2;
+}
+
+template <class Sim>
+std::string pty_banner(const std::string& kind, const Sim& s) {
+  return kind + " " + s.path() + " " + s.pty_path();
 }
 
 // Serves `sim` until a signal arrives; with --verbose prints `describe()` once a second.
 template <class Sim, class Describe>
-int serve(Sim& s, const std::string& kind, bool verbose, Describe describe) {
-  std::cout << kind << " " << s.path() << " " << s.pty_path() << std::endl;
+int serve(Sim& s, const std::string& banner, bool verbose, Describe describe) {
+  std::cout << banner << std::endl;
   sigset_t set;
   sigemptyset(&set);
   sigaddset(&set, SIGINT);
@@ -58,11 +69,19 @@ int main(int argc, char** argv) {
   const std::string kind = argv[1];
   sim::SimHostParams host;
   std::string model = "evi-d30", protocol = "pololu";
+  sim::ViscaIpSimParams ip;
   bool verbose = false;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
     if (a == "--link" && has_value) host.link_path = argv[++i];
+    else if (a == "--port" && has_value) ip.port = static_cast<std::uint16_t>(std::strtoul(argv[++i], nullptr, 10));
+    else if (a == "--tcp") ip.transport = sim::IpTransport::tcp;
+    else if (a == "--drop-in" && has_value) ip.faults.drop_in = std::strtod(argv[++i], nullptr);
+    else if (a == "--drop-out" && has_value) ip.faults.drop_out = std::strtod(argv[++i], nullptr);
+    else if (a == "--duplicate" && has_value) ip.faults.duplicate = std::strtod(argv[++i], nullptr);
+    else if (a == "--reorder" && has_value) ip.faults.reorder = std::strtod(argv[++i], nullptr);
+    else if (a == "--seed" && has_value) ip.faults.seed = std::strtoull(argv[++i], nullptr, 10);
     else if (a == "--model" && has_value) model = argv[++i];
     else if (a == "--protocol" && has_value) protocol = argv[++i];
     else if (a == "--rate" && has_value) host.clock = sim::steady_clock(std::strtod(argv[++i], nullptr));
@@ -70,16 +89,23 @@ int main(int argc, char** argv) {
     else return usage();
   }
   try {
-    if (kind == "visca") {
+    const auto describe_head = [](sim::ViscaDevice& d) {
+      const auto h = d.state();
+      std::ostringstream o;
+      o << "pan " << h.pan_deg << " tilt " << h.tilt_deg << " zoom " << h.zoom << " commands " << h.commands;
+      return o.str();
+    };
+    if (kind == "visca" || kind == "visca-ip") {
       const auto m = minder::hw::ptz_model_from_string(model);
       if (!m) return usage();
-      sim::ViscaSim s({*m, 1}, host);
-      return serve(s, kind, verbose, [](sim::ViscaDevice& d) {
-        const auto h = d.state();
-        std::ostringstream o;
-        o << "pan " << h.pan_deg << " tilt " << h.tilt_deg << " zoom " << h.zoom << " commands " << h.commands;
-        return o.str();
-      });
+      if (kind == "visca") {
+        sim::ViscaSim s({*m, 1}, host);
+        return serve(s, pty_banner(kind, s), verbose, describe_head);
+      }
+      ip.clock = host.clock;
+      sim::ViscaIpSim s({*m, 1}, ip);
+      const char* transport = ip.transport == sim::IpTransport::udp ? "udp" : "tcp";
+      return serve(s, kind + " " + transport + " 127.0.0.1 " + std::to_string(s.port()), verbose, describe_head);
     }
     if (kind == "scip2" || kind == "lms200") {
       const auto describe = [](auto& d) {
@@ -91,17 +117,17 @@ int main(int argc, char** argv) {
       };
       if (kind == "scip2") {
         sim::Scip2Sim s({}, host);
-        return serve(s, kind, verbose, describe);
+        return serve(s, pty_banner(kind, s), verbose, describe);
       }
       sim::Lms200Sim s({}, host);
-      return serve(s, kind, verbose, describe);
+      return serve(s, pty_banner(kind, s), verbose, describe);
     }
     if (kind == "servo") {
       if (protocol != "pololu" && protocol != "minissc") return usage();
       sim::ServoSim s({protocol == "pololu" ? minder::hw::servo::Protocol::pololu
                                             : minder::hw::servo::Protocol::minissc},
                       host);
-      return serve(s, kind, verbose, [](sim::ServoDevice& d) {
+      return serve(s, pty_banner(kind, s), verbose, [](sim::ServoDevice& d) {
         std::ostringstream o;
         o << "pulses";
         for (const auto& ch : d.state().channels) {
@@ -115,7 +141,7 @@ int main(int argc, char** argv) {
     }
     if (kind == "rflex") {
       sim::RflexSim s({}, host);
-      return serve(s, kind, verbose, [](sim::RflexDevice& d) {
+      return serve(s, pty_banner(kind, s), verbose, [](sim::RflexDevice& d) {
         const auto st = d.state();
         std::ostringstream o;
         o << "sonar " << (st.running ? "running" : "idle") << " reports " << st.reports_sent;

@@ -21,17 +21,46 @@ void read_mode(SectionReader& r, hw::ScanMode& mode) {
   mode = m == "continuous" ? hw::ScanMode::continuous : hw::ScanMode::on_demand;
 }
 
+// "port" is the serial device under transport serial and the camera's port number over IP.
+void read_ptz_port(SectionReader& r, hw::PtzConfig& c) {
+  const nlohmann::json* v = r.find("port");
+  if (!v) return;
+  if (c.transport == hw::PtzTransport::serial) {
+    if (!v->is_string()) r.fail("port", "must be a device path for transport serial");
+    r.string("port", c.port);
+    return;
+  }
+  if (!v->is_number_integer()) r.fail("port", std::string("must be a port number for transport ") + hw::to_string(c.transport));
+  r.integer("port", c.net_port, 1, 65535);
+}
+
 hw::PtzConfig read_ptz(SectionReader& r) {
   hw::PtzConfig c;
   r.one_of("driver", c.driver, {"visca", "sim"});
-  r.string("port", c.port);
+  std::string transport = hw::to_string(c.transport);
+  r.one_of("transport", transport, {"serial", "udp", "tcp"});
+  c.transport = *hw::ptz_transport_from_string(transport);
+  const bool network = c.transport != hw::PtzTransport::serial;
+  read_ptz_port(r, c);
+  if (network && r.has("baud")) r.fail("baud", "only for transport serial");
   read_baud(r, c.baud);
+  if (!network && r.has("host")) r.fail("host", "only for transport udp or tcp");
+  r.string("host", c.host);
+  if (network && c.driver == "visca" && c.host.empty()) r.fail("host", "is required for transport " + transport);
   r.integer("address", c.visca.address, 1, 7);
+  if (network && c.visca.address != 1) r.fail("address", "must be 1 over " + transport + ": a network camera's address is fixed");
   std::string model = hw::to_string(c.visca.model);
   r.one_of("model", model, {"evi-d30", "fcb-ex480c"});
   c.visca.model = *hw::ptz_model_from_string(model);
   r.millis("reply_timeout_ms", c.visca.reply_timeout, 10, kMaxMs);
   r.millis("poll_period_ms", c.visca.poll_period, 10, kMaxMs);
+  r.millis("retransmit_ms", c.ip.retransmit_timeout, 5, 10000);
+  r.integer("max_retransmits", c.ip.max_retransmits, 0, 50);
+  if (c.transport == hw::PtzTransport::udp &&
+      c.ip.retransmit_timeout * (c.ip.max_retransmits + 1) >= c.visca.reply_timeout)
+    r.fail("retransmit_ms", "(max_retransmits + 1) × retransmit_ms must stay below reply_timeout_ms");
+  // A TCP connect gets as long as one reply would.
+  c.ip.connect_timeout = c.visca.reply_timeout;
   return c;
 }
 

@@ -85,6 +85,39 @@ TEST(DeviceConfig, DefaultBaudFollowsTheDevice) {
   EXPECT_EQ(devices_config_from_json(json{{"laser", {{"driver", "scip2"}}}}).laser->baud, 19200U);
 }
 
+TEST(DeviceConfig, PtzOverTheNetwork) {
+  const auto udp = devices_config_from_json(json::parse(R"({"ptz": {"transport": "udp", "host": "192.168.0.90"}})"));
+  ASSERT_TRUE(udp.ptz);
+  EXPECT_EQ(udp.ptz->transport, hw::PtzTransport::udp);
+  EXPECT_EQ(udp.ptz->host, "192.168.0.90");
+  EXPECT_EQ(udp.ptz->net_port, 52381);
+  const auto tcp = devices_config_from_json(json::parse(R"({"ptz": {"transport": "tcp", "host": "cam.local",
+      "port": 5678, "retransmit_ms": 50, "max_retransmits": 5, "reply_timeout_ms": 800, "baud": null}})"));
+  EXPECT_EQ(tcp.ptz->transport, hw::PtzTransport::tcp);
+  EXPECT_EQ(tcp.ptz->net_port, 5678);
+  EXPECT_EQ(tcp.ptz->ip.retransmit_timeout, std::chrono::milliseconds(50));
+  EXPECT_EQ(tcp.ptz->ip.max_retransmits, 5U);
+  EXPECT_EQ(tcp.ptz->ip.connect_timeout, std::chrono::milliseconds(800));
+  const auto serial = devices_config_from_json(json::parse(R"({"ptz": {"port": "/dev/ttyS3", "host": null}})"));
+  EXPECT_EQ(serial.ptz->transport, hw::PtzTransport::serial);
+  EXPECT_EQ(serial.ptz->port, "/dev/ttyS3");
+  // The simulator needs no host: it serves on a loopback port of its own.
+  EXPECT_EQ(error_key(json::parse(R"({"ptz": {"driver": "sim", "transport": "udp"}})")), "");
+}
+
+TEST(DeviceConfig, PtzNetworkErrorsNameTheKey) {
+  EXPECT_EQ(error_key(json::parse(R"({"ptz": {"transport": "udp"}})")), "devices.ptz.host");
+  EXPECT_EQ(error_key(json::parse(R"({"ptz": {"transport": "ip", "host": "a"}})")), "devices.ptz.transport");
+  EXPECT_EQ(error_key(json::parse(R"({"ptz": {"host": "a"}})")), "devices.ptz.host");
+  EXPECT_EQ(error_key(json::parse(R"({"ptz": {"transport": "udp", "host": "a", "port": "52381"}})")), "devices.ptz.port");
+  EXPECT_EQ(error_key(json::parse(R"({"ptz": {"transport": "tcp", "host": "a", "port": 70000}})")), "devices.ptz.port");
+  EXPECT_EQ(error_key(json::parse(R"({"ptz": {"port": 52381}})")), "devices.ptz.port");
+  EXPECT_EQ(error_key(json::parse(R"({"ptz": {"transport": "udp", "host": "a", "baud": 9600}})")), "devices.ptz.baud");
+  EXPECT_EQ(error_key(json::parse(R"({"ptz": {"transport": "udp", "host": "a", "address": 2}})")), "devices.ptz.address");
+  EXPECT_EQ(error_key(json::parse(R"({"ptz": {"transport": "udp", "host": "a", "retransmit_ms": 300}})")),
+            "devices.ptz.retransmit_ms");  // 4 × 300 ms outlasts the 1 s reply deadline
+}
+
 TEST(DeviceConfig, SchemaDefaultsMatchTheCodeDefaults) {
   std::ifstream in(std::string(MINDER_SOURCE_DIR) + "/server/config/schema/devices.json");
   ASSERT_TRUE(in);
@@ -107,6 +140,10 @@ TEST(DeviceConfig, SchemaDefaultsMatchTheCodeDefaults) {
   const hw::MotorsConfig motors;
   const hw::SonarConfig sonar;
   EXPECT_EQ(from_schema.ptz->port, ptz.port);
+  EXPECT_EQ(from_schema.ptz->transport, ptz.transport);
+  EXPECT_EQ(from_schema.ptz->net_port, ptz.net_port);
+  EXPECT_EQ(from_schema.ptz->ip.retransmit_timeout, ptz.ip.retransmit_timeout);
+  EXPECT_EQ(from_schema.ptz->ip.max_retransmits, ptz.ip.max_retransmits);
   EXPECT_EQ(from_schema.ptz->visca.reply_timeout, ptz.visca.reply_timeout);
   EXPECT_EQ(from_schema.ptz->visca.poll_period, ptz.visca.poll_period);
   EXPECT_EQ(from_schema.laser->baud, laser.baud);

@@ -24,6 +24,7 @@ std::optional<std::uint16_t> get_nibbles(ByteView in, int count) {
 
 Bytes address_set() { return {kBroadcast, 0x30, 0x01, kTerminator}; }
 Bytes if_clear_broadcast() { return {kBroadcast, 0x01, 0x00, 0x01, kTerminator}; }
+Bytes if_clear(unsigned address) { return {header_to(address), 0x01, 0x00, 0x01, kTerminator}; }
 
 Bytes cancel(unsigned address, unsigned socket) {
   return {header_to(address), static_cast<std::uint8_t>(0x20 | (socket & 0x0F)), kTerminator};

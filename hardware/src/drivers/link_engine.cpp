@@ -67,16 +67,40 @@ LinkState LinkEngine::link_state() const {
 void LinkEngine::do_open() {
   if (stopping_) return;
   error_code ec;
-  port_ = opener_(strand_, ec);
-  if (!port_) {
-    const bool first = !ever_connected_ && attempts_ == 0;
-    update([&](LinkState& s) {
-      s.status = first ? LinkStatus::connecting : LinkStatus::reconnecting;
-      s.reason = "open " + s.port + ": " + ec.message();
-    });
-    schedule_reconnect();
+  opening_ = opener_(strand_, ec);
+  if (!opening_) {
+    open_failed(ec);
     return;
   }
+  opening_->async_wait_ready([this, self = shared_from_this(), attempt = ++open_attempt_](error_code ready_ec) {
+    if (attempt != open_attempt_ || !opening_) return;  // stopped meanwhile
+    if (ready_ec) {
+      discard_opening();
+      open_failed(ready_ec);
+      return;
+    }
+    port_ = std::move(opening_);
+    on_ready();
+  });
+}
+
+void LinkEngine::open_failed(const error_code& ec) {
+  const bool first = !ever_connected_ && attempts_ == 0;
+  update([&](LinkState& s) {
+    s.status = first ? LinkStatus::connecting : LinkStatus::reconnecting;
+    s.reason = "open " + s.port + ": " + ec.message();
+  });
+  schedule_reconnect();
+}
+
+void LinkEngine::discard_opening() {
+  ++open_attempt_;
+  if (!opening_) return;
+  opening_->close();
+  net::post(strand_, [p = std::shared_ptr<BytePort>(std::move(opening_))] {});
+}
+
+void LinkEngine::on_ready() {
   ++generation_;
   attempts_ = 0;
   update([&](LinkState& s) {
@@ -200,6 +224,7 @@ void LinkEngine::fail(LinkStatus status, const std::string& reason) {
 void LinkEngine::finish_stop() {
   stop_timer_.cancel();
   backoff_timer_.cancel();
+  discard_opening();
   const bool was_open = is_open();
   close_port();
   update([](LinkState& s) {

@@ -1,4 +1,6 @@
-// The machinery every serial driver shares, on one strand: open through a PortOpener, a read loop
+// The machinery every serial driver shares, on one strand: open through a PortOpener (a port that
+// is open but not yet ready — a TCP connect, a VISCA-over-IP RESET — counts as opening, and its
+// failure as a failed open: no safety stop, retried with backoff), a read loop
 // feeding on_bytes(), a bounded write queue with one write in flight, a request deadline, a ticker,
 // failure → close → reconnect with exponential backoff, and the published LinkState.
 // Everything except the Driver entry points runs on the strand.
@@ -78,6 +80,9 @@ class LinkEngine : public virtual Driver, public std::enable_shared_from_this<Li
 
  private:
   void do_open();
+  void on_ready();
+  void open_failed(const error_code& ec);
+  void discard_opening();
   void schedule_reconnect();
   void do_read();
   void do_write();
@@ -93,6 +98,8 @@ class LinkEngine : public virtual Driver, public std::enable_shared_from_this<Li
   LinkParams params_;
   SafetyHook safety_hook_;
   std::unique_ptr<BytePort> port_;
+  std::unique_ptr<BytePort> opening_;  // opened, waiting for async_wait_ready
+  unsigned open_attempt_ = 0;          // identifies the wait of opening_
   net::steady_timer backoff_timer_;
   net::steady_timer deadline_timer_;
   net::steady_timer tick_timer_;

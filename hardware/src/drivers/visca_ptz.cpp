@@ -187,7 +187,17 @@ class ViscaPtz final : public PtzDriver, public detail::LinkEngine {
     ready_ = false;
     awaiting_ = Awaiting::none;
     sockets_ = {};
-    exchange(visca::address_set(), Awaiting::address_set);
+    if (params_.daisy_chain)
+      exchange(visca::address_set(), Awaiting::address_set);
+    else
+      exchange(visca::if_clear(params_.address), Awaiting::if_clear);
+  }
+
+  void handshake_done() {
+    answered();
+    ready_ = true;
+    sockets_ = {};
+    mark_ready();
   }
 
   void exchange(Bytes packet, Awaiting what) {
@@ -226,12 +236,7 @@ class ViscaPtz final : public PtzDriver, public detail::LinkEngine {
         }
         return;
       case ReplyKind::if_clear:
-        if (awaiting_ == Awaiting::if_clear) {
-          answered();
-          ready_ = true;
-          sockets_ = {};
-          mark_ready();
-        }
+        if (awaiting_ == Awaiting::if_clear) handshake_done();
         return;
       case ReplyKind::network_change: begin_handshake(); return;
       case ReplyKind::ack:
@@ -242,7 +247,9 @@ class ViscaPtz final : public PtzDriver, public detail::LinkEngine {
         }
         return;
       case ReplyKind::completion:
-        if (r.socket == 0) {
+        if (r.socket == 0 && awaiting_ == Awaiting::if_clear && r.data.empty()) {
+          handshake_done();
+        } else if (r.socket == 0) {
           on_inquiry_answer(r.data);
         } else if (r.socket <= 2) {
           sockets_[r.socket - 1].reset();

@@ -5,9 +5,7 @@
 #include <atomic>
 #include <deque>
 #include <filesystem>
-#include <future>
 #include <optional>
-#include <thread>
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/posix/stream_descriptor.hpp>
@@ -17,6 +15,8 @@
 
 #include <minder/hardware/sim/pty.hpp>
 
+#include "host_loop.hpp"
+
 namespace minder::hw::sim {
 
 namespace net = boost::asio;
@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 using boost::system::error_code;
 
 struct SimHost::Impl {
-  Impl(DeviceModel& m, SimHostParams p) : model(m), params(std::move(p)), master(io), timer(io) {
+  Impl(DeviceModel& m, SimHostParams p) : model(m), params(std::move(p)), io(loop.io), master(io), timer(io) {
     if (params.link_path.empty()) {
       std::string tmpl = (fs::temp_directory_path() / "minder-sim-XXXXXX").string();
       if (::mkdtemp(tmpl.data()) == nullptr) throw std::system_error(errno, std::generic_category(), "mkdtemp");
@@ -32,19 +32,14 @@ struct SimHost::Impl {
       params.link_path = (fs::path(tmpl) / "tty").string();
     }
     plug();  // on the constructing thread: the io thread is not running yet
-    thread = std::thread([this] {
-      schedule_tick();
-      io.run();
-    });
+    loop.start([this] { schedule_tick(); });
   }
 
   ~Impl() {
-    net::post(io, [this] {
+    loop.stop([this] {
       unplug_now();
       timer.cancel();
-      io.stop();
     });
-    thread.join();
     error_code ignored;
     fs::remove(params.link_path, ignored);
     if (!temp_dir.empty()) fs::remove_all(temp_dir, ignored);
@@ -135,18 +130,14 @@ struct SimHost::Impl {
 
   template <class F>
   void run_sync(F&& f) {
-    std::promise<void> done;
-    net::post(io, [&] {
-      f();
-      done.set_value();
-    });
-    done.get_future().wait();
+    loop.run_sync(std::forward<F>(f));
   }
 
   DeviceModel& model;
   SimHostParams params;
   std::string temp_dir;
-  net::io_context io;
+  detail::HostLoop loop;
+  net::io_context& io;
   net::posix::stream_descriptor master;
   net::steady_timer timer;
   std::optional<Pty> pty;
@@ -159,7 +150,6 @@ struct SimHost::Impl {
   std::atomic<std::uint64_t> received{0};
   std::string slave_path;
   std::mutex mu;
-  std::thread thread;
 };
 
 SimHost::SimHost(DeviceModel& model, SimHostParams params) : impl_(std::make_unique<Impl>(model, std::move(params))) {}

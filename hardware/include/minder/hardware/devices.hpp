@@ -1,6 +1,7 @@
 // hw::Devices — the robot's device links as the server sees them. Built from a plain DevicesConfig
 // (each of ptz / laser / motors / sonar optional; driver "sim" = the in-process simulator behind a
-// pty, driven through the same serial code as real hardware), started on an executor.
+// pty — or, for a PTZ on transport udp / tcp, on a loopback port — driven through the same code as
+// real hardware), started on an executor.
 //
 // Safety: safe_stop() stops the wheels and the PTZ drive. It runs on stop(), when the motor
 // watchdog expires, and when any link is lost or fails (SafetyHook of every driver).
@@ -22,11 +23,13 @@
 
 #include <boost/asio/any_io_executor.hpp>
 
+#include <minder/hardware/codec/visca_ip.hpp>
 #include <minder/hardware/laser.hpp>
 #include <minder/hardware/link_state.hpp>
 #include <minder/hardware/motors.hpp>
 #include <minder/hardware/ptz.hpp>
 #include <minder/hardware/sonar.hpp>
+#include <minder/hardware/visca_ip_port.hpp>
 #include <minder/hardware/sim/clock.hpp>
 
 namespace minder::hw {
@@ -35,17 +38,27 @@ namespace sim {
 template <class Model>
 class Simulator;
 class ViscaDevice;
+class ViscaIpSim;
 class Scip2Device;
 class Lms200Device;
 class ServoDevice;
 class RflexDevice;
 }  // namespace sim
 
+enum class PtzTransport { serial, udp, tcp };  // RS-232, Sony VISCA over IP, raw VISCA on TCP
+
+[[nodiscard]] const char* to_string(PtzTransport t);
+[[nodiscard]] std::optional<PtzTransport> ptz_transport_from_string(std::string_view s);  // "serial", "udp", "tcp"
+
 struct PtzConfig {
   std::string driver = "visca";  // "visca" | "sim"
-  std::string port = "/dev/ttyUSB0";
+  PtzTransport transport = PtzTransport::serial;
+  std::string port = "/dev/ttyUSB0";  // serial device
   unsigned baud = 9600;
-  ViscaParams visca{};           // address, model, timeouts
+  std::string host;                   // udp / tcp: the camera's address or name
+  std::uint16_t net_port = visca_ip::kDefaultPort;
+  ViscaIpParams ip{};                 // udp: retransmission; tcp: connect deadline
+  ViscaParams visca{};                // address, model, timeouts
 };
 
 struct LaserConfig {
@@ -138,7 +151,8 @@ class Devices {
   void set_wheels(double left, double right);
 
   // The simulators behind "sim" drivers (nullptr otherwise), for the demo, tests and issue 8.
-  [[nodiscard]] sim::Simulator<sim::ViscaDevice>* ptz_simulator();
+  [[nodiscard]] sim::Simulator<sim::ViscaDevice>* ptz_simulator();      // ptz sim on transport serial
+  [[nodiscard]] sim::ViscaIpSim* ptz_ip_simulator();                    // ptz sim on transport udp / tcp
   [[nodiscard]] sim::Simulator<sim::Scip2Device>* scip2_simulator();
   [[nodiscard]] sim::Simulator<sim::Lms200Device>* lms200_simulator();
   [[nodiscard]] sim::Simulator<sim::ServoDevice>* servo_simulator();

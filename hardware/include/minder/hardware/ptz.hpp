@@ -1,7 +1,9 @@
 // Pan-tilt-zoom head over Sony VISCA: model tables (limits, speed steps, zoom range), the driver's
 // parameters and published status, and the driver itself.
 //
-// The driver runs AddressSet + IF_Clear on every connect, keeps the two VISCA sockets' bookkeeping
+// The driver runs AddressSet + IF_Clear (broadcast) on every connect — or, off a daisy chain (VISCA
+// over IP, where the camera address is fixed at 1 and broadcasts are not available), IF_Clear to
+// the camera — keeps the two VISCA sockets' bookkeeping
 // (ACK → busy, completion/cancel → free, cancelling before a third command or before a drive that
 // would collide with a running absolute move), dispatches every reply by type so completions may
 // arrive interleaved, polls the position, and gives every request a reply deadline.
@@ -48,6 +50,9 @@ struct ViscaParams {
   std::chrono::milliseconds reply_timeout{1000};  // ACK / inquiry answer
   std::chrono::milliseconds poll_period{200};     // position inquiries
   unsigned max_timeouts = 3;                      // consecutive timeouts before the link is failed
+  // true: RS-232 daisy chain, handshake AddressSet + IF_Clear broadcast. false: a network camera,
+  // handshake IF_Clear to `address` (8x 01 00 01 FF → z0 50 FF).
+  bool daisy_chain = true;
 };
 
 struct PtzStatus {

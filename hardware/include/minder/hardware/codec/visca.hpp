@@ -31,6 +31,7 @@ void put_nibbles(Bytes& out, std::uint16_t value, int count = 4);
 
 [[nodiscard]] Bytes address_set();            // 88 30 01 FF
 [[nodiscard]] Bytes if_clear_broadcast();     // 88 01 00 01 FF
+[[nodiscard]] Bytes if_clear(unsigned address);  // 8x 01 00 01 FF, answered by z0 50 FF
 [[nodiscard]] Bytes cancel(unsigned address, unsigned socket);
 [[nodiscard]] Bytes pan_tilt_drive(unsigned address, std::uint8_t pan_speed, std::uint8_t tilt_speed,
                                    PanDir pan, TiltDir tilt);

@@ -19,6 +19,7 @@ class RecordingBytePort final : public BytePort {
   void close() override { inner_->close(); }
 
  private:
+  void do_wait_ready(ReadyHandler handler) override { inner_->async_wait_ready(std::move(handler)); }
   void do_read_some(net::mutable_buffer buffer, IoHandler handler) override;
   void do_write_some(net::const_buffer buffer, IoHandler handler) override;
 
