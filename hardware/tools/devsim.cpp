@@ -5,7 +5,7 @@
 //   minder-devsim visca|scip2|lms200|servo|rflex [--link PATH] [--model evi-d30|fcb-ex480c]
 //                 [--protocol pololu|minissc] [--rate R] [--verbose]
 //   minder-devsim visca-ip [--port N] [--tcp] [--model …] [--rate R] [--verbose]
-//                 [--drop-in P] [--drop-out P] [--duplicate P] [--reorder P] [--seed S]
+//                 [--drop-in P] [--drop-out P] [--duplicate P] [--reorder P] [--drop-completions P] [--seed S]
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -29,7 +29,8 @@ int usage() {
   std::cerr << "usage: minder-devsim visca|scip2|lms200|servo|rflex [--link PATH] [--model evi-d30|fcb-ex480c]\n"
                "                     [--protocol pololu|minissc] [--rate R] [--verbose]\n"
                "       minder-devsim visca-ip [--port N] [--tcp] [--model evi-d30|fcb-ex480c] [--rate R] [--verbose]\n"
-               "                     [--drop-in P] [--drop-out P] [--duplicate P] [--reorder P] [--seed S]\n";
+               "                     [--drop-in P] [--drop-out P] [--duplicate P] [--reorder P] [--drop-completions P]\n"
+               "                     [--seed S]\n";
   return 2;
 }
 
@@ -81,6 +82,7 @@ int main(int argc, char** argv) {
     else if (a == "--drop-out" && has_value) ip.faults.drop_out = std::strtod(argv[++i], nullptr);
     else if (a == "--duplicate" && has_value) ip.faults.duplicate = std::strtod(argv[++i], nullptr);
     else if (a == "--reorder" && has_value) ip.faults.reorder = std::strtod(argv[++i], nullptr);
+    else if (a == "--drop-completions" && has_value) ip.faults.drop_completions = std::strtod(argv[++i], nullptr);
     else if (a == "--seed" && has_value) ip.faults.seed = std::strtoull(argv[++i], nullptr, 10);
     else if (a == "--model" && has_value) model = argv[++i];
     else if (a == "--protocol" && has_value) protocol = argv[++i];

@@ -59,19 +59,18 @@ struct Rig {
     return camera.with([](sim::ViscaDevice& d) { return d.state(); });
   }
   bool connected() const { return ptz->link_state().status == LinkStatus::connected; }
-  // The polled position is at (pan, tilt) and — unless `completions_may_be_lost` — the move's
-  // completion freed its socket.
-  bool reached(double pan, double tilt, bool completions_may_be_lost = false) const {
+  // The polled position is at (pan, tilt) and the move's socket is free again — by its completion,
+  // or, when the network lost that, by the polls seeing the head at rest on the target.
+  bool reached(double pan, double tilt) const {
     const auto s = ptz->status();
-    const bool there = s.pan_deg && std::abs(*s.pan_deg - pan) < 0.2 && s.tilt_deg && std::abs(*s.tilt_deg - tilt) < 0.2;
-    return there && (completions_may_be_lost || (!s.moving && s.busy_sockets == 0));
+    return s.pan_deg && std::abs(*s.pan_deg - pan) < 0.2 && s.tilt_deg && std::abs(*s.tilt_deg - tilt) < 0.2 &&
+           !s.moving && s.busy_sockets == 0;
   }
-  // A workout of every kind of exchange: absolute moves, drives, zoom, home, polls. A completion is
-  // an unsolicited datagram: when the network loses one, nothing resends it.
-  void workout(bool completions_may_be_lost = false) {
+  // A workout of every kind of exchange: absolute moves, drives, zoom, home, polls.
+  void workout() {
     for (const double pan : {30.0, -45.0, 10.0}) {
       ptz->move_to(pan, -5.0);
-      ASSERT_TRUE(eventually([&] { return reached(pan, -5.0, completions_may_be_lost); })) << pan;
+      ASSERT_TRUE(eventually([&] { return reached(pan, -5.0); })) << pan;
     }
     ptz->zoom_to(0.5);
     ptz->drive(20.0, 0.0);
@@ -82,7 +81,7 @@ struct Rig {
       return head().pan_dps == 0.0 && s.zoom && std::abs(*s.zoom - 0.5) < 0.01;
     }));
     ptz->home();
-    ASSERT_TRUE(eventually([&] { return reached(0.0, 0.0, completions_may_be_lost); }));
+    ASSERT_TRUE(eventually([&] { return reached(0.0, 0.0); }));
   }
 
   test::IoThread io;
@@ -111,7 +110,7 @@ TEST(ViscaOverIp, ResetThenCommandsAndInquiriesOverUdp) {
 TEST(ViscaOverIp, LostDatagramsAreRetransmittedUnderTheSameNumber) {
   Rig rig(sim::IpTransport::udp, faults(0.15, 0.15, 0.0, 0.0, 7), 12);
   ASSERT_TRUE(eventually([&] { return rig.connected(); }));
-  rig.workout(true);
+  rig.workout();
   const auto c = rig.camera.counters();
   EXPECT_GT(c.dropped_in, 0U);
   EXPECT_GT(c.dropped_out, 0U);
@@ -139,6 +138,16 @@ TEST(ViscaOverIp, DuplicatedAndReorderedRepliesReachTheDriverOnceInOrder) {
   EXPECT_EQ(link.counters.device_errors, 0U);
   EXPECT_EQ(link.counters.errors, 0U);
   EXPECT_EQ(rig.ptz->status().last_device_error, "");
+}
+
+TEST(ViscaOverIp, AMoveWhoseCompletionIsLostEndsWhenThePollsSeeItOnTarget) {
+  auto every_completion_lost = faults(0.0, 0.0, 0.0, 0.0, 1);
+  every_completion_lost.drop_completions = 1.0;
+  Rig rig(sim::IpTransport::udp, every_completion_lost);
+  ASSERT_TRUE(eventually([&] { return rig.connected(); }));
+  rig.workout();  // every move, the zoom and home free their sockets all the same
+  EXPECT_GT(rig.camera.counters().dropped_out, 0U);
+  EXPECT_EQ(rig.ptz->link_state().counters.device_errors, 0U);
 }
 
 TEST(ViscaOverIp, TheCameraGoingAwayFailsTheLinkStopsSafelyAndReconnectsWithANewReset) {

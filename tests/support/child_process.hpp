@@ -50,15 +50,12 @@ class ChildProcess {
     ::close(err_);
   }
 
-  // Collects output until `needle` appears on stderr or the timeout passes; true if it appeared.
+  // Collects output until `needle` appears on stderr (stdout) or the timeout passes; true if it appeared.
   bool wait_for_stderr(const std::string& needle, std::chrono::milliseconds timeout) {
-    const auto end = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < end) {
-      pump(50);
-      if (stderr_text_.find(needle) != std::string::npos) return true;
-      if (exited()) return stderr_text_.find(needle) != std::string::npos;
-    }
-    return false;
+    return wait_for(stderr_text_, needle, timeout);
+  }
+  bool wait_for_stdout(const std::string& needle, std::chrono::milliseconds timeout) {
+    return wait_for(stdout_text_, needle, timeout);
   }
 
   // The exit status (WEXITSTATUS, or 128+signal), or nullopt if still running after `timeout`.
@@ -77,6 +74,15 @@ class ChildProcess {
   [[nodiscard]] const std::string& err() const { return stderr_text_; }
 
  private:
+  bool wait_for(const std::string& text, const std::string& needle, std::chrono::milliseconds timeout) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < end) {
+      pump(50);
+      if (text.find(needle) != std::string::npos) return true;
+      if (exited()) return text.find(needle) != std::string::npos;
+    }
+    return false;
+  }
   bool exited() {
     if (status_) return true;
     int st = 0;

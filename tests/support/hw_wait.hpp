@@ -5,6 +5,7 @@
 #include <chrono>
 #include <thread>
 
+#include <boost/asio/any_io_executor.hpp>
 #include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
 

@@ -2,6 +2,10 @@
 // socket, so lock-step is the only unambiguous way), while socket completions are dispatched
 // whenever they arrive. Desired motion is kept as "latest request wins" slots that the pump turns
 // into packets once the wire is free.
+//
+// A completion is a message the camera sends on its own; on a lossy network (VISCA over IP) one can
+// be lost. A move whose target the position polls have reported kPollsAtTarget times in a row is
+// over, completion or not, so its socket does not stay marked busy; a drive holds no socket.
 #include <minder/hardware/ptz.hpp>
 
 #include <algorithm>
@@ -26,7 +30,15 @@ struct DriveCmd {
 };
 struct MoveCmd {
   std::int16_t pan = 0, tilt = 0;
+  bool operator==(const MoveCmd&) const = default;
 };
+// Where a socket's job ends (counts / raw zoom), and how many polls in a row have seen it there.
+struct SocketTarget {
+  std::optional<MoveCmd> position;
+  std::optional<std::uint16_t> zoom;
+  unsigned polls_at_target = 0;
+};
+constexpr unsigned kPollsAtTarget = 2;
 
 class ViscaPtz final : public PtzDriver, public detail::LinkEngine {
  public:
@@ -135,7 +147,7 @@ class ViscaPtz final : public PtzDriver, public detail::LinkEngine {
 
   void on_down() override {
     awaiting_ = Awaiting::none;
-    sockets_ = {};
+    clear_sockets();
     last_drive_.reset();
     // Nothing from before the loss is replayed: the head comes back stopped.
     pending_drive_.reset();
@@ -186,7 +198,7 @@ class ViscaPtz final : public PtzDriver, public detail::LinkEngine {
   void begin_handshake() {
     ready_ = false;
     awaiting_ = Awaiting::none;
-    sockets_ = {};
+    clear_sockets();
     if (params_.daisy_chain)
       exchange(visca::address_set(), Awaiting::address_set);
     else
@@ -196,7 +208,7 @@ class ViscaPtz final : public PtzDriver, public detail::LinkEngine {
   void handshake_done() {
     answered();
     ready_ = true;
-    sockets_ = {};
+    clear_sockets();
     mark_ready();
   }
 
@@ -241,7 +253,12 @@ class ViscaPtz final : public PtzDriver, public detail::LinkEngine {
       case ReplyKind::network_change: begin_handshake(); return;
       case ReplyKind::ack:
         if (awaiting_ == Awaiting::command && r.socket >= 1 && r.socket <= 2) {
-          sockets_[r.socket - 1] = sent_job_;
+          // A continuous drive completes with its ACK (the camera sends both at once): it holds
+          // no socket, so a completion lost with it cannot leave one marked busy.
+          if (sent_job_ != Job::drive) {
+            sockets_[r.socket - 1] = sent_job_;
+            targets_[r.socket - 1] = sent_target_;
+          }
           answered();
           publish_sockets();
         }
@@ -252,7 +269,7 @@ class ViscaPtz final : public PtzDriver, public detail::LinkEngine {
         } else if (r.socket == 0) {
           on_inquiry_answer(r.data);
         } else if (r.socket <= 2) {
-          sockets_[r.socket - 1].reset();
+          free_socket(r.socket - 1);
           publish_sockets();
         }
         return;
@@ -270,6 +287,9 @@ class ViscaPtz final : public PtzDriver, public detail::LinkEngine {
           s.tilt_deg = static_cast<std::int16_t>(*tilt) / spec_.tilt_counts_per_deg;
           s.updated = std::chrono::system_clock::now();
         });
+        const MoveCmd at{static_cast<std::int16_t>(*pan), static_cast<std::int16_t>(*tilt)};
+        for (unsigned i = 0; i < targets_.size(); ++i)
+          if (sockets_[i] && targets_[i].position) polled(i, *targets_[i].position == at);
       }
       answered();
     } else if (awaiting_ == Awaiting::zoom_inquiry && data.size() == 4) {
@@ -279,6 +299,8 @@ class ViscaPtz final : public PtzDriver, public detail::LinkEngine {
           s.zoom = std::min(1.0, static_cast<double>(*z) / spec_.zoom_max);
           s.updated = std::chrono::system_clock::now();
         });
+        for (unsigned i = 0; i < targets_.size(); ++i)
+          if (sockets_[i] && targets_[i].zoom) polled(i, *targets_[i].zoom == *z);
       }
       answered();
     }
@@ -287,7 +309,7 @@ class ViscaPtz final : public PtzDriver, public detail::LinkEngine {
   void on_error(const visca::Reply& r) {
     const bool cancelled = r.error == 0x04 || r.error == 0x05;
     if (cancelled && r.socket >= 1 && r.socket <= 2) {
-      sockets_[r.socket - 1].reset();
+      free_socket(r.socket - 1);
       publish_sockets();
       if (awaiting_ == Awaiting::cancel) answered();
       return;
@@ -295,7 +317,7 @@ class ViscaPtz final : public PtzDriver, public detail::LinkEngine {
     note_device_error();
     publish([&](PtzStatus& s) { s.last_device_error = visca::error_name(r.error); });
     if (r.socket >= 1 && r.socket <= 2) {
-      sockets_[r.socket - 1].reset();
+      free_socket(r.socket - 1);
       publish_sockets();
     }
     // The command or inquiry in flight was refused; the wire is free again.
@@ -327,12 +349,32 @@ class ViscaPtz final : public PtzDriver, public detail::LinkEngine {
     return std::nullopt;
   }
 
+  void free_socket(unsigned i) {
+    sockets_[i].reset();
+    targets_[i] = {};
+  }
+
+  void clear_sockets() {
+    sockets_ = {};
+    targets_ = {};
+  }
+
+  // A poll saw socket i's job at its target (or not).
+  void polled(unsigned i, bool at_target) {
+    auto& t = targets_[i];
+    t.polls_at_target = at_target ? t.polls_at_target + 1 : 0;
+    if (t.polls_at_target < kPollsAtTarget) return;
+    free_socket(i);
+    publish_sockets();
+  }
+
   bool sockets_full() const { return sockets_[0].has_value() && sockets_[1].has_value(); }
 
   void cancel_socket(unsigned socket) { exchange(visca::cancel(params_.address, socket), Awaiting::cancel); }
 
-  void command(Bytes packet, Job job) {
+  void command(Bytes packet, Job job, SocketTarget target = {}) {
     sent_job_ = job;
+    sent_target_ = target;
     exchange(std::move(packet), Awaiting::command);
   }
 
@@ -359,18 +401,18 @@ class ViscaPtz final : public PtzDriver, public detail::LinkEngine {
       last_drive_.reset();
       if (pending_home_) {
         pending_home_ = false;
-        return command(visca::home(params_.address), Job::home);
+        return command(visca::home(params_.address), Job::home, {MoveCmd{}, std::nullopt, 0});
       }
       const MoveCmd m = *pending_move_;
       pending_move_.reset();
       return command(visca::absolute_position(params_.address, spec_.max_pan_step, spec_.max_tilt_step, m.pan, m.tilt),
-                     Job::absolute);
+                     Job::absolute, {m, std::nullopt, 0});
     }
     if (pending_zoom_) {
       if (sockets_full()) return cancel_socket(1);
       const auto z = *pending_zoom_;
       pending_zoom_.reset();
-      return command(visca::zoom_direct(params_.address, z), Job::zoom);
+      return command(visca::zoom_direct(params_.address, z), Job::zoom, {std::nullopt, z, 0});
     }
     if (poll_due_) {
       poll_due_ = false;
@@ -387,6 +429,8 @@ class ViscaPtz final : public PtzDriver, public detail::LinkEngine {
   Awaiting awaiting_ = Awaiting::none;
   Job sent_job_ = Job::drive;
   std::array<std::optional<Job>, 2> sockets_{};
+  std::array<SocketTarget, 2> targets_{};
+  SocketTarget sent_target_;
   bool ready_ = false;
   bool poll_due_ = false;
   bool poll_pan_tilt_ = false;

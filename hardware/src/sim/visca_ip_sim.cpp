@@ -6,6 +6,7 @@
 #include <optional>
 #include <random>
 #include <system_error>
+#include <vector>
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
@@ -229,10 +230,16 @@ struct ViscaIpSim::Impl {
       Bytes stream;
       {
         std::lock_guard lock(mu);
-        if (params.transport == IpTransport::udp)
+        if (params.transport == IpTransport::udp) {
           camera.advance(params.clock(), datagrams);
-        else
+          std::erase_if(datagrams, [this](const Bytes&) {
+            const bool lost = chance(params.faults.drop_completions);
+            counters.dropped_out += lost ? 1 : 0;
+            return lost;
+          });
+        } else {
           camera.head().advance(params.clock(), stream);
+        }
       }
       // A camera off the network is not heard.
       if (plugged && !muted) {

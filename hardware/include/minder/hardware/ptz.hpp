@@ -6,7 +6,8 @@
 // the camera — keeps the two VISCA sockets' bookkeeping
 // (ACK → busy, completion/cancel → free, cancelling before a third command or before a drive that
 // would collide with a running absolute move), dispatches every reply by type so completions may
-// arrive interleaved, polls the position, and gives every request a reply deadline.
+// arrive interleaved, polls the position (a move the polls see on its target twice in a row is over
+// even if its completion was lost on the network), and gives every request a reply deadline.
 #pragma once
 
 #include <chrono>

@@ -5,7 +5,8 @@
 //
 // Faults, for tests and demos of a bad network (UDP only): datagrams to the camera are lost with
 // probability drop_in; datagrams from it are lost (drop_out), sent twice (duplicate) or held back
-// and sent after the next one — or one tick later when none follows — (reorder). The decisions
+// and sent after the next one — or one tick later when none follows — (reorder); the completions
+// the camera sends on its own when a move ends are lost with drop_completions. The decisions
 // come from a generator seeded with `seed`, drawn in a fixed order per datagram, so a seed gives
 // the same decision for the n-th datagram every run.
 //
@@ -30,6 +31,7 @@ struct DatagramFaults {
   double drop_out = 0.0;
   double duplicate = 0.0;
   double reorder = 0.0;
+  double drop_completions = 0.0;
   std::uint64_t seed = 1;
 };
 
