@@ -77,7 +77,8 @@ export class ConfigForm {
     const name = path.join('.');
     if (types.includes('boolean')) return el('input', { type: 'checkbox', name, checked: Boolean(value) });
     if (node.enum) return el('select', { name }, node.enum.map((v) => el('option', { value: String(v), selected: v === value }, String(v))));
-    if (types.includes('integer') || types.includes('number')) {
+    // A value that may be a string or a number (devices.ptz.port: a device path or a port number) is typed as text.
+    if ((types.includes('integer') || types.includes('number')) && !types.includes('string')) {
       return el('input', { type: 'number', name, value: value ?? '', min: node.minimum ?? node.exclusiveMinimum, max: node.maximum ?? node.exclusiveMaximum,
         step: types.includes('integer') ? 1 : 'any', placeholder: types.includes('null') ? 'auto' : '' });
     }
@@ -92,7 +93,9 @@ export class ConfigForm {
     const raw = input.value.trim();
     if (raw === '' && types.includes('null')) return null;
     if (node.enum) return node.enum.find((v) => String(v) === raw) ?? raw;
-    if (types.includes('integer') || types.includes('number')) return raw === '' ? null : Number(raw);
+    const numeric = types.includes('integer') || types.includes('number');
+    if (numeric && types.includes('string')) return /^-?\d+(\.\d+)?$/.test(raw) ? Number(raw) : raw;
+    if (numeric) return raw === '' ? null : Number(raw);
     if (types.includes('array')) return raw ? raw.split(',').map((s) => s.trim()).filter(Boolean) : [];
     return raw;
   }
