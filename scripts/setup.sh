@@ -47,6 +47,23 @@ else
   echo "setup: all Debian packages present" >&2
 fi
 
+# The generic background cohort of recognition (recognition.cohort): the 100 LFW face crops that
+# Debian's python3-skimage ships in lfw_subset.npy. Only that file is taken out of the package
+# (installing python3-skimage would pull in a second Boost), with apt's own download.
+cohort=/usr/local/share/minder/lfw_subset.npy
+if [[ ! -s $cohort ]]; then
+  echo "setup: extracting the recognition cohort from python3-skimage" >&2
+  tmp=$(mktemp -d)
+  chmod 755 "$tmp"  # apt downloads as its own user
+  (cd "$tmp" && apt-get download -q python3-skimage >/dev/null)
+  sudo_cmd=()
+  [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" mkdir -p "$(dirname "$cohort")"
+  dpkg-deb --fsys-tarfile "$tmp"/python3-skimage_*.deb |
+    tar -xO ./usr/lib/python3/dist-packages/skimage/data/lfw_subset.npy | "${sudo_cmd[@]}" tee "$cohort" >/dev/null
+  rm -rf "$tmp"
+fi
+
 # The dashboard's browser tests drive Debian's chromium through playwright-core (npm, locked in
 # tests/web/package-lock.json). Never a browser download: playwright-core ships none.
 if [[ "${MINDER_SETUP_WEB:-1}" == "1" && ! -d tests/web/node_modules/playwright-core ]]; then

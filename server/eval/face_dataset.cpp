@@ -41,7 +41,41 @@ std::optional<rec::EyeCentres> eyes_of(const cv::Mat& image, const cv::Rect2f& b
   return landmarks ? rec::find_eyes(image, box, *landmarks) : std::nullopt;
 }
 
+// The normalised face of one image file; none (counted in `undetected`) when unreadable or faceless.
+std::optional<cv::Mat> load_face(const fs::path& f, const rec::NormalizeParams& np, core::FaceDetector* detector,
+                                 std::size_t& undetected, core::attention::LandmarkDetector* landmarks) {
+  const cv::Mat img = cv::imread(f.string(), detector ? cv::IMREAD_COLOR : cv::IMREAD_GRAYSCALE);
+  if (img.empty()) {
+    std::cerr << "skipping unreadable " << f << "\n";
+    return std::nullopt;
+  }
+  const auto box = face_box(img, detector);
+  if (!box) {
+    std::cerr << "no face found in " << f << "\n";
+    ++undetected;
+    return std::nullopt;
+  }
+  return rec::normalize_face(img, *box, eyes_of(img, *box, landmarks), np);
+}
+
+std::vector<fs::path> images_in(const fs::path& dir) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_regular_file() && is_image(e.path())) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
 }  // namespace
+
+std::vector<cv::Mat> load_faces(const fs::path& dir, const rec::NormalizeParams& np, core::FaceDetector* detector,
+                                std::size_t& undetected, core::attention::LandmarkDetector* landmarks) {
+  if (!fs::is_directory(dir)) throw UsageError("not a directory: " + dir.string());
+  std::vector<cv::Mat> out;
+  for (const auto& f : images_in(dir))
+    if (auto face = load_face(f, np, detector, undetected, landmarks)) out.push_back(std::move(*face));
+  return out;
+}
 
 std::vector<Subject> load_dataset(const fs::path& dir, const rec::NormalizeParams& np, core::FaceDetector* detector,
                                   std::size_t& undetected, core::attention::LandmarkDetector* landmarks,
@@ -53,26 +87,11 @@ std::vector<Subject> load_dataset(const fs::path& dir, const rec::NormalizeParam
   std::sort(folders.begin(), folders.end());
   std::vector<Subject> out;
   for (const auto& folder : folders) {
-    std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(folder))
-      if (e.is_regular_file() && is_image(e.path())) files.push_back(e.path());
-    std::sort(files.begin(), files.end());
+    std::vector<fs::path> files = images_in(folder);
     if (files.size() > max_per_subject) files.resize(max_per_subject);
     Subject s{folder.filename().string(), {}};
-    for (const auto& f : files) {
-      const cv::Mat img = cv::imread(f.string(), detector ? cv::IMREAD_COLOR : cv::IMREAD_GRAYSCALE);
-      if (img.empty()) {
-        std::cerr << "skipping unreadable " << f << "\n";
-        continue;
-      }
-      const auto box = face_box(img, detector);
-      if (!box) {
-        std::cerr << "no face found in " << f << "\n";
-        ++undetected;
-        continue;
-      }
-      s.faces.push_back(rec::normalize_face(img, *box, eyes_of(img, *box, landmarks), np));
-    }
+    for (const auto& f : files)
+      if (auto face = load_face(f, np, detector, undetected, landmarks)) s.faces.push_back(std::move(*face));
     if (!s.faces.empty()) out.push_back(std::move(s));
   }
   return out;

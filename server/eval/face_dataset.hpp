@@ -33,4 +33,10 @@ struct Subject {
     std::size_t& undetected, core::attention::LandmarkDetector* landmarks = nullptr,
     std::size_t max_per_subject = std::numeric_limits<std::size_t>::max());
 
+// Every image directly in `dir` (each a different person: strangers, a background cohort),
+// normalised the same way. Throws UsageError when `dir` is not a directory.
+[[nodiscard]] std::vector<cv::Mat> load_faces(const std::filesystem::path& dir, const core::recognize::NormalizeParams& np,
+                                              core::FaceDetector* detector, std::size_t& undetected,
+                                              core::attention::LandmarkDetector* landmarks = nullptr);
+
 }  // namespace minder::eval

@@ -71,7 +71,7 @@ TEST(Retrainer, StoresATrainedModelOffTheCallingThread) {
   EXPECT_EQ(holder->load()->people.size(), 4u);
 }
 
-TEST(Retrainer, OnePersonIsNotEnoughAndSaysWhy) {
+TEST(Retrainer, OnePersonWithoutABackgroundSaysWhy) {
   auto holder = std::make_shared<rec::ModelHolder>();
   std::optional<rec::TrainingOutcome> seen;
   rec::Retrainer trainer(holder, rec::RecognizerParams{}, [&](const rec::TrainingOutcome& o) { seen = o; });

@@ -65,7 +65,14 @@ std::unique_ptr<const Classifier> train_classifier(const RecognizerParams& p,
     distinct.insert(f.label);
   }
   if (distinct.size() < 2) throw std::invalid_argument("recognition needs at least two classes");
-  auto model = create(p.method, p);
+  RecognizerParams q = p;
+  // Fisherfaces' LDA runs after a PCA to N - C dimensions and has at most that many directions;
+  // single-sample classes (a background cohort) leave fewer than C - 1, which OpenCV does not check.
+  const int available = std::max(1, static_cast<int>(faces.size() - distinct.size()));
+  const int classes_less_one = static_cast<int>(distinct.size()) - 1;
+  if (q.fisher.components <= 0 || q.fisher.components > available)
+    q.fisher.components = std::min(classes_less_one, available);
+  auto model = create(p.method, q);
   model->train(images, labels);
   return std::make_unique<OpenCvClassifier>(p.method, std::move(model));
 }

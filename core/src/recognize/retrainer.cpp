@@ -45,11 +45,13 @@ void Retrainer::run(const std::stop_token& stop) {
     std::set<int> classes;
     for (const auto& f : job.faces) classes.insert(f.label);
     const auto t0 = std::chrono::steady_clock::now();
-    if (classes.size() < 2) {
-      out.error = "recognition needs samples of at least two people";
+    if (classes.empty()) {
+      out.error = "nobody has samples";
+    } else if (classes.size() < 2 && job.background.empty()) {
+      out.error = "recognising a single person needs a background cohort (recognition.cohort)";
     } else {
       try {
-        model->recognizer = Recognizer::train(params_, job.faces);
+        model->recognizer = Recognizer::train(params_, job.faces, job.background);
       } catch (const std::exception& e) {
         out.error = e.what();
       }

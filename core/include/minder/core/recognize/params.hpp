@@ -70,6 +70,10 @@ struct ThresholdParams {
   // which leaves its distances larger even in distance_scale() units, so thresholds learnt on
   // folds come out loose; < 1 tightens them.
   double margin = 0.95;
+  // With a background cohort (recognizer.hpp): the threshold never lets through more than this
+  // fraction of the held-out background faces, whatever the cost balance says. It is the
+  // stranger-side floor, set against impostor scores rather than the enrolled classes' spread.
+  double max_stranger_accept = 0.01;
 };
 
 struct RecognizerParams {

@@ -2,8 +2,8 @@
 // returns at once; when training succeeds the new RecognitionModel is stored in the
 // ModelHolder in one atomic swap. Jobs are latest-wins: a job submitted while another is
 // training replaces any job still waiting (the gallery changed again, only its newest state
-// matters). A job with fewer than two people with samples, or whose training fails, stores a
-// model without recogniser (everyone is a stranger) and reports the reason.
+// matters). A job without samples, with one person and no background cohort, or whose training
+// fails, stores a model without recogniser (everyone is a stranger) and reports the reason.
 //
 // Thread-safety: submit() and wait_idle() may be called from any thread. The callback runs on
 // the worker thread. The destructor finishes the running job and drops waiting ones.
@@ -26,6 +26,9 @@ namespace minder::core::recognize {
 struct TrainingJob {
   std::vector<LabelledFace> faces;        // labels are person ids
   std::map<std::int64_t, Person> people;  // everyone the model may name
+  // Faces of people nobody enrolled, labelled by person (Recognizer::train): what makes one
+  // enrolled person recognisable and sets the stranger thresholds.
+  std::vector<LabelledFace> background;
 };
 
 struct TrainingOutcome {
