@@ -78,6 +78,10 @@ cv::Mat Enrolment::normalized(const cv::Mat& image, const cv::Rect2f& box) const
   return core::recognize::normalize_face(image, box, eyes, np);
 }
 
-void Enrolment::retrain() { retrainer_.submit(gallery_.training_job()); }
+void Enrolment::retrain() {
+  auto job = gallery_.training_job();
+  job.background.insert(job.background.end(), params_.background.begin(), params_.background.end());
+  retrainer_.submit(std::move(job));
+}
 
 }  // namespace minder::server

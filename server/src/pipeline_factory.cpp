@@ -1,6 +1,7 @@
 #include <minder/server/pipeline_factory.hpp>
 
 #include <minder/core/attention/attention_stage.hpp>
+#include <minder/core/recognize/cohort.hpp>
 #include <minder/core/recognize/recognition_stage.hpp>
 #include <minder/core/track/tracking_stage.hpp>
 #include <minder/server/config/attention_config.hpp>
@@ -8,7 +9,9 @@
 #include <minder/server/config/recognition_config.hpp>
 #include <minder/server/config/tracker_config.hpp>
 #include <minder/server/config_error.hpp>
+#include <minder/server/log.hpp>
 
+#include <filesystem>
 #include <stdexcept>
 
 namespace minder::server {
@@ -44,9 +47,33 @@ std::shared_ptr<core::attention::LandmarkDetector> shared_landmarks(const nlohma
   return services.landmarks;
 }
 
+namespace {
+
+// The background cohort of recognition.cohort, normalised for the recogniser. A missing file is
+// logged, not fatal: the gallery works without it, except for a single enrolled person.
+std::vector<core::recognize::LabelledFace> cohort_of(const RecognitionConfig& rc) {
+  if (rc.cohort_path.empty()) return {};
+  std::error_code ec;
+  if (!std::filesystem::exists(rc.cohort_path, ec)) {
+    MINDER_LOG(warn, "recognition") << "recognition.cohort.path: " << rc.cohort_path
+                                    << " not found (scripts/setup.sh installs it); recognising a single enrolled person needs it";
+    return {};
+  }
+  try {
+    return core::recognize::cohort_background(core::recognize::read_face_cohort(rc.cohort_path, rc.cohort_first),
+                                              rc.recognizer.normalize);
+  } catch (const std::exception& e) {
+    throw ConfigError("recognition.cohort.path", e.what());
+  }
+}
+
+}  // namespace
+
 EnrolmentParams enrolment_params(const nlohmann::json& config, PipelineServices& services) {
   EnrolmentParams ep;
-  ep.recognizer = parse_recognition_config(config.value("recognition", nlohmann::json::object())).recognizer;
+  const auto rc = parse_recognition_config(config.value("recognition", nlohmann::json::object()));
+  ep.recognizer = rc.recognizer;
+  ep.background = cohort_of(rc);
   ep.detector = detector_params_from_json(config.value("detector", nlohmann::json::object()));
   if (ep.recognizer.normalize.align_eyes) ep.landmarks = shared_landmarks(config, services);
   return ep;

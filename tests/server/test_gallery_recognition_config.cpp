@@ -67,6 +67,21 @@ TEST(RecognitionConfig, SchemaDefaultsMatchTheParser) {
   EXPECT_DOUBLE_EQ(c.recognizer.threshold.margin, d.recognizer.threshold.margin);
   EXPECT_EQ(c.stage.vote.min_votes, d.stage.vote.min_votes);
   EXPECT_EQ(c.recognizer.normalize.lighting, d.recognizer.normalize.lighting);
+  EXPECT_DOUBLE_EQ(c.recognizer.threshold.max_stranger_accept, d.recognizer.threshold.max_stranger_accept);
+  EXPECT_EQ(c.cohort_path, d.cohort_path);
+  EXPECT_EQ(c.cohort_first, d.cohort_first);
+}
+
+TEST(RecognitionConfig, ReadsTheBackgroundCohortAndTheStrangerFloor) {
+  const auto c = parse_recognition_config(json::parse(
+      R"({"cohort":{"path":"/srv/faces","first":40},"threshold":{"max_stranger_accept":0.002}})"));
+  EXPECT_EQ(c.cohort_path, "/srv/faces");
+  EXPECT_EQ(c.cohort_first, 40u);
+  EXPECT_DOUBLE_EQ(c.recognizer.threshold.max_stranger_accept, 0.002);
+  EXPECT_TRUE(parse_recognition_config(json::parse(R"({"cohort":{"path":null}})")).cohort_path.empty());
+  EXPECT_EQ(key_of(json::parse(R"({"cohort":{"path":""}})")), "recognition.cohort.path");
+  EXPECT_EQ(key_of(json::parse(R"({"cohort":{"first":0}})")), "recognition.cohort.first");
+  EXPECT_EQ(key_of(json::parse(R"({"threshold":{"max_stranger_accept":1.5}})")), "recognition.threshold.max_stranger_accept");
 }
 
 }  // namespace

@@ -50,6 +50,11 @@ RecognitionConfig parse_recognition_config(const json& recognition, RecognitionC
     t.number("stranger_cost", p.threshold.stranger_cost, 0, 1000, kAbove);
     t.number("class_weight", p.threshold.class_weight, 0, 1);
     t.number("margin", p.threshold.margin, 0, 2, kAbove);
+    t.number("max_stranger_accept", p.threshold.max_stranger_accept, 0, 1);
+  });
+  r.section("cohort", [&](SectionReader& k) {
+    k.nullable_string("path", c.cohort_path);
+    k.integer("first", c.cohort_first, 1, 100000);
   });
   r.section("vote", [&](SectionReader& v) {
     v.integer("window", c.stage.vote.window, 1, 100);

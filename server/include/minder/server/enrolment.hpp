@@ -25,6 +25,7 @@
 #include <memory>
 #include <string>
 #include <variant>
+#include <vector>
 
 namespace minder::server {
 
@@ -37,6 +38,9 @@ struct EnrolmentParams {
   // Eye alignment of the crops when recognizer.normalize.align_eyes; null = crops from the box.
   // Shared with the perception strand: it must allow concurrent fits.
   std::shared_ptr<core::attention::LandmarkDetector> landmarks;
+  // Normalised faces of people nobody enrolled (the background cohort), by person; every
+  // retraining trains with them (Recognizer::train).
+  std::vector<core::recognize::LabelledFace> background;
 };
 
 // Why an image or crop cannot become a sample: a stable code and a sentence.

@@ -10,11 +10,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstddef>
+#include <string>
+
 namespace minder::server {
 
 struct RecognitionConfig {
   core::recognize::RecognizerParams recognizer;
   core::recognize::RecognitionStageParams stage;
+  std::string cohort_path = "/usr/local/share/minder/lfw_subset.npy";  // empty = no cohort
+  std::size_t cohort_first = 100;                                      // images of the cohort used
 };
 
 [[nodiscard]] RecognitionConfig parse_recognition_config(const nlohmann::json& recognition,
