@@ -194,12 +194,17 @@ nlohmann::json run(const minder::eval::Args& args) {
   if (k < 1 || splits < 1) throw minder::eval::UsageError("--train-per-class and --splits must be >= 1");
 
   std::size_t undetected = 0;
-  const auto subjects =
+  auto subjects =
       minder::eval::load_dataset(args.str("dataset"), params.normalize, detector.get(), undetected, landmarks.get());
+  // With a detector some photos give no face: a subject left with too few to enrol and probe is
+  // dropped (and counted) rather than failing the run; without one every photo counts.
+  std::size_t dropped = 0;
   for (const auto& s : subjects)
-    if (s.faces.size() <= k)
+    if (s.faces.size() <= k && !detector)
       throw minder::eval::UsageError("subject " + s.name + " has " + std::to_string(s.faces.size()) +
                                      " images, needs more than --train-per-class");
+  dropped = static_cast<std::size_t>(std::erase_if(subjects, [&](const Subject& s) { return s.faces.size() <= k; }));
+  if (subjects.empty()) throw minder::eval::UsageError("no subject has more than --train-per-class faces");
 
   std::vector<cv::Mat> strangers;
   if (args.has("strangers"))
@@ -228,7 +233,10 @@ nlohmann::json run(const minder::eval::Args& args) {
                      {"cohort", cohort.size()},
                      {"seen_strangers", seen}};
   if (detector)
-    out["detect"] = {{"detector", std::string(detector->name())}, {"images_without_face", undetected}, {"align", align}};
+    out["detect"] = {{"detector", std::string(detector->name())},
+                     {"images_without_face", undetected},
+                     {"subjects_with_too_few_faces", dropped},
+                     {"align", align}};
 
   if (args.has("gallery-sizes")) {
     out["rows"] = nlohmann::json::array();

@@ -33,6 +33,17 @@ nlohmann::json box_json(const cv::Rect2f& r) {
   return {round1(r.x), round1(r.y), round1(r.width), round1(r.height)};
 }
 
+const char* to_string(core::MatchVerdict v) {
+  switch (v) {
+    case core::MatchVerdict::named: return "named";
+    case core::MatchVerdict::beyond_threshold: return "beyond_threshold";
+    case core::MatchVerdict::nearer_stranger: return "nearer_stranger";
+  }
+  return "named";
+}
+
+nlohmann::json or_null(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+
 nlohmann::json to_json(const core::Identity& id) {
   return {{"person_id", id.person_id ? nlohmann::json(*id.person_id) : nlohmann::json(nullptr)},
           {"name", id.name ? nlohmann::json(*id.name) : nlohmann::json(nullptr)},
@@ -40,7 +51,10 @@ nlohmann::json to_json(const core::Identity& id) {
           {"votes", id.votes},
           {"window", id.window},
           {"share", std::round(id.share * 1000.0) / 1000.0},
-          {"distance", id.distance ? nlohmann::json(*id.distance) : nlohmann::json(nullptr)}};
+          {"distance", or_null(id.distance)},
+          {"threshold", or_null(id.threshold)},
+          {"margin", or_null(id.margin)},
+          {"verdict", id.verdict ? nlohmann::json(to_string(*id.verdict)) : nlohmann::json(nullptr)}};
 }
 
 nlohmann::json to_json(const core::Track& t) {

@@ -104,6 +104,17 @@ TEST(RecognitionStage, VotesTracksIntoIdentitiesWithRoles) {
   EXPECT_EQ(r.tracks[1].identity.role, Role::known);
   EXPECT_FALSE(r.tracks[2].identity.person_id);  // never enrolled
   EXPECT_EQ(r.tracks[2].identity.role, Role::stranger);
+  // Each identity says why: the named within their threshold with a margin to the next person,
+  // the stranger refused.
+  for (int i = 0; i < 2; ++i) {
+    const auto& id = r.tracks[static_cast<std::size_t>(i)].identity;
+    ASSERT_TRUE(id.distance && id.threshold && id.margin && id.verdict) << i;
+    EXPECT_EQ(*id.verdict, minder::core::MatchVerdict::named);
+    EXPECT_LE(*id.distance, *id.threshold);
+    EXPECT_GT(*id.margin, 0.0);
+  }
+  ASSERT_TRUE(r.tracks[2].identity.verdict);
+  EXPECT_NE(*r.tracks[2].identity.verdict, minder::core::MatchVerdict::named);
 
   // A role change arrives as a new snapshot sharing the recogniser; seen on the next frame.
   auto swapped = std::make_shared<rec::RecognitionModel>(*holder->load());

@@ -68,11 +68,9 @@ void RecognitionStage::process(const Frame& frame, FrameResult& result) {
     Voting& state = *states[i];
     if (visible(track)) {
       std::optional<std::int64_t> who;
-      state.distance.reset();
-      if (const auto& m = matches[i]) {
-        state.distance = m->distance;
+      state.latest = matches[i];
+      if (const auto& m = matches[i])
         if (m->label && model->people.count(*m->label)) who = *m->label;
-      }
       state.vote.add(who);
     }
     Identity id;
@@ -90,7 +88,13 @@ void RecognitionStage::process(const Frame& frame, FrameResult& result) {
     id.window = state.vote.cast();
     id.share = state.vote.share();
     id.dissent = state.vote.dissent();
-    id.distance = state.distance;
+    if (const auto& m = state.latest) {
+      id.distance = m->distance;
+      id.threshold = m->threshold;
+      if (m->next_distance) id.margin = *m->next_distance - m->distance;
+      id.verdict = m->label ? MatchVerdict::named : m->nearer_background() ? MatchVerdict::nearer_stranger
+                                                                           : MatchVerdict::beyond_threshold;
+    }
     track.identity = std::move(id);
   }
   std::erase_if(tracks_, [&](const auto& kv) { return !alive.count(kv.first); });

@@ -5,9 +5,18 @@ import { clock, el, fmt } from '../dom.js';
 import { kRoleColors, label_of, role_of } from '../colors.js';
 import { Panel } from '../panel.js';
 
+/** Why the latest match named or refused the face: distance against threshold, margin to the next person. */
+export function why(id) {
+  if (typeof id?.distance !== 'number' || typeof id.threshold !== 'number') return '';
+  const against = `${fmt(id.distance, 2)} ${id.distance <= id.threshold ? '≤' : '>'} ${fmt(id.threshold, 2)}`;
+  const margin = typeof id.margin === 'number' ? `, next +${fmt(id.margin, 2)}` : '';
+  return id.verdict === 'nearer_stranger' ? `${against}, nearer a stranger` : `${against}${margin}`;
+}
+
 function describe(track_id, id) {
   const votes = id.votes ?? 0;
-  const share = `${votes} vote${votes === 1 ? '' : 's'}, ${Math.round((id.share ?? 0) * 100)}%`;
+  const because = why(id);
+  const share = `${votes} vote${votes === 1 ? '' : 's'}, ${Math.round((id.share ?? 0) * 100)}%${because ? `; ${because}` : ''}`;
   if (id.role === 'stranger' || id.person_id === null || id.person_id === undefined) return `#${track_id} is a stranger (${share})`;
   return `#${track_id} is ${id.name ?? `person ${id.person_id}`}${id.role === 'master' ? ' — the master' : ''} (${share})`;
 }
@@ -56,6 +65,7 @@ export function people_panel(host, stream, { on_enrol, gallery, toast }) {
       el('span.swatch', { style: `background:${kRoleColors[role]}` }),
       el('div.who', {}, el('b', {}, label_of(t)),
         el('span.muted', {}, `${t.state} · score ${fmt(t.score, 2)} · ${Math.round(t.box[2])}px · votes ${id.votes ?? 0}/${id.window ?? 0}`),
+        why(id) ? el('span.muted.why', { title: 'latest match: distance against the threshold, margin to the next person' }, why(id)) : null,
         el('meter', { min: 0, max: 1, value: id.share ?? 0, title: 'vote share' })),
       el('div.actions', {},
         gallery.supported === false ? null
@@ -88,6 +98,8 @@ export function people_panel(host, stream, { on_enrol, gallery, toast }) {
     else for (const t of tracks) {
       const meter = panel.body.querySelector(`li[data-track="${t.id}"] meter`);
       if (meter) meter.value = t.identity?.share ?? 0;
+      const because = panel.body.querySelector(`li[data-track="${t.id}"] .why`);
+      if (because) because.textContent = why(t.identity);
     }
   });
   stream.on('identity', (msg) => (identity_stream = true) && log({ role: msg.role ?? 'known', text: describe(msg.track_id, msg) }));

@@ -42,6 +42,11 @@ struct Ellipse {
 enum class Role { master, known, stranger };
 
 // What recognition currently believes about a track. `person_id` empty = stranger or undecided.
+// What the latest match of a track's face decided: named as its nearest enrolled person, or
+// refused because that person is farther than their threshold, or because a background face
+// (someone nobody enrolled) is nearer still.
+enum class MatchVerdict { named, beyond_threshold, nearer_stranger };
+
 struct Identity {
   std::optional<std::int64_t> person_id;
   std::optional<std::string> name;
@@ -51,6 +56,12 @@ struct Identity {
   double share = 0.0;   // votes / window
   int dissent = 0;      // the latest results in a row against the current answer (0: the latest agreed)
   std::optional<double> distance;  // distance of the latest match, when there was one
+  // Why the latest match named or refused the face (all set with `distance`): the nearest
+  // enrolled person's threshold, how much farther the next enrolled person is (none with one
+  // person enrolled), and the verdict.
+  std::optional<double> threshold;
+  std::optional<double> margin;
+  std::optional<MatchVerdict> verdict;
 };
 
 enum class TrackState { tentative, confirmed, occluded, lost };

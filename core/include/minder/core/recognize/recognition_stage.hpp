@@ -1,7 +1,8 @@
 // The recognition pipeline stage. For each live track of FrameResult::tracks (filled by the
 // tracking stage of the same frame) it crops and normalises the face, predicts with the
 // model current at the start of the frame, feeds the track's IdentityVote and writes
-// Track::identity (person, name, role, votes, share, latest distance). Occluded tracks keep
+// Track::identity (person, name, role, votes, share, and why the latest match decided as it did:
+// distance, threshold, margin to the next person, verdict). Occluded tracks keep
 // their identity without voting; lost tracks and tracks that disappear lose their vote.
 // A person the model names but the snapshot no longer lists (deleted, retraining pending)
 // counts as a stranger vote.
@@ -21,6 +22,7 @@
 #include <minder/core/attention/landmark_detector.hpp>
 #include <minder/core/recognize/model_holder.hpp>
 #include <minder/core/recognize/normalize.hpp>
+#include <minder/core/recognize/recognizer.hpp>
 #include <minder/core/recognize/vote.hpp>
 #include <minder/core/stage.hpp>
 
@@ -47,7 +49,7 @@ class RecognitionStage final : public Stage {
  private:
   struct Voting {
     IdentityVote vote;
-    std::optional<double> distance;
+    std::optional<Match> latest;            // the latest match of this track's face
     std::optional<EyeCentres> eyes_in_box;  // the last fit's eyes as fractions of the box
     int frames_since_fit = 0;
   };
