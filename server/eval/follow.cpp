@@ -20,7 +20,7 @@ nlohmann::json run(const minder::eval::Args& args) {
   p.scenario = args.str_or("scenario", "follow");
   const auto& known = minder::server::sim::kScenarios;
   if (std::find(known.begin(), known.end(), p.scenario) == known.end())
-    throw UsageError("--scenario must be follow, crowd or attention");
+    throw UsageError("--scenario must be follow, crowd, attention or household");
   const long long seed = args.integer_or("seed", 1);
   if (seed < 0 || seed > 4294967295LL) throw UsageError("--seed must be in [0, 4294967295]");
   p.seed = static_cast<unsigned>(seed);
@@ -58,7 +58,9 @@ nlohmann::json run(const minder::eval::Args& args) {
                           {"name", id.name ? nlohmann::json(*id.name) : nlohmann::json()},
                           {"votes", id.votes},
                           {"window", id.window},
-                          {"distance", id.distance ? nlohmann::json(*id.distance) : nlohmann::json()}});
+                          {"distance", id.distance ? nlohmann::json(*id.distance) : nlohmann::json()},
+                          {"threshold", id.threshold ? nlohmann::json(*id.threshold) : nlohmann::json()},
+                          {"verdict", id.verdict ? nlohmann::json(static_cast<int>(*id.verdict)) : nlohmann::json()}});
       }
       trace << nlohmann::json{{"t", w.time()}, {"robot", {w.robot().x, w.robot().y, w.robot().heading_deg}},
                               {"people", people}, {"detections", f.detections.size()}, {"tracks", tracks},
@@ -81,7 +83,7 @@ nlohmann::json run(const minder::eval::Args& args) {
 
 const minder::eval::Registration kFollow{
     {"follow",
-     "--scenario follow|crowd|attention --seed S --duration SECONDS [--control default|paper] [--config JSON] [--trace FILE.jsonl]",
+     "--scenario follow|crowd|attention|household --seed S --duration SECONDS [--control default|paper] [--config JSON] [--trace FILE.jsonl]",
      {"scenario", "seed", "duration", "control", "config", "trace"},
      {},
      run}};

@@ -339,7 +339,8 @@ struct App::Impl {
   void enrol_sim_household() {
     net::post(enrol, [this, rig = sim_rig] {
       try {
-        const auto h = sim::enrol_household(rig->camera(), rig->robot().world(), rig->config().seed, *enrolment);
+        const auto h = sim::enrol_household(rig->camera(), rig->robot().world(), rig->config().seed, *enrolment,
+                                             sim::friends_enrolled_in(rig->config().scenario));
         MINDER_LOG(info, "sim") << (h.enrolled ? "enrolled" : "kept") << " the household: " << h.people
                                 << " people, " << h.samples << " samples";
       } catch (const std::exception& e) {

@@ -89,7 +89,7 @@ FollowRunResult run_follow(const FollowRunParams& params) {
   core::Pipeline pipeline = build_pipeline(c, services);
   const EnrolmentParams ep = enrolment_params(c, services);
   Enrolment enrolment(dir.path / "gallery.sqlite", services.models, ep);
-  (void)enrol_household(rig->camera(), rig->robot().world(), sc.seed, enrolment);
+  (void)enrol_household(rig->camera(), rig->robot().world(), sc.seed, enrolment, friends_enrolled_in(params.scenario));
   enrolment.wait_idle();
   if (!services.models->load()) throw std::runtime_error("follow: the household's recogniser did not train");
 

@@ -77,6 +77,28 @@ World make_scenario(const std::string& name, unsigned seed) {
     c.path = {{c.x, 2.6, 8.0}, {c.x, -2.6, 8.0}};
     c.loop = true;
     people.push_back(c);
+  } else if (name == "household") {
+    // The master walks as in `follow`; three strangers (nobody else is enrolled) walk about the
+    // room on their own loops, each crossing between the robot and the master now and then.
+    Person m = person("master", true, 2.3 + jitter(rng), jitter(rng), height(rng), 0.45);
+    m.path = {{3.6 + jitter(rng), 0.8 + jitter(rng), pause(rng)},
+              {5.0 + jitter(rng), -0.6 + jitter(rng), pause(rng)},
+              {4.2 + jitter(rng), -1.8 + jitter(rng), pause(rng)},
+              {2.8 + jitter(rng), 0.4 + jitter(rng), pause(rng)}};
+    m.paused_until = 1.5;
+    m.loop = true;
+    m.watches_robot = true;
+    people.push_back(m);
+    const double lanes[] = {1.9, 3.0, 4.4};  // x of each stranger's crossing
+    for (int i = 0; i < 3; ++i) {
+      Person s = person("stranger " + std::to_string(i + 1), false, lanes[i] + jitter(rng), i % 2 ? 3.2 : -3.2,
+                        height(rng), 0.5 + 0.1 * i);
+      s.enter_s = 4.0 + 5.0 * i + 2.0 * jitter(rng);
+      s.paused_until = s.enter_s;
+      s.path = {{s.x, -s.y, pause(rng) + 4.0}, {s.x + 0.8, s.y * 0.5, pause(rng)}, {s.x, s.y, pause(rng) + 4.0}};
+      s.loop = true;
+      people.push_back(s);
+    }
   } else if (name == "attention") {
     Person p = person("master", true, 4.6 + jitter(rng), 1.6 + jitter(rng), height(rng), 0.3);
     p.path = {{4.6, 1.9, pause(rng)}, {4.9, 1.5, pause(rng)}};  // steps along the table, turning

@@ -52,7 +52,7 @@ std::vector<cv::Mat> enrolment_views(const cv::Mat& face, double height_m, const
 }
 
 HouseholdOutcome enrol_household(const SimFrameSource& camera, const World& world, unsigned seed,
-                                 Enrolment& enrolment) {
+                                 Enrolment& enrolment, std::size_t friends) {
   std::size_t who = 0;
   while (who < world.people().size() && !world.people()[who].master) ++who;
   if (who == world.people().size()) throw std::runtime_error("sim: the scenario has no master");
@@ -64,9 +64,9 @@ HouseholdOutcome enrol_household(const SimFrameSource& camera, const World& worl
   };
   std::vector<Member> household{{kMasterName, core::Role::master, &camera.face_of(who), world.people()[who].height_m}};
   const auto& spare = camera.unworn_faces();
-  for (std::size_t i = 0; i < std::min(spare.size(), kFriends); ++i)
+  for (std::size_t i = 0; i < std::min(spare.size(), friends); ++i)
     household.push_back({std::string(kFriendPrefix) + std::to_string(i + 1), core::Role::known, &spare[i], 1.7});
-  if (household.size() < 2) throw std::runtime_error("sim: no face left for anyone but the master");
+  if (household.size() < 2 && friends > 0) throw std::runtime_error("sim: no face left for anyone but the master");
 
   auto& g = enrolment.gallery();
   const std::string source = "sim:seed=" + std::to_string(seed);

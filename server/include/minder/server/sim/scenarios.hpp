@@ -4,7 +4,9 @@
 //              and master;
 //   crowd      several people standing and strolling, the master among them, and a passer-by
 //              crossing between robot and master every ~17 s;
-//   attention  one person standing by a table with objects on it.
+//   attention  one person standing by a table with objects on it;
+//   household  the master walks as in follow, and three strangers walk about the room, each
+//              crossing between robot and master now and then (only the master is enrolled).
 // A table with objects stands in every room. Pure.
 #pragma once
 
@@ -15,7 +17,7 @@
 
 namespace minder::server::sim {
 
-inline const std::vector<std::string> kScenarios{"follow", "crowd", "attention"};
+inline const std::vector<std::string> kScenarios{"follow", "crowd", "attention", "household"};
 
 // Throws std::invalid_argument for an unknown scenario name.
 [[nodiscard]] World make_scenario(const std::string& name, unsigned seed);

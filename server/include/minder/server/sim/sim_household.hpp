@@ -1,5 +1,5 @@
 // The simulated household, enrolled automatically when minderd runs on the simulated robot:
-// "master" (role master: the face the scenario's master wears) and up to kFriends friends
+// "master" (role master: the face the scenario's master wears) and up to `friends` friends
 // "friend N" (role known: faces nobody in the room wears; recognition needs several people to
 // learn what tells faces apart, and the stranger must stay unknown). Each is
 // enrolled from views rendered by the head camera of the person standing in front of the robot
@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -26,6 +27,12 @@ inline constexpr const char* kMasterName = "master";
 inline constexpr const char* kFriendPrefix = "friend ";
 inline constexpr std::size_t kFriends = 8;
 
+// The friends enrolled with the master: none in the household scenario (the master alone, as a
+// one-person household enrols), kFriends otherwise.
+[[nodiscard]] inline std::size_t friends_enrolled_in(const std::string& scenario) {
+  return scenario == "household" ? 0 : kFriends;
+}
+
 struct HouseholdOutcome {
   std::int64_t master_id = 0;
   int people = 0, samples = 0;  // in the gallery now
@@ -38,6 +45,6 @@ struct HouseholdOutcome {
 // Throws std::runtime_error when a person ends up with fewer than 3 accepted views (the message
 // says why the views were rejected), and the gallery's errors.
 HouseholdOutcome enrol_household(const SimFrameSource& camera, const World& world, unsigned seed,
-                                 Enrolment& enrolment);
+                                 Enrolment& enrolment, std::size_t friends = kFriends);
 
 }  // namespace minder::server::sim
