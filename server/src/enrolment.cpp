@@ -8,6 +8,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+
 namespace minder::server {
 
 Enrolment::Enrolment(const std::filesystem::path& database, std::shared_ptr<core::recognize::ModelHolder> models,
@@ -80,8 +82,20 @@ cv::Mat Enrolment::normalized(const cv::Mat& image, const cv::Rect2f& box) const
 
 void Enrolment::retrain() {
   auto job = gallery_.training_job();
-  job.background.insert(job.background.end(), params_.background.begin(), params_.background.end());
+  job.background = params_.background;
+  {
+    std::lock_guard lk(seen_mu_);
+    // Seen strangers are labelled apart from the cohort's people: labels only group a person.
+    int next = 0;
+    for (const auto& b : job.background) next = std::max(next, b.label + 1);
+    for (const auto& f : seen_strangers_) job.background.push_back({f.face, next + f.label});
+  }
   retrainer_.submit(std::move(job));
+}
+
+void Enrolment::set_seen_strangers(std::vector<core::recognize::LabelledFace> faces) {
+  std::lock_guard lk(seen_mu_);
+  seen_strangers_ = std::move(faces);
 }
 
 }  // namespace minder::server

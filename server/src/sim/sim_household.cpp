@@ -40,6 +40,21 @@ Enrolled enrol(Enrolment& enrolment, const std::string& name, core::Role role, c
   return {person.id, static_cast<int>(samples.size())};
 }
 
+// The faces nobody in the scenario wears, seen by the head camera as the enrolment views are:
+// strangers the robot has seen, by person, as normalised crops.
+std::vector<core::recognize::LabelledFace> seen_strangers(const SimFrameSource& camera, Enrolment& enrolment) {
+  std::vector<core::recognize::LabelledFace> out;
+  const auto& spare = camera.unworn_faces();
+  for (std::size_t i = 0; i < std::min(spare.size(), kFriends); ++i)
+    for (const auto& view : enrolment_views(spare[i], 1.7, camera.camera())) {
+      std::vector<uchar> png;
+      cv::imencode(".png", view, png);
+      auto checked = enrolment.check_upload(std::string(png.begin(), png.end()), "image/png");
+      if (auto* s = std::get_if<gallery::NewSample>(&checked)) out.push_back({s->crop, static_cast<int>(i)});
+    }
+  return out;
+}
+
 }  // namespace
 
 std::vector<cv::Mat> enrolment_views(const cv::Mat& face, double height_m, const CameraModel& camera) {
@@ -68,6 +83,7 @@ HouseholdOutcome enrol_household(const SimFrameSource& camera, const World& worl
     household.push_back({std::string(kFriendPrefix) + std::to_string(i + 1), core::Role::known, &spare[i], 1.7});
   if (household.size() < 2 && friends > 0) throw std::runtime_error("sim: no face left for anyone but the master");
 
+  if (friends == 0) enrolment.set_seen_strangers(seen_strangers(camera, enrolment));
   auto& g = enrolment.gallery();
   const std::string source = "sim:seed=" + std::to_string(seed);
   const auto people = g.list_people();
@@ -88,6 +104,7 @@ HouseholdOutcome enrol_household(const SimFrameSource& camera, const World& worl
     out.master_id = find(kMasterName)->id;
     for (const auto& m : household) out.samples += find(m.name)->samples;
     out.people = static_cast<int>(household.size());
+    if (friends == 0) enrolment.retrain();  // with the strangers just seen
     return out;
   }
   for (const auto& m : household)

@@ -9,7 +9,8 @@
 // off the frame path and swaps the model atomically into the shared ModelHolder.
 //
 // Thread-safety: check_upload() uses one detector and must be called from one thread at a time
-// (the routes run it on one strand); crop_from_frame(), retrain() and gallery() are thread-safe.
+// (the routes run it on one strand); crop_from_frame(), retrain(), set_seen_strangers() and
+// gallery() are thread-safe.
 #pragma once
 
 #include <minder/core/attention/landmark_detector.hpp>
@@ -23,6 +24,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <variant>
 #include <vector>
@@ -63,8 +65,13 @@ class Enrolment {
                                                                          const std::string& content_type);
   // Checks and normalises the face at `box` of a live frame (a track's box).
   [[nodiscard]] std::variant<cv::Mat, Rejection> crop_from_frame(const cv::Mat& image, const cv::Rect2f& box) const;
-  // Retrains from the gallery's current state (latest wins; returns at once).
+  // Retrains from the gallery's current state (latest wins; returns at once), with the
+  // background cohort and the strangers seen.
   void retrain();
+  // Replaces the faces of people seen but not enrolled (normalised crops, by person) that train
+  // with every gallery from the next retrain() on: strangers from the robot's own camera, which
+  // set the stranger thresholds better than a generic cohort (docs/recognition.md).
+  void set_seen_strangers(std::vector<core::recognize::LabelledFace> faces);
   // Blocks until no retraining is waiting or running (tests, shutdown).
   void wait_idle() { retrainer_.wait_idle(); }
 
@@ -74,6 +81,8 @@ class Enrolment {
 
   EnrolmentParams params_;
   gallery::Gallery gallery_;
+  std::mutex seen_mu_;
+  std::vector<core::recognize::LabelledFace> seen_strangers_;  // guarded by seen_mu_
   std::unique_ptr<core::FaceDetector> detector_;
   core::recognize::Retrainer retrainer_;
 };

@@ -5,7 +5,9 @@
 // enrolled from views rendered by the head camera of the person standing in front of the robot
 // at several distances and offsets — uploaded through Enrolment::check_upload exactly as a
 // user's photographs, so the production detector must find the face in each. Strangers and
-// guests are never enrolled; perception learns nothing else from the simulation.
+// guests are never enrolled; perception learns nothing else from the simulation. With no friends
+// (the household scenario) the faces nobody wears are instead strangers the robot has seen
+// (Enrolment::set_seen_strangers): background for the stranger decision, never named.
 //
 // Idempotent: people of these names whose samples came from the same faces (source
 // "sim:seed=S") are kept; otherwise both are replaced. Call on one thread at a time with the
