@@ -45,16 +45,21 @@ const char* to_string(core::MatchVerdict v) {
 nlohmann::json or_null(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
 
 nlohmann::json to_json(const core::Identity& id) {
-  return {{"person_id", id.person_id ? nlohmann::json(*id.person_id) : nlohmann::json(nullptr)},
+  nlohmann::json j{{"person_id", id.person_id ? nlohmann::json(*id.person_id) : nlohmann::json(nullptr)},
           {"name", id.name ? nlohmann::json(*id.name) : nlohmann::json(nullptr)},
           {"role", to_string(id.role)},
           {"votes", id.votes},
           {"window", id.window},
           {"share", std::round(id.share * 1000.0) / 1000.0},
-          {"distance", or_null(id.distance)},
-          {"threshold", or_null(id.threshold)},
-          {"margin", or_null(id.margin)},
-          {"verdict", id.verdict ? nlohmann::json(to_string(*id.verdict)) : nlohmann::json(nullptr)}};
+          {"distance", or_null(id.distance)}};
+  // Why the face was named or refused: only with a match, so identities without one read as
+  // they always have.
+  if (id.distance) {
+    j["threshold"] = or_null(id.threshold);
+    j["margin"] = or_null(id.margin);
+    j["verdict"] = id.verdict ? nlohmann::json(to_string(*id.verdict)) : nlohmann::json(nullptr);
+  }
+  return j;
 }
 
 nlohmann::json to_json(const core::Track& t) {
