@@ -73,6 +73,9 @@ TEST(RecognitionConfig, SchemaDefaultsMatchTheParser) {
   EXPECT_EQ(c.strangers.thumbnails_per_stranger, d.strangers.thumbnails_per_stranger);
   EXPECT_EQ(c.strangers.crops_per_sighting, d.strangers.crops_per_sighting);
   EXPECT_DOUBLE_EQ(c.strangers.grouping.max_distance, d.strangers.grouping.max_distance);
+  EXPECT_DOUBLE_EQ(c.recognizer.threshold.max_stranger_accept, d.recognizer.threshold.max_stranger_accept);
+  EXPECT_EQ(c.cohort_path, d.cohort_path);
+  EXPECT_EQ(c.cohort_first, d.cohort_first);
 }
 
 TEST(RecognitionConfig, ReadsTheStrangersSection) {
@@ -90,6 +93,18 @@ TEST(RecognitionConfig, ReadsTheStrangersSection) {
   EXPECT_EQ(key_of(json::parse(R"({"strangers":{"retention_days":0}})")), "recognition.strangers.retention_days");
   EXPECT_EQ(key_of(json::parse(R"({"strangers":{"max_distance":3}})")), "recognition.strangers.max_distance");
   EXPECT_EQ(key_of(json::parse(R"({"strangers":{"keep":true}})")), "recognition.strangers.keep");
+}
+
+TEST(RecognitionConfig, ReadsTheBackgroundCohortAndTheStrangerFloor) {
+  const auto c = parse_recognition_config(json::parse(
+      R"({"cohort":{"path":"/srv/faces","first":40},"threshold":{"max_stranger_accept":0.002}})"));
+  EXPECT_EQ(c.cohort_path, "/srv/faces");
+  EXPECT_EQ(c.cohort_first, 40u);
+  EXPECT_DOUBLE_EQ(c.recognizer.threshold.max_stranger_accept, 0.002);
+  EXPECT_TRUE(parse_recognition_config(json::parse(R"({"cohort":{"path":null}})")).cohort_path.empty());
+  EXPECT_EQ(key_of(json::parse(R"({"cohort":{"path":""}})")), "recognition.cohort.path");
+  EXPECT_EQ(key_of(json::parse(R"({"cohort":{"first":0}})")), "recognition.cohort.first");
+  EXPECT_EQ(key_of(json::parse(R"({"threshold":{"max_stranger_accept":1.5}})")), "recognition.threshold.max_stranger_accept");
 }
 
 }  // namespace
