@@ -56,9 +56,11 @@ if [[ ! -s $cohort ]]; then
   echo "setup: extracting the recognition cohort from python3-skimage" >&2
   tmp=$(mktemp -d)
   chmod 755 "$tmp"  # apt downloads as its own user
-  (cd "$tmp" && apt-get download -q python3-skimage >/dev/null)
   sudo_cmd=()
   [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
+  # apt's index may be empty when every package above was already installed: refresh it once then.
+  (cd "$tmp" && apt-get download -q python3-skimage >/dev/null 2>&1) ||
+    { "${sudo_cmd[@]}" apt-get update -q && (cd "$tmp" && apt-get download -q python3-skimage >/dev/null); }
   "${sudo_cmd[@]}" mkdir -p "$(dirname "$cohort")"
   dpkg-deb --fsys-tarfile "$tmp"/python3-skimage_*.deb |
     tar -xO ./usr/lib/python3/dist-packages/skimage/data/lfw_subset.npy | "${sudo_cmd[@]}" tee "$cohort" >/dev/null
