@@ -14,7 +14,11 @@
 // the images as 8UC1 (the grey-video case); --listed-only skips images the CSV never names.
 // --sweep N adds, per method, the same images scanned as N slices (plan_sweep) with the cost of
 // the dearest slice: what one frame pays when the tracking stage spreads its full scans.
+// Every result also splits the rates by face size and, when a flags file is given (--flags, or
+// flags.csv beside --gt: WIDER FACE's pose/occlusion/blur/... codes), by flag value
+// (detection_buckets.hpp): "by_size" and "by_flag".
 #include "command.hpp"
+#include "detection_buckets.hpp"
 
 #include <minder/core/detect/factory.hpp>
 #include <minder/core/detect/grouping.hpp>
@@ -29,6 +33,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -38,11 +43,12 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace mc = minder::core;
+using minder::eval::TruthFace;
 using minder::eval::UsageError;
 
 struct Sample {
   std::string name;
-  std::vector<cv::Rect2f> faces;
+  std::vector<TruthFace> faces;
 };
 
 std::vector<std::string> split_csv(const std::string& line) {
@@ -55,11 +61,11 @@ std::vector<std::string> split_csv(const std::string& line) {
 
 // Rows "split,image,x,y,w,h" (a header line is skipped). Returns image -> boxes, and the set of
 // images named by any row of any split.
-std::map<std::string, std::vector<cv::Rect2f>> read_gt(const fs::path& file, const std::string& split,
+std::map<std::string, std::vector<TruthFace>> read_gt(const fs::path& file, const std::string& split,
                                                        std::set<std::string>& listed) {
   std::ifstream in(file);
   if (!in) throw UsageError("cannot read --gt " + file.string());
-  std::map<std::string, std::vector<cv::Rect2f>> gt;
+  std::map<std::string, std::vector<TruthFace>> gt;
   std::string line;
   int row = 0;
   while (std::getline(in, line)) {
@@ -71,8 +77,7 @@ std::map<std::string, std::vector<cv::Rect2f>> read_gt(const fs::path& file, con
     listed.insert(cells[1]);
     if (!split.empty() && cells[0] != split) continue;
     try {
-      gt[cells[1]].emplace_back(std::stof(cells[2]), std::stof(cells[3]), std::stof(cells[4]),
-                                std::stof(cells[5]));
+      gt[cells[1]].push_back({{std::stof(cells[2]), std::stof(cells[3]), std::stof(cells[4]), std::stof(cells[5])}, {}});
     } catch (const std::exception&) {
       throw UsageError(file.string() + ":" + std::to_string(row) + ": bad box");
     }
@@ -87,6 +92,14 @@ bool is_image(const fs::path& p) {
   return kExt.count(ext) != 0;
 }
 
+// The attribute flags: --flags FILE, else a flags.csv beside the ground truth, else none.
+std::optional<fs::path> flags_file(const minder::eval::Args& args) {
+  if (args.has("flags")) return fs::path(args.str("flags"));
+  const fs::path beside = fs::path(args.str("gt")).parent_path() / "flags.csv";
+  if (fs::exists(beside)) return beside;
+  return std::nullopt;
+}
+
 // With --split: the images with rows in that split. Otherwise every image in DIR (those
 // without rows have no faces), or with --listed-only just the images the CSV names.
 std::vector<Sample> load_samples(const minder::eval::Args& args) {
@@ -95,6 +108,7 @@ std::vector<Sample> load_samples(const minder::eval::Args& args) {
   const std::string split = args.str_or("split", "");
   std::set<std::string> listed;
   auto gt = read_gt(args.str("gt"), split, listed);
+  if (const auto flags = flags_file(args)) minder::eval::read_flags(*flags, gt);
   std::vector<Sample> samples;
   for (const auto& entry : fs::directory_iterator(dir)) {
     if (!entry.is_regular_file() || !is_image(entry.path())) continue;
@@ -102,7 +116,7 @@ std::vector<Sample> load_samples(const minder::eval::Args& args) {
     const bool in_split = gt.count(name) != 0;
     if (!split.empty() && !in_split) continue;
     if (args.has("listed-only") && listed.count(name) == 0) continue;
-    samples.push_back({name, in_split ? gt[name] : std::vector<cv::Rect2f>{}});
+    samples.push_back({name, in_split ? gt[name] : std::vector<TruthFace>{}});
   }
   std::sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return a.name < b.name; });
   if (samples.empty()) throw UsageError("no images to evaluate in " + dir.string());
@@ -119,23 +133,30 @@ double thread_cpu_ms() {
   return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
 }
 
-// Number of ground-truth faces matched, greedily by descending IoU.
-int count_matches(const std::vector<mc::Detection>& found, const std::vector<cv::Rect2f>& truth,
-                  double min_iou) {
+// Which detections and which ground-truth faces were matched, greedily by descending IoU.
+struct Matching {
+  std::vector<bool> found, truth;
+  int matched = 0;
+};
+
+Matching match(const std::vector<mc::Detection>& found, const std::vector<TruthFace>& truth, double min_iou) {
   struct Pair { float iou; std::size_t d, t; };
   std::vector<Pair> pairs;
   for (std::size_t d = 0; d < found.size(); ++d)
     for (std::size_t t = 0; t < truth.size(); ++t)
-      if (const float v = mc::iou(found[d].box, truth[t]); v >= min_iou) pairs.push_back({v, d, t});
+      if (const float v = mc::iou(found[d].box, truth[t].box); v >= min_iou) pairs.push_back({v, d, t});
   std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.iou > b.iou; });
-  std::vector<bool> used_d(found.size()), used_t(truth.size());
-  int matched = 0;
+  Matching m{std::vector<bool>(found.size()), std::vector<bool>(truth.size()), 0};
   for (const Pair& p : pairs) {
-    if (used_d[p.d] || used_t[p.t]) continue;
-    used_d[p.d] = used_t[p.t] = true;
-    ++matched;
+    if (m.found[p.d] || m.truth[p.t]) continue;
+    m.found[p.d] = m.truth[p.t] = true;
+    ++m.matched;
   }
-  return matched;
+  return m;
+}
+
+int count_matches(const std::vector<mc::Detection>& found, const std::vector<TruthFace>& truth, double min_iou) {
+  return match(found, truth, min_iou).matched;
 }
 
 nlohmann::json evaluate(const std::string& label, mc::FaceDetector& detector,
@@ -144,12 +165,17 @@ nlohmann::json evaluate(const std::string& label, mc::FaceDetector& detector,
   (void)detector.detect(images.front());  // warm-up: lazy allocations, DNN graph set-up
   int faces = 0, detected = 0, reported = 0;
   double ms = 0.0, megapixels = 0.0;
+  minder::eval::BucketCounts buckets;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const double t0 = thread_cpu_ms();
     const auto found = detector.detect(images[i]);
     ms += thread_cpu_ms() - t0;
     megapixels += static_cast<double>(images[i].total()) / 1e6;
-    const int matched = count_matches(found, samples[i].faces, min_iou);
+    const Matching m = match(found, samples[i].faces, min_iou);
+    for (std::size_t t = 0; t < samples[i].faces.size(); ++t) buckets.add_face(samples[i].faces[t], m.truth[t]);
+    for (std::size_t d = 0; d < found.size(); ++d)
+      if (!m.found[d]) buckets.add_false_positive(found[d].box);
+    const int matched = m.matched;
     faces += static_cast<int>(samples[i].faces.size());
     detected += matched;
     reported += static_cast<int>(found.size());
@@ -168,7 +194,10 @@ nlohmann::json evaluate(const std::string& label, mc::FaceDetector& detector,
   }
   const int false_positives = reported - detected;
   const double denom = std::max(1, faces);
+  nlohmann::json by_bucket = buckets.to_json();
   return {{"method", label},
+          {"by_size", std::move(by_bucket["by_size"])},
+          {"by_flag", std::move(by_bucket["by_flag"])},
           {"images", samples.size()},
           {"faces", faces},
           {"detected", detected},
@@ -324,8 +353,9 @@ const minder::eval::Registration kDetection{{
     "detection",
     "--images DIR --gt FILE [--split NAME] [--method haar|skin|dnn|hog|fused|all] [--iou 0.3] "
     "[--listed-only] [--grey] [--config FILE] [--dnn-model PB] [--cascade XML] [--grouping opencv|paper] "
-    "[--threads 1] [--sweep N]",
-    {"images", "gt", "split", "method", "iou", "config", "dnn-model", "cascade", "grouping", "threads", "sweep"},
+    "[--threads 1] [--sweep N] [--flags FILE]",
+    {"images", "gt", "split", "method", "iou", "config", "dnn-model", "cascade", "grouping", "threads", "sweep",
+     "flags"},
     {"listed-only", "grey"},
     run,
 }};
