@@ -12,6 +12,7 @@
 // mean time of the same images resized to 640x480 (timed only, not scored). `--method all` runs every method (and the cascade/grouping variants)
 // on the same images in the same process and returns an object keyed by variant. --grey feeds
 // the images as 8UC1 (the grey-video case); --listed-only skips images the CSV never names.
+// --centred-face scores folders of one-face photos without boxes (see evaluate_centred).
 // --sweep N adds, per method, the same images scanned as N slices (plan_sweep) with the cost of
 // the dearest slice: what one frame pays when the tracking stage spreads its full scans.
 // Every result also splits the rates by face size and, when a flags file is given (--flags, or
@@ -125,6 +126,21 @@ std::vector<Sample> load_samples(const minder::eval::Args& args) {
   return samples;
 }
 
+// --centred-face: every image under DIR (recursively, in name order), each holding one face at
+// its centre and no box file (the recognition sets: LFW, Yale B, AT&T crops).
+std::vector<Sample> load_centred_samples(const minder::eval::Args& args) {
+  const fs::path dir = args.str("images");
+  if (!fs::is_directory(dir)) throw UsageError("--images is not a directory: " + dir.string());
+  if (args.has("gt") || args.has("sweep")) throw UsageError("--centred-face takes no --gt and no --sweep");
+  std::vector<Sample> samples;
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    if (entry.is_regular_file() && is_image(entry.path()))
+      samples.push_back({fs::relative(entry.path(), dir).string(), {}});
+  std::sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return a.name < b.name; });
+  if (samples.empty()) throw UsageError("no images to evaluate in " + dir.string());
+  return samples;
+}
+
 constexpr double kVgaMegapixels = 640.0 * 480.0 / 1e6;
 
 double thread_cpu_ms() {
@@ -210,6 +226,28 @@ nlohmann::json evaluate(const std::string& label, mc::FaceDetector& detector,
           {"ms_per_megapixel", megapixels > 0 ? ms / megapixels : 0.0},
           {"ms_per_640x480", megapixels > 0 ? ms / megapixels * kVgaMegapixels : 0.0},
           {"ms_on_640x480", vga_ms / static_cast<double>(images.size())}};
+}
+
+// --centred-face: the share of images with a reported box that contains the image's centre (the
+// face), and the other boxes (other faces in the photo, or false detections; not told apart).
+nlohmann::json evaluate_centred(const std::string& label, mc::FaceDetector& detector,
+                                const std::vector<Sample>& samples, const std::vector<cv::Mat>& images) {
+  (void)detector.detect(images.front());
+  int centred = 0, others = 0;
+  double ms = 0.0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const double t0 = thread_cpu_ms();
+    const auto found = detector.detect(images[i]);
+    ms += thread_cpu_ms() - t0;
+    const cv::Point2f centre(images[i].cols / 2.f, images[i].rows / 2.f);
+    const auto hit = std::find_if(found.begin(), found.end(), [&](const mc::Detection& d) { return d.box.contains(centre); });
+    if (hit == found.end()) std::cerr << label << " " << samples[i].name << ": no centred face\n";
+    centred += hit != found.end() ? 1 : 0;
+    others += static_cast<int>(found.size()) - (hit != found.end() ? 1 : 0);
+  }
+  const auto n = static_cast<double>(samples.size());
+  return {{"method", label},          {"images", samples.size()},  {"with_centred_face", centred},
+          {"centred_rate", centred / n}, {"other_boxes", others}, {"ms_per_image", ms / n}};
 }
 
 // The same images scanned as a sweep of `pieces` slices (FaceDetector::plan_sweep, as the
@@ -310,7 +348,8 @@ std::vector<std::pair<std::string, mc::DetectorParams>> all_variants(const mc::D
 }
 
 nlohmann::json run(const minder::eval::Args& args) {
-  const std::vector<Sample> samples = load_samples(args);
+  const bool centred = args.has("centred-face");
+  const std::vector<Sample> samples = centred ? load_centred_samples(args) : load_samples(args);
   std::vector<cv::Mat> images;
   for (const Sample& s : samples) {
     images.push_back(cv::imread((fs::path(args.str("images")) / s.name).string(),
@@ -336,6 +375,7 @@ nlohmann::json run(const minder::eval::Args& args) {
     if (!m) throw UsageError("--method must be haar, skin, dnn, hog, fused or all, got '" + method + "'");
     params.method = *m;
     auto detector = build(params);
+    if (centred) return evaluate_centred(method, *detector, samples, images);
     auto result = evaluate(method, *detector, samples, images, min_iou);
     if (sweep > 1) result["sweep"] = evaluate_sweep(*detector, samples, images, sweep, min_iou);
     return result;
@@ -343,6 +383,10 @@ nlohmann::json run(const minder::eval::Args& args) {
   nlohmann::json out = nlohmann::json::object();
   for (const auto& [label, p] : all_variants(params)) {
     auto detector = build(p);
+    if (centred) {
+      out[label] = evaluate_centred(label, *detector, samples, images);
+      continue;
+    }
     out[label] = evaluate(label, *detector, samples, images, min_iou);
     if (sweep > 1) out[label]["sweep"] = evaluate_sweep(*detector, samples, images, sweep, min_iou);
   }
@@ -351,12 +395,12 @@ nlohmann::json run(const minder::eval::Args& args) {
 
 const minder::eval::Registration kDetection{{
     "detection",
-    "--images DIR --gt FILE [--split NAME] [--method haar|skin|dnn|hog|fused|all] [--iou 0.3] "
+    "--images DIR (--gt FILE [--split NAME] | --centred-face) [--method haar|skin|dnn|hog|fused|all] [--iou 0.3] "
     "[--listed-only] [--grey] [--config FILE] [--dnn-model PB] [--cascade XML] [--grouping opencv|paper] "
     "[--threads 1] [--sweep N] [--flags FILE]",
     {"images", "gt", "split", "method", "iou", "config", "dnn-model", "cascade", "grouping", "threads", "sweep",
      "flags"},
-    {"listed-only", "grey"},
+    {"listed-only", "grey", "centred-face"},
     run,
 }};
 

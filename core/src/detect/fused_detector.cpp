@@ -45,6 +45,8 @@ constexpr float kVerifierWidth = 0.859f;
 // A/B/C seeds 1-3 (README): -0.6 and -1.5 differ from -1.0 by at most 0.007 mc, except that
 // -1.5 gives C seed 1 two id switches.
 constexpr double kPlacementMinMargin = -1.0;
+// dlib's frontal detector window: the smallest face its scan finds, pixels.
+constexpr double kHogWindow = 80.0;
 
 bool is_window_skin(const cv::Vec3b& px) {
   const Yuv c = bgr_to_yuv(px[0], px[1], px[2]);
@@ -56,6 +58,11 @@ cv::Point2f centre_of(const cv::Rect2f& r) { return {r.x + r.width / 2, r.y + r.
 bool confirms(const cv::Rect2f& hit, const cv::Rect2f& proposal) {
   return proposal.contains(centre_of(hit)) && hit.width < kConfirmSizeRatio * proposal.width &&
          proposal.width < kConfirmSizeRatio * hit.width;
+}
+
+// Two boxes of one face from different scans (the verifier's and the direct pass's): the overlap of boxes of different pyramid levels can stay below kDuplicateIou.
+bool same_face(const cv::Rect2f& face, const cv::Rect2f& other) {
+  return iou(face, other) > kDuplicateIou || face.contains(centre_of(other)) || other.contains(centre_of(face));
 }
 
 cv::Rect scale_rect(const cv::Rect& r, double s) {
@@ -105,6 +112,9 @@ const FusedParams& checked(const FusedParams& params) {
     throw std::invalid_argument("fused.min_skin_share must be in [0, 1]");
   if (params.max_search_share < 0.0 || params.max_search_share > 1.0)
     throw std::invalid_argument("fused.max_search_share must be in [0, 1]");
+  if (params.skinless_min_score < params.verify_min_score)
+    throw std::invalid_argument("fused.skinless_min_score must be >= fused.verify_min_score");
+  if (params.direct_scan_pixels < 0) throw std::invalid_argument("fused.direct_scan_pixels must be >= 0");
   return params;
 }
 }  // namespace
@@ -112,12 +122,9 @@ const FusedParams& checked(const FusedParams& params) {
 FusedDetector::FusedDetector(const FusedParams& params)
     : params_(checked(params)),
       proposer_(params.cascade, params.coarse_stages, params.small_coarse_stages),
-      verifier_(params.verify_levels) {
+      verifier_(params.verify_levels),
+      direct_(0) {
   if (!params_.candidate_cascade.empty()) second_.emplace(params_.candidate_cascade);
-}
-
-std::optional<Detection> FusedDetector::verify(const cv::Mat& image, const cv::Rect2f& box) {
-  return best_verifier_hit(image, box, params_.verify_min_score);
 }
 
 std::optional<Detection> FusedDetector::placed_candidate(const cv::Mat& image, Detection candidate) {
@@ -163,6 +170,30 @@ std::optional<Detection> FusedDetector::best_verifier_hit(const cv::Mat& image, 
   // Verified only at the confirming margin: a placement hit below it says where, not whether.
   return Detection{unscale_box(best->box, scale, cv::Point2f(crop.tl())), margin_to_score(best->score),
                    best->score >= params_.verify_min_score};
+}
+
+std::vector<Detection> FusedDetector::direct_faces(const cv::Mat& image, const cv::Rect& roi, int min_face,
+                                                   int max_size) {
+  // The region is shrunk to at most direct_scan_pixels, so the pass costs at most a scan of that
+  // many pixels whatever the frame's size; in exchange it finds only faces of at least dlib's
+  // window over that scale (smaller regions keep their resolution: every face from the window up).
+  const double scale = std::min(1.0, std::sqrt(params_.direct_scan_pixels / static_cast<double>(roi.area())));
+  if (max_size > 0 && kHogWindow / scale > max_size) return {};
+  cv::Mat grey = to_grey(image(roi));
+  if (scale < 1.0) cv::resize(grey, grey, {}, scale, scale, cv::INTER_AREA);
+  std::vector<Detection> found;
+  const bool colour = image.type() == CV_8UC3 && has_colour(image(roi));
+  for (const Detection& h : direct_.scan(grey, 0, params_.verify_min_score)) {
+    const cv::Rect2f box = unscale_box(h.box, scale, cv::Point2f(roi.tl()));
+    // The same evidence rule as for proposals (step 3).
+    if (colour && h.score < params_.skinless_min_score && centre_skin_share(image, box) < params_.min_skin_share)
+      continue;
+    // Only a slice's own upper bound applies: dlib's box of a face filling the frame is wider
+    // than the frame, which the search's frame-relative limit would refuse.
+    if (box.width < min_face || (max_size > 0 && box.width > max_size)) continue;
+    found.push_back({box, margin_to_score(h.score), true});
+  }
+  return found;
 }
 
 std::vector<cv::Rect> FusedDetector::search_windows(const cv::Mat& bgr, int min_face) const {
@@ -309,8 +340,12 @@ std::vector<Detection> FusedDetector::run(const cv::Mat& image, const cv::Rect& 
       if (std::any_of(confirmed.begin(), confirmed.end(),
                       [&](const Detection& c) { return iou(c.box, p.box) > kAlreadyConfirmedIou; }))
         continue;
-      if (colour && centre_skin_share(image, p.box) < params_.min_skin_share) continue;
-      if (auto v = verify(image, p.box)) confirmed.push_back(*v);
+      // Skin is evidence, not a veto: faces in coloured light or of dark skin under a cast fail
+      // the skin rule though dlib confirms them, so a skinless proposal needs a surer verifier.
+      const bool skin = !colour || centre_skin_share(image, p.box) >= params_.min_skin_share;
+      if (auto v = best_verifier_hit(image, p.box, skin ? params_.verify_min_score : params_.skinless_min_score);
+          v && v->verified)
+        confirmed.push_back(*v);
     }
     // Candidates need the skin cue: on grey frames a cascade hit alone is too weak a hint.
     if (!candidates || !colour) continue;
@@ -324,13 +359,19 @@ std::vector<Detection> FusedDetector::run(const cv::Mat& image, const cv::Rect& 
       else if (!new_faces) candidates->push_back(c);
     }
   }
+  // Faces the proposer missed (at a frame's edge, turned, oddly lit) that dlib finds on its own;
+  // not around live tracks, which the proposals already cover.
   confirmed = suppress_overlaps(std::move(confirmed), kDuplicateIou);
+  if (params_.direct_scan_pixels > 0 && (!candidates || new_faces))
+    for (Detection& d : direct_faces(image, roi, lo, max_size))
+      if (std::none_of(confirmed.begin(), confirmed.end(), [&](const Detection& c) { return same_face(c.box, d.box); }))
+        confirmed.push_back(d);
   if (candidates) {
     // The candidate cascade finds most confirmed faces too: those are faces, not candidates.
     *candidates = suppress_overlaps(std::move(*candidates), kDuplicateIou);
     std::erase_if(*candidates, [&](const Detection& c) {
       return std::any_of(confirmed.begin(), confirmed.end(), [&](const Detection& f) {
-        return iou(f.box, c.box) > kDuplicateIou || f.box.contains((c.box.tl() + c.box.br()) * 0.5f);
+        return iou(f.box, c.box) > kDuplicateIou || f.box.contains(centre_of(c.box));
       });
     });
   }

@@ -21,12 +21,18 @@ namespace minder::core::detail {
 //     Proposals are mapped back to full-resolution coordinates. With `coarse_stages` the levels
 //     of faces >= twice the window are scanned coarse-to-fine, with `small_coarse_stages` the
 //     smaller ones too (CascadeScanner::raw_hits).
-//  3. On colour frames a proposal whose centre holds too little skin is refused outright.
-//  4. The survivor's neighbourhood is cropped from the full-resolution image, scaled so the
+//  3. On colour frames a proposal whose centre holds too little skin needs a higher verifier
+//     margin (`skinless_min_score`) than one with skin: skin is evidence, not a veto.
+//  4. The proposal's neighbourhood is cropped from the full-resolution image, scaled so the
 //     proposal is `verify_size` wide, and dlib's HOG detector scans only `verify_levels`
 //     pyramid levels of that crop: it must find a face overlapping the proposal. The scale is
 //     known, so the few levels around it are all that need scanning; the two detectors' errors
 //     are largely independent (local binary patterns vs gradient orientation).
+//  5. Direct pass (detect() and full scans, not windows around live tracks): dlib's detector
+//     also scans the region itself, shrunk to at most `direct_scan_pixels`: the faces the
+//     proposer missed and dlib finds alone (turned, at the frame's edge, filling the frame).
+//     Its cost is bounded by the pixel budget; it covers faces of at least 80 px over the
+//     shrink scale. Duplicates of confirmed proposals are suppressed (best score kept).
 // Box = the verifier's (tight, like the ground truth), score = verifier's margin mapped to (0,1).
 // Candidates (scan, colour frames only): a second cascade (`candidate_cascade`, Haar frontal by
 // default: it accepts faces turned a little, which neither the LBP proposer nor dlib's HOG does)
@@ -56,11 +62,13 @@ class FusedDetector final : public RegionDetector {
   [[nodiscard]] std::vector<ScanSlice> plan_sweep(cv::Size size, int pieces) const override;
 
  private:
+  // dlib's detector over `roi` shrunk to at most `direct_scan_pixels` pixels, faces at least
+  // min_face and (max_size > 0, a slice's bound) at most max_size wide, in `image` coordinates.
+  [[nodiscard]] std::vector<Detection> direct_faces(const cv::Mat& image, const cv::Rect& roi, int min_face,
+                                                    int max_size);
   [[nodiscard]] std::vector<cv::Rect> search_windows(const cv::Mat& bgr, int min_face) const;
   [[nodiscard]] std::vector<Detection> propose(const cv::Mat& small, const cv::Rect& window,
                                                int min_face, int max_face);
-  // `box` in `image` coordinates (BGR or grey, the whole image).
-  [[nodiscard]] std::optional<Detection> verify(const cv::Mat& image, const cv::Rect2f& box);
   // The verifier's strongest hit of margin >= `min_margin` that confirms `box` (centre inside,
   // similar width), in `image` coordinates.
   [[nodiscard]] std::optional<Detection> best_verifier_hit(const cv::Mat& image, const cv::Rect2f& box,
@@ -88,6 +96,7 @@ class FusedDetector final : public RegionDetector {
   FusedParams params_;
   CascadeScanner proposer_;
   HogScanner verifier_;
+  HogScanner direct_;  // the direct pass: every pyramid level
   std::optional<CascadeScanner> second_;  // the candidate cascade, when configured
 };
 

@@ -58,11 +58,13 @@ void read_fused(SectionReader& s, core::FusedParams& p) {
   s.number("min_size_fraction", p.min_size_fraction, 0.0, 1.0);
   s.number("max_size_fraction", p.max_size_fraction, 0.01, 1.0);
   s.number("min_skin_share", p.min_skin_share, 0.0, 1.0);
+  s.number("skinless_min_score", p.skinless_min_score, -kInf, kInf);
   s.number("max_search_share", p.max_search_share, 0.0, 1.0);
   s.number("verify_margin", p.verify_margin, 0.0, 2.0);
   s.integer("verify_size", p.verify_size, 80, 400);
   s.integer("verify_levels", p.verify_levels, 0, 10);
   s.number("verify_min_score", p.verify_min_score, -kInf, kInf);
+  s.integer("direct_scan_pixels", p.direct_scan_pixels, 0, 100000000);
   s.boolean("candidate_between_levels", p.candidate_between_levels);
 }
 

@@ -85,13 +85,18 @@ struct FusedParams {
   int min_size = 32;             // smallest face proposed, pixels of the original frame
   double min_size_fraction = 0.0;
   double max_size_fraction = 1.0;
-  double min_skin_share = 0.1;   // colour frames: skin share of the proposal's centre
+  double min_skin_share = 0.1;   // colour frames: skin share of a proposal's or candidate's centre
+  double skinless_min_score = 0.5;  // colour frames: the verifier margin a proposal with less skin
+                                 // needs (>= verify_min_score); candidates need the skin
   double max_search_share = 0.5; // colour frames: scan only around skin while it covers less
   double verify_margin = 0.2;    // crop around a proposal for the verifier, in face widths
   int verify_size = 85;          // the crop is scaled so the proposal is this wide
   int verify_levels = 1;         // HOG pyramid levels scanned in the crop (0 = all); 1 = the
                                  // proposal's own scale: the same faces as 2 on dlib_faces (README)
   double verify_min_score = 0.0; // verifier's SVM margin needed to confirm (dlib's own threshold)
+  int direct_scan_pixels = 76800;// the verifier also scans the frame itself shrunk to at most this
+                                 // many pixels (640x480 -> 320x240: faces >= 160 px), for faces the
+                                 // proposer misses; cost bounded by the budget; 0 = off
   // Candidates (FaceDetector::scan only, colour frames): this cascade scans the search windows
   // too; its faces that the verifier did not confirm are candidates ("" = none).
   std::string candidate_cascade = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml";
