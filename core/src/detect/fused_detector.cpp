@@ -359,10 +359,12 @@ std::vector<Detection> FusedDetector::run(const cv::Mat& image, const cv::Rect& 
       else if (!new_faces) candidates->push_back(c);
     }
   }
-  // Faces the proposer missed (at a frame's edge, turned, oddly lit) that dlib finds on its own;
-  // not around live tracks, which the proposals already cover.
   confirmed = suppress_overlaps(std::move(confirmed), kDuplicateIou);
-  if (params_.direct_scan_pixels > 0 && (!candidates || new_faces))
+  // Faces the proposer missed (at a frame's edge, turned, oddly lit) that dlib finds on its own:
+  // in a whole-image detect() and in scans for new faces, not in the size-bounded windows around
+  // live tracks (detect with bounds, or a scan with new_faces false), which proposals cover.
+  const bool looks_for_new_faces = candidates ? new_faces : min_size == 0 && max_size == 0;
+  if (params_.direct_scan_pixels > 0 && looks_for_new_faces)
     for (Detection& d : direct_faces(image, roi, lo, max_size))
       if (std::none_of(confirmed.begin(), confirmed.end(), [&](const Detection& c) { return same_face(c.box, d.box); }))
         confirmed.push_back(d);

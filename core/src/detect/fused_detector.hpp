@@ -28,7 +28,8 @@ namespace minder::core::detail {
 //     pyramid levels of that crop: it must find a face overlapping the proposal. The scale is
 //     known, so the few levels around it are all that need scanning; the two detectors' errors
 //     are largely independent (local binary patterns vs gradient orientation).
-//  5. Direct pass (detect() and full scans, not windows around live tracks): dlib's detector
+//  5. Direct pass (detect() without size bounds and scans with new_faces; not the size-bounded
+//     windows around live tracks): dlib's detector
 //     also scans the region itself, shrunk to at most `direct_scan_pixels`: the faces the
 //     proposer missed and dlib finds alone (turned, at the frame's edge, filling the frame).
 //     Its cost is bounded by the pixel budget; it covers faces of at least 80 px over the

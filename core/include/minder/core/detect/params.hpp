@@ -94,8 +94,8 @@ struct FusedParams {
   int verify_levels = 1;         // HOG pyramid levels scanned in the crop (0 = all); 1 = the
                                  // proposal's own scale: the same faces as 2 on dlib_faces (README)
   double verify_min_score = 0.0; // verifier's SVM margin needed to confirm (dlib's own threshold)
-  int direct_scan_pixels = 76800;// the verifier also scans the frame itself shrunk to at most this
-                                 // many pixels (640x480 -> 320x240: faces >= 160 px), for faces the
+  int direct_scan_pixels = 43200;// the verifier also scans the frame itself shrunk to at most this
+                                 // many pixels (640x480 -> 240x180: faces >= 213 px), for faces the
                                  // proposer misses; cost bounded by the budget; 0 = off
   // Candidates (FaceDetector::scan only, colour frames): this cascade scans the search windows
   // too; its faces that the verifier did not confirm are candidates ("" = none).
