@@ -127,6 +127,12 @@ TEST(FusedDetector, RefusesBadSpeedParameters) {
   p = fused();
   p.fused.max_search_share = 2.0;
   EXPECT_THROW((void)mc::create_face_detector(p), std::invalid_argument);
+  p = fused();
+  p.fused.direct_scan_pixels = -1;
+  EXPECT_THROW((void)mc::create_face_detector(p), std::invalid_argument);
+  p = fused();
+  p.fused.skinless_min_score = p.fused.verify_min_score - 0.1;  // less skin must never mean less proof
+  EXPECT_THROW((void)mc::create_face_detector(p), std::invalid_argument);
 }
 
 TEST(FusedDetector, SweepSlicesTogetherFindWhatTheFullScanFinds) {
