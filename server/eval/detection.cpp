@@ -44,6 +44,7 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace mc = minder::core;
+using minder::eval::split_csv;
 using minder::eval::TruthFace;
 using minder::eval::UsageError;
 
@@ -51,14 +52,6 @@ struct Sample {
   std::string name;
   std::vector<TruthFace> faces;
 };
-
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(cell);
-  return out;
-}
 
 // Rows "split,image,x,y,w,h" (a header line is skipped). Returns image -> boxes, and the set of
 // images named by any row of any split.

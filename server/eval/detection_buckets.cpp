@@ -11,14 +11,6 @@ namespace minder::eval {
 
 namespace {
 
-std::vector<std::string> cells_of(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(cell);
-  return out;
-}
-
 int to_int(const std::string& cell, const std::string& where) {
   try {
     std::size_t used = 0;
@@ -43,13 +35,21 @@ double rate(int part, int whole) { return whole > 0 ? static_cast<double>(part) 
 
 }  // namespace
 
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  return out;
+}
+
 void read_flags(const std::filesystem::path& file, std::map<std::string, std::vector<TruthFace>>& faces) {
   std::ifstream in(file);
   if (!in) throw UsageError("cannot read flags file " + file.string());
   std::string line;
   if (!std::getline(in, line)) throw UsageError(file.string() + ": empty");
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  const std::vector<std::string> header = cells_of(line);
+  const std::vector<std::string> header = split_csv(line);
   const auto column = [&](const std::string& name) {
     const auto it = std::find(header.begin(), header.end(), name);
     if (it == header.end()) throw UsageError(file.string() + ": no column '" + name + "'");
@@ -63,7 +63,7 @@ void read_flags(const std::filesystem::path& file, std::map<std::string, std::ve
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     const std::string where = file.string() + ":" + std::to_string(row);
-    const std::vector<std::string> cells = cells_of(line);
+    const std::vector<std::string> cells = split_csv(line);
     if (cells.size() != header.size()) throw UsageError(where + ": expected " + std::to_string(header.size()) + " columns");
     const auto it = faces.find(cells[image]);
     const int index = to_int(cells[face], where);

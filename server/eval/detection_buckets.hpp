@@ -23,6 +23,9 @@ struct TruthFace {
 // The attribute columns read from a flags file, in output order.
 inline constexpr std::array<const char*, 5> kFlagNames{"pose", "occlusion", "blur", "illumination", "expression"};
 
+// The comma-separated cells of one CSV line (no quoting, as the evaluation sets write them).
+[[nodiscard]] std::vector<std::string> split_csv(const std::string& line);
+
 // Reads WIDER FACE's flags.csv (`split,image,face,x,y,w,h,blur,expression,illumination,
 // occlusion,pose,invalid`; header required, columns found by name) into `faces` (image ->
 // faces, as read from the ground-truth boxes): row `face` of an image gives the flags of that
