@@ -108,3 +108,22 @@ TEST(DetectionRegression, SsdFindsFacesWhenTheModelIsThere) {
   EXPECT_EQ(s.detected, 3);
   EXPECT_EQ(s.false_positives, 0);
 }
+
+// With the SSD configured, the fused detector adds its faces: on dlib_faces it finds at least
+// what the SSD finds alone, with no more false positives.
+TEST(DetectionRegression, FusedWithTheSsdFindsAtLeastWhatTheSsdFinds) {
+  MINDER_REQUIRE_SHARED_DATA(model_dir, "models/opencv_dnn_ssd_face");
+  MINDER_REQUIRE_SHARED_DATA(dir, "detection/dlib_faces");
+  const Truth truth = read_truth(dir / "gt_boxes.csv");
+  mc::DetectorParams p;
+  p.dnn.model = (model_dir / "opencv_face_detector_uint8.pb").string();
+  auto fused = mc::create_face_detector(p);
+  EXPECT_EQ(fused->name(), "fused");
+  p.method = mc::DetectorMethod::dnn;
+  auto ssd = mc::create_face_detector(p);
+  const Score with_ssd = score(*fused, dir, truth, false);
+  const Score ssd_alone = score(*ssd, dir, truth, false);
+  EXPECT_GE(with_ssd.detected, ssd_alone.detected);
+  EXPECT_GE(with_ssd.detected, 42);  // detection rate >= 0.97
+  EXPECT_LE(with_ssd.false_positives, ssd_alone.false_positives);
+}

@@ -14,7 +14,7 @@ std::unique_ptr<FaceDetector> create_face_detector(const DetectorParams& params)
     case DetectorMethod::skin: return std::make_unique<detail::SkinDetector>(params.skin);
     case DetectorMethod::dnn: return std::make_unique<detail::DnnDetector>(params.dnn);
     case DetectorMethod::hog: return std::make_unique<detail::HogDetector>(params.hog);
-    case DetectorMethod::fused: return std::make_unique<detail::FusedDetector>(params.fused);
+    case DetectorMethod::fused: return std::make_unique<detail::FusedDetector>(params.fused, params.dnn);
   }
   throw std::invalid_argument("unknown detector method");
 }

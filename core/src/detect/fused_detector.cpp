@@ -119,12 +119,13 @@ const FusedParams& checked(const FusedParams& params) {
 }
 }  // namespace
 
-FusedDetector::FusedDetector(const FusedParams& params)
+FusedDetector::FusedDetector(const FusedParams& params, const DnnParams& network)
     : params_(checked(params)),
       proposer_(params.cascade, params.coarse_stages, params.small_coarse_stages),
       verifier_(params.verify_levels),
       direct_(0) {
   if (!params_.candidate_cascade.empty()) second_.emplace(params_.candidate_cascade);
+  if (!network.model.empty()) network_.emplace(network);
 }
 
 std::optional<Detection> FusedDetector::placed_candidate(const cv::Mat& image, Detection candidate) {
@@ -364,10 +365,17 @@ std::vector<Detection> FusedDetector::run(const cv::Mat& image, const cv::Rect& 
   // in a whole-image detect() and in scans for new faces, not in the size-bounded windows around
   // live tracks (detect with bounds, or a scan with new_faces false), which proposals cover.
   const bool looks_for_new_faces = candidates ? new_faces : min_size == 0 && max_size == 0;
-  if (params_.direct_scan_pixels > 0 && looks_for_new_faces)
-    for (Detection& d : direct_faces(image, roi, lo, max_size))
+  const auto add_new = [&](std::vector<Detection> found) {
+    for (Detection& d : found)
       if (std::none_of(confirmed.begin(), confirmed.end(), [&](const Detection& c) { return same_face(c.box, d.box); }))
         confirmed.push_back(d);
+  };
+  if (params_.direct_scan_pixels > 0 && looks_for_new_faces) add_new(direct_faces(image, roi, lo, max_size));
+  if (network_ && looks_for_new_faces) {
+    std::vector<Detection> found = network_->detect_roi(image, roi);
+    std::erase_if(found, [&](const Detection& d) { return d.box.width < lo || (max_size > 0 && d.box.width > max_size); });
+    add_new(std::move(found));
+  }
   if (candidates) {
     // The candidate cascade finds most confirmed faces too: those are faces, not candidates.
     *candidates = suppress_overlaps(std::move(*candidates), kDuplicateIou);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "cascade_scanner.hpp"
+#include "dnn_detector.hpp"
 #include "hog_detector.hpp"
 #include "region_detector.hpp"
 
@@ -34,6 +35,8 @@ namespace minder::core::detail {
 //     proposer missed and dlib finds alone (turned, at the frame's edge, filling the frame).
 //     Its cost is bounded by the pixel budget; it covers faces of at least 80 px over the
 //     shrink scale. Duplicates of confirmed proposals are suppressed (best score kept).
+//  6. With the SSD model configured (DnnParams::model), its faces above its own confidence join
+//     in the same scans as the direct pass, where no face found so far is the same face.
 // Box = the verifier's (tight, like the ground truth), score = verifier's margin mapped to (0,1).
 // Candidates (scan, colour frames only): a second cascade (`candidate_cascade`, Haar frontal by
 // default: it accepts faces turned a little, which neither the LBP proposer nor dlib's HOG does)
@@ -49,8 +52,9 @@ namespace minder::core::detail {
 // Not thread-safe.
 class FusedDetector final : public RegionDetector {
  public:
-  // Throws std::invalid_argument for out-of-range parameters or an unreadable cascade.
-  explicit FusedDetector(const FusedParams& params);
+  // Throws std::invalid_argument for out-of-range parameters or an unreadable cascade or model.
+  // `network` with a model: its faces join the direct pass's (step 6 above).
+  explicit FusedDetector(const FusedParams& params, const DnnParams& network = {});
   [[nodiscard]] std::string_view name() const override { return "fused"; }
   [[nodiscard]] std::vector<Detection> detect_roi(const cv::Mat& image, const cv::Rect& roi) override;
   [[nodiscard]] std::vector<Detection> detect_sized(const cv::Mat& image, const cv::Rect& roi, int min_size,
@@ -98,6 +102,7 @@ class FusedDetector final : public RegionDetector {
   CascadeScanner proposer_;
   HogScanner verifier_;
   HogScanner direct_;  // the direct pass: every pyramid level
+  std::optional<DnnDetector> network_;  // the optional SSD, when detector.dnn_model is set
   std::optional<CascadeScanner> second_;  // the candidate cascade, when configured
 };
 
