@@ -361,10 +361,12 @@ std::vector<Detection> FusedDetector::run(const cv::Mat& image, const cv::Rect& 
     }
   }
   confirmed = suppress_overlaps(std::move(confirmed), kDuplicateIou);
-  // Faces the proposer missed (at a frame's edge, turned, oddly lit) that dlib finds on its own:
-  // in a whole-image detect() and in scans for new faces, not in the size-bounded windows around
-  // live tracks (detect with bounds, or a scan with new_faces false), which proposals cover.
-  const bool looks_for_new_faces = candidates ? new_faces : min_size == 0 && max_size == 0;
+  // Faces the proposer missed (at a frame's edge, turned, oddly lit) that dlib finds on its own,
+  // in a detect() of the whole image without size bounds only. Not in scans or windows (the
+  // tracker's paths), where every frame would pay for it and its boxes, from a coarse shrunk
+  // copy, would pull the tracks.
+  const bool whole_image = roi == cv::Rect(0, 0, image.cols, image.rows);
+  const bool looks_for_new_faces = !candidates && whole_image && min_size == 0 && max_size == 0;
   const auto add_new = [&](std::vector<Detection> found) {
     for (Detection& d : found)
       if (std::none_of(confirmed.begin(), confirmed.end(), [&](const Detection& c) { return same_face(c.box, d.box); }))

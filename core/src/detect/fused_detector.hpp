@@ -29,14 +29,14 @@ namespace minder::core::detail {
 //     pyramid levels of that crop: it must find a face overlapping the proposal. The scale is
 //     known, so the few levels around it are all that need scanning; the two detectors' errors
 //     are largely independent (local binary patterns vs gradient orientation).
-//  5. Direct pass (detect() without size bounds and scans with new_faces; not the size-bounded
-//     windows around live tracks): dlib's detector
+//  5. Direct pass (detect() of the whole image without size bounds only; not scan() nor
+//     windows, the tracker's paths): dlib's detector
 //     also scans the region itself, shrunk to at most `direct_scan_pixels`: the faces the
 //     proposer missed and dlib finds alone (turned, at the frame's edge, filling the frame).
 //     Its cost is bounded by the pixel budget; it covers faces of at least 80 px over the
 //     shrink scale. Duplicates of confirmed proposals are suppressed (best score kept).
 //  6. With the SSD model configured (DnnParams::model), its faces above its own confidence join
-//     in the same scans as the direct pass, where no face found so far is the same face.
+//     where the direct pass runs, where no face found so far is the same face.
 // Box = the verifier's (tight, like the ground truth), score = verifier's margin mapped to (0,1).
 // Candidates (scan, colour frames only): a second cascade (`candidate_cascade`, Haar frontal by
 // default: it accepts faces turned a little, which neither the LBP proposer nor dlib's HOG does)
