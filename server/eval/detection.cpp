@@ -36,7 +36,6 @@
 #include <map>
 #include <optional>
 #include <set>
-#include <sstream>
 
 #include <time.h>
 
