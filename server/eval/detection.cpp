@@ -12,9 +12,14 @@
 // mean time of the same images resized to 640x480 (timed only, not scored). `--method all` runs every method (and the cascade/grouping variants)
 // on the same images in the same process and returns an object keyed by variant. --grey feeds
 // the images as 8UC1 (the grey-video case); --listed-only skips images the CSV never names.
+// --centred-face scores folders of one-face photos without boxes (see evaluate_centred).
 // --sweep N adds, per method, the same images scanned as N slices (plan_sweep) with the cost of
 // the dearest slice: what one frame pays when the tracking stage spreads its full scans.
+// Every result also splits the rates by face size and, when a flags file is given (--flags, or
+// flags.csv beside --gt: WIDER FACE's pose/occlusion/blur/... codes), by flag value
+// (detection_buckets.hpp): "by_size" and "by_flag".
 #include "command.hpp"
+#include "detection_buckets.hpp"
 
 #include <minder/core/detect/factory.hpp>
 #include <minder/core/detect/grouping.hpp>
@@ -29,8 +34,8 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
-#include <sstream>
 
 #include <time.h>
 
@@ -38,28 +43,22 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace mc = minder::core;
+using minder::eval::split_csv;
+using minder::eval::TruthFace;
 using minder::eval::UsageError;
 
 struct Sample {
   std::string name;
-  std::vector<cv::Rect2f> faces;
+  std::vector<TruthFace> faces;
 };
-
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(cell);
-  return out;
-}
 
 // Rows "split,image,x,y,w,h" (a header line is skipped). Returns image -> boxes, and the set of
 // images named by any row of any split.
-std::map<std::string, std::vector<cv::Rect2f>> read_gt(const fs::path& file, const std::string& split,
+std::map<std::string, std::vector<TruthFace>> read_gt(const fs::path& file, const std::string& split,
                                                        std::set<std::string>& listed) {
   std::ifstream in(file);
   if (!in) throw UsageError("cannot read --gt " + file.string());
-  std::map<std::string, std::vector<cv::Rect2f>> gt;
+  std::map<std::string, std::vector<TruthFace>> gt;
   std::string line;
   int row = 0;
   while (std::getline(in, line)) {
@@ -71,8 +70,7 @@ std::map<std::string, std::vector<cv::Rect2f>> read_gt(const fs::path& file, con
     listed.insert(cells[1]);
     if (!split.empty() && cells[0] != split) continue;
     try {
-      gt[cells[1]].emplace_back(std::stof(cells[2]), std::stof(cells[3]), std::stof(cells[4]),
-                                std::stof(cells[5]));
+      gt[cells[1]].push_back({{std::stof(cells[2]), std::stof(cells[3]), std::stof(cells[4]), std::stof(cells[5])}, {}});
     } catch (const std::exception&) {
       throw UsageError(file.string() + ":" + std::to_string(row) + ": bad box");
     }
@@ -87,6 +85,14 @@ bool is_image(const fs::path& p) {
   return kExt.count(ext) != 0;
 }
 
+// The attribute flags: --flags FILE, else a flags.csv beside the ground truth, else none.
+std::optional<fs::path> flags_file(const minder::eval::Args& args) {
+  if (args.has("flags")) return fs::path(args.str("flags"));
+  const fs::path beside = fs::path(args.str("gt")).parent_path() / "flags.csv";
+  if (fs::exists(beside)) return beside;
+  return std::nullopt;
+}
+
 // With --split: the images with rows in that split. Otherwise every image in DIR (those
 // without rows have no faces), or with --listed-only just the images the CSV names.
 std::vector<Sample> load_samples(const minder::eval::Args& args) {
@@ -95,6 +101,7 @@ std::vector<Sample> load_samples(const minder::eval::Args& args) {
   const std::string split = args.str_or("split", "");
   std::set<std::string> listed;
   auto gt = read_gt(args.str("gt"), split, listed);
+  if (const auto flags = flags_file(args)) minder::eval::read_flags(*flags, gt);
   std::vector<Sample> samples;
   for (const auto& entry : fs::directory_iterator(dir)) {
     if (!entry.is_regular_file() || !is_image(entry.path())) continue;
@@ -102,12 +109,27 @@ std::vector<Sample> load_samples(const minder::eval::Args& args) {
     const bool in_split = gt.count(name) != 0;
     if (!split.empty() && !in_split) continue;
     if (args.has("listed-only") && listed.count(name) == 0) continue;
-    samples.push_back({name, in_split ? gt[name] : std::vector<cv::Rect2f>{}});
+    samples.push_back({name, in_split ? gt[name] : std::vector<TruthFace>{}});
   }
   std::sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return a.name < b.name; });
   if (samples.empty()) throw UsageError("no images to evaluate in " + dir.string());
   for (const auto& [name, boxes] : gt)
     if (!fs::exists(dir / name)) throw UsageError("ground truth names a missing image: " + name);
+  return samples;
+}
+
+// --centred-face: every image under DIR (recursively, in name order), each holding one face at
+// its centre and no box file (the recognition sets: LFW, Yale B, AT&T crops).
+std::vector<Sample> load_centred_samples(const minder::eval::Args& args) {
+  const fs::path dir = args.str("images");
+  if (!fs::is_directory(dir)) throw UsageError("--images is not a directory: " + dir.string());
+  if (args.has("gt") || args.has("sweep")) throw UsageError("--centred-face takes no --gt and no --sweep");
+  std::vector<Sample> samples;
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    if (entry.is_regular_file() && is_image(entry.path()))
+      samples.push_back({fs::relative(entry.path(), dir).string(), {}});
+  std::sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return a.name < b.name; });
+  if (samples.empty()) throw UsageError("no images to evaluate in " + dir.string());
   return samples;
 }
 
@@ -119,23 +141,30 @@ double thread_cpu_ms() {
   return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
 }
 
-// Number of ground-truth faces matched, greedily by descending IoU.
-int count_matches(const std::vector<mc::Detection>& found, const std::vector<cv::Rect2f>& truth,
-                  double min_iou) {
+// Which detections and which ground-truth faces were matched, greedily by descending IoU.
+struct Matching {
+  std::vector<bool> found, truth;
+  int matched = 0;
+};
+
+Matching match(const std::vector<mc::Detection>& found, const std::vector<TruthFace>& truth, double min_iou) {
   struct Pair { float iou; std::size_t d, t; };
   std::vector<Pair> pairs;
   for (std::size_t d = 0; d < found.size(); ++d)
     for (std::size_t t = 0; t < truth.size(); ++t)
-      if (const float v = mc::iou(found[d].box, truth[t]); v >= min_iou) pairs.push_back({v, d, t});
+      if (const float v = mc::iou(found[d].box, truth[t].box); v >= min_iou) pairs.push_back({v, d, t});
   std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.iou > b.iou; });
-  std::vector<bool> used_d(found.size()), used_t(truth.size());
-  int matched = 0;
+  Matching m{std::vector<bool>(found.size()), std::vector<bool>(truth.size()), 0};
   for (const Pair& p : pairs) {
-    if (used_d[p.d] || used_t[p.t]) continue;
-    used_d[p.d] = used_t[p.t] = true;
-    ++matched;
+    if (m.found[p.d] || m.truth[p.t]) continue;
+    m.found[p.d] = m.truth[p.t] = true;
+    ++m.matched;
   }
-  return matched;
+  return m;
+}
+
+int count_matches(const std::vector<mc::Detection>& found, const std::vector<TruthFace>& truth, double min_iou) {
+  return match(found, truth, min_iou).matched;
 }
 
 nlohmann::json evaluate(const std::string& label, mc::FaceDetector& detector,
@@ -144,12 +173,17 @@ nlohmann::json evaluate(const std::string& label, mc::FaceDetector& detector,
   (void)detector.detect(images.front());  // warm-up: lazy allocations, DNN graph set-up
   int faces = 0, detected = 0, reported = 0;
   double ms = 0.0, megapixels = 0.0;
+  minder::eval::BucketCounts buckets;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const double t0 = thread_cpu_ms();
     const auto found = detector.detect(images[i]);
     ms += thread_cpu_ms() - t0;
     megapixels += static_cast<double>(images[i].total()) / 1e6;
-    const int matched = count_matches(found, samples[i].faces, min_iou);
+    const Matching m = match(found, samples[i].faces, min_iou);
+    for (std::size_t t = 0; t < samples[i].faces.size(); ++t) buckets.add_face(samples[i].faces[t], m.truth[t]);
+    for (std::size_t d = 0; d < found.size(); ++d)
+      if (!m.found[d]) buckets.add_false_positive(found[d].box);
+    const int matched = m.matched;
     faces += static_cast<int>(samples[i].faces.size());
     detected += matched;
     reported += static_cast<int>(found.size());
@@ -168,7 +202,10 @@ nlohmann::json evaluate(const std::string& label, mc::FaceDetector& detector,
   }
   const int false_positives = reported - detected;
   const double denom = std::max(1, faces);
+  nlohmann::json by_bucket = buckets.to_json();
   return {{"method", label},
+          {"by_size", std::move(by_bucket["by_size"])},
+          {"by_flag", std::move(by_bucket["by_flag"])},
           {"images", samples.size()},
           {"faces", faces},
           {"detected", detected},
@@ -181,6 +218,28 @@ nlohmann::json evaluate(const std::string& label, mc::FaceDetector& detector,
           {"ms_per_megapixel", megapixels > 0 ? ms / megapixels : 0.0},
           {"ms_per_640x480", megapixels > 0 ? ms / megapixels * kVgaMegapixels : 0.0},
           {"ms_on_640x480", vga_ms / static_cast<double>(images.size())}};
+}
+
+// --centred-face: the share of images with a reported box that contains the image's centre (the
+// face), and the other boxes (other faces in the photo, or false detections; not told apart).
+nlohmann::json evaluate_centred(const std::string& label, mc::FaceDetector& detector,
+                                const std::vector<Sample>& samples, const std::vector<cv::Mat>& images) {
+  (void)detector.detect(images.front());
+  int centred = 0, others = 0;
+  double ms = 0.0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const double t0 = thread_cpu_ms();
+    const auto found = detector.detect(images[i]);
+    ms += thread_cpu_ms() - t0;
+    const cv::Point2f centre(images[i].cols / 2.f, images[i].rows / 2.f);
+    const auto hit = std::find_if(found.begin(), found.end(), [&](const mc::Detection& d) { return d.box.contains(centre); });
+    if (hit == found.end()) std::cerr << label << " " << samples[i].name << ": no centred face\n";
+    centred += hit != found.end() ? 1 : 0;
+    others += static_cast<int>(found.size()) - (hit != found.end() ? 1 : 0);
+  }
+  const auto n = static_cast<double>(samples.size());
+  return {{"method", label},          {"images", samples.size()},  {"with_centred_face", centred},
+          {"centred_rate", centred / n}, {"other_boxes", others}, {"ms_per_image", ms / n}};
 }
 
 // The same images scanned as a sweep of `pieces` slices (FaceDetector::plan_sweep, as the
@@ -281,7 +340,8 @@ std::vector<std::pair<std::string, mc::DetectorParams>> all_variants(const mc::D
 }
 
 nlohmann::json run(const minder::eval::Args& args) {
-  const std::vector<Sample> samples = load_samples(args);
+  const bool centred = args.has("centred-face");
+  const std::vector<Sample> samples = centred ? load_centred_samples(args) : load_samples(args);
   std::vector<cv::Mat> images;
   for (const Sample& s : samples) {
     images.push_back(cv::imread((fs::path(args.str("images")) / s.name).string(),
@@ -307,6 +367,7 @@ nlohmann::json run(const minder::eval::Args& args) {
     if (!m) throw UsageError("--method must be haar, skin, dnn, hog, fused or all, got '" + method + "'");
     params.method = *m;
     auto detector = build(params);
+    if (centred) return evaluate_centred(method, *detector, samples, images);
     auto result = evaluate(method, *detector, samples, images, min_iou);
     if (sweep > 1) result["sweep"] = evaluate_sweep(*detector, samples, images, sweep, min_iou);
     return result;
@@ -314,6 +375,10 @@ nlohmann::json run(const minder::eval::Args& args) {
   nlohmann::json out = nlohmann::json::object();
   for (const auto& [label, p] : all_variants(params)) {
     auto detector = build(p);
+    if (centred) {
+      out[label] = evaluate_centred(label, *detector, samples, images);
+      continue;
+    }
     out[label] = evaluate(label, *detector, samples, images, min_iou);
     if (sweep > 1) out[label]["sweep"] = evaluate_sweep(*detector, samples, images, sweep, min_iou);
   }
@@ -322,11 +387,12 @@ nlohmann::json run(const minder::eval::Args& args) {
 
 const minder::eval::Registration kDetection{{
     "detection",
-    "--images DIR --gt FILE [--split NAME] [--method haar|skin|dnn|hog|fused|all] [--iou 0.3] "
+    "--images DIR (--gt FILE [--split NAME] | --centred-face) [--method haar|skin|dnn|hog|fused|all] [--iou 0.3] "
     "[--listed-only] [--grey] [--config FILE] [--dnn-model PB] [--cascade XML] [--grouping opencv|paper] "
-    "[--threads 1] [--sweep N]",
-    {"images", "gt", "split", "method", "iou", "config", "dnn-model", "cascade", "grouping", "threads", "sweep"},
-    {"listed-only", "grey"},
+    "[--threads 1] [--sweep N] [--flags FILE]",
+    {"images", "gt", "split", "method", "iou", "config", "dnn-model", "cascade", "grouping", "threads", "sweep",
+     "flags"},
+    {"listed-only", "grey", "centred-face"},
     run,
 }};
 
