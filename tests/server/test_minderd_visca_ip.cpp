@@ -56,8 +56,8 @@ TEST(MinderdViscaIp, DrivesTheDevsimCameraOverUdp) {
   ASSERT_EQ(c.request(http::verb::post, "/api/v1/control/ptz", json{{"pan_deg", -20.0}, {"tilt_deg", 0.0}}.dump()).status,
             200u);
   ASSERT_TRUE(eventually([&] {
-    const auto p = ptz()["ptz"];
-    return p["pan_deg"].is_number() && std::abs(p["pan_deg"].get<double>() + 20.0) < 0.2;
+    const auto p = ptz()["ptz"];  // null until the driver has a first position
+    return p.is_object() && p["pan_deg"].is_number() && std::abs(p["pan_deg"].get<double>() + 20.0) < 0.2;
   }, 20s)) << ptz().dump();
 
   minderd.signal(SIGTERM);
