@@ -2,7 +2,7 @@
 // tracking with its detection schedule, recognition against a 50-person gallery, landmarks and
 // head pose) plus the follow decisions of core/control, run on an image sequence side by side
 // with the naive baseline — the Haar frontal default cascade on every full frame and
-// nearest-box association — and timed frame by frame (issue 12).
+// nearest-box association — and timed frame by frame.
 //
 // Latency is frame in → decisions and stream messages out: Pipeline::run, the follow state
 // machine and controller, and the JSON of the `tracks` and `attention` messages. Frame reading
