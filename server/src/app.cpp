@@ -18,6 +18,7 @@
 #include <minder/server/config/recognition_config.hpp>
 #include <minder/server/device_config.hpp>
 #include <minder/server/enrolment.hpp>
+#include <minder/server/track_corrections.hpp>
 #include <minder/server/track_sampler.hpp>
 #include <minder/server/strangers/stranger_book.hpp>
 #include <minder/server/event_log.hpp>
@@ -84,19 +85,6 @@ bool section_changed(const json& a, const json& b, const char* key) {
   return a.value(key, json()) != b.value(key, json());
 }
 
-// Each operation takes a body only in the media types its OpenAPI requestBody lists.
-void accept_documented_bodies(api::Router& router) {
-  for (const auto& [path, item] : openapi_document()["paths"].items())
-    for (const auto& [method, op] : item.items()) {
-      if (!op.is_object() || !op.contains("requestBody")) continue;
-      std::vector<std::string> types;
-      for (const auto& [type, media] : op["requestBody"]["content"].items()) types.push_back(type);
-      std::string verb = method;
-      for (auto& ch : verb) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-      router.accept_bodies(boost::beast::http::string_to_verb(verb), path, std::move(types));
-    }
-}
-
 }  // namespace
 
 struct App::Impl {
@@ -133,8 +121,8 @@ struct App::Impl {
     add_control_routes(*router, [this] { return control_loop(); });
     add_people_routes(*router, PeopleServices{*enrolment, *sampler, enrol,
                                               [this](int id) { return track_alive(id); },
-                                              [this](int id, std::optional<core::recognize::Person> p) { correct_track(id, std::move(p)); },
-                                              [this] { return follow_track(); },
+                                              [this](int id, std::optional<core::recognize::Person> p) { corrections.correct(id, std::move(p)); },
+                                              [this] { return corrections.followed(); },
                                               [this](std::optional<int> t) { set_follow_track(t); }});
     add_stranger_routes(*router, StrangerServices{*enrolment, *strangers, enrol});
     accept_documented_bodies(*router);
@@ -164,7 +152,7 @@ struct App::Impl {
   void process(CapturedFrame& cf) {
     frame_captured = cf.captured;
     core::FrameResult r = pipeline.run(cf.frame);
-    apply_corrections(r);
+    corrections.apply(r);
     sampler->on_frame(cf.frame, r);
     strangers->on_frame(cf.frame, r);
     const auto done = std::chrono::steady_clock::now();
@@ -221,45 +209,9 @@ struct App::Impl {
     return live_tracks.count(id) != 0;
   }
 
-  void correct_track(int id, std::optional<core::recognize::Person> who) {
-    std::lock_guard lock(corrections_mutex);
-    corrections[id] = std::move(who);
-  }
-
-  std::optional<int> follow_track() {
-    std::lock_guard lock(corrections_mutex);
-    return follow_target;
-  }
-
   void set_follow_track(std::optional<int> t) {
-    {
-      std::lock_guard lock(corrections_mutex);
-      follow_target = t;
-    }
+    corrections.follow(t);
     if (auto c = robot_control.load()) c->loop.set_target_track(t);
-  }
-
-  // A correction ("this is Y" / "not this person") overrides the vote for as long as the track
-  // lives; it dies with the track.
-  void apply_corrections(core::FrameResult& r) {
-    std::set<int> ids;
-    for (const auto& t : r.tracks) ids.insert(t.id);
-    std::lock_guard lock(corrections_mutex);
-    std::erase_if(corrections, [&](const auto& kv) { return !ids.count(kv.first); });
-    if (follow_target && !ids.count(*follow_target)) follow_target.reset();
-    for (auto& t : r.tracks) {
-      auto it = corrections.find(t.id);
-      if (it == corrections.end()) continue;
-      core::Identity id;
-      if (it->second) {
-        id.person_id = it->second->id;
-        id.name = it->second->name;
-        id.role = it->second->role;
-      }
-      id.votes = id.window = std::max(1, t.identity.window);
-      id.share = 1.0;
-      t.identity = id;
-    }
   }
 
   // An identity message whenever a track's answer (person or role) changes, and an event for it.
@@ -565,9 +517,7 @@ struct App::Impl {
   json latest;
   json latest_attention;
   std::set<int> live_tracks;
-  std::mutex corrections_mutex;
-  std::map<int, std::optional<core::recognize::Person>> corrections;
-  std::optional<int> follow_target;
+  TrackCorrections corrections;
   std::unique_ptr<Enrolment> enrolment;
   std::unique_ptr<TrackSampler> sampler;
   std::unique_ptr<StrangerBook> strangers;  // after the enrolment it writes to: destroyed first

@@ -1,7 +1,10 @@
 #include <minder/server/openapi.hpp>
 
+#include <cctype>
 #include <stdexcept>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace minder::server {
 namespace detail {
@@ -20,6 +23,18 @@ const nlohmann::json& openapi_document() {
     return d;
   }();
   return doc;
+}
+
+void accept_documented_bodies(api::Router& router) {
+  for (const auto& [path, item] : openapi_document()["paths"].items())
+    for (const auto& [method, op] : item.items()) {
+      if (!op.is_object() || !op.contains("requestBody")) continue;
+      std::vector<std::string> types;
+      for (const auto& [type, media] : op["requestBody"]["content"].items()) types.push_back(type);
+      std::string verb = method;
+      for (auto& ch : verb) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+      router.accept_bodies(boost::beast::http::string_to_verb(verb), path, std::move(types));
+    }
 }
 
 }  // namespace minder::server
