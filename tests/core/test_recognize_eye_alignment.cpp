@@ -165,6 +165,40 @@ TEST(RecognitionStage, FitsEachTrackWhenNewThenEveryAlignInterval) {
   EXPECT_EQ(eyes->fits, 3 * 3) << "three tracks, fitted on frames 0, 5 and 10";
 }
 
+TEST(RecognitionStage, AnAlignBudgetBoundsTheFitsPerFrameAndNewTracksWaitForTheirFirst) {
+  auto eyes = scripted();
+  auto holder = aligned_model(*eyes);
+  eyes->fits = 0;
+  rec::RecognitionStageParams params;
+  params.align_interval = 5;
+  params.align_budget = 1;
+  rec::RecognitionStage stage(holder, params, eyes);
+  std::vector<int> fits_per_frame;
+  for (int i = 0; i < 11; ++i) {
+    const Frame f = frame_with(i);
+    FrameResult r = tracks_off_by(f, 0, 0);
+    const int before = eyes->fits;
+    stage.process(f, r);
+    fits_per_frame.push_back(eyes->fits - before);
+    if (i == 0) {
+      EXPECT_EQ(r.tracks[0].identity.window, 1) << "the first track is fitted and voted on at once";
+      EXPECT_EQ(r.tracks[1].identity.window, 0) << "a track waiting for its first fit casts no vote";
+      EXPECT_EQ(r.tracks[2].identity.window, 0);
+    }
+    if (i == 2) {
+      for (const Track& t : r.tracks) EXPECT_GE(t.identity.window, 1) << "track " << t.id << " fitted by frame 2";
+    }
+  }
+  EXPECT_EQ(fits_per_frame, (std::vector<int>{1, 1, 1, 0, 0, 1, 1, 1, 0, 0, 1}))
+      << "one fit a frame, new tracks first, each track refitted every align_interval frames";
+}
+
+TEST(RecognitionStage, RejectsANegativeAlignBudget) {
+  rec::RecognitionStageParams params;
+  params.align_budget = -1;
+  EXPECT_THROW(rec::RecognitionStage(std::make_shared<rec::ModelHolder>(), params), std::invalid_argument);
+}
+
 TEST(RecognitionStage, NoFitsForAModelTrainedWithoutAlignment) {
   auto eyes = scripted();
   auto holder = std::make_shared<rec::ModelHolder>();

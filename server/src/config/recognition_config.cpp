@@ -73,6 +73,7 @@ RecognitionConfig parse_recognition_config(const json& recognition, RecognitionC
   c.strangers.vote_window = c.stage.vote.window;
   r.number("min_face_px", c.stage.min_face_px, 1, 1000);
   r.integer("align_interval", c.stage.align_interval, 1, 1000);
+  r.integer("align_budget", c.stage.align_budget, 0, 1000);
   r.finish();
   const cv::Size crop = p.normalize.size;
   if (p.method == rec::Method::dcv && p.dcv.features == rec::FeatureKind::lbp &&

@@ -10,7 +10,11 @@
 // Eye alignment: when the current model was trained on eye-aligned crops
 // (NormalizeParams::align_eyes) and the stage has a landmark detector, a track's eyes are fitted
 // (find_eyes) when it is new and then every `align_interval` frames; in between they move with the
-// track's box (kept as fractions of it). A track whose fit fails is cropped from its box.
+// track's box (kept as fractions of it). A track whose fit fails is cropped from its box. At most
+// `align_budget` tracks are fitted on one frame (0 = no limit), new tracks first, then the
+// longest waiting (track::RefreshScheduler), so the fits' cost per frame is bounded however many
+// faces are in view; a new track waiting for its first fit is not voted on (a crop from its box
+// would be matched against eye-aligned training crops).
 //
 // The model arrives through a shared ModelHolder (model_holder.hpp); a snapshot carries the
 // people and roles with the recogniser, so a role change is seen from the next frame on.
@@ -25,6 +29,7 @@
 #include <minder/core/recognize/recognizer.hpp>
 #include <minder/core/recognize/vote.hpp>
 #include <minder/core/stage.hpp>
+#include <minder/core/track/refresh_scheduler.hpp>
 
 #include <map>
 #include <memory>
@@ -35,6 +40,7 @@ struct RecognitionStageParams {
   VoteParams vote;
   float min_face_px = 20.f;  // tracks whose box is smaller than this on a side are not voted on
   int align_interval = 5;    // frames between two landmark fits of one track (>= 1)
+  int align_budget = 0;      // tracks fitted per frame (>= 0; 0 = every track that is due)
 };
 
 class RecognitionStage final : public Stage {
@@ -51,15 +57,17 @@ class RecognitionStage final : public Stage {
     IdentityVote vote;
     std::optional<Match> latest;            // the latest match of this track's face
     std::optional<EyeCentres> eyes_in_box;  // the last fit's eyes as fractions of the box
-    int frames_since_fit = 0;
+    bool fitted = false;                    // a fit was tried (it may have failed)
   };
 
-  [[nodiscard]] std::optional<EyeCentres> eyes_for(const Frame& frame, const Track& track, Voting& state);
+  // The eyes for this frame's crop: fitted now when `fit`, else carried with the box.
+  [[nodiscard]] std::optional<EyeCentres> eyes_for(const Frame& frame, const Track& track, Voting& state, bool fit);
 
   std::shared_ptr<const ModelHolder> models_;
   RecognitionStageParams params_;
   std::shared_ptr<attention::LandmarkDetector> landmarks_;
   std::map<int, Voting> tracks_;
+  track::RefreshScheduler align_schedule_;  // which visible tracks get an eye fit this frame
 };
 
 }  // namespace minder::core::recognize
