@@ -1,5 +1,6 @@
 #include <minder/server/config/tracker_config.hpp>
 
+#include <minder/server/config/schema.hpp>
 #include <minder/server/config/section_reader.hpp>
 
 #include <fstream>
@@ -158,6 +159,9 @@ track::TrackingStageParams tracking_params_from(const std::string& text, const s
       throw ConfigError("tracker", std::string("not valid JSON: ") + e.what());
     }
   }
+  if (!section.is_object()) throw ConfigError("tracker", "must be a JSON object");
+  // The keys not given take the config schema's defaults, the ones minderd runs with.
+  section = with_defaults(config_schema().at("properties").at("tracker"), std::move(section));
   if (!method.empty()) section["method"] = method;
   track::TrackingStageParams p = parse_tracker_config(section);
   if (!detector.empty()) {

@@ -15,7 +15,8 @@ namespace minder::server {
                                                                     core::track::TrackingStageParams base = {});
 
 // For command-line tools: `text` is either a JSON object (it starts with '{') or the path of a
-// file holding one; "" = the defaults. `method` ("pf" | "camshift", "" = as configured) and
+// file holding one; keys it does not give (all of them for "") take the config schema's defaults.
+// `method` ("pf" | "camshift", "" = as configured) and
 // `detector` (a DetectorMethod name, "" = default) override. Throws ConfigError.
 [[nodiscard]] core::track::TrackingStageParams tracking_params_from(const std::string& text,
                                                                    const std::string& method,
