@@ -186,17 +186,23 @@ TEST(TrackingStage, SlicedFullScanSpreadsOverConsecutiveFrames) {
     last = r;
   }
   EXPECT_TRUE(log.full_calls.empty()) << "no frame scans the whole frame at once";
-  // Sweep slices are single-slice calls on frames 0-2 and 10-12, the bands in order; the other
-  // frames are region scans around the tracks (several slices, or none before a track exists).
-  std::vector<int> sweep_frames;
+  // Sweep slices are single-slice calls (frames 0-2 and 10-12), the bands in order; every other
+  // call is a region scan around the tracks, on every frame once a track lives, sweep frames
+  // included: a slice never holds back the tracks' own scans.
+  std::vector<int> sweep_calls;
   std::vector<int> band_tops;
-  for (const auto& [frame, slices] : log.slices)
+  for (const auto& [call, slices] : log.slices)
     if (slices.size() == 1 && slices[0].roi.width == 320) {
-      sweep_frames.push_back(frame);
+      sweep_calls.push_back(call);
       band_tops.push_back(slices[0].roi.y);
     }
-  EXPECT_EQ(sweep_frames, (std::vector<int>{0, 1, 2, 10, 11, 12}));
   EXPECT_EQ(band_tops, (std::vector<int>{0, 80, 160, 0, 80, 160}));
+  ASSERT_EQ(sweep_calls.size(), 6u);
+  EXPECT_EQ(sweep_calls[0], 0) << "frame 0: the first slice, no track yet, nothing else";
+  EXPECT_EQ(sweep_calls[4] - sweep_calls[3], 2) << "a region scan beside the second sweep's first slice";
+  EXPECT_EQ(sweep_calls[5] - sweep_calls[4], 2) << "and beside its second";
+  EXPECT_EQ(static_cast<int>(log.slices.size()), 6 + 13) << "the six slices and a region scan on each of frames 1-13 "
+                                                          "(frame 0's face is tracked from then on)";
   ASSERT_EQ(last.tracks.size(), 2u) << "both bands' faces were found and tracked";
   for (const auto& t : last.tracks) EXPECT_EQ(t.state, TrackState::confirmed);
 }

@@ -89,7 +89,11 @@ void TrackingStage::process(const Frame& frame, FrameResult& result) {
     next_slice_ = 0;
   }
   const bool sweeping = next_slice_ < sweep_.size();
-  const bool region = !sweeping && params_.region_detect_interval > 0 && k % params_.region_detect_interval == 0;
+  // A sweep in slices leaves most of each frame's budget: the tracks' windows are scanned beside
+  // it, so a sweep never holds back their detections (a track unseen for the sweep's length
+  // would drift, a provisional one would time out). A whole-frame scan covers them itself.
+  const bool region = (!sweeping || sweep_.size() > 1) && params_.region_detect_interval > 0 &&
+                      k % params_.region_detect_interval == 0;
 
   // The windows come from the boxes before this frame's step: detection and the tracker's step
   // then run side by side (run_concurrently; both only read the image), their per-window and
@@ -100,7 +104,8 @@ void TrackingStage::process(const Frame& frame, FrameResult& result) {
   std::vector<ScanSlice> slices, sized;
   if (sweeping) {
     slice = sweep_[next_slice_++];
-  } else if (region) {
+  }
+  if (region) {
     std::vector<int> ids;
     for (const auto& t : live) ids.push_back(t.id);
     const auto chosen = region_schedule_.select(ids);
@@ -118,6 +123,15 @@ void TrackingStage::process(const Frame& frame, FrameResult& result) {
   std::vector<Detection> candidates;  // the detector's unconfirmed faces, when the tracker uses them
   const auto detect = [&] {
     const auto start = std::chrono::steady_clock::now();
+    // Adds the region scans' faces to the slice's, but not a face twice (a duplicate could be
+    // taken by a neighbouring track that had no detection of its own).
+    const auto append = [](std::vector<Detection>& to, std::vector<Detection> from) {
+      const std::size_t before = to.size();
+      for (Detection& d : from)
+        if (std::none_of(to.begin(), to.begin() + static_cast<std::ptrdiff_t>(before),
+                         [&](const Detection& o) { return o.box.contains(centre(d.box)); }))
+          to.push_back(std::move(d));
+    };
     if (slice) {
       if (with_candidates) {
         ScanResult found = detectors_.scan(image, {*slice});
@@ -126,8 +140,9 @@ void TrackingStage::process(const Frame& frame, FrameResult& result) {
       } else {
         detections = detectors_.detect(image, {*slice});
       }
-    } else if (region) {
-      if (!slices.empty()) detections = detectors_.detect(image, slices);
+    }
+    if (region) {
+      if (!slices.empty()) append(detections, detectors_.detect(image, slices));
       // The windows in which the detector confirmed nothing: a live track says a face is there.
       const auto bare = [&](std::vector<ScanSlice> from) {
         std::erase_if(from, [&](const ScanSlice& sl) {
@@ -138,7 +153,7 @@ void TrackingStage::process(const Frame& frame, FrameResult& result) {
       };
       if (with_candidates) {
         const auto windows = bare(sized);
-        if (!windows.empty()) candidates = detectors_.scan(image, windows).candidates;
+        if (!windows.empty()) append(candidates, detectors_.scan(image, windows).candidates);
       }
       if (region_detector_) {
         const auto windows = bare(slices);
