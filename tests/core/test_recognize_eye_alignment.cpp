@@ -150,47 +150,48 @@ TEST(FindEyes, EyesMoveAndScaleWithTheirBox) {
   EXPECT_NEAR(moved.right.y, 10 + 100 * 0.34, 1e-4);
 }
 
-TEST(RecognitionStage, FitsEachTrackWhenNewThenEveryAlignInterval) {
-  auto eyes = scripted();
-  auto holder = aligned_model(*eyes);
-  eyes->fits = 0;
-  rec::RecognitionStageParams params;
-  params.align_interval = 5;
-  rec::RecognitionStage stage(holder, params, eyes);
-  for (int i = 0; i < 11; ++i) {
-    const Frame f = frame_with(i);
-    FrameResult r = tracks_off_by(f, 0, 0);
-    stage.process(f, r);
-  }
-  EXPECT_EQ(eyes->fits, 3 * 3) << "three tracks, fitted on frames 0, 5 and 10";
-}
-
-TEST(RecognitionStage, AnAlignBudgetBoundsTheFitsPerFrameAndNewTracksWaitForTheirFirst) {
-  auto eyes = scripted();
-  auto holder = aligned_model(*eyes);
-  eyes->fits = 0;
-  rec::RecognitionStageParams params;
-  params.align_interval = 5;
-  params.align_budget = 1;
-  rec::RecognitionStage stage(holder, params, eyes);
+// Eleven frames of the three tracks with eye fits every 5 frames and `align_budget` fits a
+// frame: the fits on each frame and each frame's result.
+struct AlignRun {
   std::vector<int> fits_per_frame;
+  std::vector<FrameResult> results;
+};
+
+AlignRun eleven_frames(int align_budget) {
+  auto eyes = scripted();
+  auto holder = aligned_model(*eyes);
+  eyes->fits = 0;
+  rec::RecognitionStageParams params;
+  params.align_interval = 5;
+  params.align_budget = align_budget;
+  rec::RecognitionStage stage(holder, params, eyes);
+  AlignRun run;
   for (int i = 0; i < 11; ++i) {
     const Frame f = frame_with(i);
     FrameResult r = tracks_off_by(f, 0, 0);
     const int before = eyes->fits;
     stage.process(f, r);
-    fits_per_frame.push_back(eyes->fits - before);
-    if (i == 0) {
-      EXPECT_EQ(r.tracks[0].identity.window, 1) << "the first track is fitted and voted on at once";
-      EXPECT_EQ(r.tracks[1].identity.window, 0) << "a track waiting for its first fit casts no vote";
-      EXPECT_EQ(r.tracks[2].identity.window, 0);
-    }
-    if (i == 2) {
-      for (const Track& t : r.tracks) EXPECT_GE(t.identity.window, 1) << "track " << t.id << " fitted by frame 2";
-    }
+    run.fits_per_frame.push_back(eyes->fits - before);
+    run.results.push_back(r);
   }
-  EXPECT_EQ(fits_per_frame, (std::vector<int>{1, 1, 1, 0, 0, 1, 1, 1, 0, 0, 1}))
+  return run;
+}
+
+TEST(RecognitionStage, FitsEachTrackWhenNewThenEveryAlignInterval) {
+  EXPECT_EQ(eleven_frames(0).fits_per_frame, (std::vector<int>{3, 0, 0, 0, 0, 3, 0, 0, 0, 0, 3}))
+      << "three tracks, fitted on frames 0, 5 and 10";
+}
+
+TEST(RecognitionStage, AnAlignBudgetBoundsTheFitsPerFrameAndNewTracksWaitForTheirFirst) {
+  const AlignRun run = eleven_frames(1);
+  EXPECT_EQ(run.fits_per_frame, (std::vector<int>{1, 1, 1, 0, 0, 1, 1, 1, 0, 0, 1}))
       << "one fit a frame, new tracks first, each track refitted every align_interval frames";
+  const auto& first = run.results[0].tracks;
+  EXPECT_EQ(first[0].identity.window, 1) << "the first track is fitted and voted on at once";
+  EXPECT_EQ(first[1].identity.window, 0) << "a track waiting for its first fit casts no vote";
+  EXPECT_EQ(first[2].identity.window, 0);
+  for (const Track& t : run.results[2].tracks)
+    EXPECT_GE(t.identity.window, 1) << "track " << t.id << " fitted by frame 2";
 }
 
 TEST(RecognitionStage, RejectsANegativeAlignBudget) {
