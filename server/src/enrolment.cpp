@@ -85,17 +85,20 @@ void Enrolment::retrain() {
   job.background = params_.background;
   {
     std::lock_guard lk(seen_mu_);
-    // Seen strangers are labelled apart from the cohort's people: labels only group a person.
-    int next = 0;
-    for (const auto& b : job.background) next = std::max(next, b.label + 1);
-    for (const auto& f : seen_strangers_) job.background.push_back({f.face, next + f.label});
+    // Each source is labelled apart from the cohort's people and the other source's (labels are
+    // non-negative and only group a person).
+    for (const auto& source : seen_strangers_) {
+      int next = 0;
+      for (const auto& b : job.background) next = std::max(next, b.label + 1);
+      for (const auto& f : source) job.background.push_back({f.face, next + f.label});
+    }
   }
   retrainer_.submit(std::move(job));
 }
 
-void Enrolment::set_seen_strangers(std::vector<core::recognize::LabelledFace> faces) {
+void Enrolment::set_seen_strangers(std::vector<core::recognize::LabelledFace> faces, SeenSource source) {
   std::lock_guard lk(seen_mu_);
-  seen_strangers_ = std::move(faces);
+  seen_strangers_[static_cast<std::size_t>(source)] = std::move(faces);
 }
 
 }  // namespace minder::server

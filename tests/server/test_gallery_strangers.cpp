@@ -76,6 +76,21 @@ TEST_F(GalleryStrangers, SightingsGroupAndSurviveReopening) {
   EXPECT_EQ(gallery.stranger_thumbnail(id, listed[0].thumbnails.front()).content_type, "image/png");
 }
 
+TEST_F(GalleryStrangers, StrangerFacesAreTheMostRecentlySeensCropsByStranger) {
+  g::Gallery gallery(db());
+  const auto old = gallery.create_stranger(sighting({1, 0}, kDay0, {thumb(10), thumb(11)}), 10, 6).stranger.id;
+  const auto recent = gallery.create_stranger(sighting({0, 1}, kDay0 + hours(1), {thumb(20)}), 10, 6).stranger.id;
+  const auto faces = gallery.stranger_faces(1);
+  ASSERT_EQ(faces.size(), 1u);
+  EXPECT_EQ(faces[0].label, recent);
+  EXPECT_EQ(faces[0].face.at<uchar>(0, 0), 20);
+  const auto both = gallery.stranger_faces(10);
+  ASSERT_EQ(both.size(), 3u);
+  EXPECT_EQ(both[1].label, old);
+  EXPECT_EQ(both[2].face.at<uchar>(0, 0), 11);
+  EXPECT_TRUE(gallery.stranger_faces(0).empty());
+}
+
 TEST_F(GalleryStrangers, ANewStrangerBeyondTheLimitDeletesTheLeastRecentlySeen) {
   g::Gallery gallery(db());
   const auto a = gallery.create_stranger(sighting({1, 0}, kDay0, {thumb(1)}), 2, 3).stranger.id;

@@ -94,6 +94,10 @@ GalleryError master_taken() {
 
 }  // namespace
 
+cv::Mat detail::decoded_crop(const std::string& png) {
+  return cv::imdecode(cv::Mat(1, static_cast<int>(png.size()), CV_8U, const_cast<char*>(png.data())), cv::IMREAD_GRAYSCALE);
+}
+
 std::vector<std::string> detail::encoded_crops(const std::vector<NewSample>& samples) {
   std::vector<std::string> crops;
   for (const auto& sample : samples) {
@@ -355,9 +359,7 @@ core::recognize::TrainingJob Gallery::training_job() {
     const std::int64_t id = s.integer(0);
     if (id > std::numeric_limits<int>::max())
       throw GalleryError(Kind::storage, "person id too large for a recogniser label");
-    const std::string png = s.text(1);
-    cv::Mat crop = cv::imdecode(cv::Mat(1, static_cast<int>(png.size()), CV_8U, const_cast<char*>(png.data())),
-                                cv::IMREAD_GRAYSCALE);
+    cv::Mat crop = detail::decoded_crop(s.text(1));
     if (!crop.empty()) job.faces.push_back({crop, static_cast<int>(id)});
   }
   tx.commit();

@@ -90,6 +90,9 @@ class Transaction {
 // Each sample's crop as PNG bytes, after checking the sample (GalleryError invalid otherwise).
 [[nodiscard]] std::vector<std::string> encoded_crops(const std::vector<NewSample>& samples);
 
+// A stored PNG crop as an 8-bit grey image; empty when it does not decode.
+[[nodiscard]] cv::Mat decoded_crop(const std::string& png);
+
 // ISO 8601 UTC with milliseconds, fixed width ("2026-01-02T03:04:05.678Z"), so text order is
 // time order; the format of the schema's strftime defaults.
 [[nodiscard]] std::string iso_utc(std::chrono::system_clock::time_point t);

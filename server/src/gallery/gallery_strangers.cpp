@@ -3,7 +3,9 @@
 
 #include "gallery_detail.hpp"
 
+#include <algorithm>
 #include <cstring>
+#include <limits>
 #include <ctime>
 #include <iomanip>
 #include <sstream>
@@ -143,6 +145,23 @@ std::vector<StrangerRecord> Gallery::list_strangers() {
   std::vector<StrangerRecord> out;
   for (const std::int64_t id : ids) out.push_back(get_stranger_locked(id));
   tx.commit();
+  return out;
+}
+
+std::vector<core::recognize::LabelledFace> Gallery::stranger_faces(int max_strangers) {
+  std::lock_guard lk(mu_);
+  Statement s(db_,
+              "SELECT x.stranger_id, x.crop FROM stranger_samples x JOIN "
+              "(SELECT id, last_seen FROM strangers ORDER BY last_seen DESC, id DESC LIMIT ?) k ON x.stranger_id = k.id "
+              "ORDER BY k.last_seen DESC, k.id DESC, x.id");
+  s.bind(1, static_cast<std::int64_t>(std::max(max_strangers, 0)));
+  std::vector<core::recognize::LabelledFace> out;
+  while (s.step()) {
+    const std::int64_t id = s.integer(0);
+    if (id > std::numeric_limits<int>::max()) throw GalleryError(Kind::storage, "stranger id too large for a recogniser label");
+    cv::Mat crop = detail::decoded_crop(s.text(1));
+    if (!crop.empty()) out.push_back({crop, static_cast<int>(id)});
+  }
   return out;
 }
 

@@ -5,6 +5,7 @@
 
 #include <minder/core/track/face_box.hpp>
 
+#include <algorithm>
 #include <set>
 
 namespace minder::server {
@@ -71,10 +72,16 @@ bool StrangerBook::submit(std::vector<gallery::NewSample> crops) {
 }
 
 void StrangerBook::set_params(const StrangerParams& params) {
-  std::lock_guard lk(mu_);
-  rec::StrangerGroups regrouped(params.grouping, groups_.groups());  // throws before anything changes
-  groups_ = std::move(regrouped);
-  params_ = params;
+  bool retrain = false;
+  {
+    std::lock_guard lk(mu_);
+    rec::StrangerGroups regrouped(params.grouping, groups_.groups());  // throws before anything changes
+    groups_ = std::move(regrouped);
+    const bool switched = params.enabled != params_.enabled;
+    params_ = params;
+    if (switched) retrain = push_impostors_locked();
+  }
+  if (retrain) enrolment_.retrain();
 }
 
 StrangerParams StrangerBook::params() const {
@@ -83,8 +90,37 @@ StrangerParams StrangerBook::params() const {
 }
 
 void StrangerBook::forget(const std::vector<std::int64_t>& ids) {
-  std::lock_guard lk(mu_);
-  for (const auto id : ids) groups_.remove(id);
+  bool retrain = false;
+  {
+    std::lock_guard lk(mu_);
+    for (const auto id : ids) groups_.remove(id);
+    const auto dropped = std::erase_if(impostors_, [&](const rec::LabelledFace& f) {
+      return std::find(ids.begin(), ids.end(), f.label) != ids.end();
+    });
+    if (dropped > 0) retrain = push_impostors_locked();
+  }
+  if (retrain) enrolment_.retrain();
+}
+
+bool StrangerBook::push_impostors_locked() {
+  auto faces = params_.enabled ? impostors_ : std::vector<rec::LabelledFace>{};
+  if (faces.empty() && !impostors_pushed_) return false;  // the enrolment holds none already
+  impostors_pushed_ = !faces.empty();
+  enrolment_.set_seen_strangers(std::move(faces), Enrolment::SeenSource::kept);
+  return true;
+}
+
+void StrangerBook::refresh_impostors() {
+  auto faces = enrolment_.gallery().stranger_faces(kMaxImpostorStrangers);
+  bool retrain = false;
+  {
+    std::lock_guard lk(mu_);
+    // A stranger forgotten while the gallery was read stays forgotten.
+    std::erase_if(faces, [this](const rec::LabelledFace& f) { return !groups_.groups().count(f.label); });
+    impostors_ = std::move(faces);
+    retrain = push_impostors_locked();
+  }
+  if (retrain) enrolment_.retrain();
 }
 
 std::vector<std::int64_t> StrangerBook::purge_expired() {
@@ -106,8 +142,11 @@ void StrangerBook::run(const std::stop_token& stop) {
   try {
     purge_expired();
     auto loaded = enrolment_.gallery().stranger_groups();
-    std::lock_guard lk(mu_);
-    groups_ = rec::StrangerGroups(params_.grouping, std::move(loaded));
+    {
+      std::lock_guard lk(mu_);
+      groups_ = rec::StrangerGroups(params_.grouping, std::move(loaded));
+    }
+    refresh_impostors();
   } catch (const std::exception& e) {
     MINDER_LOG(error, "strangers") << "cannot read the strangers: " << e.what();
   }
@@ -129,6 +168,7 @@ void StrangerBook::run(const std::stop_token& stop) {
     try {
       if (purge_due) purge_expired();
       if (!crops.empty()) store(crops);
+      refresh_impostors();
     } catch (const std::exception& e) {
       MINDER_LOG(warn, "strangers") << "sighting not stored: " << e.what();
     }

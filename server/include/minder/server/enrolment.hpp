@@ -21,6 +21,7 @@
 #include <minder/core/recognize/retrainer.hpp>
 #include <minder/server/gallery/gallery.hpp>
 
+#include <array>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -68,10 +69,15 @@ class Enrolment {
   // Retrains from the gallery's current state (latest wins; returns at once), with the
   // background cohort and the strangers seen.
   void retrain();
-  // Replaces the faces of people seen but not enrolled (normalised crops, by person) that train
-  // with every gallery from the next retrain() on: strangers from the robot's own camera, which
-  // set the stranger thresholds better than a generic cohort (docs/recognition.md).
-  void set_seen_strangers(std::vector<core::recognize::LabelledFace> faces);
+  // Where faces of people seen but not enrolled come from; each source replaces only its own.
+  enum class SeenSource {
+    given,  // handed in by a tool or scenario (the simulated household's unworn faces)
+    kept,   // the strangers the StrangerBook keeps (recognition.strangers, opted in)
+  };
+  // Replaces `source`'s faces of people seen but not enrolled (normalised crops, by person) that
+  // train with every gallery from the next retrain() on: strangers from the robot's own camera,
+  // which set the stranger thresholds better than a generic cohort (docs/recognition.md).
+  void set_seen_strangers(std::vector<core::recognize::LabelledFace> faces, SeenSource source = SeenSource::given);
   // Blocks until no retraining is waiting or running (tests, shutdown).
   void wait_idle() { retrainer_.wait_idle(); }
 
@@ -82,7 +88,7 @@ class Enrolment {
   EnrolmentParams params_;
   gallery::Gallery gallery_;
   std::mutex seen_mu_;
-  std::vector<core::recognize::LabelledFace> seen_strangers_;  // guarded by seen_mu_
+  std::array<std::vector<core::recognize::LabelledFace>, 2> seen_strangers_;  // by SeenSource; guarded by seen_mu_
   std::unique_ptr<core::FaceDetector> detector_;
   core::recognize::Retrainer retrainer_;
 };

@@ -145,6 +145,9 @@ class Gallery {
   // added, keeping the newest `max_thumbnails`.
   StrangerRecord add_sighting(std::int64_t id, const StrangerSighting& sighting, int max_thumbnails);
   [[nodiscard]] std::vector<StrangerRecord> list_strangers();  // most recently seen first
+  // The normalised crops of the `max_strangers` most recently seen strangers, labelled by
+  // stranger id: the robot's own impostors (StrangerBook, Enrolment::set_seen_strangers).
+  [[nodiscard]] std::vector<core::recognize::LabelledFace> stranger_faces(int max_strangers);
   [[nodiscard]] StrangerRecord get_stranger(std::int64_t id);
   [[nodiscard]] SampleImage stranger_thumbnail(std::int64_t id, std::int64_t thumbnail_id);
   void delete_stranger(std::int64_t id);

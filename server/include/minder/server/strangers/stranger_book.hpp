@@ -14,6 +14,14 @@
 // seen for `retention_days` are deleted when the book starts and then every kPurgeInterval, on
 // the same thread. The queue holds kMaxQueued sightings; more are dropped, with a warning.
 //
+// Impostors: while enabled, the thumbnails of the kMaxImpostorStrangers most recently seen
+// strangers are the enrolment's kept seen strangers (Enrolment::set_seen_strangers, SeenSource::
+// kept), so every retraining learns them as background people and the robot refuses them more
+// firmly. They are re-read from the gallery on the worker thread after every stored sighting,
+// purge and start-up, and the model retrains (Retrainer: off the I/O and frame threads, the
+// latest request wins). forget() drops a stranger's faces at once, before it returns, and
+// retrains; switching the book off empties the set and retrains.
+//
 // Thread-safety: on_frame() from the perception strand only; every other member from any thread.
 // The destructor stops the worker after the sighting it is storing.
 #pragma once
@@ -40,6 +48,9 @@ class StrangerBook {
   using Clock = std::function<std::chrono::system_clock::time_point()>;
   static constexpr std::size_t kMaxQueued = 16;
   static constexpr std::chrono::minutes kPurgeInterval{60};
+  // Bounds the impostor set: with thumbnails_per_stranger crops each, a few hundred faces
+  // beside the cohort, which keeps a retraining well under a second.
+  static constexpr int kMaxImpostorStrangers = 50;
 
   StrangerBook(Enrolment& enrolment, StrangerParams params, Clock clock = std::chrono::system_clock::now);
   ~StrangerBook();
@@ -53,7 +64,8 @@ class StrangerBook {
   bool submit(std::vector<gallery::NewSample> crops);
   void set_params(const StrangerParams& params);
   [[nodiscard]] StrangerParams params() const;
-  // The gallery deleted or enrolled these strangers: they take no more sightings.
+  // The gallery deleted or enrolled these strangers: they take no more sightings and leave the
+  // impostor set (the model retrains without them).
   void forget(const std::vector<std::int64_t>& ids);
   // Deletes the strangers past the retention period now; their ids.
   std::vector<std::int64_t> purge_expired();
@@ -69,6 +81,10 @@ class StrangerBook {
 
   void run(const std::stop_token& stop);
   void store(const std::vector<gallery::NewSample>& crops);
+  // Re-reads the impostor faces from the gallery and hands them to the enrolment (worker thread).
+  void refresh_impostors();
+  // Hands impostors_ (nothing while disabled) to the enrolment; true when the model must retrain.
+  bool push_impostors_locked();
 
   Enrolment& enrolment_;
   Clock clock_;
@@ -77,6 +93,8 @@ class StrangerBook {
   StrangerParams params_;                    // guarded by mu_
   core::recognize::StrangerGroups groups_;   // guarded by mu_
   std::deque<std::vector<gallery::NewSample>> queue_;  // guarded by mu_
+  std::vector<core::recognize::LabelledFace> impostors_;  // guarded by mu_; labels are stranger ids
+  bool impostors_pushed_ = false;            // guarded by mu_; the enrolment holds some of them
   bool busy_ = true;                         // guarded by mu_; true until the start-up load is done
   std::condition_variable_any cv_;
   std::map<int, Watch> watches_;  // perception strand only
