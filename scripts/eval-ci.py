@@ -38,6 +38,7 @@ DLIB_FACES = "detection/dlib_faces"
 HELEN = "landmarks/helen_testset_first40"
 ORL = "recognition/att_faces"
 YALEB = "recognition/yaleb_cropped_b01-b10"
+COHORT = "recognition/skimage_lfw_subset/lfw_subset.npy"  # the file scripts/setup.sh installs as the cohort
 FACEOCC2 = "tracking/mil_faceocc2"
 DAVID = "tracking/mil_david"
 FOLLOWING = "laser/leg_tracker_benchmarks/person_following_outdoor_1"
@@ -133,6 +134,22 @@ CHECKS = {
             Figure("classes", lambda r: r["classes"], ">", 0),
             Figure("rank-1 mean", lambda r: r["rank1_mean"], ">=", 0.95),
         ],
+    ),
+    "recognition_open_set": dict(
+        what="ORL, 1-5 people enrolled (5 photos each), 10 seen strangers, the shipped cohort, 3 splits, seed 1, DCV",
+        needs=[ORL, COHORT],
+        args=["recognition", "--dataset", "{data}/" + ORL, "--train-per-class", "5", "--gallery-sizes", "1,2,3,5",
+              "--splits", "3", "--seed", "1", "--cohort", "{data}/" + COHORT, "--cohort-first", "100",
+              "--seen-strangers", "10"],
+        figures=[
+            Figure("gallery sizes", lambda r: len(r["rows"]), "==", 4),
+            # Following a stranger is worse than hesitating: the stranger floor holds at every size.
+            Figure("stranger rejection, worst gallery size", lambda r: min(x["unknown_rejection_rate"] for x in r["rows"]),
+                   ">=", 0.98),
+        ],
+        # The acceptance target (0.95) is not met yet (docs/evaluation.md, "Open set at every gallery size").
+        shown=[Shown("known correct-accept, worst gallery size (target 0.95)",
+                     lambda r: min(x["known_correct_accept_rate"] for x in r["rows"]))],
     ),
     "people": dict(
         what="laser people tracking, the real outdoor following recording (6,179 labelled scans)",
