@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <set>
+#include <utility>
 
 namespace minder::server {
 
@@ -72,16 +73,16 @@ bool StrangerBook::submit(std::vector<gallery::NewSample> crops) {
 }
 
 void StrangerBook::set_params(const StrangerParams& params) {
-  bool retrain = false;
   {
     std::lock_guard lk(mu_);
     rec::StrangerGroups regrouped(params.grouping, groups_.groups());  // throws before anything changes
     groups_ = std::move(regrouped);
     const bool switched = params.enabled != params_.enabled;
     params_ = params;
-    if (switched) retrain = push_impostors_locked();
+    // The set changes here, in memory; the retraining reads the gallery, so the worker runs it.
+    if (switched && push_impostors_locked()) retrain_due_ = true;
   }
-  if (retrain) enrolment_.retrain();
+  cv_.notify_all();
 }
 
 StrangerParams StrangerBook::params() const {
@@ -133,7 +134,7 @@ std::vector<std::int64_t> StrangerBook::purge_expired() {
 
 void StrangerBook::wait_idle() {
   std::unique_lock lk(mu_);
-  cv_.wait(lk, [this] { return queue_.empty() && !busy_; });
+  cv_.wait(lk, [this] { return queue_.empty() && !busy_ && !retrain_due_; });
 }
 
 // ---- worker -----------------------------------------------------------------------------------
@@ -155,9 +156,10 @@ void StrangerBook::run(const std::stop_token& stop) {
   busy_ = false;  // the start-up purge and load are done
   cv_.notify_all();
   while (!stop.stop_requested()) {
-    cv_.wait_until(lk, stop, next_purge, [this] { return !queue_.empty(); });
+    cv_.wait_until(lk, stop, next_purge, [this] { return !queue_.empty() || retrain_due_; });
     if (stop.stop_requested()) break;
     const bool purge_due = std::chrono::steady_clock::now() >= next_purge;
+    const bool retrain = std::exchange(retrain_due_, false);
     std::vector<gallery::NewSample> crops;
     if (!queue_.empty()) {
       crops = std::move(queue_.front());
@@ -168,7 +170,8 @@ void StrangerBook::run(const std::stop_token& stop) {
     try {
       if (purge_due) purge_expired();
       if (!crops.empty()) store(crops);
-      refresh_impostors();
+      if (purge_due || !crops.empty()) refresh_impostors();
+      if (retrain) enrolment_.retrain();
     } catch (const std::exception& e) {
       MINDER_LOG(warn, "strangers") << "sighting not stored: " << e.what();
     }

@@ -20,7 +20,9 @@
 // firmly. They are re-read from the gallery on the worker thread after every stored sighting,
 // purge and start-up, and the model retrains (Retrainer: off the I/O and frame threads, the
 // latest request wins). forget() drops a stranger's faces at once, before it returns, and
-// retrains; switching the book off empties the set and retrains.
+// retrains (it runs where the gallery was changed, the enrolment strand); set_params() switching
+// the book off empties the set at once and leaves the retraining to the worker, as it may run on
+// an I/O thread.
 //
 // Thread-safety: on_frame() from the perception strand only; every other member from any thread.
 // The destructor stops the worker after the sighting it is storing.
@@ -95,6 +97,7 @@ class StrangerBook {
   std::deque<std::vector<gallery::NewSample>> queue_;  // guarded by mu_
   std::vector<core::recognize::LabelledFace> impostors_;  // guarded by mu_; labels are stranger ids
   bool impostors_pushed_ = false;            // guarded by mu_; the enrolment holds some of them
+  bool retrain_due_ = false;                 // guarded by mu_; set_params changed the set: the worker retrains
   bool busy_ = true;                         // guarded by mu_; true until the start-up load is done
   std::condition_variable_any cv_;
   std::map<int, Watch> watches_;  // perception strand only
