@@ -5,3 +5,10 @@ add_library(minder::api ALIAS minder_api)
 target_include_directories(minder_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(minder_api PUBLIC Boost::headers nlohmann_json::nlohmann_json Threads::Threads PRIVATE OpenSSL::Crypto)
 minder_warnings(minder_api)
+
+# The session templates (src/*_session.hpp), for the unit tests that run them over Beast's test
+# stream instead of a socket.
+add_library(minder_api_sessions INTERFACE)
+add_library(minder::api_sessions ALIAS minder_api_sessions)
+target_include_directories(minder_api_sessions INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(minder_api_sessions INTERFACE minder_api)

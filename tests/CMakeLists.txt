@@ -25,7 +25,7 @@ endfunction()
 
 minder_test_module(core minder::core)
 minder_test_module(hardware minder::hardware)
-minder_test_module(api minder::api)
+minder_test_module(api minder::api minder::api_sessions)
 minder_test_module(server minder::server)
 # The MQTT bridge against a real mosquitto broker; the tests' own client is libmosquitto too.
 minder_test_module(mqtt minder::server Mosquitto::Mosquitto)

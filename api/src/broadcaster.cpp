@@ -1,25 +1,23 @@
 #include <minder/api/broadcaster.hpp>
 
-#include "ws_session.hpp"
-
 #include <algorithm>
 
 namespace minder::api {
 
-void Broadcaster::join(const std::shared_ptr<WsSession>& session) {
+void Broadcaster::join(const std::shared_ptr<StreamClient>& client) {
   std::lock_guard lock(mutex_);
-  sessions_.push_back({session.get(), session});
+  sessions_.push_back({client.get(), client});
 }
 
-void Broadcaster::leave(const WsSession* session) {
+void Broadcaster::leave(const StreamClient* client) {
   std::lock_guard lock(mutex_);
   // Never lock() a weak_ptr here: the temporary could be the last owner, and its destructor
   // calls leave() again under this mutex.
-  std::erase_if(sessions_, [session](const Entry& e) { return e.raw == session || e.weak.expired(); });
+  std::erase_if(sessions_, [client](const Entry& e) { return e.raw == client || e.weak.expired(); });
 }
 
-std::vector<std::shared_ptr<WsSession>> Broadcaster::snapshot() const {
-  std::vector<std::shared_ptr<WsSession>> out;
+std::vector<std::shared_ptr<StreamClient>> Broadcaster::snapshot() const {
+  std::vector<std::shared_ptr<StreamClient>> out;
   std::lock_guard lock(mutex_);
   out.reserve(sessions_.size());
   for (const auto& e : sessions_)

@@ -39,7 +39,10 @@ class HttpServer::Listener : public std::enable_shared_from_this<Listener> {
   void on_accept(beast::error_code ec, tcp::socket socket) {
     if (ec == net::error::operation_aborted || !acceptor_.is_open()) return;
     if (!ec) {
-      auto session = std::make_shared<HttpSession>(std::move(socket), context_);
+      beast::error_code ignored;
+      ConnectionEnds ends{socket.remote_endpoint(ignored).address(), socket.local_endpoint(ignored).address()};
+      auto session = std::make_shared<HttpSession<beast::tcp_stream>>(beast::tcp_stream(std::move(socket)),
+                                                                       std::move(ends), context_);
       if (context_->connections.load() >= context_->policy().max_connections) session->refuse();
       else session->run();
     }

@@ -20,8 +20,6 @@
 
 namespace minder::api {
 
-class WsSession;
-
 // Topics a client may subscribe to.
 inline const std::vector<std::string>& stream_topics() {
   static const std::vector<std::string> topics = {"tracks", "identities", "attention", "control",
@@ -39,10 +37,22 @@ struct StreamMessage {
   std::chrono::steady_clock::time_point published;  // when publish() was called
 };
 
+// One subscriber of the stream: a WebSocket session, whatever its transport. deliver() and close()
+// may be called from any thread and must return at once (they post to the client's strand).
+class StreamClient {
+ public:
+  virtual void deliver(const StreamMessage& m) = 0;
+  virtual void close() = 0;
+  [[nodiscard]] virtual double frame_fps() const = 0;
+
+ protected:
+  ~StreamClient() = default;
+};
+
 class Broadcaster {
  public:
-  void join(const std::shared_ptr<WsSession>& session);
-  void leave(const WsSession* session);
+  void join(const std::shared_ptr<StreamClient>& client);
+  void leave(const StreamClient* client);
 
   // `captured`: when the message's frame was captured, for the frame-to-message latency; by
   // default the time of publishing.
@@ -70,11 +80,11 @@ class Broadcaster {
 
  private:
   void deliver(const StreamMessage& m);
-  std::vector<std::shared_ptr<WsSession>> snapshot() const;
+  std::vector<std::shared_ptr<StreamClient>> snapshot() const;
 
   struct Entry {
-    const WsSession* raw;  // identity only, never dereferenced
-    std::weak_ptr<WsSession> weak;
+    const StreamClient* raw;  // identity only, never dereferenced
+    std::weak_ptr<StreamClient> weak;
   };
   mutable std::mutex mutex_;
   std::vector<Entry> sessions_;
