@@ -276,10 +276,13 @@ void WsSession<NextLayer>::close() {
 
 template <class NextLayer>
 void WsSession<NextLayer>::fail(beast::error_code, const char*) {
-  // Closed, reset or timed out: the session ends when the last handler lets go of it.
+  // Closed, reset or timed out: the session ends when the last handler lets go of it. Closing the
+  // transport completes the other pending operation too (a read outlives a failed write), so a
+  // broken session does not hold a connection slot until the client hangs up.
   closing_ = true;
   accepted_ = false;
   context_->broadcaster->leave(this);
+  beast::close_socket(beast::get_lowest_layer(ws_));
 }
 
 extern template class WsSession<boost::beast::tcp_stream>;

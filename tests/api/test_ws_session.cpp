@@ -1,0 +1,214 @@
+// WsSession over Beast's test stream: the hello, subscriptions, the bounded queue and its drop
+// policy, replies that are never dropped, closing, idle timeouts and injected I/O failures.
+#include "support/api_test_stream.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+
+namespace minder::test {
+namespace {
+
+using nlohmann::json;
+
+std::shared_ptr<api::ServerContext> stream_context(api::ServerPolicy policy = {}) {
+  return session_context(std::make_shared<api::Router>(), std::move(policy));
+}
+
+void publish_tracks(api::Broadcaster& b, std::uint64_t first, std::uint64_t count) {
+  for (std::uint64_t seq = first; seq < first + count; ++seq)
+    b.publish("tracks", json{{"type", "tracks"}, {"seq", seq}}.dump(), seq, static_cast<double>(seq) / 30.0);
+}
+
+std::vector<json> parsed(const std::vector<std::string>& texts) {
+  std::vector<json> out;
+  for (const auto& t : texts) out.push_back(json::parse(t));
+  return out;
+}
+
+std::vector<std::uint64_t> seqs_of(const std::vector<json>& messages, const std::string& type) {
+  std::vector<std::uint64_t> out;
+  for (const auto& m : messages)
+    if (m["type"] == type) out.push_back(m["seq"].get<std::uint64_t>());
+  return out;
+}
+
+TEST(WsSession, GreetsJoinsAndDeliversInOrder) {
+  net::io_context ioc;
+  auto context = stream_context();
+  WsTestClient client(ioc, context);
+  ASSERT_TRUE(client.ok());
+  EXPECT_EQ(json::parse(client.read().value())["type"], "hello");
+  EXPECT_EQ(context->broadcaster->clients(), 1u);
+
+  publish_tracks(*context->broadcaster, 1, 5);
+  context->broadcaster->publish("frames", "{}", 6, 0.2);  // frames only when subscribed
+  const auto got = parsed(client.read_all());
+  EXPECT_EQ(seqs_of(got, "tracks"), (std::vector<std::uint64_t>{1, 2, 3, 4, 5}));
+  EXPECT_EQ(got.size(), 5u);
+  EXPECT_EQ(context->broadcaster->dropped_total(), 0u);
+}
+
+TEST(WsSession, ASubscriptionChoosesTheTopicsAndBadMessagesGetErrors) {
+  net::io_context ioc;
+  auto context = stream_context();
+  WsTestClient client(ioc, context);
+  ASSERT_TRUE(client.ok());
+  (void)client.read();
+
+  client.send("not json");
+  EXPECT_EQ(json::parse(client.read().value())["error"]["code"], "bad_json");
+  client.send(R"({"subscribe":["weather"]})");
+  EXPECT_EQ(json::parse(client.read().value())["error"]["field"], "subscribe");
+  client.send(R"({"subscribe":["control"]})");
+  const json subscribed = json::parse(client.read().value());
+  EXPECT_EQ(subscribed["type"], "subscribed");
+  EXPECT_EQ(subscribed["topics"], json::array({"control"}));
+
+  publish_tracks(*context->broadcaster, 1, 3);
+  context->broadcaster->publish("control", R"({"type":"control","seq":4})", 4, 0.1);
+  const auto got = parsed(client.read_all());
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0]["type"], "control");
+}
+
+// A burst far beyond the queue limit reaches the session before any of its writes completes, and
+// the server end writes 7 bytes at a time (a slow link). The client gets the message in flight,
+// one `dropped` report and the newest telemetry, in order; the report's count is every drop.
+TEST(WsSession, AFullQueueDropsTheOldestTelemetryAndReportsTheTotal) {
+  net::io_context ioc;
+  api::ServerPolicy policy;
+  policy.ws_queue_limit = 8;
+  auto context = stream_context(policy);
+  WsTestClient client(ioc, context, nullptr, [](TestStream& server) { server.write_size(7); });
+  ASSERT_TRUE(client.ok());
+  (void)client.read();
+
+  constexpr std::uint64_t kBurst = 100;
+  publish_tracks(*context->broadcaster, 1, kBurst);
+  const auto got = parsed(client.read_all());
+  const auto seqs = seqs_of(got, "tracks");
+  ASSERT_FALSE(seqs.empty());
+  EXPECT_LE(seqs.size(), policy.ws_queue_limit);
+  EXPECT_TRUE(std::is_sorted(seqs.begin(), seqs.end()));
+  EXPECT_EQ(seqs.front(), 1u);       // already being written when the burst came
+  EXPECT_EQ(seqs.back(), kBurst);    // the newest is never the one dropped
+  const std::uint64_t dropped = kBurst - seqs.size();
+  EXPECT_EQ(context->broadcaster->dropped_total(), dropped);
+  const auto report = std::find_if(got.begin(), got.end(), [](const json& m) { return m["type"] == "dropped"; });
+  ASSERT_NE(report, got.end());
+  EXPECT_EQ((*report)["dropped"].get<std::uint64_t>(), dropped);
+  EXPECT_EQ(std::count_if(got.begin(), got.end(), [](const json& m) { return m["type"] == "dropped"; }), 1);
+
+  // The queue has drained: the next message is delivered, not dropped.
+  publish_tracks(*context->broadcaster, kBurst + 1, 1);
+  EXPECT_EQ(json::parse(client.read().value())["seq"], kBurst + 1);
+  EXPECT_EQ(context->broadcaster->dropped_total(), dropped);
+}
+
+// The client's own messages are answered even while telemetry overflows the queue.
+TEST(WsSession, RepliesAreNeverDropped) {
+  net::io_context ioc;
+  api::ServerPolicy policy;
+  policy.ws_queue_limit = 4;
+  auto context = stream_context(policy);
+  WsTestClient client(ioc, context, nullptr, [](TestStream& server) { server.write_size(5); });
+  ASSERT_TRUE(client.ok());
+  (void)client.read();
+
+  for (int i = 0; i < 3; ++i) {
+    publish_tracks(*context->broadcaster, 1 + 50 * static_cast<std::uint64_t>(i), 50);
+    client.send("{}");
+  }
+  const auto got = parsed(client.read_all());
+  EXPECT_EQ(std::count_if(got.begin(), got.end(), [](const json& m) { return m["type"] == "error"; }), 3);
+  EXPECT_GT(context->broadcaster->dropped_total(), 0u);
+}
+
+// Shutdown: every session writes what it has queued, then closes with 1001 (going away).
+TEST(WsSession, CloseAllDrainsTheQueueThenClosesAsGoingAway) {
+  net::io_context ioc;
+  auto context = stream_context();
+  WsTestClient client(ioc, context);
+  ASSERT_TRUE(client.ok());
+  (void)client.read();
+
+  publish_tracks(*context->broadcaster, 1, 3);
+  context->broadcaster->close_all();
+  const auto got = parsed(client.read_all());
+  EXPECT_EQ(seqs_of(got, "tracks"), (std::vector<std::uint64_t>{1, 2, 3}));
+  EXPECT_EQ(client.error(), websocket::error::closed);
+  EXPECT_EQ(client.stream().reason().code, websocket::close_code::going_away);
+  drain(ioc);
+  EXPECT_EQ(context->broadcaster->clients(), 0u);
+  EXPECT_EQ(context->connections.load(), 0u);
+}
+
+// A client that stops reading also stops answering pings: after api.ws_idle_timeout the session
+// closes it and ends. A client that keeps reading answers the pings and stays.
+TEST(WsSession, AClientThatStopsReadingIsClosedAfterTheIdleTimeout) {
+  net::io_context ioc;
+  api::ServerPolicy policy;
+  policy.ws_idle_timeout = std::chrono::milliseconds(100);
+  auto context = stream_context(policy);
+  WsTestClient stalled(ioc, context);
+  WsTestClient reading(ioc, context);
+  ASSERT_TRUE(stalled.ok() && reading.ok());
+  (void)stalled.read();
+  (void)reading.read();
+  ASSERT_EQ(context->connections.load(), 2u);
+
+  std::size_t pings = 0;
+  reading.stream().control_callback([&](websocket::frame_type kind, beast::string_view) {
+    if (kind == websocket::frame_type::ping) ++pings;
+  });
+  (void)reading.read();  // leaves a read pending, which answers pings
+  run_until(ioc, [&] { return context->connections.load() < 2; });
+  EXPECT_EQ(context->connections.load(), 1u) << "the stalled client is still connected";
+  EXPECT_EQ(context->broadcaster->clients(), 1u);
+  // The reader stays over several more idle periods, answering the pings that keep it alive.
+  run_until(ioc, [&] { return pings >= 4; });
+  EXPECT_GE(pings, 4u);
+  EXPECT_EQ(context->connections.load(), 1u);
+  publish_tracks(*context->broadcaster, 1, 1);
+  drain(ioc);
+  EXPECT_EQ(json::parse(reading.read().value())["seq"], 1u);
+}
+
+// The server end's n-th read or write fails, for every n until a whole exchange (upgrade, hello,
+// a subscription, three messages) needs fewer operations. Each failure ends the session without
+// the client hanging up: it leaves the broadcaster, and the connection count returns to zero.
+TEST(WsSession, AnIoErrorOnAnyOperationEndsTheSessionCleanly) {
+  std::size_t n = 1;
+  bool exchange_completed = false;
+  for (; n <= 200 && !exchange_completed; ++n) {
+    beast::test::fail_count fails(n);
+    net::io_context ioc;
+    auto context = stream_context();
+    {
+      WsTestClient client(ioc, context, &fails);
+      std::vector<std::string> got;
+      if (client.ok()) {
+        if (auto hello = client.read()) got.push_back(*hello);
+        client.send(R"({"subscribe":["tracks"]})");
+        if (auto subscribed = client.read()) got.push_back(*subscribed);
+        publish_tracks(*context->broadcaster, 1, 3);
+        for (auto& m : client.read_all()) got.push_back(std::move(m));
+      }
+      exchange_completed = got.size() == 5;
+      if (!exchange_completed) {
+        drain(ioc);
+        EXPECT_EQ(context->connections.load(), 0u) << "the session outlived a failure on operation " << n;
+        EXPECT_EQ(context->broadcaster->clients(), 0u) << "operation " << n;
+      }
+    }
+    drain(ioc);
+    EXPECT_EQ(context->connections.load(), 0u) << "operation " << n;
+  }
+  EXPECT_TRUE(exchange_completed) << "the exchange failed for every n up to 200";
+  EXPECT_GT(n, 5u) << "no failure was injected";
+}
+
+}  // namespace
+}  // namespace minder::test
