@@ -5,21 +5,21 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-namespace minder::test {
+namespace minder::api::test_support {
 namespace {
 
 using nlohmann::json;
 
-std::shared_ptr<api::Router> ping_router() {
-  auto router = std::make_shared<api::Router>();
-  router->add_sync(http::verb::get, "/api/v1/ping", api::Access::open,
-                   [](const api::Request&) { return api::Response::json({{"pong", true}}); });
-  router->add_sync(http::verb::get, "/api/v1/people/{id}", api::Access::open,
-                   [](const api::Request& r) { return api::Response::json({{"id", r.params.at("id")}}); });
-  router->add_sync(http::verb::post, "/api/v1/people", api::Access::write,
-                   [](const api::Request&) { return api::Response::json({{"made", true}}, http::status::created); });
+std::shared_ptr<Router> ping_router() {
+  auto router = std::make_shared<Router>();
+  router->add_sync(http::verb::get, "/api/v1/ping", Access::open,
+                   [](const Request&) { return Response::json({{"pong", true}}); });
+  router->add_sync(http::verb::get, "/api/v1/people/{id}", Access::open,
+                   [](const Request& r) { return Response::json({{"id", r.params.at("id")}}); });
+  router->add_sync(http::verb::post, "/api/v1/people", Access::write,
+                   [](const Request&) { return Response::json({{"made", true}}, http::status::created); });
   router->accept_bodies(http::verb::post, "/api/v1/people", {"application/json"});
-  router->set_access(api::AccessRules("write-token"));
+  router->set_access(AccessRules("write-token"));
   return router;
 }
 
@@ -93,7 +93,7 @@ TEST(HttpSession, AnswersRoutingFailuresWithTheJsonErrorShape) {
 
 TEST(HttpSession, ABodyOverTheLimitIs413AndEndsTheConnection) {
   net::io_context ioc;
-  api::ServerPolicy policy;
+  ServerPolicy policy;
   policy.max_body_bytes = 16;
   auto context = session_context(ping_router(), policy);
   TestStream client = open_http_session(ioc, context);
@@ -133,32 +133,26 @@ TEST(HttpSession, ASlowLinkGivesTheSameExchange) {
 // requests) needs fewer operations than that. Each failure ends the session on its own — the
 // client does not have to hang up — and the connection count returns to zero.
 TEST(HttpSession, AnIoErrorOnAnyOperationEndsTheSessionCleanly) {
-  std::size_t n = 1;
-  bool exchange_completed = false;
-  for (; n <= 200 && !exchange_completed; ++n) {
-    beast::test::fail_count fails(n);
+  const std::size_t completed_at = fail_each_operation_in_turn([](beast::test::fail_count& fails, std::size_t n) {
     net::io_context ioc;
     auto context = session_context(ping_router());
     TestStream client = open_http_session(ioc, context, &fails);
     beast::flat_buffer buffer;
     write(client, get_request("/api/v1/ping") + get_request("/api/v1/people/1"));
-    drain(ioc);
     const auto first = read_response(ioc, client, buffer);
     const auto second = first ? read_response(ioc, client, buffer) : std::nullopt;
-    exchange_completed = second && second->result() == http::status::ok;
-    if (!exchange_completed) {
+    const bool completed = second && second->result() == http::status::ok;
+    if (!completed) {
       EXPECT_EQ(context->connections.load(), 0u) << "the session outlived a failure on operation " << n;
-      if (first) {
-        EXPECT_EQ(first->result(), http::status::ok) << "operation " << n;
-      }
+      EXPECT_TRUE(!first || first->result() == http::status::ok) << "operation " << n;
     }
     client.close();
     drain(ioc);
     EXPECT_EQ(context->connections.load(), 0u) << "operation " << n;
-  }
-  EXPECT_TRUE(exchange_completed) << "the exchange failed for every n up to 200";
-  EXPECT_GT(n, 3u) << "no failure was injected";
+    return completed;
+  });
+  EXPECT_GT(completed_at, 3u) << "0: no n let the exchange complete; 1 to 3: too few failures injected";
 }
 
 }  // namespace
-}  // namespace minder::test
+}  // namespace minder::api::test_support

@@ -7,19 +7,32 @@
 
 #include <algorithm>
 
-namespace minder::test {
+namespace minder::api::test_support {
 namespace {
 
 using nlohmann::json;
 
-std::shared_ptr<api::ServerContext> stream_context(api::ServerPolicy policy = {}) {
-  return session_context(std::make_shared<api::Router>(), std::move(policy));
+std::shared_ptr<ServerContext> stream_context(ServerPolicy policy = {}) {
+  return session_context(std::make_shared<Router>(), std::move(policy));
 }
 
-void publish_tracks(api::Broadcaster& b, std::uint64_t first, std::uint64_t count) {
+void publish_tracks(Broadcaster& b, std::uint64_t first, std::uint64_t count) {
   for (std::uint64_t seq = first; seq < first + count; ++seq)
     b.publish("tracks", json{{"type", "tracks"}, {"seq", seq}}.dump(), seq, static_cast<double>(seq) / 30.0);
 }
+
+// A client whose hello has been read.
+struct Greeted {
+  explicit Greeted(ServerPolicy policy = {}, const std::function<void(TestStream&)>& configure = {})
+      : context(stream_context(std::move(policy))), client(ioc, context, nullptr, configure) {
+    EXPECT_TRUE(client.ok());
+    hello = client.read();
+  }
+  net::io_context ioc;
+  std::shared_ptr<ServerContext> context;
+  WsTestClient client;
+  std::optional<std::string> hello;
+};
 
 std::vector<json> parsed(const std::vector<std::string>& texts) {
   std::vector<json> out;
@@ -35,11 +48,9 @@ std::vector<std::uint64_t> seqs_of(const std::vector<json>& messages, const std:
 }
 
 TEST(WsSession, GreetsJoinsAndDeliversInOrder) {
-  net::io_context ioc;
-  auto context = stream_context();
-  WsTestClient client(ioc, context);
-  ASSERT_TRUE(client.ok());
-  EXPECT_EQ(json::parse(client.read().value())["type"], "hello");
+  Greeted g;
+  auto& [ioc, context, client, hello] = g;
+  EXPECT_EQ(json::parse(hello.value())["type"], "hello");
   EXPECT_EQ(context->broadcaster->clients(), 1u);
 
   publish_tracks(*context->broadcaster, 1, 5);
@@ -51,11 +62,8 @@ TEST(WsSession, GreetsJoinsAndDeliversInOrder) {
 }
 
 TEST(WsSession, ASubscriptionChoosesTheTopicsAndBadMessagesGetErrors) {
-  net::io_context ioc;
-  auto context = stream_context();
-  WsTestClient client(ioc, context);
-  ASSERT_TRUE(client.ok());
-  (void)client.read();
+  Greeted g;
+  auto& [ioc, context, client, hello] = g;
 
   client.send("not json");
   EXPECT_EQ(json::parse(client.read().value())["error"]["code"], "bad_json");
@@ -77,13 +85,10 @@ TEST(WsSession, ASubscriptionChoosesTheTopicsAndBadMessagesGetErrors) {
 // the server end writes 7 bytes at a time (a slow link). The client gets the message in flight,
 // one `dropped` report and the newest telemetry, in order; the report's count is every drop.
 TEST(WsSession, AFullQueueDropsTheOldestTelemetryAndReportsTheTotal) {
-  net::io_context ioc;
-  api::ServerPolicy policy;
+  ServerPolicy policy;
   policy.ws_queue_limit = 8;
-  auto context = stream_context(policy);
-  WsTestClient client(ioc, context, nullptr, [](TestStream& server) { server.write_size(7); });
-  ASSERT_TRUE(client.ok());
-  (void)client.read();
+  Greeted g(policy, [](TestStream& server) { server.write_size(7); });
+  auto& [ioc, context, client, hello] = g;
 
   constexpr std::uint64_t kBurst = 100;
   publish_tracks(*context->broadcaster, 1, kBurst);
@@ -109,13 +114,10 @@ TEST(WsSession, AFullQueueDropsTheOldestTelemetryAndReportsTheTotal) {
 
 // The client's own messages are answered even while telemetry overflows the queue.
 TEST(WsSession, RepliesAreNeverDropped) {
-  net::io_context ioc;
-  api::ServerPolicy policy;
+  ServerPolicy policy;
   policy.ws_queue_limit = 4;
-  auto context = stream_context(policy);
-  WsTestClient client(ioc, context, nullptr, [](TestStream& server) { server.write_size(5); });
-  ASSERT_TRUE(client.ok());
-  (void)client.read();
+  Greeted g(policy, [](TestStream& server) { server.write_size(5); });
+  auto& [ioc, context, client, hello] = g;
 
   for (int i = 0; i < 3; ++i) {
     publish_tracks(*context->broadcaster, 1 + 50 * static_cast<std::uint64_t>(i), 50);
@@ -128,11 +130,8 @@ TEST(WsSession, RepliesAreNeverDropped) {
 
 // Shutdown: every session writes what it has queued, then closes with 1001 (going away).
 TEST(WsSession, CloseAllDrainsTheQueueThenClosesAsGoingAway) {
-  net::io_context ioc;
-  auto context = stream_context();
-  WsTestClient client(ioc, context);
-  ASSERT_TRUE(client.ok());
-  (void)client.read();
+  Greeted g;
+  auto& [ioc, context, client, hello] = g;
 
   publish_tracks(*context->broadcaster, 1, 3);
   context->broadcaster->close_all();
@@ -149,7 +148,7 @@ TEST(WsSession, CloseAllDrainsTheQueueThenClosesAsGoingAway) {
 // closes it and ends. A client that keeps reading answers the pings and stays.
 TEST(WsSession, AClientThatStopsReadingIsClosedAfterTheIdleTimeout) {
   net::io_context ioc;
-  api::ServerPolicy policy;
+  ServerPolicy policy;
   policy.ws_idle_timeout = std::chrono::milliseconds(100);
   auto context = stream_context(policy);
   WsTestClient stalled(ioc, context);
@@ -180,12 +179,10 @@ TEST(WsSession, AClientThatStopsReadingIsClosedAfterTheIdleTimeout) {
 // a subscription, three messages) needs fewer operations. Each failure ends the session without
 // the client hanging up: it leaves the broadcaster, and the connection count returns to zero.
 TEST(WsSession, AnIoErrorOnAnyOperationEndsTheSessionCleanly) {
-  std::size_t n = 1;
-  bool exchange_completed = false;
-  for (; n <= 200 && !exchange_completed; ++n) {
-    beast::test::fail_count fails(n);
+  const std::size_t completed_at = fail_each_operation_in_turn([](beast::test::fail_count& fails, std::size_t n) {
     net::io_context ioc;
     auto context = stream_context();
+    bool completed = false;
     {
       WsTestClient client(ioc, context, &fails);
       std::vector<std::string> got;
@@ -196,8 +193,8 @@ TEST(WsSession, AnIoErrorOnAnyOperationEndsTheSessionCleanly) {
         publish_tracks(*context->broadcaster, 1, 3);
         for (auto& m : client.read_all()) got.push_back(std::move(m));
       }
-      exchange_completed = got.size() == 5;
-      if (!exchange_completed) {
+      completed = got.size() == 5;
+      if (!completed) {
         drain(ioc);
         EXPECT_EQ(context->connections.load(), 0u) << "the session outlived a failure on operation " << n;
         EXPECT_EQ(context->broadcaster->clients(), 0u) << "operation " << n;
@@ -205,10 +202,10 @@ TEST(WsSession, AnIoErrorOnAnyOperationEndsTheSessionCleanly) {
     }
     drain(ioc);
     EXPECT_EQ(context->connections.load(), 0u) << "operation " << n;
-  }
-  EXPECT_TRUE(exchange_completed) << "the exchange failed for every n up to 200";
-  EXPECT_GT(n, 5u) << "no failure was injected";
+    return completed;
+  });
+  EXPECT_GT(completed_at, 5u) << "0: no n let the exchange complete; 1 to 5: too few failures injected";
 }
 
 }  // namespace
-}  // namespace minder::test
+}  // namespace minder::api::test_support

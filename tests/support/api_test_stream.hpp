@@ -12,28 +12,16 @@
 #include "http_session.hpp"
 #include "ws_session.hpp"
 
-#include <minder/api/broadcaster.hpp>
-#include <minder/api/http_server.hpp>
-#include <minder/api/router.hpp>
-
 #include <boost/asio/io_context.hpp>
 #include <boost/beast/_experimental/test/stream.hpp>
-#include <boost/beast/core.hpp>
-#include <boost/beast/http.hpp>
-#include <boost/beast/websocket.hpp>
 
-#include <chrono>
 #include <functional>
-#include <memory>
-#include <optional>
-#include <string>
+#include <vector>
 
-namespace minder::test {
+// Inside minder::api, whose session headers bring Beast, the Router, the Broadcaster and the
+// aliases beast, net, websocket and http.
+namespace minder::api::test_support {
 
-namespace net = boost::asio;
-namespace beast = boost::beast;
-namespace http = beast::http;
-namespace websocket = beast::websocket;
 using TestStream = beast::test::stream;
 
 // Runs every ready handler; afterwards each session waits for its peer or a timer.
@@ -54,11 +42,11 @@ inline void run_until(net::io_context& ioc, const std::function<bool()>& done,
 }
 
 // The state a listener would share with its sessions: the router, a fresh broadcaster, a policy.
-inline std::shared_ptr<api::ServerContext> session_context(std::shared_ptr<const api::Router> router,
-                                                           api::ServerPolicy policy = {}) {
-  auto context = std::make_shared<api::ServerContext>();
+inline std::shared_ptr<ServerContext> session_context(std::shared_ptr<const Router> router,
+                                                           ServerPolicy policy = {}) {
+  auto context = std::make_shared<ServerContext>();
   context->router = std::move(router);
-  context->broadcaster = std::make_shared<api::Broadcaster>();
+  context->broadcaster = std::make_shared<Broadcaster>();
   context->hello = [] { return std::string(R"({"type":"hello"})"); };
   context->set_policy(std::move(policy));
   return context;
@@ -66,7 +54,7 @@ inline std::shared_ptr<api::ServerContext> session_context(std::shared_ptr<const
 
 // Starts an HttpSession on the server end of a new pair (failing as `fails` says, shaped by
 // `configure`, e.g. read_size/write_size for a slow link) and returns the client end.
-inline TestStream open_http_session(net::io_context& ioc, const std::shared_ptr<api::ServerContext>& context,
+inline TestStream open_http_session(net::io_context& ioc, const std::shared_ptr<ServerContext>& context,
                                     beast::test::fail_count* fails = nullptr,
                                     const std::function<void(TestStream&)>& configure = {}) {
   TestStream server = fails ? TestStream(ioc, *fails) : TestStream(ioc);
@@ -74,7 +62,7 @@ inline TestStream open_http_session(net::io_context& ioc, const std::shared_ptr<
   TestStream client(ioc);
   client.connect(server);
   const auto loopback = net::ip::make_address("127.0.0.1");
-  std::make_shared<api::HttpSession<TestStream>>(std::move(server), api::ConnectionEnds{loopback, loopback}, context)
+  std::make_shared<HttpSession<TestStream>>(std::move(server), ConnectionEnds{loopback, loopback}, context)
       ->run();
   return client;
 }
@@ -104,11 +92,22 @@ inline std::string get_request(const std::string& target, bool keep_alive = true
   return "GET " + target + " HTTP/1.1\r\nHost: 127.0.0.1\r\n" + (keep_alive ? "" : "Connection: close\r\n") + "\r\n";
 }
 
+// Runs `attempt(fails, n)` with the server end failing its n-th operation, for n = 1, 2, … until
+// an attempt completes its whole exchange (returns true). Returns that n, 0 when none did.
+inline std::size_t fail_each_operation_in_turn(const std::function<bool(beast::test::fail_count&, std::size_t)>& attempt,
+                                              std::size_t max_n = 200) {
+  for (std::size_t n = 1; n <= max_n; ++n) {
+    beast::test::fail_count fails(n);
+    if (attempt(fails, n)) return n;
+  }
+  return 0;
+}
+
 // A WebSocket client on a test stream, its operations completed by drain().
 class WsTestClient {
  public:
   // Upgrades on /api/v1/stream through an HttpSession; ok() tells whether the handshake worked.
-  WsTestClient(net::io_context& ioc, const std::shared_ptr<api::ServerContext>& context,
+  WsTestClient(net::io_context& ioc, const std::shared_ptr<ServerContext>& context,
                beast::test::fail_count* fails = nullptr, const std::function<void(TestStream&)>& configure = {})
       : ioc_(ioc), ws_(open_http_session(ioc, context, fails, configure)) {
     ws_.async_handshake("127.0.0.1", "/api/v1/stream", [this](beast::error_code ec) {
@@ -181,4 +180,4 @@ class WsTestClient {
   beast::error_code send_ec_;
 };
 
-}  // namespace minder::test
+}  // namespace minder::api::test_support
