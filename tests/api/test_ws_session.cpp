@@ -81,6 +81,36 @@ TEST(WsSession, ASubscriptionChoosesTheTopicsAndBadMessagesGetErrors) {
   EXPECT_EQ(got[0]["type"], "control");
 }
 
+// Frames go to a client at the rate it asked for, each JPEG right after its own header even when
+// the link splits every write and telemetry is queued around them.
+TEST(WsSession, FramesArePacedPerClientAndEachJpegFollowsItsHeader) {
+  Greeted g({}, [](TestStream& server) { server.write_size(5); });
+  auto& [ioc, context, client, hello] = g;
+  client.send(R"({"subscribe":["frames","tracks"],"fps":10})");
+  EXPECT_EQ(json::parse(client.read().value())["fps"], 10);
+  for (std::uint64_t seq = 0; seq < 5; ++seq) {
+    const double t = 0.05 * static_cast<double>(seq);
+    context->broadcaster->publish_frame(json{{"type", "frame"}, {"seq", seq}}.dump(), "jpeg" + std::to_string(seq), seq, t);
+    context->broadcaster->publish("tracks", json{{"type", "tracks"}, {"seq", seq}}.dump(), seq, t);
+  }
+  std::vector<std::string> frames;
+  std::size_t tracks = 0;
+  for (auto m = client.read_message(); m; m = client.read_message()) {
+    ASSERT_FALSE(m->binary) << "a JPEG without its header";
+    const json j = json::parse(m->data);
+    if (j["type"] == "tracks") {
+      ++tracks;
+      continue;
+    }
+    const auto jpeg = client.read_message();
+    ASSERT_TRUE(jpeg && jpeg->binary) << "the header of frame " << j["seq"] << " is not followed by its JPEG";
+    EXPECT_EQ(jpeg->data, "jpeg" + j["seq"].dump());
+    frames.push_back(jpeg->data);
+  }
+  EXPECT_EQ(frames, (std::vector<std::string>{"jpeg0", "jpeg2", "jpeg4"}));  // 10 fps of a 20 fps source
+  EXPECT_EQ(tracks, 5u);
+}
+
 // A burst far beyond the queue limit reaches the session before any of its writes completes, and
 // the server end writes 7 bytes at a time (a slow link). The client gets the message in flight,
 // one `dropped` report and the newest telemetry, in order; the report's count is every drop.

@@ -127,25 +127,36 @@ class WsTestClient {
 
   [[nodiscard]] bool ok() const { return handshake_done_ && !handshake_ec_; }
 
+  struct Message {
+    std::string data;
+    bool binary = false;
+  };
+
   // The next message, or nullopt when none is complete after drain(); error() then tells
   // whether the stream ended (and how).
-  std::optional<std::string> read() {
+  std::optional<Message> read_message() {
     if (!reading_) {
       reading_ = true;
       ws_.async_read(buffer_, [this](beast::error_code ec, std::size_t) {
         reading_ = false;
         read_ec_ = ec;
         if (!ec) {
-          messages_.push_back(beast::buffers_to_string(buffer_.data()));
+          messages_.push_back({beast::buffers_to_string(buffer_.data()), ws_.got_binary()});
           buffer_.consume(buffer_.size());
         }
       });
     }
     drain(ioc_);
     if (messages_.empty()) return std::nullopt;
-    std::string m = std::move(messages_.front());
+    Message m = std::move(messages_.front());
     messages_.erase(messages_.begin());
     return m;
+  }
+
+  std::optional<std::string> read() {
+    auto m = read_message();
+    if (!m) return std::nullopt;
+    return std::move(m->data);
   }
 
   // Every message that arrives until nothing more is ready.
@@ -171,7 +182,7 @@ class WsTestClient {
   net::io_context& ioc_;
   websocket::stream<TestStream> ws_;
   beast::flat_buffer buffer_;
-  std::vector<std::string> messages_;
+  std::vector<Message> messages_;
   std::string outgoing_;
   bool handshake_done_ = false;
   bool reading_ = false;
