@@ -4,8 +4,9 @@
 // pressure) and completes by a post, a read completes when the peer has written or closed. So with
 // one thread, drain() runs everything that is ready and returns when the sessions wait for their
 // peer, and a burst queued before drain() reaches a session before any of its writes complete.
-// A beast::test::fail_count given to the server end fails that end's n-th read or write (1-based,
-// counting both; every later one fails too) with beast::test::error::test_failure.
+// A beast::test::fail_count(n) given to the server end fails that end's n-th operation (reads,
+// writes and the WebSocket teardown counted together, from 1) and every later one with
+// beast::test::error::test_failure.
 // Lifetimes: the fail_count and the io_context outlive every stream made on them.
 #pragma once
 
