@@ -133,24 +133,22 @@ TEST(HttpSession, ASlowLinkGivesTheSameExchange) {
 // requests) needs fewer operations than that. Each failure ends the session on its own — the
 // client does not have to hang up — and the connection count returns to zero.
 TEST(HttpSession, AnIoErrorOnAnyOperationEndsTheSessionCleanly) {
-  const std::size_t completed_at = fail_each_operation_in_turn([](beast::test::fail_count& fails, std::size_t n) {
-    net::io_context ioc;
-    auto context = session_context(ping_router());
-    TestStream client = open_http_session(ioc, context, &fails);
-    beast::flat_buffer buffer;
-    write(client, get_request("/api/v1/ping") + get_request("/api/v1/people/1"));
-    const auto first = read_response(ioc, client, buffer);
-    const auto second = first ? read_response(ioc, client, buffer) : std::nullopt;
-    const bool completed = second && second->result() == http::status::ok;
-    if (!completed) {
-      EXPECT_EQ(context->connections.load(), 0u) << "the session outlived a failure on operation " << n;
-      EXPECT_TRUE(!first || first->result() == http::status::ok) << "operation " << n;
-    }
-    client.close();
-    drain(ioc);
-    EXPECT_EQ(context->connections.load(), 0u) << "operation " << n;
-    return completed;
-  });
+  const auto make_context = [] { return session_context(ping_router()); };
+  const std::size_t completed_at = fail_each_operation_in_turn(
+      make_context, [](net::io_context& ioc, const std::shared_ptr<ServerContext>& context, beast::test::fail_count& fails,
+                       std::size_t n) {
+        TestStream client = open_http_session(ioc, context, &fails);
+        beast::flat_buffer buffer;
+        write(client, get_request("/api/v1/ping") + get_request("/api/v1/people/1"));
+        const auto first = read_response(ioc, client, buffer);
+        const auto second = first ? read_response(ioc, client, buffer) : std::nullopt;
+        const bool completed = second && second->result() == http::status::ok;
+        if (!completed) {
+          EXPECT_EQ(context->connections.load(), 0u) << "the session outlived a failure on operation " << n;
+          EXPECT_TRUE(!first || first->result() == http::status::ok) << "operation " << n;
+        }
+        return completed;
+      });
   EXPECT_GT(completed_at, 3u) << "0: no n let the exchange complete; 1 to 3: too few failures injected";
 }
 

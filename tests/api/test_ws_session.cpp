@@ -209,31 +209,26 @@ TEST(WsSession, AClientThatStopsReadingIsClosedAfterTheIdleTimeout) {
 // a subscription, three messages) needs fewer operations. Each failure ends the session without
 // the client hanging up: it leaves the broadcaster, and the connection count returns to zero.
 TEST(WsSession, AnIoErrorOnAnyOperationEndsTheSessionCleanly) {
-  const std::size_t completed_at = fail_each_operation_in_turn([](beast::test::fail_count& fails, std::size_t n) {
-    net::io_context ioc;
-    auto context = stream_context();
-    bool completed = false;
-    {
-      WsTestClient client(ioc, context, &fails);
-      std::vector<std::string> got;
-      if (client.ok()) {
-        if (auto hello = client.read()) got.push_back(*hello);
-        client.send(R"({"subscribe":["tracks"]})");
-        if (auto subscribed = client.read()) got.push_back(*subscribed);
-        publish_tracks(*context->broadcaster, 1, 3);
-        for (auto& m : client.read_all()) got.push_back(std::move(m));
-      }
-      completed = got.size() == 5;
-      if (!completed) {
-        drain(ioc);
-        EXPECT_EQ(context->connections.load(), 0u) << "the session outlived a failure on operation " << n;
-        EXPECT_EQ(context->broadcaster->clients(), 0u) << "operation " << n;
-      }
-    }
-    drain(ioc);
-    EXPECT_EQ(context->connections.load(), 0u) << "operation " << n;
-    return completed;
-  });
+  const auto make_context = [] { return stream_context(); };
+  const std::size_t completed_at = fail_each_operation_in_turn(
+      make_context, [](net::io_context& ioc, const std::shared_ptr<ServerContext>& context, beast::test::fail_count& fails,
+                       std::size_t n) {
+        WsTestClient client(ioc, context, &fails);
+        std::vector<std::string> got;
+        if (client.ok()) {
+          if (auto greeting = client.read()) got.push_back(*greeting);
+          client.send(R"({"subscribe":["tracks"]})");
+          if (auto subscribed = client.read()) got.push_back(*subscribed);
+          publish_tracks(*context->broadcaster, 1, 3);
+          for (auto& m : client.read_all()) got.push_back(std::move(m));
+        }
+        const bool completed = got.size() == 5;
+        if (!completed) {
+          EXPECT_EQ(context->connections.load(), 0u) << "the session outlived a failure on operation " << n;
+          EXPECT_EQ(context->broadcaster->clients(), 0u) << "operation " << n;
+        }
+        return completed;
+      });
   EXPECT_GT(completed_at, 5u) << "0: no n let the exchange complete; 1 to 5: too few failures injected";
 }
 

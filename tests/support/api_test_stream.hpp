@@ -16,6 +16,8 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/beast/_experimental/test/stream.hpp>
 
+#include <gtest/gtest.h>
+
 #include <functional>
 #include <vector>
 
@@ -93,13 +95,22 @@ inline std::string get_request(const std::string& target, bool keep_alive = true
   return "GET " + target + " HTTP/1.1\r\nHost: 127.0.0.1\r\n" + (keep_alive ? "" : "Connection: close\r\n") + "\r\n";
 }
 
-// Runs `attempt(fails, n)` with the server end failing its n-th operation, for n = 1, 2, … until
-// an attempt completes its whole exchange (returns true). Returns that n, 0 when none did.
-inline std::size_t fail_each_operation_in_turn(const std::function<bool(beast::test::fail_count&, std::size_t)>& attempt,
-                                              std::size_t max_n = 200) {
+// Runs `attempt(ioc, context, fails, n)` with the server end failing its n-th operation, for
+// n = 1, 2, … until an attempt completes its whole exchange (returns true); each attempt gets a
+// fresh io_context and a context from `make_context`. Once an attempt has returned (its client
+// gone), no session may be left. Returns the n that completed, 0 when none did.
+using Attempt = std::function<bool(net::io_context&, const std::shared_ptr<ServerContext>&, beast::test::fail_count&,
+                                   std::size_t n)>;
+inline std::size_t fail_each_operation_in_turn(const std::function<std::shared_ptr<ServerContext>()>& make_context,
+                                              const Attempt& attempt, std::size_t max_n = 200) {
   for (std::size_t n = 1; n <= max_n; ++n) {
     beast::test::fail_count fails(n);
-    if (attempt(fails, n)) return n;
+    net::io_context ioc;
+    const auto context = make_context();
+    const bool completed = attempt(ioc, context, fails, n);
+    drain(ioc);
+    EXPECT_EQ(context->connections.load(), 0u) << "a session outlived its client, failing operation " << n;
+    if (completed) return n;
   }
   return 0;
 }
