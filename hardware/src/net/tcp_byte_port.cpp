@@ -2,6 +2,8 @@
 // deadline; reads and writes pass straight to the socket once it is ready.
 #include <minder/hardware/visca_ip_port.hpp>
 
+#include "kept_alive_port.hpp"
+
 #include <memory>
 #include <optional>
 
@@ -14,20 +16,25 @@ namespace {
 
 using tcp = net::ip::tcp;
 
-class TcpBytePort final : public BytePort {
+// Its connect and deadline handlers hold it alive (detail::KeptAlivePort).
+class TcpLink final : public std::enable_shared_from_this<TcpLink> {
  public:
-  TcpBytePort(const net::any_io_executor& ex, std::chrono::milliseconds connect_timeout)
+  using executor_type = BytePort::executor_type;
+  using IoHandler = BytePort::IoHandler;
+  using ReadyHandler = BytePort::ReadyHandler;
+
+  TcpLink(const net::any_io_executor& ex, std::chrono::milliseconds connect_timeout)
       : socket_(ex), timer_(ex), connect_timeout_(connect_timeout) {}
 
   void connect(const tcp::resolver::results_type& endpoints) {
     timer_.expires_after(connect_timeout_);
-    timer_.async_wait([this](error_code ec) {
+    timer_.async_wait([this, self = shared_from_this()](error_code ec) {
       if (ec || state_ != State::connecting) return;
       timed_out_ = true;
       error_code ignored;
       socket_.close(ignored);  // the connect completes with operation_aborted
     });
-    net::async_connect(socket_, endpoints, [this](error_code ec, const tcp::endpoint&) {
+    net::async_connect(socket_, endpoints, [this, self = shared_from_this()](error_code ec, const tcp::endpoint&) {
       if (state_ == State::closed) return;
       timer_.cancel();
       if (timed_out_) ec = net::error::timed_out;
@@ -44,9 +51,9 @@ class TcpBytePort final : public BytePort {
     });
   }
 
-  executor_type get_executor() override { return socket_.get_executor(); }
+  executor_type get_executor() { return socket_.get_executor(); }
 
-  void close() override {
+  void close() {
     state_ = State::closed;
     timer_.cancel();
     error_code ignored;
@@ -57,15 +64,7 @@ class TcpBytePort final : public BytePort {
     }
   }
 
- private:
-  enum class State { connecting, ready, failed, closed };
-
-  template <class Handler, class... Args>
-  void post(Handler&& h, Args... args) {
-    net::post(socket_.get_executor(), [h = std::forward<Handler>(h), args...]() mutable { std::move(h)(args...); });
-  }
-
-  void do_wait_ready(ReadyHandler handler) override {
+  void wait_ready(ReadyHandler handler) {
     if (state_ == State::connecting) {
       ready_handler_.emplace(std::move(handler));
       return;
@@ -74,11 +73,19 @@ class TcpBytePort final : public BytePort {
   }
 
   // The driver reads and writes only after the port is ready (LinkEngine waits for it).
-  void do_read_some(net::mutable_buffer buffer, IoHandler handler) override {
+  void read_some(net::mutable_buffer buffer, IoHandler handler) {
     socket_.async_read_some(buffer, std::move(handler));
   }
-  void do_write_some(net::const_buffer buffer, IoHandler handler) override {
+  void write_some(net::const_buffer buffer, IoHandler handler) {
     socket_.async_write_some(buffer, std::move(handler));
+  }
+
+ private:
+  enum class State { connecting, ready, failed, closed };
+
+  template <class Handler, class... Args>
+  void post(Handler&& h, Args... args) {
+    net::post(socket_.get_executor(), [h = std::forward<Handler>(h), args...]() mutable { std::move(h)(args...); });
   }
 
   tcp::socket socket_;
@@ -98,9 +105,9 @@ PortOpener tcp_opener(std::string host, std::uint16_t port, std::chrono::millise
     tcp::resolver resolver(ex);
     const auto found = resolver.resolve(host, std::to_string(port), tcp::resolver::numeric_service, ec);
     if (ec) return nullptr;
-    auto p = std::make_unique<TcpBytePort>(ex, connect_timeout);
-    p->connect(found);
-    return p;
+    auto link = std::make_shared<TcpLink>(ex, connect_timeout);
+    link->connect(found);
+    return std::make_unique<detail::KeptAlivePort<TcpLink>>(std::move(link));
   };
 }
 

@@ -2,6 +2,8 @@
 // timer. Replies the session delivers are queued as bytes for the driver's reads.
 #include <minder/hardware/visca_ip_port.hpp>
 
+#include "kept_alive_port.hpp"
+
 #include <algorithm>
 #include <array>
 #include <memory>
@@ -18,9 +20,14 @@ namespace {
 
 using udp = net::ip::udp;
 
-class ViscaUdpPort final : public BytePort {
+// Its receive, send and timer handlers hold it alive (detail::KeptAlivePort).
+class ViscaUdpLink final : public std::enable_shared_from_this<ViscaUdpLink> {
  public:
-  ViscaUdpPort(const net::any_io_executor& ex, const ViscaIpParams& p)
+  using executor_type = BytePort::executor_type;
+  using IoHandler = BytePort::IoHandler;
+  using ReadyHandler = BytePort::ReadyHandler;
+
+  ViscaUdpLink(const net::any_io_executor& ex, const ViscaIpParams& p)
       : socket_(ex), timer_(ex), params_(p), session_(visca_ip::SessionParams{p.max_retransmits}) {}
 
   error_code open(const udp::endpoint& camera) {
@@ -37,15 +44,34 @@ class ViscaUdpPort final : public BytePort {
     return {};
   }
 
-  executor_type get_executor() override { return socket_.get_executor(); }
+  executor_type get_executor() { return socket_.get_executor(); }
 
-  void close() override {
+  void close() {
     if (closed_) return;
     closed_ = true;
     timer_.cancel();
     error_code ignored;
     socket_.close(ignored);
     finish(net::error::operation_aborted);
+  }
+
+  void wait_ready(ReadyHandler handler) {
+    if (session_.ready() || error_) return post(std::move(handler), error_);
+    ready_handler_.emplace(std::move(handler));
+  }
+
+  void read_some(net::mutable_buffer buffer, IoHandler handler) {
+    read_.emplace(PendingRead{buffer, std::move(handler)});
+    serve_read();
+  }
+
+  void write_some(net::const_buffer buffer, IoHandler handler) {
+    if (error_) return post(std::move(handler), error_, std::size_t{0});
+    const ByteView bytes(static_cast<const std::uint8_t*>(buffer.data()), buffer.size());
+    for (auto& packet : framer_.feed(bytes))
+      if (auto datagram = session_.submit(std::move(packet))) transmit(std::move(*datagram));
+    write_.emplace(PendingWrite{buffer.size(), std::move(handler)});
+    serve_write();
   }
 
  private:
@@ -58,25 +84,6 @@ class ViscaUdpPort final : public BytePort {
     IoHandler handler;
   };
 
-  void do_wait_ready(ReadyHandler handler) override {
-    if (session_.ready() || error_) return post(std::move(handler), error_);
-    ready_handler_.emplace(std::move(handler));
-  }
-
-  void do_read_some(net::mutable_buffer buffer, IoHandler handler) override {
-    read_.emplace(PendingRead{buffer, std::move(handler)});
-    serve_read();
-  }
-
-  void do_write_some(net::const_buffer buffer, IoHandler handler) override {
-    if (error_) return post(std::move(handler), error_, std::size_t{0});
-    const ByteView bytes(static_cast<const std::uint8_t*>(buffer.data()), buffer.size());
-    for (auto& packet : framer_.feed(bytes))
-      if (auto datagram = session_.submit(std::move(packet))) transmit(std::move(*datagram));
-    write_.emplace(PendingWrite{buffer.size(), std::move(handler)});
-    serve_write();
-  }
-
   template <class Handler, class... Args>
   void post(Handler&& h, Args... args) {
     net::post(socket_.get_executor(), [h = std::forward<Handler>(h), args...]() mutable { std::move(h)(args...); });
@@ -84,7 +91,7 @@ class ViscaUdpPort final : public BytePort {
 
   void transmit(Bytes datagram) {
     auto d = std::make_shared<const Bytes>(std::move(datagram));
-    socket_.async_send(net::buffer(*d), [this, d](error_code ec, std::size_t) {
+    socket_.async_send(net::buffer(*d), [this, self = shared_from_this(), d](error_code ec, std::size_t) {
       if (!closed_ && ec) fail(ec);
     });
     arm_timer();
@@ -94,7 +101,7 @@ class ViscaUdpPort final : public BytePort {
   void arm_timer() {
     const auto token = ++timer_token_;
     timer_.expires_after(params_.retransmit_timeout);
-    timer_.async_wait([this, token](error_code ec) {
+    timer_.async_wait([this, self = shared_from_this(), token](error_code ec) {
       if (ec || closed_ || token != timer_token_ || !session_.in_flight()) return;
       if (auto again = session_.on_timeout())
         transmit(std::move(*again));
@@ -104,7 +111,7 @@ class ViscaUdpPort final : public BytePort {
   }
 
   void do_receive() {
-    socket_.async_receive(net::buffer(rx_), [this](error_code ec, std::size_t n) {
+    socket_.async_receive(net::buffer(rx_), [this, self = shared_from_this()](error_code ec, std::size_t n) {
       if (closed_) return;
       if (ec) return fail(ec);
       auto step = session_.receive(ByteView(rx_.data(), n));
@@ -196,10 +203,10 @@ PortOpener visca_udp_opener(std::string host, std::uint16_t port, ViscaIpParams 
       ec = net::error::host_not_found;
       return nullptr;
     }
-    auto p = std::make_unique<ViscaUdpPort>(ex, params);
-    ec = p->open(found.begin()->endpoint());
+    auto link = std::make_shared<ViscaUdpLink>(ex, params);
+    ec = link->open(found.begin()->endpoint());
     if (ec) return nullptr;
-    return p;
+    return std::make_unique<detail::KeptAlivePort<ViscaUdpLink>>(std::move(link));
   };
 }
 
