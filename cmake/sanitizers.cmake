@@ -7,4 +7,10 @@ if(MINDER_SANITIZE)
   if(MINDER_SANITIZE MATCHES "undefined")
     add_compile_options(-fno-sanitize-recover=undefined)
   endif()
+  # GCC warns that TSan does not model std::atomic_thread_fence, which Boost.Asio's headers use
+  # (fenced handler blocks, executor reference counts: chriskohlhoff/asio#1193, #1512); -Werror
+  # would stop the build on Asio's code, not ours.
+  if(MINDER_SANITIZE MATCHES "thread" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-tsan)
+  endif()
 endif()

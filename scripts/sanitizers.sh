@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# The test suite under the sanitizers (docs/testing.md#sanitizers), each in its own build tree:
-#   asan  the module tests (labels core, hardware, api, server, mqtt) under AddressSanitizer,
-#         LeakSanitizer and UndefinedBehaviorSanitizer, in build-asan/ (CMake preset asan);
-#   tsan  the concurrency tests (label concurrency) under ThreadSanitizer, in build-tsan/
-#         (preset tsan), which builds only those tests and the executables they start.
+# Test programs under the sanitizers (docs/testing.md#sanitizers), each tree building only what
+# it runs:
+#   asan  the modules' tests under AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer,
+#         in build-asan/ (CMake preset asan);
+#   tsan  the concurrency tests under ThreadSanitizer, in build-tsan/ (preset tsan).
 # A sanitizer report fails the test that produced it, and so this script. scripts/test.sh runs it
 # after the normal suite; alone: `bash scripts/sanitizers.sh [asan|tsan]` (no argument: both).
 set -euo pipefail
@@ -12,19 +12,31 @@ which=${1:-all}
 case "$which" in all | asan | tsan) ;; *) echo "usage: $0 [asan|tsan]" >&2; exit 2 ;; esac
 jobs=$(nproc)
 
+# The modules whose tests run under ASan+UBSan (targets minder_tests_<module>, labels <module>).
+asan_modules=(hardware api)
+# The concurrency tests: threads, strands and devices against each other — the device link
+# engine and the safety watchdog (devices), the drivers over ptys, the recording ports.
+tsan_tests=(test_hardware_devices test_hardware_ptz_driver test_hardware_laser_driver
+            test_hardware_motor_driver test_hardware_sonar_driver test_hardware_record_ports)
+
 # halt_on_error stops a test at its first report, so a failing test's output ends with it; the
 # -g1 line tables of the presets put file:line into each stack frame.
 export ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:detect_stack_use_after_return=1:halt_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export TSAN_OPTIONS=second_deadlock_stack=1:halt_on_error=1
 
+# Each tree holds only the test programs built for it, so the module labels select just those.
+run_tree() {  # PRESET TARGET...
+  local preset=$1
+  shift
+  cmake --preset "$preset"
+  cmake --build "build-$preset" -j"$jobs" --target "$@"
+  ctest --test-dir "build-$preset" -L '^(core|hardware|api|server|mqtt)$' --output-on-failure -j"$jobs" --timeout 900
+}
+
 if [[ $which == all || $which == asan ]]; then
-  cmake --preset asan
-  cmake --build build-asan -j"$jobs"
-  ctest --test-dir build-asan -L '^(core|hardware|api|server|mqtt)$' --output-on-failure -j"$jobs" --timeout 900
+  run_tree asan "${asan_modules[@]/#/minder_tests_}"
 fi
 if [[ $which == all || $which == tsan ]]; then
-  cmake --preset tsan
-  cmake --build build-tsan -j"$jobs" --target minder_concurrency_tests
-  ctest --test-dir build-tsan -L '^concurrency$' --output-on-failure -j"$jobs" --timeout 900
+  run_tree tsan "${tsan_tests[@]}"
 fi

@@ -6,3 +6,8 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j2 --timeout 600
+
+# --- Sanitizers: tests under ASan+UBSan and TSan (docs/testing.md#sanitizers) -----------------
+# Own build trees (build-asan/, build-tsan/); alone: bash scripts/sanitizers.sh [asan|tsan].
+bash scripts/sanitizers.sh
+# -----------------------------------------------------------------------------------------------

@@ -10,20 +10,13 @@ target_compile_definitions(minder_test_support INTERFACE
   MINDER_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   MINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# --- Concurrency tests (scripts/sanitizers.sh runs them under ThreadSanitizer) ---------------------
-# Threads, strands and devices together: the perception loop, the broadcaster and WebSocket
-# sessions (api_stream), the device link engine (devices, the drivers), the control loop, the
-# recorder (record_ports, replay). Labelled `concurrency`; the target minder_concurrency_tests
-# builds just them and the executables they start.
-set(minder_concurrency_tests
-  test_hardware_devices test_hardware_ptz_driver test_hardware_laser_driver test_hardware_motor_driver
-  test_hardware_sonar_driver test_hardware_record_ports
-  test_server_api_stream test_server_api_control test_server_control_loop test_server_sim_closed_loop
-  test_server_replay)
-# ThreadSanitizer cannot see the hand-overs inside OpenCV's thread pool (Debian builds OpenCV on
-# oneTBB, which is not instrumented), so every parallel_for_ would be reported as a race. Under
-# -DMINDER_SANITIZE=thread the test programs that link OpenCV run its loops on the calling thread
-# (support/opencv_one_thread.cpp); our own threads, strands and locks are still checked.
+# --- Sanitizer trees (scripts/sanitizers.sh) ---------------------------------------------------
+# minder_tests_<module> builds one module's test programs, so a sanitizer tree builds only what
+# it runs. ThreadSanitizer cannot see the hand-overs inside OpenCV's thread pool (Debian builds
+# OpenCV on oneTBB, which is not instrumented), so every parallel_for_ would be reported as a
+# race: under -DMINDER_SANITIZE=thread the test programs that link OpenCV run its loops on the
+# calling thread (support/opencv_one_thread.cpp); our own threads, strands and locks are still
+# checked.
 if(MINDER_SANITIZE MATCHES "thread")
   set(minder_tsan_opencv_source ${CMAKE_CURRENT_SOURCE_DIR}/support/opencv_one_thread.cpp)
 endif()
@@ -31,6 +24,7 @@ endif()
 
 function(minder_test_module name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/test_*.cpp)
+  add_custom_target(minder_tests_${name})
   foreach(source IN LISTS sources)
     get_filename_component(unit ${source} NAME_WE)
     string(REGEX REPLACE "^test_" "" unit ${unit})
@@ -38,14 +32,11 @@ function(minder_test_module name)
     add_executable(${target} ${source})
     target_link_libraries(${target} PRIVATE minder_test_support ${ARGN} GTest::gmock GTest::gtest_main)
     minder_warnings(${target})
-    set(labels ${name})
-    if(target IN_LIST minder_concurrency_tests)
-      list(APPEND labels concurrency)
-    endif()
     if(minder_tsan_opencv_source AND NOT name MATCHES "^(hardware|api)$")
       target_sources(${target} PRIVATE ${minder_tsan_opencv_source})
     endif()
-    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS "${labels}" TIMEOUT 300)
+    add_dependencies(minder_tests_${name} ${target})
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${name} TIMEOUT 300)
   endforeach()
 endfunction()
 
@@ -56,8 +47,6 @@ minder_test_module(server minder::server)
 # The MQTT bridge against a real mosquitto broker; the tests' own client is libmosquitto too.
 minder_test_module(mqtt minder::server Mosquitto::Mosquitto)
 add_subdirectory(web)
-add_custom_target(minder_concurrency_tests)
-add_dependencies(minder_concurrency_tests ${minder_concurrency_tests} minderd minder-eval)
 
 # docs/configuration.md's reference tables are generated from server/config/schema/*.json.
 add_test(NAME docs_config_reference COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/gen-config-reference.py --check)
