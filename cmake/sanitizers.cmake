@@ -1,5 +1,16 @@
-# -DMINDER_SANITIZE=address,undefined (or thread) instruments every target.
+# -DMINDER_SANITIZE=address,undefined (or thread) instruments every target. Undefined behaviour
+# aborts instead of printing and carrying on, so a UBSan report fails the test that caused it.
+# The presets asan and tsan (CMakePresets.json) are the configurations scripts/sanitizers.sh runs.
 if(MINDER_SANITIZE)
   add_compile_options(-fsanitize=${MINDER_SANITIZE} -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${MINDER_SANITIZE})
+  if(MINDER_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+  # GCC warns that TSan does not model std::atomic_thread_fence, which Boost.Asio's headers use
+  # (fenced handler blocks, executor reference counts: chriskohlhoff/asio#1193, #1512); -Werror
+  # would stop the build on Asio's code, not ours.
+  if(MINDER_SANITIZE MATCHES "thread" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-tsan)
+  endif()
 endif()

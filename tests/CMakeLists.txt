@@ -10,8 +10,21 @@ target_compile_definitions(minder_test_support INTERFACE
   MINDER_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   MINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# --- Sanitizer trees (scripts/sanitizers.sh) ---------------------------------------------------
+# minder_tests_<module> builds one module's test programs, so a sanitizer tree builds only what
+# it runs. ThreadSanitizer cannot see the hand-overs inside OpenCV's thread pool (Debian builds
+# OpenCV on oneTBB, which is not instrumented), so every parallel_for_ would be reported as a
+# race: under -DMINDER_SANITIZE=thread the test programs that link OpenCV run its loops on the
+# calling thread (support/opencv_one_thread.cpp); our own threads, strands and locks are still
+# checked.
+if(MINDER_SANITIZE MATCHES "thread")
+  set(minder_tsan_opencv_source ${CMAKE_CURRENT_SOURCE_DIR}/support/opencv_one_thread.cpp)
+endif()
+# -----------------------------------------------------------------------------------------------
+
 function(minder_test_module name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/test_*.cpp)
+  add_custom_target(minder_tests_${name})
   foreach(source IN LISTS sources)
     get_filename_component(unit ${source} NAME_WE)
     string(REGEX REPLACE "^test_" "" unit ${unit})
@@ -19,6 +32,10 @@ function(minder_test_module name)
     add_executable(${target} ${source})
     target_link_libraries(${target} PRIVATE minder_test_support ${ARGN} GTest::gmock GTest::gtest_main)
     minder_warnings(${target})
+    if(minder_tsan_opencv_source AND NOT name MATCHES "^(hardware|api)$")
+      target_sources(${target} PRIVATE ${minder_tsan_opencv_source})
+    endif()
+    add_dependencies(minder_tests_${name} ${target})
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${name} TIMEOUT 300)
   endforeach()
 endfunction()
