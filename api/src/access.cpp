@@ -24,15 +24,54 @@ Digest sha256(std::string_view data) {
   return d;
 }
 
-std::string token_fingerprint(std::string_view token) {
-  static constexpr char kHex[] = "0123456789abcdef";
-  const Digest d = sha256(token);
+namespace {
+
+constexpr char kHex[] = "0123456789abcdef";
+
+std::string hex(const Digest& d, std::size_t bytes) {
   std::string out;
-  for (std::size_t i = 0; i < 4; ++i) {
+  for (std::size_t i = 0; i < bytes; ++i) {
     out.push_back(kHex[d[i] >> 4]);
     out.push_back(kHex[d[i] & 0xF]);
   }
   return out;
+}
+
+int hex_value(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  return -1;
+}
+
+}  // namespace
+
+std::string token_fingerprint(std::string_view token) { return hex(sha256(token), 4); }
+
+bool is_hashed_token(std::string_view configured) {
+  if (!configured.starts_with(kHashedTokenPrefix)) return false;
+  const auto digits = configured.substr(kHashedTokenPrefix.size());
+  if (digits.size() != 2 * Digest{}.size()) return false;
+  for (char c : digits)
+    if (hex_value(c) < 0) return false;
+  return true;
+}
+
+bool malformed_hashed_token(std::string_view configured) {
+  return configured.starts_with(kHashedTokenPrefix) && !is_hashed_token(configured);
+}
+
+std::string hashed_token(std::string_view configured) {
+  if (is_hashed_token(configured)) return std::string(configured);
+  return std::string(kHashedTokenPrefix) + hex(sha256(configured), Digest{}.size());
+}
+
+Digest configured_digest(std::string_view configured) {
+  if (!is_hashed_token(configured)) return sha256(configured);
+  const auto digits = configured.substr(kHashedTokenPrefix.size());
+  Digest d{};
+  for (std::size_t i = 0; i < d.size(); ++i)
+    d[i] = static_cast<unsigned char>(hex_value(digits[2 * i]) << 4 | hex_value(digits[2 * i + 1]));
+  return d;
 }
 
 bool constant_time_equal(std::string_view a, std::string_view b) {
@@ -47,8 +86,8 @@ bool constant_time_equal(std::string_view a, std::string_view b) {
 AccessRules::AccessRules(std::optional<std::string_view> write_token, std::optional<std::string_view> read_token,
                          bool network)
     : network_(network) {
-  if (write_token) write_ = sha256(*write_token);
-  if (read_token) read_ = sha256(*read_token);
+  if (write_token) write_ = configured_digest(*write_token);
+  if (read_token) read_ = configured_digest(*read_token);
 }
 
 Caller AccessRules::identify(const std::optional<std::string>& bearer) const {

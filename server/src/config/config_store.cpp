@@ -3,6 +3,8 @@
 #include <minder/server/config/semantic_checks.hpp>
 #include <minder/server/config_error.hpp>
 
+#include <minder/api/access.hpp>
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -22,6 +24,16 @@ json merged(json base, const json& patch) {
   return base;
 }
 
+// The config keeps tokens only in their hashed form (api::hashed_token), in memory and in the
+// overrides file. Applied after validation, so a plain token's own rules (its length) are
+// checked on the text that was given.
+json with_hashed_tokens(json config) {
+  if (!config.contains("api") || !config["api"].is_object()) return config;
+  for (const char* key : {"token", "read_token"})
+    if (auto& t = config["api"][key]; t.is_string()) t = api::hashed_token(t.get<std::string>());
+  return config;
+}
+
 // Builds a layer's result and validates it, so an error names the layer it came from.
 json apply_layer(const json& base, const json& layer, const std::string& layer_name) {
   if (layer.is_null()) return base;
@@ -33,7 +45,7 @@ json apply_layer(const json& base, const json& layer, const std::string& layer_n
   } catch (const ConfigError& e) {
     throw ConfigError(e.key, std::string(e.what()).substr(e.key.empty() ? 0 : e.key.size() + 2) + " (in " + layer_name + ")");
   }
-  return out;
+  return with_hashed_tokens(std::move(out));
 }
 
 // RFC 6902 paths ("/api/token", "/sim/people/0/name") as dotted keys ("api.token", "sim.people").
@@ -99,22 +111,29 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
   const std::string tmp = path.string() + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);  // it may hold tokens
   if (fd < 0) throw_errno("open " + tmp);
+  // A failed write leaves no half-written temporary behind (the old file is untouched).
+  const auto fail = [&](const std::string& what) {
+    const int err = errno;
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    errno = err;
+    throw_errno(what + " " + tmp);
+  };
   std::size_t done = 0;
   while (done < text.size()) {
     const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      ::close(fd);
-      throw_errno("write " + tmp);
-    }
+    if (n < 0) fail("write");
     done += static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0) {
-    ::close(fd);
-    throw_errno("fsync " + tmp);
-  }
+  if (::fsync(fd) != 0) fail("fsync");
   ::close(fd);
-  if (::rename(tmp.c_str(), path.c_str()) != 0) throw_errno("rename " + tmp);
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    errno = err;
+    throw_errno("rename " + tmp);
+  }
   // The rename itself is durable only once the directory entry is on disk.
   const auto dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
   const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
@@ -134,6 +153,11 @@ ConfigStore::ConfigStore(const json& file_layer, const json& cli_layer,
   if (overrides_path_ && std::filesystem::exists(*overrides_path_)) {
     overrides_ = load_config_file(*overrides_path_);
     config = apply_layer(config, overrides_, overrides_path_->string());
+    // A plain token in the overrides (written by hand) is replaced by its hash on disk as well.
+    if (auto hashed = with_hashed_tokens(overrides_); hashed != overrides_) {
+      write_file_atomically(*overrides_path_, hashed.dump(2) + "\n");
+      overrides_ = std::move(hashed);
+    }
   }
   effective_ = apply_layer(config, cli_layer, "the command line");
 }
@@ -154,7 +178,8 @@ ConfigStore::PatchResult ConfigStore::patch(const json& merge_patch) {
     json candidate = with_defaults(config_schema(), merged(effective_, merge_patch));
     validate(config_schema(), candidate);
     check_semantics(candidate);
-    json overrides = merged(overrides_, merge_patch);
+    candidate = with_hashed_tokens(std::move(candidate));
+    json overrides = with_hashed_tokens(merged(overrides_, merge_patch));
     if (overrides_path_) write_file_atomically(*overrides_path_, overrides.dump(2) + "\n");
     overrides_ = std::move(overrides);
     effective_ = candidate;

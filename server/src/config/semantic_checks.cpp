@@ -10,6 +10,7 @@
 #include <minder/server/sim/sim_config.hpp>
 #include <minder/server/sim/sim_rig.hpp>
 
+#include <minder/api/access.hpp>
 #include <minder/api/http_server.hpp>
 #include <minder/server/api_settings.hpp>
 #include <minder/core/source/frame_source.hpp>
@@ -39,6 +40,9 @@ void check_semantics(const nlohmann::json& config) {
   } catch (const std::invalid_argument& e) {
     throw ConfigError("api.listen", e.what());
   }
+  for (const char* key : {"token", "read_token"})
+    if (const auto& t = config["api"][key]; t.is_string() && api::malformed_hashed_token(t.get<std::string>()))
+      throw ConfigError(std::string("api.") + key, "a hashed token is \"sha256:\" and 64 lower-case hex digits");
   const auto write_token = effective_token(config);  // MINDER_TOKEN or api.token
   // Beyond loopback anyone on the network could watch the camera and drive the motors.
   if (!api::is_loopback(ep.address()) && !write_token)
@@ -48,7 +52,7 @@ void check_semantics(const nlohmann::json& config) {
     // A viewer token alone would leave nobody able to change anything.
     if (!write_token)
       throw ConfigError("api.read_token", "a read token needs api.token or MINDER_TOKEN (the write token) as well");
-    if (read.get<std::string>() == *write_token)
+    if (api::configured_digest(read.get<std::string>()) == api::configured_digest(*write_token))
       throw ConfigError("api.read_token", "must differ from the write token (api.token or MINDER_TOKEN)");
   }
 }

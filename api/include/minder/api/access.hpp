@@ -35,11 +35,23 @@ using Digest = std::array<unsigned char, 32>;
 // The first 8 hex digits of the token's SHA-256: enough to tell tokens apart in an audit log,
 // far too little to recover or guess the token from.
 [[nodiscard]] std::string token_fingerprint(std::string_view token);
+// A token as a config holds it: its text, or its hash "sha256:" followed by the 64 lower-case hex
+// digits of its SHA-256 (what a persisted token is stored as, so the file never holds the token).
+// hashed_token() gives the hashed form of either (a hashed one unchanged); configured_digest()
+// the digest to compare a bearer token's against. is_hashed_token() tells the forms apart: a
+// value that starts with "sha256:" but is not followed by exactly 64 hex digits is neither
+// (malformed_hashed_token() says so, for the config checks).
+inline constexpr std::string_view kHashedTokenPrefix = "sha256:";
+[[nodiscard]] bool is_hashed_token(std::string_view configured);
+[[nodiscard]] bool malformed_hashed_token(std::string_view configured);
+[[nodiscard]] std::string hashed_token(std::string_view configured);
+[[nodiscard]] Digest configured_digest(std::string_view configured);
 // Equality whose running time depends on the lengths only, never on where the inputs differ.
 [[nodiscard]] bool constant_time_equal(std::string_view a, std::string_view b);
 
 class AccessRules {
  public:
+  // The tokens in their configured form (plain or hashed, see configured_digest()).
   // `network`: the server listens beyond loopback, so reads need a token as well as writes.
   AccessRules(std::optional<std::string_view> write_token = std::nullopt,
               std::optional<std::string_view> read_token = std::nullopt, bool network = false);
