@@ -3,6 +3,7 @@
 #include <array>
 #include <cstring>
 #include <iterator>
+#include <optional>
 
 namespace minder::hw {
 namespace {
@@ -20,6 +21,14 @@ class Cursor {
   Cursor(const std::filesystem::path& file, const std::vector<std::uint8_t>& data) : file_(file), data_(data) {}
   [[nodiscard]] bool done() const { return at_ == data_.size(); }
   [[nodiscard]] std::uint64_t at() const { return at_; }
+  [[nodiscard]] std::uint64_t left() const { return data_.size() - at_; }
+  // The u32 at `offset` bytes ahead, if the data reaches that far (no bounds error).
+  [[nodiscard]] std::optional<std::uint32_t> peek_u32(std::size_t offset) const {
+    if (left() < offset + 4) return std::nullopt;
+    std::uint32_t v = 0;
+    for (std::size_t i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(data_[at_ + offset + i]) << (8 * i);
+    return v;
+  }
   template <class T>
   T get(std::uint64_t record, const char* what) {
     need(sizeof(T), record, what);
@@ -92,7 +101,7 @@ std::uint64_t LinkLogWriter::bytes(Direction direction) const {
   return direction == Direction::to_device ? to_device_ : from_device_;
 }
 
-LinkLog read_link_log(const std::filesystem::path& file) {
+LinkLog read_link_log(const std::filesystem::path& file, TornTail torn_tail) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw RecordingError(file, 0, "cannot open");
   const std::vector<std::uint8_t> data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -107,8 +116,14 @@ LinkLog read_link_log(const std::filesystem::path& file) {
   const auto name = c.bytes(name_len, 12, "device name");
   LinkLog log{std::string(name.begin(), name.end()), {}};
   std::int64_t last_t = 0;
+  constexpr std::size_t kRecordHeader = 1 + 8 + 4;
   while (!c.done()) {
     const std::uint64_t record = c.at();
+    if (torn_tail == TornTail::drop) {
+      const auto n = c.peek_u32(1 + 8);
+      // A prefix of a valid record: the last write, cut by the crash. A bad length is no prefix.
+      if (!n || (*n >= 1 && *n <= kMaxChunk && c.left() < kRecordHeader + *n)) break;
+    }
     LinkChunk chunk;
     const auto dir = c.get<std::uint8_t>(record, "record");
     if (dir > 1) throw RecordingError(file, record, "bad direction " + std::to_string(dir));

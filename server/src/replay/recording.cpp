@@ -41,6 +41,23 @@ json parse_manifest(const fs::path& p) {
   return m;
 }
 
+// libjpeg decodes a cut JPEG as a partly grey image with only a warning, so a cut file is found
+// by its missing end marker (JPEG EOI, PNG IEND) instead.
+bool has_end_marker(const std::string& data, const fs::path& file) {
+  const auto ext = file.extension().string();
+  const bool jpeg_ok = data.size() >= 2 && static_cast<unsigned char>(data[data.size() - 2]) == 0xFF &&
+                       static_cast<unsigned char>(data.back()) == 0xD9;
+  const bool png_ok = data.size() >= 12 && data.compare(data.size() - 8, 4, "IEND") == 0;
+  return !((ext == ".jpg" && !jpeg_ok) || (ext == ".png" && !png_ok));
+}
+
+bool has_end_marker(const fs::path& file) { return has_end_marker(read_all(file), file); }
+
+void check_complete(const fs::path& file) {
+  const std::string data = read_all(file);
+  if (!has_end_marker(data, file)) throw RecordingError(file, data.size(), "truncated frame image (no end marker)");
+}
+
 // Path inside the recording; an index line may not point outside it.
 fs::path inside(const fs::path& dir, const fs::path& index, std::uint64_t offset, const std::string& rel) {
   const fs::path p(rel);
@@ -49,12 +66,15 @@ fs::path inside(const fs::path& dir, const fs::path& index, std::uint64_t offset
   return dir / p;
 }
 
-std::vector<RecordedFrame> parse_index(const fs::path& dir, const fs::path& index) {
+// `torn_tail`: the recorder was killed, so a last line without its newline is the write it was in
+// the middle of, and is left out.
+std::vector<RecordedFrame> parse_index(const fs::path& dir, const fs::path& index, bool torn_tail) {
   const std::string text = read_all(index);
   std::vector<RecordedFrame> frames;
   std::size_t at = 0;
   while (at < text.size()) {
     const std::size_t end = text.find('\n', at);
+    if (end == std::string::npos && torn_tail) break;
     if (end == std::string::npos) throw RecordingError(index, at, "truncated line (no newline at the end)");
     RecordedFrame f;
     try {
@@ -85,7 +105,13 @@ Recording open_recording(const fs::path& dir) {
   r.manifest = parse_manifest(manifest);
   r.config = r.manifest["config"];
   const fs::path index = dir / r.manifest["frames"].value("index", recording::kFrameIndex);
-  r.frames = parse_index(dir, index);
+  // A recording whose manifest never said "complete" was cut by a crash: it is read up to its
+  // last complete frame. A complete one with a cut file is corrupt, and an error.
+  const bool cut = !r.manifest.value("complete", false);
+  r.frames = parse_index(dir, index, cut);
+  // The image is written before its index line, so only the last indexed frames can be cut (by a
+  // power loss, which does not keep the order of writes).
+  while (cut && !r.frames.empty() && !has_end_marker(r.frames.back().file)) r.frames.pop_back();
   if (r.manifest.value("complete", false) && r.manifest.value("frame_count", std::uint64_t{0}) != r.frames.size())
     throw RecordingError(index, fs::file_size(index),
                          "the manifest says " + std::to_string(r.manifest.value("frame_count", 0)) + " frames, the index has " +
@@ -93,27 +119,12 @@ Recording open_recording(const fs::path& dir) {
   for (const auto& link : r.manifest["links"]) {
     if (!link.is_object() || !link.contains("file") || !link["file"].is_string())
       throw RecordingError(manifest, 0, "a link without a \"file\"");
-    r.links.push_back(hw::read_link_log(inside(dir, manifest, 0, link["file"].get<std::string>())));
+    r.links.push_back(hw::read_link_log(inside(dir, manifest, 0, link["file"].get<std::string>()),
+                                        cut ? hw::TornTail::drop : hw::TornTail::error));
   }
   r.messages = dir / r.manifest.value("messages", recording::kMessages);
   return r;
 }
-
-namespace {
-
-// libjpeg decodes a cut JPEG as a partly grey image with only a warning, so a cut file is found
-// by its missing end marker (JPEG EOI, PNG IEND) instead.
-void check_complete(const fs::path& file) {
-  const std::string data = read_all(file);
-  const auto ext = file.extension().string();
-  const bool jpeg_ok = data.size() >= 2 && static_cast<unsigned char>(data[data.size() - 2]) == 0xFF &&
-                       static_cast<unsigned char>(data.back()) == 0xD9;
-  const bool png_ok = data.size() >= 12 && data.compare(data.size() - 8, 4, "IEND") == 0;
-  if ((ext == ".jpg" && !jpeg_ok) || (ext == ".png" && !png_ok))
-    throw RecordingError(file, data.size(), "truncated frame image (no end marker)");
-}
-
-}  // namespace
 
 cv::Mat load_frame(const RecordedFrame& frame) {
   check_complete(frame.file);

@@ -8,7 +8,9 @@
 // LinkLogWriter is thread-safe (ports of one link may be reopened on another strand after a
 // reconnect); each record is written with one call and flushed, so a killed recorder leaves at most
 // one torn record at the end. read_link_log() throws RecordingError naming the file and the byte
-// offset of the first bad or truncated record.
+// offset of the first bad or truncated record; with TornTail::drop (the log of a recorder that was
+// killed) a record cut short by the end of the file is left out instead, every other fault still
+// throws.
 #pragma once
 
 #include <cstdint>
@@ -68,6 +70,7 @@ class LinkLogWriter {
   std::uint64_t to_device_ = 0, from_device_ = 0;
 };
 
-[[nodiscard]] LinkLog read_link_log(const std::filesystem::path& file);
+enum class TornTail { error, drop };
+[[nodiscard]] LinkLog read_link_log(const std::filesystem::path& file, TornTail torn_tail = TornTail::error);
 
 }  // namespace minder::hw

@@ -3,6 +3,9 @@
 // every link log — and throws hw::RecordingError naming the file and the byte offset of the first
 // problem (a truncated index line, a torn link record, a manifest that is not JSON). A frame whose
 // file exists but does not decode is reported the same way when it is loaded.
+// A recording whose manifest is not "complete" (its recorder was killed) is read up to its last
+// complete frame: a cut last index line, cut trailing frame images and a torn last link record
+// are left out; anything else is still an error.
 #pragma once
 
 #include <cstdint>
