@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <cstdint>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,14 @@ inline std::int64_t create_person(HttpClient& c, const std::string& name, const 
   const auto r = c.request(http::verb::post, "/api/v1/people", nlohmann::json{{"name", name}, {"role", role}}.dump());
   EXPECT_EQ(r.status, 201u) << r.body;
   return r.json()["id"];
+}
+
+// The names of everyone in the gallery.
+inline std::set<std::string> person_names(HttpClient& c) {
+  const nlohmann::json people = c.get("/api/v1/people").json()["people"];
+  std::set<std::string> names;
+  for (const auto& p : people) names.insert(p["name"].get<std::string>());
+  return names;
 }
 
 }  // namespace minder::test

@@ -159,7 +159,7 @@ void Gallery::exec(const char* sql) {
   if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
     const std::string why = err ? err : "unknown error";
     sqlite3_free(err);
-    throw GalleryError(Kind::storage, "gallery: " + why);
+    throw GalleryError(detail::storage_kind(db_), "gallery: " + why);
   }
 }
 

@@ -17,7 +17,20 @@ namespace minder::server::gallery::detail {
 
 using Kind = GalleryError::Kind;
 
-// One prepared statement; throws GalleryError(storage) on SQLite failures.
+// The kind of a failure from SQLite's last error on `db`: a full disk and a data directory that
+// cannot be written are told apart from other failures, so the API can say which.
+[[nodiscard]] inline Kind storage_kind(sqlite3* db) {
+  switch (sqlite3_errcode(db) & 0xff) {
+    case SQLITE_FULL: return Kind::storage_full;
+    case SQLITE_READONLY:
+    case SQLITE_IOERR:
+    case SQLITE_CANTOPEN:
+    case SQLITE_PERM: return Kind::storage_unavailable;
+    default: return Kind::storage;
+  }
+}
+
+// One prepared statement; throws GalleryError(storage…) on SQLite failures.
 class Statement {
  public:
   Statement(sqlite3* db, const char* sql) : db_(db) {
@@ -54,7 +67,7 @@ class Statement {
     return *this;
   }
   [[noreturn]] void fail(const char* what) const {
-    throw GalleryError(Kind::storage, std::string("gallery ") + what + ": " + sqlite3_errmsg(db_));
+    throw GalleryError(storage_kind(db_), std::string("gallery ") + what + ": " + sqlite3_errmsg(db_));
   }
   sqlite3* db_;
   sqlite3_stmt* stmt_ = nullptr;
@@ -77,7 +90,7 @@ class Transaction {
  private:
   void run(const char* sql) {
     if (sqlite3_exec(db_, sql, nullptr, nullptr, nullptr) != SQLITE_OK)
-      throw GalleryError(Kind::storage, std::string("gallery ") + sql + ": " + sqlite3_errmsg(db_));
+      throw GalleryError(storage_kind(db_), std::string("gallery ") + sql + ": " + sqlite3_errmsg(db_));
   }
   sqlite3* db_;
   bool done_ = false;

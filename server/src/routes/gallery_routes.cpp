@@ -22,6 +22,8 @@ ApiError from_gallery(const GalleryError& e) {
     case GalleryError::Kind::not_found: return ApiError(http::status::not_found, "not_found", e.what());
     case GalleryError::Kind::conflict: return ApiError(http::status::conflict, "conflict", e.what());
     case GalleryError::Kind::invalid: return ApiError(http::status::bad_request, "invalid_field", e.what());
+    case GalleryError::Kind::storage_full: return storage_fault(StorageFault::full, e.what());
+    case GalleryError::Kind::storage_unavailable: return storage_fault(StorageFault::unavailable, e.what());
     case GalleryError::Kind::storage: break;
   }
   return ApiError(http::status::internal_server_error, "storage", e.what());

@@ -24,6 +24,17 @@ using api::ApiError;
 using api::Request;
 using api::Response;
 
+// A write the data directory refused. full: no space left (507 insufficient_storage);
+// unavailable: it cannot be written, read-only or failing (503 storage_unavailable). The message
+// names the problem and says what was not saved; nothing was changed.
+enum class StorageFault { full, unavailable };
+[[nodiscard]] inline ApiError storage_fault(StorageFault fault, const std::string& what) {
+  return fault == StorageFault::full
+             ? ApiError(http::status::insufficient_storage, "insufficient_storage", "the data directory is full: " + what)
+             : ApiError(http::status::service_unavailable, "storage_unavailable",
+                        "the data directory cannot be written: " + what);
+}
+
 struct AppServices {
   ConfigStore& config;
   // Work that must not run on an I/O thread (file writes, restarts) is posted here.

@@ -5,6 +5,9 @@
 
 #include <boost/asio/post.hpp>
 
+#include <cerrno>
+#include <system_error>
+
 namespace minder::server {
 
 nlohmann::json redacted_config(nlohmann::json config) {
@@ -28,6 +31,22 @@ std::uint64_t since_query(const Request& req) {
   } catch (const std::exception&) {
     throw ApiError(http::status::bad_request, "bad_query", "since must be a non-negative integer", "since");
   }
+}
+
+// The patch is not applied when its file cannot be written (ConfigStore persists first).
+ApiError config_not_saved(const std::system_error& e) {
+  const std::string what = std::string("config not saved, nothing changed (") + e.what() + ")";
+  if (e.code().category() == std::generic_category()) switch (e.code().value()) {
+      case ENOSPC:
+      case EDQUOT:
+      case EFBIG: return storage_fault(StorageFault::full, what);
+      case EROFS:
+      case EACCES:
+      case EPERM:
+      case EIO: return storage_fault(StorageFault::unavailable, what);
+      default: break;
+    }
+  return ApiError(http::status::internal_server_error, "config_not_saved", what);
 }
 
 }  // namespace
@@ -67,6 +86,8 @@ void add_system_routes(api::Router& router, const AppServices& s) {
                    reply(Response::error(ApiError(http::status::bad_request, "invalid_config",
                                                   e.key.empty() ? reason : e.key + ": " + reason,
                                                   e.key.empty() ? std::nullopt : std::optional<std::string>(e.key))));
+                 } catch (const std::system_error& e) {
+                   reply(Response::error(config_not_saved(e)));
                  } catch (const std::exception& e) {
                    reply(Response::error(ApiError(http::status::internal_server_error, "config_not_saved", e.what())));
                  }

@@ -47,8 +47,10 @@ struct sqlite3;
 
 namespace minder::server::gallery {
 
+// storage: the database failed; storage_full: the disk (or the file-size limit) is full;
+// storage_unavailable: the data directory cannot be written (read-only, I/O errors, no access).
 struct GalleryError : std::runtime_error {
-  enum class Kind { not_found, conflict, invalid, storage };
+  enum class Kind { not_found, conflict, invalid, storage, storage_full, storage_unavailable };
   GalleryError(Kind k, const std::string& what) : std::runtime_error(what), kind(k) {}
   Kind kind;
 };
