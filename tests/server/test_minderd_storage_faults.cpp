@@ -29,6 +29,19 @@ using namespace std::chrono_literals;
     if (const auto w = (why)) GTEST_SKIP() << *w; \
   } while (false)
 
+// Unmounts everything the test mounted on `data` and removes `dir` (the mounts would die with
+// the test's namespace anyway; the directories would not). Declared before the server, so it
+// runs after the server is gone.
+struct MountCleanup {
+  fs::path dir, data;
+  ~MountCleanup() {
+    while (::umount2(data.c_str(), MNT_DETACH) == 0) {
+    }
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+};
+
 fs::path fresh_dir(const std::string& name) {
   auto dir = fs::temp_directory_path() / ("minderd-storage-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -85,6 +98,7 @@ TEST(MinderdStorageFaults, AFullDiskIsAnswered507AndLosesNothing) {
   MINDER_SKIP_IF(minder::test::enter_private_mount_namespace());
   const auto dir = fresh_dir("full");
   const auto data = dir / "data";
+  const MountCleanup cleanup{dir, data};
   MINDER_SKIP_IF(minder::test::mount_small_tmpfs(data, 16u << 20));
   std::vector<std::string> acked;
   {
@@ -133,6 +147,7 @@ TEST(MinderdStorageFaults, AReadOnlyDataDirectoryIsAnswered503) {
   MINDER_SKIP_IF(minder::test::enter_private_mount_namespace());
   const auto dir = fresh_dir("ro");
   const auto data = dir / "data";
+  const MountCleanup cleanup{dir, data};
   MINDER_SKIP_IF(minder::test::mount_small_tmpfs(data, 16u << 20));
   MinderdProcess m(data, {"--source", "sim"});
   ASSERT_TRUE(m.started()) << m.err();

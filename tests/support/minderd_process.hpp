@@ -22,7 +22,8 @@ class MinderdProcess {
  public:
   // Starts minderd; started() says whether it is serving (err() says why not).
   MinderdProcess(const std::filesystem::path& data_dir, const std::vector<std::string>& args = {}) {
-    const auto config = data_dir.parent_path() / (data_dir.filename().string() + "-test-config.json");
+    config_ = data_dir.parent_path() / (data_dir.filename().string() + "-test-config.json");
+    const auto& config = config_;
     std::ofstream(config) << nlohmann::json{{"attention", {{"enabled", false}}},
                                             {"recognition", {{"normalize", {{"align_eyes", false}}}}}}
                                  .dump();
@@ -40,6 +41,14 @@ class MinderdProcess {
       port_ = static_cast<unsigned short>(std::stoi(m[1].str()));
   }
 
+  ~MinderdProcess() {
+    process_.reset();
+    std::error_code ec;
+    std::filesystem::remove(config_, ec);
+  }
+  MinderdProcess(const MinderdProcess&) = delete;
+  MinderdProcess& operator=(const MinderdProcess&) = delete;
+
   [[nodiscard]] bool started() const { return port_ != 0; }
   [[nodiscard]] unsigned short port() const { return port_; }
   [[nodiscard]] ChildProcess& process() { return *process_; }
@@ -53,6 +62,7 @@ class MinderdProcess {
   }
 
  private:
+  std::filesystem::path config_;  // the test defaults, beside the data directory
   std::unique_ptr<ChildProcess> process_;
   unsigned short port_ = 0;
 };
