@@ -13,6 +13,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <thread>
 
 namespace {
@@ -94,12 +95,21 @@ bool devices_connected(HttpClient& c) {
   return false;
 }
 
-TEST(MinderdStorageFaults, AFullDiskIsAnswered507AndLosesNothing) {
-  MINDER_SKIP_IF(minder::test::enter_private_mount_namespace());
-  const auto dir = fresh_dir("full");
-  const auto data = dir / "data";
-  const MountCleanup cleanup{dir, data};
-  MINDER_SKIP_IF(minder::test::mount_small_tmpfs(data, 16u << 20));
+// A 16 MiB tmpfs as the data directory, in this test's own mount namespace.
+class MinderdStorageFaults : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    MINDER_SKIP_IF(minder::test::enter_private_mount_namespace());
+    dir_ = fresh_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+    cleanup_.emplace(MountCleanup{dir_, dir_ / "data"});
+    MINDER_SKIP_IF(minder::test::mount_small_tmpfs(dir_ / "data", 16u << 20));
+  }
+  fs::path dir_;
+  std::optional<MountCleanup> cleanup_;  // after the test body's server is gone
+};
+
+TEST_F(MinderdStorageFaults, AFullDiskIsAnswered507AndLosesNothing) {
+  const auto data = dir_ / "data";
   std::vector<std::string> acked;
   {
     MinderdProcess m(data, {"--source", "sim"});
@@ -143,12 +153,8 @@ TEST(MinderdStorageFaults, AFullDiskIsAnswered507AndLosesNothing) {
   EXPECT_EQ(c.get("/api/v1/config").json()["stream"]["jpeg_quality"], 71);
 }
 
-TEST(MinderdStorageFaults, AReadOnlyDataDirectoryIsAnswered503) {
-  MINDER_SKIP_IF(minder::test::enter_private_mount_namespace());
-  const auto dir = fresh_dir("ro");
-  const auto data = dir / "data";
-  const MountCleanup cleanup{dir, data};
-  MINDER_SKIP_IF(minder::test::mount_small_tmpfs(data, 16u << 20));
+TEST_F(MinderdStorageFaults, AReadOnlyDataDirectoryIsAnswered503) {
+  const auto data = dir_ / "data";
   MinderdProcess m(data, {"--source", "sim"});
   ASSERT_TRUE(m.started()) << m.err();
   HttpClient c(m.port());
