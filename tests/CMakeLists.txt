@@ -10,24 +10,84 @@ target_compile_definitions(minder_test_support INTERFACE
   MINDER_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   MINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# A test links the library it tests: the module's own (the arguments after its name), or, for a
+# unit listed with minder_test_links, the libraries given there.
+function(minder_test_links module)
+  set(unit "")
+  foreach(word IN LISTS ARGN)
+    if(word MATCHES "^minder::")
+      list(APPEND minder_test_links_${module}_${unit} ${word})
+    else()
+      set(unit ${word})
+    endif()
+    set(minder_test_links_${module}_${unit} ${minder_test_links_${module}_${unit}} PARENT_SCOPE)
+  endforeach()
+endfunction()
+
 function(minder_test_module name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/test_*.cpp)
   foreach(source IN LISTS sources)
     get_filename_component(unit ${source} NAME_WE)
     string(REGEX REPLACE "^test_" "" unit ${unit})
     set(target test_${name}_${unit})
+    set(links ${ARGN})
+    if(DEFINED minder_test_links_${name}_${unit})
+      set(links ${minder_test_links_${name}_${unit}})
+    endif()
     add_executable(${target} ${source})
-    target_link_libraries(${target} PRIVATE minder_test_support ${ARGN} GTest::gmock GTest::gtest_main)
+    target_link_libraries(${target} PRIVATE minder_test_support ${links} GTest::gmock GTest::gtest_main)
     minder_warnings(${target})
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${name} TIMEOUT 300)
   endforeach()
 endfunction()
 
+# core's tracker regressions and detection candidates are measured on the evaluation's
+# synthetic scenes and scores.
+minder_test_links(core
+  detect_candidates minder::eval
+  track_metrics minder::eval
+  track_nearest_box_tracker minder::eval
+  track_regression minder::eval
+  track_synthetic_regression minder::eval
+  track_synthetic_scene minder::eval)
 minder_test_module(core minder::core)
 minder_test_module(hardware minder::hardware)
 minder_test_module(api minder::api)
+# The server's libraries are tested on their own; the tests of the running application (its API,
+# minderd's process) link the whole server. The eval tests run minder-eval.
+minder_test_links(server
+  section_reader minder::server_base
+  enrolment_background minder::gallery
+  gallery_store minder::gallery
+  gallery_strangers minder::gallery
+  image_header minder::gallery
+  stranger_book minder::gallery
+  control_config minder::control
+  control_loop minder::control
+  control_target_picker minder::control
+  sim_closed_loop minder::sim minder::control
+  sim_direction_reversals minder::sim
+  sim_follow_metrics minder::sim
+  sim_scenarios minder::sim
+  sim_world minder::sim
+  config minder::config
+  detector_config minder::config
+  device_config minder::config
+  gallery_recognition_config minder::config
+  tracker_config minder::config
+  pipeline_threads minder::pipeline
+  device_view minder::record
+  recording_errors minder::record
+  replay minder::record
+  replay_expect minder::record
+  sim_golden minder::record
+  eval_detection_buckets minder::eval
+  eval_load_config minder::eval
+  sim_follow_run minder::eval)
 minder_test_module(server minder::server)
 # The MQTT bridge against a real mosquitto broker; the tests' own client is libmosquitto too.
+minder_test_links(mqtt
+  mqtt_config minder::config)
 minder_test_module(mqtt minder::server Mosquitto::Mosquitto)
 add_subdirectory(web)
 

@@ -6,8 +6,8 @@
 // candidate cascade's second grid of levels). Skipped when ../shared/data is absent.
 #include <minder/core/detect/factory.hpp>
 #include <minder/core/detect/grouping.hpp>
-#include <minder/core/track/face_photos.hpp>
-#include <minder/core/track/synthetic_scene.hpp>
+#include <minder/eval/track/face_photos.hpp>
+#include <minder/eval/track/synthetic_scene.hpp>
 
 #include <support/shared_data.hpp>
 

@@ -1,4 +1,4 @@
-#include <minder/core/track/metrics.hpp>
+#include <minder/eval/track/metrics.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The naive baseline's association: nearest previous box within the gate keeps its id, anything
 // else is a new id, and a frame without the face forgets it.
-#include <minder/core/track/nearest_box_tracker.hpp>
+#include <minder/eval/track/nearest_box_tracker.hpp>
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 // 340 on (book, hat, turned head), so the frames after it are the particle filter's and its KCF
 // bridge's alone. The whole of David pins the reported head box against MIL's loose fixed box.
 // Skipped when ../shared/data is absent.
-#include <minder/core/track/metrics.hpp>
+#include <minder/eval/track/metrics.hpp>
 #include <minder/core/track/tracking_stage.hpp>
 
 #include <support/shared_data.hpp>

@@ -6,10 +6,10 @@
 // B seed 1 holds a face only the candidate births start; A seed 2 a turned face followed on
 // its candidates alone. Skipped when
 // ../shared/data is absent.
-#include <minder/core/track/face_photos.hpp>
+#include <minder/eval/track/face_photos.hpp>
 #include <minder/core/track/face_box.hpp>
-#include <minder/core/track/metrics.hpp>
-#include <minder/core/track/synthetic_scene.hpp>
+#include <minder/eval/track/metrics.hpp>
+#include <minder/eval/track/synthetic_scene.hpp>
 #include <minder/core/track/tracking_stage.hpp>
 
 #include <support/shared_data.hpp>

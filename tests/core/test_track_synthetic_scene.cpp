@@ -1,4 +1,4 @@
-#include <minder/core/track/synthetic_scene.hpp>
+#include <minder/eval/track/synthetic_scene.hpp>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>

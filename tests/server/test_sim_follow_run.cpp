@@ -6,7 +6,7 @@
 // among other faces and follow nobody else.
 #include <gtest/gtest.h>
 
-#include <minder/server/sim/follow_run.hpp>
+#include <minder/eval/follow_run.hpp>
 
 namespace minder::server::sim {
 namespace {

@@ -1,8 +1,9 @@
 #include <minder/core/track/tracker.hpp>
 
+#include <minder/core/detect/grouping.hpp>  // iou
 #include <minder/core/parallel.hpp>
 #include <minder/core/track/assignment.hpp>
-#include <minder/core/track/metrics.hpp>
+#include <minder/core/track/box_geometry.hpp>
 
 #include <algorithm>
 #include <cmath>

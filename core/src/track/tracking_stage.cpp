@@ -2,7 +2,7 @@
 
 #include <minder/core/detect/factory.hpp>
 #include <minder/core/parallel.hpp>
-#include <minder/core/track/metrics.hpp>
+#include <minder/core/track/box_geometry.hpp>
 
 #include <opencv2/imgproc.hpp>
 

@@ -18,8 +18,8 @@
 // Every result also splits the rates by face size and, when a flags file is given (--flags, or
 // flags.csv beside --gt: WIDER FACE's pose/occlusion/blur/... codes), by flag value
 // (detection_buckets.hpp): "by_size" and "by_flag".
-#include "command.hpp"
-#include "detection_buckets.hpp"
+#include <minder/eval/command.hpp>
+#include <minder/eval/detection_buckets.hpp>
 
 #include <minder/core/detect/factory.hpp>
 #include <minder/core/detect/grouping.hpp>

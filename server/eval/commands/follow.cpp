@@ -1,14 +1,14 @@
 // `minder-eval follow`: the simulated robot following its master, closed loop with the full
 // perception pipeline, the ControlLoop and the real serial drivers over the device simulators,
 // faster than real time; prints the JSON scored from the simulation's ground truth.
-#include "command.hpp"
+#include <minder/eval/command.hpp>
 
 #include <algorithm>
 #include <fstream>
 #include <iostream>
 
 #include <minder/server/config_error.hpp>
-#include <minder/server/sim/follow_run.hpp>
+#include <minder/eval/follow_run.hpp>
 #include <minder/server/sim/scenarios.hpp>
 
 namespace {

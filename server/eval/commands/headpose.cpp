@@ -9,7 +9,7 @@
 // ms_per_face is the wall time of landmarks + pose alone, on one OpenCV thread; cpu_ms_* are the
 // same calls' thread CPU time, the one-core cost even on a shared machine.
 // The paper 3 baseline classifier (default models) is scored against the reference pose class.
-#include "command.hpp"
+#include <minder/eval/command.hpp>
 
 #include <minder/core/attention/baseline_pose.hpp>
 #include <minder/core/attention/head_pose.hpp>

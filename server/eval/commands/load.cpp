@@ -19,9 +19,9 @@
 // --config JSON|FILE (as `pipeline --config`) is merged over this command's defaults (source,
 // detector, attention), so a profile such as bench/fast_profile.json is measured under load;
 // --source, --detector and --attention, when given, win over it.
-#include "command.hpp"
-#include "config_argument.hpp"
-#include "rss.hpp"
+#include <minder/eval/command.hpp>
+#include <minder/eval/config_argument.hpp>
+#include <minder/eval/rss.hpp>
 
 #include <minder/server/app.hpp>
 #include <minder/server/config_error.hpp>

@@ -1,5 +1,5 @@
 // minder-eval: evaluation and benchmark subcommands. See command.hpp for the contract.
-#include "command.hpp"
+#include <minder/eval/command.hpp>
 
 #include <algorithm>
 #include <charconv>

@@ -7,7 +7,7 @@
 // positives are reported but left out of MOTA. `auto` takes the protocol from the folder's name
 // (person_following_* = following). Simulated scenes use "all": every bearing, every error.
 // The table goes to stderr, the JSON to stdout.
-#include "command.hpp"
+#include <minder/eval/command.hpp>
 
 #include <minder/core/people/clear_mot.hpp>
 #include <minder/core/people/person_tracker.hpp>

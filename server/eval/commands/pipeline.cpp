@@ -11,17 +11,17 @@
 // --duration-s loops the sequence (frame time keeps increasing) for a long-run memory check.
 // cpu_ms_per_frame is the process CPU time (every thread) over the timed spans, for either clock:
 // with --threads 2 on a busy machine it tells the work done from the waiting.
-#include "command.hpp"
-#include "config_argument.hpp"
-#include "face_dataset.hpp"
-#include "rss.hpp"
-#include "sequence.hpp"
+#include <minder/eval/command.hpp>
+#include <minder/eval/config_argument.hpp>
+#include <minder/eval/face_dataset.hpp>
+#include <minder/eval/rss.hpp>
+#include <minder/eval/sequence.hpp>
 
 #include <minder/core/control/controller.hpp>
 #include <minder/core/control/state_machine.hpp>
 #include <minder/core/detect/factory.hpp>
-#include <minder/core/track/metrics.hpp>
-#include <minder/core/track/nearest_box_tracker.hpp>
+#include <minder/eval/track/metrics.hpp>
+#include <minder/eval/track/nearest_box_tracker.hpp>
 #include <minder/server/config/recognition_config.hpp>
 #include <minder/server/config/schema.hpp>
 #include <minder/server/control/control_config.hpp>

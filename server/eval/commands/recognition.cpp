@@ -1,8 +1,8 @@
 // `minder-eval recognition`: closed- and open-set face recognition over a folder-per-subject
 // dataset, with random seeded splits shared by every method (same --seed = same splits).
-#include "command.hpp"
-#include "face_dataset.hpp"
-#include "open_set_split.hpp"
+#include <minder/eval/command.hpp>
+#include <minder/eval/face_dataset.hpp>
+#include <minder/eval/open_set_split.hpp>
 
 #include <minder/core/detect/factory.hpp>
 #include <minder/core/recognize/cohort.hpp>

@@ -3,7 +3,7 @@
 // one JSON line on stdout — the one command that prints more than one object. With --expect the
 // messages are compared instead (replay/expect.hpp) and one summary object is printed; the exit
 // status is 3 when they do not match.
-#include "command.hpp"
+#include <minder/eval/command.hpp>
 
 #include <fstream>
 #include <iostream>

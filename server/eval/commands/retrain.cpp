@@ -5,8 +5,8 @@
 // without --datasets, from generated faces (a random pattern per person plus noise). The
 // per-fold retraining the derived calibration replaced is timed too, and both sets of
 // thresholds compared.
-#include "command.hpp"
-#include "face_dataset.hpp"
+#include <minder/eval/command.hpp>
+#include <minder/eval/face_dataset.hpp>
 
 #include <minder/core/recognize/recognizer.hpp>
 

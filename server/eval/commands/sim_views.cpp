@@ -2,7 +2,7 @@
 // at several distances in front of it, written as PNGs with a ground-truth CSV in the detection
 // evaluation's format — so `minder-eval detection --images DIR --gt DIR/gt.csv --method all`
 // measures which detector finds the simulated faces, per distance (`split` = the distance).
-#include "command.hpp"
+#include <minder/eval/command.hpp>
 
 #include <filesystem>
 #include <fstream>

@@ -7,7 +7,7 @@
 //    face's "body column" (1.5 face widths either side, from the chin to the image bottom), so
 //    necks, shoulders and most hands are left unlabelled; pixels in between are not counted.
 // Deterministic: the labels come from the CSV alone. The winner is the rule with the best F1.
-#include "command.hpp"
+#include <minder/eval/command.hpp>
 
 #include <minder/core/detect/skin_rules.hpp>
 

@@ -5,8 +5,8 @@
 // Fragmentation: groups per subject (1 is perfect). The same-person and different-person
 // distances between single images are reported alongside, the distributions `max_distance` is
 // set against.
-#include "command.hpp"
-#include "face_dataset.hpp"
+#include <minder/eval/command.hpp>
+#include <minder/eval/face_dataset.hpp>
 
 #include <minder/core/detect/factory.hpp>
 #include <minder/core/recognize/params.hpp>

@@ -8,10 +8,10 @@
 // silent_tracking_ms_per_frame = the tracker alone on the frames with tracks and no detection
 // (where the silence bridge runs); silent_tracking_cpu_ms_per_frame = the same in process CPU
 // time (the tracker's share of the stage's wall time on those frames times the stage's CPU time).
-#include "command.hpp"
-#include "sequence.hpp"
+#include <minder/eval/command.hpp>
+#include <minder/eval/sequence.hpp>
 
-#include <minder/core/track/metrics.hpp>
+#include <minder/eval/track/metrics.hpp>
 #include <minder/core/track/tracking_stage.hpp>
 #include <minder/server/config/tracker_config.hpp>
 

@@ -2,11 +2,11 @@
 // (see core/track/synthetic_scene.hpp: type A one face, B several without overlap, C several
 // crossing and occluding), runs the full tracking stage on it and scores paper 1's track
 // cardinality measures (Eq. 34-36) and identity switches against the exact ground truth.
-#include "command.hpp"
+#include <minder/eval/command.hpp>
 
 #include <minder/core/track/face_box.hpp>
-#include <minder/core/track/face_photos.hpp>
-#include <minder/core/track/synthetic_scene.hpp>
+#include <minder/eval/track/face_photos.hpp>
+#include <minder/eval/track/synthetic_scene.hpp>
 #include <minder/core/track/tracking_stage.hpp>
 #include <minder/server/config/tracker_config.hpp>
 

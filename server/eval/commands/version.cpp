@@ -1,5 +1,5 @@
 // `minder-eval version`: the build's version and library versions, as one JSON object.
-#include "command.hpp"
+#include <minder/eval/command.hpp>
 
 #include <opencv2/core/version.hpp>
 

@@ -19,7 +19,7 @@
 // replaced by the rendering (its accuracy is measured by `headpose`); everything after it is the
 // production attention stage. Also reported: paper 3's three-object rule (pose class -> object)
 // on the same frames, which is only right for people straight in front of the middle object.
-#include "command.hpp"
+#include <minder/eval/command.hpp>
 
 #include <minder/core/attention/attention_stage.hpp>
 #include <minder/core/attention/head_pose.hpp>

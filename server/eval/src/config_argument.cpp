@@ -1,6 +1,6 @@
-#include "config_argument.hpp"
+#include <minder/eval/config_argument.hpp>
 
-#include "command.hpp"
+#include <minder/eval/command.hpp>
 
 #include <minder/server/config/config_store.hpp>
 

@@ -1,6 +1,6 @@
-#include "detection_buckets.hpp"
+#include <minder/eval/detection_buckets.hpp>
 
-#include "command.hpp"
+#include <minder/eval/command.hpp>
 
 #include <algorithm>
 #include <cmath>

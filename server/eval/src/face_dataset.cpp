@@ -1,6 +1,6 @@
-#include "face_dataset.hpp"
+#include <minder/eval/face_dataset.hpp>
 
-#include "command.hpp"
+#include <minder/eval/command.hpp>
 
 #include <minder/core/recognize/eye_finder.hpp>
 

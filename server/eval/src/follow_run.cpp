@@ -1,4 +1,4 @@
-#include <minder/server/sim/follow_run.hpp>
+#include <minder/eval/follow_run.hpp>
 
 #include <stdlib.h>
 

@@ -1,4 +1,4 @@
-#include "open_set_split.hpp"
+#include <minder/eval/open_set_split.hpp>
 
 #include <algorithm>
 #include <chrono>

@@ -1,4 +1,4 @@
-#include "sequence.hpp"
+#include <minder/eval/sequence.hpp>
 
 #include <cstdio>
 #include <fstream>

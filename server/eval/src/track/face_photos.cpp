@@ -1,4 +1,4 @@
-#include <minder/core/track/face_photos.hpp>
+#include <minder/eval/track/face_photos.hpp>
 
 #include <opencv2/imgcodecs.hpp>
 

@@ -1,4 +1,4 @@
-#include <minder/core/track/metrics.hpp>
+#include <minder/eval/track/metrics.hpp>
 
 #include <minder/core/track/assignment.hpp>
 
@@ -8,13 +8,6 @@
 
 namespace minder::core::track {
 bool is_reported(const Track& t) { return t.state == TrackState::confirmed || t.state == TrackState::occluded; }
-
-cv::Point2f centre(const cv::Rect2f& r) { return {r.x + r.width / 2, r.y + r.height / 2}; }
-
-double centre_distance(const cv::Rect2f& a, const cv::Rect2f& b) {
-  const cv::Point2f d = centre(a) - centre(b);
-  return std::hypot(d.x, d.y);
-}
 
 void SingleTargetScore::add(const std::optional<cv::Rect2f>& gt, const std::vector<Track>& tracks) {
   ++frames_;

@@ -1,6 +1,6 @@
-#include <minder/core/track/nearest_box_tracker.hpp>
+#include <minder/eval/track/nearest_box_tracker.hpp>
 
-#include <minder/core/track/metrics.hpp>
+#include <minder/eval/track/metrics.hpp>
 
 #include <algorithm>
 #include <tuple>

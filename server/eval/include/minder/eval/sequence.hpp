@@ -6,7 +6,7 @@
 // frame given as --gt-first-frame. Bad input throws UsageError naming the file and line.
 #pragma once
 
-#include "command.hpp"
+#include <minder/eval/command.hpp>
 
 #include <opencv2/core.hpp>
 

@@ -5,7 +5,7 @@
 // read. Pure; thread-safe.
 #pragma once
 
-#include <minder/core/track/synthetic_scene.hpp>
+#include <minder/eval/track/synthetic_scene.hpp>
 
 #include <filesystem>
 #include <string>

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <minder/core/detect/grouping.hpp>  // iou
+#include <minder/core/track/box_geometry.hpp>  // centre, centre_distance
 #include <minder/core/types.hpp>
 
 #include <map>
@@ -14,9 +15,6 @@
 namespace minder::core::track {
 
 [[nodiscard]] bool is_reported(const Track& t);
-[[nodiscard]] cv::Point2f centre(const cv::Rect2f& r);
-// Distance between the two boxes' centres, in pixels.
-[[nodiscard]] double centre_distance(const cv::Rect2f& a, const cv::Rect2f& b);
 
 struct SingleTargetResult {
   int frames = 0;

@@ -8,7 +8,7 @@
 // Deterministic for a given seed; render() is const and thread-safe.
 #pragma once
 
-#include <minder/core/track/metrics.hpp>
+#include <minder/eval/track/metrics.hpp>
 
 #include <opencv2/core.hpp>
 
