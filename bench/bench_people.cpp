@@ -1,7 +1,7 @@
 // Laser people tracking: one scan through segmentation, leg rules and the person tracker, on a
 // simulated room with four walkers, a table and two chairs, for each configured scanner.
 #include <minder/core/people/person_tracker.hpp>
-#include <minder/core/people/simulated_people.hpp>
+#include <minder/eval/people/simulated_people.hpp>
 
 #include <benchmark/benchmark.h>
 

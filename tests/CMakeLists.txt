@@ -41,10 +41,18 @@ function(minder_test_module name)
   endforeach()
 endfunction()
 
-# core's tracker regressions and detection candidates are measured on the evaluation's
-# synthetic scenes and scores.
+# core's trackers, detection candidates and head pose are measured on the evaluation's synthetic
+# scenes, simulated rooms, scores and baselines.
 minder_test_links(core
+  attention_pose minder::eval
+  attention_stage minder::eval
   detect_candidates minder::eval
+  people_benchmarks minder::eval
+  people_clear_mot minder::eval
+  people_scan_log minder::eval
+  people_segments minder::eval
+  people_simulated_scene minder::eval
+  people_tracker minder::eval
   track_metrics minder::eval
   track_nearest_box_tracker minder::eval
   track_regression minder::eval
@@ -61,6 +69,7 @@ minder_test_links(server
   gallery_store minder::gallery
   gallery_strangers minder::gallery
   image_header minder::gallery
+  laser_people minder::server minder::eval
   stranger_book minder::gallery
   control_config minder::control
   control_loop minder::control

@@ -1,6 +1,6 @@
 // Head pose: the paper 3 measures against hand-computed values, solvePnP recovering known poses
 // of the generic face, and the baseline classifier on rendered faces.
-#include <minder/core/attention/baseline_pose.hpp>
+#include <minder/eval/attention/baseline_pose.hpp>
 #include <minder/core/attention/head_pose.hpp>
 
 #include <gtest/gtest.h>

@@ -2,7 +2,7 @@
 // dwell accumulates, events start and end. Landmarks come from a fake detector that renders the
 // generic face at a pose chosen per track; one test runs dlib's predictor on a shared Helen photo.
 #include <minder/core/attention/attention_stage.hpp>
-#include <minder/core/attention/baseline_pose.hpp>
+#include <minder/eval/attention/baseline_pose.hpp>
 
 #include <support/shared_data.hpp>
 

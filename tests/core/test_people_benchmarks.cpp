@@ -2,9 +2,9 @@
 // the following-outdoors bag, scored with the benchmarks' CLEAR-MOT protocol (0.75 m gate, false
 // positives not counted because only the followed person is labelled), against the targets:
 // >= 6,100 correct matches, <= 10 identity switches, MOTP <= 0.09 m. Skipped without the data.
-#include <minder/core/people/clear_mot.hpp>
+#include <minder/eval/people/clear_mot.hpp>
 #include <minder/core/people/person_tracker.hpp>
-#include <minder/core/people/scan_log.hpp>
+#include <minder/eval/people/scan_log.hpp>
 
 #include <support/shared_data.hpp>
 

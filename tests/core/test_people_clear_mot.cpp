@@ -1,5 +1,5 @@
 // The CLEAR-MOT scoring protocol of the leg-tracker benchmarks, scan by scan.
-#include <minder/core/people/clear_mot.hpp>
+#include <minder/eval/people/clear_mot.hpp>
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Reading a folder of annotated scans: geometry, no-echo values, labels and poses joined to their
 // scans by time, and clear errors for malformed input.
-#include <minder/core/people/scan_log.hpp>
+#include <minder/eval/people/scan_log.hpp>
 
 #include <gtest/gtest.h>
 

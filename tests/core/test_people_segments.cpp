@@ -1,7 +1,7 @@
 // Jump-distance segmentation and the leg rule set on scans rendered from placed cylinders and
 // walls, on both configured scanners' geometries.
 #include <minder/core/people/segments.hpp>
-#include <minder/core/people/simulated_people.hpp>
+#include <minder/eval/people/simulated_people.hpp>
 
 #include <gtest/gtest.h>
 

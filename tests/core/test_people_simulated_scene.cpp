@@ -1,6 +1,6 @@
 // The simulated people scenes: each scanner's geometry and rate, deterministic for a seed, and
 // labels only for people the scan actually sees.
-#include <minder/core/people/simulated_people.hpp>
+#include <minder/eval/people/simulated_people.hpp>
 
 #include <gtest/gtest.h>
 

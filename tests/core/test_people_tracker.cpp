@@ -2,7 +2,7 @@
 // people crossing keep their ids, furniture never becomes a person, a track dies after its
 // person is gone; on both configured scanners at their rates.
 #include <minder/core/people/person_tracker.hpp>
-#include <minder/core/people/simulated_people.hpp>
+#include <minder/eval/people/simulated_people.hpp>
 
 #include <gtest/gtest.h>
 

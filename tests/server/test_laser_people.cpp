@@ -2,7 +2,7 @@
 // device simulators render a standing person and a wall, the real drivers decode the bytes through
 // a pty, and the converted scans give one person track where the person stands.
 #include <minder/core/people/person_tracker.hpp>
-#include <minder/core/people/simulated_people.hpp>
+#include <minder/eval/people/simulated_people.hpp>
 #include <minder/hardware/laser.hpp>
 #include <minder/hardware/serial_byte_port.hpp>
 #include <minder/hardware/sim/laser_devices.hpp>

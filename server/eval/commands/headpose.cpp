@@ -11,7 +11,7 @@
 // The paper 3 baseline classifier (default models) is scored against the reference pose class.
 #include <minder/eval/command.hpp>
 
-#include <minder/core/attention/baseline_pose.hpp>
+#include <minder/eval/attention/baseline_pose.hpp>
 #include <minder/core/attention/head_pose.hpp>
 #include <minder/core/attention/landmark_detector.hpp>
 #include <minder/core/detect/grouping.hpp>

@@ -9,10 +9,10 @@
 // The table goes to stderr, the JSON to stdout.
 #include <minder/eval/command.hpp>
 
-#include <minder/core/people/clear_mot.hpp>
+#include <minder/eval/people/clear_mot.hpp>
 #include <minder/core/people/person_tracker.hpp>
-#include <minder/core/people/scan_log.hpp>
-#include <minder/core/people/simulated_people.hpp>
+#include <minder/eval/people/scan_log.hpp>
+#include <minder/eval/people/simulated_people.hpp>
 
 #include <chrono>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include <minder/core/attention/baseline_pose.hpp>
+#include <minder/eval/attention/baseline_pose.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include <minder/core/people/clear_mot.hpp>
+#include <minder/eval/people/clear_mot.hpp>
 
 #include <minder/core/track/assignment.hpp>
 

@@ -1,4 +1,4 @@
-#include <minder/core/people/scan_log.hpp>
+#include <minder/eval/people/scan_log.hpp>
 
 #include <opencv2/core/persistence.hpp>
 

@@ -1,4 +1,4 @@
-#include <minder/core/people/simulated_people.hpp>
+#include <minder/eval/people/simulated_people.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 // Echoes outside [range_min, range_max] (0 = masked) become "no echo".
 #pragma once
 
-#include <minder/core/people/clear_mot.hpp>
+#include <minder/eval/people/clear_mot.hpp>
 #include <minder/core/people/scan.hpp>
 
 #include <filesystem>

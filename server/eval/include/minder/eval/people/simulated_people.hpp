@@ -7,7 +7,7 @@
 // Deterministic for a given seed; scan() is const and thread-safe.
 #pragma once
 
-#include <minder/core/people/clear_mot.hpp>
+#include <minder/eval/people/clear_mot.hpp>
 #include <minder/core/people/scan.hpp>
 
 #include <cstdint>
