@@ -1,5 +1,16 @@
 # The server's libraries, each in its own folder (<lib>/include/minder/..., <lib>/src/), listed
 # bottom-up: each uses only libraries listed before it (docs/architecture.md).
+# minder_server_library(<name> <dependency>...): minder_<name>, alias minder::<name>, from the
+# folder's src/**/*.cpp, with its include/ as the public include path; the dependencies are public.
+function(minder_server_library name)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+  add_library(minder_${name} STATIC ${sources})
+  add_library(minder::${name} ALIAS minder_${name})
+  target_include_directories(minder_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(minder_${name} PUBLIC ${ARGN})
+  minder_warnings(minder_${name})
+endfunction()
+
 add_subdirectory(mqtt)
 add_subdirectory(base)
 add_subdirectory(gallery)

@@ -2,7 +2,6 @@
 # schema/<key>.json), its validator and defaults, the ConfigStore with its semantic checks, and
 # the readers of the sections that are not one subsystem's own (detector, tracker, recognition,
 # attention, devices, api and stream, mqtt).
-file(GLOB minder_config_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 # The config schema fragments (one per top-level key) are embedded into the binary. Each file is a
 # configure dependency, so editing a fragment regenerates the embedded copy.
 file(GLOB minder_schema_fragments CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/schema/*.json)
@@ -30,12 +29,8 @@ ${minder_schema_entries}  };
 }  // namespace minder::server::detail
 " @ONLY)
 
-add_library(minder_config STATIC ${minder_config_sources} ${minder_schema_cpp})
-add_library(minder::config ALIAS minder_config)
-target_include_directories(minder_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(minder_config PUBLIC minder::server_base minder::sim minder::gallery minder::api minder::hardware
-                                           minder::mqtt minder::core)
+minder_server_library(config minder::server_base minder::sim minder::gallery minder::api minder::hardware minder::mqtt minder::core)
+target_sources(minder_config PRIVATE ${minder_schema_cpp})
 target_compile_definitions(minder_config PRIVATE
   MINDER_SOURCE_WEB_ROOT="${PROJECT_SOURCE_DIR}/web"
   MINDER_INSTALLED_WEB_ROOT="${CMAKE_INSTALL_PREFIX}/share/minder/web")
-minder_warnings(minder_config)
