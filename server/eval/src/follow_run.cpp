@@ -1,0 +1,143 @@
+#include <minder/eval/follow_run.hpp>
+
+#include <stdlib.h>
+
+#include <filesystem>
+#include <stdexcept>
+#include <thread>
+
+#include <boost/asio/executor_work_guard.hpp>
+#include <boost/asio/io_context.hpp>
+
+#include <minder/hardware/devices.hpp>
+#include <minder/server/config/detector_config.hpp>
+#include <minder/server/config/recognition_config.hpp>
+#include <minder/server/config/schema.hpp>
+#include <minder/server/config/semantic_checks.hpp>
+#include <minder/server/control/control_config.hpp>
+#include <minder/server/control/control_loop.hpp>
+#include <minder/server/enrolment.hpp>
+#include <minder/server/pipeline_factory.hpp>
+#include <minder/server/sim/follow_metrics.hpp>
+#include <minder/server/sim/sim_household.hpp>
+#include <minder/server/sim/sim_rig.hpp>
+
+namespace minder::server::sim {
+namespace {
+
+namespace net = boost::asio;
+using nlohmann::json;
+
+// The devices' I/O on a thread of its own, as in minderd.
+struct IoThread {
+  net::io_context ioc;
+  net::executor_work_guard<net::io_context::executor_type> work{ioc.get_executor()};
+  std::thread thread{[this] { ioc.run(); }};
+  ~IoThread() {
+    work.reset();
+    ioc.stop();
+    thread.join();
+  }
+};
+
+// A scratch data directory for the run's gallery, removed afterwards.
+struct TempDir {
+  std::filesystem::path path;
+  TempDir() {
+    std::string tmpl = (std::filesystem::temp_directory_path() / "minder-follow-XXXXXX").string();
+    if (::mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("follow: cannot create a temporary directory");
+    path = tmpl;
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+};
+
+json run_config(const FollowRunParams& p) {
+  json c = json::object();
+  c.merge_patch(p.config_patch);
+  c["sim"]["scenario"] = p.scenario;
+  c["sim"]["seed"] = p.seed;
+  c["control"]["method"] = p.control;
+  validate(config_schema(), c);
+  c = with_defaults(config_schema(), c);
+  check_semantics(c);
+  return c;
+}
+
+bool all_connected(const hw::Devices& d) {
+  for (const auto& s : d.link_states())
+    if (s.status != hw::LinkStatus::connected) return false;
+  return true;
+}
+
+}  // namespace
+
+FollowRunResult run_follow(const FollowRunParams& params) {
+  const json c = run_config(params);
+  const SimConfig sc = parse_sim_config(c["sim"]);
+  IoThread io;
+  const TempDir dir;
+  auto rig = SimRig::create(sc, io.ioc.get_executor());
+  rig->set_lockstep(true);
+  auto& devices = *rig->devices();
+  for (int i = 0; i < 5000 && !all_connected(devices); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  if (!all_connected(devices)) throw std::runtime_error("follow: the simulated devices did not connect");
+
+  PipelineServices services;
+  core::Pipeline pipeline = build_pipeline(c, services);
+  const EnrolmentParams ep = enrolment_params(c, services);
+  Enrolment enrolment(dir.path / "gallery.sqlite", services.models, ep);
+  (void)enrol_household(rig->camera(), rig->robot().world(), sc.seed, enrolment, friends_enrolled_in(params.scenario));
+  enrolment.wait_idle();
+  if (!services.models->load()) throw std::runtime_error("follow: the household's recogniser did not train");
+
+  ControlParams cp = parse_control_config(c["control"]);
+  cp.clock = [&rig] { return rig->now(); };
+  const hw::SafetyStatus safety_before = devices.safety();
+  FollowRunResult out;
+  FollowMetrics metrics(sc.camera.camera);
+  const auto source = rig->frame_source();
+  const double dt = 1.0 / source->fps();
+  const auto start = std::chrono::steady_clock::now();
+  {
+    ControlLoop loop(devices, cp);
+    while (rig->robot().world().time() + dt / 2 < params.duration_s) {
+      auto frame = source->next();  // steps, settles (sensors at the world's time), renders
+      if (!frame) break;
+      const World w = rig->robot().world();
+      const HeadPose head = rig->robot().head();
+      const core::FrameResult r = pipeline.run(*frame);
+      loop.on_frame(r);
+      const json decision = loop.snapshot();
+      metrics.observe(w, head, r, decision, dt);
+      if (params.on_frame) {
+        std::vector<std::optional<std::size_t>> who;
+        for (const auto& t : r.tracks) who.push_back(metrics.person_in(w, head, t.box));
+        params.on_frame(w, r, decision, who);
+      }
+      rig->settle();  // the commands reach the simulators before the next step
+    }
+    out.summary = json{{"scenario", params.scenario}, {"seed", params.seed}, {"duration_s", rig->robot().world().time()},
+                       {"control", params.control}};
+    const hw::SafetyStatus safety = devices.safety();
+    // Every stop goes through Devices::safe_stop (the loop's e-stops too), so the devices count them all.
+    const auto m = metrics.summary(rig->robot().world().collisions(), safety.safe_stops - safety_before.safe_stops);
+    out.summary.update(m);
+    // What stopped the robot: every safe stop of the run by its reason (an e-stop is one too).
+    json reasons = json::object();
+    for (const auto& [why, n] : safety.stops_by_reason) {
+      const auto before = safety_before.stops_by_reason.find(why);
+      const std::uint64_t during = n - (before == safety_before.stops_by_reason.end() ? 0 : before->second);
+      if (during > 0) reasons[why] = during;
+    }
+    out.summary["e_stop_reasons"] = reasons;
+  }
+  out.unsettled = rig->unsettled();
+  out.real_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.world = rig->robot().world();
+  return out;
+}
+
+}  // namespace minder::server::sim

@@ -1,0 +1,3 @@
+# minder::record — recording a session (record/: the format, the recorder, the device view) and
+# replaying one through the pipeline and the control loop (replay/: reader, inputs, --expect).
+minder_server_library(record minder::pipeline minder::control minder::config minder::hardware minder::core)
