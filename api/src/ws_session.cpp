@@ -1,5 +1,7 @@
 #include "ws_session.hpp"
 
+#include "subscribe_message.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -62,31 +64,12 @@ void WsSession::on_read(beast::error_code ec, std::size_t) {
 }
 
 void WsSession::handle_client_message(const std::string& text) {
-  nlohmann::json msg;
-  try {
-    msg = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error&) {
-    return reply_error("bad_json", "message is not valid JSON");
-  }
-  if (!msg.is_object() || !msg.contains("subscribe"))
-    return reply_error("bad_message", "expected {\"subscribe\":[topics…], \"fps\":N}", "subscribe");
-  const auto& subs = msg["subscribe"];
-  if (!subs.is_array()) return reply_error("invalid_field", "subscribe must be an array of topics", "subscribe");
-  std::set<std::string> topics;
-  for (const auto& t : subs) {
-    const auto& known = stream_topics();
-    if (!t.is_string() || std::find(known.begin(), known.end(), t.get<std::string>()) == known.end())
-      return reply_error("invalid_field", "unknown topic " + t.dump(), "subscribe");
-    topics.insert(t.get<std::string>());
-  }
-  double fps = policy_.max_frame_fps;
-  if (msg.contains("fps")) {
-    if (!msg["fps"].is_number() || msg["fps"].get<double>() <= 0)
-      return reply_error("invalid_field", "fps must be a positive number", "fps");
-    fps = std::min(msg["fps"].get<double>(), policy_.max_frame_fps);
-  }
-  topics_ = std::move(topics);
-  frame_fps_.store(topics_.count("frames") ? fps : 0.0);
+  auto parsed = parse_subscribe(text, policy_.max_frame_fps);
+  if (const auto* e = std::get_if<SubscribeError>(&parsed))
+    return reply_error(e->code, e->message, e->field.empty() ? nullptr : e->field.c_str());
+  auto& s = std::get<Subscription>(parsed);
+  topics_ = std::move(s.topics);
+  frame_fps_.store(s.frame_fps);
   reply(nlohmann::json{{"type", "subscribed"},
                        {"seq", last_seq_},
                        {"t", last_t_},
