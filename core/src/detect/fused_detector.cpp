@@ -375,7 +375,8 @@ std::vector<Detection> FusedDetector::run(const cv::Mat& image, const cv::Rect& 
   if (params_.direct_scan_pixels > 0 && looks_for_new_faces) add_new(direct_faces(image, roi, lo, max_size));
   if (network_ && looks_for_new_faces) {
     std::vector<Detection> found = network_->detect_roi(image, roi);
-    std::erase_if(found, [&](const Detection& d) { return d.box.width < lo || (max_size > 0 && d.box.width > max_size); });
+    // The bound is copied into the lambda: clang 14 (the fuzz build) cannot capture a structured binding.
+    std::erase_if(found, [&, min_width = lo](const Detection& d) { return d.box.width < min_width || (max_size > 0 && d.box.width > max_size); });
     add_new(std::move(found));
   }
   if (candidates) {
