@@ -26,6 +26,8 @@ endfunction()
 minder_test_module(core minder::core)
 minder_test_module(hardware minder::hardware)
 minder_test_module(api minder::api)
+# The stream's subscribe message is an internal seam of api/src (the WebSocket session's parser).
+target_include_directories(test_api_subscribe_message PRIVATE ${PROJECT_SOURCE_DIR}/api/src)
 minder_test_module(server minder::server)
 # The MQTT bridge against a real mosquitto broker; the tests' own client is libmosquitto too.
 minder_test_module(mqtt minder::server Mosquitto::Mosquitto)

@@ -66,6 +66,9 @@ nlohmann::json Request::json_body() const {
   } catch (const nlohmann::json::parse_error& e) {
     throw ApiError(http::status::bad_request, "bad_json",
                    "request body is not valid JSON (byte " + std::to_string(e.byte) + ")");
+  } catch (const nlohmann::json::out_of_range&) {
+    // How nlohmann::json reports a number beyond a double's range (1e309).
+    throw ApiError(http::status::bad_request, "bad_json", "request body holds a number beyond a double's range");
   }
   if (too_deep)
     throw ApiError(http::status::bad_request, "bad_json",
@@ -76,7 +79,8 @@ nlohmann::json Request::json_body() const {
 Response Response::json(const nlohmann::json& j, http::status s) {
   Response r;
   r.status = s;
-  r.body = j.dump();
+  // Path parameters are the client's bytes and need not be UTF-8; see error_body.
+  r.body = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   return r;
 }
 

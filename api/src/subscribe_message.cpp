@@ -12,7 +12,7 @@ std::variant<Subscription, SubscribeError> parse_subscribe(const std::string& te
   nlohmann::json msg;
   try {
     msg = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error&) {
+  } catch (const nlohmann::json::exception&) {  // parse_error, or out_of_range for 1e309
     return SubscribeError{"bad_json", "message is not valid JSON", ""};
   }
   if (!msg.is_object() || !msg.contains("subscribe"))
