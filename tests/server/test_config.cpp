@@ -119,3 +119,29 @@ TEST(ConfigFile, BadFilesAreReportedClearly) {
 }
 
 }  // namespace
+
+// A pattern is checked by a backtracking regex whose depth grows with the text: a megabyte-long
+// value is refused naming its key, never followed into a stack overflow.
+TEST(ConfigStore, RefusesAValueTooLongForItsPatternNamingTheKey) {
+  ConfigStore store({}, {}, std::nullopt);
+  const json before = store.get();
+  const std::string huge(1u << 20, 'a');
+  EXPECT_EQ(error_key([&] { store.patch({{"mqtt", {{"robot_id", huge}}}}); }), "mqtt.robot_id");
+  EXPECT_EQ(error_key([&] { store.patch({{"api", {{"listen", huge + ":8080"}}}}); }), "api.listen");
+  EXPECT_EQ(store.get(), before);
+  const std::string longest(4096, 'a');  // still checked against the pattern, and accepted
+  EXPECT_EQ(store.patch({{"mqtt", {{"robot_id", longest}}}}).config["mqtt"]["robot_id"], longest);
+}
+
+// nlohmann::json reports a number beyond a double's range as out_of_range, not as a parse error:
+// still a config file that is not valid JSON, reported as such.
+TEST(ConfigFile, ANumberBeyondADoubleIsReportedAsBadJson) {
+  const auto path = temp_path("huge-number.json");
+  std::ofstream(path) << R"({"stream": {"max_frame_fps": 1e309}})";
+  try {
+    (void)minder::server::load_config_file(path);
+    FAIL() << "the file was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("not valid JSON"), std::string::npos) << e.what();
+  }
+}

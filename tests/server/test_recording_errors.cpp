@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include <minder/hardware/record/link_log.hpp>
+#include <minder/server/replay/expect.hpp>
 #include <minder/server/replay/recording.hpp>
 
 #include "support/child_process.hpp"
@@ -91,6 +92,41 @@ TEST(RecordingErrors, AMissingFrameAndABadManifestAreNamed) {
   std::ofstream(c.dir / "manifest.json") << R"({"format": "minder-recording", "format_version": 99, "config": {}, "links": []})";
   e = error_of(c.dir);
   EXPECT_NE(std::string(e.what()).find("format_version 99"), std::string::npos) << e.what();
+}
+
+// Every manifest the reader cannot take is a RecordingError naming the manifest: a key of the
+// wrong type or missing, a number beyond a double, an index or messages file outside the recording.
+TEST(RecordingErrors, AManifestOfTheWrongShapeIsNamed) {
+  Copy c("shape");
+  std::string original;
+  {
+    std::ifstream in(c.dir / "manifest.json");
+    original.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const auto with = [&](const std::string& key_and_value) {
+    // The golden manifest is one object: the key goes in last, overriding the one it names.
+    std::ofstream(c.dir / "manifest.json") << original.substr(0, original.rfind('}')) << "," << key_and_value << "}";
+    return error_of(c.dir);
+  };
+  for (const std::string bad : {R"("frames": 3)", R"("frames": {"index": 7})", R"("complete": "yes")",
+                                R"("frame_count": -1)", R"("messages": ["x"])", R"("minder_version": 1e309)",
+                                R"("frames": {"index": "../frames.jsonl"})", R"("messages": "/etc/passwd")"}) {
+    const auto e = with(bad);
+    EXPECT_EQ(e.file(), c.dir / "manifest.json") << bad << ": " << e.what();
+  }
+}
+
+TEST(RecordingErrors, AMessageLineWithANumberBeyondADoubleIsNamed) {
+  Copy c("messages");
+  const auto file = c.dir / "messages.jsonl";
+  std::ofstream(file) << R"({"seq": 1, "type": "tracks", "t": 0})" << "\n" << R"({"seq": 2, "type": "tracks", "t": 1e309})" << "\n";
+  try {
+    (void)minder::server::read_json_lines(file);
+    ADD_FAILURE() << "the file was read";
+  } catch (const RecordingError& e) {
+    EXPECT_EQ(e.file(), file);
+    EXPECT_EQ(e.offset(), 37u);  // the second line
+  }
 }
 
 TEST(RecordingErrors, MinderEvalReportsTheFileAndOffsetAndFails) {

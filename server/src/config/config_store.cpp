@@ -90,6 +90,9 @@ json load_config_file(const std::filesystem::path& path) {
   } catch (const json::parse_error& e) {
     throw ConfigError("", "config file " + path.string() + " is not valid JSON (byte " +
                               std::to_string(e.byte) + ")");
+  } catch (const json::out_of_range&) {
+    // How nlohmann::json reports a number beyond a double's range (1e309).
+    throw ConfigError("", "config file " + path.string() + " is not valid JSON (a number beyond a double's range)");
   }
   if (!j.is_object()) throw ConfigError("", "config file " + path.string() + " must hold a JSON object");
   return j;

@@ -68,7 +68,13 @@ void check_string(const json& s, const json& v, const std::string& path) {
     throw ConfigError(path, "must be at least " + s["minLength"].dump() + " characters");
   if (s.contains("maxLength") && str.size() > s["maxLength"].get<std::size_t>())
     throw ConfigError(path, "must be at most " + s["maxLength"].dump() + " characters");
-  if (s.contains("pattern") && !std::regex_search(str, std::regex(s["pattern"].get<std::string>())))
+  if (!s.contains("pattern")) return;
+  // std::regex matches by recursion, about one level per character: a long enough text would
+  // overflow the stack before it matched, so a patterned value beyond this is refused outright.
+  constexpr std::size_t kMaxPatternedLength = 4096;
+  if (str.size() > kMaxPatternedLength)
+    throw ConfigError(path, "must be at most " + std::to_string(kMaxPatternedLength) + " characters");
+  if (!std::regex_search(str, std::regex(s["pattern"].get<std::string>())))
     throw ConfigError(path, "must match " + s["pattern"].dump() + ", got " + v.dump());
 }
 

@@ -35,7 +35,7 @@ std::vector<json> read_json_lines(const std::filesystem::path& file) {
     if (end > at) {
       try {
         out.push_back(json::parse(text.substr(at, end - at)));
-      } catch (const json::parse_error&) {
+      } catch (const json::exception&) {  // parse_error, or out_of_range for 1e309
         throw hw::RecordingError(file, at, "line is not JSON");
       }
       if (!out.back().is_object() || !out.back().contains("seq") || !out.back().contains("type"))

@@ -22,6 +22,12 @@ std::string read_all(const fs::path& p) {
   return s.str();
 }
 
+// Whether `m` has no `key` or has it with a value `is` accepts.
+template <class Is>
+bool absent_or(const json& m, const char* key, Is is) {
+  return !m.contains(key) || is(m[key]);
+}
+
 json parse_manifest(const fs::path& p) {
   const std::string text = read_all(p);
   json m;
@@ -29,6 +35,8 @@ json parse_manifest(const fs::path& p) {
     m = json::parse(text);
   } catch (const json::parse_error& e) {
     throw RecordingError(p, e.byte > 0 ? e.byte - 1 : 0, "not valid JSON");
+  } catch (const json::out_of_range&) {  // a number beyond a double's range (1e309)
+    throw RecordingError(p, 0, "not valid JSON (a number beyond a double's range)");
   }
   if (!m.is_object() || m.value("format", "") != recording::kFormat)
     throw RecordingError(p, 0, std::string("not a minder recording (\"format\" is not \"") + recording::kFormat + "\")");
@@ -38,6 +46,14 @@ json parse_manifest(const fs::path& p) {
                                    std::to_string(recording::kFormatVersion));
   if (!m.contains("config") || !m["config"].is_object()) throw RecordingError(p, 0, "no \"config\" object");
   if (!m.contains("links") || !m["links"].is_array()) throw RecordingError(p, 0, "no \"links\" array");
+  const auto is_string = [](const json& v) { return v.is_string(); };
+  if (!absent_or(m, "frames", [&](const json& f) { return f.is_object() && absent_or(f, "index", is_string); }))
+    throw RecordingError(p, 0, "\"frames\" is not an object with a string \"index\"");
+  if (!absent_or(m, "messages", is_string)) throw RecordingError(p, 0, "\"messages\" is not a string");
+  if (!absent_or(m, "complete", [](const json& v) { return v.is_boolean(); }))
+    throw RecordingError(p, 0, "\"complete\" is not true or false");
+  if (!absent_or(m, "frame_count", [](const json& v) { return v.is_number_unsigned(); }))
+    throw RecordingError(p, 0, "\"frame_count\" is not a count");
   return m;
 }
 
@@ -84,7 +100,8 @@ Recording open_recording(const fs::path& dir) {
   const fs::path manifest = dir / recording::kManifest;
   r.manifest = parse_manifest(manifest);
   r.config = r.manifest["config"];
-  const fs::path index = dir / r.manifest["frames"].value("index", recording::kFrameIndex);
+  const json frames = r.manifest.value("frames", json::object());
+  const fs::path index = inside(dir, manifest, 0, frames.value("index", recording::kFrameIndex));
   r.frames = parse_index(dir, index);
   if (r.manifest.value("complete", false) && r.manifest.value("frame_count", std::uint64_t{0}) != r.frames.size())
     throw RecordingError(index, fs::file_size(index),
@@ -95,7 +112,7 @@ Recording open_recording(const fs::path& dir) {
       throw RecordingError(manifest, 0, "a link without a \"file\"");
     r.links.push_back(hw::read_link_log(inside(dir, manifest, 0, link["file"].get<std::string>())));
   }
-  r.messages = dir / r.manifest.value("messages", recording::kMessages);
+  r.messages = inside(dir, manifest, 0, r.manifest.value("messages", recording::kMessages));
   return r;
 }
 

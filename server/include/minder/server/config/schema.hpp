@@ -6,7 +6,8 @@
 // values), required, enum, minimum, maximum, exclusiveMinimum, exclusiveMaximum, minLength,
 // maxLength, pattern, items, minItems, maxItems, default, description, title, and the
 // annotation "x-restart": true (a change takes effect after a restart). Unknown keys in a
-// config object are rejected unless its schema sets additionalProperties.
+// config object are rejected unless its schema sets additionalProperties. A string with a pattern
+// is at most 4096 characters long.
 //
 // All functions are pure and thread-safe.
 #pragma once
