@@ -20,6 +20,7 @@ packages=(
   prometheus-cpp-dev
   libmosquitto-dev mosquitto mosquitto-clients openssl
   python3 python3-websockets curl
+  clang libclang-rt-14-dev  # the libFuzzer targets (scripts/fuzz.sh)
 )
 case ${1:-} in
   --container) packages+=(podman runc debootstrap) ;;

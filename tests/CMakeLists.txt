@@ -61,3 +61,13 @@ endforeach()
 add_test(NAME container_replay COMMAND sh -c
   "[ \"$MINDER_CONTAINER_TESTS\" = 1 ] || { echo 'SKIP: set MINDER_CONTAINER_TESTS=1'; exit 77; }; exec bash ${PROJECT_SOURCE_DIR}/scripts/container-replay-test.sh")
 set_tests_properties(container_replay PROPERTIES LABELS container SKIP_RETURN_CODE 77 TIMEOUT 5400 RUN_SERIAL TRUE)
+
+# A short libFuzzer run of every fuzz target on its seed corpus (docs/fuzzing.md). The targets are
+# built by clang in their own tree (scripts/fuzz.sh --build, which scripts/test.sh runs when clang
+# can link libFuzzer); each test skips (77) when its target is not built there.
+file(GLOB minder_fuzz_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/fuzz/*.cpp)
+foreach(source IN LISTS minder_fuzz_sources)
+  get_filename_component(target ${source} NAME_WE)
+  add_test(NAME fuzz_${target} COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh --smoke ${target} 25)
+  set_tests_properties(fuzz_${target} PROPERTIES LABELS fuzz SKIP_RETURN_CODE 77 TIMEOUT 180)
+endforeach()
