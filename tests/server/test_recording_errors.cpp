@@ -110,7 +110,8 @@ TEST(RecordingErrors, AManifestOfTheWrongShapeIsNamed) {
   };
   for (const std::string bad : {R"("frames": 3)", R"("frames": {"index": 7})", R"("complete": "yes")",
                                 R"("frame_count": -1)", R"("messages": ["x"])", R"("minder_version": 1e309)",
-                                R"("frames": {"index": "../frames.jsonl"})", R"("messages": "/etc/passwd")"}) {
+                                R"("frames": {"index": "../frames.jsonl"})", R"("messages": "/etc/passwd")",
+                                R"("format": 3)", R"("format_version": "1")"}) {
     const auto e = with(bad);
     EXPECT_EQ(e.file(), c.dir / "manifest.json") << bad << ": " << e.what();
   }

@@ -38,11 +38,12 @@ json parse_manifest(const fs::path& p) {
   } catch (const json::out_of_range&) {  // a number beyond a double's range (1e309)
     throw RecordingError(p, 0, "not valid JSON (a number beyond a double's range)");
   }
-  if (!m.is_object() || m.value("format", "") != recording::kFormat)
+  // value() with a json default: a key of another type is a mismatch, never a json::type_error.
+  if (!m.is_object() || m.value("format", json()) != recording::kFormat)
     throw RecordingError(p, 0, std::string("not a minder recording (\"format\" is not \"") + recording::kFormat + "\")");
-  const auto version = m.value("format_version", 0);
-  if (version != recording::kFormatVersion)
-    throw RecordingError(p, 0, "format_version " + std::to_string(version) + ", this build reads " +
+  const json version = m.value("format_version", json());
+  if (!version.is_number_integer() || version != recording::kFormatVersion)
+    throw RecordingError(p, 0, "format_version " + version.dump() + ", this build reads " +
                                    std::to_string(recording::kFormatVersion));
   if (!m.contains("config") || !m["config"].is_object()) throw RecordingError(p, 0, "no \"config\" object");
   if (!m.contains("links") || !m["links"].is_array()) throw RecordingError(p, 0, "no \"links\" array");
