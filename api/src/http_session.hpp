@@ -6,6 +6,7 @@
 // returns, and ServerContext::connections counts it while it lives.
 #pragma once
 
+#include "request_from_http.hpp"
 #include "transport.hpp"
 #include "ws_session.hpp"
 
@@ -37,11 +38,6 @@ struct ConnectionEnds {
   boost::asio::ip::address client;
   boost::asio::ip::address local;
 };
-
-// The request as the Router sees it: decoded path and query, media type, bearer token; nullopt
-// for a malformed target.
-[[nodiscard]] std::optional<Request> to_request(const boost::beast::http::request<boost::beast::http::string_body>& req,
-                                                std::string client);
 
 template <class Stream>
 class HttpSession : public std::enable_shared_from_this<HttpSession<Stream>> {
