@@ -7,8 +7,10 @@
 #   scripts/fuzz.sh --build                  build every target, run none
 #   scripts/fuzz.sh --run TARGET SECONDS     fuzz an already built target (no build step)
 #   scripts/fuzz.sh --list                   the target names
-#   scripts/fuzz.sh --smoke TARGET SECONDS   run an already built target on its seed corpus only
-#                                            (ctest label fuzz); exits 77 when it is not built
+#   scripts/fuzz.sh --smoke TARGET SECONDS   run an already built target on its seed corpus only,
+#                                            with a fixed libFuzzer seed so that a test run is
+#                                            reproducible (ctest label fuzz); exits 77 when it is
+#                                            not built
 #   scripts/fuzz.sh --available              exit 0 when clang can build libFuzzer targets here
 #
 # A run grows build-fuzz/corpus/TARGET (seeded from fuzz/corpus/TARGET, which it never writes)
@@ -20,6 +22,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${MINDER_FUZZ_BUILD_DIR:-build-fuzz}
+# Extra libFuzzer options for every run (the smoke run fixes the seed).
+extra_opts=()
 
 targets() { for f in fuzz/*.cpp; do basename "$f" .cpp; done; }
 
@@ -66,6 +70,7 @@ run() {
               -error_exitcode=1 -timeout_exitcode=1
               -print_final_stats=1 -artifact_prefix="$artifacts/")
   [[ -f fuzz/dict/$target.dict ]] && opts+=(-dict="fuzz/dict/$target.dict")
+  opts+=("${extra_opts[@]}")
   local rc=0 result=clean
   TMPDIR=${TMPDIR:-/tmp} "$bin" "${opts[@]}" "$out" "$@" >"$log" 2>&1 || rc=$?
   ((rc == 0)) || result=FAILED
@@ -95,6 +100,10 @@ case ${1:-all} in
       echo "SKIP: $build/bin/fuzz_$target is not built (scripts/fuzz.sh --build, needs clang)"
       exit 77
     fi
+    # The test suite must not fail on one machine and pass on the next: the same seed mutates the
+    # same inputs in the same order, and a slower machine only stops earlier in that sequence.
+    # New findings come from scripts/fuzz.sh runs, which draw a fresh seed each time.
+    extra_opts=(-seed=1)
     out=$(mktemp -d)
     trap 'rm -rf "$out"' EXIT
     run "$target" "$seconds" /dev/null "$out" "fuzz/corpus/$target"

@@ -75,6 +75,9 @@ TEST(Scip2Codec, ValuesSplitAcrossDataLinesAreJoined) {
 TEST(Scip2Codec, RejectsBadSumsAndParsesFields) {
   EXPECT_FALSE(scip2::parse_response("GD0374039401\n00Q"));
   EXPECT_FALSE(scip2::parse_response("GD0374039401\n00P\n00?Xh"));
+  // A one-character status followed by ';' passes the parameter-line sum rule but is no status.
+  const std::string semicolon_status = std::string("GD\n0;") + scip2::checksum("0") + "\n";
+  EXPECT_FALSE(scip2::parse_response(semicolon_status.substr(0, semicolon_status.size() - 1)));
   const auto pp = scip2::parse_response("PP\n00P\nDMIN:20;4\nDMAX:5600;_\nARES:1024;\\\nAFRT:384;6");
   ASSERT_TRUE(pp);
   const auto f = scip2::parse_fields(*pp);

@@ -69,10 +69,11 @@ std::optional<Response> parse_response(std::string_view block) {
   if (raw.size() < 2 || raw[0].size() < 2) return std::nullopt;
   Response r;
   r.echo = std::string(raw[0]);
-  // Status is "ss" + sum; some replies to bad commands omit the sum, which we do not accept.
+  // Status is "ss" + sum; some replies to bad commands omit the sum, which we do not accept. The
+  // ';' convention of parameter lines does not apply here: "0;" + sum is not a status.
   if (raw[1].size() != 3) return std::nullopt;
   const auto status = checked_payload(raw[1]);
-  if (!status) return std::nullopt;
+  if (!status || status->size() != 2) return std::nullopt;
   r.status = std::string(*status);
   for (std::size_t i = 2; i < raw.size(); ++i) {
     const auto p = checked_payload(raw[i]);
