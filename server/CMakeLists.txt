@@ -15,6 +15,7 @@ add_subdirectory(mqtt)
 add_subdirectory(base)
 add_subdirectory(gallery)
 add_subdirectory(control)
+add_subdirectory(people)
 add_subdirectory(sim)
 add_subdirectory(config)
 add_subdirectory(pipeline)
@@ -43,7 +44,7 @@ std::string_view openapi_text() {
 add_library(minder_server STATIC ${minder_server_sources} ${minder_openapi_cpp})
 add_library(minder::server ALIAS minder_server)
 target_include_directories(minder_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(minder_server PUBLIC minder::record minder::pipeline minder::config minder::control
+target_link_libraries(minder_server PUBLIC minder::record minder::pipeline minder::config minder::people minder::control
                                            minder::sim minder::gallery minder::server_base
                                            minder::api minder::hardware minder::core minder::mqtt)
 target_link_libraries(minder_server PRIVATE prometheus-cpp::core)

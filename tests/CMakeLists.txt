@@ -86,7 +86,10 @@ minder_test_links(server
   gallery_store minder::gallery
   gallery_strangers minder::gallery
   image_header minder::gallery
-  laser_people minder::server minder::eval
+  laser_people minder::people minder::eval
+  person_identities minder::people
+  people_config minder::people
+  people_service minder::people minder::eval
   stranger_book minder::gallery
   control_config minder::control
   control_loop minder::control

@@ -29,7 +29,7 @@ ${minder_schema_entries}  };
 }  // namespace minder::server::detail
 " @ONLY)
 
-minder_server_library(config minder::server_base minder::sim minder::gallery minder::api minder::hardware minder::mqtt minder::core)
+minder_server_library(config minder::server_base minder::people minder::sim minder::gallery minder::api minder::hardware minder::mqtt minder::core)
 target_sources(minder_config PRIVATE ${minder_schema_cpp})
 target_compile_definitions(minder_config PRIVATE
   MINDER_SOURCE_WEB_ROOT="${PROJECT_SOURCE_DIR}/web"

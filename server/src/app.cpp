@@ -32,6 +32,8 @@
 #include <minder/server/openapi.hpp>
 #include <minder/server/perception_loop.hpp>
 #include <minder/server/perception_stats.hpp>
+#include <minder/server/people/people_service.hpp>
+#include <minder/server/people/persons_routes.hpp>
 #include <minder/server/pipeline_factory.hpp>
 #include <minder/server/replay/replay_inputs.hpp>
 #include <minder/server/scene_events.hpp>
@@ -119,11 +121,14 @@ struct App::Impl {
     add_device_routes(*router, [this] { return devices.load(); });
     add_meta_routes(*router, [this] { return metrics.render(metrics_state()); });
     add_control_routes(*router, [this] { return control_loop(); });
+    people = PeopleService::create(pool.get_executor(), people_settings(c), [this] { return devices.load(); }, broadcaster);
+    add_persons_routes(*router, people);
     add_people_routes(*router, PeopleServices{*enrolment, *sampler, enrol,
                                               [this](int id) { return track_alive(id); },
                                               [this](int id, std::optional<core::recognize::Person> p) { corrections.correct(id, std::move(p)); },
                                               [this] { return corrections.followed(); },
-                                              [this](std::optional<int> t) { set_follow_track(t); }});
+                                              [this](std::optional<int> t) { set_follow_track(t); },
+                                              [this](int person) { return people->face_track_of(person); }});
     add_stranger_routes(*router, StrangerServices{*enrolment, *strangers, enrol});
     accept_documented_bodies(*router);
     router->set_fallback(api::static_files(find_web_root(c["api"]["web_root"])));
@@ -172,6 +177,7 @@ struct App::Impl {
     broadcaster->publish("tracks", msg.dump(), r.seq, r.t, frame_captured);
     for (const auto& a : attention) broadcaster->publish("attention", a.dump(), r.seq, r.t, frame_captured);
     publish_identity_changes(r);
+    people->on_frame(r);
     json control_snapshot = nullptr;
     if (auto c = robot_control.load()) {
       c->loop.on_frame(r);
@@ -353,6 +359,8 @@ struct App::Impl {
           MINDER_LOG(error, "devices") << e.what();
         }
       });
+    if (section_changed(before, after, "people") || section_changed(before, after, "control"))
+      people->configure(people_settings(after));
     if (section_changed(before, after, "source"))
       net::post(control, [this, after] { start_capture(after); });
     if (section_changed(before, after, "attention"))
@@ -508,6 +516,7 @@ struct App::Impl {
   std::unique_ptr<PerceptionLoop> loop;
   std::atomic<std::shared_ptr<hw::Devices>> devices;
   std::atomic<std::shared_ptr<Control>> robot_control;
+  std::shared_ptr<PeopleService> people;  // laser people on its own pool strand; stopped in App::stop
   std::shared_ptr<sim::SimRig> sim_rig;  // source "sim": set once in start(), before any other thread reads it
   std::mutex capture_mutex;
   std::unique_ptr<FrameCapture> capture;
@@ -546,6 +555,7 @@ void App::start() {
   if (!impl_->options.replay && sim::is_sim_source(c["source"]["spec"].get<std::string>()))
     impl_->sim_rig = sim::SimRig::create(sim::parse_sim_config(c["sim"]), impl_->ioc.get_executor());
   impl_->start_devices(c);
+  impl_->people->start();
   impl_->enrolment->retrain();  // the model of the gallery as it was left
   impl_->server->start();
   if (impl_->sim_rig) impl_->enrol_sim_household();  // starts the capture when done
@@ -574,6 +584,7 @@ void App::stop() {
   }
   // Safety first: wheels stopped and the PTZ halted before anything else goes away.
   impl_->robot_control.store(nullptr);
+  impl_->people->stop();
   if (auto d = impl_->devices.exchange(nullptr)) d->stop();
   impl_->mqtt->stop();  // "offline" on the broker; commands no longer reach the robot
   impl_->server->stop();

@@ -167,7 +167,7 @@ TEST(OpenApi, EveryDocumentedOperationAnswersWithItsDocumentedStatuses) {
   p.call("GET /api/v1/health", "/api/v1/health", 200, "");
   for (const char* path : {"/api/v1/status", "/api/v1/tracks", "/api/v1/attention", "/api/v1/events", "/api/v1/config",
                            "/api/v1/config/schema", "/api/v1/openapi.json", "/metrics", "/api/v1/objects",
-                           "/api/v1/devices", "/api/v1/people", "/api/v1/master", "/api/v1/strangers"})
+                           "/api/v1/devices", "/api/v1/people", "/api/v1/master", "/api/v1/strangers", "/api/v1/persons"})
     p.call(std::string("GET ") + path, path, 200, R);
   p.call("GET /api/v1/events", "/api/v1/events?since=5", 200, R);
   p.call("GET /api/v1/events", "/api/v1/events?since=soon", 400, R);
@@ -273,6 +273,8 @@ TEST(OpenApi, EveryDocumentedOperationAnswersWithItsDocumentedStatuses) {
   p.call("PUT /api/v1/master", "/api/v1/master", 200, W, json{{"person_id", ada.json().value("id", 0)}}.dump());
   p.call("PUT /api/v1/master", "/api/v1/master", 400, W, json::object().dump());
   p.call("PUT /api/v1/master", "/api/v1/master", 404, W, json{{"track_id", 999999}}.dump());
+  p.call("PUT /api/v1/master", "/api/v1/master", 404, W, json{{"laser_track_id", 999999}}.dump());
+  p.call("PUT /api/v1/master", "/api/v1/master", 400, W, json{{"laser_track_id", 1}, {"track_id", 1}}.dump());
 
   // Strangers (the two in the data directory); Ada is the master by now.
   const json strangers = p.client().get("/api/v1/strangers", {{"Authorization", "Bearer " + R}}).json()["strangers"];

@@ -6,7 +6,7 @@
 #include <minder/hardware/laser.hpp>
 #include <minder/hardware/serial_byte_port.hpp>
 #include <minder/hardware/sim/laser_devices.hpp>
-#include <minder/server/laser_scan.hpp>
+#include <minder/server/people/laser_scan.hpp>
 
 #include <gtest/gtest.h>
 

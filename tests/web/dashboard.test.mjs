@@ -104,6 +104,38 @@ describe('dashboard', () => {
     }
   });
 
+  test('the laser view draws the simulated robot\'s scan and persons with the identities the server gives them', async (t) => {
+    // The simulated robot: its laser sees the people of the room, its household is enrolled.
+    const server = await start_server({ source: 'sim' });
+    try {
+      if ((await server.api('GET', '/persons')).status === 404) return t.skip('GET /api/v1/persons answers 404: laser people are not in this build');
+      const page = await open_dashboard(server);
+      await page.waitForSelector('#laser canvas.laser-view[data-persons]', { timeout: 60000 });
+      // Somebody in the scan: the list shows every person the server reports, by id.
+      const reported = await eventually(async () => {
+        const b = (await server.api('GET', '/persons')).body;
+        return b.persons.length ? b : null;
+      }, 60000, 250);
+      assert.ok(reported, 'the server reports a person in the simulated scan');
+      await page.waitForSelector('#laser .laser-persons li[data-person]');
+      const lit = await page.$eval('#laser canvas.laser-view', (c) => {
+        const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+        let n = 0;
+        for (let i = 0; i < d.length; i += 4) if (d[i] > 80 || d[i + 1] > 80 || d[i + 2] > 80) n += 1;  // brighter than the range rings
+        return n;
+      });
+      // The robot's marker alone lights about 100 pixels; the scan's points several hundred more.
+      assert.ok(lit > 400, 'scan points and persons are drawn on the canvas');
+      // Once the server gives the master's identity to a laser person, the view labels it so.
+      const master = await eventually(async () => (await server.api('GET', '/persons')).body.persons.find((p) => p.identity?.role === 'master'), 60000, 250);
+      assert.ok(master, 'the server carries the master\'s identity to a laser person');
+      await page.waitForSelector('#laser .laser-persons li[data-role=master]:text-matches("master")');
+      await page.screenshot({ path: screenshot_path('laser.png') });
+      assert.deepEqual(page.errors ?? [], [], 'no uncaught page errors');
+      await page.close();
+    } finally { await server.stop(); }
+  });
+
   test('enrolling faces through the UI creates the people and labels the faces', async (t) => {
     // Loose open-set thresholds: the two synthetic faces are drawn alike and would otherwise
     // often stay strangers, which says nothing about the dashboard.

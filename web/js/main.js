@@ -9,6 +9,7 @@ import { attention_panel } from './panels/attention.js';
 import { robot_panel } from './panels/robot.js';
 import { devices_panel } from './panels/devices.js';
 import { performance_panel } from './panels/performance.js';
+import { laser_panel } from './panels/laser.js';
 import { Gallery } from './panels/gallery.js';
 import { Strangers } from './panels/strangers.js';
 import { enrolment } from './panels/enrol.js';
@@ -52,6 +53,7 @@ const people = people_panel(side, stream, { on_enrol: open_enrolment, gallery, t
 robot_panel(side, stream, { toast });
 side.append($('#identity-events'));  // after the robot: its pads stay on screen at 1280×800
 attention_panel(side, stream, (track_id, msg) => msg?.name ?? people.name_of_track(track_id));
+laser_panel(below, stream);
 const devices = devices_panel(below, stream);
 performance_panel(below, { on_status: devices.from_status });
 video.addEventListener('select', (e) => open_enrolment(e.detail));

@@ -3,7 +3,7 @@
 // 'state' (connecting / connected / disconnected) and 'refused' (closed before the hello).
 import { token } from './api.js';
 
-const kWanted = ['tracks', 'identities', 'attention', 'control', 'devices', 'events', 'frames'];
+const kWanted = ['tracks', 'identities', 'attention', 'control', 'devices', 'events', 'frames', 'persons'];
 
 export class Stream extends EventTarget {
   constructor({ fps = 10 } = {}) {

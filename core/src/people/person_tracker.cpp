@@ -25,7 +25,8 @@ void PersonTracker::update(const PlanarScan& scan, const std::optional<Pose2>& s
   last_t_s_ = scan.t_s;
 
   const Pose2 sensor = sensor_pose.value_or(Pose2{});
-  std::vector<Eigen::Vector2d> legs;
+  auto& legs = legs_;
+  legs.clear();
   for (const auto& d : detect_legs(scan, params_.segmentation, params_.legs)) legs.push_back(sensor.to_fixed(d.position));
 
   std::vector<std::vector<Eigen::Vector2d>> taken(tracks_.size());

@@ -7,6 +7,7 @@
 #include <minder/server/config/recognition_config.hpp>
 #include <minder/server/config/tracker_config.hpp>
 #include <minder/server/device_config.hpp>
+#include <minder/server/people/people_config.hpp>
 #include <minder/server/sim/sim_config.hpp>
 #include <minder/server/sim/sim_rig.hpp>
 
@@ -27,6 +28,7 @@ void check_semantics(const nlohmann::json& config) {
   (void)attention_config_from_json(config["attention"]);
   (void)devices_config_from_json(config["devices"]);
   (void)sim::parse_sim_config(config["sim"]);
+  (void)parse_people_config(config["people"]);
   (void)parse_mqtt_config(config["mqtt"]);
   try {
     if (const auto spec = config["source"]["spec"].get<std::string>(); !sim::is_sim_source(spec))

@@ -161,9 +161,21 @@ void add_people_routes(api::Router& router, PeopleServices s) {
     });
   });
   router.add(http::verb::put, "/api/v1/master", Access::write, [s, &enrol](Request req, Reply reply) {
-    const json body = object_body(req, {"person_id", "track_id"});
-    if (body.contains("person_id") == body.contains("track_id"))
-      throw ApiError(http::status::bad_request, "invalid_field", "give exactly one of person_id and track_id", "person_id");
+    const json body = object_body(req, {"person_id", "track_id", "laser_track_id"});
+    if (body.contains("person_id") + body.contains("track_id") + body.contains("laser_track_id") != 1)
+      throw ApiError(http::status::bad_request, "invalid_field", "give exactly one of person_id, track_id and laser_track_id",
+                     "person_id");
+    if (body.contains("laser_track_id")) {
+      if (!body["laser_track_id"].is_number_integer()) throw bad_field("laser_track_id", "must be an integer");
+      const int laser = body["laser_track_id"];
+      const auto face = s.laser_face_track(laser);
+      if (!face) throw ApiError(http::status::not_found, "not_found", "no person " + std::to_string(laser) + " in the latest scan");
+      if (!*face)
+        throw ApiError(http::status::conflict, "no_face", "person " + std::to_string(laser) + " has no face in view to follow",
+                       "laser_track_id");
+      s.set_follow_track(**face);
+      return reply(Response::json({{"person", nullptr}, {"track_id", **face}, {"laser_track_id", laser}}));
+    }
     if (body.contains("track_id")) {
       if (!body["track_id"].is_number_integer()) throw bad_field("track_id", "must be an integer");
       const int track = body["track_id"];

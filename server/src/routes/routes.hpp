@@ -65,6 +65,8 @@ struct PeopleServices {
   std::function<void(int, std::optional<core::recognize::Person>)> correct_track;
   std::function<std::optional<int>()> follow_track;
   std::function<void(std::optional<int>)> set_follow_track;
+  // A laser person of the latest scan: nullopt = none such; else the face track paired with it.
+  std::function<std::optional<std::optional<int>>(int)> laser_face_track;
 };
 
 // /api/v1/people…, /api/v1/master, /api/v1/tracks/{id}/identity.

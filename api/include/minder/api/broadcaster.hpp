@@ -23,7 +23,7 @@ namespace minder::api {
 // Topics a client may subscribe to.
 inline const std::vector<std::string>& stream_topics() {
   static const std::vector<std::string> topics = {"tracks", "identities", "attention", "control",
-                                                  "devices", "events", "frames", "status"};
+                                                  "devices", "events", "frames", "status", "persons"};
   return topics;
 }
 

@@ -69,6 +69,8 @@ class PersonTracker {
   [[nodiscard]] const std::vector<PersonTrack>& tracks() const { return tracks_; }
   // The people the tracker reports: the confirmed tracks.
   [[nodiscard]] std::vector<PersonTrack> people() const;
+  // The leg detections of the last scan taken, in the fixed frame.
+  [[nodiscard]] const std::vector<Eigen::Vector2d>& legs() const { return legs_; }
 
  private:
   void predict(double dt);
@@ -80,6 +82,7 @@ class PersonTracker {
 
   PersonTrackerParams params_;
   std::vector<PersonTrack> tracks_;
+  std::vector<Eigen::Vector2d> legs_;
   std::optional<double> last_t_s_;
   int next_id_ = 1;
 };

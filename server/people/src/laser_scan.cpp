@@ -1,4 +1,4 @@
-#include <minder/server/laser_scan.hpp>
+#include <minder/server/people/laser_scan.hpp>
 
 #include <numbers>
 

@@ -1,0 +1,27 @@
+// The "people" config section (schema: server/config/schema/people.json) to PeopleParams.
+// Missing keys keep the value in `base`. Throws ConfigError naming the dotted key
+// ("people.gate_deg") of a wrong type, an out-of-range value or an unknown key. Pure; thread-safe.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+
+namespace minder::server {
+
+struct IdentityParams {
+  double gate_deg = 10.0;         // a face and a person whose bearings differ by more are not one
+  double identity_hold_s = 300.0; // an identity no face has confirmed for this long is dropped
+};
+
+struct PeopleParams {
+  bool enabled = true;            // runs whenever a laser is configured
+  IdentityParams identity;
+  double max_rate_hz = 10.0;      // `persons` messages per second at most
+  // How often the strand looks for a new scan: well under the fastest scanner's period (10 Hz).
+  std::chrono::milliseconds poll_period{20};
+};
+
+[[nodiscard]] PeopleParams parse_people_config(const nlohmann::json& people, PeopleParams base = {});
+
+}  // namespace minder::server

@@ -1,0 +1,83 @@
+// PeopleService — laser people tracking as minderd runs it. On its own strand (of the pool
+// executor it is given; never an I/O thread, never the perception strand) it looks every
+// `poll_period` for a new scan of the current device set's laser (SCIP 2.0, LMS200 or the
+// simulated rig's, through their drivers), runs core's PersonTracker on it in the robot's frame
+// (no odometry: the laser frame is the fixed frame), pairs the people with the faces of the
+// latest frame (PersonIdentities) and publishes the `persons` stream message, at most
+// `max_rate_hz` times a second. on_frame() gives it each processed frame: the faces' bearings are
+// taken there (box centre, the camera's horizontal field of view, the PTZ pan read at that
+// moment) and posted, so the perception strand never waits for the tracker.
+//
+// A new device set (devices restarted) starts a new tracker. With `people.enabled` false or no
+// laser configured nothing is tracked and the snapshot says so.
+//
+// Thread-safety: every public member may be called from any thread. stop() ends the polling; the
+// work posted before it is dropped. create() returns the only kind of instance (handlers hold it).
+#pragma once
+
+#include <minder/core/types.hpp>
+#include <minder/server/people/people_config.hpp>
+
+#include <boost/asio/any_io_executor.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+
+namespace minder::api {
+class Broadcaster;
+}
+namespace minder::hw {
+class Devices;
+}
+
+namespace minder::server {
+
+struct PeopleSettings {
+  PeopleParams people;
+  double hfov_deg = 60.0;  // the camera's horizontal field of view (control.hfov_deg)
+};
+
+// The `people` section and the camera's field of view from a whole config document. Throws
+// ConfigError naming the key.
+[[nodiscard]] PeopleSettings people_settings(const nlohmann::json& config);
+
+struct PeopleStats {
+  std::uint64_t scans = 0;     // tracked since start
+  double mean_ms = 0.0;        // tracker, pairing and message, per scan
+  double max_ms = 0.0;
+};
+
+class PeopleService : public std::enable_shared_from_this<PeopleService> {
+ public:
+  using DevicesSource = std::function<std::shared_ptr<hw::Devices>()>;  // the current set, or null
+
+  [[nodiscard]] static std::shared_ptr<PeopleService> create(const boost::asio::any_io_executor& pool,
+                                                             PeopleSettings settings, DevicesSource devices,
+                                                             std::shared_ptr<api::Broadcaster> broadcaster);
+  ~PeopleService();
+  PeopleService(const PeopleService&) = delete;
+  PeopleService& operator=(const PeopleService&) = delete;
+
+  void start();
+  void stop();
+  // A processed frame (from the perception strand): its faces' bearings, posted. Returns at once.
+  void on_frame(const core::FrameResult& frame);
+  void configure(const PeopleSettings& settings);
+
+  // The latest `persons` message (GET /api/v1/persons).
+  [[nodiscard]] nlohmann::json snapshot() const;
+  // Whether the latest message lists the person, and the face track paired with it then.
+  [[nodiscard]] std::optional<std::optional<int>> face_track_of(int person_id) const;
+  [[nodiscard]] PeopleStats stats() const;
+
+ private:
+  struct Impl;
+  explicit PeopleService(std::unique_ptr<Impl> impl);
+  void schedule();  // strand: one poll, then the next one after poll_period
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace minder::server

@@ -1,0 +1,79 @@
+// Which face is which laser person, and who each person is. Pure state over value types.
+//
+// On each frame every seen face is given a bearing from the robot (camera model and PTZ pan);
+// faces and people are paired one to one, closest bearings first, within the gate. A paired
+// person takes the face's identity when recognition named the face; it keeps that identity after
+// the face leaves the view (or while recognition is undecided on it) until
+//   - its laser track ends (retain() no longer lists it),
+//   - a face named as someone else is paired with it (the newer identity replaces it),
+//   - the same identity is confirmed on another person (one person has one body), or
+//   - no face has confirmed it for `identity_hold_s`.
+//
+// Bearings: degrees, 0 ahead, counter-clockwise (left) positive, from the robot; positions in the
+// robot's frame (x ahead, y left), metres. Times in seconds on one monotonic clock of the caller.
+// Not thread-safe (plain state); deterministic.
+#pragma once
+
+#include <minder/core/types.hpp>
+#include <minder/server/people/people_config.hpp>
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace minder::server {
+
+struct PersonIdentity {
+  std::int64_t person_id = 0;
+  std::string name;
+  core::Role role = core::Role::known;
+  double share = 0.0;  // how sure recognition was when it last named the face: votes / window
+};
+
+struct FaceSighting {
+  int track_id = 0;
+  double bearing_deg = 0.0;
+  std::optional<PersonIdentity> identity;  // empty: a stranger, or recognition still undecided
+};
+
+struct PersonAt {
+  int id = 0;
+  Eigen::Vector2d position{0.0, 0.0};  // robot frame
+};
+
+struct PersonIdentityState {
+  std::optional<int> face_track;           // the face paired with the person on the latest frame
+  std::optional<PersonIdentity> identity;  // carried from a face
+  double confirmed_t = 0.0;                // when a face last showed that identity
+  bool confirmed_now = false;              // the face paired on the latest frame showed it
+};
+
+// A face's bearing from the robot: its box centre's angle off the optical axis (the camera
+// model's horizontal field of view) plus the head's pan (positive = to the right, as the PTZ
+// reports it).
+[[nodiscard]] double face_bearing_deg(const cv::Rect2f& box, int frame_width, double hfov_deg, double pan_deg);
+
+[[nodiscard]] double bearing_deg_of(const Eigen::Vector2d& robot_frame);
+
+class PersonIdentities {
+ public:
+  explicit PersonIdentities(IdentityParams params = {}) : params_(params) {}
+
+  // One frame's faces at time t against the people where the laser places them now.
+  void on_faces(const std::vector<PersonAt>& people, const std::vector<FaceSighting>& faces, double t);
+  // The laser's live people: everyone else is forgotten; identities past their hold are dropped.
+  void retain(const std::vector<int>& person_ids, double t);
+
+  [[nodiscard]] const PersonIdentityState* find(int person_id) const;
+  void set_params(const IdentityParams& params) { params_ = params; }
+
+ private:
+  IdentityParams params_;
+  std::map<int, PersonIdentityState> states_;
+};
+
+}  // namespace minder::server

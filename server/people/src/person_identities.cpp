@@ -1,0 +1,76 @@
+#include <minder/server/people/person_identities.hpp>
+
+#include <minder/core/control/controller.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <set>
+#include <tuple>
+
+namespace minder::server {
+
+double face_bearing_deg(const cv::Rect2f& box, int frame_width, double hfov_deg, double pan_deg) {
+  const double cx = box.x + box.width / 2.0;
+  // As the control loop aims the laser: image right and pan right are clockwise, negative bearings.
+  return -(pan_deg + core::control::pixel_to_angle_deg(cx, frame_width, hfov_deg));
+}
+
+double bearing_deg_of(const Eigen::Vector2d& p) { return std::atan2(p.y(), p.x()) * 180.0 / std::numbers::pi; }
+
+namespace {
+
+double bearing_gap_deg(double a, double b) {
+  double d = std::fmod(std::abs(a - b), 360.0);
+  return d > 180.0 ? 360.0 - d : d;
+}
+
+}  // namespace
+
+void PersonIdentities::on_faces(const std::vector<PersonAt>& people, const std::vector<FaceSighting>& faces, double t) {
+  for (auto& [id, s] : states_) s.face_track.reset(), s.confirmed_now = false;
+  for (const auto& p : people) states_.try_emplace(p.id);
+  // Closest bearings first, one to one. The gap decides alone: a nearer person hides a further
+  // one at the same bearing, and the laser sees only the nearer one's legs there anyway.
+  std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    for (std::size_t p = 0; p < people.size(); ++p)
+      if (const double gap = bearing_gap_deg(faces[f].bearing_deg, bearing_deg_of(people[p].position));
+          gap <= params_.gate_deg)
+        pairs.emplace_back(gap, f, p);
+  std::sort(pairs.begin(), pairs.end());
+  std::set<std::size_t> faces_taken, people_taken;
+  for (const auto& [gap, f, p] : pairs) {
+    if (faces_taken.count(f) || people_taken.count(p)) continue;
+    faces_taken.insert(f), people_taken.insert(p);
+    auto& s = states_[people[p].id];
+    s.face_track = faces[f].track_id;
+    if (const auto& who = faces[f].identity) {
+      // One body per identity: whoever held it before no longer does.
+      for (auto& [id, other] : states_)
+        if (id != people[p].id && other.identity && other.identity->person_id == who->person_id) other.identity.reset();
+      s.identity = *who;
+      s.confirmed_t = t;
+      s.confirmed_now = true;
+    }
+  }
+}
+
+void PersonIdentities::retain(const std::vector<int>& person_ids, double t) {
+  const std::set<int> live(person_ids.begin(), person_ids.end());
+  for (auto it = states_.begin(); it != states_.end();) {
+    if (!live.count(it->first)) {
+      it = states_.erase(it);
+      continue;
+    }
+    if (it->second.identity && t - it->second.confirmed_t > params_.identity_hold_s) it->second.identity.reset();
+    ++it;
+  }
+}
+
+const PersonIdentityState* PersonIdentities::find(int person_id) const {
+  const auto it = states_.find(person_id);
+  return it == states_.end() ? nullptr : &it->second;
+}
+
+}  // namespace minder::server

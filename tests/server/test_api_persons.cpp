@@ -1,0 +1,84 @@
+// Laser people in the running application, on the simulated robot (source "sim"): the simulated
+// laser's scans go through the SCIP 2.0 driver to the people service, which reports the people of
+// the room over GET /api/v1/persons and the `persons` stream topic, the master's laser person
+// carrying the identity recognition gave the master's face; PUT /api/v1/master with that
+// person's laser track id makes its face track the follow target.
+#include "support/app_fixture.hpp"
+#include "support/http_client.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <thread>
+
+namespace {
+
+using minder::test::HttpClient;
+using minder::test::RunningApp;
+using nlohmann::json;
+
+template <class Pred>
+bool within(std::chrono::seconds bound, Pred pred) {
+  const auto end = std::chrono::steady_clock::now() + bound;
+  while (std::chrono::steady_clock::now() < end) {
+    if (pred()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return pred();
+}
+
+const json* master_of(const json& message) {
+  for (const auto& p : message["persons"])
+    if (p["identity"].is_object() && p["identity"]["role"] == "master") return &p;
+  return nullptr;
+}
+
+TEST(ApiPersons, ReportsTheSimulatedPeopleWithTheMastersIdentity) {
+  RunningApp app(json{{"source", {{"spec", "sim"}}}});
+  HttpClient c(app.port());
+  json persons;
+  ASSERT_TRUE(within(std::chrono::seconds(60), [&] {
+    persons = c.get("/api/v1/persons").json();
+    return master_of(persons) != nullptr;
+  })) << persons.dump().substr(0, 2000);
+  EXPECT_EQ(persons["type"], "persons");
+  EXPECT_TRUE(persons["enabled"].get<bool>());
+  EXPECT_EQ(persons["laser"], "scip2");  // the rig's URG-04LX simulator
+  EXPECT_GT(persons["scan"]["ranges_m"].size(), 600u);  // the URG-04LX's 682 beams
+  EXPECT_FALSE(persons["legs"].empty());
+  const json master = *master_of(persons);
+  EXPECT_EQ(master["identity"]["name"], "master");
+  // In the room, ahead of the robot's laser, with a position it is sure of to a few decimetres.
+  const double range = master["range_m"].get<double>();
+  EXPECT_GT(range, 0.2);
+  EXPECT_LT(range, 6.0);
+  EXPECT_LT(master["position_sd_m"].get<double>(), 0.5);
+  EXPECT_LE(std::abs(master["bearing_deg"].get<double>()), 120.0);
+
+  // The stream topic carries the same.
+  minder::test::WsClient ws(app.port());
+  ws.send({{"subscribe", {"persons"}}});
+  (void)ws.read_type("subscribed");
+  bool streamed = false;
+  for (int i = 0; i < 100 && !streamed; ++i) {
+    const json m = ws.read_type("persons");
+    streamed = master_of(m) != nullptr;
+  }
+  EXPECT_TRUE(streamed);
+
+  // Following the master's laser person follows its face track.
+  json answer;
+  ASSERT_TRUE(within(std::chrono::seconds(20), [&] {
+    const json now = c.get("/api/v1/persons").json();
+    const json* m = master_of(now);
+    if (!m || (*m)["face_track"].is_null()) return false;
+    const auto r = c.request(boost::beast::http::verb::put, "/api/v1/master", json{{"laser_track_id", (*m)["id"]}}.dump());
+    if (r.status != 200) return false;
+    answer = r.json();
+    return true;
+  }));
+  EXPECT_TRUE(answer["track_id"].is_number_integer()) << answer.dump();
+  EXPECT_EQ(c.get("/api/v1/master").json()["track_id"], answer["track_id"]);
+}
+
+}  // namespace

@@ -1,0 +1,121 @@
+// Faces paired with laser people by bearing, and the identity a person carries: taken from a named
+// face, held while the face is away, dropped when the track ends, contradicted, confirmed on
+// someone else or past its hold. Generated inputs.
+#include <gtest/gtest.h>
+
+#include <minder/server/people/person_identities.hpp>
+
+#include <cmath>
+#include <numbers>
+
+namespace minder::server {
+namespace {
+
+// A person `range` metres away at `bearing` degrees (CCW, robot frame).
+PersonAt person(int id, double bearing, double range = 2.0) {
+  const double a = bearing * std::numbers::pi / 180.0;
+  return {id, Eigen::Vector2d(range * std::cos(a), range * std::sin(a))};
+}
+
+PersonIdentity named(std::int64_t id, std::string name, core::Role role = core::Role::known) {
+  return {id, std::move(name), role, 0.8};
+}
+
+FaceSighting face(int track, double bearing, std::optional<PersonIdentity> who = std::nullopt) {
+  return {track, bearing, std::move(who)};
+}
+
+TEST(FaceBearing, CentredFaceLiesAlongThePanAndImageRightIsClockwise) {
+  const cv::Rect2f centre(300, 100, 40, 40);  // centre x = 320 in a 640-wide frame
+  EXPECT_NEAR(face_bearing_deg(centre, 640, 60.0, 0.0), 0.0, 1e-9);
+  EXPECT_NEAR(face_bearing_deg(centre, 640, 60.0, 20.0), -20.0, 1e-9);  // head panned right
+  const cv::Rect2f right_edge(620, 100, 40, 40);                        // centre x = 640
+  EXPECT_NEAR(face_bearing_deg(right_edge, 640, 60.0, 0.0), -30.0, 1e-6);
+  const cv::Rect2f left_edge(-20, 100, 40, 40);
+  EXPECT_NEAR(face_bearing_deg(left_edge, 640, 60.0, 0.0), 30.0, 1e-6);
+}
+
+TEST(PersonIdentities, PairsEachFaceWithThePersonAtItsBearing) {
+  PersonIdentities ids({.gate_deg = 10.0});
+  ids.on_faces({person(1, 30.0), person(2, -20.0)},
+               {face(7, -18.0, named(11, "ann", core::Role::master)), face(8, 33.0, named(12, "bob"))}, 1.0);
+  ASSERT_NE(ids.find(1), nullptr);
+  ASSERT_NE(ids.find(2), nullptr);
+  EXPECT_EQ(ids.find(1)->face_track, 8);
+  EXPECT_EQ(ids.find(1)->identity->name, "bob");
+  EXPECT_EQ(ids.find(2)->face_track, 7);
+  EXPECT_EQ(ids.find(2)->identity->person_id, 11);
+  EXPECT_EQ(ids.find(2)->identity->role, core::Role::master);
+  EXPECT_TRUE(ids.find(2)->confirmed_now);
+}
+
+TEST(PersonIdentities, FaceOutsideTheGatePairsWithNobody) {
+  PersonIdentities ids({.gate_deg = 5.0});
+  ids.on_faces({person(1, 0.0)}, {face(7, 8.0, named(11, "ann"))}, 1.0);
+  EXPECT_EQ(ids.find(1)->face_track, std::nullopt);
+  EXPECT_EQ(ids.find(1)->identity, std::nullopt);
+}
+
+TEST(PersonIdentities, OneFacePerPersonClosestBearingFirst) {
+  PersonIdentities ids({.gate_deg = 10.0});
+  // Both faces are within the gate of person 1; the closer one takes it, the other goes to 2.
+  ids.on_faces({person(1, 0.0), person(2, 9.0)}, {face(7, 4.0, named(11, "ann")), face(8, 1.0, named(12, "bob"))}, 1.0);
+  EXPECT_EQ(ids.find(1)->face_track, 8);
+  EXPECT_EQ(ids.find(2)->face_track, 7);
+  EXPECT_EQ(ids.find(2)->identity->name, "ann");
+}
+
+TEST(PersonIdentities, IdentityIsHeldAfterTheFaceLeavesUntilTheTrackEnds) {
+  PersonIdentities ids({.gate_deg = 10.0, .identity_hold_s = 300.0});
+  ids.on_faces({person(1, 0.0)}, {face(7, 1.0, named(11, "ann", core::Role::master))}, 1.0);
+  // The master turns away: no face any more, and later an undecided face at the bearing.
+  for (double t = 1.1; t < 20.0; t += 0.1) {
+    ids.on_faces({person(1, 0.0)}, {}, t);
+    ids.retain({1}, t);
+  }
+  ids.on_faces({person(1, 0.0)}, {face(9, 0.0)}, 20.0);
+  ASSERT_TRUE(ids.find(1)->identity);
+  EXPECT_EQ(ids.find(1)->identity->person_id, 11);
+  EXPECT_EQ(ids.find(1)->face_track, 9);
+  EXPECT_DOUBLE_EQ(ids.find(1)->confirmed_t, 1.0);
+  EXPECT_FALSE(ids.find(1)->confirmed_now);
+  ids.retain({}, 21.0);  // the laser track ended
+  EXPECT_EQ(ids.find(1), nullptr);
+  // A new track at the same place is somebody nobody has seen the face of.
+  ids.on_faces({person(2, 0.0)}, {}, 22.0);
+  EXPECT_EQ(ids.find(2)->identity, std::nullopt);
+}
+
+TEST(PersonIdentities, AnotherNamedFaceAtTheBearingReplacesTheIdentity) {
+  PersonIdentities ids({.gate_deg = 10.0});
+  ids.on_faces({person(1, 0.0)}, {face(7, 0.0, named(11, "ann", core::Role::master))}, 1.0);
+  ids.on_faces({person(1, 0.0)}, {face(8, 2.0, named(12, "bob"))}, 5.0);
+  EXPECT_EQ(ids.find(1)->identity->person_id, 12);
+  EXPECT_EQ(ids.find(1)->identity->role, core::Role::known);
+}
+
+TEST(PersonIdentities, AnIdentityConfirmedOnSomeoneElseLeavesTheHolder) {
+  PersonIdentities ids({.gate_deg = 10.0});
+  ids.on_faces({person(1, 0.0), person(2, 40.0)}, {face(7, 0.0, named(11, "ann", core::Role::master))}, 1.0);
+  ids.on_faces({person(1, 0.0), person(2, 40.0)}, {face(8, 41.0, named(11, "ann", core::Role::master))}, 2.0);
+  EXPECT_EQ(ids.find(1)->identity, std::nullopt);
+  EXPECT_EQ(ids.find(2)->identity->person_id, 11);
+}
+
+TEST(PersonIdentities, IdentityNotConfirmedForTheHoldIsDropped) {
+  PersonIdentities ids({.gate_deg = 10.0, .identity_hold_s = 5.0});
+  ids.on_faces({person(1, 0.0)}, {face(7, 0.0, named(11, "ann"))}, 1.0);
+  ids.retain({1}, 5.9);
+  EXPECT_TRUE(ids.find(1)->identity);
+  ids.retain({1}, 6.1);
+  EXPECT_EQ(ids.find(1)->identity, std::nullopt);
+}
+
+TEST(PersonIdentities, BearingsWrapAroundBehindTheRobot) {
+  PersonIdentities ids({.gate_deg = 10.0});
+  ids.on_faces({person(1, 178.0)}, {face(7, -178.0, named(11, "ann"))}, 1.0);
+  EXPECT_EQ(ids.find(1)->face_track, 7);
+}
+
+}  // namespace
+}  // namespace minder::server
