@@ -94,6 +94,19 @@ TEST(PersonIdentities, AnotherNamedFaceAtTheBearingReplacesTheIdentity) {
   EXPECT_EQ(ids.find(1)->identity->role, core::Role::known);
 }
 
+TEST(PersonIdentities, AFaceRecognitionCallsAStrangerDropsTheIdentityOnlyOnEnoughVotes) {
+  PersonIdentities ids({.gate_deg = 10.0, .stranger_votes = 3});
+  ids.on_faces({person(1, 0.0)}, {face(7, 0.0, named(11, "ann"))}, 1.0);
+  FaceSighting doubtful = face(8, 0.0);
+  doubtful.stranger_votes = 2;  // a returning face's first votes: not yet a verdict
+  ids.on_faces({person(1, 0.0)}, {doubtful}, 2.0);
+  EXPECT_EQ(ids.find(1)->identity->person_id, 11);
+  doubtful.stranger_votes = 3;
+  ids.on_faces({person(1, 0.0)}, {doubtful}, 3.0);
+  EXPECT_EQ(ids.find(1)->identity, std::nullopt);
+  EXPECT_EQ(ids.find(1)->face_track, 8);
+}
+
 TEST(PersonIdentities, AnIdentityConfirmedOnSomeoneElseLeavesTheHolder) {
   PersonIdentities ids({.gate_deg = 10.0});
   ids.on_faces({person(1, 0.0), person(2, 40.0)}, {face(7, 0.0, named(11, "ann", core::Role::master))}, 1.0);

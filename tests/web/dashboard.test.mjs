@@ -106,7 +106,8 @@ describe('dashboard', () => {
 
   test('the laser view draws the simulated robot\'s scan and persons with the identities the server gives them', async (t) => {
     // The simulated robot: its laser sees the people of the room, its household is enrolled.
-    const server = await start_server({ source: 'sim' });
+    // The default detector and recognition settings, under which the rendered faces are named.
+    const server = await start_server({ source: 'sim', config: { attention: kTestConfig.attention, api: kTestConfig.api } });
     try {
       if ((await server.api('GET', '/persons')).status === 404) return t.skip('GET /api/v1/persons answers 404: laser people are not in this build');
       const page = await open_dashboard(server);

@@ -175,7 +175,8 @@ void PeopleService::on_frame(const core::FrameResult& frame) {
   std::vector<FaceSighting> seen;
   for (const auto& t : frame.tracks)
     if (t.state == core::TrackState::confirmed)
-      seen.push_back({t.id, face_bearing_deg(t.box, frame.width, hfov, pan), identity_of(t.identity)});
+      seen.push_back({t.id, face_bearing_deg(t.box, frame.width, hfov, pan), identity_of(t.identity),
+                      !t.identity.person_id && t.identity.role == core::Role::stranger ? t.identity.votes : 0});
   net::post(impl_->strand, [self = shared_from_this(), seen = std::move(seen), t = impl_->now_s()] {
     if (!self->impl_->stopped) self->impl_->faces(seen, t);
   });

@@ -52,6 +52,8 @@ void PersonIdentities::on_faces(const std::vector<PersonAt>& people, const std::
       s.identity = *who;
       s.confirmed_t = t;
       s.confirmed_now = true;
+    } else if (faces[f].stranger_votes >= params_.stranger_votes) {
+      s.identity.reset();
     }
   }
 }

@@ -12,6 +12,10 @@ namespace minder::server {
 struct IdentityParams {
   double gate_deg = 10.0;         // a face and a person whose bearings differ by more are not one
   double identity_hold_s = 300.0; // an identity no face has confirmed for this long is dropped
+  // A face at the person's bearing that recognition calls a stranger on at least this many votes
+  // drops the identity: fewer would let a returning face's first undecided votes undo the hold,
+  // more would keep a name on somebody recognition keeps refusing.
+  int stranger_votes = 3;
 };
 
 struct PeopleParams {

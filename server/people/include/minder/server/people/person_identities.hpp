@@ -5,7 +5,8 @@
 // person takes the face's identity when recognition named the face; it keeps that identity after
 // the face leaves the view (or while recognition is undecided on it) until
 //   - its laser track ends (retain() no longer lists it),
-//   - a face named as someone else is paired with it (the newer identity replaces it),
+//   - a face named as someone else is paired with it (the newer identity replaces it), or one
+//     that recognition calls a stranger on at least `stranger_votes` votes,
 //   - the same identity is confirmed on another person (one person has one body), or
 //   - no face has confirmed it for `identity_hold_s`.
 //
@@ -38,6 +39,7 @@ struct FaceSighting {
   int track_id = 0;
   double bearing_deg = 0.0;
   std::optional<PersonIdentity> identity;  // empty: a stranger, or recognition still undecided
+  int stranger_votes = 0;                  // without identity: votes behind "a stranger" (0 = undecided)
 };
 
 struct PersonAt {
