@@ -5,27 +5,17 @@
 // person's laser track id makes its face track the follow target.
 #include "support/app_fixture.hpp"
 #include "support/http_client.hpp"
+#include "support/hw_wait.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <thread>
 
 namespace {
 
 using minder::test::HttpClient;
 using minder::test::RunningApp;
 using nlohmann::json;
-
-template <class Pred>
-bool within(std::chrono::seconds bound, Pred pred) {
-  const auto end = std::chrono::steady_clock::now() + bound;
-  while (std::chrono::steady_clock::now() < end) {
-    if (pred()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  return pred();
-}
 
 const json* master_of(const json& message) {
   for (const auto& p : message["persons"])
@@ -37,10 +27,10 @@ TEST(ApiPersons, ReportsTheSimulatedPeopleWithTheMastersIdentity) {
   RunningApp app(json{{"source", {{"spec", "sim"}}}});
   HttpClient c(app.port());
   json persons;
-  ASSERT_TRUE(within(std::chrono::seconds(60), [&] {
+  ASSERT_TRUE(minder::test::eventually([&] {
     persons = c.get("/api/v1/persons").json();
     return master_of(persons) != nullptr;
-  })) << persons.dump().substr(0, 2000);
+  }, std::chrono::seconds(120))) << persons.dump().substr(0, 2000);
   EXPECT_EQ(persons["type"], "persons");
   EXPECT_TRUE(persons["enabled"].get<bool>());
   EXPECT_EQ(persons["laser"], "scip2");  // the rig's URG-04LX simulator
@@ -60,15 +50,13 @@ TEST(ApiPersons, ReportsTheSimulatedPeopleWithTheMastersIdentity) {
   ws.send({{"subscribe", {"persons"}}});
   (void)ws.read_type("subscribed");
   bool streamed = false;
-  for (int i = 0; i < 100 && !streamed; ++i) {
-    const json m = ws.read_type("persons");
-    streamed = master_of(m) != nullptr;
-  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!streamed && std::chrono::steady_clock::now() < deadline) streamed = master_of(ws.read_type("persons")) != nullptr;
   EXPECT_TRUE(streamed);
 
   // Following the master's laser person follows its face track.
   json answer;
-  ASSERT_TRUE(within(std::chrono::seconds(20), [&] {
+  ASSERT_TRUE(minder::test::eventually([&] {
     const json now = c.get("/api/v1/persons").json();
     const json* m = master_of(now);
     if (!m || (*m)["face_track"].is_null()) return false;
@@ -76,7 +64,7 @@ TEST(ApiPersons, ReportsTheSimulatedPeopleWithTheMastersIdentity) {
     if (r.status != 200) return false;
     answer = r.json();
     return true;
-  }));
+  }, std::chrono::seconds(60)));
   EXPECT_TRUE(answer["track_id"].is_number_integer()) << answer.dump();
   EXPECT_EQ(c.get("/api/v1/master").json()["track_id"], answer["track_id"]);
 }

@@ -2,7 +2,6 @@
 // device simulators render a standing person and a wall, the real drivers decode the bytes through
 // a pty, and the converted scans give one person track where the person stands.
 #include <minder/core/people/person_tracker.hpp>
-#include <minder/eval/people/simulated_people.hpp>
 #include <minder/hardware/laser.hpp>
 #include <minder/hardware/serial_byte_port.hpp>
 #include <minder/hardware/sim/laser_devices.hpp>
@@ -14,22 +13,15 @@
 #include <numbers>
 
 #include "support/hw_wait.hpp"
+#include "support/standing_person.hpp"
 
 namespace {
 
 namespace people = minder::core::people;
 namespace hw = minder::hw;
 
-const Eigen::Vector2d kPerson{2.0, 0.3};
-
-// Two legs 0.18 m apart across the line of sight, and a wall 4 m ahead.
-std::optional<double> world(double bearing_deg) {
-  const std::vector<people::Cylinder> legs{{kPerson + Eigen::Vector2d(0.0, 0.09), 0.06},
-                                           {kPerson - Eigen::Vector2d(0.0, 0.09), 0.06}};
-  if (const auto r = people::range_to(legs, bearing_deg * std::numbers::pi / 180.0)) return *r;
-  if (std::abs(bearing_deg) > 60.0) return std::nullopt;
-  return 4.0 / std::cos(bearing_deg * std::numbers::pi / 180.0);
-}
+const Eigen::Vector2d& kPerson = minder::test::kStandingPerson;
+constexpr auto world = minder::test::standing_person_world;
 
 // Feeds every new scan of `laser` to a tracker until `scans` arrived.
 std::vector<people::PersonTrack> track(hw::LaserDriver& laser, std::size_t scans) {

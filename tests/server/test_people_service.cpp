@@ -3,7 +3,6 @@
 // bearing and carries the face's identity, holds it once the face is gone, takes a contradicting
 // identity, caps the stream's rate and reports "off" when disabled.
 #include <minder/api/broadcaster.hpp>
-#include <minder/eval/people/simulated_people.hpp>
 #include <minder/hardware/devices.hpp>
 #include <minder/hardware/sim/laser_devices.hpp>
 #include <minder/server/people/people_service.hpp>
@@ -16,10 +15,10 @@
 #include <numbers>
 
 #include "support/hw_wait.hpp"
+#include "support/standing_person.hpp"
 
 namespace {
 
-namespace people = minder::core::people;
 namespace hw = minder::hw;
 using minder::server::PeopleService;
 using minder::server::PeopleSettings;
@@ -27,15 +26,8 @@ using nlohmann::json;
 
 constexpr double kHfov = 60.0;
 constexpr int kWidth = 640;
-const Eigen::Vector2d kPerson{2.0, 0.3};
-
-std::optional<double> world(double bearing_deg) {
-  const std::vector<people::Cylinder> legs{{kPerson + Eigen::Vector2d(0.0, 0.09), 0.06},
-                                           {kPerson - Eigen::Vector2d(0.0, 0.09), 0.06}};
-  if (const auto r = people::range_to(legs, bearing_deg * std::numbers::pi / 180.0)) return *r;
-  if (std::abs(bearing_deg) > 60.0) return std::nullopt;
-  return 4.0 / std::cos(bearing_deg * std::numbers::pi / 180.0);
-}
+const Eigen::Vector2d& kPerson = minder::test::kStandingPerson;
+constexpr auto world = minder::test::standing_person_world;
 
 // A confirmed face track whose box centre lies at `bearing_deg` from the robot (head at pan 0).
 minder::core::Track face_at(int id, double bearing_deg, std::optional<std::int64_t> person, std::string name) {
@@ -62,25 +54,26 @@ minder::core::FrameResult frame_with(std::vector<minder::core::Track> tracks) {
 
 class PeopleServiceTest : public ::testing::Test {
  protected:
-  void SetUp() override {
+  void TearDown() override {
+    if (service) service->stop();
+    if (devices) devices->stop();
+    pool.join();
+  }
+
+  // The laser's simulator speaking `protocol` ("scip2" or "lms200") renders the standing person.
+  void start(PeopleSettings s, const std::string& protocol = "scip2") {
     hw::DevicesConfig c;
     c.laser = hw::LaserConfig{};
     c.laser->driver = "sim";
+    c.laser->sim_protocol = protocol;
     c.link = minder::test::fast_link();
     devices = std::make_shared<hw::Devices>(c);
-    devices->scip2_simulator()->with([](hw::sim::Scip2Device& d) { d.set_range_hook(world); });
+    if (auto* urg = devices->scip2_simulator()) urg->with([](hw::sim::Scip2Device& d) { d.set_range_hook(world); });
+    if (auto* sick = devices->lms200_simulator()) sick->with([](hw::sim::Lms200Device& d) { d.set_range_hook(world); });
     devices->start(io.executor());
     broadcaster->add_tap([this](const minder::api::StreamMessage& m) {
       if (m.topic == "persons") ++published;
     });
-  }
-  void TearDown() override {
-    if (service) service->stop();
-    devices->stop();
-    pool.join();
-  }
-
-  void start(PeopleSettings s) {
     s.hfov_deg = kHfov;
     service = PeopleService::create(pool.get_executor(), s, [this] { return devices; }, broadcaster);
     service->start();
@@ -143,6 +136,16 @@ TEST_F(PeopleServiceTest, TracksThePersonAndCarriesTheIdentityOfTheFaceAtItsBear
   const json bob = person_when([](const json& q) { return q["identity"]["name"] == "bob"; },
                                [&] { service->on_frame(frame_with({face_at(7, bearing - 1.0, 12, "bob")})); });
   EXPECT_EQ(bob["face_track"], 7);
+}
+
+TEST_F(PeopleServiceTest, TracksThePersonOnAnLms200) {
+  start({}, "lms200");
+  const json p = person_when([](const json&) { return true; });
+  EXPECT_NEAR(p["position"][0].get<double>(), kPerson.x(), 0.1);
+  EXPECT_NEAR(p["position"][1].get<double>(), kPerson.y(), 0.1);
+  const json msg = service->snapshot();
+  EXPECT_EQ(msg["laser"], "lms200");
+  EXPECT_EQ(msg["scan"]["ranges_m"].size(), 361u);
 }
 
 TEST_F(PeopleServiceTest, StreamIsRateCappedAndDisabledTrackingSaysSo) {

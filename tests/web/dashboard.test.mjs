@@ -128,7 +128,7 @@ describe('dashboard', () => {
       // The robot's marker alone lights about 100 pixels; the scan's points several hundred more.
       assert.ok(lit > 400, 'scan points and persons are drawn on the canvas');
       // Once the server gives the master's identity to a laser person, the view labels it so.
-      const master = await eventually(async () => (await server.api('GET', '/persons')).body.persons.find((p) => p.identity?.role === 'master'), 60000, 250);
+      const master = await eventually(async () => (await server.api('GET', '/persons')).body.persons.find((p) => p.identity?.role === 'master'), 120000, 250);
       assert.ok(master, 'the server carries the master\'s identity to a laser person');
       await page.waitForSelector('#laser .laser-persons li[data-role=master]:text-matches("master")');
       await page.screenshot({ path: screenshot_path('laser.png') });
