@@ -47,9 +47,10 @@ def main():
         while time.time() < end:
             with urllib.request.urlopen(f"http://127.0.0.1:{port}/api/v1/persons", timeout=5) as r:
                 b = json.load(r)
-            if b["seq"] and b["seq"] not in scans:
+            seq = b["scan"]["seq"] if b["scan"] else 0
+            if seq and seq not in scans:
                 master = any(p["identity"] and p["identity"]["role"] == "master" for p in b["persons"])
-                scans[b["seq"]] = (b["tracker_ms"], len(b["persons"]), len(b["legs"]), master)
+                scans[seq] = (b["tracker_ms"], len(b["persons"]), len(b["legs"]), master)
             time.sleep(0.03)  # several polls per scan of the 10 Hz URG-04LX: every scan is seen
     finally:
         server.terminate()

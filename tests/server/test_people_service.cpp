@@ -153,10 +153,10 @@ TEST_F(PeopleServiceTest, StreamIsRateCappedAndDisabledTrackingSaysSo) {
   s.people.max_rate_hz = 2.0;
   start(s);
   (void)person_when([](const json&) { return true; });
-  const auto seq0 = service->snapshot()["seq"].get<std::uint64_t>();
+  const auto seq0 = service->snapshot()["scan"]["seq"].get<std::uint64_t>();
   const int published0 = published.load();
   const auto begun = std::chrono::steady_clock::now();
-  ASSERT_TRUE(minder::test::eventually([&] { return service->snapshot()["seq"].get<std::uint64_t>() >= seq0 + 15; },
+  ASSERT_TRUE(minder::test::eventually([&] { return service->snapshot()["scan"]["seq"].get<std::uint64_t>() >= seq0 + 15; },
                                        std::chrono::seconds(20)));
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - begun).count();
   const int sent = published.load() - published0;

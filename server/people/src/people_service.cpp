@@ -82,24 +82,21 @@ struct PeopleService::Impl {
     for (const auto& p : people) ids.push_back(p.id);
     identities.retain(ids, t);
     if (t - faces_t > kFaceStaleS) identities.on_faces(positions(people), {}, t);
-    ++seq;
-    json msg = persons_message(PersonsFrame{seq, planar.t_s, laser, &planar, &tracker.legs(), &people, &identities, t});
+    ++scan_seq;
+    json msg = persons_message(PersonsFrame{frame_seq, frame_t, scan_seq, planar.t_s, laser, &planar, &tracker.legs(), &people,
+                                            &identities, t});
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - begun).count();
     msg["tracker_ms"] = std::round(ms * 1000.0) / 1000.0;
     set_latest(msg);
-    {
-      std::lock_guard lock(mu);
-      stats.mean_ms += (ms - stats.mean_ms) / static_cast<double>(++stats.scans);
-      stats.max_ms = std::max(stats.max_ms, ms);
-    }
     if (!last_published || t - *last_published >= kRateSlack / settings.people.max_rate_hz) {
       last_published = t;
-      broadcaster->publish("persons", msg.dump(), seq, planar.t_s);
+      broadcaster->publish("persons", msg.dump(), frame_seq, frame_t);
     }
   }
 
-  void faces(const std::vector<FaceSighting>& seen, double t) {
+  void faces(const std::vector<FaceSighting>& seen, double t, std::uint64_t seq, double frame_time) {
     faces_t = t;
+    frame_seq = seq, frame_t = frame_time;
     identities.on_faces(positions(tracker.people()), seen, t);
   }
 
@@ -128,14 +125,15 @@ struct PeopleService::Impl {
   PersonIdentities identities;
   double faces_t = -1e9;
   std::optional<double> last_published;
-  std::uint64_t seq = 0;
+  std::uint64_t scan_seq = 0;
+  std::uint64_t frame_seq = 0;  // of the latest frame on_frame gave
+  double frame_t = 0.0;
   Clock::time_point epoch = Clock::now();
   // the camera's field of view, read by on_frame on the perception strand
   std::atomic<double> hfov_deg{settings.hfov_deg};
   // under mu
   mutable std::mutex mu;
   json latest = no_persons_message(false);
-  PeopleStats stats;
 };
 
 std::shared_ptr<PeopleService> PeopleService::create(const net::any_io_executor& pool, PeopleSettings settings,
@@ -177,8 +175,8 @@ void PeopleService::on_frame(const core::FrameResult& frame) {
     if (t.state == core::TrackState::confirmed)
       seen.push_back({t.id, face_bearing_deg(t.box, frame.width, hfov, pan), identity_of(t.identity),
                       !t.identity.person_id && t.identity.role == core::Role::stranger ? t.identity.votes : 0});
-  net::post(impl_->strand, [self = shared_from_this(), seen = std::move(seen), t = impl_->now_s()] {
-    if (!self->impl_->stopped) self->impl_->faces(seen, t);
+  net::post(impl_->strand, [self = shared_from_this(), seen = std::move(seen), t = impl_->now_s(), seq = frame.seq, ft = frame.t] {
+    if (!self->impl_->stopped) self->impl_->faces(seen, t, seq, ft);
   });
 }
 
@@ -203,11 +201,6 @@ std::optional<std::optional<int>> PeopleService::face_track_of(int person_id) co
   for (const auto& p : impl_->latest["persons"])
     if (p["id"] == person_id) return p["face_track"].is_null() ? std::optional<int>() : std::optional<int>(p["face_track"].get<int>());
   return std::nullopt;
-}
-
-PeopleStats PeopleService::stats() const {
-  std::lock_guard lock(impl_->mu);
-  return impl_->stats;
 }
 
 }  // namespace minder::server

@@ -64,7 +64,9 @@ json persons_message(const PersonsFrame& f) {
           {"persons", persons},
           {"legs", legs},
           {"scan",
-           {{"angle_min_deg", f.scan->angle_min_rad * kDeg},
+           {{"seq", f.scan_seq},
+            {"t", f.scan_t},
+            {"angle_min_deg", f.scan->angle_min_rad * kDeg},
             {"angle_increment_deg", f.scan->angle_increment_rad * kDeg},
             {"ranges_m", ranges}}}};
 }

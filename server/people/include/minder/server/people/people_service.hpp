@@ -44,12 +44,6 @@ struct PeopleSettings {
 // ConfigError naming the key.
 [[nodiscard]] PeopleSettings people_settings(const nlohmann::json& config);
 
-struct PeopleStats {
-  std::uint64_t scans = 0;     // tracked since start
-  double mean_ms = 0.0;        // tracker, pairing and message, per scan
-  double max_ms = 0.0;
-};
-
 class PeopleService : public std::enable_shared_from_this<PeopleService> {
  public:
   using DevicesSource = std::function<std::shared_ptr<hw::Devices>()>;  // the current set, or null
@@ -71,7 +65,6 @@ class PeopleService : public std::enable_shared_from_this<PeopleService> {
   [[nodiscard]] nlohmann::json snapshot() const;
   // Whether the latest message lists the person, and the face track paired with it then.
   [[nodiscard]] std::optional<std::optional<int>> face_track_of(int person_id) const;
-  [[nodiscard]] PeopleStats stats() const;
 
  private:
   struct Impl;

@@ -17,8 +17,10 @@
 namespace minder::server {
 
 struct PersonsFrame {
-  std::uint64_t seq = 0;  // scans the tracker has taken
-  double t = 0.0;         // the scan's time, seconds
+  std::uint64_t seq = 0;       // the latest processed frame's, as every stream message
+  double t = 0.0;
+  std::uint64_t scan_seq = 0;  // scans the tracker has taken
+  double scan_t = 0.0;         // the scan's time, seconds
   std::string laser;      // "scip2", "lms200" or "sim"
   const core::people::PlanarScan* scan = nullptr;
   const std::vector<Eigen::Vector2d>* legs = nullptr;  // robot frame
