@@ -359,8 +359,13 @@ struct App::Impl {
           MINDER_LOG(error, "devices") << e.what();
         }
       });
-    if (section_changed(before, after, "people") || section_changed(before, after, "control"))
-      people->configure(people_settings(after));
+    if (section_changed(before, after, "people") || section_changed(before, after, "control")) {
+      try {
+        people->configure(people_settings(after));
+      } catch (const std::exception& e) {
+        MINDER_LOG(error, "people") << "kept the previous settings: " << e.what();
+      }
+    }
     if (section_changed(before, after, "source"))
       net::post(control, [this, after] { start_capture(after); });
     if (section_changed(before, after, "attention"))

@@ -67,6 +67,12 @@ TEST(ApiPersons, ReportsTheSimulatedPeopleWithTheMastersIdentity) {
   }, std::chrono::seconds(60)));
   EXPECT_TRUE(answer["track_id"].is_number_integer()) << answer.dump();
   EXPECT_EQ(c.get("/api/v1/master").json()["track_id"], answer["track_id"]);
+
+  // The people section is live config: a valid patch is taken, a bad one refused naming the key.
+  EXPECT_EQ(c.patch_json("/api/v1/config", json{{"people", {{"gate_deg", 12}}}}).status, 200u);
+  const auto bad = c.patch_json("/api/v1/config", json{{"people", {{"gate_deg", 0}}}});
+  EXPECT_EQ(bad.status, 400u);
+  EXPECT_NE(bad.body.find("people.gate_deg"), std::string::npos) << bad.body;
 }
 
 }  // namespace
