@@ -4,6 +4,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <optional>
+
 #include <gtest/gtest.h>
 
 
@@ -157,6 +159,55 @@ TEST(TrackingStage, RegionBudgetSearchesTheTracksInTurn) {
   }
   // Each face's window in turn, so no face waits more than three frames for a detection.
   EXPECT_EQ(face_of, (std::vector<int>{0, 1, 2, 0, 1, 2}));
+}
+
+namespace {
+
+// Frames on which a region scan looked at the one track (`seeded` starts it without a detection).
+std::vector<int> region_frames(const track::TrackingStageParams& p, const std::vector<cv::Rect2f>& reported,
+                               const std::optional<cv::Rect2f>& seeded, int frames) {
+  ScriptedDetector::Log log;
+  track::TrackingStage stage(std::make_unique<ScriptedDetector>(reported, 320, log), p);
+  const cv::Mat image = render({320, 240}, {{130, 90, 60, 60}});
+  if (seeded) stage.seed({0, 0.0, image}, *seeded);
+  std::vector<int> out;
+  for (int k = 0; k < frames; ++k) {
+    const std::size_t before = log.regions.size();
+    FrameResult r;
+    stage.process({static_cast<std::uint64_t>(k), k / 30.0, image}, r);
+    if (log.regions.size() > before) out.push_back(k);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(TrackingStage, SettledTracksAreRegionScannedLessOften) {
+  track::TrackingStageParams p;
+  p.full_detect_interval = 1000;
+  p.tracker.candidates.enabled = false;
+  const std::vector<cv::Rect2f> face{{130, 90, 60, 60}};
+  EXPECT_EQ(region_frames(p, face, std::nullopt, 8), (std::vector<int>{1, 2, 3, 4, 5, 6, 7}));
+  p.region_detect_settled_interval = 3;
+  // Detected by every scan: after its first region scan, one every third frame.
+  EXPECT_EQ(region_frames(p, face, std::nullopt, 8), (std::vector<int>{1, 4, 7}));
+}
+
+TEST(TrackingStage, ATrackItsLastScanMissedIsScannedOnEveryFrame) {
+  track::TrackingStageParams p;
+  p.full_detect_interval = 1000;
+  p.tracker.candidates.enabled = false;
+  p.region_detect_settled_interval = 3;
+  // The detector never reports the seeded face: the track is never settled.
+  EXPECT_EQ(region_frames(p, {}, cv::Rect2f(130, 90, 60, 60), 6), (std::vector<int>{1, 2, 3, 4, 5}));
+}
+
+TEST(TrackingStage, RejectsASettledIntervalBelowOne) {
+  ScriptedDetector::Log log;
+  track::TrackingStageParams p;
+  p.region_detect_settled_interval = 0;
+  EXPECT_THROW(track::TrackingStage(std::make_unique<ScriptedDetector>(std::vector<cv::Rect2f>{}, 320, log), p),
+               std::invalid_argument);
 }
 
 TEST(TrackingStage, RejectsANegativeWorkingWidth) {

@@ -85,6 +85,12 @@ TEST(TrackerConfig, CandidateBirthsAreOnByDefaultAndEveryKeyIsRead) {
   EXPECT_DOUBLE_EQ(c.timeout_s, 2.0);
 }
 
+TEST(TrackerConfig, SettledRegionIntervalIsOneByDefaultAndAtLeastOne) {
+  EXPECT_EQ(ms::parse_tracker_config(json::object()).region_detect_settled_interval, 1);
+  EXPECT_EQ(ms::parse_tracker_config({{"region_detect_settled_interval", 3}}).region_detect_settled_interval, 3);
+  EXPECT_EQ(error_key({{"region_detect_settled_interval", 0}}), "tracker.region_detect_settled_interval");
+}
+
 TEST(TrackerConfig, BadCandidateKeysNameTheirKey) {
   EXPECT_EQ(error_key({{"candidates", {{"confirm_hits", 0}}}}), "tracker.candidates.confirm_hits");
   EXPECT_EQ(error_key({{"candidates", {{"max_gap_s", 0}}}}), "tracker.candidates.max_gap_s");

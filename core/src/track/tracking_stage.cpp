@@ -67,6 +67,8 @@ TrackingStage::TrackingStage(DetectorPool detectors, std::unique_ptr<FaceDetecto
   if (params_.region_detect_interval < 0) throw std::invalid_argument("tracking stage: region_detect_interval < 0");
   if (params_.working_width < 0) throw std::invalid_argument("tracking stage: working_width < 0");
   if (params_.full_detect_slices < 1) throw std::invalid_argument("tracking stage: full_detect_slices < 1");
+  if (params_.region_detect_settled_interval < 1)
+    throw std::invalid_argument("tracking stage: region_detect_settled_interval < 1");
   if (params_.region_size_ratio != 0.0 && params_.region_size_ratio < 1.0)
     throw std::invalid_argument("tracking stage: region_size_ratio must be 0 or >= 1");
 }
@@ -106,9 +108,8 @@ void TrackingStage::process(const Frame& frame, FrameResult& result) {
     slice = sweep_[next_slice_++];
   }
   if (region) {
-    std::vector<int> ids;
-    for (const auto& t : live) ids.push_back(t.id);
-    const auto chosen = region_schedule_.select(ids);
+    const auto chosen = region_schedule_.select(region_candidates(k));
+    for (const int id : chosen) region_scans_[id] = {static_cast<std::uint64_t>(k), frame.t};
     slices = tracker_.search_slices(image.size(), chosen, params_.region_size_ratio);
     // Candidates of the track's own size only: the cascade's cost is in its many levels.
     // They look at a face a track already holds: the detector's light candidate search.
@@ -196,6 +197,23 @@ void TrackingStage::process(const Frame& frame, FrameResult& result) {
       t.ellipse.axes = {t.ellipse.axes.width * up, t.ellipse.axes.height * up};
       t.velocity *= up;
     }
+}
+
+std::vector<int> TrackingStage::region_candidates(long long frame) {
+  const auto snapshot = tracker_.snapshot();
+  std::map<int, RegionScan> kept;
+  std::vector<int> ids;
+  for (const auto& s : snapshot.tracks) {
+    const int id = s.track.id;
+    const auto it = region_scans_.find(id);
+    if (it != region_scans_.end()) kept.insert(*it);
+    const bool settled = it != region_scans_.end() && s.track.state == TrackState::confirmed && !s.provisional &&
+                         s.last_detected_t >= it->second.t;
+    if (settled && frame - static_cast<long long>(it->second.frame) < params_.region_detect_settled_interval) continue;
+    ids.push_back(id);
+  }
+  region_scans_ = std::move(kept);
+  return ids;
 }
 
 int TrackingStage::seed(const Frame& frame, const cv::Rect2f& box) {

@@ -109,6 +109,7 @@ track::TrackingStageParams parse_tracker_config(const json& tracker, track::Trac
   s.integer("working_width", base.working_width, 0, 100000);
   s.integer("full_detect_slices", base.full_detect_slices, 1, 1000);
   s.number("region_size_ratio", base.region_size_ratio, 0.0, 100.0);
+  s.integer("region_detect_settled_interval", base.region_detect_settled_interval, 1, 100000);
   if (base.region_size_ratio > 0.0 && base.region_size_ratio < 1.0) s.fail("region_size_ratio", "must be 0 or >= 1");
   s.choice("region_detector", base.region_detector,
            [](const std::string& m) -> std::optional<std::optional<core::DetectorMethod>> {

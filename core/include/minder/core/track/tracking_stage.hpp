@@ -8,6 +8,10 @@
 // one slice per frame on n consecutive frames (no region scan on those frames), so no frame pays
 // the whole scan; a sweep that is due while one is under way is not restarted. With no track
 // alive (and `full_detect_when_empty`) sweeps follow each other without a pause.
+// With `region_detect_settled_interval` n > 1, a settled track (confirmed, not provisional, and
+// detected on the frame of its last region scan) is scanned only every n frames: its particle
+// filter and silence bridge carry it in between. A track its last scan missed, a tentative or
+// provisional one, and an occluded one are scanned on every region frame (within the budget).
 // Region scans with `region_size_ratio` r > 0 ask the detector only for faces of the track's
 // size (box width / r .. x r), which methods that scan scales use to skip the other levels.
 // With `region_detector` set, the search windows in which the detector found nothing are
@@ -42,6 +46,7 @@
 #include <minder/core/track/refresh_scheduler.hpp>
 #include <minder/core/track/tracker.hpp>
 
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -57,6 +62,9 @@ struct TrackingStageParams {
   int working_width = 0;             // detect and track on a copy at most this wide (0 = as given)
   int full_detect_slices = 1;        // a full scan is spread over this many frames (FaceDetector::plan_sweep)
   double region_size_ratio = 0.0;    // region scans look for faces box width / r .. x r (0 = any size)
+  // Frames between two region scans of a settled track (confirmed, and detected on the frame of
+  // its last region scan); the other tracks are scanned on every region frame. 1 = no difference.
+  int region_detect_settled_interval = 1;
   std::optional<DetectorMethod> region_detector;  // second region scan where the detector found nothing
 };
 
@@ -84,12 +92,20 @@ class TrackingStage final : public Stage {
  private:
   TrackingStage(DetectorPool detectors, std::unique_ptr<FaceDetector> region_detector,
                 const TrackingStageParams& params);
+  // The live tracks that may be region-scanned on frame `frame` (region_detect_settled_interval),
+  // in id order; forgets the scans of tracks that died.
+  [[nodiscard]] std::vector<int> region_candidates(long long frame);
 
   DetectorPool detectors_;
   std::unique_ptr<FaceDetector> region_detector_;  // null: none; one instance, the main thread's
   TrackingStageParams params_;
   MultiFaceTracker tracker_;
   RefreshScheduler region_schedule_;
+  struct RegionScan {
+    std::uint64_t frame = 0;
+    double t = 0.0;
+  };
+  std::map<int, RegionScan> region_scans_;  // track id -> its last region scan
   std::vector<ScanSlice> sweep_;  // the full scan under way, slice `next_slice_` next
   std::size_t next_slice_ = 0;
   cv::Size sweep_size_;
