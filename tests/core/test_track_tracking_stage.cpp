@@ -202,6 +202,48 @@ TEST(TrackingStage, ATrackItsLastScanMissedIsScannedOnEveryFrame) {
   EXPECT_EQ(region_frames(p, {}, cv::Rect2f(130, 90, 60, 60), 6), (std::vector<int>{1, 2, 3, 4, 5}));
 }
 
+namespace {
+
+// One face; a sweep's band slices report it shifted by `shift` pixels (a band edge cutting it),
+// the tracks' windows at its place.
+class BandCuttingDetector final : public FaceDetector {
+ public:
+  BandCuttingDetector(cv::Rect2f face, float shift) : face_(face), shift_(shift) {}
+  std::string_view name() const override { return "band-cutting"; }
+  std::vector<Detection> detect(const cv::Mat&) override { return {{face_, 0.9f}}; }
+  std::vector<Detection> detect(const cv::Mat&, const std::vector<cv::Rect>&) override { return {{face_, 0.9f}}; }
+  std::vector<Detection> detect(const cv::Mat& image, const std::vector<ScanSlice>& slices) override {
+    const bool band = !slices.empty() && slices[0].roi.width == image.cols;
+    return {{band ? face_ + cv::Point2f(shift_, 0.f) : face_, 0.9f}};
+  }
+  std::vector<ScanSlice> plan_sweep(cv::Size size, int) const override {
+    return {{cv::Rect(0, 0, size.width, size.height / 2)}, {cv::Rect(0, size.height / 2, size.width, size.height / 2)}};
+  }
+
+ private:
+  cv::Rect2f face_;
+  float shift_;
+};
+
+}  // namespace
+
+TEST(TrackingStage, AFaceASliceAndItsTracksWindowBothFindKeepsTheWindowsBox) {
+  const cv::Rect2f face(130, 90, 60, 60);
+  track::TrackingStageParams p;
+  p.full_detect_interval = 2;
+  p.full_detect_slices = 2;
+  p.tracker.candidates.enabled = false;
+  track::TrackingStage stage(std::make_unique<BandCuttingDetector>(face, 10.f), p);
+  const cv::Mat image = render({320, 240}, {face});
+  for (int k = 0; k < 3; ++k) {
+    FrameResult r;
+    stage.process({static_cast<std::uint64_t>(k), k / 30.0, image}, r);
+    if (k == 0) continue;  // no track yet: the slice's face is all there is
+    ASSERT_EQ(r.detections.size(), 1u) << "frame " << k;
+    EXPECT_EQ(r.detections[0].box, face) << "frame " << k;
+  }
+}
+
 TEST(TrackingStage, RejectsASettledIntervalBelowOne) {
   ScriptedDetector::Log log;
   track::TrackingStageParams p;

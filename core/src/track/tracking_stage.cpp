@@ -143,7 +143,13 @@ void TrackingStage::process(const Frame& frame, FrameResult& result) {
       }
     }
     if (region) {
-      if (!slices.empty()) append(detections, detectors_.detect(image, slices));
+      // A track's own window sees its face whole; a slice may cut it (a band's edge, the
+      // slice's size bounds) and box it worse. So for a face both found, the window's box wins.
+      if (!slices.empty()) {
+        std::vector<Detection> swept = std::move(detections);
+        detections = detectors_.detect(image, slices);
+        append(detections, std::move(swept));
+      }
       // The windows in which the detector confirmed nothing: a live track says a face is there.
       const auto bare = [&](std::vector<ScanSlice> from) {
         std::erase_if(from, [&](const ScanSlice& sl) {

@@ -5,9 +5,10 @@
 // `region_detect_max_tracks` tracks' windows per frame, longest-unsearched first — see
 // RefreshScheduler), and fills FrameResult::detections and FrameResult::tracks.
 // Sweeps: with `full_detect_slices` = n > 1 a full scan is the detector's plan_sweep of n slices,
-// one slice per frame on n consecutive frames (no region scan on those frames), so no frame pays
-// the whole scan; a sweep that is due while one is under way is not restarted. With no track
-// alive (and `full_detect_when_empty`) sweeps follow each other without a pause.
+// one slice per frame on n consecutive frames, the tracks' region scans beside each slice (a face
+// both found keeps the region scan's box), so no frame pays the whole scan; a sweep that is due
+// while one is under way is not restarted. With no track alive (and `full_detect_when_empty`)
+// sweeps follow each other without a pause.
 // With `region_detect_settled_interval` n > 1, a settled track (confirmed, not provisional, and
 // detected on the frame of its last region scan) is scanned only every n frames: its particle
 // filter and silence bridge carry it in between. A track its last scan missed, a tentative or
