@@ -75,9 +75,17 @@ TEST(LineFaults, ViscaPtzRecoversFromGarbageAndAStall) {
   ASSERT_TRUE(eventually([&] { return ptz->status().pan_deg.has_value(); }, kBound));
   flood_and_expect_discarded(sim, *ptz, 21);
   stall_until_noticed(sim, *ptz);
-  // The next valid exchange: an absolute move is made and its position read back.
+  // The next valid exchange: an absolute move is made and its position read back. The stall's cut
+  // frame can cost the driver the timeouts that fail the link (more so on a loaded machine), and
+  // a lost link drops what was commanded before it (the head comes back stopped), so the move is
+  // given again after each reconnect, as a client of the driver would.
+  auto reconnects = ptz->link_state().counters.reconnects;
   ptz->move_to(25.0, 5.0);
   ASSERT_TRUE(eventually([&] {
+    if (const auto now = ptz->link_state().counters.reconnects; now != reconnects) {
+      reconnects = now;
+      ptz->move_to(25.0, 5.0);
+    }
     const auto s = ptz->status();
     return s.pan_deg && std::abs(*s.pan_deg - 25.0) < 0.3 && s.tilt_deg && std::abs(*s.tilt_deg - 5.0) < 0.3;
   }, kBound)) << ptz->link_state().reason;
