@@ -48,8 +48,10 @@ TEST(Grouping, GroupSimilarKeepsLoneHitsAndNeighbouringFacesApart) {
   EXPECT_NEAR(groups[1].box.x, 145.5, 0.5);
   EXPECT_FLOAT_EQ(groups[2].score, 0.5f);
   EXPECT_EQ(groups[2].box, cv::Rect2f(300, 300, 30, 30));
-  EXPECT_TRUE(mc::group_similar({}, 0.2).empty());
 }
+
+// A scan window without a hit: no groups, and (under UBSan) no element access into the empty input.
+TEST(Grouping, GroupSimilarOfNoHitsIsEmpty) { EXPECT_TRUE(mc::group_similar({}, 0.2).empty()); }
 
 TEST(FusedDetector, DownscaledProposalsMapBackToFullResolution) {
   const std::vector<cv::Point> centres{{200, 200}, {560, 260}};
