@@ -76,6 +76,8 @@ std::vector<Detection> cluster_hits(const std::vector<cv::Rect>& hits, double di
 }
 
 std::vector<Detection> group_similar(const std::vector<cv::Rect>& hits, double eps) {
+  // cv::partition takes &hits[0] before looking at the size: undefined on an empty vector.
+  if (hits.empty()) return {};
   std::vector<int> labels;
   const int n = cv::partition(hits, labels, cv::SimilarRects(eps));
   std::vector<Cluster> groups(static_cast<std::size_t>(n));
