@@ -7,6 +7,12 @@ if(MINDER_SANITIZE)
   if(MINDER_SANITIZE MATCHES "undefined")
     add_compile_options(-fno-sanitize-recover=undefined)
   endif()
+  # Under ASan's instrumentation GCC reports -Wmaybe-uninitialized where nothing is uninitialised
+  # (libstdc++'s own std::regex automaton, included through core's headers); GCC's manual advises
+  # against combining sanitizers with -Werror for this reason. The normal build keeps the warning.
+  if(MINDER_SANITIZE MATCHES "address" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   # GCC warns that TSan does not model std::atomic_thread_fence, which Boost.Asio's headers use
   # (fenced handler blocks, executor reference counts: chriskohlhoff/asio#1193, #1512); -Werror
   # would stop the build on Asio's code, not ours.

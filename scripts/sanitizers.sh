@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Test programs under the sanitizers (docs/testing.md#sanitizers), each tree building only what
 # it runs:
-#   asan  the modules' tests under AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer,
-#         in build-asan/ (CMake preset asan);
+#   asan  the module tests below under AddressSanitizer, LeakSanitizer and
+#         UndefinedBehaviorSanitizer, in build-asan/ (CMake preset asan);
 #   tsan  the concurrency tests under ThreadSanitizer, in build-tsan/ (preset tsan).
 # A sanitizer report fails the test that produced it, and so this script. scripts/test.sh runs it
 # after the normal suite; alone: `bash scripts/sanitizers.sh [asan|tsan]` (no argument: both).
@@ -12,12 +12,22 @@ which=${1:-all}
 case "$which" in all | asan | tsan) ;; *) echo "usage: $0 [asan|tsan]" >&2; exit 2 ;; esac
 jobs=$(nproc)
 
-# The modules whose tests run under ASan+UBSan (targets minder_tests_<module>, labels <module>).
-asan_modules=(hardware api)
+# What runs under ASan+UBSan: the tests of hardware and api, and core's tests that link only
+# minder::core (minder_tests_core_own), with the device simulators they start. Not yet here: core's
+# tests on the evaluation library, and the server and mqtt modules (they need the server's
+# libraries, minderd and minder-eval in this tree: docs/testing.md#sanitizers says what that costs).
+asan_targets=(minder_tests_hardware minder_tests_api minder_tests_core_own minder-devsim)
+# Left out under ASan (a ctest -E regex over test names), each for its reason:
+#   FusedOneFacePhotos.FindsTheCentredFaceInLfwPhotos  the fused detector over the LFW photo sweep
+#     of the shared data, an evaluation-sized run: under ASan it outlasts the per-test limit
+#     (300 s); the normal tree runs it, and its small sibling (the ATT crops) runs here.
+asan_excluded='^FusedOneFacePhotos\.FindsTheCentredFaceInLfwPhotos$'
 # The concurrency tests: threads, strands and devices against each other — the device link
-# engine and the safety watchdog (devices), the drivers over ptys, the recording ports.
+# engine and the safety watchdog (devices), the drivers over ptys and against garbage and stalls,
+# the recording ports, the API's HTTP and WebSocket sessions.
 tsan_tests=(test_hardware_devices test_hardware_ptz_driver test_hardware_laser_driver
-            test_hardware_motor_driver test_hardware_sonar_driver test_hardware_record_ports)
+            test_hardware_motor_driver test_hardware_sonar_driver test_hardware_record_ports
+            test_hardware_line_faults test_api_http_session test_api_ws_session)
 
 # halt_on_error stops a test at its first report, so a failing test's output ends with it; the
 # -g1 line tables of the presets put file:line into each stack frame.
@@ -26,17 +36,18 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export TSAN_OPTIONS=second_deadlock_stack=1:halt_on_error=1
 
 # Each tree holds only the test programs built for it, so the module labels select just those.
-run_tree() {  # PRESET TARGET...
-  local preset=$1
-  shift
+run_tree() {  # PRESET EXCLUDED-REGEX TARGET...
+  local preset=$1 excluded=$2
+  shift 2
   cmake --preset "$preset"
   cmake --build "build-$preset" -j"$jobs" --target "$@"
-  ctest --test-dir "build-$preset" -L '^(core|hardware|api|server|mqtt)$' --output-on-failure -j"$jobs" --timeout 900
+  ctest --test-dir "build-$preset" -L '^(core|hardware|api|server|mqtt)$' ${excluded:+-E "$excluded"} \
+    --output-on-failure -j"$jobs" --timeout 900
 }
 
 if [[ $which == all || $which == asan ]]; then
-  run_tree asan "${asan_modules[@]/#/minder_tests_}"
+  run_tree asan "$asan_excluded" "${asan_targets[@]}"
 fi
 if [[ $which == all || $which == tsan ]]; then
-  run_tree tsan "${tsan_tests[@]}"
+  run_tree tsan "" "${tsan_tests[@]}"
 fi

@@ -26,7 +26,9 @@ endfunction()
 
 # --- Sanitizer trees (scripts/sanitizers.sh) ---------------------------------------------------
 # minder_tests_<module> builds one module's test programs, so a sanitizer tree builds only what
-# it runs. ThreadSanitizer cannot see the hand-overs inside OpenCV's thread pool (Debian builds
+# it runs; minder_tests_<module>_own only those that link just the module's own libraries (the
+# arguments of minder_test_module, e.g. core's tests without the evaluation library, which brings
+# the server's). ThreadSanitizer cannot see the hand-overs inside OpenCV's thread pool (Debian builds
 # OpenCV on oneTBB, which is not instrumented), so every parallel_for_ would be reported as a
 # race: under -DMINDER_SANITIZE=thread the test programs that link OpenCV run its loops on the
 # calling thread (support/opencv_one_thread.cpp); our own threads, strands and locks are still
@@ -39,6 +41,7 @@ endif()
 function(minder_test_module name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/test_*.cpp)
   add_custom_target(minder_tests_${name})
+  add_custom_target(minder_tests_${name}_own)
   foreach(source IN LISTS sources)
     get_filename_component(unit ${source} NAME_WE)
     string(REGEX REPLACE "^test_" "" unit ${unit})
@@ -54,6 +57,9 @@ function(minder_test_module name)
       target_sources(${target} PRIVATE ${minder_tsan_opencv_source})
     endif()
     add_dependencies(minder_tests_${name} ${target})
+    if(links STREQUAL ARGN)
+      add_dependencies(minder_tests_${name}_own ${target})
+    endif()
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${name} TIMEOUT 300)
   endforeach()
 endfunction()
