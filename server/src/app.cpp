@@ -68,9 +68,10 @@ namespace {
 // The control loop with the device set it drives: the loop is declared last, so it is destroyed
 // (and safe-stops) before its devices go.
 struct Control {
-  Control(std::shared_ptr<hw::Devices> d, const ControlParams& p, SessionRecorder* recorder)
+  Control(net::any_io_executor ex, std::shared_ptr<hw::Devices> d, const ControlParams& p, SessionRecorder* recorder)
       : devices(std::move(d)),
-        loop(recorder ? recorder->wrap(control_devices(*devices, p.clock)) : control_devices(*devices, p.clock), p) {}
+        loop(std::move(ex), recorder ? recorder->wrap(control_devices(*devices, p.clock)) : control_devices(*devices, p.clock),
+             p) {}
   std::shared_ptr<hw::Devices> devices;
   ControlLoop loop;
 };
@@ -174,8 +175,7 @@ struct App::Impl {
     publish_identity_changes(r);
     json control_snapshot = nullptr;
     if (auto c = robot_control.load()) {
-      c->loop.on_frame(r);
-      control_snapshot = c->loop.snapshot();
+      control_snapshot = c->loop.decide(r);
       broadcaster->publish("control", control_snapshot.dump(), r.seq, r.t, frame_captured);
     }
     if (recorder && !recorder->on_frame(cf.frame, r, control_snapshot) && !finished.exchange(true) && options.on_finished)
@@ -317,7 +317,7 @@ struct App::Impl {
       d->start(ioc.get_executor());
     }
     devices.store(d);
-    if (drives) robot_control.store(std::make_shared<Control>(d, control_params, recorder.get()));
+    if (drives) robot_control.store(std::make_shared<Control>(control_thread.get_executor(), d, control_params, recorder.get()));
     MINDER_LOG(info, "devices") << "started " << d->names().size() << " device link(s)";
   }
 
@@ -507,6 +507,9 @@ struct App::Impl {
   core::Pipeline pipeline;    // perception strand only
   std::unique_ptr<PerceptionLoop> loop;
   std::atomic<std::shared_ptr<hw::Devices>> devices;
+  // The control loop's strand runs on a thread of its own: no perception, enrolment or request can
+  // hold up a stop. Declared before robot_control, so it outlives every loop.
+  net::thread_pool control_thread{1};
   std::atomic<std::shared_ptr<Control>> robot_control;
   std::shared_ptr<sim::SimRig> sim_rig;  // source "sim": set once in start(), before any other thread reads it
   std::mutex capture_mutex;

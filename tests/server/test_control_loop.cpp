@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
+#include <vector>
 
 #include <minder/hardware/devices.hpp>
 #include <minder/hardware/sim/laser_devices.hpp>
@@ -51,7 +53,7 @@ struct Rig {
                return l.status == hw::LinkStatus::connected;
              }) && devices.laser()->last_scan.has_value();
     }));
-    loop = std::make_unique<ControlLoop>(devices, p);
+    loop = std::make_unique<ControlLoop>(io.executor(), devices, p);
   }
   ~Rig() {
     loop.reset();
@@ -66,7 +68,7 @@ struct Rig {
   void follow_until_moving() {
     double t = 0.0;
     ASSERT_TRUE(eventually([&] {
-      loop->on_frame(frame_with_master(t += 0.05));
+      loop->decide(frame_with_master(t += 0.05));
       return wheel() > 0.05;
     }));
   }
@@ -94,14 +96,14 @@ TEST(ControlLoop, StrangersAreNotFollowedUnlessConfigured) {
   f.tracks[0].identity.role = core::Role::stranger;
   for (int i = 1; i <= 20; ++i) {
     f.t = 0.05 * i;
-    r.loop->on_frame(f);
+    r.loop->decide(f);
   }
   EXPECT_EQ(r.loop->snapshot()["state"], "acquiring");
   EXPECT_TRUE(r.wheels_stopped());
   r.loop->set_target_track(3);  // PUT /api/v1/master
   ASSERT_TRUE(eventually([&] {
     f.t += 0.05;
-    r.loop->on_frame(f);
+    r.loop->decide(f);
     return r.wheel() > 0.05;
   }));
 }
@@ -116,11 +118,11 @@ TEST(ControlLoop, AMasterTrackSeenBeatsOneOnlyPredicted) {
   predicted.state = core::TrackState::occluded;
   predicted.box = cv::Rect2f(60.f, 120.f, 60.f, 60.f);
   f.tracks.push_back(predicted);
-  r.loop->on_frame(f);
+  r.loop->decide(f);
   EXPECT_EQ(r.loop->snapshot()["target_track"], 3);
   f.tracks.erase(f.tracks.begin());  // with nothing seen, the prediction is not followed: hold
   f.t = 0.1;
-  r.loop->on_frame(f);
+  r.loop->decide(f);
   EXPECT_EQ(r.loop->snapshot()["target_track"], nullptr);
   EXPECT_EQ(r.loop->snapshot()["reason"], "holding: master track 4 occluded");
 }
@@ -131,7 +133,7 @@ TEST(ControlLoop, EStopStopsTheWheelsInEveryState) {
   r.loop->e_stop();
   EXPECT_TRUE(eventually([&] { return r.wheels_stopped(); }));
   EXPECT_EQ(r.loop->mode(), ControlMode::stopped);
-  r.loop->on_frame(frame_with_master(10.0));
+  r.loop->decide(frame_with_master(10.0));
   EXPECT_EQ(r.loop->snapshot()["state"], "idle");
   EXPECT_TRUE(r.wheels_stopped());
   EXPECT_EQ(r.loop->e_stops(), 1u);
@@ -152,7 +154,7 @@ TEST(ControlLoop, LostMotorLinkStops) {
   r.devices.servo_simulator()->unplug();
   double t = 100.0;
   EXPECT_TRUE(eventually([&] {
-    r.loop->on_frame(frame_with_master(t += 0.05));
+    r.loop->decide(frame_with_master(t += 0.05));
     return r.loop->snapshot()["reason"] == "device lost: motors";
   }));
   EXPECT_EQ(r.loop->snapshot()["state"], "idle");
@@ -167,9 +169,53 @@ TEST(ControlLoop, StaleLaserMeansNoDriving) {
   r.devices.scip2_simulator()->set_muted(true);
   double t = 200.0;
   EXPECT_TRUE(eventually([&] {
-    r.loop->on_frame(frame_with_master(t += 0.05));
+    r.loop->decide(frame_with_master(t += 0.05));
     return r.loop->snapshot()["reason"] == "stale laser data" && r.wheels_stopped();
   }));
+}
+
+TEST(ControlLoop, DecideReturnsTheDecisionOfThatFrame) {
+  Rig r;
+  auto f = frame_with_master(0.05);
+  const auto first = r.loop->decide(f);
+  EXPECT_EQ(first["target_track"], 3);
+  f.tracks.clear();
+  f.t = 0.1;
+  const auto second = r.loop->decide(f);  // no face now: this frame's decision, not the last one
+  EXPECT_EQ(second["target_track"], nullptr);
+  EXPECT_EQ(second, r.loop->snapshot());
+}
+
+TEST(ControlLoop, DestructionStopsTheWheels) {
+  Rig r;
+  r.follow_until_moving();
+  r.loop.reset();
+  EXPECT_TRUE(eventually([&] { return r.wheels_stopped(); }));
+  EXPECT_EQ(r.devices.safety().last_reason, "control loop shutdown");
+}
+
+// Requests and snapshots from other threads while frames are decided: the last word is the
+// e-stop's, whatever the interleaving (run under TSan, this is also the loop's race check).
+TEST(ControlLoop, RequestsFromOtherThreadsWhileDecidingEndStopped) {
+  Rig r;
+  r.follow_until_moving();
+  std::vector<std::thread> callers;
+  for (int k = 0; k < 3; ++k)
+    callers.emplace_back([&, k] {
+      for (int i = 0; i < 100; ++i) {
+        if (k == 0) (void)r.loop->set_mode(i % 2 ? "auto" : "manual");
+        if (k == 1) (void)r.loop->manual_wheels(0.2, 0.2, std::chrono::milliseconds(100));
+        if (k == 2) (void)r.loop->snapshot(), (void)r.loop->velocity_bound_mps(), r.loop->set_target_track(3);
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      }
+    });
+  double t = 300.0;
+  for (int i = 0; i < 100; ++i) (void)r.loop->decide(frame_with_master(t += 0.05));
+  for (auto& c : callers) c.join();
+  r.loop->e_stop("test over");
+  EXPECT_EQ(r.loop->decide(frame_with_master(t += 0.05))["reason"], "test over");
+  EXPECT_TRUE(eventually([&] { return r.wheels_stopped(); }));
+  EXPECT_EQ(r.loop->mode(), ControlMode::stopped);
 }
 
 TEST(ControlLoop, ManualWheelsRunForTheirDurationOnly) {
@@ -188,19 +234,19 @@ TEST(ControlLoop, ManualCommandsAreReportedInTheControlMessage) {
   ASSERT_FALSE(r.loop->manual_ptz({.pan_speed = 20.0, .tilt_speed = {}, .pan_deg = {}, .tilt_deg = {}}));
   double t = 0.0;
   EXPECT_TRUE(eventually([&] {
-    r.loop->on_frame(frame_with_master(t += 0.05));
+    r.loop->decide(frame_with_master(t += 0.05));
     const auto m = r.loop->snapshot();
     return m["wheels"]["command"] == "forward" && m["wheels"]["left"] == 0.4 && m["wheels"]["right"] == 0.4 &&
            m["ptz"]["command"] == "right" && m["ptz"]["pan_speed"].get<double>() > 0.0;
   }));
   ASSERT_FALSE(r.loop->manual_wheels(-0.3, 0.3, std::chrono::milliseconds(3000)));
   EXPECT_TRUE(eventually([&] {
-    r.loop->on_frame(frame_with_master(t += 0.05));
+    r.loop->decide(frame_with_master(t += 0.05));
     return r.loop->snapshot()["wheels"]["command"] == "left";
   }));
   r.loop->e_stop();
   EXPECT_TRUE(eventually([&] {
-    r.loop->on_frame(frame_with_master(t += 0.05));
+    r.loop->decide(frame_with_master(t += 0.05));
     const auto m = r.loop->snapshot();
     return m["mode"] == "stopped" && m["wheels"]["command"] == "stop" && m["ptz"]["command"] == "none" &&
            m["ptz"]["pan_speed"] == 0.0;

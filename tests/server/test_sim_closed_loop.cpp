@@ -59,12 +59,12 @@ void run_closed_loop(const std::string& method, double mx, double my) {
   ControlParams p;
   p.controller.method = method;
   {
-    ControlLoop loop(devices, p);
+    ControlLoop loop(io.executor(), devices, p);
     constexpr double kDt = 0.04;
     for (int i = 0; i < 200; ++i) {  // 8 s
       std::this_thread::sleep_for(std::chrono::milliseconds(40));
       robot.step(kDt);
-      loop.on_frame(observe(robot, i * kDt));
+      (void)loop.decide(observe(robot, i * kDt));
     }
     EXPECT_EQ(loop.snapshot()["state"], "following");
   }

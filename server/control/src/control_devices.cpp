@@ -53,7 +53,7 @@ class LiveControlDevices final : public ControlDevices {
  private:
   hw::Devices& d_;
   ControlClock clock_;
-  std::uint64_t scans_seen_ = 0;                                    // under the control loop's mutex
+  std::uint64_t scans_seen_ = 0;                                    // the control loop's strand only
   std::optional<std::chrono::steady_clock::time_point> last_scan_seen_;
 };
 

@@ -3,15 +3,19 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <condition_variable>
+#include <future>
 #include <mutex>
-#include <thread>
+
+#include <boost/asio/post.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <boost/asio/strand.hpp>
 
 #include <minder/hardware/devices.hpp>
 #include <minder/server/control/control_devices.hpp>
 
 namespace minder::server {
 namespace ctl = core::control;
+namespace net = boost::asio;
 using Clock = std::chrono::steady_clock;
 using nlohmann::json;
 
@@ -31,20 +35,32 @@ std::optional<ControlMode> control_mode_from_string(std::string_view s) {
   return std::nullopt;
 }
 
-namespace {
-
-}  // namespace
-
-struct ControlLoop::Impl {
-  Impl(std::shared_ptr<ControlDevices> d, ControlParams p)
-      : owned(std::move(d)), devices(*owned), params(std::move(p)), controller(ctl::make_controller(params.controller)),
-        states(params.states), picker(params.target), mode(params.mode) {}
+struct ControlLoop::Impl : std::enable_shared_from_this<Impl> {
+  Impl(net::any_io_executor executor, std::shared_ptr<ControlDevices> d, ControlParams p)
+      : owned(std::move(d)), devices(*owned), params(std::move(p)), strand(net::make_strand(std::move(executor))),
+        requested_mode(params.mode), controller(ctl::make_controller(params.controller)), states(params.states),
+        picker(params.target), mode(params.mode), timer(strand) {}
 
   std::shared_ptr<ControlDevices> owned;
   ControlDevices& devices;
   const ControlParams params;
+  net::strand<net::any_io_executor> strand;
 
-  mutable std::mutex mu;  // everything below
+  // --- what other threads read or write -----------------------------------------------------
+
+  // Held while a request changes the mode and posts its work, so the strand applies mode changes
+  // (and the manual commands checked against them) in the order requested_mode went through them.
+  std::mutex request_mu;
+  std::atomic<ControlMode> requested_mode;  // written under request_mu; what mode() and snapshot() report
+  std::atomic<std::uint64_t> e_stops{0};
+  struct Published {
+    json message;                           // the `control` message of the last decision
+    std::optional<double> frame_interval;   // s, between the last two frames
+  };
+  std::atomic<std::shared_ptr<const Published>> published{std::make_shared<const Published>()};
+
+  // --- strand only --------------------------------------------------------------------------
+
   std::unique_ptr<ctl::Controller> controller;
   ctl::FollowStateMachine states;
   TargetPicker picker;
@@ -57,22 +73,28 @@ struct ControlLoop::Impl {
   double sweep_dir = 1.0;
   std::optional<std::string> safety_reason;  // latched reason of the last safety stop in auto
   std::optional<std::string> e_stop_reason;  // why the last e-stop stopped the robot, until the mode changes
-  std::uint64_t e_stops = 0;
   struct Manual {
     double left, right;
     Clock::time_point until;
   };
   std::optional<Manual> manual_wheels;
   json last = json::object();
+  net::steady_timer timer;  // the watchdog
+  bool shut_down = false;   // set by the destructor's handler: later handlers touch nothing
 
-  std::condition_variable cv;
-  bool quit = false;
-  std::thread watchdog;
+  // Runs `f` on the strand, unless the loop has been shut down by then. The handler owns the Impl.
+  template <class F>
+  void post(F&& f) {
+    net::post(strand, [self = shared_from_this(), f = std::forward<F>(f)]() mutable {
+      if (!self->shut_down) f();
+    });
+  }
+
+  void publish() { published.store(std::make_shared<const Published>(Published{last, frame_interval})); }
 
   // --- frame path ---------------------------------------------------------------------------
 
   void frame(const core::FrameResult& f) {
-    std::lock_guard lock(mu);
     last_frame = params.clock();
     stalled = false;
     if (last_t && f.t > *last_t) frame_interval = f.t - *last_t;
@@ -113,6 +135,7 @@ struct ControlLoop::Impl {
     if (choice.held && mode == ControlMode::automatic && !safety_reason)
       last["reason"] = "holding: master track " + std::to_string(choice.held->id) +
                        (choice.held->state == core::TrackState::occluded ? " occluded" : " identity not re-confirmed");
+    publish();
   }
 
   ctl::ControlOutput commanded() {
@@ -202,20 +225,26 @@ struct ControlLoop::Impl {
     return j;
   }
 
-  // --- watchdog thread ----------------------------------------------------------------------
+  // --- watchdog ----------------------------------------------------------------------------
 
-  void run_watchdog() {
-    std::unique_lock lock(mu);
-    while (!cv.wait_for(lock, params.watchdog_period, [&] { return quit; })) {
-      const auto now = params.clock();
-      if (mode == ControlMode::automatic && last_frame && !stalled && now - *last_frame > params.stall_timeout) stall();
-      if (manual_wheels) {
-        if (now >= manual_wheels->until) {
-          manual_wheels.reset();
-          devices.set_wheels(0.0, 0.0);
-        } else {
-          devices.set_wheels(manual_wheels->left, manual_wheels->right);  // keeps the motor watchdog fed
-        }
+  void arm_watchdog() {
+    timer.expires_after(params.watchdog_period);
+    timer.async_wait([self = shared_from_this()](boost::system::error_code ec) {  // on the strand: the timer's executor
+      if (ec || self->shut_down) return;
+      self->watchdog_tick();
+      self->arm_watchdog();
+    });
+  }
+
+  void watchdog_tick() {
+    const auto now = params.clock();
+    if (mode == ControlMode::automatic && last_frame && !stalled && now - *last_frame > params.stall_timeout) stall();
+    if (manual_wheels) {
+      if (now >= manual_wheels->until) {
+        manual_wheels.reset();
+        devices.set_wheels(0.0, 0.0);
+      } else {
+        devices.set_wheels(manual_wheels->left, manual_wheels->right);  // keeps the motor watchdog fed
       }
     }
   }
@@ -226,6 +255,7 @@ struct ControlLoop::Impl {
     controller->reset();
     devices.safe_stop(*safety_reason);
     last["reason"] = *safety_reason;
+    publish();
   }
 
   void stop_all(const std::string& why) {
@@ -233,79 +263,95 @@ struct ControlLoop::Impl {
     controller->reset();
     devices.safe_stop(why);
   }
+
+  void shutdown() {
+    shut_down = true;
+    timer.cancel();
+    stop_all("control loop shutdown");
+  }
 };
 
-ControlLoop::ControlLoop(hw::Devices& devices, ControlParams params)
-    : ControlLoop(control_devices(devices, params.clock), params) {}  // a copy: argument order is unspecified
+ControlLoop::ControlLoop(net::any_io_executor executor, hw::Devices& devices, ControlParams params)
+    : ControlLoop(std::move(executor), control_devices(devices, params.clock), params) {}  // a copy: argument order is unspecified
 
-ControlLoop::ControlLoop(std::shared_ptr<ControlDevices> devices, ControlParams params)
-    : impl_(std::make_unique<Impl>(std::move(devices), std::move(params))) {
-  impl_->watchdog = std::thread([this] { impl_->run_watchdog(); });
+ControlLoop::ControlLoop(net::any_io_executor executor, std::shared_ptr<ControlDevices> devices, ControlParams params)
+    : impl_(std::make_shared<Impl>(std::move(executor), std::move(devices), std::move(params))) {
+  impl_->post([i = impl_.get()] { i->arm_watchdog(); });
 }
 
 ControlLoop::~ControlLoop() {
-  {
-    std::lock_guard lock(impl_->mu);
-    impl_->quit = true;
-    impl_->stop_all("control loop shutdown");
+  Impl& i = *impl_;
+  if (i.strand.running_in_this_thread()) {
+    i.shutdown();
+    return;
   }
-  impl_->cv.notify_all();
-  impl_->watchdog.join();
+  std::promise<void> done;
+  net::post(i.strand, [&i, &done] {
+    i.shutdown();
+    done.set_value();
+  });
+  done.get_future().wait();
 }
 
-void ControlLoop::on_frame(const core::FrameResult& frame) { impl_->frame(frame); }
+json ControlLoop::decide(core::FrameResult frame) {
+  std::promise<void> decided;
+  impl_->post([i = impl_.get(), f = std::move(frame), &decided] {
+    i->frame(f);
+    decided.set_value();
+  });
+  decided.get_future().wait();
+  return snapshot();
+}
 
 void ControlLoop::perception_stalled() {
-  std::lock_guard lock(impl_->mu);
-  impl_->stall();
+  impl_->post([i = impl_.get()] { i->stall(); });
 }
 
 json ControlLoop::snapshot() const {
-  std::lock_guard lock(impl_->mu);
-  json j = impl_->last;
+  json j = impl_->published.load()->message;
   if (j.empty()) j = {{"type", "control"}, {"state", "idle"}, {"reason", "no frame yet"}};
   j["type"] = "control";  // also after an e-stop before any frame, which leaves only state and reason
-  j["mode"] = to_string(impl_->mode);
+  j["mode"] = to_string(impl_->requested_mode.load());
   return j;
 }
 
 std::optional<double> ControlLoop::velocity_bound_mps() const {
-  std::lock_guard lock(impl_->mu);
-  if (!impl_->frame_interval) return std::nullopt;
-  return ctl::velocity_bound_mps(impl_->params.controller.target_distance_cm / 100.0, *impl_->frame_interval,
-                                 impl_->params.velocity);
+  const auto interval = impl_->published.load()->frame_interval;
+  if (!interval) return std::nullopt;
+  return ctl::velocity_bound_mps(impl_->params.controller.target_distance_cm / 100.0, *interval, impl_->params.velocity);
 }
 
-ControlMode ControlLoop::mode() const {
-  std::lock_guard lock(impl_->mu);
-  return impl_->mode;
-}
+ControlMode ControlLoop::mode() const { return impl_->requested_mode.load(); }
 
-std::uint64_t ControlLoop::e_stops() const {
-  std::lock_guard lock(impl_->mu);
-  return impl_->e_stops;
-}
+std::uint64_t ControlLoop::e_stops() const { return impl_->e_stops.load(); }
 
 void ControlLoop::e_stop(const std::string& why) {
-  std::lock_guard lock(impl_->mu);
+  std::lock_guard lock(impl_->request_mu);
   ++impl_->e_stops;
-  impl_->mode = ControlMode::stopped;
-  impl_->e_stop_reason = why;
-  impl_->stop_all(why);
-  impl_->last["state"] = "idle";
-  impl_->last["reason"] = why;
+  impl_->requested_mode = ControlMode::stopped;
+  impl_->post([i = impl_.get(), why] {
+    i->mode = ControlMode::stopped;
+    i->e_stop_reason = why;
+    i->stop_all(why);
+    i->last["state"] = "idle";
+    i->last["reason"] = why;
+    i->publish();
+  });
 }
 
 ControlResult ControlLoop::set_mode(std::string_view name) {
   const auto m = control_mode_from_string(name);
   if (!m) return ControlError{422, "bad_mode", "mode must be auto, manual or stopped", "mode"};
-  std::lock_guard lock(impl_->mu);
-  if (*m != impl_->mode) {
-    impl_->stop_all(std::string("mode ") + to_string(*m));
-    impl_->e_stop_reason.reset();
-  }
-  impl_->mode = *m;
-  impl_->last_frame.reset();  // the stall watchdog re-arms on the next frame
+  std::lock_guard lock(impl_->request_mu);
+  impl_->requested_mode = *m;
+  impl_->post([i = impl_.get(), m = *m] {
+    if (m != i->mode) {
+      i->stop_all(std::string("mode ") + to_string(m));
+      i->e_stop_reason.reset();
+    }
+    i->mode = m;
+    i->last_frame.reset();  // the stall watchdog re-arms on the next frame
+  });
   return std::nullopt;
 }
 
@@ -322,13 +368,18 @@ ControlResult ControlLoop::manual_ptz(const ManualPtz& c) {
     return ControlError{422, "out_of_range", "pan_deg must be within ±100", "pan_deg"};
   if (c.tilt_deg && std::abs(*c.tilt_deg) > 25.0)
     return ControlError{422, "out_of_range", "tilt_deg must be within ±25", "tilt_deg"};
-  std::lock_guard lock(impl_->mu);
-  if (impl_->mode != ControlMode::manual) return ControlError{409, "wrong_mode", "manual control needs mode manual", "mode"};
-  if (speeds) impl_->devices.ptz_drive(c.pan_speed.value_or(0.0), c.tilt_speed.value_or(0.0));
-  else {
-    const auto ptz = impl_->devices.ptz_position();
-    impl_->devices.ptz_move_to(c.pan_deg.value_or(ptz.pan_deg.value_or(0.0)), c.tilt_deg.value_or(ptz.tilt_deg.value_or(0.0)));
-  }
+  std::lock_guard lock(impl_->request_mu);
+  if (impl_->requested_mode != ControlMode::manual)
+    return ControlError{409, "wrong_mode", "manual control needs mode manual", "mode"};
+  impl_->post([i = impl_.get(), c] {
+    if (i->mode != ControlMode::manual) return;  // the strand's own rule; the order of posts keeps it manual here
+    if (c.pan_speed || c.tilt_speed) {
+      i->devices.ptz_drive(c.pan_speed.value_or(0.0), c.tilt_speed.value_or(0.0));
+    } else {
+      const auto ptz = i->devices.ptz_position();
+      i->devices.ptz_move_to(c.pan_deg.value_or(ptz.pan_deg.value_or(0.0)), c.tilt_deg.value_or(ptz.tilt_deg.value_or(0.0)));
+    }
+  });
   return std::nullopt;
 }
 
@@ -339,16 +390,19 @@ ControlResult ControlLoop::manual_wheels(double left, double right, std::chrono:
     return ControlError{422, "out_of_range",
                         "duration_ms must be in (0, " + std::to_string(impl_->params.max_manual_duration.count()) + "]",
                         "duration_ms"};
-  std::lock_guard lock(impl_->mu);
-  if (impl_->mode != ControlMode::manual) return ControlError{409, "wrong_mode", "manual control needs mode manual", "mode"};
-  impl_->manual_wheels = Impl::Manual{left, right, impl_->params.clock() + duration};
-  impl_->devices.set_wheels(left, right);
+  std::lock_guard lock(impl_->request_mu);
+  if (impl_->requested_mode != ControlMode::manual)
+    return ControlError{409, "wrong_mode", "manual control needs mode manual", "mode"};
+  impl_->post([i = impl_.get(), left, right, duration] {
+    if (i->mode != ControlMode::manual) return;
+    i->manual_wheels = Impl::Manual{left, right, i->params.clock() + duration};
+    i->devices.set_wheels(left, right);
+  });
   return std::nullopt;
 }
 
 void ControlLoop::set_target_track(std::optional<int> track_id) {
-  std::lock_guard lock(impl_->mu);
-  impl_->designated = track_id;
+  impl_->post([i = impl_.get(), track_id] { i->designated = track_id; });
 }
 
 }  // namespace minder::server

@@ -102,15 +102,14 @@ FollowRunResult run_follow(const FollowRunParams& params) {
   const double dt = 1.0 / source->fps();
   const auto start = std::chrono::steady_clock::now();
   {
-    ControlLoop loop(devices, cp);
+    ControlLoop loop(io.ioc.get_executor(), devices, cp);
     while (rig->robot().world().time() + dt / 2 < params.duration_s) {
       auto frame = source->next();  // steps, settles (sensors at the world's time), renders
       if (!frame) break;
       const World w = rig->robot().world();
       const HeadPose head = rig->robot().head();
       const core::FrameResult r = pipeline.run(*frame);
-      loop.on_frame(r);
-      const json decision = loop.snapshot();
+      const json decision = loop.decide(r);  // in step: the decision is made before the world moves on
       metrics.observe(w, head, r, decision, dt);
       if (params.on_frame) {
         std::vector<std::optional<std::size_t>> who;

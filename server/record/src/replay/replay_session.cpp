@@ -2,6 +2,8 @@
 
 #include <thread>
 
+#include <boost/asio/thread_pool.hpp>
+
 #include <minder/core/pipeline.hpp>
 #include <minder/server/config/config_store.hpp>
 #include <minder/server/control/control_config.hpp>
@@ -29,6 +31,7 @@ ReplaySummary replay_recording(const Recording& recording, const ReplayOptions& 
   // The same rule as the server: a control loop runs when something can move.
   const auto devices = devices_config_from_json(config["devices"]);
   std::shared_ptr<ReplayDeviceView> view;
+  boost::asio::thread_pool control_thread(1);  // the control loop's strand runs here; outlives the loop
   std::unique_ptr<ControlLoop> control;
   if (devices.ptz || devices.motors) {
     ControlParams params = parse_control_config(config["control"]);
@@ -36,7 +39,7 @@ ReplaySummary replay_recording(const Recording& recording, const ReplayOptions& 
     // watchdog must never fire, or the output would depend on the machine's speed.
     params.stall_timeout = std::chrono::hours(24 * 365);
     view = std::make_shared<ReplayDeviceView>();
-    control = std::make_unique<ControlLoop>(view, params);
+    control = std::make_unique<ControlLoop>(control_thread.get_executor(), view, params);
   }
 
   ReplaySummary summary;
@@ -50,8 +53,7 @@ ReplaySummary replay_recording(const Recording& recording, const ReplayOptions& 
     if (control) {
       view->set_frame(rf.devices);
       for (std::size_t i = view->stalls(); i > 0; --i) control->perception_stalled();
-      control->on_frame(r);
-      snapshot = control->snapshot();
+      snapshot = control->decide(r);  // waits for the decision: the replay stays in step with the loop
     }
     for (const auto& m : messages.on_frame(r, snapshot)) {
       sink(m);

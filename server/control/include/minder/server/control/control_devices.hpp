@@ -3,8 +3,8 @@
 // frame and a replay implementation gives the logged answers back, so a replayed control loop
 // sees exactly what the recorded one saw (record/device_view.hpp).
 //
-// Thread-safety: every member may be called from any thread (the control loop calls them under
-// its own mutex).
+// Thread-safety: the control loop calls them from its strand only, one call at a time; an
+// implementation shared with other threads must be safe from any thread.
 #pragma once
 
 #include <array>

@@ -1,6 +1,6 @@
 // ControlLoop — the follow behaviour between perception and the robot's devices.
 //
-// Fed every processed frame (on_frame, from the perception strand), it picks the target
+// Fed every processed frame (decide()), it picks the target
 // (TargetPicker: a seen track whose identity is the master and whose evidence agrees, or the
 // track designated with set_target_track(); with neither it moves only when `follow_nearest` is
 // set; a master track not trusted on a frame holds the robot), runs the state machine and the
@@ -13,10 +13,20 @@
 //
 // Safety: in auto mode a perception stall (no frame for `stall_timeout`), stale laser data, a
 // lost motors/PTZ link or destruction stop the wheels and the PTZ. Manual wheel commands run for a
-// bounded duration, kept alive by the loop's own watchdog thread and stopped when it expires.
+// bounded duration, kept alive by the loop's watchdog timer and stopped when it expires.
 //
-// Thread-safety: every public member may be called from any thread. The destructor joins the
-// watchdog thread and leaves the robot stopped.
+// Threading: the loop's state lives on a strand of the executor it is given; every frame, request
+// and watchdog tick is a handler posted to that strand, so no two of them overlap and none of that
+// state needs a lock. The devices are commanded only from the strand. What other threads read
+// (snapshot, velocity_bound_mps) is an immutable value the strand publishes through an atomic
+// shared_ptr; mode() and e_stops() are the requests' own view. Requests (set_mode, e_stop, manual_*,
+// set_target_track) are checked on the caller's thread and posted in the order the mode went
+// through them (one small mutex orders mode changes and their posts).
+//
+// Every public member may be called from any thread except the loop's strand. decide() and the
+// destructor wait for the strand, so its executor must be running on another thread while they
+// are called (minderd gives the loop a thread of its own: nothing else can hold up a stop). The
+// destructor leaves the robot stopped and no handler touches the devices after it returns.
 #pragma once
 
 #include <chrono>
@@ -26,6 +36,7 @@
 #include <string>
 #include <string_view>
 
+#include <boost/asio/any_io_executor.hpp>
 #include <nlohmann/json.hpp>
 
 #include <minder/core/control/controller.hpp>
@@ -90,15 +101,20 @@ class ControlDevices;
 class ControlLoop {
  public:
   // The live robot (`devices` must outlive the loop), or any ControlDevices (recording, replay).
-  ControlLoop(hw::Devices& devices, ControlParams params);
-  ControlLoop(std::shared_ptr<ControlDevices> devices, ControlParams params);
+  // The loop runs on a strand of `executor`.
+  ControlLoop(boost::asio::any_io_executor executor, hw::Devices& devices, ControlParams params);
+  ControlLoop(boost::asio::any_io_executor executor, std::shared_ptr<ControlDevices> devices, ControlParams params);
   ~ControlLoop();
   ControlLoop(const ControlLoop&) = delete;
   ControlLoop& operator=(const ControlLoop&) = delete;
 
-  void on_frame(const core::FrameResult& frame);
+  // Posts the frame to the strand and waits until it is decided; returns the `control` message of
+  // that decision (the same as snapshot() right after). One call per frame keeps a lockstep
+  // driver (an evaluation, a replay) in step with the loop: nothing of this frame is left running.
+  nlohmann::json decide(core::FrameResult frame);
   // What the watchdog does when frames stop coming: safe stop (reason kPerceptionStall) and a
-  // controller reset. Public so a replay can apply a stall where the recorded run had one.
+  // controller reset. Public so a replay can apply a stall where the recorded run had one; posted,
+  // so it lands before a decide() called after it from the same thread.
   void perception_stalled();
 
   // The WebSocket `control` message of the last decision.
@@ -117,7 +133,7 @@ class ControlLoop {
 
  private:
   struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::shared_ptr<Impl> impl_;  // shared with the handlers queued on the strand
 };
 
 }  // namespace minder::server
