@@ -5,22 +5,29 @@
 #include <minder/server/log.hpp>
 #include <minder/server/replay/replay_session.hpp>
 
+#include <atomic>
 #include <csignal>
 #include <iostream>
-#include <thread>
+#include <string>
 
-namespace {
-
-// Signals are turned into a stop() on a plain thread: stop() waits for the core to drain, which
-// must not happen inside a signal handler.
-std::atomic<int> g_signal{0};
-extern "C" void on_signal(int sig) { g_signal.store(sig); }
-
-}  // namespace
+#include <boost/asio/post.hpp>
+#include <boost/asio/signal_set.hpp>
 
 int main(int argc, char** argv) {
   using namespace minder::server;
   std::unique_ptr<App> app;
+  // The App, for on_finished: set once it is built; App's threads, which call on_finished, end
+  // within its destructor, while the object itself is still there.
+  std::atomic<App*> built{nullptr};
+  // SIGINT/SIGTERM and a finished recording or replay end up here, in a handler on the App's I/O
+  // context (stop() waits for the core to drain: fine in a completion handler, never in a signal
+  // handler).
+  std::atomic<bool> stopping{false};
+  const auto stop_once = [&built, &stopping](const std::string& why) {
+    if (stopping.exchange(true)) return;
+    MINDER_LOG(info, "main") << why;
+    built.load()->stop();
+  };
   try {
     const CommandLine cl = parse_command_line(std::vector<std::string>(argv + 1, argv + argc));
     if (cl.help) {
@@ -43,7 +50,10 @@ int main(int argc, char** argv) {
       options.replay_pacing = cl.replay_fast ? minder::hw::ReplayPacing::as_fast_as_possible : minder::hw::ReplayPacing::recorded;
     }
     if (cl.record) options.record = RecordOptions{*cl.record, cl.record_format, 95, cl.record_frames};
-    options.on_finished = [] { g_signal.store(-2); };  // stop as if signalled
+    // Stop as if signalled, from a handler on the App's I/O context like the signals' (any thread may report it).
+    options.on_finished = [&built, &stop_once] {
+      if (App* a = built.load()) boost::asio::post(a->executor(), [&stop_once] { stop_once("recording or replay finished"); });
+    };
     options.cli_config = cl.config_layer;
     const nlohmann::json& dd = cl.config_layer.contains("data_dir") ? cl.config_layer["data_dir"]
                                                                       : options.file_config.value("data_dir", nlohmann::json());
@@ -52,6 +62,7 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(options.data_dir, ec);
     if (ec) throw ConfigError("data_dir", "cannot create " + options.data_dir.string() + ": " + ec.message());
     app = std::make_unique<App>(std::move(options));
+    built = app.get();
   } catch (const ConfigError& e) {
     std::cerr << "minderd: invalid configuration: " << e.what() << "\n";
     return 2;
@@ -61,19 +72,13 @@ int main(int argc, char** argv) {
   }
 
   try {
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
+    boost::asio::signal_set signals(app->executor(), SIGINT, SIGTERM);
+    signals.async_wait([&stop_once](const boost::system::error_code& ec, int sig) {
+      if (!ec) stop_once("signal " + std::to_string(sig) + " received");
+    });
     std::signal(SIGPIPE, SIG_IGN);
     app->start();
-    std::thread watcher([&app] {
-      while (g_signal.load() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      if (g_signal.load() == -2) MINDER_LOG(info, "main") << "recording or replay finished";
-      else MINDER_LOG(info, "main") << "signal " << g_signal.load() << " received";
-      app->stop();
-    });
-    app->run();
-    if (g_signal.load() == 0) g_signal.store(-1);  // run() ended by itself: release the watcher
-    watcher.join();
+    app->run();  // until stop() has stopped the I/O context
   } catch (const std::exception& e) {
     std::cerr << "minderd: " << e.what() << "\n";
     return 1;

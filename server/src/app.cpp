@@ -592,6 +592,8 @@ void App::stop() {
 
 boost::asio::ip::tcp::endpoint App::endpoint() const { return impl_->server->local_endpoint(); }
 
+boost::asio::any_io_executor App::executor() { return impl_->ioc.get_executor(); }
+
 ConfigStore& App::config() { return impl_->config; }
 
 std::vector<api::RouteInfo> App::routes() const { return impl_->router->routes(); }

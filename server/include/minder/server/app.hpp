@@ -7,7 +7,7 @@
 //
 // Lifetime: construct (throws ConfigError / std::runtime_error on a bad start-up config or an
 // endpoint that cannot be bound), start(), then run() blocks until stop() — callable from any
-// thread or a signal handler's completion — has shut everything down: capture stopped, the core
+// thread, or from a handler on executor() such as minderd's signal_set — has shut everything down: capture stopped, the core
 // drained, sessions closed, all within about two seconds.
 #pragma once
 
@@ -15,6 +15,7 @@
 #include <minder/server/config/config_store.hpp>
 #include <minder/server/metrics.hpp>
 
+#include <boost/asio/any_io_executor.hpp>
 #include <boost/asio/ip/tcp.hpp>
 
 #include <filesystem>
@@ -52,6 +53,9 @@ class App {
   void stop();
 
   [[nodiscard]] boost::asio::ip::tcp::endpoint endpoint() const;
+  // The I/O context's executor, for handlers that belong with the server's I/O (minderd's
+  // signal_set). Valid for the App's lifetime; its handlers run only while run() does.
+  [[nodiscard]] boost::asio::any_io_executor executor();
   [[nodiscard]] ConfigStore& config();
   // Every REST route (the OpenAPI test compares them with the document).
   [[nodiscard]] std::vector<api::RouteInfo> routes() const;
