@@ -102,6 +102,7 @@ minder_test_links(server
   gallery_recognition_config minder::config
   tracker_config minder::config
   pipeline_threads minder::pipeline
+  frame_path minder::pipeline
   device_view minder::record
   recording_errors minder::record
   replay minder::record

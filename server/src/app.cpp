@@ -24,7 +24,8 @@
 #include <minder/server/event_log.hpp>
 #include <minder/server/frame_capture.hpp>
 #include <minder/server/frame_encoder.hpp>
-#include <minder/server/identity_changes.hpp>
+#include <minder/server/frame_messages.hpp>
+#include <minder/server/frame_processor.hpp>
 #include <minder/server/periodic_topics.hpp>
 #include <minder/server/log.hpp>
 #include <minder/server/metrics.hpp>
@@ -34,7 +35,6 @@
 #include <minder/server/perception_stats.hpp>
 #include <minder/server/pipeline_factory.hpp>
 #include <minder/server/replay/replay_inputs.hpp>
-#include <minder/server/scene_events.hpp>
 #include <minder/server/scene_watcher.hpp>
 #include <minder/server/sim/sim_household.hpp>
 #include <minder/server/sim/sim_rig.hpp>
@@ -105,12 +105,15 @@ struct App::Impl {
     if (options.record) recorder = std::make_unique<SessionRecorder>(*options.record, c);
     if (auto level = parse_log_level(c["log_level"].get<std::string>())) set_log_level(*level);
     router->set_access(access_rules(c, network));
-    pipeline = build_pipeline(c, services);
     const EnrolmentParams ep = enrolment_params(c, services);
     enrolment = std::make_unique<Enrolment>(options.data_dir / "gallery.sqlite", services.models, ep,
                                             [this](const core::recognize::TrainingOutcome& outcome) { on_trained(outcome); });
     sampler = std::make_unique<TrackSampler>(*enrolment);
     strangers = std::make_unique<StrangerBook>(*enrolment, parse_recognition_config(c["recognition"]).strangers);
+    processor = std::make_unique<FrameProcessor>(
+        build_pipeline(c, services), &corrections,
+        std::vector<FrameProcessor::Observer>{[this](const core::Frame& f, const core::FrameResult& r) { sampler->on_frame(f, r); },
+                                              [this](const core::Frame& f, const core::FrameResult& r) { strangers->on_frame(f, r); }});
     loop = std::make_unique<PerceptionLoop>(pool.get_executor(), [this](CapturedFrame& f) { process(f); });
     add_system_routes(*router, AppServices{config, control, [this] { return health(); }, [this] { return status(); },
                                            [this] { return latest_tracks(); }, [this] { return current_attention(); },
@@ -150,43 +153,40 @@ struct App::Impl {
 
   // ---- perception strand ------------------------------------------------------------------
 
+  // The frame path: FrameProcessor, the control loop's decision, then the frame's stream messages
+  // (FrameMessages) to every sink — the REST snapshots, the broadcaster, the event log, the recorder.
   void process(CapturedFrame& cf) {
     frame_captured = cf.captured;
-    core::FrameResult r = pipeline.run(cf.frame);
-    corrections.apply(r);
-    sampler->on_frame(cf.frame, r);
-    strangers->on_frame(cf.frame, r);
-    const auto done = std::chrono::steady_clock::now();
-    stats.on_processed(r, done);
+    const FrameOutcome outcome = processor->process(cf.frame);
+    const core::FrameResult& r = outcome.result;
+    stats.on_processed(r, std::chrono::steady_clock::now());
     metrics.on_frame(r);
-    json msg = tracks_message(r);
-    json attention = json::array();
-    for (const auto& a : r.attention) attention.push_back(attention_message(r, a));
-    {
-      std::lock_guard lock(latest_mutex);
-      latest = msg;
-      live_tracks.clear();
-      for (const auto& t : r.tracks)
-        if (t.state != core::TrackState::lost) live_tracks.insert(t.id);
-      latest_attention = {{"type", "attention_state"}, {"seq", r.seq}, {"t", r.t}, {"attention", attention}};
+    json control_message = nullptr;
+    if (auto c = robot_control.load()) control_message = c->loop.decide(r);
+    std::vector<StreamMessage> messages = messages_of_frame.of(outcome, control_message);
+    remember_latest(r, messages);
+    for (auto& m : messages) {
+      if (m.topic == "events") m.body = events.append(std::move(m.body));
+      broadcaster->publish(m.topic, m.body.dump(), r.seq, r.t, frame_captured);
     }
-    broadcaster->publish("tracks", msg.dump(), r.seq, r.t, frame_captured);
-    for (const auto& a : attention) broadcaster->publish("attention", a.dump(), r.seq, r.t, frame_captured);
-    publish_identity_changes(r);
-    json control_snapshot = nullptr;
-    if (auto c = robot_control.load()) {
-      control_snapshot = c->loop.decide(r);
-      broadcaster->publish("control", control_snapshot.dump(), r.seq, r.t, frame_captured);
-    }
-    if (recorder && !recorder->on_frame(cf.frame, r, control_snapshot) && !finished.exchange(true) && options.on_finished)
+    if (recorder && !recorder->on_frame(cf.frame, messages) && !finished.exchange(true) && options.on_finished)
       options.on_finished();
-    for (const auto& e : r.attention_events)
-      broadcaster->publish("events", events.append(attention_event_message(r, e)).dump(), r.seq, r.t, frame_captured);
-    for (auto& e : scene_events.on_frame(r, control_snapshot))
-      broadcaster->publish("events", events.append(std::move(e)).dump(), r.seq, r.t, frame_captured);
     publish_devices_and_status(r);
     stats.on_published(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cf.captured).count());
     frames.offer(cf.frame, r, frame_captured);
+  }
+
+  // The REST snapshots (GET tracks, attention) and the live track ids, from the frame's messages.
+  void remember_latest(const core::FrameResult& r, const std::vector<StreamMessage>& messages) {
+    json attention = json::array();
+    for (const auto& m : messages)
+      if (m.topic == "attention") attention.push_back(m.body);
+    std::lock_guard lock(latest_mutex);
+    latest = messages.front().body;  // `tracks` comes first
+    live_tracks.clear();
+    for (const auto& t : r.tracks)
+      if (t.state != core::TrackState::lost) live_tracks.insert(t.id);
+    latest_attention = {{"type", "attention_state"}, {"seq", r.seq}, {"t", r.t}, {"attention", attention}};
   }
 
   // ---- identities -------------------------------------------------------------------------
@@ -212,17 +212,6 @@ struct App::Impl {
   void set_follow_track(std::optional<int> t) {
     corrections.follow(t);
     if (auto c = robot_control.load()) c->loop.set_target_track(t);
-  }
-
-  // An identity message whenever a track's answer (person or role) changes, and an event for it.
-  void publish_identity_changes(const core::FrameResult& r) {
-    for (const core::Track* t : identity_changes.update(r)) {
-      json m = identity_message(r, *t);
-      broadcaster->publish("identities", m.dump(), r.seq, r.t, frame_captured);
-      m["type"] = "event";
-      m["kind"] = "identity";
-      broadcaster->publish("events", events.append(m).dump(), r.seq, r.t, frame_captured);
-    }
   }
 
   // The `devices` and `status` topics, when PeriodicTopics says so. status() only reads snapshots
@@ -375,7 +364,7 @@ struct App::Impl {
     if (pipeline_config_changed(before, after))
       net::post(loop->strand(), [this, after] {
         try {
-          pipeline = build_pipeline(after, services);
+          processor->set_pipeline(build_pipeline(after, services));
         } catch (const std::exception& e) {
           MINDER_LOG(error, "pipeline") << "kept the previous pipeline: " << e.what();
         }
@@ -504,7 +493,6 @@ struct App::Impl {
   std::unique_ptr<api::HttpServer> server;
   PerceptionStats stats;
   PipelineServices services;  // perception strand only, except the thread-safe shared parts
-  core::Pipeline pipeline;    // perception strand only
   std::unique_ptr<PerceptionLoop> loop;
   std::atomic<std::shared_ptr<hw::Devices>> devices;
   // The control loop's strand runs on a thread of its own: no perception, enrolment or request can
@@ -524,9 +512,9 @@ struct App::Impl {
   std::unique_ptr<Enrolment> enrolment;
   std::unique_ptr<TrackSampler> sampler;
   std::unique_ptr<StrangerBook> strangers;  // after the enrolment it writes to: destroyed first
+  std::unique_ptr<FrameProcessor> processor;  // perception strand only; observes the sampler and strangers
+  FrameMessages messages_of_frame;            // perception strand only
   EventLog events;
-  IdentityChanges identity_changes;  // perception strand only
-  SceneEvents scene_events;          // perception strand only
   std::unique_ptr<MqttLink> mqtt;    // fed by the broadcaster's tap; stopped in App::stop
   PeriodicTopics periodic_topics;    // perception strand only
   std::chrono::steady_clock::time_point frame_captured;  // perception strand only: the frame in process()

@@ -4,8 +4,10 @@
 // with the naive baseline — the Haar frontal default cascade on every full frame and
 // nearest-box association — and timed frame by frame.
 //
-// Latency is frame in → decisions and stream messages out: Pipeline::run, the follow state
-// machine and controller, and the JSON of the `tracks` and `attention` messages. Frame reading
+// Latency is frame in → decisions and stream messages out: the server's frame path
+// (FrameProcessor: Pipeline::run and the identity changes), the follow state machine and
+// controller, and the JSON of the frame's stream messages (FrameMessages, as minderd broadcasts
+// them, without a control loop). Frame reading
 // and --scale resizing are outside every timing. --threads sets OpenCV's thread count, which the
 // core's per-track loops share with OpenCV's own parallel code (both pipeline and baseline).
 // --duration-s loops the sequence (frame time keeps increasing) for a long-run memory check.
@@ -25,9 +27,10 @@
 #include <minder/server/config/recognition_config.hpp>
 #include <minder/server/config/schema.hpp>
 #include <minder/server/control/control_config.hpp>
+#include <minder/server/frame_messages.hpp>
+#include <minder/server/frame_processor.hpp>
 #include <minder/server/perception_stats.hpp>
 #include <minder/server/pipeline_factory.hpp>
-#include <minder/server/stream_messages.hpp>
 
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -188,7 +191,8 @@ json run(const minder::eval::Args& args) {
                                                                       "../shared/data/recognition/yaleb_cropped_b01-b10"),
                                        static_cast<std::size_t>(args.integer_or("gallery-people", 50)),
                                        static_cast<std::size_t>(args.integer_or("gallery-samples", 5))));
-  core::Pipeline pipeline = minder::server::build_pipeline(config, services);
+  minder::server::FrameProcessor processor(minder::server::build_pipeline(config, services));
+  minder::server::FrameMessages messages;
   FollowDecisions follow(config["control"]);
   core::DetectorParams haar;
   haar.method = core::DetectorMethod::haar;
@@ -214,12 +218,13 @@ json run(const minder::eval::Args& args) {
 
       const double cpu_start = now_ms(true);
       double start = now_ms(use_cpu_clock);
-      const core::FrameResult result = pipeline.run(frame);
+      const minder::server::FrameOutcome outcome = processor.process(frame);
+      const core::FrameResult& result = outcome.result;
       const double control_start = now_ms(use_cpu_clock);
       const ctl::ControlOutput decision = follow.step(result);
       const double message_start = now_ms(use_cpu_clock);
-      std::size_t bytes = minder::server::tracks_message(result).dump().size();
-      for (const auto& a : result.attention) bytes += minder::server::attention_message(result, a).dump().size();
+      std::size_t bytes = 0;
+      for (const auto& m : messages.of(outcome, nullptr)) bytes += m.body.dump().size();
       const double end = now_ms(use_cpu_clock);
       timed.cpu_ms += now_ms(true) - cpu_start;
       const double control_ms = message_start - control_start, message_ms = end - message_start;

@@ -17,6 +17,7 @@
 #include <minder/server/control/control_config.hpp>
 #include <minder/server/control/control_loop.hpp>
 #include <minder/server/enrolment.hpp>
+#include <minder/server/frame_processor.hpp>
 #include <minder/server/pipeline_factory.hpp>
 #include <minder/server/sim/follow_metrics.hpp>
 #include <minder/server/sim/sim_household.hpp>
@@ -86,7 +87,7 @@ FollowRunResult run_follow(const FollowRunParams& params) {
   if (!all_connected(devices)) throw std::runtime_error("follow: the simulated devices did not connect");
 
   PipelineServices services;
-  core::Pipeline pipeline = build_pipeline(c, services);
+  FrameProcessor processor(build_pipeline(c, services));
   const EnrolmentParams ep = enrolment_params(c, services);
   Enrolment enrolment(dir.path / "gallery.sqlite", services.models, ep);
   (void)enrol_household(rig->camera(), rig->robot().world(), sc.seed, enrolment, friends_enrolled_in(params.scenario));
@@ -108,7 +109,8 @@ FollowRunResult run_follow(const FollowRunParams& params) {
       if (!frame) break;
       const World w = rig->robot().world();
       const HeadPose head = rig->robot().head();
-      const core::FrameResult r = pipeline.run(*frame);
+      const FrameOutcome outcome = processor.process(*frame);
+      const core::FrameResult& r = outcome.result;
       const json decision = loop.decide(r);  // in step: the decision is made before the world moves on
       metrics.observe(w, head, r, decision, dt);
       if (params.on_frame) {

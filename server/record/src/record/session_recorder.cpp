@@ -96,7 +96,7 @@ std::shared_ptr<ControlDevices> SessionRecorder::wrap(std::shared_ptr<ControlDev
   return view;
 }
 
-bool SessionRecorder::on_frame(const core::Frame& frame, const core::FrameResult& result, const json& control) {
+bool SessionRecorder::on_frame(const core::Frame& frame, const std::vector<StreamMessage>& messages) {
   if (options_.max_frames && frames_ >= options_.max_frames) return false;
   char name[32];
   std::snprintf(name, sizeof name, "%06llu.%s", static_cast<unsigned long long>(frames_.load()),
@@ -110,7 +110,8 @@ bool SessionRecorder::on_frame(const core::Frame& frame, const core::FrameResult
   const json line = {{"seq", frame.seq}, {"t", frame.t}, {"t_ns", now_ns()}, {"file", file},
                      {"devices", view ? view->take_frame() : json(nullptr)}};
   index_ << line.dump() << '\n' << std::flush;
-  for (const auto& m : messages_.on_frame(result, control)) messages_out_ << m.dump() << '\n';
+  for (const auto& m : messages)
+    if (recorded_topic(m.topic)) messages_out_ << m.body.dump() << '\n';
   messages_out_.flush();
   ++frames_;
   return true;

@@ -11,7 +11,8 @@
 #include <minder/server/device_config.hpp>
 #include <minder/server/pipeline_factory.hpp>
 #include <minder/server/record/device_view.hpp>
-#include <minder/server/record/session_messages.hpp>
+#include <minder/server/frame_messages.hpp>
+#include <minder/server/frame_processor.hpp>
 
 namespace minder::server {
 using nlohmann::json;
@@ -26,7 +27,7 @@ json replay_config(const Recording& recording, const json& overrides) {
 ReplaySummary replay_recording(const Recording& recording, const ReplayOptions& options, const MessageSink& sink) {
   const json config = replay_config(recording, options.config_overrides);
   PipelineServices services;
-  core::Pipeline pipeline = build_pipeline(config, services);
+  FrameProcessor processor(build_pipeline(config, services));
 
   // The same rule as the server: a control loop runs when something can move.
   const auto devices = devices_config_from_json(config["devices"]);
@@ -43,20 +44,21 @@ ReplaySummary replay_recording(const Recording& recording, const ReplayOptions& 
   }
 
   ReplaySummary summary;
-  SessionMessages messages;
+  FrameMessages messages;
   const auto origin = std::chrono::steady_clock::now();
   for (const auto& rf : recording.frames) {
     if (options.pacing == hw::ReplayPacing::recorded) std::this_thread::sleep_until(origin + std::chrono::nanoseconds(rf.t_ns));
     core::Frame frame{rf.seq, rf.t, load_frame(rf)};
-    const core::FrameResult r = pipeline.run(frame);
+    const FrameOutcome outcome = processor.process(frame);
     json snapshot = nullptr;
     if (control) {
       view->set_frame(rf.devices);
       for (std::size_t i = view->stalls(); i > 0; --i) control->perception_stalled();
-      snapshot = control->decide(r);  // waits for the decision: the replay stays in step with the loop
+      snapshot = control->decide(outcome.result);  // waits for the decision: the replay stays in step with the loop
     }
-    for (const auto& m : messages.on_frame(r, snapshot)) {
-      sink(m);
+    for (const auto& m : messages.of(outcome, snapshot)) {
+      if (!recorded_topic(m.topic)) continue;
+      sink(m.body);
       ++summary.messages;
     }
     ++summary.frames;

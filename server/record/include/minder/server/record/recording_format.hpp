@@ -10,7 +10,7 @@
 //                     `devices` the control loop's device view (record/device_view.hpp) or null
 //   frames/NNNNNN.jpg|png   the frames, in order
 //   links/DEVICE.mlink      every byte on that serial link, both directions (hardware/record/link_log.hpp)
-//   messages.jsonl    what the live run produced (record/session_messages.hpp), the expected output
+//   messages.jsonl    what the live run broadcast on the recorded topics (frame_messages.hpp), the expected output
 //                     of a lossless replay
 #pragma once
 

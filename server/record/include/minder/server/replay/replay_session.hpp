@@ -1,7 +1,7 @@
 // Lockstep replay of a recording, as minder-eval replay runs it: every frame, in order, through a
 // pipeline built from the recorded config (seeded, as configured), the control loop answered from
-// each frame's recorded device view, and the messages of record/session_messages.hpp handed to
-// `sink`. Nothing reads the wall clock except the optional pacing, so the same recording and
+// each frame's recorded device view, through the live frame path (FrameProcessor, then
+// FrameMessages), with the messages of the recorded topics handed to `sink`. Nothing reads the wall clock except the optional pacing, so the same recording and
 // config give the same messages, byte for byte, every run.
 //
 // `config_overrides` is an RFC 7386 merge patch applied on top of the recorded config (e.g. a

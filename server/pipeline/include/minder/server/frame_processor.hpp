@@ -1,0 +1,46 @@
+// FrameProcessor — one camera frame through perception, the same for minderd, a replay and the
+// evaluations: the pipeline, then the user's corrections (TrackCorrections), then the observers
+// that read the frame with its answers (the enrolment samplers), then which tracks' identities
+// changed. Its FrameOutcome goes to StreamMessages, which makes the frame's stream messages for
+// every sink (broadcast, recording, replay output, evaluation).
+//
+// Not thread-safe: process() and set_pipeline() from one thread (the perception strand, or the
+// replay or evaluation loop). The corrections object is itself thread-safe (set from the API).
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include <minder/core/pipeline.hpp>
+#include <minder/core/types.hpp>
+#include <minder/server/identity_changes.hpp>
+#include <minder/server/track_corrections.hpp>
+
+namespace minder::server {
+
+struct FrameOutcome {
+  core::FrameResult result;                      // with the corrections applied
+  std::vector<std::size_t> identity_changed;     // indexes into result.tracks whose answer changed
+};
+
+class FrameProcessor {
+ public:
+  // Called on every frame after the corrections, in order (a sampler collecting crops).
+  using Observer = std::function<void(const core::Frame&, const core::FrameResult&)>;
+
+  // `corrections` (may be null: none) must outlive the processor.
+  explicit FrameProcessor(core::Pipeline pipeline, TrackCorrections* corrections = nullptr,
+                          std::vector<Observer> observers = {});
+
+  [[nodiscard]] FrameOutcome process(const core::Frame& frame);
+  // A rebuilt pipeline (a changed config); the identity changes carry on.
+  void set_pipeline(core::Pipeline pipeline) { pipeline_ = std::move(pipeline); }
+
+ private:
+  core::Pipeline pipeline_;
+  TrackCorrections* corrections_;
+  std::vector<Observer> observers_;
+  IdentityChanges identities_;
+};
+
+}  // namespace minder::server

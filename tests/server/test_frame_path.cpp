@@ -1,0 +1,97 @@
+// The one frame path: FrameProcessor applies the user's corrections before the observers see the
+// frame and reports which identities changed; FrameMessages makes every stream message of the
+// frame in its documented order, the control message stamped with the frame's seq and t; the
+// recorded topics are those a replay reproduces.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include <minder/server/frame_messages.hpp>
+#include <minder/server/frame_processor.hpp>
+
+namespace minder::server {
+namespace {
+
+using nlohmann::json;
+
+// A stage standing in for perception: one confirmed track, id 7, a vote for person 42 from the
+// second frame on.
+class OneFace final : public core::Stage {
+ public:
+  std::string_view name() const override { return "one_face"; }
+  void process(const core::Frame& frame, core::FrameResult& r) override {
+    core::Track t;
+    t.id = 7;
+    t.box = cv::Rect2f(10.f, 10.f, 40.f, 40.f);
+    t.state = core::TrackState::confirmed;
+    if (frame.seq >= 2) t.identity.person_id = 42, t.identity.window = 5;
+    r.tracks.push_back(t);
+  }
+};
+
+core::Pipeline one_face() {
+  core::Pipeline p;
+  p.add(std::make_unique<OneFace>());
+  return p;
+}
+
+core::Frame frame(std::uint64_t seq) { return core::Frame{seq, 0.1 * static_cast<double>(seq), cv::Mat(48, 64, CV_8UC3)}; }
+
+std::vector<std::string> topics(const std::vector<StreamMessage>& ms) {
+  std::vector<std::string> out;
+  for (const auto& m : ms) out.push_back(m.topic);
+  return out;
+}
+
+TEST(FrameProcessor, CorrectionsReachTheObserversAndIdentityChangesAreReported) {
+  TrackCorrections corrections;
+  std::vector<std::optional<std::int64_t>> seen;
+  FrameProcessor processor(one_face(), &corrections,
+                           {[&](const core::Frame&, const core::FrameResult& r) { seen.push_back(r.tracks[0].identity.person_id); }});
+  EXPECT_TRUE(processor.process(frame(1)).identity_changed.empty());  // no vote yet
+  const auto voted = processor.process(frame(2));
+  ASSERT_EQ(voted.identity_changed.size(), 1u);
+  EXPECT_EQ(voted.result.tracks[voted.identity_changed[0]].id, 7);
+  EXPECT_TRUE(processor.process(frame(3)).identity_changed.empty());  // the same answer
+  corrections.correct(7, std::nullopt);  // "not this person"
+  const auto corrected = processor.process(frame(4));
+  EXPECT_EQ(corrected.identity_changed.size(), 1u);
+  EXPECT_FALSE(corrected.result.tracks[0].identity.person_id.has_value());
+  ASSERT_EQ(seen.size(), 4u);
+  EXPECT_EQ(seen[2], 42);
+  EXPECT_FALSE(seen[3].has_value());  // the observers saw the corrected answer
+}
+
+TEST(FrameMessages, EveryMessageOfTheFrameInOrderWithTheControlStamped) {
+  FrameProcessor processor(one_face());
+  FrameMessages messages;
+  (void)messages.of(processor.process(frame(1)), nullptr);
+  const json control = {{"type", "control"}, {"state", "following"}, {"mode", "auto"}, {"reason", ""}};
+  const auto ms = messages.of(processor.process(frame(2)), control);
+  const auto t = topics(ms);
+  ASSERT_GE(t.size(), 4u);
+  EXPECT_EQ(t[0], "tracks");
+  EXPECT_EQ(t[1], "identities");
+  EXPECT_EQ(t[2], "control");
+  EXPECT_EQ(ms[2].body["seq"], 2);
+  EXPECT_DOUBLE_EQ(ms[2].body["t"].get<double>(), 0.2);
+  EXPECT_EQ(ms[2].body["state"], "following");
+  bool identity_event = false;
+  for (const auto& m : ms) {
+    EXPECT_EQ(m.body["seq"], 2) << m.topic;
+    if (m.topic == "events" && m.body["kind"] == "identity") identity_event = m.body["person_id"] == 42;
+  }
+  EXPECT_TRUE(identity_event);
+  // Without a control loop there is no control message.
+  const auto without = topics(messages.of(processor.process(frame(3)), nullptr));
+  EXPECT_EQ(std::count(without.begin(), without.end(), "control"), 0);
+  EXPECT_EQ(without.front(), "tracks");
+}
+
+TEST(FrameMessages, RecordedTopicsAreThoseAReplayReproduces) {
+  for (const char* topic : {"tracks", "identities", "attention", "control"}) EXPECT_TRUE(recorded_topic(topic)) << topic;
+  for (const char* topic : {"events", "frames", "devices", "status"}) EXPECT_FALSE(recorded_topic(topic)) << topic;
+}
+
+}  // namespace
+}  // namespace minder::server
