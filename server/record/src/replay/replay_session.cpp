@@ -2,6 +2,8 @@
 
 #include <thread>
 
+#include <boost/asio/thread_pool.hpp>
+
 #include <minder/core/pipeline.hpp>
 #include <minder/server/config/config_store.hpp>
 #include <minder/server/control/control_config.hpp>
@@ -9,7 +11,8 @@
 #include <minder/server/device_config.hpp>
 #include <minder/server/pipeline_factory.hpp>
 #include <minder/server/record/device_view.hpp>
-#include <minder/server/record/session_messages.hpp>
+#include <minder/server/frame_messages.hpp>
+#include <minder/server/frame_processor.hpp>
 
 namespace minder::server {
 using nlohmann::json;
@@ -24,11 +27,12 @@ json replay_config(const Recording& recording, const json& overrides) {
 ReplaySummary replay_recording(const Recording& recording, const ReplayOptions& options, const MessageSink& sink) {
   const json config = replay_config(recording, options.config_overrides);
   PipelineServices services;
-  core::Pipeline pipeline = build_pipeline(config, services);
+  FrameProcessor processor(build_pipeline(config, services));
 
   // The same rule as the server: a control loop runs when something can move.
   const auto devices = devices_config_from_json(config["devices"]);
   std::shared_ptr<ReplayDeviceView> view;
+  boost::asio::thread_pool control_thread(1);  // the control loop's strand runs here; outlives the loop
   std::unique_ptr<ControlLoop> control;
   if (devices.ptz || devices.motors) {
     ControlParams params = parse_control_config(config["control"]);
@@ -36,25 +40,25 @@ ReplaySummary replay_recording(const Recording& recording, const ReplayOptions& 
     // watchdog must never fire, or the output would depend on the machine's speed.
     params.stall_timeout = std::chrono::hours(24 * 365);
     view = std::make_shared<ReplayDeviceView>();
-    control = std::make_unique<ControlLoop>(view, params);
+    control = std::make_unique<ControlLoop>(control_thread.get_executor(), view, params);
   }
 
   ReplaySummary summary;
-  SessionMessages messages;
+  FrameMessages messages;
   const auto origin = std::chrono::steady_clock::now();
   for (const auto& rf : recording.frames) {
     if (options.pacing == hw::ReplayPacing::recorded) std::this_thread::sleep_until(origin + std::chrono::nanoseconds(rf.t_ns));
     core::Frame frame{rf.seq, rf.t, load_frame(rf)};
-    const core::FrameResult r = pipeline.run(frame);
+    const FrameOutcome outcome = processor.process(frame);
     json snapshot = nullptr;
     if (control) {
       view->set_frame(rf.devices);
       for (std::size_t i = view->stalls(); i > 0; --i) control->perception_stalled();
-      control->on_frame(r);
-      snapshot = control->snapshot();
+      snapshot = control->decide(outcome.result);  // waits for the decision: the replay stays in step with the loop
     }
-    for (const auto& m : messages.on_frame(r, snapshot)) {
-      sink(m);
+    for (const auto& m : messages.of(outcome, snapshot)) {
+      if (!recorded_topic(m.topic)) continue;
+      sink(m.body);
       ++summary.messages;
     }
     ++summary.frames;
