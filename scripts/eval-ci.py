@@ -232,16 +232,22 @@ CHECKS = {
                Shown("safety stops", lambda r: r["e_stops"])],
     ),
     "load": dict(
-        what="in-process server, synthetic 320x240 source, 8 clients, 3 s a phase",
+        what="minderd under the overload mix: 32 WebSocket clients (8 slow readers), 50 REST/s, "
+             "an enrolment cycle a second, synthetic 320x240, 20 s loaded (10 s alone)",
         needs=[],
-        args=["load", "--clients", "8", "--duration", "3", "--warmup", "1",
+        args=["load", "--clients", "32", "--duration", "20", "--alone", "10", "--warmup", "1",
               "--source", "synthetic?width=320&height=240&fps=30"],
+        accept_exit=(0, 3),
         figures=[
-            Figure("messages per second under load", lambda r: r["messages_per_s"], ">", 0),
-            Figure("errors", lambda r: r["errors"], "==", 0),
+            Figure("errors (WS, REST, uploads)", lambda r: r["errors"], "==", 0),
+            Figure("clients subscribed", lambda r: r["clients_subscribed"], ">=", 32),
+            Figure("enrolment uploads", lambda r: r["enrolment"]["uploads"], ">", 0),
+            Figure("minderd exit on SIGTERM", lambda r: r["server_exit"], "==", 0),
         ],
-        shown=[Shown("fps ratio", lambda r: r["processing_fps_ratio"]),
-               Shown("frame->message p99 ms", lambda r: r["frame_to_message_ms_p99"])],
+        shown=[Shown("fps ratio (target >= 0.95 in the full run)", lambda r: r["processing_fps_ratio"]),
+               Shown("REST requests/s", lambda r: r["rest"]["per_s"]),
+               Shown("frame->message p99 ms", lambda r: r["frame_to_message_ms_p99"]),
+               Shown("RSS MB start / end", lambda r: f"{r['rss_mb_start']} / {r['rss_mb_end']}")],
     ),
     "replay": dict(
         what="the sim-follow golden recording against its expected output",

@@ -109,6 +109,7 @@ minder_test_links(server
   sim_golden minder::record
   eval_detection_buckets minder::eval
   eval_load_config minder::eval
+  eval_load_mix minder::eval
   sim_follow_run minder::eval)
 minder_test_module(server minder::server)
 # The MQTT bridge against a real mosquitto broker; the tests' own client is libmosquitto too.

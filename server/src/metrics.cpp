@@ -8,9 +8,12 @@
 #include <prometheus/text_serializer.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <deque>
 #include <map>
 #include <mutex>
+#include <sstream>
 
 namespace minder::server {
 
@@ -208,6 +211,30 @@ std::string ServerMetrics::render(const MetricsState& s) const {
   auto all = impl_->registry->Collect();
   for (auto& fam : f.families()) all.push_back(std::move(fam));
   return pm::TextSerializer().Serialize(all);
+}
+
+HistogramCounts parse_histogram(const std::string& text, const std::string& name) {
+  HistogramCounts out;
+  std::istringstream lines(text);
+  const std::string bucket = name + "_bucket{", le = "le=\"";
+  for (std::string line; std::getline(lines, line);) {
+    const auto space = line.rfind(' ');
+    if (space == std::string::npos || line.empty() || line[0] == '#') continue;
+    const std::string key = line.substr(0, space);
+    const double value = std::strtod(line.c_str() + space + 1, nullptr);
+    if (key.rfind(bucket, 0) == 0) {
+      const auto at = key.find(le);
+      if (at == std::string::npos) continue;
+      const std::string bound = key.substr(at + le.size(), key.find('"', at + le.size()) - at - le.size());
+      out.upper_bounds.push_back(bound == "+Inf" ? std::numeric_limits<double>::infinity() : std::strtod(bound.c_str(), nullptr));
+      out.cumulative.push_back(static_cast<std::uint64_t>(value));
+    } else if (key == name + "_count") {
+      out.count = static_cast<std::uint64_t>(value);
+    } else if (key == name + "_sum") {
+      out.sum = value;
+    }
+  }
+  return out;
 }
 
 std::optional<double> histogram_quantile(const HistogramCounts& before, const HistogramCounts& after, double q) {

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <regex>
 #include <sstream>
 #include <thread>
@@ -96,6 +97,26 @@ TEST(ApiMetrics, IntervalQuantileInterpolatesInsideTheBucket) {
   EXPECT_FALSE(minder::server::histogram_quantile(after, after, 0.5));
   // Beyond the last finite bound the quantile is that bound.
   EXPECT_NEAR(*minder::server::histogram_quantile(before, counts({10, 10, 10, 20}), 0.99), 0.05, 1e-12);
+}
+
+TEST(ApiMetrics, HistogramReadBackFromTheTextIsTheOneObserved) {
+  minder::server::ServerMetrics m;
+  for (const double ms : {0.3, 4.0, 4.5, 18.0, 70.0, 900.0, 20000.0}) m.on_delivered(ms, ms / 2);
+  const std::string text = m.render({});
+  const auto direct = m.frame_to_message();
+  const auto parsed = minder::server::parse_histogram(text, "minder_frame_to_message_seconds");
+  ASSERT_FALSE(direct.upper_bounds.empty());
+  EXPECT_EQ(parsed.upper_bounds, direct.upper_bounds);
+  EXPECT_TRUE(std::isinf(parsed.upper_bounds.back()));
+  EXPECT_EQ(parsed.cumulative, direct.cumulative);
+  EXPECT_EQ(parsed.count, 7u);
+  EXPECT_NEAR(parsed.sum, direct.sum, 1e-9);
+  // The other histogram of the same text is read on its own, and an absent one is empty.
+  EXPECT_EQ(minder::server::parse_histogram(text, "minder_publish_to_message_seconds").cumulative,
+            m.publish_to_message().cumulative);
+  const auto absent = minder::server::parse_histogram(text, "minder_no_such_seconds");
+  EXPECT_TRUE(absent.upper_bounds.empty());
+  EXPECT_EQ(absent.count, 0u);
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 // `minder-eval load --config JSON|FILE`: the profile reaches the server it measures (the
 // effective config it reports, read back over GET /api/v1/config), the explicit flags win over
 // it, and a bad profile is refused with exit 2 and the reason, before anything is measured.
-// Runs the real minder-eval binary (a short run: 1 client, 0.3 s per phase).
+// Runs the real minder-eval binary against the real minderd (a short run: 1 client, 0.3 s per
+// phase, no REST poller or uploads); the run's own targets are not this test's subject, so both
+// "met" (exit 0) and "not met" (exit 3, the JSON still printed) are accepted.
 #include "support/child_process.hpp"
 
 #include <gtest/gtest.h>
@@ -25,7 +27,7 @@ constexpr const char* kNoAlignment = R"("recognition":{"normalize":{"align_eyes"
 
 std::vector<std::string> load_args(std::vector<std::string> extra) {
   std::vector<std::string> argv{kEval, "load", "--clients", "1", "--duration", "0.3", "--warmup", "0.2",
-                                "--slow-ms", "0", "--source", "synthetic?width=320&height=240&fps=15"};
+                                "--slow-ms", "0", "--rest-rate", "0", "--uploads-per-s", "0", "--source", "synthetic?width=320&height=240&fps=15"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   return argv;
 }
@@ -33,7 +35,7 @@ std::vector<std::string> load_args(std::vector<std::string> extra) {
 json run_ok(std::vector<std::string> extra) {
   ChildProcess p(load_args(std::move(extra)));
   const auto status = p.wait(std::chrono::seconds(120));
-  EXPECT_EQ(status, 0) << p.err();
+  EXPECT_TRUE(status == 0 || status == 3) << (status ? *status : -1) << ": " << p.err();
   return json::parse(p.out(), nullptr, false);
 }
 

@@ -85,6 +85,11 @@ class ServerMetrics {
   std::unique_ptr<Impl> impl_;
 };
 
+// The histogram `name` (e.g. "minder_frame_to_message_seconds") as GET /metrics renders it: its
+// `_bucket{le=...}` lines in order, `_count` and `_sum`; empty (no bounds) when it is absent.
+// For clients of the text format, such as `minder-eval load` measuring a minderd process.
+[[nodiscard]] HistogramCounts parse_histogram(const std::string& prometheus_text, const std::string& name);
+
 // The q-quantile (0..1) of the observations between two snapshots of one histogram, interpolated
 // linearly inside its bucket as Prometheus' histogram_quantile() does; in seconds. nullopt when
 // nothing was observed in between.

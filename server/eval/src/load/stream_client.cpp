@@ -1,0 +1,135 @@
+#include <minder/eval/load/stream_client.hpp>
+
+#include <boost/asio/steady_timer.hpp>
+#include <boost/asio/strand.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/websocket.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+
+namespace minder::eval::load {
+
+namespace net = boost::asio;
+namespace beast = boost::beast;
+namespace websocket = beast::websocket;
+using tcp = net::ip::tcp;
+
+class StreamClient::Session : public std::enable_shared_from_this<Session> {
+ public:
+  Session(net::io_context& ioc, tcp::endpoint ep, StreamTotals& totals, std::chrono::milliseconds pause)
+      : strand_(net::make_strand(ioc)), timer_(strand_), ep_(ep), totals_(totals), pause_(pause) {}
+
+  void start() { net::post(strand_, [self = shared_from_this()] { self->do_connect(); }); }
+  void stop() {
+    net::post(strand_, [self = shared_from_this()] {
+      self->stopping_ = true;
+      self->timer_.cancel();
+      if (self->ws_) self->ws_->async_close(websocket::close_code::normal, [self](beast::error_code) {});
+    });
+  }
+
+ private:
+  [[nodiscard]] bool slow() const { return pause_.count() > 0; }
+
+  void do_connect() {
+    if (stopping_) return;
+    ws_.emplace(strand_);
+    expect_binary_ = false;
+    last_dropped_ = 0;
+    buffer_.consume(buffer_.size());
+    beast::get_lowest_layer(*ws_).expires_after(std::chrono::seconds(30));
+    beast::get_lowest_layer(*ws_).async_connect(ep_, [self = shared_from_this()](beast::error_code ec) {
+      if (ec) return self->on_connect_failure();
+      // The slow reader's small receive buffer keeps the kernel from hiding its slowness by
+      // buffering megabytes of frames on loopback.
+      if (self->slow()) self->ws_->next_layer().socket().set_option(net::socket_base::receive_buffer_size(4096), ec);
+      beast::get_lowest_layer(*self->ws_).expires_never();
+      self->ws_->async_handshake("127.0.0.1", "/api/v1/stream", [self](beast::error_code ec2) {
+        if (ec2) return self->on_connect_failure();
+        self->subscribe_ = nlohmann::json{{"subscribe", {"tracks", "identities", "attention", "control", "devices", "events",
+                                                         "frames"}},
+                                          {"fps", 30}}
+                               .dump();
+        self->ws_->async_write(net::buffer(self->subscribe_), [self](beast::error_code ec3, std::size_t) {
+          if (ec3) return self->on_lost();
+          self->do_read();
+        });
+      });
+    });
+  }
+  void on_connect_failure() {
+    if (stopping_) return;
+    totals_.connect_failures.fetch_add(1);
+    reconnect_later();
+  }
+  void on_lost() {
+    if (stopping_) return;
+    (slow() ? totals_.slow_reader_closes : totals_.unexpected_disconnects).fetch_add(1);
+    reconnect_later();
+  }
+  void reconnect_later() {
+    timer_.expires_after(std::chrono::milliseconds(200));
+    timer_.async_wait([self = shared_from_this()](beast::error_code ec) {
+      if (!ec) self->do_connect();
+    });
+  }
+
+  void do_read() {
+    ws_->async_read(buffer_, [self = shared_from_this()](beast::error_code ec, std::size_t n) { self->on_read(ec, n); });
+  }
+  void on_read(beast::error_code ec, std::size_t n) {
+    if (ec) return on_lost();
+    totals_.messages.fetch_add(1, std::memory_order_relaxed);
+    totals_.bytes.fetch_add(n, std::memory_order_relaxed);
+    check(ws_->got_binary());
+    buffer_.consume(buffer_.size());
+    if (!slow()) return do_read();
+    timer_.expires_after(pause_);
+    timer_.async_wait([self = shared_from_this()](beast::error_code e) {
+      if (!e && !self->stopping_) self->do_read();
+    });
+  }
+  void check(bool binary) {
+    const bool expected_binary = std::exchange(expect_binary_, false);
+    if (binary || expected_binary) {
+      if (binary != expected_binary) totals_.bad_messages.fetch_add(1);  // a JPEG without its header, or the reverse
+      if (binary) return;
+    }
+    const auto m = nlohmann::json::parse(beast::buffers_to_string(buffer_.data()), nullptr, false);
+    if (!m.is_object() || !m.contains("seq") || !m.contains("t") || !m.contains("type") || !m["type"].is_string()) {
+      totals_.bad_messages.fetch_add(1);
+      return;
+    }
+    const std::string type = m["type"];
+    if (type == "frame") expect_binary_ = true;
+    else if (type == "subscribed") ++totals_.subscribed;
+    else if (type == "error") totals_.error_messages.fetch_add(1);
+    else if (type == "dropped" && m.value("dropped", std::uint64_t{0}) >= last_dropped_) {
+      const std::uint64_t now = m.value("dropped", std::uint64_t{0});
+      totals_.dropped_reported.fetch_add(now - last_dropped_);
+      last_dropped_ = now;
+    }
+  }
+
+  net::strand<net::io_context::executor_type> strand_;
+  std::optional<websocket::stream<beast::tcp_stream>> ws_;
+  net::steady_timer timer_;
+  tcp::endpoint ep_;
+  StreamTotals& totals_;
+  std::chrono::milliseconds pause_;
+  beast::flat_buffer buffer_;
+  std::string subscribe_;
+  std::uint64_t last_dropped_ = 0;  // this connection's cumulative count, as last reported
+  bool expect_binary_ = false;
+  bool stopping_ = false;
+};
+
+StreamClient::StreamClient(net::io_context& ioc, tcp::endpoint ep, StreamTotals& totals, std::chrono::milliseconds pause)
+    : session_(std::make_shared<Session>(ioc, ep, totals, pause)) {}
+StreamClient::~StreamClient() = default;
+void StreamClient::start() { session_->start(); }
+void StreamClient::stop() { session_->stop(); }
+
+}  // namespace minder::eval::load
