@@ -9,6 +9,7 @@
 #include <boost/beast/core/error.hpp>
 
 #include <chrono>
+#include <cstddef>
 
 namespace minder::api::transport {
 
@@ -30,6 +31,16 @@ void shutdown_send(Stream& s) {
     s.socket().shutdown(boost::asio::ip::tcp::socket::shutdown_send, ignored);
   } else {
     s.close();
+  }
+}
+
+// Bounds the kernel's send buffer (SO_SNDBUF; Linux doubles it for bookkeeping); a stream without
+// a socket has none to bound.
+template <class Stream>
+void set_send_buffer(Stream& s, std::size_t bytes) {
+  if constexpr (requires { s.socket(); }) {
+    boost::beast::error_code ignored;
+    s.socket().set_option(boost::asio::socket_base::send_buffer_size(static_cast<int>(bytes)), ignored);
   }
 }
 

@@ -114,6 +114,9 @@ void WsSession<NextLayer>::run(beast::http::request<beast::http::string_body> up
   timeouts.idle_timeout = policy_.ws_idle_timeout;
   timeouts.keep_alive_pings = true;
   ws_.set_option(timeouts);
+  // The kernel's share of a slow client's backlog stays small, so the bounded queue below, not
+  // an autotuned multi-megabyte socket buffer, decides what the client misses.
+  transport::set_send_buffer(beast::get_lowest_layer(ws_), policy_.ws_send_buffer_bytes);
   ws_.read_message_max(policy_.ws_max_message_bytes);
   ws_.set_option(websocket::stream_base::decorator([](websocket::response_type& res) {
     res.set(beast::http::field::server, "minderd");

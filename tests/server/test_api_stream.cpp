@@ -113,6 +113,28 @@ TEST(ApiStream, StreamNeedsTheReadTokenWhenOneIsSet) {
   EXPECT_EQ(by_header.read_type("hello")["type"], "hello");
 }
 
+// Subscribes `c` to frames and tracks at 30 fps through a tiny receive buffer (so TCP backs up
+// quickly); the test then never reads it.
+void subscribe_and_stop_reading(WsClient& c) {
+  const int small = 4096;
+  ::setsockopt(c.stream().next_layer().native_handle(), SOL_SOCKET, SO_RCVBUF, &small, sizeof small);
+  c.send({{"subscribe", {"frames", "tracks"}}, {"fps", 30}});
+}
+
+// Reads `reader`'s tracks messages, one GET /api/v1/status after each, until `done(status)` or
+// `limit` messages; the last status.
+template <class Done>
+json status_while_reading(HttpClient& http, WsClient& reader, int limit, Done done) {
+  (void)reader.read_type("hello");
+  json status;
+  for (int i = 0; i < limit; ++i) {
+    (void)reader.read_type("tracks");
+    status = http.get("/api/v1/status").json();
+    if (done(status)) break;
+  }
+  return status;
+}
+
 // A client that subscribes to 640x480 frames and never reads. Its queue overflows and drops
 // its own oldest telemetry; the core keeps processing every frame and a normal client keeps
 // getting fresh messages.
@@ -126,19 +148,11 @@ TEST(ApiStream, ASlowReaderDoesNotSlowTheCoreOrOtherClients) {
                       {"api", {{"ws_queue_limit", 8}}}});
   HttpClient http(app.port());
   WsClient slow(app.port());
-  // A tiny receive buffer makes TCP back up quickly.
-  const int small = 4096;
-  ::setsockopt(slow.stream().next_layer().native_handle(), SOL_SOCKET, SO_RCVBUF, &small, sizeof small);
-  slow.send({{"subscribe", {"frames", "tracks"}}, {"fps", 30}});
-
+  subscribe_and_stop_reading(slow);
   WsClient fast(app.port());
-  (void)fast.read_type("hello");
-  json status;
-  for (int i = 0; i < 300; ++i) {
-    (void)fast.read_type("tracks");
-    status = http.get("/api/v1/status").json();
-    if (status["stream"]["dropped"].get<std::uint64_t>() > 20 && status["frames"]["processed"].get<int>() > 60) break;
-  }
+  const json status = status_while_reading(http, fast, 300, [](const json& s) {
+    return s["stream"]["dropped"].get<std::uint64_t>() > 20 && s["frames"]["processed"].get<int>() > 60;
+  });
   EXPECT_GT(status["stream"]["dropped"].get<std::uint64_t>(), 20u) << status.dump();
   // Latest-frame-wins hardly had to drop: the core kept up with the source.
   const auto processed = status["frames"]["processed"].get<double>();
@@ -148,6 +162,27 @@ TEST(ApiStream, ASlowReaderDoesNotSlowTheCoreOrOtherClients) {
   const auto fresh = fast.read_type("tracks")["seq"].get<std::uint64_t>();
   const auto newest = http.get("/api/v1/tracks").json()["seq"].get<std::uint64_t>();
   EXPECT_LE(newest - std::min(newest, fresh), 10u);
+}
+
+// A reader that stops reading is the server's to drop for after a bounded amount of data: the
+// socket's send buffer is bounded (api.ws_send_buffer_bytes), so the kernel cannot absorb
+// megabytes of small frames (seconds of video on loopback) before the session's own
+// drop-oldest queue sees any backpressure, and the reader's view would be that old.
+TEST(ApiStream, AReaderThatStopsIsDroppedForAfterABoundedBacklog) {
+  RunningApp app(json{{"source", {{"spec", "synthetic?width=160&height=120&fps=30"}}},
+                      {"detector", {{"method", "skin"}}},
+                      {"stream", {{"max_frame_fps", 30}}},
+                      {"api", {{"ws_queue_limit", 8}, {"ws_send_buffer_bytes", 65536}}}});
+  HttpClient http(app.port());
+  WsClient stopped(app.port());
+  subscribe_and_stop_reading(stopped);
+  // Frames of 160x120 are a few KiB each: 300 of them (10 s) are about a megabyte, which an
+  // unbounded loopback send buffer holds whole without a single drop.
+  WsClient fast(app.port());
+  const json status =
+      status_while_reading(http, fast, 600, [](const json& s) { return s["frames"]["processed"].get<int>() > 300; });
+  EXPECT_GT(status["stream"]["frames_encoded"].get<std::uint64_t>(), 200u) << status.dump();
+  EXPECT_GT(status["stream"]["dropped"].get<std::uint64_t>(), 0u) << status.dump();
 }
 
 }  // namespace

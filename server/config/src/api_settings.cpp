@@ -31,6 +31,7 @@ api::ServerPolicy policy_from(const json& c) {
   p.max_body_bytes = c["api"]["max_body_bytes"].get<std::size_t>();
   p.max_connections = c["api"]["max_connections"].get<std::size_t>();
   p.ws_queue_limit = c["api"]["ws_queue_limit"].get<std::size_t>();
+  p.ws_send_buffer_bytes = c["api"]["ws_send_buffer_bytes"].get<std::size_t>();
   p.ws_idle_timeout = std::chrono::milliseconds(static_cast<long long>(c["api"]["ws_idle_timeout_s"].get<double>() * 1000));
   p.max_frame_fps = c["stream"]["max_frame_fps"].get<double>();
   p.cors_origins = c["api"]["cors_origins"].get<std::vector<std::string>>();

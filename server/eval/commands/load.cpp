@@ -4,7 +4,7 @@
 //   1. alone: measures the processing rate with no client for --alone seconds (default:
 //      --duration, at most 60);
 //   2. under load, for --duration seconds: --clients WebSocket clients subscribed to every topic
-//      including frames at 30 fps, of which a --slow-share read one message every --slow-ms; a
+//      including frames at --frame-fps (default 30), of which a --slow-share read one message every --slow-ms; a
 //      REST poller at --rest-rate requests/s (people, config, health, metrics); enrolment churn
 //      at --uploads-per-s cycles/s (create a person, a multipart upload of two face photos,
 //      delete a sample, delete the oldest person) with --photos (default: drawn faces), the
@@ -106,6 +106,7 @@ json run(const minder::eval::Args& args) {
   const double alone_s = args.number_or("alone", std::min(duration, 60.0));
   const double slow_share = args.number_or("slow-share", 0.25);
   const auto slow_ms = std::chrono::milliseconds(args.integer_or("slow-ms", 500));
+  const double frame_fps = args.number_or("frame-fps", 30);
   const double rest_rate = args.number_or("rest-rate", 50);
   const double uploads_per_s = args.number_or("uploads-per-s", 1);
   const double fps_tolerance = args.number_or("fps-tolerance", 0.05);
@@ -113,6 +114,7 @@ json run(const minder::eval::Args& args) {
   if (clients < 0 || clients > 4000) throw UsageError("--clients must be 0 to 4000");
   if (duration <= 0 || alone_s <= 0) throw UsageError("--duration and --alone must be positive");
   if (slow_share < 0 || slow_share > 1) throw UsageError("--slow-share must be 0 to 1");
+  if (frame_fps <= 0 || frame_fps > 30) throw UsageError("--frame-fps must be above 0 and at most 30");
   if (rest_rate < 0 || rest_rate > 1000) throw UsageError("--rest-rate must be 0 to 1000");
   if (uploads_per_s < 0 || uploads_per_s > 20) throw UsageError("--uploads-per-s must be 0 to 20");
   const long long slow_clients = slow_ms.count() > 0 ? std::llround(static_cast<double>(clients) * slow_share) : 0;
@@ -175,7 +177,7 @@ json run(const minder::eval::Args& args) {
   std::vector<std::unique_ptr<load::StreamClient>> streams;
   for (long long i = 0; i < clients; ++i) {
     streams.push_back(std::make_unique<load::StreamClient>(client_ioc, ep, totals,
-                                                           i < slow_clients ? slow_ms : std::chrono::milliseconds(0)));
+                                                           i < slow_clients ? slow_ms : std::chrono::milliseconds(0), frame_fps));
     streams.back()->start();
   }
   std::vector<std::thread> client_threads;
@@ -263,6 +265,7 @@ json run(const minder::eval::Args& args) {
       {"clients_subscribed", subscribed},
       {"slow_clients", slow_clients},
       {"slow_ms", slow_ms.count()},
+      {"frame_fps", frame_fps},
       {"duration_s", duration},
       {"alone_s", alone_s},
       {"processing_fps_alone", round_to(alone, 2)},
@@ -311,10 +314,10 @@ json run(const minder::eval::Args& args) {
 
 const minder::eval::Registration kLoad{{
     "load",
-    "[--clients N] [--slow-share F] [--slow-ms MS] [--duration S] [--alone S] [--warmup S] [--rest-rate R] [--uploads-per-s U] "
+    "[--clients N] [--slow-share F] [--slow-ms MS] [--frame-fps F] [--duration S] [--alone S] [--warmup S] [--rest-rate R] [--uploads-per-s U] "
     "[--photos DIR] [--source SPEC] [--detector METHOD] [--attention] [--config JSON|FILE] [--minderd PATH] "
     "[--fps-tolerance F] [--rss-slope-max MB_PER_MIN]",
-    {"clients", "slow-share", "slow-ms", "duration", "alone", "warmup", "rest-rate", "uploads-per-s", "photos", "source", "detector",
+    {"clients", "slow-share", "slow-ms", "frame-fps", "duration", "alone", "warmup", "rest-rate", "uploads-per-s", "photos", "source", "detector",
      "config", "minderd", "fps-tolerance", "rss-slope-max"},
     {"attention"},
     run,

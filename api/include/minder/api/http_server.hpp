@@ -29,6 +29,7 @@ struct ServerPolicy {
   std::size_t max_header_bytes = 16 * 1024;
   std::size_t max_connections = 256;
   std::size_t ws_queue_limit = 64;
+  std::size_t ws_send_buffer_bytes = 128 * 1024;  // SO_SNDBUF of WebSocket sockets
   std::size_t ws_max_message_bytes = 64 * 1024;
   std::size_t max_json_depth = 32;
   RateLimit rate_limit{100, 200};

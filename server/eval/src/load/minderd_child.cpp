@@ -1,5 +1,7 @@
 #include <minder/eval/load/minderd_child.hpp>
 
+#include <minder/eval/rss.hpp>
+
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -85,21 +87,7 @@ std::optional<int> MinderdChild::reap(bool block) {
   return exit_code_;
 }
 
-bool MinderdChild::alive() const { return !exit_code_ && ::kill(pid_, 0) == 0 && rss_mb().has_value(); }
-
-std::optional<double> MinderdChild::rss_mb() const {
-  std::ifstream in("/proc/" + std::to_string(pid_) + "/status");
-  std::string key;
-  while (in >> key) {
-    if (key == "VmRSS:") {
-      double kb = 0;
-      in >> kb;
-      return kb / 1024.0;
-    }
-    in.ignore(4096, '\n');
-  }
-  return std::nullopt;  // gone, or a zombie (which has no VmRSS line)
-}
+std::optional<double> MinderdChild::rss_mb() const { return vm_rss_mb("/proc/" + std::to_string(pid_) + "/status"); }
 
 int MinderdChild::stop(std::chrono::seconds timeout) {
   if (exit_code_) return *exit_code_;

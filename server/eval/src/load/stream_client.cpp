@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <iostream>
 #include <optional>
 
 namespace minder::eval::load {
@@ -18,8 +19,8 @@ using tcp = net::ip::tcp;
 
 class StreamClient::Session : public std::enable_shared_from_this<Session> {
  public:
-  Session(net::io_context& ioc, tcp::endpoint ep, StreamTotals& totals, std::chrono::milliseconds pause)
-      : strand_(net::make_strand(ioc)), timer_(strand_), ep_(ep), totals_(totals), pause_(pause) {}
+  Session(net::io_context& ioc, tcp::endpoint ep, StreamTotals& totals, std::chrono::milliseconds pause, double frame_fps)
+      : strand_(net::make_strand(ioc)), timer_(strand_), ep_(ep), totals_(totals), pause_(pause), frame_fps_(frame_fps) {}
 
   void start() { net::post(strand_, [self = shared_from_this()] { self->do_connect(); }); }
   void stop() {
@@ -50,10 +51,10 @@ class StreamClient::Session : public std::enable_shared_from_this<Session> {
         if (ec2) return self->on_connect_failure();
         self->subscribe_ = nlohmann::json{{"subscribe", {"tracks", "identities", "attention", "control", "devices", "events",
                                                          "frames"}},
-                                          {"fps", 30}}
+                                          {"fps", self->frame_fps_}}
                                .dump();
         self->ws_->async_write(net::buffer(self->subscribe_), [self](beast::error_code ec3, std::size_t) {
-          if (ec3) return self->on_lost();
+          if (ec3) return self->on_lost(ec3);
           self->do_read();
         });
       });
@@ -64,9 +65,10 @@ class StreamClient::Session : public std::enable_shared_from_this<Session> {
     totals_.connect_failures.fetch_add(1);
     reconnect_later();
   }
-  void on_lost() {
+  void on_lost(beast::error_code ec) {
     if (stopping_) return;
-    (slow() ? totals_.slow_reader_closes : totals_.unexpected_disconnects).fetch_add(1);
+    const auto n = (slow() ? totals_.slow_reader_closes : totals_.unexpected_disconnects).fetch_add(1);
+    if (!slow() && n < 3) std::cerr << "load: a reader lost its connection: " << ec.message() << "\n";
     reconnect_later();
   }
   void reconnect_later() {
@@ -80,7 +82,7 @@ class StreamClient::Session : public std::enable_shared_from_this<Session> {
     ws_->async_read(buffer_, [self = shared_from_this()](beast::error_code ec, std::size_t n) { self->on_read(ec, n); });
   }
   void on_read(beast::error_code ec, std::size_t n) {
-    if (ec) return on_lost();
+    if (ec) return on_lost(ec);
     totals_.messages.fetch_add(1, std::memory_order_relaxed);
     totals_.bytes.fetch_add(n, std::memory_order_relaxed);
     check(ws_->got_binary());
@@ -94,15 +96,20 @@ class StreamClient::Session : public std::enable_shared_from_this<Session> {
   void check(bool binary) {
     const bool expected_binary = std::exchange(expect_binary_, false);
     if (binary || expected_binary) {
-      if (binary != expected_binary) totals_.bad_messages.fetch_add(1);  // a JPEG without its header, or the reverse
-      if (binary) return;
+      if (binary != expected_binary)
+        bad(binary ? "a binary message without a frame header (after " + last_type_ + ")" : "a frame header without its JPEG");
+      if (binary) {
+        last_type_ = "binary";
+        return;
+      }
     }
     const auto m = nlohmann::json::parse(beast::buffers_to_string(buffer_.data()), nullptr, false);
     if (!m.is_object() || !m.contains("seq") || !m.contains("t") || !m.contains("type") || !m["type"].is_string()) {
-      totals_.bad_messages.fetch_add(1);
+      bad("not JSON with seq, t and type: " + beast::buffers_to_string(buffer_.data()).substr(0, 120));
       return;
     }
     const std::string type = m["type"];
+    last_type_ = type + " seq " + m["seq"].dump();
     if (type == "frame") expect_binary_ = true;
     else if (type == "subscribed") ++totals_.subscribed;
     else if (type == "error") totals_.error_messages.fetch_add(1);
@@ -113,21 +120,28 @@ class StreamClient::Session : public std::enable_shared_from_this<Session> {
     }
   }
 
+  void bad(const std::string& what) {
+    if (totals_.bad_messages.fetch_add(1) < 3) std::cerr << "load: " << what << "\n";
+  }
+
   net::strand<net::io_context::executor_type> strand_;
   std::optional<websocket::stream<beast::tcp_stream>> ws_;
   net::steady_timer timer_;
   tcp::endpoint ep_;
   StreamTotals& totals_;
   std::chrono::milliseconds pause_;
+  double frame_fps_;
   beast::flat_buffer buffer_;
   std::string subscribe_;
+  std::string last_type_;
   std::uint64_t last_dropped_ = 0;  // this connection's cumulative count, as last reported
   bool expect_binary_ = false;
   bool stopping_ = false;
 };
 
-StreamClient::StreamClient(net::io_context& ioc, tcp::endpoint ep, StreamTotals& totals, std::chrono::milliseconds pause)
-    : session_(std::make_shared<Session>(ioc, ep, totals, pause)) {}
+StreamClient::StreamClient(net::io_context& ioc, tcp::endpoint ep, StreamTotals& totals, std::chrono::milliseconds pause,
+                           double frame_fps)
+    : session_(std::make_shared<Session>(ioc, ep, totals, pause, frame_fps)) {}
 StreamClient::~StreamClient() = default;
 void StreamClient::start() { session_->start(); }
 void StreamClient::stop() { session_->stop(); }

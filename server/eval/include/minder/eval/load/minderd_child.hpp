@@ -6,7 +6,7 @@
 // the server once full). Start-up waits for its "listening on http://127.0.0.1:PORT" line; when
 // it exits first, its exit code and the log's last line are the error (exit 2 = a config error,
 // thrown as ConfigRefused so the caller can report it as bad input). Not thread-safe, except
-// rss_mb() and alive(), which any thread may call.
+// rss_mb(), which any thread may call.
 #pragma once
 
 #include <boost/asio/ip/tcp.hpp>
@@ -40,7 +40,6 @@ class MinderdChild {
   [[nodiscard]] pid_t pid() const { return pid_; }
   // VmRSS of the child in MiB; nullopt once it is gone.
   [[nodiscard]] std::optional<double> rss_mb() const;
-  [[nodiscard]] bool alive() const;
   // SIGTERM, then waits up to `timeout` (SIGKILL after it); the exit code, 128+signal if killed.
   int stop(std::chrono::seconds timeout = std::chrono::seconds(20));
   // The log's last `lines` lines, for error reports.

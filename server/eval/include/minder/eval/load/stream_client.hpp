@@ -1,5 +1,5 @@
 // A WebSocket client of /api/v1/stream for `minder-eval load`: subscribes to every topic with
-// frames at 30 fps and reads until stopped, checking each message (JSON with seq, t and type;
+// frames at `frame_fps` and reads until stopped, checking each message (JSON with seq, t and type;
 // a `frame` header followed by its binary JPEG; no `error`). A slow reader waits `pause` after
 // each message and has a small receive buffer, so the server's bounded queue for it overflows.
 //
@@ -36,7 +36,7 @@ struct StreamTotals {
 class StreamClient {
  public:
   StreamClient(boost::asio::io_context& ioc, boost::asio::ip::tcp::endpoint ep, StreamTotals& totals,
-               std::chrono::milliseconds pause);
+               std::chrono::milliseconds pause, double frame_fps);
   ~StreamClient();
   void start();
   void stop();
