@@ -216,8 +216,13 @@ json run(const minder::eval::Args& args) {
   }
   if (poller) poller->stop();
   if (churn) churn->stop();
-  const std::uint64_t ws_errors = totals.connect_failures + totals.unexpected_disconnects + totals.bad_messages +
-                                  totals.error_messages;  // before the clients are closed
+  // The stream errors as of the end of the loaded phase, before the clients are closed.
+  const json ws_errors_seen = {{"ws_connect_failures", totals.connect_failures.load()},
+                               {"ws_unexpected_disconnects", totals.unexpected_disconnects.load()},
+                               {"ws_bad_messages", totals.bad_messages.load()},
+                               {"ws_error_messages", totals.error_messages.load()}};
+  std::uint64_t ws_errors = 0;
+  for (const auto& [kind, n] : ws_errors_seen.items()) ws_errors += n.get<std::uint64_t>();
   for (auto& s : streams) s->stop();
   sleep_s(0.5);
   guard.reset();
@@ -281,11 +286,13 @@ json run(const minder::eval::Args& args) {
       {"rss_mb_max", round_to(rss_max, 1)},
       {"rss_slope_mb_per_min", round_to(slope, 2)},
       {"errors", errors},
+      {"ws_errors_while_closing", totals.connect_failures + totals.unexpected_disconnects + totals.bad_messages +
+                                      totals.error_messages - ws_errors},
       {"error_kinds",
-       {{"ws_connect_failures", totals.connect_failures.load()},
-        {"ws_unexpected_disconnects", totals.unexpected_disconnects.load()},
-        {"ws_bad_messages", totals.bad_messages.load()},
-        {"ws_error_messages", totals.error_messages.load()},
+       {{"ws_connect_failures", ws_errors_seen["ws_connect_failures"]},
+        {"ws_unexpected_disconnects", ws_errors_seen["ws_unexpected_disconnects"]},
+        {"ws_bad_messages", ws_errors_seen["ws_bad_messages"]},
+        {"ws_error_messages", ws_errors_seen["ws_error_messages"]},
         {"rest_not_2xx", rest.value("not_2xx", 0)},
         {"rest_transport_errors", rest.value("transport_errors", 0)},
         {"upload_failures", uploads.value("failures", 0)},
