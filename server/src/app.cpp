@@ -1,5 +1,6 @@
 #include <minder/server/app.hpp>
 
+#include "latest_frame.hpp"
 #include "routes/routes.hpp"
 
 #include <minder/api/http_server.hpp>
@@ -50,7 +51,6 @@
 #include <boost/asio/thread_pool.hpp>
 
 #include <cstdlib>
-#include <set>
 #include <future>
 #include <thread>
 
@@ -118,7 +118,7 @@ struct App::Impl {
                                               [this](const core::Frame& f, const core::FrameResult& r) { strangers->on_frame(f, r); }});
     loop = std::make_unique<PerceptionLoop>(pool.get_executor(), [this](CapturedFrame& f) { process(f); });
     add_system_routes(*router, AppServices{config, control, [this] { return health(); }, [this] { return status(); },
-                                           [this] { return latest_tracks(); }, [this] { return current_attention(); },
+                                           [this] { return latest.tracks(); }, [this] { return latest.attention(); },
                                            [this](std::uint64_t since) { return events.since(since); },
                                            [this](std::uint64_t since) { return audit.since(since); }});
     add_object_routes(*router, services.objects);
@@ -128,7 +128,7 @@ struct App::Impl {
     people = PeopleService::create(pool.get_executor(), people_settings(c), [this] { return devices.load(); }, broadcaster);
     add_persons_routes(*router, people);
     add_people_routes(*router, PeopleServices{*enrolment, *sampler, enrol,
-                                              [this](int id) { return track_alive(id); },
+                                              [this](int id) { return latest.track_alive(id); },
                                               [this](int id, std::optional<core::recognize::Person> p) { corrections.correct(id, std::move(p)); },
                                               [this] { return corrections.followed(); },
                                               [this](std::optional<int> t) { set_follow_track(t); },
@@ -144,7 +144,7 @@ struct App::Impl {
                              },
                              [this](double capture_ms, double publish_ms) { metrics.on_delivered(capture_ms, publish_ms); }});
     frames.set_quality(c["stream"]["jpeg_quality"].get<int>(), c["stream"]["max_frame_width"].get<int>());
-    mqtt = std::make_unique<MqttLink>(MqttServices{[this] { return control_loop(); }, [this](int id) { return track_alive(id); },
+    mqtt = std::make_unique<MqttLink>(MqttServices{[this] { return control_loop(); }, [this](int id) { return latest.track_alive(id); },
                                                    [this](std::optional<int> t) { set_follow_track(t); },
                                                    &enrolment->gallery()});
     broadcaster->add_tap([this](const api::StreamMessage& m) { mqtt->on_stream(m); });
@@ -170,7 +170,7 @@ struct App::Impl {
     json control_message = nullptr;
     if (auto c = robot_control.load()) control_message = c->loop.decide(r);
     std::vector<StreamMessage> messages = messages_of_frame.of(outcome, control_message);
-    remember_latest(r, messages);
+    latest.remember(r, messages);
     for (auto& m : messages) {
       if (m.topic == "events") m.body = events.append(std::move(m.body));
       broadcaster->publish(m.topic, m.body.dump(), r.seq, r.t, frame_captured);
@@ -180,19 +180,6 @@ struct App::Impl {
     publish_devices_and_status(r);
     stats.on_published(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cf.captured).count());
     frames.offer(cf.frame, r, frame_captured);
-  }
-
-  // The REST snapshots (GET tracks, attention) and the live track ids, from the frame's messages.
-  void remember_latest(const core::FrameResult& r, const std::vector<StreamMessage>& messages) {
-    json attention = json::array();
-    for (const auto& m : messages)
-      if (m.topic == "attention") attention.push_back(m.body);
-    std::lock_guard lock(latest_mutex);
-    latest = messages.front().body;  // `tracks` comes first
-    live_tracks.clear();
-    for (const auto& t : r.tracks)
-      if (t.state != core::TrackState::lost) live_tracks.insert(t.id);
-    latest_attention = {{"type", "attention_state"}, {"seq", r.seq}, {"t", r.t}, {"attention", attention}};
   }
 
   // ---- identities -------------------------------------------------------------------------
@@ -208,11 +195,6 @@ struct App::Impl {
     } catch (const std::exception& e) {
       MINDER_LOG(warn, "recognition") << "model not saved: " << e.what();
     }
-  }
-
-  bool track_alive(int id) {
-    std::lock_guard lock(latest_mutex);
-    return live_tracks.count(id) != 0;
   }
 
   void set_follow_track(std::optional<int> t) {
@@ -401,18 +383,6 @@ struct App::Impl {
             {"subscribed_by_default", "every topic except frames"}};
   }
 
-  json latest_tracks() {
-    std::lock_guard lock(latest_mutex);
-    return latest.is_null() ? json{{"type", "tracks"}, {"seq", 0}, {"t", 0.0}, {"tracks", json::array()}, {"detections", json::array()}}
-                            : latest;
-  }
-
-  json current_attention() {
-    std::lock_guard lock(latest_mutex);
-    return latest_attention.is_null() ? json{{"type", "attention_state"}, {"seq", 0}, {"t", 0.0}, {"attention", json::array()}}
-                                      : latest_attention;
-  }
-
   // Paper 2's fastest followable speed from the measured frame interval (null without control).
   json velocity_bound() const {
     const auto c = robot_control.load();
@@ -518,10 +488,7 @@ struct App::Impl {
   std::unique_ptr<FrameCapture> capture;
   std::string capture_error;
   std::unique_ptr<SceneWatcher> scene;
-  std::mutex latest_mutex;
-  json latest;
-  json latest_attention;
-  std::set<int> live_tracks;
+  LatestFrame latest;  // the REST snapshots of the newest frame
   TrackCorrections corrections;
   std::unique_ptr<Enrolment> enrolment;
   std::unique_ptr<TrackSampler> sampler;
