@@ -1,5 +1,7 @@
 #include <minder/server/people/persons_message.hpp>
 
+#include <minder/server/stream_messages.hpp>
+
 #include <cmath>
 #include <numbers>
 
@@ -11,21 +13,12 @@ using nlohmann::json;
 double cm(double m) { return std::round(m * 100.0) / 100.0; }
 double milli(double v) { return std::round(v * 1000.0) / 1000.0; }
 
-const char* role_name(core::Role r) {
-  switch (r) {
-    case core::Role::master: return "master";
-    case core::Role::known: return "known";
-    case core::Role::stranger: return "stranger";
-  }
-  return "stranger";
-}
-
 json identity_json(const PersonIdentityState& s, double now_s) {
   if (!s.identity) return nullptr;
   const auto& i = *s.identity;
   return {{"person_id", i.person_id},
           {"name", i.name},
-          {"role", role_name(i.role)},
+          {"role", to_string(i.role)},
           {"share", milli(i.share)},
           {"source", s.confirmed_now ? "face" : "held"},
           {"held_s", std::round(std::max(0.0, now_s - s.confirmed_t) * 10.0) / 10.0}};
