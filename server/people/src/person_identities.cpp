@@ -1,6 +1,6 @@
 #include <minder/server/people/person_identities.hpp>
 
-#include <minder/core/control/controller.hpp>
+#include <minder/core/people/camera_bearing.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -11,9 +11,7 @@
 namespace minder::server {
 
 double face_bearing_deg(const cv::Rect2f& box, int frame_width, double hfov_deg, double pan_deg) {
-  const double cx = box.x + box.width / 2.0;
-  // As the control loop aims the laser: image right and pan right are clockwise, negative bearings.
-  return -(pan_deg + core::control::pixel_to_angle_deg(cx, frame_width, hfov_deg));
+  return core::people::camera_bearing_deg(box.x + box.width / 2.0, frame_width, hfov_deg, pan_deg);
 }
 
 double bearing_deg_of(const Eigen::Vector2d& p) { return std::atan2(p.y(), p.x()) * 180.0 / std::numbers::pi; }

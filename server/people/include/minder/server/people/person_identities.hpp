@@ -54,7 +54,7 @@ struct PersonIdentityState {
   bool confirmed_now = false;              // the face paired on the latest frame showed it
 };
 
-// A face's bearing from the robot: its box centre's angle off the optical axis (the camera
+// A face's bearing from the robot: core::people::camera_bearing_deg of its box centre (the camera
 // model's horizontal field of view) plus the head's pan (positive = to the right, as the PTZ
 // reports it).
 [[nodiscard]] double face_bearing_deg(const cv::Rect2f& box, int frame_width, double hfov_deg, double pan_deg);
