@@ -113,6 +113,21 @@ TEST(BodyAppearance, TorsoMostlyOutsideTheImageIsNotSeen) {
             0.0);
 }
 
+TEST(BodyAppearance, IdentifiesTheWearerOnlyWhenAheadOfTheOthers) {
+  const auto torso = people::torso_box(cv::Rect2f(face_of({100, 24, kRedShirt})));
+  const auto of = [&](const Clothes& c, double light = 1.0) {
+    return people::describe(people::bin_colours(scene({{100, 24, c}}, light)), torso);
+  };
+  const auto red = of(kRedShirt), blue = of(kBlueShirt), green = of(kGreenStriped);
+  EXPECT_EQ(people::identify(of(kRedShirt, 0.7), {&blue, &red, &green}), 1u);
+  EXPECT_EQ(people::identify(of(kGreenStriped), {&blue, &red, &green}), 2u);
+  // Two people dressed alike: neither is named.
+  EXPECT_FALSE(people::identify(of(kRedShirt), {&red, &red}).has_value());
+  // Nobody known wears it.
+  EXPECT_FALSE(people::identify(of(kRedShirt), {&blue, &green}).has_value());
+  EXPECT_FALSE(people::identify(red, {}).has_value());
+}
+
 TEST(BodyModel, IgnoresAnOccluderOnceReadyAndRelearnsWhenTheChangeLasts) {
   people::LearningParams params;
   params.relearn_after = 4;

@@ -96,6 +96,23 @@ double similarity(const BodyAppearance& a, const BodyAppearance& b) {
   return shared ? sum / shared : 0.0;
 }
 
+std::optional<std::size_t> identify(const BodyAppearance& view, const std::vector<const BodyAppearance*>& people,
+                                    const IdentifyParams& params) {
+  std::optional<std::size_t> best;
+  double best_s = 0.0, second = 0.0;
+  for (std::size_t i = 0; i < people.size(); ++i) {
+    const double s = similarity(view, *people[i]);
+    if (!best || s > best_s) {
+      if (best) second = best_s;
+      best = i, best_s = s;
+    } else {
+      second = std::max(second, s);
+    }
+  }
+  if (!best || best_s < params.min_similarity || best_s - second < params.margin) return std::nullopt;
+  return best;
+}
+
 bool BodyModel::learn(const BodyAppearance& view) {
   if (!view.seen()) return false;
   if (samples_ == 0) {

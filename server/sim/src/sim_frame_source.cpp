@@ -91,6 +91,7 @@ SimFrameSource::SimFrameSource(SimRobot& robot, SimCameraParams params, AfterSte
   const std::size_t n = robot_.world().people().size();
   for (std::size_t i = 0; i < n; ++i) faces_.push_back(crops[i % crops.size()]);
   for (std::size_t i = n; i < crops.size(); ++i) unworn_.push_back(crops[i]);
+  wardrobe_ = dress(n, params_.seed);
 }
 
 const cv::Mat& SimFrameSource::face_of(std::size_t person) const { return faces_.at(person); }
@@ -101,9 +102,11 @@ std::optional<core::Frame> SimFrameSource::next() {
   return core::Frame{seq_++, robot_.world().time(), render()};
 }
 
-cv::Mat SimFrameSource::render() const { return render_view(robot_.world(), robot_.head(), params_.camera, faces_); }
+cv::Mat SimFrameSource::render() const { return render_view(robot_.world(), robot_.head(), params_.camera, faces_, wardrobe_);
+}
 
-cv::Mat render_view(const World& w, const HeadPose& head, const CameraModel& cam, const std::vector<cv::Mat>& faces) {
+cv::Mat render_view(const World& w, const HeadPose& head, const CameraModel& cam, const std::vector<cv::Mat>& faces,
+                    const Wardrobe& wardrobe) {
   cv::Mat img(cam.height, cam.width, CV_8UC3);
   // Floor below the horizon, wall above; the horizon moves with the tilt.
   const double focal = cam.width / 2.0 / std::tan(cam.hfov_deg / 2.0 * kRad);
@@ -124,7 +127,7 @@ cv::Mat render_view(const World& w, const HeadPose& head, const CameraModel& cam
     const double u = face->u, v = face->v;
     const Silhouette drawn = silhouette(p, *face);
     const int fs = drawn.head.width;
-    cv::rectangle(img, drawn.body, cv::Scalar(60 + 30 * (i % 3), 70 + 40 * (i % 2), 140), cv::FILLED);
+    draw_body(img, drawn.body, p, face->pixels_per_m, wardrobe.outfits.at(i), wardrobe.light.at(p.x, p.y));
     const cv::Rect head_box = drawn.head;
     const double toward = std::atan2(w.robot().y - p.y, w.robot().x - p.x) / kRad;
     double off = std::fmod(std::abs(p.facing_deg - toward) + 360.0, 360.0);
@@ -149,7 +152,7 @@ StandingView standing_view(const cv::Mat& face, double height_m, double distance
   p.x = distance_m + WorldParams{}.robot_half_m + p.radius_m, p.y = side_m, p.height_m = height_m;
   const World w(WorldParams{}, Pose{0.0, 0.0, 0.0}, {p});
   const HeadPose head{0.0, std::atan2(face_centre_height(p) - w.params().camera_height_m, p.x) / kRad};
-  StandingView v{render_view(w, head, camera, {face}), {}};
+  StandingView v{render_view(w, head, camera, {face}, Wardrobe{{Outfit{}}, RoomLight{}}), {}};
   if (const auto f = project(w, head, p.x, p.y, face_centre_height(p), camera)) {
     const float side = static_cast<float>(kFaceCropM * kFaceBoxShareOfCrop * f->pixels_per_m);
     v.face = cv::Rect2f(static_cast<float>(f->u) - side / 2, static_cast<float>(f->v) - side / 2, side, side);

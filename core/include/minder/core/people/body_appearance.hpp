@@ -26,15 +26,19 @@ struct AppearanceParams {
   int value_bins = 4;        // for the achromatic pixels only
   int min_saturation = 60;   // 0–255: below, a pixel's hue is noise and it counts as grey
   int min_value = 45;        // 0–255: below, too dark for a hue (black)
-  int stripes = 2;           // horizontal bands of the torso, top to bottom
+  // Horizontal bands of the body box, top to bottom: with the default geometry two on the shirt
+  // and one on the trousers, so a lemon shirt in the shade over grey trousers is not an olive
+  // one over blue jeans.
+  int stripes = 3;
 };
 
-// Where the torso lies relative to a face box, in face sizes: below the chin by `gap_faces`
-// (the neck), `height_faces` tall and `width_faces` wide, centred under the face. Inside the
-// shoulders, so a person standing before a wall shows little of it.
+// Where the body box lies relative to a face box, in face sizes: below the chin by `gap_faces`
+// (the neck), `height_faces` tall and `width_faces` wide, centred under the face. With a face
+// box of 18 cm: from the shoulders to mid-thigh (chin to hip is about three face boxes), and
+// inside the shoulders, so a person standing before a wall shows little of it.
 struct TorsoGeometry {
   double gap_faces = 0.4;
-  double height_faces = 2.4;
+  double height_faces = 4.5;
   double width_faces = 1.6;
 };
 
@@ -63,6 +67,16 @@ struct BodyAppearance {
 // Mean Bhattacharyya coefficient over the stripes seen in both, 0–1 (1 = the same colours);
 // 0 when they share no stripe.
 [[nodiscard]] double similarity(const BodyAppearance& a, const BodyAppearance& b);
+
+// Whose clothes a view shows, among several people's appearances: the most similar, when it is
+// similar enough and ahead of the runner-up by `margin` (two people in much the same clothes are
+// told apart by neither). nullopt otherwise.
+struct IdentifyParams {
+  double min_similarity = 0.7;
+  double margin = 0.05;
+};
+[[nodiscard]] std::optional<std::size_t> identify(const BodyAppearance& view, const std::vector<const BodyAppearance*>& people,
+                                                  const IdentifyParams& params = {});
 
 struct LearningParams {
   // Each new view weighs this much in the model once it is established (the mean of the views

@@ -17,6 +17,7 @@
 #include <opencv2/core.hpp>
 
 #include <minder/core/source/frame_source.hpp>
+#include <minder/server/sim/clothing.hpp>
 #include <minder/server/sim/sim_robot.hpp>
 
 namespace minder::server::sim {
@@ -57,11 +58,12 @@ struct Silhouette {
 
 // The view of the head camera of `world`'s robot with the head at `head`: floor and wall, the
 // people present (far to near) with face `faces[i]` on person i (a face turned more than 100°
-// away shows the back of the head). Pure.
+// away shows the back of the head) and the clothes `wardrobe.outfits[i]`, lit as the wardrobe's
+// room light lights them where they stand. Pure.
 [[nodiscard]] cv::Mat render_view(const World& world, const HeadPose& head, const CameraModel& cam,
-                                  const std::vector<cv::Mat>& faces);
+                                  const std::vector<cv::Mat>& faces, const Wardrobe& wardrobe);
 
-// A person wearing `face` standing `distance_m` in front of the robot (body to front edge),
+// A person wearing `face` (and the default Outfit, in full light) standing `distance_m` in front of the robot (body to front edge),
 // `side_m` to its left, facing it, the head tilted to the face: the view and the face's box.
 struct StandingView {
   cv::Mat image;
@@ -89,6 +91,8 @@ class SimFrameSource final : public core::FrameSource {
   [[nodiscard]] const cv::Mat& face_of(std::size_t person) const;
   [[nodiscard]] const std::vector<cv::Mat>& unworn_faces() const { return unworn_; }
   [[nodiscard]] const CameraModel& camera() const { return params_.camera; }
+  // The people's clothes and the room's light (dress() of the seed).
+  [[nodiscard]] const Wardrobe& wardrobe() const { return wardrobe_; }
   // Renders the current view without advancing time.
   [[nodiscard]] cv::Mat render() const;
 
@@ -98,6 +102,7 @@ class SimFrameSource final : public core::FrameSource {
   AfterStep after_step_;
   std::vector<cv::Mat> faces_;   // per person index
   std::vector<cv::Mat> unworn_;
+  Wardrobe wardrobe_;
   std::uint64_t seq_ = 0;
 };
 
