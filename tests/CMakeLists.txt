@@ -94,6 +94,7 @@ minder_test_links(server
   image_header minder::gallery
   laser_people minder::people minder::eval
   person_identities minder::people
+  body_evidence minder::people
   people_config minder::people
   people_service minder::people minder::eval
   stranger_book minder::gallery

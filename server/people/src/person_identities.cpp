@@ -1,6 +1,7 @@
 #include <minder/server/people/person_identities.hpp>
 
 #include <minder/core/people/camera_bearing.hpp>
+#include <minder/server/people/body_evidence.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -26,7 +27,7 @@ double bearing_gap_deg(double a, double b) {
 }  // namespace
 
 void PersonIdentities::on_faces(const std::vector<PersonAt>& people, const std::vector<FaceSighting>& faces, double t) {
-  for (auto& [id, s] : states_) s.face_track.reset(), s.confirmed_now = false;
+  for (auto& [id, s] : states_) s.face_track.reset(), s.confirmed_now = false, s.body_confirmed_now = false;
   for (const auto& p : people) states_.try_emplace(p.id);
   // Closest bearings first, one to one. The gap decides alone: a nearer person hides a further
   // one at the same bearing, and the laser sees only the nearer one's legs there anyway.
@@ -48,10 +49,38 @@ void PersonIdentities::on_faces(const std::vector<PersonAt>& people, const std::
       for (auto& [id, other] : states_)
         if (id != people[p].id && other.identity && other.identity->person_id == who->person_id) other.identity.reset();
       s.identity = *who;
+      named_[who->person_id] = *who;
       s.confirmed_t = t;
       s.confirmed_now = true;
     } else if (faces[f].stranger_votes >= params_.stranger_votes) {
       s.identity.reset();
+    }
+  }
+}
+
+void PersonIdentities::on_bodies(const std::vector<PersonAt>& people, const std::vector<BodyClaim>& claims, double t) {
+  std::set<int> taken;
+  for (const auto& claim : claims) {
+    // The nearest bearing among the people no face is paired with: a face is better evidence.
+    const PersonAt* best = nullptr;
+    double best_gap = params_.gate_deg;
+    for (const auto& p : people)
+      if (const auto it = states_.find(p.id); it != states_.end() && !it->second.face_track && !taken.count(p.id))
+        if (const double gap = bearing_gap_deg(claim.bearing_deg, bearing_deg_of(p.position)); gap <= best_gap)
+          best = &p, best_gap = gap;
+    if (!best) continue;
+    taken.insert(best->id);
+    auto& s = states_[best->id];
+    const auto held_elsewhere = std::any_of(states_.begin(), states_.end(), [&](const auto& e) {
+      return e.first != best->id && e.second.identity && e.second.identity->person_id == claim.person_id;
+    });
+    if (s.identity && s.identity->person_id == claim.person_id) {
+      s.confirmed_t = t, s.body_confirmed_now = true;
+    } else if (s.identity) {
+      s.identity.reset();
+    } else if (const auto known = named_.find(claim.person_id); known != named_.end() && !held_elsewhere) {
+      s.identity = known->second;
+      s.confirmed_t = t, s.body_confirmed_now = true;
     }
   }
 }

@@ -9,6 +9,11 @@
 //     that recognition calls a stranger on at least `stranger_votes` votes,
 //   - the same identity is confirmed on another person (one person has one body), or
 //   - no face has confirmed it for `identity_hold_s`.
+// Body appearance (on_bodies(), after on_faces() of the same frame) is evidence for the people no
+// face is paired with: a body claimed as a person's identity (BodyEvidence) at their bearing
+// re-confirms that identity, or gives it back to a person holding none when no one else holds
+// it (the laser track that carried it ended in an occlusion); a body claimed as anyone else's
+// drops the person's identity.
 //
 // Bearings: degrees, 0 ahead, counter-clockwise (left) positive, from the robot; positions in the
 // robot's frame (x ahead, y left), metres. Times in seconds on one monotonic clock of the caller.
@@ -50,9 +55,12 @@ struct PersonAt {
 struct PersonIdentityState {
   std::optional<int> face_track;           // the face paired with the person on the latest frame
   std::optional<PersonIdentity> identity;  // carried from a face
-  double confirmed_t = 0.0;                // when a face last showed that identity
+  double confirmed_t = 0.0;                // when a face (or the body) last showed that identity
   bool confirmed_now = false;              // the face paired on the latest frame showed it
+  bool body_confirmed_now = false;         // the body on the latest frame showed it
 };
+
+struct BodyClaim;
 
 // A face's bearing from the robot: core::people::camera_bearing_deg of its box centre (the camera
 // model's horizontal field of view) plus the head's pan (positive = to the right, as the PTZ
@@ -67,6 +75,8 @@ class PersonIdentities {
 
   // One frame's faces at time t against the people where the laser places them now.
   void on_faces(const std::vector<PersonAt>& people, const std::vector<FaceSighting>& faces, double t);
+  // The same frame's body claims (see above); people unknown to on_faces() are ignored.
+  void on_bodies(const std::vector<PersonAt>& people, const std::vector<BodyClaim>& claims, double t);
   // The laser's live people: everyone else is forgotten; identities past their hold are dropped.
   void retain(const std::vector<int>& person_ids, double t);
 
@@ -76,6 +86,7 @@ class PersonIdentities {
  private:
   IdentityParams params_;
   std::map<int, PersonIdentityState> states_;
+  std::map<std::int64_t, PersonIdentity> named_;  // every identity a face has shown, as last shown
 };
 
 }  // namespace minder::server
