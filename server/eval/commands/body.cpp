@@ -56,6 +56,11 @@ nlohmann::json run(const minder::eval::Args& args) {
   if (!(o.learn_s > 0 && o.learn_s < o.duration_s)) throw UsageError("--learn must be in (0, duration) seconds");
   o.search.min_similarity = args.number_or("min-similarity", o.search.min_similarity);
   if (!(o.search.min_similarity > 0 && o.search.min_similarity < 1)) throw UsageError("--min-similarity must be in (0, 1)");
+  o.identify.min_similarity = args.number_or("confirm-similarity", o.identify.min_similarity);
+  o.identify.margin = args.number_or("margin", o.identify.margin);
+  if (!(o.identify.min_similarity > 0 && o.identify.min_similarity < 1))
+    throw UsageError("--confirm-similarity must be in (0, 1)");
+  if (!(o.identify.margin >= 0 && o.identify.margin < 1)) throw UsageError("--margin must be in [0, 1)");
   const auto faces = sim::load_face_crops(args.str_or("faces", sim::kDefaultFaceDir));
 
   nlohmann::json rows = nlohmann::json::array();
@@ -74,13 +79,16 @@ nlohmann::json run(const minder::eval::Args& args) {
           {"total", total.summary()},
           {"duration_s", o.duration_s},
           {"learn_s", o.learn_s},
-          {"min_similarity", o.search.min_similarity}};
+          {"min_similarity", o.search.min_similarity},
+          {"confirm_similarity", o.identify.min_similarity},
+          {"margin", o.identify.margin}};
 }
 
 const minder::eval::Registration kBody{
     {"body",
-     "[--scenarios follow,crowd,household] [--seeds 1,2,3] [--duration S] [--learn S] [--min-similarity X] [--faces DIR]",
-     {"scenarios", "seeds", "duration", "learn", "min-similarity", "faces"},
+     "[--scenarios follow,crowd,household] [--seeds 1,2,3] [--duration S] [--learn S] [--min-similarity X] [--confirm-similarity X] "
+     "[--margin X] [--faces DIR]",
+     {"scenarios", "seeds", "duration", "learn", "min-similarity", "confirm-similarity", "margin", "faces"},
      {},
      run}};
 

@@ -70,10 +70,11 @@ struct BodyAppearance {
 
 // Whose clothes a view shows, among several people's appearances: the most similar, when it is
 // similar enough and ahead of the runner-up by `margin` (two people in much the same clothes are
-// told apart by neither). nullopt otherwise.
+// told apart by neither). nullopt otherwise. The defaults trade some confirmations for fewer
+// wrong ones: a person whose identity is in doubt is never followed.
 struct IdentifyParams {
-  double min_similarity = 0.7;
-  double margin = 0.05;
+  double min_similarity = 0.8;
+  double margin = 0.1;
 };
 [[nodiscard]] std::optional<std::size_t> identify(const BodyAppearance& view, const std::vector<const BodyAppearance*>& people,
                                                   const IdentifyParams& params = {});
