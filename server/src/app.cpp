@@ -166,7 +166,7 @@ struct App::Impl {
     const core::FrameResult& r = outcome.result;
     stats.on_processed(r, std::chrono::steady_clock::now());
     metrics.on_frame(r);
-    people->on_frame(r);
+    people->on_frame(r, cf.frame.image);
     json control_message = nullptr;
     if (auto c = robot_control.load()) control_message = c->loop.decide(r);
     std::vector<StreamMessage> messages = messages_of_frame.of(outcome, control_message);

@@ -1,18 +1,21 @@
 // The people service end to end on a simulated SCIP 2.0 laser behind a pty (the real driver):
 // it tracks the standing person the simulator renders, pairs the person with a face at its
 // bearing and carries the face's identity, holds it once the face is gone, takes a contradicting
-// identity, caps the stream's rate and reports "off" when disabled.
+// identity, keeps it by the person's clothes past the face's hold (people.body_appearance), caps
+// the stream's rate and reports "off" when disabled.
 #include <minder/api/broadcaster.hpp>
 #include <minder/hardware/devices.hpp>
 #include <minder/hardware/sim/laser_devices.hpp>
 #include <minder/server/people/people_service.hpp>
 
 #include <boost/asio/thread_pool.hpp>
+#include <opencv2/imgproc.hpp>
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cmath>
 #include <numbers>
+#include <thread>
 
 #include "support/hw_wait.hpp"
 #include "support/standing_person.hpp"
@@ -50,6 +53,16 @@ minder::core::FrameResult frame_with(std::vector<minder::core::Track> tracks) {
   r.height = 480;
   r.tracks = std::move(tracks);
   return r;
+}
+
+// The camera's view of a person in a red shirt and blue jeans under the face box `face` (whether
+// or not the face itself is in view: the body is drawn the same).
+cv::Mat dressed_under(const cv::Rect2f& face) {
+  cv::Mat img(480, kWidth, CV_8UC3, cv::Scalar(175, 180, 180));
+  const int cx = static_cast<int>(face.x + face.width / 2), top = static_cast<int>(face.y + face.height);
+  cv::rectangle(img, cv::Rect(cx - 45, top, 90, 130), cv::Scalar(40, 30, 170), cv::FILLED);
+  cv::rectangle(img, cv::Rect(cx - 38, top + 130, 76, 480), cv::Scalar(130, 80, 40), cv::FILLED);
+  return img;
 }
 
 class PeopleServiceTest : public ::testing::Test {
@@ -136,6 +149,36 @@ TEST_F(PeopleServiceTest, TracksThePersonAndCarriesTheIdentityOfTheFaceAtItsBear
   const json bob = person_when([](const json& q) { return q["identity"]["name"] == "bob"; },
                                [&] { service->on_frame(frame_with({face_at(7, bearing - 1.0, 12, "bob")})); });
   EXPECT_EQ(bob["face_track"], 7);
+}
+
+TEST_F(PeopleServiceTest, BodyAppearanceKeepsTheIdentityPastTheFacesHold) {
+  PeopleSettings s;
+  s.people.body_appearance = true;
+  s.people.identity.identity_hold_s = 1.0;
+  start(s);
+  (void)person_when([](const json&) { return true; });
+  const double bearing = std::atan2(kPerson.y(), kPerson.x()) * 180.0 / std::numbers::pi;
+  const auto face = face_at(5, bearing + 2.0, 11, "ann");
+  const cv::Mat view = dressed_under(face.box);
+  (void)person_when([](const json& q) { return q["identity"].is_object() && q["identity"]["source"] == "face"; },
+                    [&] { service->on_frame(frame_with({face}), view); });
+  for (int i = 0; i < 5; ++i) service->on_frame(frame_with({face}), view);  // the clothes are learned
+  // The face turns away; the body stays in view and re-confirms the identity beyond its hold.
+  const json body = person_when([](const json& q) { return q["identity"].is_object() && q["identity"]["source"] == "body"; },
+                                [&] { service->on_frame(frame_with({}), view); });
+  EXPECT_EQ(body["identity"]["name"], "ann");
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(1500);
+  while (std::chrono::steady_clock::now() < until) {
+    service->on_frame(frame_with({}), view);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  const json kept = person_when([](const json& q) { return q["identity"].is_object(); });
+  EXPECT_EQ(kept["identity"]["name"], "ann");
+  // The body gone too (someone else's clothes in view), the hold runs out.
+  cv::Mat other(480, kWidth, CV_8UC3, cv::Scalar(175, 180, 180));
+  const json dropped = person_when([](const json& q) { return q["identity"].is_null(); },
+                                   [&] { service->on_frame(frame_with({}), other); });
+  EXPECT_TRUE(dropped["identity"].is_null());
 }
 
 TEST_F(PeopleServiceTest, TracksThePersonOnAnLms200) {

@@ -10,6 +10,7 @@ PeopleParams parse_people_config(const nlohmann::json& people, PeopleParams base
   r.boolean("enabled", p.enabled);
   r.number("gate_deg", p.identity.gate_deg, 0, 45, SectionReader::Lower::exclusive);
   r.number("identity_hold_s", p.identity.identity_hold_s, 0, 3600);
+  r.boolean("body_appearance", p.body_appearance);
   r.number("max_rate_hz", p.max_rate_hz, 0, 50, SectionReader::Lower::exclusive);
   r.finish();
   return p;

@@ -4,6 +4,7 @@
 #include <minder/core/people/person_tracker.hpp>
 #include <minder/hardware/devices.hpp>
 #include <minder/server/control/control_config.hpp>
+#include <minder/server/people/body_evidence.hpp>
 #include <minder/server/people/laser_scan.hpp>
 #include <minder/server/people/person_identities.hpp>
 #include <minder/server/people/persons_message.hpp>
@@ -37,6 +38,9 @@ constexpr double kFaceStaleS = 0.5;
 // The rate cap lets a message through this much early: scans arrive with jitter, and a scanner
 // exactly at the cap would otherwise lose every other scan.
 constexpr double kRateSlack = 0.8;
+// Looking for every known body costs milliseconds per person: five times a second keeps an
+// identity re-confirmed well within any hold while leaving the strand free for the scans.
+constexpr double kBodyClaimPeriodS = 0.2;
 
 std::optional<PersonIdentity> identity_of(const core::Identity& i) {
   if (!i.person_id) return std::nullopt;
@@ -48,7 +52,7 @@ std::optional<PersonIdentity> identity_of(const core::Identity& i) {
 struct PeopleService::Impl {
   Impl(const net::any_io_executor& pool, PeopleSettings s, DevicesSource d, std::shared_ptr<api::Broadcaster> b)
       : strand(net::make_strand(pool)), timer(strand), settings(std::move(s)), devices(std::move(d)),
-        broadcaster(std::move(b)), identities(settings.people.identity) {}
+        broadcaster(std::move(b)), identities(settings.people.identity), body_on(settings.people.body_appearance) {}
 
   double now_s() const { return std::chrono::duration<double>(Clock::now() - epoch).count(); }
 
@@ -100,6 +104,15 @@ struct PeopleService::Impl {
     identities.on_faces(positions(tracker.people()), seen, t);
   }
 
+  // The frame's bodies (after faces() of the same frame): learning, then claims when due.
+  void bodies(const std::vector<NamedFace>& named, const cv::Mat& image, const core::people::CameraView& camera, double t) {
+    const auto binned = core::people::bin_colours(image, body.params().appearance);
+    body.learn(binned, named);
+    if (last_claims_t && t - *last_claims_t < kBodyClaimPeriodS) return;
+    last_claims_t = t;
+    identities.on_bodies(positions(tracker.people()), body.claims(binned, camera, named), t);
+  }
+
   static std::vector<PersonAt> positions(const std::vector<core::people::PersonTrack>& people) {
     std::vector<PersonAt> out;
     for (const auto& p : people) out.push_back({p.id, p.position});
@@ -123,14 +136,18 @@ struct PeopleService::Impl {
   std::string laser;
   core::people::PersonTracker tracker;
   PersonIdentities identities;
+  BodyEvidence body;
+  std::optional<double> last_claims_t;
   double faces_t = -1e9;
   std::optional<double> last_published;
   std::uint64_t scan_seq = 0;
   std::uint64_t frame_seq = 0;  // of the latest frame on_frame gave
   double frame_t = 0.0;
   Clock::time_point epoch = Clock::now();
-  // the camera's field of view, read by on_frame on the perception strand
+  // the camera's field of view and whether body appearance is on, read by on_frame on the
+  // perception strand
   std::atomic<double> hfov_deg{settings.hfov_deg};
+  std::atomic<bool> body_on;
   // under mu
   mutable std::mutex mu;
   json latest = no_persons_message(false);
@@ -164,7 +181,7 @@ void PeopleService::schedule() {
   });
 }
 
-void PeopleService::on_frame(const core::FrameResult& frame) {
+void PeopleService::on_frame(const core::FrameResult& frame, const cv::Mat& image) {
   if (impl_->stopped) return;
   const auto d = impl_->devices();
   const auto ptz = d ? d->ptz() : std::nullopt;
@@ -175,13 +192,25 @@ void PeopleService::on_frame(const core::FrameResult& frame) {
     if (t.state == core::TrackState::confirmed)
       seen.push_back({t.id, face_bearing_deg(t.box, frame.width, hfov, pan), identity_of(t.identity),
                       !t.identity.person_id && t.identity.role == core::Role::stranger ? t.identity.votes : 0});
-  net::post(impl_->strand, [self = shared_from_this(), seen = std::move(seen), t = impl_->now_s(), seq = frame.seq, ft = frame.t] {
-    if (!self->impl_->stopped) self->impl_->faces(seen, t, seq, ft);
+  std::vector<NamedFace> named;
+  cv::Mat copy;  // the frame's buffer belongs to the frame path
+  if (impl_->body_on.load() && !image.empty() && image.type() == CV_8UC3) {
+    copy = image.clone();
+    for (const auto& t : frame.tracks)
+      if (t.state == core::TrackState::confirmed && t.identity.person_id) named.push_back({*t.identity.person_id, t.box});
+  }
+  const core::people::CameraView camera{frame.width, hfov, pan};
+  net::post(impl_->strand, [self = shared_from_this(), seen = std::move(seen), named = std::move(named), copy, camera,
+                            t = impl_->now_s(), seq = frame.seq, ft = frame.t] {
+    if (self->impl_->stopped) return;
+    self->impl_->faces(seen, t, seq, ft);
+    if (!copy.empty()) self->impl_->bodies(named, copy, camera, t);
   });
 }
 
 void PeopleService::configure(const PeopleSettings& settings) {
   impl_->hfov_deg = settings.hfov_deg;
+  impl_->body_on = settings.people.body_appearance;
   net::post(impl_->strand, [self = shared_from_this(), settings] {
     auto& i = *self->impl_;
     const bool enabled_changed = settings.people.enabled != i.settings.people.enabled;

@@ -27,7 +27,7 @@ double bearing_gap_deg(double a, double b) {
 }  // namespace
 
 void PersonIdentities::on_faces(const std::vector<PersonAt>& people, const std::vector<FaceSighting>& faces, double t) {
-  for (auto& [id, s] : states_) s.face_track.reset(), s.confirmed_now = false, s.body_confirmed_now = false;
+  for (auto& [id, s] : states_) s.face_track.reset(), s.confirmed_now = false;
   for (const auto& p : people) states_.try_emplace(p.id);
   // Closest bearings first, one to one. The gap decides alone: a nearer person hides a further
   // one at the same bearing, and the laser sees only the nearer one's legs there anyway.
@@ -59,6 +59,7 @@ void PersonIdentities::on_faces(const std::vector<PersonAt>& people, const std::
 }
 
 void PersonIdentities::on_bodies(const std::vector<PersonAt>& people, const std::vector<BodyClaim>& claims, double t) {
+  for (auto& [id, s] : states_) s.body_confirmed_now = false;
   std::set<int> taken;
   for (const auto& claim : claims) {
     // The nearest bearing among the people no face is paired with: a face is better evidence.

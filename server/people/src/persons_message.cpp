@@ -27,7 +27,7 @@ json identity_json(const PersonIdentityState& s, double now_s) {
           {"name", i.name},
           {"role", role_name(i.role)},
           {"share", milli(i.share)},
-          {"source", s.confirmed_now ? "face" : "held"},
+          {"source", s.confirmed_now ? "face" : s.body_confirmed_now ? "body" : "held"},
           {"held_s", std::round(std::max(0.0, now_s - s.confirmed_t) * 10.0) / 10.0}};
 }
 

@@ -6,7 +6,10 @@
 // latest frame (PersonIdentities) and publishes the `persons` stream message, at most
 // `max_rate_hz` times a second. on_frame() gives it each processed frame: the faces' bearings are
 // taken there (box centre, the camera's horizontal field of view, the PTZ pan read at that
-// moment) and posted, so the perception strand never waits for the tracker.
+// moment) and posted, so the perception strand never waits for the tracker. With
+// `people.body_appearance` on, the frame's image goes along: on the strand the torsos under the
+// named faces are learned and, at most five times a second, the known bodies are looked for and
+// their claims given to PersonIdentities::on_bodies (body_evidence.hpp).
 //
 // A new device set (devices restarted) starts a new tracker. With `people.enabled` false or no
 // laser configured nothing is tracked and the snapshot says so.
@@ -57,8 +60,9 @@ class PeopleService : public std::enable_shared_from_this<PeopleService> {
 
   void start();
   void stop();
-  // A processed frame (from the perception strand): its faces' bearings, posted. Returns at once.
-  void on_frame(const core::FrameResult& frame);
+  // A processed frame (from the perception strand): its faces' bearings, posted, and a copy of
+  // `image` (the frame's BGR image) when body appearance is on. Returns at once.
+  void on_frame(const core::FrameResult& frame, const cv::Mat& image = {});
   void configure(const PeopleSettings& settings);
 
   // The latest `persons` message (GET /api/v1/persons).

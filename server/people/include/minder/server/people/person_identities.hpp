@@ -57,7 +57,7 @@ struct PersonIdentityState {
   std::optional<PersonIdentity> identity;  // carried from a face
   double confirmed_t = 0.0;                // when a face (or the body) last showed that identity
   bool confirmed_now = false;              // the face paired on the latest frame showed it
-  bool body_confirmed_now = false;         // the body on the latest frame showed it
+  bool body_confirmed_now = false;         // the latest on_bodies() claims showed it
 };
 
 struct BodyClaim;
