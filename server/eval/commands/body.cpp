@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <iostream>
-#include <sstream>
 
 #include <minder/eval/body/body_reid.hpp>
 #include <minder/server/sim/scenarios.hpp>
@@ -16,17 +15,9 @@ namespace {
 using minder::eval::UsageError;
 namespace sim = minder::server::sim;
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 std::vector<unsigned> seeds_of(const std::string& s) {
   std::vector<unsigned> out;
-  for (const auto& item : split(s)) {
+  for (const auto& item : minder::eval::split_list(s)) {
     try {
       std::size_t used = 0;
       const long long v = std::stoll(item, &used);
@@ -43,7 +34,7 @@ std::vector<unsigned> seeds_of(const std::string& s) {
 }
 
 nlohmann::json run(const minder::eval::Args& args) {
-  const auto scenarios = split(args.str_or("scenarios", "follow,crowd,household"));
+  const auto scenarios = minder::eval::split_list(args.str_or("scenarios", "follow,crowd,household"));
   for (const auto& s : scenarios)
     if (std::find(sim::kScenarios.begin(), sim::kScenarios.end(), s) == sim::kScenarios.end())
       throw UsageError("--scenarios: unknown scenario '" + s + "'");

@@ -4,12 +4,21 @@
 #include <algorithm>
 #include <charconv>
 #include <iostream>
+#include <sstream>
 
 namespace minder::eval {
 
 std::map<std::string, Command>& commands() {
   static std::map<std::string, Command> table;
   return table;
+}
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
 }
 
 std::string Args::str(const std::string& name) const {

@@ -42,7 +42,6 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <sstream>
 
 namespace {
 
@@ -51,6 +50,7 @@ namespace ctl = minder::core::control;
 namespace rec = minder::core::recognize;
 namespace track = minder::core::track;
 using minder::eval::rss_mb;
+using minder::eval::split_list;
 using minder::eval::UsageError;
 using Clock = std::chrono::steady_clock;
 using nlohmann::json;
@@ -74,14 +74,6 @@ json effective_config(const std::string& text) {
   json config = minder::server::with_defaults(minder::server::config_schema(), minder::eval::config_argument(text));
   minder::server::validate(minder::server::config_schema(), config);
   return config;
-}
-
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  for (std::string item; std::getline(ss, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
 }
 
 // The first `people` subjects of the gallery folders, `samples` images each, trained with the

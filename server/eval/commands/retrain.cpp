@@ -18,7 +18,6 @@
 #include <cmath>
 #include <iostream>
 #include <random>
-#include <sstream>
 
 #include <time.h>
 
@@ -26,6 +25,7 @@ namespace {
 
 namespace rec = minder::core::recognize;
 using Clock = std::chrono::steady_clock;
+using minder::eval::split_list;
 using minder::eval::UsageError;
 
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
@@ -36,14 +36,6 @@ double thread_cpu_ms() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
-}
-
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  for (std::string part; std::getline(ss, part, ',');)
-    if (!part.empty()) out.push_back(part);
-  return out;
 }
 
 // The crop moved by (dx, dy) pixels, edges replicated.

@@ -51,6 +51,9 @@ struct Command {
 
 std::map<std::string, Command>& commands();
 
+// The non-empty items of a comma-separated option value ("a,b,,c" -> a, b, c).
+[[nodiscard]] std::vector<std::string> split_list(const std::string& s);
+
 struct Registration {
   explicit Registration(Command c) { commands().emplace(c.name, std::move(c)); }
 };
