@@ -231,6 +231,20 @@ CHECKS = {
         shown=[Shown("PTZ reversals/min", lambda r: r["ptz_direction_reversals_per_min"]),
                Shown("safety stops", lambda r: r["e_stops"])],
     ),
+    "body": dict(
+        what="body appearance on the simulated household and crowd, seed 1, 40 s (torsos learned for 20 s, then everyone turned away)",
+        needs=[],
+        args=["body", "--scenarios", "household,crowd", "--seeds", "1", "--duration", "40"],
+        figures=[
+            Figure("trials", lambda r: r["total"]["trials"], ">", 0),
+            Figure("found on the right person", lambda r: r["total"]["correct_rate"], ">=", 0.9),
+            Figure("confirmed on someone else", lambda r: r["total"]["confirmed_wrong_person_rate"], "<=", 0.02),
+            Figure("rank-1", lambda r: r["total"]["rank1"], ">=", 0.95),
+            Figure("bearing error p95 (deg)", lambda r: r["total"]["bearing_error_p95_deg"], "<=", 6.0),
+        ],
+        shown=[Shown("confirmed on the right person", lambda r: r["total"]["confirmed_correct_rate"]),
+               Shown("confirmed with the person absent", lambda r: r["total"]["absent_confirmed_false_rate"])],
+    ),
     "load": dict(
         what="minderd under the overload mix: 32 WebSocket clients (8 slow readers), 50 REST/s, "
              "an enrolment cycle a second, synthetic 320x240, 20 s loaded (10 s alone)",
