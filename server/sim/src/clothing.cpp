@@ -12,7 +12,7 @@
 namespace minder::server::sim {
 namespace {
 
-// BGR. No colour with red above green above blue by a margin (the skin rules' region).
+// BGR. No shirt in beige, pink or orange (skin tones).
 const std::array<cv::Scalar, 14> kShirts{{
     {90, 40, 20},     // navy
     {180, 90, 30},    // royal blue

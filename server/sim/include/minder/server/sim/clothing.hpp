@@ -1,8 +1,9 @@
 // What the simulated people wear and how the room lights them: a shirt (plain or with horizontal
 // stripes) and trousers per person, drawn per scenario seed from palettes of everyday clothing
-// colours (none of them skin-coloured, so no shirt passes for a face), and a brightness that
-// varies across the room (a window on one side), so a person's clothes look darker or brighter
-// as they walk. The body is shaded from the shoulders down. Pure.
+// colours (no shirt in beige, pink or orange: skin tones would give the skin-colour detectors
+// shirts to take for faces), and a brightness that varies across the room (a window on one
+// side), so a person's clothes look darker or brighter as they walk. The body is shaded from the
+// shoulders down. Pure.
 #pragma once
 
 #include <optional>
