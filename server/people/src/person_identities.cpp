@@ -1,6 +1,7 @@
 #include <minder/server/people/person_identities.hpp>
 
-#include <minder/core/control/controller.hpp>
+#include <minder/core/people/camera_bearing.hpp>
+#include <minder/server/people/body_evidence.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -11,9 +12,7 @@
 namespace minder::server {
 
 double face_bearing_deg(const cv::Rect2f& box, int frame_width, double hfov_deg, double pan_deg) {
-  const double cx = box.x + box.width / 2.0;
-  // As the control loop aims the laser: image right and pan right are clockwise, negative bearings.
-  return -(pan_deg + core::control::pixel_to_angle_deg(cx, frame_width, hfov_deg));
+  return core::people::camera_bearing_deg(box.x + box.width / 2.0, frame_width, hfov_deg, pan_deg);
 }
 
 double bearing_deg_of(const Eigen::Vector2d& p) { return std::atan2(p.y(), p.x()) * 180.0 / std::numbers::pi; }
@@ -50,10 +49,39 @@ void PersonIdentities::on_faces(const std::vector<PersonAt>& people, const std::
       for (auto& [id, other] : states_)
         if (id != people[p].id && other.identity && other.identity->person_id == who->person_id) other.identity.reset();
       s.identity = *who;
+      named_[who->person_id] = *who;
       s.confirmed_t = t;
       s.confirmed_now = true;
     } else if (faces[f].stranger_votes >= params_.stranger_votes) {
       s.identity.reset();
+    }
+  }
+}
+
+void PersonIdentities::on_bodies(const std::vector<PersonAt>& people, const std::vector<BodyClaim>& claims, double t) {
+  for (auto& [id, s] : states_) s.body_confirmed_now = false;
+  std::set<int> taken;
+  for (const auto& claim : claims) {
+    // The nearest bearing among the people no face is paired with: a face is better evidence.
+    const PersonAt* best = nullptr;
+    double best_gap = params_.gate_deg;
+    for (const auto& p : people)
+      if (const auto it = states_.find(p.id); it != states_.end() && !it->second.face_track && !taken.count(p.id))
+        if (const double gap = bearing_gap_deg(claim.bearing_deg, bearing_deg_of(p.position)); gap <= best_gap)
+          best = &p, best_gap = gap;
+    if (!best) continue;
+    taken.insert(best->id);
+    auto& s = states_[best->id];
+    const auto held_elsewhere = std::any_of(states_.begin(), states_.end(), [&](const auto& e) {
+      return e.first != best->id && e.second.identity && e.second.identity->person_id == claim.person_id;
+    });
+    if (s.identity && s.identity->person_id == claim.person_id) {
+      s.confirmed_t = t, s.body_confirmed_now = true;
+    } else if (s.identity) {
+      s.identity.reset();
+    } else if (const auto known = named_.find(claim.person_id); known != named_.end() && !held_elsewhere) {
+      s.identity = known->second;
+      s.confirmed_t = t, s.body_confirmed_now = true;
     }
   }
 }
