@@ -1,7 +1,9 @@
+#include <minder/server/config/config_schema.hpp>
 #include <minder/server/config/section_reader.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace minder::server {
 
@@ -9,13 +11,48 @@ using nlohmann::json;
 
 namespace {
 
-// Bounds print as the schema writes them (1.01, not 1.010000), so both validators read alike.
-std::string bound(double x) { return std::floor(x) == x && std::abs(x) < 1e15 ? std::to_string(static_cast<long long>(x)) : json(x).dump(); }
+const json& object_schema_at(std::string_view path) {
+  const json* s = &config_schema();
+  while (!path.empty()) {
+    const auto dot = path.find('.');
+    const std::string key(path.substr(0, dot));
+    const auto props = s->find("properties");
+    if (props == s->end() || !props->contains(key)) throw ConfigError(std::string(path), "is not in the config schema");
+    s = &(*props)[key];
+    path = dot == std::string_view::npos ? std::string_view() : path.substr(dot + 1);
+  }
+  return *s;
+}
+
+const json& properties_of(const json& schema, const std::string& path) {
+  const auto it = schema.find("properties");
+  if (it == schema.end() || !it->is_object()) throw ConfigError(path, "has no properties in the config schema");
+  return *it;
+}
+
+// Whether the schema's "type" admits `type` ("" = any); an integer is a number, as in JSON Schema.
+bool allows(const json& prop, std::string_view type) {
+  const auto it = prop.find("type");
+  if (type.empty() || it == prop.end()) return true;
+  const auto admits = [&](const json& t) { return t == type || (type == "number" && t == "integer"); };
+  if (it->is_string()) return admits(*it);
+  return std::any_of(it->begin(), it->end(), admits);
+}
+
+// "a, b" for the message; "" prints as "" so an empty choice stays visible.
+std::string names_of(const json& values) {
+  std::string list;
+  for (const auto& v : values) list += (list.empty() ? "" : ", ") + (v == "" ? std::string("\"\"") : v.is_string() ? v.get<std::string>() : v.dump());
+  return list;
+}
 
 }  // namespace
 
 SectionReader::SectionReader(const json& value, std::string path, Nulls nulls)
-    : value_(value), path_(std::move(path)), nulls_(nulls) {
+    : SectionReader(value, path, object_schema_at(path), nulls) {}
+
+SectionReader::SectionReader(const json& value, std::string path, const json& schema, Nulls nulls)
+    : value_(value), path_(std::move(path)), properties_(properties_of(schema, path_)), nulls_(nulls) {
   if (!value_.is_object()) throw ConfigError(path_, "must be an object");
 }
 
@@ -28,71 +65,101 @@ bool SectionReader::has(const char* key) const {
   return it != value_.end() && !(nulls_ == Nulls::absent && it->is_null());
 }
 
-const json* SectionReader::find(const char* key) {
+const json& SectionReader::property(const char* key, std::string_view type) {
+  const auto it = properties_.find(key);
+  if (it == properties_.end()) fail(key, "is read but not in the config schema");
+  if (!allows(*it, type)) fail(key, "is read as " + std::string(type) + " but the config schema says " + it->at("type").dump());
   read_.emplace_back(key);
+  return *it;
+}
+
+const json* SectionReader::value_of(const char* key, const json& prop) const {
+  const auto it = value_.find(key);
+  if (it != value_.end() && !(nulls_ == Nulls::absent && it->is_null())) return &*it;
+  const auto d = prop.find("default");
+  return d == prop.end() || d->is_null() ? nullptr : &*d;
+}
+
+const json* SectionReader::find(const char* key) {
+  (void)property(key, "");  // any type
   const auto it = value_.find(key);
   if (it == value_.end() || (nulls_ == Nulls::absent && it->is_null())) return nullptr;
   return &*it;
 }
 
+void SectionReader::check_bounds(const char* key, const json& prop, const json& v) const {
+  const double d = v.get<double>();
+  const auto bound = [&](const char* name) -> const json* {
+    const auto it = prop.find(name);
+    return it == prop.end() ? nullptr : &*it;
+  };
+  if (const json* b = bound("exclusiveMinimum"); b && d <= b->get<double>())
+    fail(key, "must be greater than " + b->dump() + ", got " + v.dump());
+  if (const json* b = bound("minimum"); b && d < b->get<double>())
+    fail(key, "must be at least " + b->dump() + ", got " + v.dump());
+  if (const json* b = bound("exclusiveMaximum"); b && d >= b->get<double>())
+    fail(key, "must be less than " + b->dump() + ", got " + v.dump());
+  if (const json* b = bound("maximum"); b && d > b->get<double>())
+    fail(key, "must be at most " + b->dump() + ", got " + v.dump());
+  if (const auto e = prop.find("enum"); e != prop.end() && std::find(e->begin(), e->end(), v) == e->end())
+    fail(key, "must be one of " + names_of(*e) + ", got " + v.dump());
+}
+
 void SectionReader::boolean(const char* key, bool& out) {
-  if (const json* v = find(key)) {
+  if (const json* v = value_of(key, property(key, "boolean"))) {
     if (!v->is_boolean()) fail(key, "must be true or false, got " + v->dump());
     out = v->get<bool>();
   }
 }
 
-std::optional<double> SectionReader::number_at(const char* key, double lo, double hi, Lower lower) {
-  const json* v = find(key);
+std::optional<double> SectionReader::number_at(const char* key) {
+  const json& prop = property(key, "number");
+  const json* v = value_of(key, prop);
   if (!v) return std::nullopt;
   if (!v->is_number()) fail(key, "must be a number, got " + v->dump());
-  const double d = v->get<double>();
-  if (!std::isfinite(d)) fail(key, "must be finite");
-  if (lower == Lower::exclusive && d <= lo) fail(key, "must be greater than " + bound(lo) + ", got " + v->dump());
-  if (d < lo) fail(key, "must be at least " + bound(lo) + ", got " + v->dump());
-  if (d > hi) fail(key, "must be at most " + bound(hi) + ", got " + v->dump());
-  return d;
+  if (!std::isfinite(v->get<double>())) fail(key, "must be finite");
+  check_bounds(key, prop, *v);
+  return v->get<double>();
 }
 
-void SectionReader::number(const char* key, double& out, double lo, double hi, Lower lower) {
-  if (const auto d = number_at(key, lo, hi, lower)) out = *d;
+void SectionReader::number(const char* key, double& out) {
+  if (const auto d = number_at(key)) out = *d;
 }
 
-void SectionReader::number(const char* key, float& out, double lo, double hi, Lower lower) {
-  if (const auto d = number_at(key, lo, hi, lower)) out = static_cast<float>(*d);
+void SectionReader::number(const char* key, float& out) {
+  if (const auto d = number_at(key)) out = static_cast<float>(*d);
 }
 
-void SectionReader::optional_number(const char* key, std::optional<double>& out, double lo, double hi, Lower lower) {
-  const auto it = value_.find(key);
-  if (it != value_.end() && it->is_null()) {
-    read_.emplace_back(key);
-    out.reset();
+void SectionReader::optional_number(const char* key, std::optional<double>& out) {
+  out.reset();
+  if (const auto it = value_.find(key); it != value_.end() && it->is_null()) {
+    (void)property(key, "null");
     return;
   }
-  if (const auto d = number_at(key, lo, hi, lower)) out = *d;
+  if (const auto d = number_at(key)) out = *d;
 }
 
-std::optional<long long> SectionReader::integer_at(const char* key, long long lo, long long hi) {
-  const json* v = find(key);
+std::optional<long long> SectionReader::integer_at(const char* key) {
+  const json& prop = property(key, "integer");
+  const json* v = value_of(key, prop);
   if (!v) return std::nullopt;
   // A float with an integral value (3.0) is an integer in JSON Schema, but not in nlohmann's
   // is_number_integer(); the schema fragments say "integer", and 3.0 there is a slip worth naming.
   if (!v->is_number_integer()) fail(key, "must be an integer, got " + v->dump());
-  // Unsigned values beyond long long would wrap in get<long long>(); they are out of every range.
-  if (v->is_number_unsigned() && v->get<unsigned long long>() > static_cast<unsigned long long>(hi))
-    fail(key, "must be at most " + std::to_string(hi) + ", got " + v->dump());
-  const auto i = v->get<long long>();
-  if (i < lo) fail(key, "must be at least " + std::to_string(lo) + ", got " + v->dump());
-  if (i > hi) fail(key, "must be at most " + std::to_string(hi) + ", got " + v->dump());
-  return i;
+  check_bounds(key, prop, *v);
+  // Unsigned values beyond long long would wrap in get<long long>().
+  constexpr auto kMax = std::numeric_limits<long long>::max();
+  if (v->is_number_unsigned() && v->get<unsigned long long>() > static_cast<unsigned long long>(kMax))
+    fail(key, "must be at most " + std::to_string(kMax) + ", got " + v->dump());
+  return v->get<long long>();
 }
 
-void SectionReader::millis(const char* key, std::chrono::milliseconds& out, long long lo, long long hi) {
-  if (const auto v = integer_at(key, lo, hi)) out = std::chrono::milliseconds(*v);
+void SectionReader::millis(const char* key, std::chrono::milliseconds& out) {
+  if (const auto v = integer_at(key)) out = std::chrono::milliseconds(*v);
 }
 
 void SectionReader::string(const char* key, std::string& out) {
-  if (const json* v = find(key)) {
+  if (const json* v = value_of(key, property(key, "string"))) {
     if (!v->is_string()) fail(key, "must be a string, got " + v->dump());
     if (v->get_ref<const std::string&>().empty()) fail(key, "must not be empty");
     out = v->get<std::string>();
@@ -100,50 +167,49 @@ void SectionReader::string(const char* key, std::string& out) {
 }
 
 void SectionReader::nullable_string(const char* key, std::string& out) {
-  const auto it = value_.find(key);
-  if (it != value_.end() && it->is_null()) {
-    read_.emplace_back(key);
-    out.clear();
-    return;
-  }
-  if (const json* v = find(key)) {
+  const json& prop = property(key, "string");
+  out.clear();
+  if (const json* v = value_of(key, prop); v && !v->is_null()) {
     if (!v->is_string()) fail(key, "must be a string or null, got " + v->dump());
     if (v->get_ref<const std::string&>().empty()) fail(key, "must not be empty (null = not configured)");
     out = v->get<std::string>();
   }
 }
 
-const std::string* SectionReader::name_at(const char* key, std::string_view names) {
-  const json* v = find(key);
-  if (!v) return nullptr;
-  if (!v->is_string()) fail(key, "must be one of " + std::string(names) + ", got " + v->dump());
-  return &v->get_ref<const std::string&>();
+bool SectionReader::name_at(const char* key, std::string& name) {
+  const json& prop = property(key, "string");
+  const auto names = prop.find("enum");
+  if (names == prop.end()) fail(key, "is read as a name but the config schema gives no enum");
+  const json* v = value_of(key, prop);
+  if (!v) return false;
+  if (!v->is_string()) fail(key, "must be one of " + names_of(*names) + ", got " + v->dump());
+  name = v->get<std::string>();
+  if (std::find(names->begin(), names->end(), *v) == names->end()) fail_choice(key, name);
+  return true;
 }
 
-void SectionReader::fail_choice(const char* key, const std::string& got, std::string_view names) const {
-  fail(key, "must be one of " + std::string(names) + ", got \"" + got + "\"");
+void SectionReader::fail_choice(const char* key, const std::string& got) const {
+  fail(key, "must be one of " + names_of(properties_.at(key).at("enum")) + ", got \"" + got + "\"");
 }
 
-void SectionReader::one_of(const char* key, std::string& out, const std::vector<std::string_view>& names) {
-  std::string list;
-  for (const auto n : names) list += (list.empty() ? "" : ", ") + std::string(n);
-  if (const std::string* s = name_at(key, list)) {
-    if (std::find(names.begin(), names.end(), std::string_view(*s)) == names.end()) fail_choice(key, *s, list);
-    out = *s;
-  }
-}
+void SectionReader::one_of(const char* key, std::string& out) { (void)name_at(key, out); }
 
 void SectionReader::section(const char* key, const std::function<void(SectionReader&)>& read) {
-  if (const json* v = find(key)) {
-    SectionReader child(*v, dotted(key), nulls_);
-    read(child);
-    child.finish();
-  }
+  const json& prop = property(key, "object");
+  static const json kEmpty = json::object();
+  const auto it = value_.find(key);
+  const bool absent = it == value_.end() || (nulls_ == Nulls::absent && it->is_null());
+  if (absent && prop.contains("default") && prop["default"].is_null()) return;
+  SectionReader child(absent ? kEmpty : *it, dotted(key), prop, nulls_);
+  read(child);
+  child.finish();
 }
 
 void SectionReader::finish() const {
   for (const auto& [key, v] : value_.items())
     if (std::find(read_.begin(), read_.end(), key) == read_.end()) fail(key, "unknown key");
+  for (const auto& [key, v] : properties_.items())
+    if (std::find(read_.begin(), read_.end(), key) == read_.end()) fail(key, "is in the config schema but no reader reads it");
 }
 
 }  // namespace minder::server

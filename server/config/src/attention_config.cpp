@@ -14,8 +14,6 @@ namespace {
 
 using nlohmann::json;
 namespace at = core::attention;
-constexpr double kInf = SectionReader::kNoLimit;
-constexpr auto kAbove = SectionReader::Lower::exclusive;
 
 std::optional<at::LandmarkMethod> landmark_method_from(const std::string& m) {
   if (m == "dlib") return at::LandmarkMethod::dlib;
@@ -24,22 +22,22 @@ std::optional<at::LandmarkMethod> landmark_method_from(const std::string& m) {
 }
 
 void read_landmarks(SectionReader& r, at::LandmarkParams& p) {
-  r.choice("method", p.method, landmark_method_from, "dlib, lbf");
+  r.choice("method", p.method, landmark_method_from);
   r.string("dlib_model", p.dlib_model);
-  r.integer("dlib_cascades", p.dlib_cascades, 0, 100);
+  r.integer("dlib_cascades", p.dlib_cascades);
   r.nullable_string("lbf_model", p.lbf_model);
-  r.number("box_scale", p.box_scale, 0.5, 2.0);
-  r.number("box_shift", p.box_shift, -0.5, 0.5);
+  r.number("box_scale", p.box_scale);
+  r.number("box_shift", p.box_shift);
   if (p.method == at::LandmarkMethod::lbf && p.lbf_model.empty())
     r.fail("lbf_model", "is required when method is lbf");
 }
 
 void read_camera(SectionReader& r, std::optional<at::CameraIntrinsics>& out) {
   std::array<std::optional<double>, 4> v;
-  r.optional_number("fx", v[0], 0.0, kInf, kAbove);
-  r.optional_number("fy", v[1], 0.0, kInf, kAbove);
-  r.optional_number("cx", v[2], 0.0, kInf);
-  r.optional_number("cy", v[3], 0.0, kInf);
+  r.optional_number("fx", v[0]);
+  r.optional_number("fy", v[1]);
+  r.optional_number("cx", v[2]);
+  r.optional_number("cy", v[3]);
   const auto given = std::count_if(v.begin(), v.end(), [](const auto& x) { return x.has_value(); });
   if (given == 0) {
     out.reset();
@@ -53,19 +51,15 @@ void read_objects(SectionReader& r, AttentionConfig& c) {
   at::AttentionStageParams& s = c.stage;
   r.boolean("detect", s.detect_objects);
   r.nullable_string("scene_source", c.scene_source);
-  r.integer("detect_every", s.detect_every, 1, 10000);
-  r.number("scene_hfov_deg", c.scene_hfov_deg, 10.0, 170.0);
-  if (const json* v = r.find("sobel_ksize")) {
-    if (!v->is_number_integer() || (*v != 1 && *v != 3 && *v != 5 && *v != 7))
-      r.fail("sobel_ksize", "must be one of 1, 3, 5, 7, got " + v->dump());
-    s.objects.sobel_ksize = v->get<int>();
-  }
-  r.integer("morph_size", s.objects.morph_size, 1, 51);
-  r.integer("dilate_iterations", s.objects.dilate_iterations, 0, 20);
-  r.integer("erode_iterations", s.objects.erode_iterations, 0, 20);
-  r.number("edge_threshold", s.objects.edge_threshold, 0.0, 255.0);
-  r.number("min_area", s.objects.min_area, 0.0, kInf);
-  r.number("max_area_fraction", s.objects.max_area_fraction, 0.0, 1.0, kAbove);
+  r.integer("detect_every", s.detect_every);
+  r.number("scene_hfov_deg", c.scene_hfov_deg);
+  r.integer("sobel_ksize", s.objects.sobel_ksize);
+  r.integer("morph_size", s.objects.morph_size);
+  r.integer("dilate_iterations", s.objects.dilate_iterations);
+  r.integer("erode_iterations", s.objects.erode_iterations);
+  r.number("edge_threshold", s.objects.edge_threshold);
+  r.number("min_area", s.objects.min_area);
+  r.number("max_area_fraction", s.objects.max_area_fraction);
   // Two detectors writing the one list of detected objects would replace each other's boxes.
   if (s.detect_objects && !c.scene_source.empty())
     r.fail("scene_source", "set detect to false when a scene source feeds the objects");
@@ -85,19 +79,19 @@ AttentionConfig attention_config_from_json(const json& section) {
   SectionReader r(section, "attention");
   r.boolean("enabled", c.enabled);
   r.boolean("keep_landmarks", c.stage.keep_landmarks);
-  r.integer("fit_budget", c.stage.fit_budget, 0, 1000);
-  r.integer("fit_interval", c.stage.fit_interval, 1, 1000);
+  r.integer("fit_budget", c.stage.fit_budget);
+  r.integer("fit_interval", c.stage.fit_interval);
   r.section("landmarks", [&](SectionReader& s) { read_landmarks(s, c.landmarks); });
   r.section("camera", [&](SectionReader& s) { read_camera(s, c.stage.intrinsics); });
   r.section("pose", [&](SectionReader& s) {
-    s.number("front_half_width_deg", c.stage.pose_bounds.front_half_width_deg, 1.0, 60.0);
-    s.number("smoothing", c.stage.smoothing, 0.0, 1.0, kAbove);
+    s.number("front_half_width_deg", c.stage.pose_bounds.front_half_width_deg);
+    s.number("smoothing", c.stage.smoothing);
   });
   r.section("vfoa", [&](SectionReader& s) {
-    s.number("max_angle_deg", c.stage.vfoa.max_angle_deg, 0.0, 90.0);
-    s.number("default_range_m", c.stage.vfoa.default_range_m, 0.0, 100.0, kAbove);
+    s.number("max_angle_deg", c.stage.vfoa.max_angle_deg);
+    s.number("default_range_m", c.stage.vfoa.default_range_m);
     s.boolean("robot_target", c.stage.vfoa.robot_target);
-    s.number("robot_angle_deg", c.stage.vfoa.robot_angle_deg, 0.0, 90.0);
+    s.number("robot_angle_deg", c.stage.vfoa.robot_angle_deg);
   });
   r.section("objects", [&](SectionReader& s) { read_objects(s, c); });
   r.finish();

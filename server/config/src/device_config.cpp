@@ -11,13 +11,12 @@ namespace {
 using nlohmann::json;
 
 constexpr auto kNullIsAbsent = SectionReader::Nulls::absent;  // "ptz": null = no PTZ; "baud": null = default
-constexpr long long kMaxMs = 600000;
 
-void read_baud(SectionReader& r, unsigned& baud) { r.integer("baud", baud, 1200, 4000000); }
+void read_baud(SectionReader& r, unsigned& baud) { r.integer("baud", baud); }
 
 void read_mode(SectionReader& r, hw::ScanMode& mode) {
   std::string m = mode == hw::ScanMode::continuous ? "continuous" : "on_demand";
-  r.one_of("mode", m, {"continuous", "on_demand"});
+  r.one_of("mode", m);
   mode = m == "continuous" ? hw::ScanMode::continuous : hw::ScanMode::on_demand;
 }
 
@@ -31,14 +30,14 @@ void read_ptz_port(SectionReader& r, hw::PtzConfig& c) {
     return;
   }
   if (!v->is_number_integer()) r.fail("port", std::string("must be a port number for transport ") + hw::to_string(c.transport));
-  r.integer("port", c.net_port, 1, 65535);
+  r.integer("port", c.net_port);
 }
 
 hw::PtzConfig read_ptz(SectionReader& r) {
   hw::PtzConfig c;
-  r.one_of("driver", c.driver, {"visca", "sim"});
+  r.one_of("driver", c.driver);
   std::string transport = hw::to_string(c.transport);
-  r.one_of("transport", transport, {"serial", "udp", "tcp"});
+  r.one_of("transport", transport);
   c.transport = *hw::ptz_transport_from_string(transport);
   const bool network = c.transport != hw::PtzTransport::serial;
   read_ptz_port(r, c);
@@ -47,15 +46,15 @@ hw::PtzConfig read_ptz(SectionReader& r) {
   if (!network && r.has("host")) r.fail("host", "only for transport udp or tcp");
   r.string("host", c.host);
   if (network && c.driver == "visca" && c.host.empty()) r.fail("host", "is required for transport " + transport);
-  r.integer("address", c.visca.address, 1, 7);
+  r.integer("address", c.visca.address);
   if (network && c.visca.address != 1) r.fail("address", "must be 1 over " + transport + ": a network camera's address is fixed");
   std::string model = hw::to_string(c.visca.model);
-  r.one_of("model", model, {"evi-d30", "fcb-ex480c"});
+  r.one_of("model", model);
   c.visca.model = *hw::ptz_model_from_string(model);
-  r.millis("reply_timeout_ms", c.visca.reply_timeout, 10, kMaxMs);
-  r.millis("poll_period_ms", c.visca.poll_period, 10, kMaxMs);
-  r.millis("retransmit_ms", c.ip.retransmit_timeout, 5, 10000);
-  r.integer("max_retransmits", c.ip.max_retransmits, 0, 50);
+  r.millis("reply_timeout_ms", c.visca.reply_timeout);
+  r.millis("poll_period_ms", c.visca.poll_period);
+  r.millis("retransmit_ms", c.ip.retransmit_timeout);
+  r.integer("max_retransmits", c.ip.max_retransmits);
   if (c.transport == hw::PtzTransport::udp &&
       c.ip.retransmit_timeout * (c.ip.max_retransmits + 1) >= c.visca.reply_timeout)
     r.fail("retransmit_ms", "(max_retransmits + 1) × retransmit_ms must stay below reply_timeout_ms");
@@ -66,23 +65,23 @@ hw::PtzConfig read_ptz(SectionReader& r) {
 
 hw::LaserConfig read_laser(SectionReader& r) {
   hw::LaserConfig c;
-  r.one_of("driver", c.driver, {"scip2", "lms200", "sim"});
-  r.one_of("sim_protocol", c.sim_protocol, {"scip2", "lms200"});
+  r.one_of("driver", c.driver);
+  r.one_of("sim_protocol", c.sim_protocol);
   r.string("port", c.port);
   if (c.driver == "lms200" || (c.driver == "sim" && c.sim_protocol == "lms200")) c.baud = 9600;  // power-up rate
   read_baud(r, c.baud);
   read_mode(r, c.scip2.mode);
   c.lms200.mode = c.scip2.mode;
-  r.millis("poll_period_ms", c.scip2.poll_period, 10, kMaxMs);
+  r.millis("poll_period_ms", c.scip2.poll_period);
   c.lms200.poll_period = c.scip2.poll_period;
-  r.millis("reply_timeout_ms", c.scip2.reply_timeout, 10, kMaxMs);
+  r.millis("reply_timeout_ms", c.scip2.reply_timeout);
   c.lms200.reply_timeout = c.scip2.reply_timeout;
-  r.millis("scan_timeout_ms", c.scip2.scan_timeout, 10, kMaxMs);
+  r.millis("scan_timeout_ms", c.scip2.scan_timeout);
   c.lms200.scan_timeout = c.scip2.scan_timeout;
-  r.integer("cluster", c.scip2.cluster, 1, 99);
-  r.integer("angle_deg", c.lms200.angle_deg, 100, 180);
+  r.integer("cluster", c.scip2.cluster);
+  r.integer("angle_deg", c.lms200.angle_deg);
   if (c.lms200.angle_deg != 100 && c.lms200.angle_deg != 180) r.fail("angle_deg", "must be 100 or 180");
-  r.integer("resolution_centideg", c.lms200.resolution_centideg, 25, 100);
+  r.integer("resolution_centideg", c.lms200.resolution_centideg);
   const auto res = c.lms200.resolution_centideg;
   if (res != 25 && res != 50 && res != 100) r.fail("resolution_centideg", "must be 25, 50 or 100");
   if (res == 25 && c.lms200.angle_deg != 100)
@@ -91,56 +90,56 @@ hw::LaserConfig read_laser(SectionReader& r) {
 }
 
 void read_wheel(SectionReader& r, hw::servo::WheelCalibration& w) {
-  r.number("neutral_us", w.neutral_us, 500.0, 2500.0);
-  r.number("range_us", w.range_us, 0.0, 1000.0);
+  r.number("neutral_us", w.neutral_us);
+  r.number("range_us", w.range_us);
   r.boolean("reversed", w.reversed);
 }
 
 hw::MotorsConfig read_motors(SectionReader& r) {
   hw::MotorsConfig c;
   auto& m = c.motors;
-  r.one_of("driver", c.driver, {"pololu", "minissc", "sim"});
+  r.one_of("driver", c.driver);
   std::string protocol = c.driver == "minissc" ? "minissc" : "pololu";
-  r.one_of("protocol", protocol, {"pololu", "minissc"});
+  r.one_of("protocol", protocol);
   if (c.driver != "sim" && protocol != c.driver) r.fail("protocol", "contradicts driver " + c.driver);
   m.protocol = protocol == "pololu" ? hw::servo::Protocol::pololu : hw::servo::Protocol::minissc;
   r.string("port", c.port);
   read_baud(r, c.baud);
-  r.integer("left_channel", m.left_channel, 0, 7);
-  r.integer("right_channel", m.right_channel, 0, 7);
+  r.integer("left_channel", m.left_channel);
+  r.integer("right_channel", m.right_channel);
   if (m.left_channel == m.right_channel) r.fail("right_channel", "must differ from left_channel");
   r.section("left", [&](SectionReader& w) { read_wheel(w, m.left); });
   r.section("right", [&](SectionReader& w) { read_wheel(w, m.right); });
-  r.number("max_acceleration", m.max_acceleration, 0.0, 1000.0);
-  r.millis("watchdog_ms", m.watchdog, 20, kMaxMs);
-  r.millis("frame_period_ms", m.frame_period, 5, 1000);
-  r.millis("refresh_period_ms", m.refresh_period, 20, kMaxMs);
-  r.number("minissc_us_per_step", m.minissc_us_per_step, 0.5, 20.0);
+  r.number("max_acceleration", m.max_acceleration);
+  r.millis("watchdog_ms", m.watchdog);
+  r.millis("frame_period_ms", m.frame_period);
+  r.millis("refresh_period_ms", m.refresh_period);
+  r.number("minissc_us_per_step", m.minissc_us_per_step);
   return c;
 }
 
 hw::SonarConfig read_sonar(SectionReader& r) {
   hw::SonarConfig c;
   auto& p = c.rflex;
-  r.one_of("driver", c.driver, {"rflex", "sim"});
+  r.one_of("driver", c.driver);
   r.string("port", c.port);
   read_baud(r, c.baud);
-  r.number("counts_per_m", p.counts_per_m, 1.0, 1e6);
-  r.integer("first_raw_index", p.first_raw_index, 0, 240);
-  r.number("first_bearing_deg", p.geometry.first_bearing_deg, -360.0, 360.0);
-  r.number("spacing_deg", p.geometry.spacing_deg, -90.0, 90.0);
-  r.number("beam_half_width_deg", p.geometry.beam_half_width_deg, 0.0, 90.0);
-  r.number("min_range_m", p.geometry.min_range_m, 0.0, 100.0);
-  r.number("max_range_m", p.geometry.max_range_m, 0.0, 100.0);
+  r.number("counts_per_m", p.counts_per_m);
+  r.integer("first_raw_index", p.first_raw_index);
+  r.number("first_bearing_deg", p.geometry.first_bearing_deg);
+  r.number("spacing_deg", p.geometry.spacing_deg);
+  r.number("beam_half_width_deg", p.geometry.beam_half_width_deg);
+  r.number("min_range_m", p.geometry.min_range_m);
+  r.number("max_range_m", p.geometry.max_range_m);
   if (p.geometry.max_range_m <= p.geometry.min_range_m) r.fail("max_range_m", "must exceed min_range_m");
-  r.millis("report_timeout_ms", p.report_timeout, 10, kMaxMs);
+  r.millis("report_timeout_ms", p.report_timeout);
   return c;
 }
 
 void read_link(SectionReader& r, hw::LinkParams& l) {
-  r.millis("backoff_initial_ms", l.backoff_initial, 1, kMaxMs);
-  r.millis("backoff_max_ms", l.backoff_max, 1, kMaxMs);
-  r.millis("stop_flush_timeout_ms", l.stop_flush_timeout, 1, 10000);
+  r.millis("backoff_initial_ms", l.backoff_initial);
+  r.millis("backoff_max_ms", l.backoff_max);
+  r.millis("stop_flush_timeout_ms", l.stop_flush_timeout);
   if (l.backoff_max < l.backoff_initial) r.fail("backoff_max_ms", "must be ≥ backoff_initial_ms");
 }
 

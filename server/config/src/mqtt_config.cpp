@@ -43,18 +43,18 @@ std::optional<mqtt::BridgeParams> parse_mqtt_config(const nlohmann::json& sectio
     t.nullable_string("cert_file", cert);
     t.nullable_string("key_file", key);
   });
-  r.integer("qos", p.qos, 0, 2);
+  r.integer("qos", p.qos);
   r.section("topics", [&](SectionReader& t) {
     t.boolean("events", p.topics.events);
     t.boolean("state", p.topics.state);
     t.boolean("tracks", p.topics.tracks);
     t.boolean("discovery", p.topics.discovery);
   });
-  r.number("tracks_max_hz", p.tracks_max_hz, 0, 30, SectionReader::Lower::exclusive);
-  r.number("away_after_s", p.away_after_s, 0, 86400);
+  r.number("tracks_max_hz", p.tracks_max_hz);
+  r.number("away_after_s", p.away_after_s);
   r.string("discovery_prefix", p.discovery_prefix);
-  r.integer("queue_limit", c.queue_limit, 10, 100000);
-  r.integer("keepalive_s", c.keepalive_s, 5, 3600);
+  r.integer("queue_limit", c.queue_limit);
+  r.integer("keepalive_s", c.keepalive_s);
   r.finish();
   if (url.empty()) return std::nullopt;
   const auto broker = mqtt::parse_broker_url(url);

@@ -4,13 +4,13 @@
 
 namespace minder::server {
 
-PeopleParams parse_people_config(const nlohmann::json& people, PeopleParams base) {
-  PeopleParams p = std::move(base);
+PeopleParams parse_people_config(const nlohmann::json& people) {
+  PeopleParams p;
   SectionReader r(people, "people");
   r.boolean("enabled", p.enabled);
-  r.number("gate_deg", p.identity.gate_deg, 0, 45, SectionReader::Lower::exclusive);
-  r.number("identity_hold_s", p.identity.identity_hold_s, 0, 3600);
-  r.number("max_rate_hz", p.max_rate_hz, 0, 50, SectionReader::Lower::exclusive);
+  r.number("gate_deg", p.identity.gate_deg);
+  r.number("identity_hold_s", p.identity.identity_hold_s);
+  r.number("max_rate_hz", p.max_rate_hz);
   r.finish();
   return p;
 }

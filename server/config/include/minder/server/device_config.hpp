@@ -12,8 +12,8 @@
 
 namespace minder::server {
 
-// Each of ptz / laser / motors / sonar absent (or null) = no such device; missing keys keep the
-// hw defaults. Unknown keys, wrong types, out-of-range values, unknown names and left_channel ==
+// Each of ptz / laser / motors / sonar absent (or null) = no such device; missing keys take the
+// schema defaults (a null default, such as "baud", keeps the device's own). Unknown keys, wrong types, out-of-range values, unknown names and left_channel ==
 // right_channel throw ConfigError naming the dotted key ("devices.motors.left_channel").
 [[nodiscard]] hw::DevicesConfig devices_config_from_json(const nlohmann::json& devices_section);
 

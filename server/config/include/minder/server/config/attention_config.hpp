@@ -19,7 +19,7 @@ struct AttentionConfig {
   std::string scene_source;      // paper 3's second camera (a source spec); empty = none
 };
 
-// Missing keys keep the core defaults. An unknown key, a wrong type, a value out of range, an
+// Missing keys take the schema defaults. An unknown key, a wrong type, a value out of range, an
 // unknown name or a half-given camera throws ConfigError with the dotted key
 // ("attention.landmarks.method", "attention.camera"). Model files are not opened here: the
 // landmark factory does that and names the file.

@@ -8,7 +8,7 @@
 
 namespace minder::server {
 
-// Missing keys keep DetectorParams' defaults. An unknown key, a wrong type, a value out of range
+// Missing keys take the schema defaults. An unknown key, a wrong type, a value out of range
 // or an unknown name throws ConfigError with the dotted key ("detector.method",
 // "detector.haar.scale_factor"). File existence is not checked here: the factory does that.
 [[nodiscard]] core::DetectorParams detector_params_from_json(const nlohmann::json& section);

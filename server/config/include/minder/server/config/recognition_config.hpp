@@ -1,6 +1,6 @@
 // The "recognition" config section (schema: server/config/schema/recognition.json) to the
-// recogniser's and the recognition stage's parameters. Missing keys keep the value in `base`
-// (the core's defaults unless given). Throws ConfigError naming the dotted key
+// recogniser's and the recognition stage's parameters. Missing keys take the schema
+// defaults. Throws ConfigError naming the dotted key
 // ("recognition.vote.window") of a wrong type, an out-of-range value, an unknown name or an
 // unknown key. Pure; thread-safe.
 #pragma once
@@ -24,7 +24,6 @@ struct RecognitionConfig {
   std::size_t cohort_first = 100;                                      // images of the cohort used
 };
 
-[[nodiscard]] RecognitionConfig parse_recognition_config(const nlohmann::json& recognition,
-                                                         RecognitionConfig base = {});
+[[nodiscard]] RecognitionConfig parse_recognition_config(const nlohmann::json& recognition);
 
 }  // namespace minder::server

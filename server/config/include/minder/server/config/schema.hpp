@@ -12,14 +12,13 @@
 // All functions are pure and thread-safe.
 #pragma once
 
+#include <minder/server/config/config_schema.hpp>
+
 #include <nlohmann/json.hpp>
 
 #include <string>
 
 namespace minder::server {
-
-// The whole schema, {"type":"object","properties":{<key>: <fragment>, …}, …}.
-[[nodiscard]] const nlohmann::json& config_schema();
 
 // Throws ConfigError naming the dotted key of the first violation ("api.listen",
 // "sim.people[2].height") and why.

@@ -1,6 +1,6 @@
 // The "tracker" config section (schema: server/config/schema/tracker.json) to the tracking
-// stage's parameters. Missing keys keep the value in `base` (the core's defaults unless given);
-// the detector part of `base` is left as it is (it belongs to the "detector" section).
+// stage's parameters. Missing keys take the schema defaults; the
+// detector part of `base` is left as it is (it belongs to the "detector" section).
 // Throws ConfigError naming the dotted key ("tracker.pf.sigma") of a wrong type, an
 // out-of-range value, an unknown method or an unknown key. Pure; thread-safe.
 #pragma once

@@ -1,5 +1,5 @@
 // The "control" config section (schema: server/config/schema/control.json) to ControlParams.
-// Missing keys keep the value in `base`. Throws ConfigError naming the dotted key
+// Missing keys take the schema defaults. Throws ConfigError naming the dotted key
 // ("control.pd.pan_kp") of a wrong type, an out-of-range value, an unknown name or key.
 // Pure; thread-safe.
 #pragma once
@@ -10,6 +10,6 @@
 
 namespace minder::server {
 
-[[nodiscard]] ControlParams parse_control_config(const nlohmann::json& control, ControlParams base = {});
+[[nodiscard]] ControlParams parse_control_config(const nlohmann::json& control);
 
 }  // namespace minder::server

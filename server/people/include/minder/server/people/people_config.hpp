@@ -1,5 +1,5 @@
 // The "people" config section (schema: server/config/schema/people.json) to PeopleParams.
-// Missing keys keep the value in `base`. Throws ConfigError naming the dotted key
+// Missing keys take the schema defaults. Throws ConfigError naming the dotted key
 // ("people.gate_deg") of a wrong type, an out-of-range value or an unknown key. Pure; thread-safe.
 #pragma once
 
@@ -26,6 +26,6 @@ struct PeopleParams {
   std::chrono::milliseconds poll_period{20};
 };
 
-[[nodiscard]] PeopleParams parse_people_config(const nlohmann::json& people, PeopleParams base = {});
+[[nodiscard]] PeopleParams parse_people_config(const nlohmann::json& people);
 
 }  // namespace minder::server

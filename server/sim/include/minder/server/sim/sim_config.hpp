@@ -1,5 +1,5 @@
-// The "sim" config section (schema: server/config/schema/sim.json). Missing keys keep their
-// defaults. Throws ConfigError naming the dotted key ("sim.scenario"). Pure; thread-safe.
+// The "sim" config section (schema: server/config/schema/sim.json). Missing keys take the
+// schema defaults. Throws ConfigError naming the dotted key ("sim.scenario"). Pure; thread-safe.
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-#include <minder/server/config/schema.hpp>
+#include <minder/server/config/config_schema.hpp>
 #include <minder/server/config_error.hpp>
 
 #include <string_view>
