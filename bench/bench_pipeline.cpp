@@ -4,7 +4,7 @@
 #include "scene.hpp"
 
 #include <minder/core/control/controller.hpp>
-#include <minder/server/config/schema.hpp>
+#include <minder/server/config/config.hpp>
 #include <minder/server/pipeline_factory.hpp>
 
 #include <benchmark/benchmark.h>
@@ -18,7 +18,7 @@ void BM_Pipeline640(benchmark::State& state) {
   const bench::Scene a = bench::make_scene(640, faces), b = bench::make_scene(640, faces, 8);
   server::PipelineServices services;
   core::Pipeline pipeline =
-      server::build_pipeline(server::with_defaults(server::config_schema(), nlohmann::json::object()), services);
+      server::build_pipeline(server::read_config(nlohmann::json::object()), services);
   std::uint64_t k = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(pipeline.run({k, static_cast<double>(k) / 30.0, (k / 15) % 2 ? b.image : a.image}));

@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
     if (cl.replay) {
       // The recorded config is the base; a --config file and flags still override it.
       auto recording = std::make_shared<Recording>(open_recording(*cl.replay));
-      nlohmann::json base = replay_config(*recording, nlohmann::json::object());
+      nlohmann::json base = replay_config(*recording, nlohmann::json::object())->document;
       base.merge_patch(options.file_config);
       options.file_config = std::move(base);
       options.replay = std::move(recording);

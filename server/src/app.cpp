@@ -10,14 +10,10 @@
 #include <minder/server/api_settings.hpp>
 #include <minder/server/audit_log.hpp>
 #include <minder/server/config_error.hpp>
-#include <minder/server/control/control_config.hpp>
 #include <minder/server/control/control_devices.hpp>
 #include <minder/server/control/control_loop.hpp>
 #include <minder/server/control/control_routes.hpp>
-#include <minder/server/config/attention_config.hpp>
-#include <minder/server/config/detector_config.hpp>
-#include <minder/server/config/recognition_config.hpp>
-#include <minder/server/device_config.hpp>
+#include <minder/server/config/config.hpp>
 #include <minder/server/enrolment.hpp>
 #include <minder/server/track_corrections.hpp>
 #include <minder/server/track_sampler.hpp>
@@ -84,10 +80,6 @@ std::unique_ptr<core::FrameSource> open_source(const json& c) {
   return core::open_frame_source(spec);
 }
 
-bool section_changed(const json& a, const json& b, const char* key) {
-  return a.value(key, json()) != b.value(key, json());
-}
-
 }  // namespace
 
 struct App::Impl {
@@ -101,19 +93,20 @@ struct App::Impl {
         broadcaster(std::make_shared<api::Broadcaster>()),
         audit(options.data_dir / "audit.jsonl"),
         started(std::chrono::steady_clock::now()) {
-    const json c = config.get();
+    const auto typed = config.typed();
+    const json& c = typed->document;
     const auto endpoint = api::parse_endpoint(c["api"]["listen"].get<std::string>());
     network = !api::is_loopback(endpoint.address());
     if (options.record) recorder = std::make_unique<SessionRecorder>(*options.record, c);
     if (auto level = parse_log_level(c["log_level"].get<std::string>())) set_log_level(*level);
     router->set_access(access_rules(c, network));
-    const EnrolmentParams ep = enrolment_params(c, services);
+    const EnrolmentParams ep = enrolment_params(*typed, services);
     enrolment = std::make_unique<Enrolment>(options.data_dir / "gallery.sqlite", services.models, ep,
                                             [this](const core::recognize::TrainingOutcome& outcome) { on_trained(outcome); });
     sampler = std::make_unique<TrackSampler>(*enrolment);
-    strangers = std::make_unique<StrangerBook>(*enrolment, parse_recognition_config(c["recognition"]).strangers);
+    strangers = std::make_unique<StrangerBook>(*enrolment, typed->recognition.strangers);
     processor = std::make_unique<FrameProcessor>(
-        build_pipeline(c, services), &corrections,
+        build_pipeline(*typed, services), &corrections,
         std::vector<FrameProcessor::Observer>{[this](const core::Frame& f, const core::FrameResult& r) { sampler->on_frame(f, r); },
                                               [this](const core::Frame& f, const core::FrameResult& r) { strangers->on_frame(f, r); }});
     loop = std::make_unique<PerceptionLoop>(pool.get_executor(), [this](CapturedFrame& f) { process(f); });
@@ -125,7 +118,7 @@ struct App::Impl {
     add_device_routes(*router, [this] { return devices.load(); });
     add_meta_routes(*router, [this] { return metrics.render(metrics_state()); });
     add_control_routes(*router, [this] { return control_loop(); });
-    people = PeopleService::create(pool.get_executor(), people_settings(c), [this] { return devices.load(); }, broadcaster);
+    people = PeopleService::create(pool.get_executor(), people_settings(typed->people, typed->control), [this] { return devices.load(); }, broadcaster);
     add_persons_routes(*router, people);
     add_people_routes(*router, PeopleServices{*enrolment, *sampler, enrol,
                                               [this](int id) { return latest.track_alive(id); },
@@ -148,7 +141,7 @@ struct App::Impl {
                                                    [this](std::optional<int> t) { set_follow_track(t); },
                                                    &enrolment->gallery()});
     broadcaster->add_tap([this](const api::StreamMessage& m) { mqtt->on_stream(m); });
-    config.on_change([this](const json& before, const json& after) { on_config_change(before, after); });
+    config.on_change([this](const ConfigChange& change) { on_config_change(change); });
   }
 
   std::shared_ptr<ControlLoop> control_loop() const {
@@ -252,11 +245,11 @@ struct App::Impl {
 
   // Paper 3's scene camera, restarted whenever the attention section changes. It feeds the
   // object list (GET /api/v1/objects) even while the attention stage itself is off.
-  void start_scene(const json& c) {
+  void start_scene(const Config& c) {
     std::lock_guard lock(capture_mutex);
     if (scene) scene->stop();
     scene.reset();
-    const auto attention = attention_config_from_json(c["attention"]);
+    const auto& attention = c.attention;
     if (attention.scene_source.empty()) return;
     try {
       scene = std::make_unique<SceneWatcher>(core::open_frame_source(core::parse_source_spec(attention.scene_source)),
@@ -274,10 +267,10 @@ struct App::Impl {
   // stopped first — wheels stopped, PTZ halted, ports closed — so two drivers never share a port.
   // On the simulated robot the device set is the rig's for the App's lifetime ("devices" is not
   // read), and control runs on the world's clock.
-  void start_devices(const json& c) {
+  void start_devices(const Config& c) {
     robot_control.store(nullptr);
     if (auto old = devices.exchange(nullptr); old && !sim_rig) old->stop();
-    auto control_params = parse_control_config(c["control"]);
+    auto control_params = c.control;
     std::shared_ptr<hw::Devices> d;
     bool drives = true;
     if (sim_rig) {
@@ -285,7 +278,7 @@ struct App::Impl {
       d = sim_rig->devices();
       control_params.clock = [rig = sim_rig] { return rig->now(); };
     } else {
-      auto cfg = devices_config_from_json(c["devices"]);
+      auto cfg = c.devices;
       if (!cfg.ptz && !cfg.laser && !cfg.motors && !cfg.sonar) return;
       if (recorder) cfg.port_hook = recorder->port_hook();
       if (options.replay) use_recorded_links(cfg, *options.replay, options.replay_pacing, std::chrono::steady_clock::now());
@@ -317,49 +310,51 @@ struct App::Impl {
 
   // ---- config -----------------------------------------------------------------------------
 
-  void on_config_change(const json& before, const json& after) {
+  void on_config_change(const ConfigChange& change) {
+    const std::shared_ptr<const Config> typed = change.after;
+    const json& after = typed->document;
     if (auto level = parse_log_level(after["log_level"].get<std::string>())) set_log_level(*level);
     router->set_access(access_rules(after, network));
     server->set_policy(policy_from(after));
     frames.set_quality(after["stream"]["jpeg_quality"].get<int>(), after["stream"]["max_frame_width"].get<int>());
-    if (section_changed(before, after, "devices") || section_changed(before, after, "control"))
-      net::post(control, [this, after] {
+    if (change.changed({"devices", "control"}))
+      net::post(control, [this, typed] {
         try {
-          start_devices(after);
+          start_devices(*typed);
         } catch (const std::exception& e) {
           MINDER_LOG(error, "devices") << e.what();
         }
       });
-    if (section_changed(before, after, "people") || section_changed(before, after, "control")) {
+    if (change.changed({"people", "control"})) {
       try {
-        people->configure(people_settings(after));
+        people->configure(people_settings(typed->people, typed->control));
       } catch (const std::exception& e) {
         MINDER_LOG(error, "people") << "kept the previous settings: " << e.what();
       }
     }
-    if (section_changed(before, after, "source"))
-      net::post(control, [this, after] { start_capture(after); });
-    if (section_changed(before, after, "attention"))
-      net::post(control, [this, after] { start_scene(after); });
-    if (section_changed(before, after, "recognition")) {
+    if (change.changed({"source"}))
+      net::post(control, [this, typed] { start_capture(typed->document); });
+    if (change.changed({"attention"}))
+      net::post(control, [this, typed] { start_scene(*typed); });
+    if (change.changed({"recognition"})) {
       try {
-        strangers->set_params(parse_recognition_config(after["recognition"]).strangers);
+        strangers->set_params(typed->recognition.strangers);
       } catch (const std::exception& e) {
         MINDER_LOG(error, "strangers") << "kept the previous settings: " << e.what();
       }
     }
-    if (section_changed(before, after, "mqtt"))
-      net::post(control, [this, after] {
+    if (change.changed({"mqtt"}))
+      net::post(control, [this, typed] {
         try {
-          mqtt->configure(after["mqtt"]);
+          mqtt->configure(typed->mqtt);
         } catch (const std::exception& e) {
           MINDER_LOG(error, "mqtt") << e.what();
         }
       });
-    if (pipeline_config_changed(before, after))
-      net::post(loop->strand(), [this, after] {
+    if (pipeline_config_changed(change))
+      net::post(loop->strand(), [this, typed] {
         try {
-          processor->set_pipeline(build_pipeline(after, services));
+          processor->set_pipeline(build_pipeline(*typed, services));
         } catch (const std::exception& e) {
           MINDER_LOG(error, "pipeline") << "kept the previous pipeline: " << e.what();
         }
@@ -513,18 +508,19 @@ App::~App() {
 }
 
 void App::start() {
-  const json c = impl_->config.get();
+  const auto typed = impl_->config.typed();
+  const json& c = typed->document;
   // A replay plays the recorded frames and device bytes, even of a recorded simulated robot.
   if (!impl_->options.replay && sim::is_sim_source(c["source"]["spec"].get<std::string>()))
-    impl_->sim_rig = sim::SimRig::create(sim::parse_sim_config(c["sim"]), impl_->ioc.get_executor());
-  impl_->start_devices(c);
+    impl_->sim_rig = sim::SimRig::create(typed->sim, impl_->ioc.get_executor());
+  impl_->start_devices(*typed);
   impl_->people->start();
   impl_->enrolment->retrain();  // the model of the gallery as it was left
   impl_->server->start();
   if (impl_->sim_rig) impl_->enrol_sim_household();  // starts the capture when done
   else impl_->start_capture(c);
-  impl_->start_scene(c);
-  impl_->mqtt->configure(c["mqtt"]);
+  impl_->start_scene(*typed);
+  impl_->mqtt->configure(typed->mqtt);
   MINDER_LOG(info, "http") << "listening on http://" << endpoint();
 }
 

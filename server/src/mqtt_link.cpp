@@ -1,6 +1,5 @@
 #include <minder/server/mqtt_link.hpp>
 
-#include <minder/server/config/mqtt_config.hpp>
 #include <minder/server/config_error.hpp>
 #include <minder/server/control/control_loop.hpp>
 #include <minder/server/gallery/gallery.hpp>
@@ -19,9 +18,8 @@ mqtt::CommandError no_control() { return {"no_control", "no robot control (no PT
 
 }  // namespace
 
-void MqttLink::configure(const nlohmann::json& mqtt_section) {
+void MqttLink::configure(const std::optional<mqtt::BridgeParams>& params) {
   std::lock_guard lock(configure_mutex_);
-  auto params = parse_mqtt_config(mqtt_section);
   if (auto old = bridge_.exchange(nullptr)) {
     old->stop();
     dropped_before_ += old->counters().client.dropped + old->counters().input_dropped;
@@ -60,7 +58,7 @@ void MqttLink::configure(const nlohmann::json& mqtt_section) {
                            << ":" << params->client.broker.port << " as " << params->prefix << "/" << params->robot_id;
   std::shared_ptr<mqtt::Bridge> bridge;
   try {
-    bridge = std::make_shared<mqtt::Bridge>(std::move(*params), std::move(hooks));
+    bridge = std::make_shared<mqtt::Bridge>(*params, std::move(hooks));
   } catch (const std::runtime_error& e) {
     throw ConfigError("mqtt", e.what());  // libmosquitto refused an option the schema allows
   }

@@ -75,10 +75,13 @@ TEST(ConfigStore, PatchValidatesPersistsAndNotifies) {
   int notified = 0;
   {
     ConfigStore store({}, {}, path);
-    store.on_change([&](const json& before, const json& after) {
+    store.on_change([&](const minder::server::ConfigChange& change) {
       ++notified;
-      EXPECT_EQ(before["stream"]["jpeg_quality"], 75);
-      EXPECT_EQ(after["stream"]["jpeg_quality"], 60);
+      EXPECT_EQ(change.before->document["stream"]["jpeg_quality"], 75);
+      EXPECT_EQ(change.after->document["stream"]["jpeg_quality"], 60);
+      EXPECT_EQ(change.sections, (std::vector<std::string>{"api", "stream"}));
+      EXPECT_TRUE(change.changed({"control", "stream"}));
+      EXPECT_FALSE(change.changed({"control", "tracker"}));
     });
     const auto r = store.patch({{"stream", {{"jpeg_quality", 60}}}, {"api", {{"listen", "127.0.0.1:0"}}}});
     EXPECT_EQ(r.changed, (std::vector<std::string>{"api.listen", "stream.jpeg_quality"}));
@@ -144,4 +147,22 @@ TEST(ConfigFile, ANumberBeyondADoubleIsReportedAsBadJson) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("not valid JSON"), std::string::npos) << e.what();
   }
+}
+
+TEST(Config, EveryReaderReadsExactlyItsSectionsSchemaKeys) {
+  // Every optional part present, so every nested reader runs: a key read that the schema lacks,
+  // or a schema key that no reader reads, throws ConfigError naming it.
+  const json document = {{"devices", {{"ptz", json::object()}, {"laser", json::object()},
+                                      {"motors", json::object()}, {"sonar", json::object()}}}};
+  const auto c = minder::server::read_config(document);
+  EXPECT_TRUE(c.devices.ptz && c.devices.laser && c.devices.motors && c.devices.sonar);
+  EXPECT_FALSE(c.mqtt) << "mqtt.url defaults to null: no bridge";
+  EXPECT_EQ(c.document["api"]["listen"], "127.0.0.1:8080") << "the document carries the schema defaults";
+  EXPECT_EQ(c.tracking.detector.method, c.detector.method) << "the tracking stage detects with the detector section";
+}
+
+TEST(Config, ReadConfigNamesTheKeyOfABadValue) {
+  EXPECT_EQ(error_key([] { (void)minder::server::read_config({{"tracker", {{"pf", {{"sigma", 0}}}}}}); }), "tracker.pf.sigma");
+  EXPECT_EQ(error_key([] { (void)minder::server::read_config({{"control", {{"pd", {{"dead_band_deg", 5}, {"dead_band_exit_deg", 1}}}}}}); }),
+            "control.pd.dead_band_exit_deg");
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <minder/server/config_error.hpp>
+#include <minder/server/control/control_config.hpp>
 #include <minder/server/people/people_config.hpp>
 #include <minder/server/people/people_service.hpp>
 
@@ -25,7 +26,7 @@ TEST(PeopleConfig, ValuesReachTheParams) {
   EXPECT_DOUBLE_EQ(p.identity.identity_hold_s, 30.0);
   EXPECT_DOUBLE_EQ(p.max_rate_hz, 4.0);
   EXPECT_TRUE(parse_people_config(nlohmann::json::object()).enabled);
-  const auto s = people_settings({{"people", {{"gate_deg", 7}}}, {"control", {{"hfov_deg", 70}}}});
+  const auto s = people_settings(parse_people_config({{"gate_deg", 7}}), parse_control_config({{"hfov_deg", 70}}));
   EXPECT_DOUBLE_EQ(s.people.identity.gate_deg, 7.0);
   EXPECT_DOUBLE_EQ(s.hfov_deg, 70.0);
 }

@@ -6,8 +6,7 @@
 // Frames: eight drawn faces (core/source/drawn_face.hpp) drifting over a textured 640x480 frame.
 #include <minder/core/recognize/recognizer.hpp>
 #include <minder/core/source/drawn_face.hpp>
-#include <minder/server/config/recognition_config.hpp>
-#include <minder/server/config/schema.hpp>
+#include <minder/server/config/config.hpp>
 #include <minder/server/pipeline_factory.hpp>
 
 #include "support/face_patterns.hpp"
@@ -34,7 +33,7 @@ cv::Mat frame(int k) {
   return img;
 }
 
-std::shared_ptr<const rec::RecognitionModel> gallery(const json& config) {
+std::shared_ptr<const rec::RecognitionModel> gallery(const minder::server::Config& config) {
   std::vector<rec::LabelledFace> faces;
   auto model = std::make_shared<rec::RecognitionModel>();
   const char* names[] = {"Ann", "Bob", "Cy", "Di"};
@@ -43,13 +42,13 @@ std::shared_ptr<const rec::RecognitionModel> gallery(const json& config) {
     for (int m = 0; m < 5; ++m) faces.push_back({minder::test::noisy_copy(minder::test::face_pattern(id), id * 10 + m), id});
   }
   model->recognizer =
-      rec::Recognizer::train(minder::server::parse_recognition_config(config["recognition"]).recognizer, faces);
+      rec::Recognizer::train(config.recognition.recognizer, faces);
   return model;
 }
 
 std::vector<core::FrameResult> run(int threads, const json& user, int frames) {
   const minder::test::OpenCvThreads scope(threads);
-  const json config = minder::server::with_defaults(minder::server::config_schema(), user);
+  const minder::server::Config config = minder::server::read_config(user);
   // The landmark model (dlib's, 100 MB) is loaded once for every run: it keeps no state.
   static minder::server::PipelineServices shared;
   minder::server::PipelineServices services;  // its own gallery and object registry

@@ -1,6 +1,5 @@
 #include <minder/server/config/config_store.hpp>
 #include <minder/server/config/schema.hpp>
-#include <minder/server/config/semantic_checks.hpp>
 #include <minder/server/config_error.hpp>
 
 #include <minder/api/access.hpp>
@@ -34,18 +33,22 @@ json with_hashed_tokens(json config) {
   return config;
 }
 
-// Builds a layer's result and validates it, so an error names the layer it came from.
-json apply_layer(const json& base, const json& layer, const std::string& layer_name) {
+// The document read (read_config), its tokens then hashed.
+Config accepted(json document) {
+  Config c = read_config(std::move(document));
+  c.document = with_hashed_tokens(std::move(c.document));
+  return c;
+}
+
+// A layer on top of `base`, accepted, so that an error names the layer it came from.
+Config apply_layer(const Config& base, const json& layer, const std::string& layer_name) {
   if (layer.is_null()) return base;
   if (!layer.is_object()) throw ConfigError("", layer_name + " must be a JSON object");
-  json out = with_defaults(config_schema(), merged(base, layer));
   try {
-    validate(config_schema(), out);
-    check_semantics(out);
+    return accepted(merged(base.document, layer));
   } catch (const ConfigError& e) {
     throw ConfigError(e.key, std::string(e.what()).substr(e.key.empty() ? 0 : e.key.size() + 2) + " (in " + layer_name + ")");
   }
-  return with_hashed_tokens(std::move(out));
 }
 
 // RFC 6902 paths ("/api/token", "/sim/people/0/name") as dotted keys ("api.token", "sim.people").
@@ -149,10 +152,7 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 ConfigStore::ConfigStore(const json& file_layer, const json& cli_layer,
                          std::optional<std::filesystem::path> overrides_path)
     : overrides_(json::object()), overrides_path_(std::move(overrides_path)) {
-  json config = with_defaults(config_schema(), json::object());
-  validate(config_schema(), config);
-  check_semantics(config);
-  config = apply_layer(config, file_layer, "the config file");
+  Config config = apply_layer(accepted(json::object()), file_layer, "the config file");
   if (overrides_path_ && std::filesystem::exists(*overrides_path_)) {
     overrides_ = load_config_file(*overrides_path_);
     config = apply_layer(config, overrides_, overrides_path_->string());
@@ -162,10 +162,15 @@ ConfigStore::ConfigStore(const json& file_layer, const json& cli_layer,
       overrides_ = std::move(hashed);
     }
   }
-  effective_ = apply_layer(config, cli_layer, "the command line");
+  effective_ = std::make_shared<const Config>(apply_layer(config, cli_layer, "the command line"));
 }
 
 json ConfigStore::get() const {
+  std::lock_guard lock(mutex_);
+  return effective_->document;
+}
+
+std::shared_ptr<const Config> ConfigStore::typed() const {
   std::lock_guard lock(mutex_);
   return effective_;
 }
@@ -173,27 +178,25 @@ json ConfigStore::get() const {
 ConfigStore::PatchResult ConfigStore::patch(const json& merge_patch) {
   if (!merge_patch.is_object()) throw ConfigError("", "a config patch must be a JSON object");
   PatchResult result;
-  json before;
+  std::shared_ptr<const Config> before, after;
   {
     std::lock_guard lock(mutex_);
     before = effective_;
     check_patch_keys(config_schema(), merge_patch, "");
-    json candidate = with_defaults(config_schema(), merged(effective_, merge_patch));
-    validate(config_schema(), candidate);
-    check_semantics(candidate);
-    candidate = with_hashed_tokens(std::move(candidate));
+    after = std::make_shared<const Config>(accepted(merged(effective_->document, merge_patch)));
     json overrides = with_hashed_tokens(merged(overrides_, merge_patch));
     if (overrides_path_) write_file_atomically(*overrides_path_, overrides.dump(2) + "\n");
     overrides_ = std::move(overrides);
-    effective_ = candidate;
-    result.config = std::move(candidate);
+    effective_ = after;
+    result.config = after->document;
   }
-  result.changed = changed_keys(before, result.config);
+  result.changed = changed_keys(before->document, result.config);
   for (const auto& key : result.changed)
     if (needs_restart(key)) result.restart_required.push_back(key);
   if (!result.changed.empty()) {
+    const ConfigChange change{before, after, changed_sections(before->document, after->document)};
     std::lock_guard lock(listeners_mutex_);
-    for (const auto& l : listeners_) l(before, result.config);
+    for (const auto& l : listeners_) l(change);
   }
   return result;
 }

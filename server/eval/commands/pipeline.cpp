@@ -24,9 +24,7 @@
 #include <minder/core/detect/factory.hpp>
 #include <minder/eval/track/metrics.hpp>
 #include <minder/eval/track/nearest_box_tracker.hpp>
-#include <minder/server/config/recognition_config.hpp>
-#include <minder/server/config/schema.hpp>
-#include <minder/server/control/control_config.hpp>
+#include <minder/server/config/config.hpp>
 #include <minder/server/frame_messages.hpp>
 #include <minder/server/frame_processor.hpp>
 #include <minder/server/perception_stats.hpp>
@@ -70,12 +68,6 @@ double now_ms(bool cpu) {
 }
 
 // `--config` merged over the schema defaults and validated like minderd's config.
-json effective_config(const std::string& text) {
-  json config = minder::server::with_defaults(minder::server::config_schema(), minder::eval::config_argument(text));
-  minder::server::validate(minder::server::config_schema(), config);
-  return config;
-}
-
 std::vector<std::string> split_list(const std::string& s) {
   std::vector<std::string> out;
   std::stringstream ss(s);
@@ -87,9 +79,9 @@ std::vector<std::string> split_list(const std::string& s) {
 // The first `people` subjects of the gallery folders, `samples` images each, trained with the
 // configured recogniser. Person 1 is the master (no one in the shared tracking sequences is
 // enrolled, so every face votes stranger: the full recognition cost, no follow target).
-std::shared_ptr<const rec::RecognitionModel> build_gallery(const json& config, const std::string& dirs,
+std::shared_ptr<const rec::RecognitionModel> build_gallery(const minder::server::Config& config, const std::string& dirs,
                                                            std::size_t people, std::size_t samples) {
-  const auto params = minder::server::parse_recognition_config(config["recognition"]).recognizer;
+  const auto& params = config.recognition.recognizer;
   std::vector<rec::LabelledFace> faces;
   auto model = std::make_shared<rec::RecognitionModel>();
   for (const auto& dir : split_list(dirs)) {
@@ -115,8 +107,8 @@ std::shared_ptr<const rec::RecognitionModel> build_gallery(const json& config, c
 // the master's live track, else (follow_nearest) the largest live track.
 class FollowDecisions {
  public:
-  explicit FollowDecisions(const json& control)
-      : params_(minder::server::parse_control_config(control)),
+  explicit FollowDecisions(const minder::server::ControlParams& control)
+      : params_(control),
         states_(params_.states),
         controller_(ctl::make_controller(params_.controller)) {}
 
@@ -185,7 +177,7 @@ json run(const minder::eval::Args& args) {
   if (clock != "wall" && clock != "cpu") throw UsageError("--clock must be wall or cpu");
   const bool use_cpu_clock = clock == "cpu";
 
-  const json config = effective_config(args.str_or("config", ""));
+  const minder::server::Config config = minder::server::read_config(minder::eval::config_argument(args.str_or("config", "")));
   minder::server::PipelineServices services;
   services.models->store(build_gallery(config, args.str_or("gallery", "../shared/data/recognition/att_faces,"
                                                                       "../shared/data/recognition/yaleb_cropped_b01-b10"),
@@ -193,7 +185,7 @@ json run(const minder::eval::Args& args) {
                                        static_cast<std::size_t>(args.integer_or("gallery-samples", 5))));
   minder::server::FrameProcessor processor(minder::server::build_pipeline(config, services));
   minder::server::FrameMessages messages;
-  FollowDecisions follow(config["control"]);
+  FollowDecisions follow(config.control);
   core::DetectorParams haar;
   haar.method = core::DetectorMethod::haar;
   const auto baseline_detector = core::create_face_detector(haar);

@@ -10,11 +10,7 @@
 #include <boost/asio/io_context.hpp>
 
 #include <minder/hardware/devices.hpp>
-#include <minder/server/config/detector_config.hpp>
-#include <minder/server/config/recognition_config.hpp>
-#include <minder/server/config/schema.hpp>
-#include <minder/server/config/semantic_checks.hpp>
-#include <minder/server/control/control_config.hpp>
+#include <minder/server/config/config.hpp>
 #include <minder/server/control/control_loop.hpp>
 #include <minder/server/enrolment.hpp>
 #include <minder/server/frame_processor.hpp>
@@ -55,16 +51,13 @@ struct TempDir {
   }
 };
 
-json run_config(const FollowRunParams& p) {
+Config run_config(const FollowRunParams& p) {
   json c = json::object();
   c.merge_patch(p.config_patch);
   c["sim"]["scenario"] = p.scenario;
   c["sim"]["seed"] = p.seed;
   c["control"]["method"] = p.control;
-  validate(config_schema(), c);
-  c = with_defaults(config_schema(), c);
-  check_semantics(c);
-  return c;
+  return read_config(std::move(c));
 }
 
 bool all_connected(const hw::Devices& d) {
@@ -76,8 +69,8 @@ bool all_connected(const hw::Devices& d) {
 }  // namespace
 
 FollowRunResult run_follow(const FollowRunParams& params) {
-  const json c = run_config(params);
-  const SimConfig sc = parse_sim_config(c["sim"]);
+  const Config c = run_config(params);
+  const SimConfig& sc = c.sim;
   IoThread io;
   const TempDir dir;
   auto rig = SimRig::create(sc, io.ioc.get_executor());
@@ -94,7 +87,7 @@ FollowRunResult run_follow(const FollowRunParams& params) {
   enrolment.wait_idle();
   if (!services.models->load()) throw std::runtime_error("follow: the household's recogniser did not train");
 
-  ControlParams cp = parse_control_config(c["control"]);
+  ControlParams cp = c.control;
   cp.clock = [&rig] { return rig->now(); };
   const hw::SafetyStatus safety_before = devices.safety();
   FollowRunResult out;

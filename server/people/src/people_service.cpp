@@ -3,7 +3,6 @@
 #include <minder/api/broadcaster.hpp>
 #include <minder/core/people/person_tracker.hpp>
 #include <minder/hardware/devices.hpp>
-#include <minder/server/control/control_config.hpp>
 #include <minder/server/people/laser_scan.hpp>
 #include <minder/server/people/person_identities.hpp>
 #include <minder/server/people/persons_message.hpp>
@@ -23,11 +22,8 @@ namespace net = boost::asio;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-PeopleSettings people_settings(const json& config) {
-  PeopleSettings s;
-  s.people = parse_people_config(config.value("people", json::object()));
-  s.hfov_deg = parse_control_config(config.value("control", json::object())).controller.hfov_deg;
-  return s;
+PeopleSettings people_settings(PeopleParams people, const ControlParams& control) {
+  return {std::move(people), control.controller.hfov_deg};
 }
 
 namespace {

@@ -4,10 +4,6 @@
 #include <minder/core/recognize/cohort.hpp>
 #include <minder/core/recognize/recognition_stage.hpp>
 #include <minder/core/track/tracking_stage.hpp>
-#include <minder/server/config/attention_config.hpp>
-#include <minder/server/config/detector_config.hpp>
-#include <minder/server/config/recognition_config.hpp>
-#include <minder/server/config/tracker_config.hpp>
 #include <minder/server/config_error.hpp>
 #include <minder/server/log.hpp>
 
@@ -16,9 +12,6 @@
 
 namespace minder::server {
 namespace {
-
-// The config sections the stages are built from.
-constexpr const char* kPipelineSections[] = {"detector", "tracker", "recognition", "attention"};
 
 // A stage constructor's std::invalid_argument / runtime_error (bad method, missing file) as a
 // ConfigError on its section, so PATCH answers 400 and start-up exits 2.
@@ -35,12 +28,10 @@ auto built(const char* section, F&& make) {
 
 }  // namespace
 
-std::shared_ptr<core::attention::LandmarkDetector> shared_landmarks(const nlohmann::json& config,
-                                                                   PipelineServices& services) {
-  const nlohmann::json attention_section = config.value("attention", nlohmann::json::object());
-  const nlohmann::json landmarks_config = attention_section.value("landmarks", nlohmann::json());
+std::shared_ptr<core::attention::LandmarkDetector> shared_landmarks(const Config& config, PipelineServices& services) {
+  const nlohmann::json& landmarks_config = config.document["attention"]["landmarks"];
   if (!services.landmarks || services.landmarks_config != landmarks_config) {
-    const auto params = attention_config_from_json(attention_section).landmarks;
+    const auto& params = config.attention.landmarks;
     services.landmarks = built("attention.landmarks", [&] { return core::attention::create_shared_landmark_detector(params); });
     services.landmarks_config = landmarks_config;
   }
@@ -69,36 +60,30 @@ std::vector<core::recognize::LabelledFace> cohort_of(const RecognitionConfig& rc
 
 }  // namespace
 
-EnrolmentParams enrolment_params(const nlohmann::json& config, PipelineServices& services) {
+EnrolmentParams enrolment_params(const Config& config, PipelineServices& services) {
   EnrolmentParams ep;
-  const auto rc = parse_recognition_config(config.value("recognition", nlohmann::json::object()));
-  ep.recognizer = rc.recognizer;
-  ep.background = cohort_of(rc);
-  ep.detector = detector_params_from_json(config.value("detector", nlohmann::json::object()));
+  ep.recognizer = config.recognition.recognizer;
+  ep.background = cohort_of(config.recognition);
+  ep.detector = config.detector;
   if (ep.recognizer.normalize.align_eyes) ep.landmarks = shared_landmarks(config, services);
   return ep;
 }
 
-core::Pipeline build_pipeline(const nlohmann::json& config, PipelineServices& services) {
+core::Pipeline build_pipeline(const Config& config, PipelineServices& services) {
   core::Pipeline pipeline;
 
-  auto tracking = built("tracker", [&] {
-    core::track::TrackingStageParams base;
-    base.detector = detector_params_from_json(config.value("detector", nlohmann::json::object()));
-    const auto params = parse_tracker_config(config.value("tracker", nlohmann::json::object()), base);
-    return std::make_unique<core::track::TrackingStage>(params);
-  });
+  auto tracking = built("tracker", [&] { return std::make_unique<core::track::TrackingStage>(config.tracking); });
   pipeline.add(std::move(tracking));
 
   // Recognition writes only the tracks' identities and attention only reads their boxes, so the
   // two run side by side (Pipeline::add_concurrent); the landmark detector they share is safe to.
   std::vector<std::unique_ptr<core::Stage>> after_tracking;
-  const auto recognition = parse_recognition_config(config.value("recognition", nlohmann::json::object()));
+  const auto& recognition = config.recognition;
   after_tracking.push_back(std::make_unique<core::recognize::RecognitionStage>(
       services.models, recognition.stage,
       recognition.recognizer.normalize.align_eyes ? shared_landmarks(config, services) : nullptr));
 
-  const auto attention = attention_config_from_json(config.value("attention", nlohmann::json::object()));
+  const auto& attention = config.attention;
   services.objects->set_scene_hfov_deg(attention.scene_hfov_deg);
   if (attention.enabled)
     after_tracking.push_back(
@@ -107,10 +92,8 @@ core::Pipeline build_pipeline(const nlohmann::json& config, PipelineServices& se
   return pipeline;
 }
 
-bool pipeline_config_changed(const nlohmann::json& before, const nlohmann::json& after) {
-  for (const char* key : kPipelineSections)
-    if (before.value(key, nlohmann::json()) != after.value(key, nlohmann::json())) return true;
-  return false;
+bool pipeline_config_changed(const ConfigChange& change) {
+  return change.changed({"detector", "tracker", "recognition", "attention"});
 }
 
 }  // namespace minder::server

@@ -40,9 +40,9 @@ class MqttLink {
   MqttLink(const MqttLink&) = delete;
   MqttLink& operator=(const MqttLink&) = delete;
 
-  // Stops the current bridge and starts the one `mqtt_section` describes. Throws ConfigError
-  // or std::runtime_error (refused TLS files) at start-up; the caller logs them on a change.
-  void configure(const nlohmann::json& mqtt_section);
+  // Stops the current bridge and starts one with `params` (none for nullopt: mqtt.url is null).
+  // Throws ConfigError("mqtt") when libmosquitto refuses an option; the caller logs it on a change.
+  void configure(const std::optional<mqtt::BridgeParams>& params);
   void on_stream(const api::StreamMessage& m);
   void stop();
   [[nodiscard]] MqttMetrics metrics() const;

@@ -6,9 +6,7 @@
 
 #include <minder/core/pipeline.hpp>
 #include <minder/server/config/config_store.hpp>
-#include <minder/server/control/control_config.hpp>
 #include <minder/server/control/control_loop.hpp>
-#include <minder/server/device_config.hpp>
 #include <minder/server/pipeline_factory.hpp>
 #include <minder/server/record/device_view.hpp>
 #include <minder/server/frame_messages.hpp>
@@ -17,25 +15,25 @@
 namespace minder::server {
 using nlohmann::json;
 
-json replay_config(const Recording& recording, const json& overrides) {
+std::shared_ptr<const Config> replay_config(const Recording& recording, const json& overrides) {
   json recorded = recording.config;
   recorded.erase("data_dir");
   if (recorded.contains("api")) recorded["api"].erase("listen");
-  return ConfigStore(recorded, overrides, std::nullopt).get();
+  return ConfigStore(recorded, overrides, std::nullopt).typed();
 }
 
 ReplaySummary replay_recording(const Recording& recording, const ReplayOptions& options, const MessageSink& sink) {
-  const json config = replay_config(recording, options.config_overrides);
+  const auto config = replay_config(recording, options.config_overrides);
   PipelineServices services;
-  FrameProcessor processor(build_pipeline(config, services));
+  FrameProcessor processor(build_pipeline(*config, services));
 
   // The same rule as the server: a control loop runs when something can move.
-  const auto devices = devices_config_from_json(config["devices"]);
+  const auto& devices = config->devices;
   std::shared_ptr<ReplayDeviceView> view;
   boost::asio::thread_pool control_thread(1);  // the control loop's strand runs here; outlives the loop
   std::unique_ptr<ControlLoop> control;
   if (devices.ptz || devices.motors) {
-    ControlParams params = parse_control_config(config["control"]);
+    ControlParams params = config->control;
     // The lockstep replay may take longer per frame than the live run; its wall-clock stall
     // watchdog must never fire, or the output would depend on the machine's speed.
     params.stall_timeout = std::chrono::hours(24 * 365);

@@ -17,6 +17,7 @@
 #include <minder/core/attention/object_registry.hpp>
 #include <minder/core/pipeline.hpp>
 #include <minder/core/recognize/model_holder.hpp>
+#include <minder/server/config/config.hpp>
 #include <minder/server/enrolment.hpp>
 
 #include <nlohmann/json.hpp>
@@ -28,19 +29,19 @@ namespace minder::server {
 struct PipelineServices {
   std::shared_ptr<core::recognize::ModelHolder> models = std::make_shared<core::recognize::ModelHolder>();
   std::shared_ptr<core::attention::ObjectRegistry> objects = std::make_shared<core::attention::ObjectRegistry>();
-  // Cached landmark detector and the config it was built from.
+  // Cached landmark detector and the attention.landmarks section it was built from.
   std::shared_ptr<core::attention::LandmarkDetector> landmarks;
   nlohmann::json landmarks_config;
 };
 
 // The landmark detector for `attention.landmarks`, loaded on first use and whenever that section
 // changes. Throws ConfigError("attention.landmarks") when the model cannot be loaded.
-[[nodiscard]] std::shared_ptr<core::attention::LandmarkDetector> shared_landmarks(const nlohmann::json& config,
+[[nodiscard]] std::shared_ptr<core::attention::LandmarkDetector> shared_landmarks(const Config& config,
                                                                                 PipelineServices& services);
 // The enrolment's parameters from the effective config: the recogniser's normalisation (with
 // the landmark detector when it aligns by the eyes) and the detector that finds upload faces.
-[[nodiscard]] EnrolmentParams enrolment_params(const nlohmann::json& config, PipelineServices& services);
-[[nodiscard]] core::Pipeline build_pipeline(const nlohmann::json& config, PipelineServices& services);
-[[nodiscard]] bool pipeline_config_changed(const nlohmann::json& before, const nlohmann::json& after);
+[[nodiscard]] EnrolmentParams enrolment_params(const Config& config, PipelineServices& services);
+[[nodiscard]] core::Pipeline build_pipeline(const Config& config, PipelineServices& services);
+[[nodiscard]] bool pipeline_config_changed(const ConfigChange& change);
 
 }  // namespace minder::server

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <minder/core/types.hpp>
+#include <minder/server/control/control_loop.hpp>
 #include <minder/server/people/people_config.hpp>
 
 #include <boost/asio/any_io_executor.hpp>
@@ -40,9 +41,8 @@ struct PeopleSettings {
   double hfov_deg = 60.0;  // the camera's horizontal field of view (control.hfov_deg)
 };
 
-// The `people` section and the camera's field of view from a whole config document. Throws
-// ConfigError naming the key.
-[[nodiscard]] PeopleSettings people_settings(const nlohmann::json& config);
+// The `people` section with the camera's field of view from the control section.
+[[nodiscard]] PeopleSettings people_settings(PeopleParams people, const ControlParams& control);
 
 class PeopleService : public std::enable_shared_from_this<PeopleService> {
  public:

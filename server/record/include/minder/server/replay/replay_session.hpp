@@ -11,10 +11,12 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
 #include <minder/hardware/record/replay_byte_port.hpp>
+#include <minder/server/config/config.hpp>
 #include <minder/server/replay/recording.hpp>
 
 namespace minder::server {
@@ -35,8 +37,8 @@ struct ReplaySummary {
 using MessageSink = std::function<void(const nlohmann::json& message)>;
 
 // The recorded config with the settings that only mattered on the recording machine (listen
-// address, data directory) reset, overrides applied, validated and completed with defaults.
-[[nodiscard]] nlohmann::json replay_config(const Recording& recording, const nlohmann::json& overrides);
+// address, data directory) reset, overrides applied, validated, completed with defaults and read.
+[[nodiscard]] std::shared_ptr<const Config> replay_config(const Recording& recording, const nlohmann::json& overrides);
 
 ReplaySummary replay_recording(const Recording& recording, const ReplayOptions& options, const MessageSink& sink);
 

@@ -1,0 +1,68 @@
+// The config document read once into typed values. Each key is described once, in its section's
+// schema fragment (server/config/schema/<section>.json): type, bounds, enum, default and
+// description. Each section's reader names only the key and the field it fills (SectionReader
+// takes the rest from the schema), and read_config() runs every reader on one document.
+// ConfigStore calls it once per accepted document and hands the typed value to whoever needs the
+// config; nothing else parses a section of the effective config again.
+//
+// Pure and thread-safe (read_config reads the TLS files the mqtt section names, and the host
+// name).
+#pragma once
+
+#include <minder/server/config/attention_config.hpp>
+#include <minder/server/config/detector_config.hpp>
+#include <minder/server/config/mqtt_config.hpp>
+#include <minder/server/config/recognition_config.hpp>
+#include <minder/server/config/tracker_config.hpp>
+#include <minder/server/control/control_config.hpp>
+#include <minder/server/device_config.hpp>
+#include <minder/server/people/people_config.hpp>
+#include <minder/server/sim/sim_config.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <initializer_list>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace minder::server {
+
+struct Config {
+  // The document it was read from (schema defaults filled in, tokens hashed). The sections that
+  // are plain values (api, stream, source, log_level, data_dir) are read from here where used.
+  nlohmann::json document;
+  core::DetectorParams detector;
+  core::track::TrackingStageParams tracking;  // tracking.detector is `detector`
+  RecognitionConfig recognition;
+  AttentionConfig attention;
+  hw::DevicesConfig devices;
+  ControlParams control;
+  sim::SimConfig sim;
+  PeopleParams people;
+  std::optional<mqtt::BridgeParams> mqtt;  // nullopt: mqtt.url is null (no bridge)
+};
+
+// Reads a whole document: fills in the schema defaults, validates it against the schema and runs
+// every section's reader. Throws ConfigError naming the key of the first violation, of anything a
+// reader refuses, and of the checks the schema cannot state (a source spec that parses, a listen address that is an IP, a token when listening
+// beyond loopback).
+[[nodiscard]] Config read_config(nlohmann::json document);
+
+// A change of the effective config, as ConfigStore's listeners get it: the typed values before
+// and after (shared, so work posted elsewhere can keep them), and the top-level sections whose
+// values differ.
+struct ConfigChange {
+  std::shared_ptr<const Config> before;
+  std::shared_ptr<const Config> after;
+  std::vector<std::string> sections;
+
+  [[nodiscard]] bool changed(std::initializer_list<std::string_view> any_of) const;
+};
+
+// The top-level keys whose values differ between two documents, in key order.
+[[nodiscard]] std::vector<std::string> changed_sections(const nlohmann::json& before, const nlohmann::json& after);
+
+}  // namespace minder::server
