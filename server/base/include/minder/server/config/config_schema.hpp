@@ -1,7 +1,7 @@
 // The config schema: one JSON Schema fragment per top-level key, server/config/schema/<key>.json,
 // embedded in the binary at build time. It is the one description of every config key (type,
 // bounds, enum, default, description); the validator, the defaults, SectionReader and the
-// generated reference (docs/config.md) all read it. Thread-safe (built once, then read-only).
+// generated reference (docs/configuration.md) all read it. Thread-safe (built once, then read-only).
 #pragma once
 
 #include <nlohmann/json.hpp>
