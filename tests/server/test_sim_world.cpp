@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
@@ -66,6 +67,38 @@ TEST(SimWorld, PeopleWalkTheirPathsAndPause) {
   EXPECT_NEAR(w.people()[0].y, 0.0, 1e-6);
   for (int i = 0; i < 15; ++i) w.step(0.1, 0, 0);
   EXPECT_NEAR(w.people()[0].y, 1.0, 1e-6);
+}
+
+TEST(SimWorld, TheLaserSeesTwoLegsWhereTheSonarSeesABody) {
+  Person p;
+  p.x = 3.0, p.y = 0.0, p.walk_deg = 0.0;  // standing, turned away from the robot: legs side by side
+  World w = empty_room({1.0, 0.0, 0.0}, {p});
+  EXPECT_NEAR(*w.range(0.0), 1.6, 1e-9);
+  // Straight ahead the laser passes between the legs to the far wall; a little off it hits a leg
+  // at the leg's own radius in front of its axis.
+  EXPECT_NEAR(*w.range(0.0, 5.6, World::Sees::legs), 5.0 - 1.0 - 0.2, 1e-9);
+  const double leg_bearing = std::atan2(kLegSpreadM / 2.0, 2.0) * 180.0 / std::numbers::pi;
+  EXPECT_NEAR(*w.range(leg_bearing, 5.6, World::Sees::legs), std::hypot(2.0, kLegSpreadM / 2.0) - kLegRadiusM - 0.2, 1e-9);
+}
+
+TEST(SimWorld, LegsSwingAlternatelyWhileWalkingAndComeTogetherStanding) {
+  Person p;
+  p.x = 2.0, p.y = 1.0, p.speed_mps = 0.6;
+  p.path = {{2.0, -1.0}};  // along -y, then stands
+  World w = empty_room({1.0, 0.0, 0.0}, {p});
+  double most_ahead = 0.0, most_behind = 0.0;
+  for (int i = 0; i < 30; ++i) {  // 1.8 m: more than a stride
+    w.step(0.1, 0, 0);
+    const auto legs = legs_of(w.people()[0]);
+    const double along = -(legs[0].y - legs[1].y);  // leg 0 ahead of leg 1 in the walking direction
+    most_ahead = std::max(most_ahead, along), most_behind = std::min(most_behind, along);
+    EXPECT_NEAR(std::abs(legs[0].x - legs[1].x), kLegSpreadM, 1e-9);  // side by side across it
+  }
+  EXPECT_GT(most_ahead, kLegSwingM);
+  EXPECT_LT(most_behind, -kLegSwingM);
+  for (int i = 0; i < 10; ++i) w.step(0.1, 0, 0);
+  const auto legs = legs_of(w.people()[0]);
+  EXPECT_NEAR(legs[0].y, legs[1].y, 1e-9);
 }
 
 TEST(SimFrameSource, RendersFacesTheHaarDetectorFinds) {

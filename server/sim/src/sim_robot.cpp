@@ -22,7 +22,7 @@ SimRobot::SimRobot(World world, hw::Devices& devices, hw::sim::ManualClock* cloc
     laser->with([this](hw::sim::Scip2Device& d) {
       d.set_range_hook([this](double bearing) {
         std::lock_guard lock(mu_);
-        return world_.range(bearing);
+        return world_.range(bearing, 5.6, World::Sees::legs);  // the URG-04LX's reach, at shin height
       });
     });
   if (auto* sonar = devices_.rflex_simulator())

@@ -38,10 +38,31 @@ std::optional<double> ray_circle(double ox, double oy, double dx, double dy, dou
 
 }  // namespace
 
+std::array<LegCircle, 2> legs_of(const Person& p) {
+  const double a = p.walk_deg * kRad, fx = std::cos(a), fy = std::sin(a);  // forward; left is (-fy, fx)
+  const double along = kLegSwingM * p.swing * std::sin(p.gait_phase), across = kLegSpreadM / 2.0;
+  return {LegCircle{p.x + along * fx - across * fy, p.y + along * fy + across * fx, kLegRadiusM},
+          LegCircle{p.x - along * fx + across * fy, p.y - along * fy - across * fx, kLegRadiusM}};
+}
+
 World::World(WorldParams p, Pose robot, std::vector<Person> people)
     : params_(std::move(p)), robot_(robot), people_(std::move(people)) {}
 
+// The legs swing in proportion to the distance walked; standing, they come together within
+// about a quarter of a second.
+void World::stride(Person& p, double walked_m, double dt) const {
+  constexpr double kSettleS = 0.25;
+  p.gait_phase = std::fmod(p.gait_phase + 2.0 * std::numbers::pi * walked_m / kStrideM, 2.0 * std::numbers::pi);
+  p.swing = walked_m > 0.0 ? 1.0 : std::max(0.0, p.swing - dt / kSettleS);
+}
+
 void World::walk(Person& p, double dt) {
+  const double x0 = p.x, y0 = p.y;
+  walk_path(p, dt);
+  stride(p, std::hypot(p.x - x0, p.y - y0), dt);
+}
+
+void World::walk_path(Person& p, double dt) {
   if (p.loop && p.next >= p.path.size()) p.next = 0;
   if (!present(p) || p.next >= p.path.size() || t_ < p.paused_until) return;
   const Waypoint& w = p.path[p.next];
@@ -53,7 +74,7 @@ void World::walk(Person& p, double dt) {
     ++p.next;
     return;
   }
-  p.facing_deg = std::atan2(dy, dx) / kRad;
+  p.facing_deg = p.walk_deg = std::atan2(dy, dx) / kRad;
   const double nx = p.x + dx / d * s, ny = p.y + dy / d * s;
   // Nobody walks into the robot: a step that would come too close to its body waits.
   const auto gap = [&](double x, double y) {
@@ -68,9 +89,10 @@ void World::walk(Person& p, double dt) {
 void World::step(double dt, double left, double right) {
   t_ += dt;
   for (auto& p : people_) walk(p, dt);
-  // People face the robot when standing (they are being followed, and look back at it).
+  // People face the robot when standing (they are being followed, and look back at it), unless
+  // they stopped looking at it.
   for (auto& p : people_)
-    if (p.watches_robot || p.next >= p.path.size() || t_ < p.paused_until)
+    if (p.watches_robot || ((p.next >= p.path.size() || t_ < p.paused_until) && t_ < p.faces_robot_until_s))
       p.facing_deg = std::atan2(robot_.y - p.y, robot_.x - p.x) / kRad;
   const double vl = left * params_.full_scale_mps, vr = right * params_.full_scale_mps;
   const double v = (vl + vr) / 2.0, w = (vr - vl) / params_.wheel_base_m;  // rad/s, CCW
@@ -98,7 +120,7 @@ bool World::in_contact() const {
   return false;
 }
 
-std::optional<double> World::range(double bearing_deg, double max_m) const {
+std::optional<double> World::range(double bearing_deg, double max_m, Sees sees) const {
   const double a = (robot_.heading_deg + bearing_deg) * kRad, dx = std::cos(a), dy = std::sin(a);
   const double ox = robot_.x, oy = robot_.y;
   double best = max_m + 1.0;
@@ -108,9 +130,15 @@ std::optional<double> World::range(double bearing_deg, double max_m) const {
     if (std::isfinite(s) && s >= 0) best = std::min(best, s);
   for (const auto& b : params_.furniture)
     if (const auto s = ray_box(ox, oy, dx, dy, b)) best = std::min(best, *s);
-  for (const auto& p : people_)
-    if (present(p))
-      if (const auto s = ray_circle(ox, oy, dx, dy, p.x, p.y, p.radius_m)) best = std::min(best, *s);
+  const auto hit = [&](double cx, double cy, double r) {
+    if (const auto s = ray_circle(ox, oy, dx, dy, cx, cy, r)) best = std::min(best, *s);
+  };
+  for (const auto& p : people_) {
+    if (!present(p)) continue;
+    if (sees == Sees::bodies) hit(p.x, p.y, p.radius_m);
+    else
+      for (const auto& leg : legs_of(p)) hit(leg.x, leg.y, leg.radius);
+  }
   best -= params_.robot_half_m;  // the laser and the sonars sit on the robot's front edge
   if (best > max_m) return std::nullopt;
   return std::max(0.0, best);

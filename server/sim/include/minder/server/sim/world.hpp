@@ -3,11 +3,17 @@
 // simulated clock: step() advances everything by dt; the range queries feed the laser and sonar
 // simulators (through their world hooks) and the ground truth feeds the evaluation tool only.
 //
+// People are a body circle (radius_m) to the sonars, the camera's occlusion and contacts, and two
+// leg cylinders to the laser, which sweeps at shin height: side by side across the walking
+// direction, swinging alternately along it while the person walks, together once they stand.
+//
 // Frames: world x/y in metres, heading CCW from +x; bearings relative to the robot's heading,
 // CCW positive, degrees (as the laser and sonar drivers). Not thread-safe: one owner (the hooks
 // are called under the simulators' locks, so the owner serialises them with step()).
 #pragma once
 
+#include <array>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,11 +43,29 @@ struct Person {
   double x = 0.0, y = 0.0, facing_deg = 180.0;
   std::vector<Waypoint> path;  // walked in order, then held at the last one (or again from the first)
   bool loop = false;
-  bool watches_robot = false;  // looks back at the robot while walking (standing, everyone does)
+  bool watches_robot = false;  // looks back at the robot while walking (standing, see below)
   std::size_t next = 0;
   double paused_until = 0.0;
   double enter_s = 0.0;        // not in the room before this time
+  // Standing, a person turns to face the robot until this time, and keeps facing where they
+  // walked afterwards (a master who walks away and never looks back).
+  double faces_robot_until_s = std::numeric_limits<double>::infinity();
+  // Gait (World::step keeps them): walking direction, phase of the stride, swing 0 (standing,
+  // legs together) .. 1 (walking).
+  double walk_deg = 180.0, gait_phase = 0.0, swing = 0.0;
 };
+
+struct LegCircle {
+  double x, y, radius;
+};
+
+inline constexpr double kLegRadiusM = 0.06;
+inline constexpr double kLegSpreadM = 0.25;   // centre to centre, across the walking direction
+inline constexpr double kLegSwingM = 0.15;    // each leg's furthest reach along it while walking
+inline constexpr double kStrideM = 1.2;       // metres walked per gait cycle
+
+// The two leg cylinders of a person as the laser sees them now.
+[[nodiscard]] std::array<LegCircle, 2> legs_of(const Person& p);
 
 struct WorldParams {
   double width_m = 8.0, depth_m = 6.0;  // room: x in [0, depth], y in [-width/2, width/2]
@@ -67,15 +91,19 @@ class World {
   [[nodiscard]] bool present(const Person& p) const { return t_ >= p.enter_s; }
   [[nodiscard]] std::size_t collisions() const { return collisions_; }  // contacts started
 
-  // First hit along a ray at `bearing_deg`, metres from the robot's front edge (nullopt beyond max).
-  [[nodiscard]] std::optional<double> range(double bearing_deg, double max_m = 5.6) const;
+  // First hit along a ray at `bearing_deg`, metres from the robot's front edge (nullopt beyond max):
+  // people are body circles (the sonars' wide beams), or their legs (the laser).
+  enum class Sees { bodies, legs };
+  [[nodiscard]] std::optional<double> range(double bearing_deg, double max_m = 5.6, Sees sees = Sees::bodies) const;
   // Distance between the robot's front and a person's body, metres.
   [[nodiscard]] double distance_to(const Person& p) const;
   // Bearing of a person from the robot, degrees CCW.
   [[nodiscard]] double bearing_to(const Person& p) const;
 
  private:
-  void walk(Person& p, double dt);
+  void walk(Person& p, double dt);       // along the path, then the gait
+  void walk_path(Person& p, double dt);
+  void stride(Person& p, double walked_m, double dt) const;
   bool in_contact() const;
 
   WorldParams params_;
