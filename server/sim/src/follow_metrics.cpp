@@ -56,6 +56,21 @@ bool FollowMetrics::hidden(const World& w, const HeadPose& head, std::size_t i, 
   return false;
 }
 
+std::optional<std::size_t> FollowMetrics::person_at(const World& w, double bearing_deg, double range_m) const {
+  // The laser's ranges start at the robot's front edge, along rays from its centre.
+  constexpr double kSameBodyM = 0.6;
+  const double a = (w.robot().heading_deg + bearing_deg) * kRad, r = range_m + w.params().robot_half_m;
+  const double x = w.robot().x + r * std::cos(a), y = w.robot().y + r * std::sin(a);
+  std::optional<std::size_t> best;
+  double best_d = kSameBodyM;
+  for (std::size_t i = 0; i < w.people().size(); ++i) {
+    const Person& p = w.people()[i];
+    if (!w.present(p)) continue;
+    if (const double d = std::hypot(p.x - x, p.y - y); d < best_d) best = i, best_d = d;
+  }
+  return best;
+}
+
 void FollowMetrics::observe(const World& w, const HeadPose& head, const core::FrameResult& r, const nlohmann::json& control,
                             double dt) {
   t_ = w.time();
@@ -78,7 +93,10 @@ void FollowMetrics::observe(const World& w, const HeadPose& head, const core::Fr
 
   std::optional<std::size_t> target;
   bool has_target = false;
-  if (control.contains("target_track") && control["target_track"].is_number_integer()) {
+  if (control.contains("target_person") && control["target_person"].is_object()) {
+    has_target = true;
+    target = person_at(w, control["target_person"].value("bearing_deg", 0.0), control["target_person"].value("range_m", 0.0));
+  } else if (control.contains("target_track") && control["target_track"].is_number_integer()) {
     const int id = control["target_track"].get<int>();
     for (const auto& tr : r.tracks)
       if (tr.id == id) {
@@ -91,6 +109,7 @@ void FollowMetrics::observe(const World& w, const HeadPose& head, const core::Fr
     after_s_ += dt;
     const double d = w.distance_to(m);
     if (d >= 0.6 && d <= 1.2) in_band_s_ += dt;
+    if (faces_robot(w, m)) facing_s_ += dt;
     distance_sum_ += d, ++distance_n_;
     if (!has_target || target != master) lost_s_ += dt;
   }
@@ -113,6 +132,7 @@ nlohmann::json FollowMetrics::summary(std::size_t collisions, std::uint64_t e_st
           {"time_in_band", opt(after_s_ > 0, after_s_ > 0 ? in_band_s_ / after_s_ : 0.0)},
           {"mean_distance_cm", opt(distance_n_ > 0, distance_n_ ? distance_sum_ / static_cast<double>(distance_n_) * 100.0 : 0.0)},
           {"target_lost_s", lost_s_},
+          {"master_facing_share", opt(after_s_ > 0, after_s_ > 0 ? facing_s_ / after_s_ : 0.0)},
           {"followed_wrong_person_s", wrong_s_},
           {"collisions", collisions},
           {"ptz_direction_reversals_per_min", (pan_.count() + tilt_.count()) / minutes},

@@ -25,14 +25,55 @@ Person person(std::string name, bool master, double x, double y, double height, 
   return p;
 }
 
+// The master faces the robot while it finds and recognises them, then walks away and never looks
+// back (standing included); a stranger crosses between robot and master now and then.
+std::vector<Person> walking_away(const std::string& name, std::mt19937& rng, WorldParams& params) {
+  std::uniform_real_distribution<double> jitter(-0.25, 0.25), height(1.6, 1.85), pause(1.5, 3.0);
+  Person m = person("master", true, 2.3 + jitter(rng), jitter(rng), height(rng), 0.4);
+  m.paused_until = 2.5;
+  m.faces_robot_until_s = m.paused_until;
+  Person s = person("stranger", false, 0.0, 0.0, height(rng), 0.7);
+  if (name == "behind") {
+    // A loop through the room, four corners, pausing at two of them.
+    m.path = {{5.0 + jitter(rng), 0.8 + jitter(rng), pause(rng)},
+              {5.2 + jitter(rng), -1.7 + jitter(rng)},
+              {2.4 + jitter(rng), -1.6 + jitter(rng), pause(rng)},
+              {2.0 + jitter(rng), 0.8 + jitter(rng)}};
+    m.loop = true;
+    // Crosses the room on a lane through the loop, where robot and master are on either side of
+    // it for part of each lap, waits by the wall, crosses back.
+    s.x = 3.6 + jitter(rng), s.y = -3.1;
+    s.enter_s = 8.0 + 4.0 * jitter(rng);
+    s.path = {{s.x, 3.1, 10.0}, {s.x, -3.1, 10.0}};
+  } else {
+    // A corridor 2.4 m wide and 14 m long: the master walks its length with stops, weaving a
+    // little, and stands at the far end; the stranger steps across it from a doorway.
+    params.width_m = 2.4, params.depth_m = 14.0;
+    params.furniture = {{13.2, -1.2, 14.0, -0.5, 0.9}};  // a cupboard at the far end
+    m.y = 0.0;
+    m.path = {{5.5 + jitter(rng), 0.35 + jitter(rng) / 2, pause(rng)},
+              {8.5 + jitter(rng), -0.35 + jitter(rng) / 2, pause(rng)},
+              {12.0 + jitter(rng), 0.2 + jitter(rng) / 2}};
+    s.x = 6.5 + jitter(rng), s.y = -1.0;
+    s.enter_s = 12.0 + 4.0 * jitter(rng);
+    s.path = {{s.x, 1.0, 8.0}, {s.x, -1.0, 8.0}};
+  }
+  s.paused_until = s.enter_s;
+  s.loop = true;
+  return {m, s};
+}
+
 }  // namespace
 
 World make_scenario(const std::string& name, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> jitter(-0.25, 0.25), height(1.6, 1.85), pause(1.0, 2.5);
   const Pose robot{0.8, 0.0, 0.0};
+  WorldParams params = room();
   std::vector<Person> people;
-  if (name == "follow") {
+  if (name == "behind" || name == "corridor") {
+    people = walking_away(name, rng, params);
+  } else if (name == "follow") {
     Person m = person("master", true, 2.3 + jitter(rng), jitter(rng), height(rng), 0.45);
     m.path = {{3.6 + jitter(rng), 0.8 + jitter(rng), pause(rng)},
               {5.0 + jitter(rng), -0.6 + jitter(rng), pause(rng)},
@@ -107,7 +148,7 @@ World make_scenario(const std::string& name, unsigned seed) {
   } else {
     throw std::invalid_argument("unknown sim scenario: " + name);
   }
-  return World(room(), robot, std::move(people));
+  return World(std::move(params), robot, std::move(people));
 }
 
 }  // namespace minder::server::sim
