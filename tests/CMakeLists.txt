@@ -120,7 +120,8 @@ minder_test_links(server
   eval_detection_buckets minder::eval
   eval_load_config minder::eval
   eval_load_mix minder::eval
-  sim_follow_run minder::eval)
+  sim_follow_run minder::eval
+  sim_follow_behind minder::eval)
 minder_test_module(server minder::server)
 # The MQTT bridge against a real mosquitto broker; the tests' own client is libmosquitto too.
 minder_test_links(mqtt

@@ -1,7 +1,7 @@
 # minder::eval — the evaluation code: tracking scores, synthetic scenes and face photos, the
 # nearest-box baseline, the closed-loop follow run on the simulated robot, and the helpers the
 # subcommands share (command table, datasets, sequences).
-minder_server_library(eval minder::sim minder::control minder::pipeline minder::config minder::core)
+minder_server_library(eval minder::sim minder::control minder::people minder::pipeline minder::config minder::core)
 
 # minder-eval: one file per subcommand under commands/, each registering itself in the command
 # table (include/minder/eval/command.hpp).

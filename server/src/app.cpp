@@ -126,6 +126,9 @@ struct App::Impl {
     add_meta_routes(*router, [this] { return metrics.render(metrics_state()); });
     add_control_routes(*router, [this] { return control_loop(); });
     people = PeopleService::create(pool.get_executor(), people_settings(c), [this] { return devices.load(); }, broadcaster);
+    people->set_persons_sink([this](LaserPersons persons) {
+      if (auto loop = control_loop()) loop->on_persons(std::move(persons));
+    });
     add_persons_routes(*router, people);
     add_people_routes(*router, PeopleServices{*enrolment, *sampler, enrol,
                                               [this](int id) { return latest.track_alive(id); },

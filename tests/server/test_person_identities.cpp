@@ -59,10 +59,28 @@ TEST(PersonIdentities, FaceOutsideTheGatePairsWithNobody) {
 TEST(PersonIdentities, OneFacePerPersonClosestBearingFirst) {
   PersonIdentities ids({.gate_deg = 10.0});
   // Both faces are within the gate of person 1; the closer one takes it, the other goes to 2.
-  ids.on_faces({person(1, 0.0), person(2, 9.0)}, {face(7, 4.0, named(11, "ann")), face(8, 1.0, named(12, "bob"))}, 1.0);
+  ids.on_faces({person(1, 0.0), person(2, 9.0)}, {face(7, 4.0), face(8, 1.0)}, 1.0);
   EXPECT_EQ(ids.find(1)->face_track, 8);
   EXPECT_EQ(ids.find(2)->face_track, 7);
-  EXPECT_EQ(ids.find(2)->identity->name, "ann");
+}
+
+TEST(PersonIdentities, AFaceWithinTheGateOfTwoPeopleChangesNoIdentity) {
+  PersonIdentities ids({.gate_deg = 10.0});
+  ids.on_faces({person(1, 0.0, 1.2), person(2, 30.0)}, {face(7, 0.0, named(11, "ann", core::Role::master))}, 1.0);
+  ASSERT_TRUE(ids.find(1)->identity);
+  // A stranger's face seen over the master's shoulder, the stranger's legs 4° off: it could be
+  // either person's, so it neither drops the master's identity nor names anybody.
+  FaceSighting over_shoulder = face(8, 2.0);
+  over_shoulder.stranger_votes = 5;
+  ids.on_faces({person(1, 0.0, 1.2), person(3, 6.0, 2.2)}, {over_shoulder}, 2.0);
+  ASSERT_TRUE(ids.find(1)->identity);
+  EXPECT_EQ(ids.find(1)->identity->person_id, 11);
+  ids.on_faces({person(1, 0.0, 1.2), person(3, 6.0, 2.2)}, {face(9, 5.0, named(12, "bob"))}, 3.0);
+  EXPECT_EQ(ids.find(1)->identity->person_id, 11);
+  EXPECT_FALSE(ids.find(3)->identity);
+  // Alone in the gate, the same face decides.
+  ids.on_faces({person(1, 0.0, 1.2), person(3, 30.0, 2.2)}, {over_shoulder}, 4.0);
+  EXPECT_FALSE(ids.find(1)->identity);
 }
 
 TEST(PersonIdentities, IdentityIsHeldAfterTheFaceLeavesUntilTheTrackEnds) {

@@ -34,6 +34,13 @@ FollowState FollowStateMachine::update(const StateObservation& obs, double t) {
     reason_ = "master in view (track " + std::to_string(*obs.target_track) + ")";
     return state_;
   }
+  if (obs.target_person) {
+    enter(FollowState::following, t);
+    track_.reset();
+    last_seen_ = t;
+    reason_ = "master followed by laser (person " + std::to_string(*obs.target_person) + ")";
+    return state_;
+  }
   if (state_ == FollowState::following && t - last_seen_ < params_.lost_grace_s) {
     reason_ = "master briefly out of view";
     return state_;

@@ -13,6 +13,7 @@ ControlParams parse_control_config(const nlohmann::json& control, ControlParams 
   r.choice("mode", p.mode, control_mode_from_string, "auto, manual, stopped");
   r.one_of("method", c.method, {"default", "paper"});
   r.boolean("follow_nearest", p.follow_nearest);
+  r.boolean("follow_person", p.follow_person);
   r.number("target_distance_cm", c.target_distance_cm, 30, 300);
   r.number("hfov_deg", c.hfov_deg, 1, 179);
   r.number("vfov_deg", c.vfov_deg, 1, 179);

@@ -66,6 +66,12 @@ struct ControlLoop::Impl : std::enable_shared_from_this<Impl> {
   TargetPicker picker;
   ControlMode mode;
   std::optional<int> designated;
+  struct Persons {
+    LaserPersons people;
+    Clock::time_point received;
+  };
+  std::optional<Persons> persons;  // the latest scan's, from on_persons
+  bool person_in_doubt = false;    // on the last frame: the master identity's person is in doubt
   std::optional<Clock::time_point> last_frame;
   bool stalled = false;
   std::optional<double> last_t, frame_interval;
@@ -105,6 +111,7 @@ struct ControlLoop::Impl : std::enable_shared_from_this<Impl> {
     const double tilt = ptz.tilt_deg.value_or(0.0);
     const TargetChoice choice = picker.pick(f, designated, params.follow_nearest);
     const auto& target = choice.target;
+    const std::optional<LaserPerson> person = person_target(choice);
 
     std::optional<std::string> fault = devices.link_fault();
     ctl::StateObservation obs{.auto_mode = mode == ControlMode::automatic && !fault,
@@ -113,7 +120,8 @@ struct ControlLoop::Impl : std::enable_shared_from_this<Impl> {
                                                              : std::optional<std::string>(std::string("mode ") + to_string(mode)),
                               .faces = choice.faces,
                               .ruled_out = choice.ruled_out,
-                              .target_track = target ? std::optional(target->id) : std::nullopt};
+                              .target_track = target ? std::optional(target->id) : std::nullopt,
+                              .target_person = person ? std::optional(person->id) : std::nullopt};
     const auto state = states.update(obs, f.t);
 
     ctl::ControlOutput out;
@@ -125,17 +133,34 @@ struct ControlLoop::Impl : std::enable_shared_from_this<Impl> {
       controller->reset();
     } else if (mode == ControlMode::automatic) {
       safety_reason.reset();
-      out = decide(f, state, choice, pan, tilt, distance_cm, obstacle);
+      out = decide(f, state, choice, person, pan, tilt, distance_cm, obstacle);
       devices.ptz_drive(out.pan_dps, out.tilt_dps);
       devices.set_wheels(out.left, out.right);
     } else {
       out = commanded();  // manual or stopped: report what the head and wheels were told last
     }
-    last = message(state, target, distance_cm, out, obstacle, pan, tilt);
-    if (choice.held && mode == ControlMode::automatic && !safety_reason)
-      last["reason"] = "holding: master track " + std::to_string(choice.held->id) +
-                       (choice.held->state == core::TrackState::occluded ? " occluded" : " identity not re-confirmed");
+    last = message(state, target, person, distance_cm, out, obstacle, pan, tilt);
+    if (mode == ControlMode::automatic && !safety_reason && !person) {
+      if (person_in_doubt)
+        last["reason"] = "holding: the master's laser person is in doubt";
+      else if (choice.held)
+        last["reason"] = "holding: master track " + std::to_string(choice.held->id) +
+                         (choice.held->state == core::TrackState::occluded ? " occluded" : " identity not re-confirmed");
+    }
     publish();
+  }
+
+  // The laser person to follow on this frame: only with no face track to follow, no designated
+  // track, and no doubt about the master's face (a face held for anything but being predicted
+  // only — a crossing, a jump — holds the robot).
+  std::optional<LaserPerson> person_target(const TargetChoice& c) {
+    person_in_doubt = false;
+    if (!params.follow_person || c.target || designated || !persons) return std::nullopt;
+    if (c.held && c.held->state != core::TrackState::occluded) return std::nullopt;
+    if (params.clock() - persons->received > params.laser_stale) return std::nullopt;
+    const MasterPerson m = master_person(persons->people);
+    person_in_doubt = m.choice == PersonChoice::in_doubt;
+    return m.choice == PersonChoice::follow ? m.person : std::nullopt;
   }
 
   ctl::ControlOutput commanded() {
@@ -147,18 +172,29 @@ struct ControlLoop::Impl : std::enable_shared_from_this<Impl> {
     return out;
   }
 
-  ctl::ControlOutput decide(const core::FrameResult& f, ctl::FollowState state, const TargetChoice& choice, double pan,
-                            double tilt, std::optional<double>& distance_cm, ctl::ObstacleDecision& obstacle) {
+  ctl::ControlOutput decide(const core::FrameResult& f, ctl::FollowState state, const TargetChoice& choice,
+                            const std::optional<LaserPerson>& person, double pan, double tilt,
+                            std::optional<double>& distance_cm, ctl::ObstacleDecision& obstacle) {
     const auto& target = choice.target;
     ctl::ControlInput in{.t = f.t, .target = std::nullopt, .pan_deg = pan, .tilt_deg = tilt};
     std::optional<double> bearing;
+    double cx = 0.0, cy = 0.0;
     if (target) {
-      const double cx = target->box.x + target->box.width / 2.0, cy = target->box.y + target->box.height / 2.0;
+      cx = target->box.x + target->box.width / 2.0, cy = target->box.y + target->box.height / 2.0;
       bearing = -(pan + ctl::pixel_to_angle_deg(cx, f.width, params.controller.hfov_deg));
+    } else if (person) {
+      bearing = person->bearing_deg;
+    }
+    if (bearing) {
       last_bearing = *bearing;
+      // The nearest echo at the bearing, as for a face; a person between the scan's echoes keeps
+      // the tracked range.
       if (const auto d = devices.aim_laser(bearing)) distance_cm = *d * 100.0;
+      else if (person) distance_cm = person->range_m * 100.0;
       const bool stale = devices.laser_stale(params.laser_stale);
-      in.target = ctl::TargetView{cx, cy, f.width, f.height, stale ? std::nullopt : distance_cm};
+      const auto d = stale ? std::nullopt : distance_cm;
+      in.target = target ? ctl::TargetView{cx, cy, f.width, f.height, d}
+                         : view_of_bearing(*bearing, pan, f.width, f.height, params.controller.hfov_deg, d);
       if (stale) safety_reason = "stale laser data";
     } else {
       devices.aim_laser(std::nullopt);
@@ -209,13 +245,16 @@ struct ControlLoop::Impl : std::enable_shared_from_this<Impl> {
     return out;
   }
 
-  json message(ctl::FollowState state, const std::optional<core::Track>& target, std::optional<double> distance_cm,
+  json message(ctl::FollowState state, const std::optional<core::Track>& target, const std::optional<LaserPerson>& person,
+               std::optional<double> distance_cm,
                const ctl::ControlOutput& out, const ctl::ObstacleDecision& obstacle, double pan, double tilt) const {
     json j{{"type", "control"},
            {"state", ctl::to_string(state)},
            {"reason", safety_reason ? *safety_reason : states.reason()},
            {"mode", to_string(mode)},
            {"target_track", target ? json(target->id) : json(nullptr)},
+           {"target_person", person ? json{{"id", person->id}, {"bearing_deg", person->bearing_deg}, {"range_m", person->range_m}}
+                                    : json(nullptr)},
            {"distance_cm", distance_cm ? json(*distance_cm) : json(nullptr)},
            {"ptz", {{"command", ctl::to_string(out.ptz)}, {"pan_speed", out.pan_dps}, {"tilt_speed", out.tilt_dps},
                     {"pan_deg", pan}, {"tilt_deg", tilt}}},
@@ -403,6 +442,12 @@ ControlResult ControlLoop::manual_wheels(double left, double right, std::chrono:
 
 void ControlLoop::set_target_track(std::optional<int> track_id) {
   impl_->post([i = impl_.get(), track_id] { i->designated = track_id; });
+}
+
+void ControlLoop::on_persons(LaserPersons persons) {
+  impl_->post([i = impl_.get(), p = std::move(persons)]() mutable {
+    i->persons = Impl::Persons{std::move(p), i->params.clock()};
+  });
 }
 
 }  // namespace minder::server

@@ -83,7 +83,7 @@ nlohmann::json run(const minder::eval::Args& args) {
 
 const minder::eval::Registration kFollow{
     {"follow",
-     "--scenario follow|crowd|attention|household --seed S --duration SECONDS [--control default|paper] [--config JSON] [--trace FILE.jsonl]",
+     "--scenario follow|crowd|attention|household|behind|corridor --seed S --duration SECONDS [--control default|paper] [--config JSON] [--trace FILE.jsonl]",
      {"scenario", "seed", "duration", "control", "config", "trace"},
      {},
      run}};

@@ -132,7 +132,7 @@ class FollowDecisions {
           target = &t;
     }
     states_.update({.auto_mode = true, .idle_reason = std::nullopt, .faces = faces,
-                    .target_track = target ? std::optional(target->id) : std::nullopt},
+                    .target_track = target ? std::optional(target->id) : std::nullopt, .target_person = std::nullopt},
                    f.t);
     ctl::ControlInput in{.t = f.t, .target = std::nullopt, .pan_deg = 0.0, .tilt_deg = 0.0};
     if (target)

@@ -9,6 +9,7 @@
 #include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
 
+#include <minder/api/broadcaster.hpp>
 #include <minder/hardware/devices.hpp>
 #include <minder/server/config/detector_config.hpp>
 #include <minder/server/config/recognition_config.hpp>
@@ -18,6 +19,7 @@
 #include <minder/server/control/control_loop.hpp>
 #include <minder/server/enrolment.hpp>
 #include <minder/server/frame_processor.hpp>
+#include <minder/server/people/people_service.hpp>
 #include <minder/server/pipeline_factory.hpp>
 #include <minder/server/sim/follow_metrics.hpp>
 #include <minder/server/sim/sim_household.hpp>
@@ -104,6 +106,10 @@ FollowRunResult run_follow(const FollowRunParams& params) {
   const auto start = std::chrono::steady_clock::now();
   {
     ControlLoop loop(io.ioc.get_executor(), devices, cp);
+    // The laser people as minderd tracks them, polled in step with the frames (never start()ed).
+    const auto people = PeopleService::create(io.ioc.get_executor(), people_settings(c),
+                                              [&rig] { return rig->devices(); }, std::make_shared<api::Broadcaster>());
+    people->set_persons_sink([&loop](LaserPersons persons) { loop.on_persons(std::move(persons)); });
     while (rig->robot().world().time() + dt / 2 < params.duration_s) {
       auto frame = source->next();  // steps, settles (sensors at the world's time), renders
       if (!frame) break;
@@ -111,6 +117,8 @@ FollowRunResult run_follow(const FollowRunParams& params) {
       const HeadPose head = rig->robot().head();
       const FrameOutcome outcome = processor.process(*frame);
       const core::FrameResult& r = outcome.result;
+      people->on_frame(r);
+      people->poll_now();  // its people reach the loop's strand before this frame's decision
       const json decision = loop.decide(r);  // in step: the decision is made before the world moves on
       metrics.observe(w, head, r, decision, dt);
       if (params.on_frame) {
@@ -120,6 +128,7 @@ FollowRunResult run_follow(const FollowRunParams& params) {
       }
       rig->settle();  // the commands reach the simulators before the next step
     }
+    people->stop();
     out.summary = json{{"scenario", params.scenario}, {"seed", params.seed}, {"duration_s", rig->robot().world().time()},
                        {"control", params.control}};
     const hw::SafetyStatus safety = devices.safety();

@@ -4,6 +4,7 @@
 #include <minder/core/people/person_tracker.hpp>
 #include <minder/hardware/devices.hpp>
 #include <minder/server/control/control_config.hpp>
+#include <minder/server/people/identity_doubt.hpp>
 #include <minder/server/people/laser_scan.hpp>
 #include <minder/server/people/person_identities.hpp>
 #include <minder/server/people/persons_message.hpp>
@@ -15,6 +16,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <future>
 #include <mutex>
 
 namespace minder::server {
@@ -60,6 +62,7 @@ struct PeopleService::Impl {
       devices_seen = d;
       tracker = core::people::PersonTracker{};
       identities = PersonIdentities(settings.people.identity);
+      doubt = IdentityDoubt(core::people::PersonTrackerParams{}.leg_gate_m);
       last_scan.reset();
       const auto link = d ? d->link_state("laser") : std::nullopt;
       laser = link ? link->driver : "";
@@ -82,9 +85,11 @@ struct PeopleService::Impl {
     for (const auto& p : people) ids.push_back(p.id);
     identities.retain(ids, t);
     if (t - faces_t > kFaceStaleS) identities.on_faces(positions(people), {}, t);
+    doubt.on_scan(people, identities);
     ++scan_seq;
     json msg = persons_message(PersonsFrame{frame_seq, frame_t, scan_seq, planar.t_s, laser, &planar, &tracker.legs(), &people,
-                                            &identities, t});
+                                            &identities, &doubt, t});
+    if (sink) sink(laser_persons(people));
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - begun).count();
     msg["tracker_ms"] = std::round(ms * 1000.0) / 1000.0;
     set_latest(msg);
@@ -98,6 +103,16 @@ struct PeopleService::Impl {
     faces_t = t;
     frame_seq = seq, frame_t = frame_time;
     identities.on_faces(positions(tracker.people()), seen, t);
+  }
+
+  LaserPersons laser_persons(const std::vector<core::people::PersonTrack>& people) const {
+    LaserPersons out;
+    for (const auto& p : people) {
+      LaserPerson lp{p.id, bearing_deg_of(p.position), p.position.norm(), std::nullopt, core::Role::stranger, doubt.in_doubt(p.id)};
+      if (const auto* s = identities.find(p.id); s && s->identity) lp.person_id = s->identity->person_id, lp.role = s->identity->role;
+      out.push_back(lp);
+    }
+    return out;
   }
 
   static std::vector<PersonAt> positions(const std::vector<core::people::PersonTrack>& people) {
@@ -123,6 +138,8 @@ struct PeopleService::Impl {
   std::string laser;
   core::people::PersonTracker tracker;
   PersonIdentities identities;
+  IdentityDoubt doubt{core::people::PersonTrackerParams{}.leg_gate_m};
+  PersonsSink sink;
   double faces_t = -1e9;
   std::optional<double> last_published;
   std::uint64_t scan_seq = 0;
@@ -153,6 +170,19 @@ void PeopleService::start() {
 void PeopleService::stop() {
   impl_->stopped = true;
   net::post(impl_->strand, [self = shared_from_this()] { self->impl_->timer.cancel(); });
+}
+
+void PeopleService::set_persons_sink(PersonsSink sink) {
+  net::post(impl_->strand, [self = shared_from_this(), sink = std::move(sink)]() mutable { self->impl_->sink = std::move(sink); });
+}
+
+void PeopleService::poll_now() {
+  std::promise<void> done;
+  net::post(impl_->strand, [self = shared_from_this(), &done] {
+    if (!self->impl_->stopped) self->impl_->poll();
+    done.set_value();
+  });
+  done.get_future().wait();
 }
 
 void PeopleService::schedule() {

@@ -39,12 +39,17 @@ void PersonIdentities::on_faces(const std::vector<PersonAt>& people, const std::
           gap <= params_.gate_deg)
         pairs.emplace_back(gap, f, p);
   std::sort(pairs.begin(), pairs.end());
+  // A face within the gate of several people could be any of them (one seen over another's
+  // shoulder): it is paired, but gives and takes no identity.
+  std::vector<int> people_near(faces.size(), 0);
+  for (const auto& [gap, f, p] : pairs) ++people_near[f];
   std::set<std::size_t> faces_taken, people_taken;
   for (const auto& [gap, f, p] : pairs) {
     if (faces_taken.count(f) || people_taken.count(p)) continue;
     faces_taken.insert(f), people_taken.insert(p);
     auto& s = states_[people[p].id];
     s.face_track = faces[f].track_id;
+    if (people_near[f] > 1) continue;
     if (const auto& who = faces[f].identity) {
       // One body per identity: whoever held it before no longer does.
       for (auto& [id, other] : states_)

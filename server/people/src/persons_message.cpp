@@ -20,7 +20,7 @@ const char* role_name(core::Role r) {
   return "stranger";
 }
 
-json identity_json(const PersonIdentityState& s, double now_s) {
+json identity_json(const PersonIdentityState& s, bool in_doubt, double now_s) {
   if (!s.identity) return nullptr;
   const auto& i = *s.identity;
   return {{"person_id", i.person_id},
@@ -28,10 +28,11 @@ json identity_json(const PersonIdentityState& s, double now_s) {
           {"role", role_name(i.role)},
           {"share", milli(i.share)},
           {"source", s.confirmed_now ? "face" : "held"},
+          {"in_doubt", in_doubt},
           {"held_s", std::round(std::max(0.0, now_s - s.confirmed_t) * 10.0) / 10.0}};
 }
 
-json person_json(const core::people::PersonTrack& p, const PersonIdentities& ids, double now_s) {
+json person_json(const core::people::PersonTrack& p, const PersonIdentities& ids, const IdentityDoubt* doubt, double now_s) {
   const Eigen::Matrix2d pos = p.covariance.topLeftCorner<2, 2>();
   const auto* s = ids.find(p.id);
   return {{"id", p.id},
@@ -43,7 +44,7 @@ json person_json(const core::people::PersonTrack& p, const PersonIdentities& ids
           {"bearing_deg", std::round(bearing_deg_of(p.position) * 10.0) / 10.0},
           {"legs_seen", p.legs_seen},
           {"face_track", s && s->face_track ? json(*s->face_track) : json(nullptr)},
-          {"identity", s ? identity_json(*s, now_s) : json(nullptr)}};
+          {"identity", s ? identity_json(*s, doubt && doubt->in_doubt(p.id), now_s) : json(nullptr)}};
 }
 
 }  // namespace
@@ -51,7 +52,7 @@ json person_json(const core::people::PersonTrack& p, const PersonIdentities& ids
 json persons_message(const PersonsFrame& f) {
   constexpr double kDeg = 180.0 / std::numbers::pi;
   json persons = json::array();
-  for (const auto& p : *f.people) persons.push_back(person_json(p, *f.identities, f.now_s));
+  for (const auto& p : *f.people) persons.push_back(person_json(p, *f.identities, f.doubt, f.now_s));
   json legs = json::array();
   for (const auto& l : *f.legs) legs.push_back({cm(l.x()), cm(l.y())});
   json ranges = json::array();

@@ -2,7 +2,7 @@
 //   idle       not in auto mode (manual, stopped, e-stop) — nothing moves by itself;
 //   searching  no face in view, or only faces already judged not to be the master: slow pan sweep;
 //   acquiring  a face is in view that has not been judged yet (identity vote running);
-//   following  the master (or the designated track) is in view;
+//   following  the master (or the designated track) is in view, or the laser tracks the master's person;
 //   lost       the master left the view: hold position, look where it left;
 //   → searching after `lost_timeout_s` in lost.
 // Every update gives a human-readable reason. Not thread-safe: one owner.
@@ -28,6 +28,7 @@ struct StateObservation {
   int faces = 0;                           // live tracks in view
   int ruled_out = 0;                       // of those, judged not to be the master (0..faces)
   std::optional<int> target_track;         // the master's track on this frame
+  std::optional<int> target_person;        // with no such track: the master's laser person on this frame
 };
 
 class FollowStateMachine {

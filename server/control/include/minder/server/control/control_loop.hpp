@@ -6,6 +6,11 @@
 // set; a master track not trusted on a frame holds the robot), runs the state machine and the
 // configured controller (core/control), applies the sonar obstacle logic and sends the commands
 // through hw::Devices. While acquiring, the head centres the face whose identity is being voted.
+// With no master face track to follow (none in view, or the master's only predicted), and
+// `follow_person`, it follows the laser person carrying the master identity (on_persons(), the
+// people tracker's latest scan): it steers by that person's bearing and keeps the distance by the
+// laser. A master identity in doubt (on_persons says so, or two people carry it) is never
+// followed: the robot holds as for a lost master.
 //
 // Modes: auto (the behaviour above), manual (only manual_ptz / manual_wheels move the robot),
 // stopped (nothing moves). e_stop() works in every state: safe stop, mode stopped; its reason
@@ -44,6 +49,7 @@
 #include <minder/core/control/state_machine.hpp>
 #include <minder/core/control/velocity_bound.hpp>
 #include <minder/core/types.hpp>
+#include <minder/server/control/person_target.hpp>
 #include <minder/server/control/target_picker.hpp>
 
 namespace minder::hw {
@@ -67,6 +73,9 @@ struct ControlParams {
   TargetPickerParams target{};                    // which track may be followed, which face looked at
   ControlMode mode = ControlMode::automatic;      // at start
   bool follow_nearest = false;                    // with no master: follow the largest face
+  // With no master face track to follow (none in view, or only its prediction): follow the laser
+  // person carrying the master identity, unless that identity is in doubt.
+  bool follow_person = true;
   std::chrono::milliseconds stall_timeout{300};   // no processed frame for this long: stop
   std::chrono::milliseconds laser_stale{600};     // laser scan older than this: no driving
   std::chrono::milliseconds max_manual_duration{5000};
@@ -130,6 +139,9 @@ class ControlLoop {
   ControlResult manual_wheels(double left, double right, std::chrono::milliseconds duration);
   // The track to follow instead of the recognised master (PUT /api/v1/master); nullopt = master.
   void set_target_track(std::optional<int> track_id);
+  // The people of the latest tracked laser scan, with their identities (posted; returns at once).
+  // They count for `laser_stale` on the loop's clock.
+  void on_persons(LaserPersons persons);
 
  private:
   struct Impl;

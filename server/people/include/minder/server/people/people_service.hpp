@@ -8,6 +8,10 @@
 // taken there (box centre, the camera's horizontal field of view, the PTZ pan read at that
 // moment) and posted, so the perception strand never waits for the tracker.
 //
+// After each tracked scan the persons sink (set_persons_sink) gets the confirmed people with
+// their identities, and whether each identity is in doubt (IdentityDoubt), on the strand: the
+// control loop posts them to its own.
+//
 // A new device set (devices restarted) starts a new tracker. With `people.enabled` false or no
 // laser configured nothing is tracked and the snapshot says so.
 //
@@ -16,6 +20,7 @@
 #pragma once
 
 #include <minder/core/types.hpp>
+#include <minder/server/control/person_target.hpp>
 #include <minder/server/people/people_config.hpp>
 
 #include <boost/asio/any_io_executor.hpp>
@@ -55,8 +60,15 @@ class PeopleService : public std::enable_shared_from_this<PeopleService> {
   PeopleService(const PeopleService&) = delete;
   PeopleService& operator=(const PeopleService&) = delete;
 
+  using PersonsSink = std::function<void(LaserPersons)>;
+
   void start();
   void stop();
+  // Where each tracked scan's people go (empty: nowhere). Takes effect on the strand.
+  void set_persons_sink(PersonsSink sink);
+  // Looks for a new scan now and waits until it is tracked and handed to the sink: for a lockstep
+  // driver (an evaluation) that does not start() the polling. Not from the strand.
+  void poll_now();
   // A processed frame (from the perception strand): its faces' bearings, posted. Returns at once.
   void on_frame(const core::FrameResult& frame);
   void configure(const PeopleSettings& settings);

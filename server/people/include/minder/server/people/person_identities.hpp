@@ -1,8 +1,9 @@
 // Which face is which laser person, and who each person is. Pure state over value types.
 //
 // On each frame every seen face is given a bearing from the robot (camera model and PTZ pan);
-// faces and people are paired one to one, closest bearings first, within the gate. A paired
-// person takes the face's identity when recognition named the face; it keeps that identity after
+// faces and people are paired one to one, closest bearings first, within the gate. A face within
+// the gate of more than one person is paired but changes no identity (it could be any of them).
+// A paired person takes the face's identity when recognition named the face; it keeps that identity after
 // the face leaves the view (or while recognition is undecided on it) until
 //   - its laser track ends (retain() no longer lists it),
 //   - a face named as someone else is paired with it (the newer identity replaces it), or one

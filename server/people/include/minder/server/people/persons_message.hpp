@@ -6,6 +6,7 @@
 #include <minder/core/people/person_tracker.hpp>
 #include <minder/core/people/scan.hpp>
 #include <minder/core/people/segments.hpp>
+#include <minder/server/people/identity_doubt.hpp>
 #include <minder/server/people/person_identities.hpp>
 
 #include <nlohmann/json.hpp>
@@ -26,6 +27,7 @@ struct PersonsFrame {
   const std::vector<Eigen::Vector2d>* legs = nullptr;  // robot frame
   const std::vector<core::people::PersonTrack>* people = nullptr;  // the confirmed tracks
   const PersonIdentities* identities = nullptr;
+  const IdentityDoubt* doubt = nullptr;  // null: no identity is in doubt
   double now_s = 0.0;     // on the identities' clock: how long ago an identity was confirmed
 };
 

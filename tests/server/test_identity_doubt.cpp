@@ -1,0 +1,66 @@
+// A carried identity is in doubt once its person's track went unseen with another person inside
+// the tracker's leg gate, until a face confirms it again; seen tracks and people without an
+// identity are never in doubt. Generated inputs.
+#include <gtest/gtest.h>
+
+#include <minder/server/people/identity_doubt.hpp>
+
+namespace minder::server {
+namespace {
+
+core::people::PersonTrack track(int id, double x, double y, int legs_seen) {
+  core::people::PersonTrack t;
+  t.id = id;
+  t.state = core::people::TrackState::confirmed;
+  t.position = {x, y};
+  t.legs_seen = legs_seen;
+  return t;
+}
+
+std::vector<PersonAt> at(const std::vector<core::people::PersonTrack>& people) {
+  std::vector<PersonAt> out;
+  for (const auto& p : people) out.push_back({p.id, p.position});
+  return out;
+}
+
+struct Scene {
+  PersonIdentities ids{IdentityParams{.gate_deg = 10.0}};
+  IdentityDoubt doubt{0.55};
+  // Person 1 named master by its face at t = 1.
+  Scene() {
+    const std::vector people{track(1, 2.0, 0.0, 2)};
+    ids.on_faces(at(people), {{7, 0.0, PersonIdentity{11, "ann", core::Role::master, 0.9}}}, 1.0);
+    ids.on_faces(at(people), {}, 1.1);  // the face has gone
+  }
+  void scan(const std::vector<core::people::PersonTrack>& people, double t,
+            const std::vector<FaceSighting>& faces = {}) {
+    ids.on_faces(at(people), faces, t);
+    doubt.on_scan(people, ids);
+  }
+};
+
+TEST(IdentityDoubt, AnUnseenTrackWithSomeoneInsideTheGateIsInDoubtUntilAFaceConfirmsIt) {
+  Scene s;
+  s.scan({track(1, 2.0, 0.0, 2), track(2, 2.0, 0.4, 2)}, 2.0);  // close, but its own legs seen
+  EXPECT_FALSE(s.doubt.in_doubt(1));
+  s.scan({track(1, 2.0, 0.0, 0), track(2, 2.0, 1.0, 2)}, 2.1);  // hidden, nobody within the gate
+  EXPECT_FALSE(s.doubt.in_doubt(1));
+  s.scan({track(1, 2.0, 0.0, 0), track(2, 1.8, 0.3, 2)}, 2.2);  // hidden with someone within it
+  EXPECT_TRUE(s.doubt.in_doubt(1));
+  EXPECT_FALSE(s.doubt.in_doubt(2));  // no identity to doubt
+  s.scan({track(1, 2.5, 0.0, 2), track(2, 1.0, 1.5, 2)}, 2.5);  // apart and seen again: still in doubt
+  EXPECT_TRUE(s.doubt.in_doubt(1));
+  s.scan({track(1, 2.5, 0.0, 2), track(2, 1.0, 1.5, 2)}, 3.0, {{8, 0.0, PersonIdentity{11, "ann", core::Role::master, 0.9}}});
+  EXPECT_FALSE(s.doubt.in_doubt(1));
+}
+
+TEST(IdentityDoubt, EndsWithTheTrack) {
+  Scene s;
+  s.scan({track(1, 2.0, 0.0, 0), track(2, 1.8, 0.3, 2)}, 2.0);
+  ASSERT_TRUE(s.doubt.in_doubt(1));
+  s.scan({track(2, 1.8, 0.3, 2)}, 2.1);
+  EXPECT_FALSE(s.doubt.in_doubt(1));
+}
+
+}  // namespace
+}  // namespace minder::server
