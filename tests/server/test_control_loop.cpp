@@ -23,13 +23,6 @@ namespace {
 
 using test::eventually;
 
-hw::DevicesConfig all_sim() {
-  hw::DevicesConfig c = test::all_sim_devices(std::chrono::milliseconds(20));
-  c.motors->motors.max_acceleration = 0.0;
-  c.motors->motors.watchdog = std::chrono::seconds(30);  // the loop's own watchdogs are under test
-  return c;
-}
-
 core::FrameResult frame_with_master(double t, float cx = 160.f) {
   core::FrameResult f;
   f.t = t;
@@ -45,14 +38,9 @@ core::FrameResult frame_with_master(double t, float cx = 160.f) {
 }
 
 struct Rig {
-  explicit Rig(ControlParams p = {}) : devices(all_sim()) {
+  explicit Rig(ControlParams p = {}) : devices(test::control_test_devices()) {
     devices.start(io.executor());
-    EXPECT_TRUE(eventually([&] {
-      const auto s = devices.link_states();
-      return s.size() == 4 && std::all_of(s.begin(), s.end(), [](const hw::LinkState& l) {
-               return l.status == hw::LinkStatus::connected;
-             }) && devices.laser()->last_scan.has_value();
-    }));
+    EXPECT_TRUE(test::eventually([&] { return test::ready_for_control(devices); }));
     loop = std::make_unique<ControlLoop>(io.executor(), devices, p);
   }
   ~Rig() {

@@ -49,13 +49,6 @@ TEST(ViewOfBearing, IsTheInverseOfTheCameraModel) {
   EXPECT_GT(view_of_bearing(-120.0, 0.0, 320, 240, 60.0, std::nullopt).x, 320.0);  // far right, outside the image
 }
 
-hw::DevicesConfig all_sim() {
-  hw::DevicesConfig c = test::all_sim_devices(std::chrono::milliseconds(20));
-  c.motors->motors.max_acceleration = 0.0;
-  c.motors->motors.watchdog = std::chrono::seconds(30);
-  return c;
-}
-
 core::FrameResult no_faces(double t) {
   core::FrameResult f;
   f.t = t;
@@ -67,14 +60,9 @@ core::FrameResult no_faces(double t) {
 // The loop over the simulated devices (the laser sees a wall 3 m away), fed frames without faces
 // and the given laser people before each.
 struct PersonRig {
-  explicit PersonRig(ControlParams p = {}) : devices(all_sim()) {
+  explicit PersonRig(ControlParams p = {}) : devices(test::control_test_devices()) {
     devices.start(io.executor());
-    EXPECT_TRUE(test::eventually([&] {
-      const auto s = devices.link_states();
-      return s.size() == 4 && std::all_of(s.begin(), s.end(), [](const hw::LinkState& l) {
-               return l.status == hw::LinkStatus::connected;
-             }) && devices.laser()->last_scan.has_value();
-    }));
+    EXPECT_TRUE(test::eventually([&] { return test::ready_for_control(devices); }));
     loop = std::make_unique<ControlLoop>(io.executor(), devices, p);
   }
   ~PersonRig() {

@@ -3,6 +3,8 @@
 // what they test on top.
 #pragma once
 
+#include <algorithm>
+
 #include <minder/hardware/devices.hpp>
 
 #include "support/hw_wait.hpp"
@@ -22,6 +24,23 @@ inline hw::DevicesConfig all_sim_devices(std::chrono::milliseconds ptz_poll) {
   c.sonar->driver = "sim";
   c.link = fast_link();
   return c;
+}
+
+// The control loop tests' rig: every device simulated, no motor ramp, and the motor watchdog out
+// of the way (the loop's own watchdogs are under test).
+inline hw::DevicesConfig control_test_devices() {
+  hw::DevicesConfig c = all_sim_devices(std::chrono::milliseconds(20));
+  c.motors->motors.max_acceleration = 0.0;
+  c.motors->motors.watchdog = std::chrono::seconds(30);
+  return c;
+}
+
+// All four links connected and the laser has sent a scan.
+inline bool ready_for_control(const hw::Devices& d) {
+  const auto s = d.link_states();
+  return s.size() == 4 &&
+         std::all_of(s.begin(), s.end(), [](const hw::LinkState& l) { return l.status == hw::LinkStatus::connected; }) &&
+         d.laser()->last_scan.has_value();
 }
 
 }  // namespace minder::test
