@@ -115,7 +115,7 @@ TEST(ControlLoopPerson, AMasterIdentityInDoubtHoldsTheRobot) {
   PersonRig r;
   const auto j = r.run({master_at(5, 0.0, 2.8, true)}, 1.0);
   EXPECT_NE(j["state"], "following");
-  EXPECT_EQ(j["target_person"], nullptr);
+  EXPECT_FALSE(j.contains("target_person"));
   EXPECT_EQ(j["reason"], "holding: the master's laser person is in doubt");
   EXPECT_NEAR(r.wheels().first, 0.0, 1e-6);
   // Followed, then in doubt: the robot stops rather than keep driving toward whoever it is now.

@@ -253,14 +253,14 @@ struct ControlLoop::Impl : std::enable_shared_from_this<Impl> {
            {"reason", safety_reason ? *safety_reason : states.reason()},
            {"mode", to_string(mode)},
            {"target_track", target ? json(target->id) : json(nullptr)},
-           {"target_person", person ? json{{"id", person->id}, {"bearing_deg", person->bearing_deg}, {"range_m", person->range_m}}
-                                    : json(nullptr)},
            {"distance_cm", distance_cm ? json(*distance_cm) : json(nullptr)},
            {"ptz", {{"command", ctl::to_string(out.ptz)}, {"pan_speed", out.pan_dps}, {"tilt_speed", out.tilt_dps},
                     {"pan_deg", pan}, {"tilt_deg", tilt}}},
            {"wheels", {{"command", ctl::to_string(out.wheels)}, {"left", out.left}, {"right", out.right}}},
            {"obstacle", obstacle.sector ? json{{"sector", *obstacle.sector}, {"range_cm", *obstacle.range_m * 100.0}}
                                         : json(nullptr)}};
+    // Only while a laser person is followed: messages of face following stay as they were.
+    if (person) j["target_person"] = {{"id", person->id}, {"bearing_deg", person->bearing_deg}, {"range_m", person->range_m}};
     return j;
   }
 
