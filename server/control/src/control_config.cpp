@@ -13,6 +13,7 @@ ControlParams parse_control_config(const nlohmann::json& control) {
   r.choice("mode", p.mode, control_mode_from_string);
   r.one_of("method", c.method);
   r.boolean("follow_nearest", p.follow_nearest);
+  r.boolean("follow_person", p.follow_person);
   r.number("target_distance_cm", c.target_distance_cm);
   r.number("hfov_deg", c.hfov_deg);
   r.number("vfov_deg", c.vfov_deg);
