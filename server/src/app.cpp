@@ -108,14 +108,15 @@ struct App::Impl {
     if (auto level = parse_log_level(c["log_level"].get<std::string>())) set_log_level(*level);
     router->set_access(access_rules(c, network));
     const EnrolmentParams ep = enrolment_params(c, services);
-    enrolment = std::make_unique<Enrolment>(options.data_dir / "gallery.sqlite", services.models, ep,
+    enrolment = std::make_unique<Enrolment>(options.data_dir / "gallery.sqlite", trained_models, ep,
                                             [this](const core::recognize::TrainingOutcome& outcome) { on_trained(outcome); });
     sampler = std::make_unique<TrackSampler>(*enrolment);
     strangers = std::make_unique<StrangerBook>(*enrolment, parse_recognition_config(c["recognition"]).strangers);
     processor = std::make_unique<FrameProcessor>(
         build_pipeline(c, services), &corrections,
         std::vector<FrameProcessor::Observer>{[this](const core::Frame& f, const core::FrameResult& r) { sampler->on_frame(f, r); },
-                                              [this](const core::Frame& f, const core::FrameResult& r) { strangers->on_frame(f, r); }});
+                                              [this](const core::Frame& f, const core::FrameResult& r) { strangers->on_frame(f, r); }},
+        ModelFeed{trained_models, services.models});
     loop = std::make_unique<PerceptionLoop>(pool.get_executor(), [this](CapturedFrame& f) { process(f); });
     add_system_routes(*router, AppServices{config, control, [this] { return health(); }, [this] { return status(); },
                                            [this] { return latest.tracks(); }, [this] { return latest.attention(); },
@@ -175,7 +176,7 @@ struct App::Impl {
       if (m.topic == "events") m.body = events.append(std::move(m.body));
       broadcaster->publish(m.topic, m.body.dump(), r.seq, r.t, frame_captured);
     }
-    if (recorder && !recorder->on_frame(cf.frame, messages) && !finished.exchange(true) && options.on_finished)
+    if (recorder && !recorder->on_frame(cf.frame, outcome, messages) && !finished.exchange(true) && options.on_finished)
       options.on_finished();
     publish_devices_and_status(r);
     stats.on_published(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cf.captured).count());
@@ -476,6 +477,8 @@ struct App::Impl {
   std::unique_ptr<api::HttpServer> server;
   PerceptionStats stats;
   PipelineServices services;  // perception strand only, except the thread-safe shared parts
+  // Where the retrainer stores; the processor hands each new model to services.models between frames.
+  std::shared_ptr<core::recognize::ModelHolder> trained_models = std::make_shared<core::recognize::ModelHolder>();
   std::unique_ptr<PerceptionLoop> loop;
   std::atomic<std::shared_ptr<hw::Devices>> devices;
   // The control loop's strand runs on a thread of its own: no perception, enrolment or request can

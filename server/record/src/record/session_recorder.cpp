@@ -38,18 +38,25 @@ std::ofstream open_out(const fs::path& p) {
   return out;
 }
 
+// The options, with the recording's directories created; throws naming what is wrong.
+RecordOptions checked(RecordOptions options) {
+  if (options.encoding != "jpeg" && options.encoding != "png")
+    throw std::runtime_error("record: frame encoding must be jpeg or png, got " + options.encoding);
+  std::error_code ec;
+  if (fs::exists(options.dir, ec) && !fs::is_empty(options.dir, ec))
+    throw std::runtime_error("record: " + options.dir.string() + " exists and is not empty");
+  fs::create_directories(options.dir / recording::kFramesDir, ec);
+  if (!ec) fs::create_directories(options.dir / recording::kLinksDir, ec);
+  if (ec) throw std::runtime_error("record: cannot create " + options.dir.string() + ": " + ec.message());
+  return options;
+}
+
 }  // namespace
 
 SessionRecorder::SessionRecorder(RecordOptions options, const json& effective_config)
-    : options_(std::move(options)), origin_(std::chrono::steady_clock::now()) {
-  if (options_.encoding != "jpeg" && options_.encoding != "png")
-    throw std::runtime_error("record: frame encoding must be jpeg or png, got " + options_.encoding);
-  std::error_code ec;
-  if (fs::exists(options_.dir, ec) && !fs::is_empty(options_.dir, ec))
-    throw std::runtime_error("record: " + options_.dir.string() + " exists and is not empty");
-  fs::create_directories(options_.dir / recording::kFramesDir, ec);
-  if (!ec) fs::create_directories(options_.dir / recording::kLinksDir, ec);
-  if (ec) throw std::runtime_error("record: cannot create " + options_.dir.string() + ": " + ec.message());
+    : options_(checked(std::move(options))),
+      origin_(std::chrono::steady_clock::now()),
+      gallery_(options_.dir) {
   index_ = open_out(options_.dir / recording::kFrameIndex);
   messages_out_ = open_out(options_.dir / recording::kMessages);
   json frames = {{"encoding", options_.encoding}, {"index", recording::kFrameIndex}};
@@ -63,6 +70,7 @@ SessionRecorder::SessionRecorder(RecordOptions options, const json& effective_co
                {"frames", frames},
                {"links", json::array()},
                {"messages", recording::kMessages},
+               {"gallery", recording::kGalleryIndex},
                {"config", without_secrets(effective_config)}};
   write_manifest(false);
 }
@@ -96,8 +104,10 @@ std::shared_ptr<ControlDevices> SessionRecorder::wrap(std::shared_ptr<ControlDev
   return view;
 }
 
-bool SessionRecorder::on_frame(const core::Frame& frame, const std::vector<StreamMessage>& messages) {
+bool SessionRecorder::on_frame(const core::Frame& frame, const FrameOutcome& outcome,
+                               const std::vector<StreamMessage>& messages) {
   if (options_.max_frames && frames_ >= options_.max_frames) return false;
+  if (outcome.new_model) gallery_.write(frame.seq, *outcome.new_model);
   char name[32];
   std::snprintf(name, sizeof name, "%06llu.%s", static_cast<unsigned long long>(frames_.load()),
                 options_.encoding == "png" ? "png" : "jpg");

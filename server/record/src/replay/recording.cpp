@@ -1,9 +1,8 @@
 #include <minder/server/replay/recording.hpp>
 
-#include <fstream>
-#include <sstream>
-
 #include <opencv2/imgcodecs.hpp>
+
+#include "json_lines.hpp"
 
 #include <minder/server/record/recording_format.hpp>
 
@@ -11,16 +10,10 @@ namespace minder::server {
 namespace fs = std::filesystem;
 using hw::RecordingError;
 using nlohmann::json;
+using recording::inside;
+using recording::read_all;
 
 namespace {
-
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw RecordingError(p, 0, "cannot open");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Whether `m` has no `key` or has it with a value `is` accepts.
 template <class Is>
@@ -42,8 +35,10 @@ json parse_manifest(const fs::path& p) {
   if (!m.is_object() || m.value("format", json()) != recording::kFormat)
     throw RecordingError(p, 0, std::string("not a minder recording (\"format\" is not \"") + recording::kFormat + "\")");
   const json version = m.value("format_version", json());
-  if (!version.is_number_integer() || version != recording::kFormatVersion)
+  if (!version.is_number_integer() || version.get<int>() < recording::kOldestReadableVersion ||
+      version.get<int>() > recording::kFormatVersion)
     throw RecordingError(p, 0, "format_version " + version.dump() + ", this build reads " +
+                                   std::to_string(recording::kOldestReadableVersion) + " to " +
                                    std::to_string(recording::kFormatVersion));
   if (!m.contains("config") || !m["config"].is_object()) throw RecordingError(p, 0, "no \"config\" object");
   if (!m.contains("links") || !m["links"].is_array()) throw RecordingError(p, 0, "no \"links\" array");
@@ -51,6 +46,8 @@ json parse_manifest(const fs::path& p) {
   if (!absent_or(m, "frames", [&](const json& f) { return f.is_object() && absent_or(f, "index", is_string); }))
     throw RecordingError(p, 0, "\"frames\" is not an object with a string \"index\"");
   if (!absent_or(m, "messages", is_string)) throw RecordingError(p, 0, "\"messages\" is not a string");
+  if (version.get<int>() >= 2 && !(m.contains("gallery") && m["gallery"].is_string()))
+    throw RecordingError(p, 0, "format_version " + version.dump() + " needs a \"gallery\" index");
   if (!absent_or(m, "complete", [](const json& v) { return v.is_boolean(); }))
     throw RecordingError(p, 0, "\"complete\" is not true or false");
   if (!absent_or(m, "frame_count", [](const json& v) { return v.is_number_unsigned(); }))
@@ -75,41 +72,20 @@ void check_complete(const fs::path& file) {
   if (!has_end_marker(data, file)) throw RecordingError(file, data.size(), "truncated frame image (no end marker)");
 }
 
-// Path inside the recording; an index line may not point outside it.
-fs::path inside(const fs::path& dir, const fs::path& index, std::uint64_t offset, const std::string& rel) {
-  const fs::path p(rel);
-  if (rel.empty() || p.is_absolute() || rel.find("..") != std::string::npos)
-    throw RecordingError(index, offset, "bad file name \"" + rel + "\"");
-  return dir / p;
-}
-
-// `torn_tail`: the recorder was killed, so a last line without its newline is the write it was in
-// the middle of, and is left out.
 std::vector<RecordedFrame> parse_index(const fs::path& dir, const fs::path& index, bool torn_tail) {
-  const std::string text = read_all(index);
   std::vector<RecordedFrame> frames;
-  std::size_t at = 0;
-  while (at < text.size()) {
-    const std::size_t end = text.find('\n', at);
-    if (end == std::string::npos && torn_tail) break;
-    if (end == std::string::npos) throw RecordingError(index, at, "truncated line (no newline at the end)");
+  recording::for_each_json_line(index, torn_tail, "bad frame line", [&](const json& line, std::uint64_t at) {
     RecordedFrame f;
-    try {
-      const json line = json::parse(text.substr(at, end - at));
-      f.seq = line.at("seq").get<std::uint64_t>();
-      f.t = line.at("t").get<double>();
-      f.t_ns = line.at("t_ns").get<std::int64_t>();
-      f.file = inside(dir, index, at, line.at("file").get<std::string>());
-      f.devices = line.value("devices", json(nullptr));
-    } catch (const json::exception& e) {
-      throw RecordingError(index, at, std::string("bad frame line: ") + e.what());
-    }
+    f.seq = line.at("seq").get<std::uint64_t>();
+    f.t = line.at("t").get<double>();
+    f.t_ns = line.at("t_ns").get<std::int64_t>();
+    f.file = inside(dir, index, at, line.at("file").get<std::string>());
+    f.devices = line.value("devices", json(nullptr));
     if (!frames.empty() && (f.t < frames.back().t || f.seq <= frames.back().seq))
       throw RecordingError(index, at, "frames out of order");
     if (!fs::exists(f.file)) throw RecordingError(index, at, "frame file " + f.file.string() + " is missing");
     frames.push_back(std::move(f));
-    at = end + 1;
-  }
+  });
   return frames;
 }
 
@@ -140,6 +116,8 @@ Recording open_recording(const fs::path& dir) {
     r.links.push_back(hw::read_link_log(inside(dir, manifest, 0, link["file"].get<std::string>()),
                                         cut ? hw::TornTail::drop : hw::TornTail::error));
   }
+  if (r.manifest.contains("gallery"))
+    r.gallery = read_gallery_snapshots(dir, inside(dir, manifest, 0, r.manifest["gallery"].get<std::string>()), cut);
   r.messages = inside(dir, manifest, 0, r.manifest.value("messages", recording::kMessages));
   return r;
 }

@@ -24,17 +24,33 @@ json replay_config(const Recording& recording, const json& overrides) {
   return ConfigStore(recorded, overrides, std::nullopt).get();
 }
 
+namespace {
+
+// A control loop ran live when the recorder stored device views (on the simulated robot the
+// devices are the rig's, so the recorded "devices" section says nothing), or — the server's rule —
+// when the configured devices can move something.
+bool had_control_loop(const Recording& recording, const json& config) {
+  for (const auto& f : recording.frames)
+    if (f.devices.is_object()) return true;
+  const auto devices = devices_config_from_json(config["devices"]);
+  return devices.ptz || devices.motors;
+}
+
+}  // namespace
+
 ReplaySummary replay_recording(const Recording& recording, const ReplayOptions& options, const MessageSink& sink) {
   const json config = replay_config(recording, options.config_overrides);
   PipelineServices services;
-  FrameProcessor processor(build_pipeline(config, services));
+  // The recorded gallery reaches the pipeline the way the retrainer's models do live: through a
+  // ModelFeed, which applies each snapshot from the frame the live run first used it on.
+  auto recorded_models = std::make_shared<core::recognize::ModelHolder>();
+  FrameProcessor processor(build_pipeline(config, services), nullptr, {}, ModelFeed{recorded_models, services.models});
+  auto snapshot = recording.gallery.begin();
 
-  // The same rule as the server: a control loop runs when something can move.
-  const auto devices = devices_config_from_json(config["devices"]);
   std::shared_ptr<ReplayDeviceView> view;
   boost::asio::thread_pool control_thread(1);  // the control loop's strand runs here; outlives the loop
   std::unique_ptr<ControlLoop> control;
-  if (devices.ptz || devices.motors) {
+  if (had_control_loop(recording, config)) {
     ControlParams params = parse_control_config(config["control"]);
     // The lockstep replay may take longer per frame than the live run; its wall-clock stall
     // watchdog must never fire, or the output would depend on the machine's speed.
@@ -48,15 +64,17 @@ ReplaySummary replay_recording(const Recording& recording, const ReplayOptions& 
   const auto origin = std::chrono::steady_clock::now();
   for (const auto& rf : recording.frames) {
     if (options.pacing == hw::ReplayPacing::recorded) std::this_thread::sleep_until(origin + std::chrono::nanoseconds(rf.t_ns));
+    for (; snapshot != recording.gallery.end() && snapshot->from_seq <= rf.seq; ++snapshot)
+      recorded_models->store(load_gallery_model(*snapshot));
     core::Frame frame{rf.seq, rf.t, load_frame(rf)};
     const FrameOutcome outcome = processor.process(frame);
-    json snapshot = nullptr;
+    json decision = nullptr;
     if (control) {
       view->set_frame(rf.devices);
       for (std::size_t i = view->stalls(); i > 0; --i) control->perception_stalled();
-      snapshot = control->decide(outcome.result);  // waits for the decision: the replay stays in step with the loop
+      decision = control->decide(outcome.result);  // waits for the decision: the replay stays in step with the loop
     }
-    for (const auto& m : messages.of(outcome, snapshot)) {
+    for (const auto& m : messages.of(outcome, decision)) {
       if (!recorded_topic(m.topic)) continue;
       sink(m.body);
       ++summary.messages;

@@ -1,7 +1,8 @@
 // SessionRecorder — writes a recording (record/recording_format.hpp) while minderd runs: the
 // manifest with the effective config and version at start, every processed frame with its device
 // view and the messages of the recorded topics it produced (frame_messages.hpp: the broadcast
-// ones), and (through port_hook) every serial byte. finish() marks
+// ones), the recognition model whenever a frame is the first to use one (gallery_snapshots.hpp),
+// and (through port_hook) every serial byte. finish() marks
 // the manifest complete; a recording cut short by a crash keeps its frames and says
 // "complete": false.
 //
@@ -24,6 +25,7 @@
 #include <minder/hardware/devices.hpp>
 #include <minder/hardware/record/link_log.hpp>
 #include <minder/server/record/device_view.hpp>
+#include <minder/server/record/gallery_snapshots.hpp>
 #include <minder/server/frame_messages.hpp>
 
 namespace minder::server {
@@ -46,9 +48,10 @@ class SessionRecorder {
   // The control loop's devices, wrapped so each frame's view is recorded.
   [[nodiscard]] std::shared_ptr<ControlDevices> wrap(std::shared_ptr<ControlDevices> live);
 
-  // `messages`: the frame's stream messages (FrameMessages); those of the recorded topics are
+  // `outcome`: the frame's FrameOutcome (its new_model is stored as a gallery snapshot);
+  // `messages`: its stream messages (FrameMessages), of which those of the recorded topics are
   // stored. Returns false once max_frames frames are recorded (the frame is not recorded then).
-  bool on_frame(const core::Frame& frame, const std::vector<StreamMessage>& messages);
+  bool on_frame(const core::Frame& frame, const FrameOutcome& outcome, const std::vector<StreamMessage>& messages);
   void finish();
   [[nodiscard]] std::uint64_t frames() const { return frames_.load(); }
 
@@ -63,6 +66,7 @@ class SessionRecorder {
   std::map<std::string, std::shared_ptr<hw::LinkLogWriter>> links_;
   std::atomic<std::shared_ptr<RecordingDeviceView>> view_;  // replaced when the devices restart
   std::ofstream index_, messages_out_;
+  GallerySnapshotWriter gallery_;
   std::atomic<std::uint64_t> frames_{0};
   bool finished_ = false;
 };

@@ -1,6 +1,6 @@
 // Reading a recording (record/recording_format.hpp). open_recording() checks the whole directory
 // up front — the manifest and its version, every frame index line, that every frame file exists,
-// every link log — and throws hw::RecordingError naming the file and the byte offset of the first
+// every link log, the gallery snapshots and that their model files exist — and throws hw::RecordingError naming the file and the byte offset of the first
 // problem (a truncated index line, a torn link record, a manifest that is not JSON). A frame whose
 // file exists but does not decode is reported the same way when it is loaded.
 // A recording whose manifest is not "complete" (its recorder was killed) is read up to its last
@@ -17,6 +17,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include <minder/hardware/record/link_log.hpp>
+#include <minder/server/record/gallery_snapshots.hpp>
 
 namespace minder::server {
 
@@ -34,6 +35,9 @@ struct Recording {
   nlohmann::json config;  // the effective config of the recorded run
   std::vector<RecordedFrame> frames;
   std::vector<hw::LinkLog> links;
+  // The recognition models of the live run by the frame they apply from; empty in a version 1
+  // recording (or when the live run recorded no frame).
+  std::vector<GallerySnapshot> gallery;
   std::filesystem::path messages;  // what the live run produced (may be absent on disk)
 };
 

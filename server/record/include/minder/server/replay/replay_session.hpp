@@ -1,6 +1,7 @@
 // Lockstep replay of a recording, as minder-eval replay runs it: every frame, in order, through a
-// pipeline built from the recorded config (seeded, as configured), the control loop answered from
-// each frame's recorded device view, through the live frame path (FrameProcessor, then
+// pipeline built from the recorded config (seeded, as configured), recognising with the recorded
+// gallery snapshots from the frames the live run switched models on (none in a version 1
+// recording: nobody enrolled), the control loop answered from each frame's recorded device view, through the live frame path (FrameProcessor, then
 // FrameMessages), with the messages of the recorded topics handed to `sink`. Nothing reads the wall clock except the optional pacing, so the same recording and
 // config give the same messages, byte for byte, every run.
 //
