@@ -116,6 +116,7 @@ minder_test_links(server
   recording_errors minder::record
   replay minder::record
   replay_expect minder::record
+  replay_robot minder::record
   sim_golden minder::record
   eval_detection_buckets minder::eval
   eval_load_config minder::eval

@@ -1,8 +1,8 @@
 // The golden recording of the simulated robot (tests/data/replay/sim-follow, made by
 // scripts/make-golden-recordings.sh): it is what it claims to be — a closed-loop run of
 // `--source sim` with lossless frames in which faces are tracked, attention is estimated and the
-// wheels are driven, whose replay equals what the live run produced but for identities (the
-// gallery is not recorded) — and `minder-eval replay` reproduces its expected output byte for
+// wheels are driven, with the household's gallery recorded, whose replay equals what the live run
+// produced — and `minder-eval replay` reproduces its expected output byte for
 // byte, and passes `--expect` with every frame matched.
 #include <gtest/gtest.h>
 
@@ -50,24 +50,16 @@ TEST(SimGolden, IsALosslessClosedLoopRunOfTheSimulatedRobot) {
   EXPECT_GT(driving, 0u);
 }
 
-// The live run had the simulated household enrolled, the replay has nobody: identity messages, the
-// tracks' identities and attention's person_id differ, everything else is the same.
-std::vector<json> without_identities(const fs::path& file) {
-  std::vector<json> out;
-  for (auto m : srv::read_json_lines(file)) {
-    if (m["type"] == "identity") continue;
-    if (m.contains("tracks"))
-      for (auto& t : m["tracks"]) t.erase("identity");
-    m.erase("person_id");
-    out.push_back(std::move(m));
-  }
-  return out;
-}
-
-TEST(SimGolden, ExpectedOutputIsTheLiveRunButForIdentities) {
-  const auto live = without_identities(kGolden / "messages.jsonl");
-  ASSERT_GT(live.size(), kFrames);
-  EXPECT_EQ(without_identities(kGolden / "expected.jsonl"), live);
+// The replay recognises with the recorded gallery: its expected output is the live run's, byte
+// for byte, identities included.
+TEST(SimGolden, ExpectedOutputIsTheLiveRun) {
+  const auto recording = srv::open_recording(kGolden);
+  ASSERT_FALSE(recording.gallery.empty());
+  bool named = false;
+  for (const auto& m : srv::read_json_lines(kGolden / "messages.jsonl"))
+    named = named || (m["type"] == "identity" && m["role"] != "stranger");
+  EXPECT_TRUE(named) << "nobody of the household was recognised in the live run";
+  EXPECT_EQ(file_text(kGolden / "expected.jsonl"), file_text(kGolden / "messages.jsonl"));
 }
 
 TEST(SimGolden, ReplaysThroughTheCliByteForByte) {
