@@ -117,6 +117,7 @@ minder_test_links(server
   replay minder::record
   replay_expect minder::record
   replay_robot minder::record
+  session_recorder minder::record
   sim_golden minder::record
   eval_detection_buckets minder::eval
   eval_load_config minder::eval

@@ -29,6 +29,9 @@ nlohmann::json run(const Args& args) {
   const auto recording = srv::open_recording(args.positional()[0]);
   std::cerr << "replay: " << recording.frames.size() << " frames, " << recording.links.size() << " link(s), recorded by minder "
             << recording.manifest.value("minder_version", "?") << "\n";
+  if (const auto dropped = recording.manifest.value("dropped_frames", std::uint64_t{0}); dropped > 0)
+    std::cerr << "replay: the recorder dropped " << dropped
+              << " frames (the disk was too slow): the replay cannot reproduce the live run exactly\n";
   const bool compare = args.has("expect");
   std::vector<nlohmann::json> got;
   const auto summary = srv::replay_recording(recording, options, [&](const nlohmann::json& m) {

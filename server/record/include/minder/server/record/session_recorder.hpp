@@ -2,23 +2,36 @@
 // manifest with the effective config and version at start, every processed frame with its device
 // view and the messages of the recorded topics it produced (frame_messages.hpp: the broadcast
 // ones), the recognition model whenever a frame is the first to use one (gallery_snapshots.hpp),
-// and (through port_hook) every serial byte. finish() marks
-// the manifest complete; a recording cut short by a crash keeps its frames and says
-// "complete": false.
+// and (through port_hook) every serial byte. finish() marks the manifest complete; a recording
+// cut short by a crash keeps its frames and says "complete": false.
+//
+// A slow disk never slows the perception strand: on_frame() only takes the frame's device view
+// and queues the frame; encoding and writing run on the recorder's own strand, one frame at a
+// time, in order. At most `max_queued` frames wait; a frame beyond that is dropped whole (image,
+// index line and messages) and counted (dropped(), the manifest's "dropped_frames"), and a replay
+// of such a recording cannot reproduce the live run. Gallery snapshots are never dropped (a
+// dropped frame's snapshot applies from the next recorded frame). A write error is logged and
+// counted ("write_errors"); the recording goes on.
 //
 // Thread-safety: on_frame() from the perception strand only; port_hook()'s openers and the link
-// writers from any strand; finish() once, after the last on_frame().
+// writers from any strand; frames(), dropped() from any thread; finish() once, after the last
+// on_frame(): it waits for the queued writes.
 #pragma once
 
 #include <atomic>
+#include <condition_variable>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include <boost/asio/any_io_executor.hpp>
+#include <boost/asio/strand.hpp>
+#include <boost/asio/thread_pool.hpp>
 #include <nlohmann/json.hpp>
 
 #include <minder/core/types.hpp>
@@ -35,12 +48,16 @@ struct RecordOptions {
   std::string encoding = "jpeg";  // "jpeg" | "png" (lossless: a replay reproduces the live run exactly)
   int jpeg_quality = 95;
   std::uint64_t max_frames = 0;   // 0 = until stopped
+  std::size_t max_queued = 64;    // frames waiting for the disk; a frame beyond them is dropped
 };
 
 class SessionRecorder {
  public:
-  // Throws std::runtime_error naming the directory when it cannot be used.
-  SessionRecorder(RecordOptions options, const nlohmann::json& effective_config);
+  // Throws std::runtime_error naming the directory when it cannot be used. The writes run on a
+  // strand of `writer`, or of a thread of the recorder's own when it is not given (a given
+  // executor must run until finish() returns).
+  SessionRecorder(RecordOptions options, const nlohmann::json& effective_config,
+                  std::optional<boost::asio::any_io_executor> writer = std::nullopt);
   ~SessionRecorder();
 
   // For hw::DevicesConfig::port_hook: every port of `device` records to links/DEVICE.mlink.
@@ -50,12 +67,16 @@ class SessionRecorder {
 
   // `outcome`: the frame's FrameOutcome (its new_model is stored as a gallery snapshot);
   // `messages`: its stream messages (FrameMessages), of which those of the recorded topics are
-  // stored. Returns false once max_frames frames are recorded (the frame is not recorded then).
+  // stored. Returns false once max_frames frames were taken (recorded or dropped; the frame is
+  // not recorded then).
   bool on_frame(const core::Frame& frame, const FrameOutcome& outcome, const std::vector<StreamMessage>& messages);
   void finish();
-  [[nodiscard]] std::uint64_t frames() const { return frames_.load(); }
+  [[nodiscard]] std::uint64_t frames() const { return frames_.load(); }  // written
+  [[nodiscard]] std::uint64_t dropped() const { return dropped_.load(); }
 
  private:
+  struct Queued;
+  void write(const Queued& q);
   void write_manifest(bool complete);
   std::int64_t now_ns() const;
 
@@ -65,10 +86,18 @@ class SessionRecorder {
   std::mutex links_mu_;
   std::map<std::string, std::shared_ptr<hw::LinkLogWriter>> links_;
   std::atomic<std::shared_ptr<RecordingDeviceView>> view_;  // replaced when the devices restart
+  // The writer strand's: the files, the frame numbering.
   std::ofstream index_, messages_out_;
   GallerySnapshotWriter gallery_;
-  std::atomic<std::uint64_t> frames_{0};
+  std::atomic<std::uint64_t> frames_{0}, dropped_{0}, write_errors_{0};
+  // The perception strand's: frames taken so far (recorded or dropped).
+  std::uint64_t taken_ = 0;
+  std::mutex queue_mu_;
+  std::condition_variable drained_;
+  std::size_t queued_ = 0;  // guarded by queue_mu_
   bool finished_ = false;
+  std::unique_ptr<boost::asio::thread_pool> own_thread_;  // when no writer executor was given
+  boost::asio::strand<boost::asio::any_io_executor> strand_;
 };
 
 }  // namespace minder::server
