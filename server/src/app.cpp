@@ -27,6 +27,7 @@
 #include <minder/server/frame_encoder.hpp>
 #include <minder/server/frame_messages.hpp>
 #include <minder/server/frame_processor.hpp>
+#include <minder/server/frame_sink.hpp>
 #include <minder/server/periodic_topics.hpp>
 #include <minder/server/log.hpp>
 #include <minder/server/metrics.hpp>
@@ -104,7 +105,16 @@ struct App::Impl {
     const json c = config.get();
     const auto endpoint = api::parse_endpoint(c["api"]["listen"].get<std::string>());
     network = !api::is_loopback(endpoint.address());
-    if (options.record) recorder = std::make_unique<SessionRecorder>(*options.record, c);
+    if (options.record) {
+      RecordOptions record = *options.record;
+      record.on_full = [this] {
+        if (!finished.exchange(true) && options.on_finished) options.on_finished();
+      };
+      recorder = std::make_unique<SessionRecorder>(std::move(record), c);
+    }
+    sinks = {&latest, &broadcast_sink};
+    if (recorder) sinks.push_back(recorder.get());
+    sinks.push_back(&encoder_sink);
     if (auto level = parse_log_level(c["log_level"].get<std::string>())) set_log_level(*level);
     router->set_access(access_rules(c, network));
     const EnrolmentParams ep = enrolment_params(c, services);
@@ -160,7 +170,8 @@ struct App::Impl {
   // ---- perception strand ------------------------------------------------------------------
 
   // The frame path: FrameProcessor, the control loop's decision, then the frame's stream messages
-  // (FrameMessages) to every sink — the REST snapshots, the broadcaster, the event log, the recorder.
+  // (FrameMessages, the events numbered by the event log) to every sink — the REST snapshots, the
+  // broadcaster, the recorder, the frame encoder.
   void process(CapturedFrame& cf) {
     frame_captured = cf.captured;
     const FrameOutcome outcome = processor->process(cf.frame);
@@ -171,16 +182,17 @@ struct App::Impl {
     json control_message = nullptr;
     if (auto c = robot_control.load()) control_message = c->loop.decide(r);
     std::vector<StreamMessage> messages = messages_of_frame.of(outcome, control_message);
-    latest.remember(r, messages);
-    for (auto& m : messages) {
+    for (auto& m : messages)
       if (m.topic == "events") m.body = events.append(std::move(m.body));
-      broadcaster->publish(m.topic, m.body.dump(), r.seq, r.t, frame_captured);
-    }
-    if (recorder && !recorder->on_frame(cf.frame, outcome, messages) && !finished.exchange(true) && options.on_finished)
-      options.on_finished();
+    const ProcessedFrame processed{cf.frame, outcome, messages};
+    for (FrameSink* sink : sinks) sink->on_frame(processed);
     publish_devices_and_status(r);
     stats.on_published(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cf.captured).count());
-    frames.offer(cf.frame, r, frame_captured);
+  }
+
+  void broadcast(const ProcessedFrame& f) {
+    const core::FrameResult& r = f.outcome.result;
+    for (const auto& m : f.messages) broadcaster->publish(m.topic, m.body.dump(), r.seq, r.t, frame_captured);
   }
 
   // ---- identities -------------------------------------------------------------------------
@@ -505,6 +517,9 @@ struct App::Impl {
   std::chrono::steady_clock::time_point started;
   std::atomic<bool> stopping{false};
   std::unique_ptr<SessionRecorder> recorder;  // --record; frames from the perception strand
+  FunctionSink broadcast_sink{[this](const ProcessedFrame& f) { broadcast(f); }};
+  FunctionSink encoder_sink{[this](const ProcessedFrame& f) { frames.offer(f.frame, f.outcome.result, frame_captured); }};
+  std::vector<FrameSink*> sinks;  // set in the constructor, then only read (perception strand)
   std::atomic<bool> finished{false};          // on_finished has been called
 };
 

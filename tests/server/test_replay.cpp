@@ -36,7 +36,8 @@ fs::path temp_dir(const std::string& name) {
 
 std::vector<std::string> replay_lines(const fs::path& dir) {
   std::vector<std::string> lines;
-  (void)srv::replay_recording(srv::open_recording(dir), {}, [&](const json& m) { lines.push_back(m.dump()); });
+  srv::RecordedMessages out([&](const json& m) { lines.push_back(m.dump()); });
+  (void)srv::replay_recording(srv::open_recording(dir), {}, out);
   return lines;
 }
 
@@ -52,7 +53,8 @@ TEST(Replay, GoldenRecordingReplaysToItsExpectedOutput) {
   ASSERT_EQ(recording.frames.size(), 40u);
   EXPECT_EQ(recording.links.size(), 4u);  // ptz, laser, motors, sonar
   std::vector<json> got;
-  const auto summary = srv::replay_recording(recording, {}, [&](const json& m) { got.push_back(m); });
+  srv::RecordedMessages out([&](const json& m) { got.push_back(m); });
+  const auto summary = srv::replay_recording(recording, {}, out);
   EXPECT_EQ(summary.frames, 40u);
   EXPECT_EQ(summary.device_divergences, 0u);
   const auto report = srv::compare_messages(srv::read_json_lines(kGolden / "expected.jsonl"), got);

@@ -1,6 +1,7 @@
 // SessionRecorder writes on its own strand: on_frame() never waits for the disk, at most
 // max_queued frames wait, the rest are dropped whole and counted (the manifest says how many),
-// a gallery snapshot is kept even when its frame is dropped, and finish() waits for the queue.
+// a gallery snapshot is kept even when its frame is dropped, and finish() waits for the queue;
+// after max_frames it records nothing more and calls on_full once.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -30,7 +31,7 @@ minder::core::Frame frame(std::uint64_t seq) {
   return {seq, 0.05 * static_cast<double>(seq), cv::Mat(48, 64, CV_8UC3, cv::Scalar(10, 20, static_cast<double>(seq)))};
 }
 
-std::vector<srv::StreamMessage> messages(std::uint64_t seq) {
+std::vector<srv::StreamMessage> messages_of(std::uint64_t seq) {
   return {{"tracks", {{"type", "tracks"}, {"seq", seq}, {"t", 0.05 * static_cast<double>(seq)}, {"tracks", json::array()}}},
           {"events", {{"type", "event"}, {"seq", seq}}}};
 }
@@ -44,10 +45,13 @@ TEST(SessionRecorder, AFullQueueDropsFramesWithoutWaitingAndKeepsTheirGallery) {
   options.max_queued = 2;
   srv::SessionRecorder recorder(options, json::object(), disk.get_executor());
 
-  srv::FrameOutcome with_model;
+  srv::FrameOutcome plain, with_model;
   with_model.new_model = std::make_shared<minder::core::recognize::RecognitionModel>();
-  for (std::uint64_t seq = 0; seq < 5; ++seq)
-    EXPECT_TRUE(recorder.on_frame(frame(seq), seq == 3 ? with_model : srv::FrameOutcome{}, messages(seq)));
+  for (std::uint64_t seq = 0; seq < 5; ++seq) {
+    const auto f = frame(seq);
+    const auto messages = messages_of(seq);
+    recorder.on_frame({f, seq == 3 ? with_model : plain, messages});
+  }
   EXPECT_EQ(recorder.frames(), 0u);  // nothing written: on_frame did not wait for the disk
   EXPECT_EQ(recorder.dropped(), 3u);
 
@@ -69,14 +73,21 @@ TEST(SessionRecorder, AFullQueueDropsFramesWithoutWaitingAndKeepsTheirGallery) {
   EXPECT_EQ(recorded[1]["seq"], 1);
 }
 
-TEST(SessionRecorder, StopsTakingFramesAtMaxFramesAndFinishWaitsForTheWrites) {
+TEST(SessionRecorder, StopsAtMaxFramesSaysSoOnceAndFinishWaitsForTheWrites) {
   TempDir dir;
   srv::RecordOptions options;
   options.dir = dir.path / "rec";
   options.max_frames = 3;
+  int full = 0;
+  options.on_full = [&] { ++full; };
   srv::SessionRecorder recorder(options, json::object());  // its own writer thread
-  for (std::uint64_t seq = 0; seq < 3; ++seq) EXPECT_TRUE(recorder.on_frame(frame(seq), {}, messages(seq)));
-  EXPECT_FALSE(recorder.on_frame(frame(3), {}, messages(3)));
+  const srv::FrameOutcome plain;
+  for (std::uint64_t seq = 0; seq < 5; ++seq) {
+    const auto f = frame(seq);
+    const auto messages = messages_of(seq);
+    recorder.on_frame({f, plain, messages});
+    EXPECT_EQ(full, seq < 3 ? 0 : 1) << "after frame " << seq;
+  }
   recorder.finish();
   EXPECT_EQ(recorder.frames(), 3u);
   EXPECT_EQ(recorder.dropped(), 0u);

@@ -34,12 +34,13 @@ nlohmann::json run(const Args& args) {
               << " frames (the disk was too slow): the replay cannot reproduce the live run exactly\n";
   const bool compare = args.has("expect");
   std::vector<nlohmann::json> got;
-  const auto summary = srv::replay_recording(recording, options, [&](const nlohmann::json& m) {
+  srv::RecordedMessages out([&](const nlohmann::json& m) {
     if (compare) got.push_back(m);
     else std::cout << m.dump() << '\n';
   });
+  const auto summary = srv::replay_recording(recording, options, out);
   std::cout.flush();
-  std::cerr << "replay: " << summary.frames << " frames, " << summary.messages << " messages, " << summary.device_divergences
+  std::cerr << "replay: " << summary.frames << " frames, " << out.count() << " messages, " << summary.device_divergences
             << " device-view divergences\n";
   if (!compare) return nlohmann::json::object();
 

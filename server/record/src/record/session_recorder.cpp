@@ -122,9 +122,12 @@ std::shared_ptr<ControlDevices> SessionRecorder::wrap(std::shared_ptr<ControlDev
   return view;
 }
 
-bool SessionRecorder::on_frame(const core::Frame& frame, const FrameOutcome& outcome,
-                               const std::vector<StreamMessage>& messages) {
-  if (options_.max_frames && taken_ >= options_.max_frames) return false;
+void SessionRecorder::on_frame(const ProcessedFrame& processed) {
+  const auto& [frame, outcome, messages] = processed;
+  if (options_.max_frames && taken_ >= options_.max_frames) {
+    if (options_.on_full) std::exchange(options_.on_full, {})();
+    return;
+  }
   ++taken_;
   // The device view is the answers since the previous frame: taken now, whether the frame is
   // written or dropped, so the next frame's view is its own.
@@ -138,7 +141,7 @@ bool SessionRecorder::on_frame(const core::Frame& frame, const FrameOutcome& out
     q->dropped = queued_ >= options_.max_queued;
     if (q->dropped && !q->model) {
       ++dropped_;
-      return true;
+      return;
     }
     ++queued_;
   }
@@ -161,7 +164,6 @@ bool SessionRecorder::on_frame(const core::Frame& frame, const FrameOutcome& out
     --queued_;
     drained_.notify_all();
   });
-  return true;
 }
 
 void SessionRecorder::write(const Queued& q) {

@@ -38,7 +38,15 @@ bool had_control_loop(const Recording& recording, const json& config) {
 
 }  // namespace
 
-ReplaySummary replay_recording(const Recording& recording, const ReplayOptions& options, const MessageSink& sink) {
+void RecordedMessages::on_frame(const ProcessedFrame& frame) {
+  for (const auto& m : frame.messages)
+    if (recorded_topic(m.topic)) {
+      each_(m.body);
+      ++count_;
+    }
+}
+
+ReplaySummary replay_recording(const Recording& recording, const ReplayOptions& options, FrameSink& sink) {
   const json config = replay_config(recording, options.config_overrides);
   PipelineServices services;
   // The recorded gallery reaches the pipeline the way the retrainer's models do live: through a
@@ -74,11 +82,8 @@ ReplaySummary replay_recording(const Recording& recording, const ReplayOptions& 
       for (std::size_t i = view->stalls(); i > 0; --i) control->perception_stalled();
       decision = control->decide(outcome.result);  // waits for the decision: the replay stays in step with the loop
     }
-    for (const auto& m : messages.of(outcome, decision)) {
-      if (!recorded_topic(m.topic)) continue;
-      sink(m.body);
-      ++summary.messages;
-    }
+    const auto frame_messages = messages.of(outcome, decision);
+    sink.on_frame(ProcessedFrame{frame, outcome, frame_messages});
     ++summary.frames;
   }
   if (view) summary.device_divergences = view->divergences();

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <condition_variable>
 #include <filesystem>
 #include <fstream>
@@ -39,7 +40,7 @@
 #include <minder/hardware/record/link_log.hpp>
 #include <minder/server/record/device_view.hpp>
 #include <minder/server/record/gallery_snapshots.hpp>
-#include <minder/server/frame_messages.hpp>
+#include <minder/server/frame_sink.hpp>
 
 namespace minder::server {
 
@@ -49,9 +50,11 @@ struct RecordOptions {
   int jpeg_quality = 95;
   std::uint64_t max_frames = 0;   // 0 = until stopped
   std::size_t max_queued = 64;    // frames waiting for the disk; a frame beyond them is dropped
+  // Called once, on the first frame offered after max_frames were taken (the session is done).
+  std::function<void()> on_full = {};
 };
 
-class SessionRecorder {
+class SessionRecorder final : public FrameSink {
  public:
   // Throws std::runtime_error naming the directory when it cannot be used. The writes run on a
   // strand of `writer`, or of a thread of the recorder's own when it is not given (a given
@@ -65,11 +68,10 @@ class SessionRecorder {
   // The control loop's devices, wrapped so each frame's view is recorded.
   [[nodiscard]] std::shared_ptr<ControlDevices> wrap(std::shared_ptr<ControlDevices> live);
 
-  // `outcome`: the frame's FrameOutcome (its new_model is stored as a gallery snapshot);
-  // `messages`: its stream messages (FrameMessages), of which those of the recorded topics are
-  // stored. Returns false once max_frames frames were taken (recorded or dropped; the frame is
-  // not recorded then).
-  bool on_frame(const core::Frame& frame, const FrameOutcome& outcome, const std::vector<StreamMessage>& messages);
+  // Queues the frame, its outcome's new_model (a gallery snapshot) and its messages of the
+  // recorded topics. Once max_frames frames were taken (recorded or dropped) frames are not
+  // recorded, and the first of them calls on_full.
+  void on_frame(const ProcessedFrame& processed) override;
   void finish();
   [[nodiscard]] std::uint64_t frames() const { return frames_.load(); }  // written
   [[nodiscard]] std::uint64_t dropped() const { return dropped_.load(); }

@@ -2,7 +2,7 @@
 // pipeline built from the recorded config (seeded, as configured), recognising with the recorded
 // gallery snapshots from the frames the live run switched models on (none in a version 1
 // recording: nobody enrolled), the control loop answered from each frame's recorded device view, through the live frame path (FrameProcessor, then
-// FrameMessages), with the messages of the recorded topics handed to `sink`. Nothing reads the wall clock except the optional pacing, so the same recording and
+// FrameMessages), every frame handed to `sink` (RecordedMessages: those of the recorded topics). Nothing reads the wall clock except the optional pacing, so the same recording and
 // config give the same messages, byte for byte, every run.
 //
 // `config_overrides` is an RFC 7386 merge patch applied on top of the recorded config (e.g. a
@@ -12,10 +12,12 @@
 
 #include <cstdint>
 #include <functional>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
 #include <minder/hardware/record/replay_byte_port.hpp>
+#include <minder/server/frame_sink.hpp>
 #include <minder/server/replay/recording.hpp>
 
 namespace minder::server {
@@ -27,18 +29,28 @@ struct ReplayOptions {
 
 struct ReplaySummary {
   std::uint64_t frames = 0;
-  std::uint64_t messages = 0;
   // Device questions the replayed control loop asked that the recorded one did not (0 when the
   // replay took the recorded path).
   std::uint64_t device_divergences = 0;
 };
 
-using MessageSink = std::function<void(const nlohmann::json& message)>;
+// The sink of a replay's output: each message of the recorded topics (tracks, identity,
+// attention, control), in order, to `each`.
+class RecordedMessages final : public FrameSink {
+ public:
+  explicit RecordedMessages(std::function<void(const nlohmann::json& message)> each) : each_(std::move(each)) {}
+  void on_frame(const ProcessedFrame& frame) override;
+  [[nodiscard]] std::uint64_t count() const { return count_; }
+
+ private:
+  std::function<void(const nlohmann::json&)> each_;
+  std::uint64_t count_ = 0;
+};
 
 // The recorded config with the settings that only mattered on the recording machine (listen
 // address, data directory) reset, overrides applied, validated and completed with defaults.
 [[nodiscard]] nlohmann::json replay_config(const Recording& recording, const nlohmann::json& overrides);
 
-ReplaySummary replay_recording(const Recording& recording, const ReplayOptions& options, const MessageSink& sink);
+ReplaySummary replay_recording(const Recording& recording, const ReplayOptions& options, FrameSink& sink);
 
 }  // namespace minder::server
