@@ -82,6 +82,15 @@ void strip_device_views(const fs::path& dir) {
   std::ofstream(dir / "frames.jsonl", std::ios::trunc) << lines;
 }
 
+// The --expect report of a copy of `recorded` with `strip` applied; its replay must fail (exit 3).
+json failing_report(const fs::path& recorded, const fs::path& root, const std::string& name, void (*strip)(const fs::path&)) {
+  const auto dir = copy_of(recorded, root, name);
+  strip(dir);
+  const auto r = replay(dir, true);
+  EXPECT_EQ(r.status, 3) << r.out << r.err;
+  return r.report.is_null() ? json::object({{"mismatches", json::array()}, {"matched", kFrames}}) : r.report;
+}
+
 struct TempDir {
   TempDir() : path(fs::temp_directory_path() / ("minder-replay-robot-" + std::to_string(::getpid()))) {
     fs::remove_all(path);
@@ -135,22 +144,16 @@ TEST(ReplayRobot, ALiveSimSessionReplaysExactlyAndOnlyWithItsGalleryAndDeviceVie
   }
   {
     SCOPED_TRACE("without the gallery snapshots the identities differ");
-    const auto dir = copy_of(recorded, root.path, "no-gallery");
-    strip_gallery(dir);
-    const auto r = replay(dir, true);
-    ASSERT_EQ(r.status, 3) << r.out << r.err;
-    EXPECT_LT(r.report["matched"].get<int>(), kFrames);
-    EXPECT_TRUE(mismatch_on(r.report, "tracks", "identity") || mismatch_on(r.report, "identity")) << r.report.dump(2);
-    EXPECT_NE(r.report["identity_changes_got"], r.report["identity_changes_expected"]);
+    const json report = failing_report(recorded, root.path, "no-gallery", strip_gallery);
+    EXPECT_LT(report["matched"].get<int>(), kFrames);
+    EXPECT_TRUE(mismatch_on(report, "tracks", "identity") || mismatch_on(report, "identity")) << report.dump(2);
+    EXPECT_NE(report["identity_changes_got"], report["identity_changes_expected"]);
   }
   {
     SCOPED_TRACE("without the device views the control messages differ");
-    const auto dir = copy_of(recorded, root.path, "no-devices");
-    strip_device_views(dir);
-    const auto r = replay(dir, true);
-    ASSERT_EQ(r.status, 3) << r.out << r.err;
-    EXPECT_TRUE(mismatch_on(r.report, "control")) << r.report.dump(2);
-    EXPECT_GT(r.report["commands_mismatched"].get<int>(), 0);
+    const json report = failing_report(recorded, root.path, "no-devices", strip_device_views);
+    EXPECT_TRUE(mismatch_on(report, "control")) << report.dump(2);
+    EXPECT_GT(report["commands_mismatched"].get<int>(), 0);
   }
 }
 
