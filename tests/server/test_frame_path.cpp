@@ -1,7 +1,8 @@
 // The one frame path: FrameProcessor applies the user's corrections before the observers see the
 // frame and reports which identities changed; FrameMessages makes every stream message of the
 // frame in its documented order, the control message stamped with the frame's seq and t; the
-// recorded topics are those a replay reproduces.
+// recorded topics are those a replay reproduces; with a ModelFeed a trained model reaches the
+// pipeline only between frames, and the first frame recognised with it says so.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -91,6 +92,38 @@ TEST(FrameMessages, EveryMessageOfTheFrameInOrderWithTheControlStamped) {
 TEST(FrameMessages, RecordedTopicsAreThoseAReplayReproduces) {
   for (const char* topic : {"tracks", "identities", "attention", "control"}) EXPECT_TRUE(recorded_topic(topic)) << topic;
   for (const char* topic : {"events", "frames", "devices", "status"}) EXPECT_FALSE(recorded_topic(topic)) << topic;
+}
+
+// What the recognition stage would read on each frame: the pipeline's holder, read from a stage.
+class ModelReader final : public core::Stage {
+ public:
+  explicit ModelReader(std::shared_ptr<const core::recognize::ModelHolder> m, std::vector<const void*>& seen)
+      : models_(std::move(m)), seen_(seen) {}
+  std::string_view name() const override { return "model_reader"; }
+  void process(const core::Frame&, core::FrameResult&) override { seen_.push_back(models_->load().get()); }
+
+ private:
+  std::shared_ptr<const core::recognize::ModelHolder> models_;
+  std::vector<const void*>& seen_;
+};
+
+TEST(FrameProcessor, HandsATrainedModelToThePipelineBetweenFramesAndNamesTheFirstFrameUsingIt) {
+  auto trained = std::make_shared<core::recognize::ModelHolder>();
+  auto pipeline_models = std::make_shared<core::recognize::ModelHolder>();
+  std::vector<const void*> seen;
+  core::Pipeline p;
+  p.add(std::make_unique<ModelReader>(pipeline_models, seen));
+  FrameProcessor processor(std::move(p), nullptr, {}, ModelFeed{trained, pipeline_models});
+
+  const auto first = trained->load();
+  EXPECT_EQ(processor.process(frame(0)).new_model, first);  // the first frame always carries its model
+  EXPECT_EQ(processor.process(frame(1)).new_model, nullptr);
+  auto next = std::make_shared<const core::recognize::RecognitionModel>();
+  trained->store(next);
+  EXPECT_EQ(pipeline_models->load(), first);  // not within a frame: at the next one
+  EXPECT_EQ(processor.process(frame(2)).new_model, next);
+  EXPECT_EQ(processor.process(frame(3)).new_model, nullptr);
+  EXPECT_EQ(seen, (std::vector<const void*>{first.get(), first.get(), next.get(), next.get()}));
 }
 
 }  // namespace
