@@ -100,7 +100,7 @@ FollowRunResult run_follow(const FollowRunParams& params) {
   {
     ControlLoop loop(io.ioc.get_executor(), devices, cp);
     // The laser people as minderd tracks them, polled in step with the frames (never start()ed).
-    const auto people = PeopleService::create(io.ioc.get_executor(), people_settings(c),
+    const auto people = PeopleService::create(io.ioc.get_executor(), people_settings(c.people, c.control),
                                               [&rig] { return rig->devices(); }, std::make_shared<api::Broadcaster>());
     people->set_persons_sink([&loop](LaserPersons persons) { loop.on_persons(std::move(persons)); });
     while (rig->robot().world().time() + dt / 2 < params.duration_s) {
@@ -110,7 +110,7 @@ FollowRunResult run_follow(const FollowRunParams& params) {
       const HeadPose head = rig->robot().head();
       const FrameOutcome outcome = processor.process(*frame);
       const core::FrameResult& r = outcome.result;
-      people->on_frame(r);
+      people->on_frame(r, frame->image);
       people->poll_now();  // its people reach the loop's strand before this frame's decision
       const json decision = loop.decide(r);  // in step: the decision is made before the world moves on
       metrics.observe(w, head, r, decision, dt);
