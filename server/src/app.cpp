@@ -18,6 +18,7 @@
 #include <minder/server/config/detector_config.hpp>
 #include <minder/server/config/recognition_config.hpp>
 #include <minder/server/device_config.hpp>
+#include <minder/server/background_queue.hpp>
 #include <minder/server/enrolment.hpp>
 #include <minder/server/track_corrections.hpp>
 #include <minder/server/track_sampler.hpp>
@@ -96,7 +97,6 @@ struct App::Impl {
         config(options.file_config, options.cli_config, options.data_dir / "config.json"),
         pool(2),
         control(net::make_strand(pool.get_executor())),
-        enrol(net::make_strand(pool.get_executor())),
         router(std::make_shared<api::Router>()),
         broadcaster(std::make_shared<api::Broadcaster>()),
         audit(options.data_dir / "audit.jsonl"),
@@ -107,7 +107,8 @@ struct App::Impl {
     if (options.record) recorder = std::make_unique<SessionRecorder>(*options.record, c);
     if (auto level = parse_log_level(c["log_level"].get<std::string>())) set_log_level(*level);
     router->set_access(access_rules(c, network));
-    const EnrolmentParams ep = enrolment_params(c, services);
+    EnrolmentParams ep = enrolment_params(c, services);
+    ep.retrain_nice = gallery_work_nice;
     enrolment = std::make_unique<Enrolment>(options.data_dir / "gallery.sqlite", services.models, ep,
                                             [this](const core::recognize::TrainingOutcome& outcome) { on_trained(outcome); });
     sampler = std::make_unique<TrackSampler>(*enrolment);
@@ -127,13 +128,13 @@ struct App::Impl {
     add_control_routes(*router, [this] { return control_loop(); });
     people = PeopleService::create(pool.get_executor(), people_settings(c), [this] { return devices.load(); }, broadcaster);
     add_persons_routes(*router, people);
-    add_people_routes(*router, PeopleServices{*enrolment, *sampler, enrol,
+    add_people_routes(*router, PeopleServices{*enrolment, *sampler, gallery_work, gallery_reads,
                                               [this](int id) { return latest.track_alive(id); },
                                               [this](int id, std::optional<core::recognize::Person> p) { corrections.correct(id, std::move(p)); },
                                               [this] { return corrections.followed(); },
                                               [this](std::optional<int> t) { set_follow_track(t); },
                                               [this](int person) { return people->face_track_of(person); }});
-    add_stranger_routes(*router, StrangerServices{*enrolment, *strangers, enrol});
+    add_stranger_routes(*router, StrangerServices{*enrolment, *strangers, gallery_work, gallery_reads});
     accept_documented_bodies(*router);
     router->set_fallback(api::static_files(find_web_root(c["api"]["web_root"])));
     server = std::make_unique<api::HttpServer>(
@@ -299,10 +300,10 @@ struct App::Impl {
   }
 
   // The simulated household (the master and friends) enrolled from rendered views, off the frame
-  // path on the enrolment strand like any upload; the scenario (the camera, and with it the
-  // world's clock) starts once they are enrolled.
+  // path on the gallery's queue like any upload; the scenario (the camera, and with it the
+  // world's clock) starts once they are enrolled. The queue is empty at start-up, so it is taken.
   void enrol_sim_household() {
-    net::post(enrol, [this, rig = sim_rig] {
+    (void)gallery_work.try_post([this, rig = sim_rig] {
       try {
         const auto h = sim::enrol_household(rig->camera(), rig->robot().world(), rig->config().seed, *enrolment,
                                              sim::friends_enrolled_in(rig->config().scenario));
@@ -466,7 +467,6 @@ struct App::Impl {
   net::executor_work_guard<net::io_context::executor_type> work{ioc.get_executor()};
   net::thread_pool pool;
   net::strand<net::thread_pool::executor_type> control;
-  net::strand<net::thread_pool::executor_type> enrol;
   std::shared_ptr<api::Router> router;
   std::shared_ptr<api::Broadcaster> broadcaster;
   AuditLog audit;
@@ -493,6 +493,15 @@ struct App::Impl {
   std::unique_ptr<Enrolment> enrolment;
   std::unique_ptr<TrackSampler> sampler;
   std::unique_ptr<StrangerBook> strangers;  // after the enrolment it writes to: destroyed first
+  // The gallery's work (the people and stranger routes' changes and uploads, the simulated
+  // household's enrolment) on a thread of its own below the frame path's priority, and so off
+  // the perception pool; its reads (cheap SQLite queries) on another at normal priority, so a
+  // reader never waits behind uploads. After everything their jobs use, so they are joined first.
+  // Their bound answers bursts with 503.
+  static constexpr std::size_t gallery_queue_capacity = 32;
+  static constexpr int gallery_work_nice = 10;  // retraining runs at this nice value too
+  BackgroundQueue gallery_work{gallery_queue_capacity, gallery_work_nice};
+  BackgroundQueue gallery_reads{gallery_queue_capacity, 0};
   std::unique_ptr<FrameProcessor> processor;  // perception strand only; observes the sampler and strangers
   FrameMessages messages_of_frame;            // perception strand only
   EventLog events;
@@ -509,6 +518,8 @@ App::App(AppOptions options) : impl_(std::make_unique<Impl>(std::move(options)))
 
 App::~App() {
   stop();
+  impl_->gallery_work.join();
+  impl_->gallery_reads.join();
   impl_->pool.join();
 }
 

@@ -1,15 +1,17 @@
 #include <minder/core/recognize/retrainer.hpp>
 
+#include <minder/core/thread_priority.hpp>
+
 #include <chrono>
 #include <set>
 
 namespace minder::core::recognize {
 
-Retrainer::Retrainer(std::shared_ptr<ModelHolder> holder, RecognizerParams params, Callback on_trained)
+Retrainer::Retrainer(std::shared_ptr<ModelHolder> holder, RecognizerParams params, Callback on_trained, int worker_nice)
     : holder_(std::move(holder)),
       params_(std::move(params)),
       on_trained_(std::move(on_trained)),
-      worker_([this](std::stop_token stop) { run(stop); }) {}
+      worker_([this, worker_nice](std::stop_token stop) { run(stop, worker_nice); }) {}
 
 Retrainer::~Retrainer() {
   worker_.request_stop();
@@ -29,7 +31,8 @@ void Retrainer::wait_idle() {
   cv_.wait(lk, [this] { return !pending_ && !busy_; });
 }
 
-void Retrainer::run(const std::stop_token& stop) {
+void Retrainer::run(const std::stop_token& stop, int nice) {
+  (void)lower_this_thread_priority(nice);  // best effort: at the old priority it still trains
   for (;;) {
     TrainingJob job;
     {

@@ -17,7 +17,7 @@ Enrolment::Enrolment(const std::filesystem::path& database, std::shared_ptr<core
     : params_(std::move(params)),
       gallery_(database),
       detector_(core::create_face_detector(params_.detector)),
-      retrainer_(std::move(models), params_.recognizer, std::move(on_trained)) {}
+      retrainer_(std::move(models), params_.recognizer, std::move(on_trained), params_.retrain_nice) {}
 
 std::optional<Rejection> Enrolment::check_face(const cv::Mat& image, const cv::Rect2f& box) const {
   if (std::min(box.width, box.height) < static_cast<float>(params_.min_face_px))

@@ -2,7 +2,6 @@
 
 #include <minder/server/stream_messages.hpp>
 
-#include <boost/asio/post.hpp>
 
 namespace minder::server::gallery_routes {
 
@@ -62,18 +61,26 @@ std::string name_field(const json& body) {
   return name;
 }
 
-void on_strand(const boost::asio::any_io_executor& strand, api::Reply reply, std::function<Response()> work) {
-  boost::asio::post(strand, [reply = std::move(reply), work = std::move(work)] {
+void on_queue(BackgroundQueue& queue, api::Reply reply, std::function<Response()> work) {
+  auto shared_reply = std::make_shared<api::Reply>(std::move(reply));
+  const bool queued = queue.try_post([shared_reply, work = std::move(work)] {
+    auto& answer = *shared_reply;
     try {
-      reply(work());
+      answer(work());
     } catch (const ApiError& e) {
-      reply(Response::error(e));
+      answer(Response::error(e));
     } catch (const GalleryError& e) {
-      reply(Response::error(from_gallery(e)));
+      answer(Response::error(from_gallery(e)));
     } catch (const std::exception& e) {
-      reply(Response::error(ApiError(http::status::internal_server_error, "internal", e.what())));
+      answer(Response::error(ApiError(http::status::internal_server_error, "internal", e.what())));
     }
   });
+  if (queued) return;
+  Response busy = Response::error(ApiError(http::status::service_unavailable, "gallery_busy",
+                                           std::to_string(queue.capacity()) +
+                                               " gallery requests are waiting already; try again shortly"));
+  busy.headers.emplace_back("Retry-After", "1");
+  (*shared_reply)(std::move(busy));
 }
 
 Response no_content() {

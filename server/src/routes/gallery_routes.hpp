@@ -1,6 +1,6 @@
 // Internal: what the routes over the gallery (people, strangers) share: JSON of a person, body
 // and path-parameter checks, gallery errors as API errors, and running gallery work on the
-// enrolment strand.
+// gallery's background queue.
 #pragma once
 
 #include "routes.hpp"
@@ -21,8 +21,9 @@ namespace minder::server::gallery_routes {
 [[nodiscard]] std::optional<core::Role> role_field(const nlohmann::json& body);
 // The required "name" field: a string of 1 to 64 characters.
 [[nodiscard]] std::string name_field(const nlohmann::json& body);
-// Runs `work` on `strand` and replies with its response or its error.
-void on_strand(const boost::asio::any_io_executor& strand, api::Reply reply, std::function<Response()> work);
+// Runs `work` on `queue` and replies with its response or its error; when the queue is full,
+// replies at once 503 gallery_busy with Retry-After: 1, and nothing is done.
+void on_queue(BackgroundQueue& queue, api::Reply reply, std::function<Response()> work);
 [[nodiscard]] Response no_content();
 
 }  // namespace minder::server::gallery_routes

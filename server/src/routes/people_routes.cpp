@@ -1,15 +1,16 @@
 // People, samples, the master and identity corrections:
 //   /api/v1/people[/{id}[/samples[/{sid}[/image]|/from-track]]], /api/v1/master,
 //   /api/v1/tracks/{id}/identity.
-// Gallery work (detection on uploads, SQLite writes with their fsync) runs on the enrolment
-// strand, never on an I/O thread; every change that matters to the model starts a retraining.
+// Gallery work (detection on uploads, SQLite writes with their fsync) runs on the gallery's
+// background queue, never on an I/O thread or the perception pool; reads on a queue of their
+// own, so they never wait behind uploads (either answers 503 gallery_busy when full). Every
+// change that matters to the model starts a retraining.
 #include "gallery_routes.hpp"
 #include "routes.hpp"
 #include "sample_uploads.hpp"
 
 #include <minder/server/stream_messages.hpp>
 
-#include <boost/asio/post.hpp>
 
 #include <set>
 
@@ -30,8 +31,11 @@ ApiError from_rejection(const Rejection& r) {
   return ApiError(http::status::unprocessable_entity, r.code, r.message);
 }
 
-void on_strand(const PeopleServices& s, Reply reply, std::function<Response()> work) {
-  gallery_routes::on_strand(s.enrol, std::move(reply), std::move(work));
+void on_queue(const PeopleServices& s, Reply reply, std::function<Response()> work) {
+  gallery_routes::on_queue(s.gallery_work, std::move(reply), std::move(work));
+}
+void on_read_queue(const PeopleServices& s, Reply reply, std::function<Response()> work) {
+  gallery_routes::on_queue(s.gallery_reads, std::move(reply), std::move(work));
 }
 
 }  // namespace
@@ -43,14 +47,14 @@ void add_people_routes(api::Router& router, PeopleServices s) {
     const json body = object_body(req, {"name", "role"});
     const std::string name = name_field(body);
     const core::Role role = role_field(body).value_or(core::Role::known);
-    on_strand(s, std::move(reply), [&enrol, name, role] {
+    on_queue(s, std::move(reply), [&enrol, name, role] {
       const auto p = enrol.gallery().create_person(name, role);
       enrol.retrain();
       return Response::json(person_json(p), http::status::created);
     });
   });
   router.add(http::verb::get, "/api/v1/people", Access::read, [s, &enrol](Request, Reply reply) {
-    on_strand(s, std::move(reply), [&enrol] {
+    on_read_queue(s, std::move(reply), [&enrol] {
       json list = json::array();
       for (const auto& p : enrol.gallery().list_people()) list.push_back(person_json(p));
       return Response::json({{"people", list}});
@@ -58,7 +62,7 @@ void add_people_routes(api::Router& router, PeopleServices s) {
   });
   router.add(http::verb::get, "/api/v1/people/{id}", Access::read, [s, &enrol](Request req, Reply reply) {
     const auto id = id_param(req, "id");
-    on_strand(s, std::move(reply), [&enrol, id] { return Response::json(person_json(enrol.gallery().get_person(id))); });
+    on_read_queue(s, std::move(reply), [&enrol, id] { return Response::json(person_json(enrol.gallery().get_person(id))); });
   });
   router.add(http::verb::patch, "/api/v1/people/{id}", Access::write, [s, &enrol](Request req, Reply reply) {
     const auto id = id_param(req, "id");
@@ -70,7 +74,7 @@ void add_people_routes(api::Router& router, PeopleServices s) {
       name = body["name"].get<std::string>();
     }
     const auto role = role_field(body);
-    on_strand(s, std::move(reply), [&enrol, id, name, role] {
+    on_queue(s, std::move(reply), [&enrol, id, name, role] {
       const auto p = enrol.gallery().patch_person(id, name, role);
       enrol.retrain();
       return Response::json(person_json(p));
@@ -78,7 +82,7 @@ void add_people_routes(api::Router& router, PeopleServices s) {
   });
   router.add(http::verb::delete_, "/api/v1/people/{id}", Access::write, [s, &enrol](Request req, Reply reply) {
     const auto id = id_param(req, "id");
-    on_strand(s, std::move(reply), [&enrol, id] {
+    on_queue(s, std::move(reply), [&enrol, id] {
       enrol.gallery().delete_person(id);
       enrol.retrain();
       return no_content();
@@ -88,7 +92,7 @@ void add_people_routes(api::Router& router, PeopleServices s) {
   router.add(http::verb::post, "/api/v1/people/{id}/samples", Access::write, [s, &enrol](Request req, Reply reply) {
     const auto id = id_param(req, "id");
     auto uploads = std::make_shared<SampleUploads>(sample_uploads(req));
-    on_strand(s, std::move(reply), [&enrol, id, uploads] {
+    on_queue(s, std::move(reply), [&enrol, id, uploads] {
       (void)enrol.gallery().get_person(id);  // 404 before the detector's work
       // All or nothing: every image is checked before any is stored, in one transaction.
       std::vector<gallery::NewSample> samples;
@@ -109,7 +113,7 @@ void add_people_routes(api::Router& router, PeopleServices s) {
   });
   router.add(http::verb::get, "/api/v1/people/{id}/samples", Access::read, [s, &enrol](Request req, Reply reply) {
     const auto id = id_param(req, "id");
-    on_strand(s, std::move(reply), [&enrol, id] {
+    on_read_queue(s, std::move(reply), [&enrol, id] {
       json list = json::array();
       for (const auto& x : enrol.gallery().list_samples(id)) list.push_back(sample_json(x));
       return Response::json({{"samples", list}});
@@ -117,7 +121,7 @@ void add_people_routes(api::Router& router, PeopleServices s) {
   });
   router.add(http::verb::delete_, "/api/v1/people/{id}/samples/{sid}", Access::write, [s, &enrol](Request req, Reply reply) {
     const auto id = id_param(req, "id"), sid = id_param(req, "sid");
-    on_strand(s, std::move(reply), [&enrol, id, sid] {
+    on_queue(s, std::move(reply), [&enrol, id, sid] {
       enrol.gallery().delete_sample(id, sid);
       enrol.retrain();
       return no_content();
@@ -125,7 +129,7 @@ void add_people_routes(api::Router& router, PeopleServices s) {
   });
   router.add(http::verb::get, "/api/v1/people/{id}/samples/{sid}/image", Access::read, [s, &enrol](Request req, Reply reply) {
     const auto id = id_param(req, "id"), sid = id_param(req, "sid");
-    on_strand(s, std::move(reply), [&enrol, id, sid] {
+    on_read_queue(s, std::move(reply), [&enrol, id, sid] {
       auto img = enrol.gallery().sample_image(id, sid);
       Response r;
       r.body = std::move(img.bytes);
@@ -144,7 +148,7 @@ void add_people_routes(api::Router& router, PeopleServices s) {
     if (!s.track_alive(track)) throw ApiError(http::status::not_found, "not_found", "no live track " + std::to_string(track));
     s.sampler.request(track, count, [s, &enrol, id, reply](TrackSampler::Outcome out) {
       if (out.error) return reply(Response::error(from_rejection(*out.error)));
-      on_strand(s, reply, [&enrol, id, samples = std::move(out.samples)] {
+      on_queue(s, reply, [&enrol, id, samples = std::move(out.samples)] {
         json list = json::array();
         for (const auto& rec : enrol.gallery().add_samples(id, samples)) list.push_back(sample_json(rec));
         enrol.retrain();
@@ -154,7 +158,7 @@ void add_people_routes(api::Router& router, PeopleServices s) {
   });
 
   router.add(http::verb::get, "/api/v1/master", Access::read, [s, &enrol](Request, Reply reply) {
-    on_strand(s, std::move(reply), [&enrol, s] {
+    on_read_queue(s, std::move(reply), [&enrol, s] {
       const auto m = enrol.gallery().master();
       const auto t = s.follow_track();
       return Response::json({{"person", m ? person_json(*m) : json(nullptr)}, {"track_id", t ? json(*t) : json(nullptr)}});
@@ -185,7 +189,7 @@ void add_people_routes(api::Router& router, PeopleServices s) {
     }
     if (!body["person_id"].is_null() && !body["person_id"].is_number_integer()) throw bad_field("person_id", "must be an integer or null");
     const auto person = body["person_id"].is_null() ? std::nullopt : std::optional<std::int64_t>(body["person_id"].get<std::int64_t>());
-    on_strand(s, std::move(reply), [&enrol, s, person] {
+    on_queue(s, std::move(reply), [&enrol, s, person] {
       enrol.gallery().set_master(person);
       s.set_follow_track(std::nullopt);
       enrol.retrain();
@@ -203,7 +207,7 @@ void add_people_routes(api::Router& router, PeopleServices s) {
     if (!s.track_alive(track)) throw ApiError(http::status::not_found, "not_found", "no live track " + std::to_string(track));
     const auto person = body["person_id"].is_null() ? std::nullopt : std::optional<std::int64_t>(body["person_id"].get<std::int64_t>());
     const bool keep = body.value("keep_sample", false);
-    on_strand(s, std::move(reply), [s, &enrol, track, person, keep, reply] {
+    on_queue(s, std::move(reply), [s, &enrol, track, person, keep] {
       std::optional<gallery::PersonRecord> who;
       if (person) who = enrol.gallery().get_person(*person);
       s.correct_track(track, who ? std::optional<core::recognize::Person>(core::recognize::Person{who->id, who->name, who->role})
@@ -211,12 +215,12 @@ void add_people_routes(api::Router& router, PeopleServices s) {
       if (keep && person) {
         s.sampler.request(track, 1, [s, &enrol, id = *person](TrackSampler::Outcome out) {
           if (out.error) return;
-          boost::asio::post(s.enrol, [&enrol, id, samples = std::move(out.samples)] {
+          // The correction stands even when its sample cannot be kept (a full queue, a failed write).
+          (void)s.gallery_work.try_post([&enrol, id, samples = std::move(out.samples)] {
             try {
               enrol.gallery().add_samples(id, samples);
               enrol.retrain();
             } catch (const std::exception&) {
-              // The correction stands even when its sample could not be kept.
             }
           });
         });

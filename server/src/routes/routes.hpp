@@ -5,6 +5,7 @@
 #include <minder/api/router.hpp>
 #include <minder/core/attention/object_registry.hpp>
 #include <minder/hardware/devices.hpp>
+#include <minder/server/background_queue.hpp>
 #include <minder/server/enrolment.hpp>
 #include <minder/server/track_sampler.hpp>
 #include <minder/server/strangers/stranger_book.hpp>
@@ -59,7 +60,8 @@ void add_device_routes(api::Router& router, std::function<std::shared_ptr<hw::De
 struct PeopleServices {
   Enrolment& enrolment;
   TrackSampler& sampler;
-  boost::asio::any_io_executor enrol;  // one strand: uploads' detection and gallery writes
+  BackgroundQueue& gallery_work;   // uploads' decoding and detection, gallery writes
+  BackgroundQueue& gallery_reads;  // gallery reads: never behind an upload
   std::function<bool(int)> track_alive;
   // Applies an identity correction to a live track at once: a person, or empty = stranger.
   std::function<void(int, std::optional<core::recognize::Person>)> correct_track;
@@ -75,7 +77,8 @@ void add_people_routes(api::Router& router, PeopleServices services);
 struct StrangerServices {
   Enrolment& enrolment;
   StrangerBook& book;
-  boost::asio::any_io_executor enrol;  // the people routes' strand
+  BackgroundQueue& gallery_work;   // the people routes' queues
+  BackgroundQueue& gallery_reads;
 };
 
 // /api/v1/strangers[/{id}[/thumbnails/{tid}|/enrol]|/purge].

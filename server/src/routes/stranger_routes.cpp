@@ -2,7 +2,8 @@
 //   GET /api/v1/strangers, GET|DELETE /api/v1/strangers/{id},
 //   GET /api/v1/strangers/{id}/thumbnails/{tid}, POST /api/v1/strangers/{id}/enrol,
 //   POST /api/v1/strangers/purge.
-// Gallery work runs on the enrolment strand, like the people routes; enrolling one retrains.
+// Gallery work runs on the gallery's background queues, like the people routes (reads on their
+// own); enrolling one retrains.
 #include "gallery_routes.hpp"
 #include "routes.hpp"
 
@@ -32,7 +33,7 @@ json stranger_json(const gallery::StrangerRecord& s) {
 
 void add_stranger_routes(api::Router& router, StrangerServices s) {
   router.add(http::verb::get, "/api/v1/strangers", Access::read, [s](Request, Reply reply) {
-    on_strand(s.enrol, std::move(reply), [s] {
+    on_queue(s.gallery_reads, std::move(reply), [s] {
       json list = json::array();
       for (const auto& x : s.enrolment.gallery().list_strangers()) list.push_back(stranger_json(x));
       const auto p = s.book.params();
@@ -41,11 +42,11 @@ void add_stranger_routes(api::Router& router, StrangerServices s) {
   });
   router.add(http::verb::get, "/api/v1/strangers/{id}", Access::read, [s](Request req, Reply reply) {
     const auto id = id_param(req, "id");
-    on_strand(s.enrol, std::move(reply), [s, id] { return Response::json(stranger_json(s.enrolment.gallery().get_stranger(id))); });
+    on_queue(s.gallery_reads, std::move(reply), [s, id] { return Response::json(stranger_json(s.enrolment.gallery().get_stranger(id))); });
   });
   router.add(http::verb::get, "/api/v1/strangers/{id}/thumbnails/{tid}", Access::read, [s](Request req, Reply reply) {
     const auto id = id_param(req, "id"), tid = id_param(req, "tid");
-    on_strand(s.enrol, std::move(reply), [s, id, tid] {
+    on_queue(s.gallery_reads, std::move(reply), [s, id, tid] {
       auto img = s.enrolment.gallery().stranger_thumbnail(id, tid);
       Response r;
       r.body = std::move(img.bytes);
@@ -55,7 +56,7 @@ void add_stranger_routes(api::Router& router, StrangerServices s) {
   });
   router.add(http::verb::delete_, "/api/v1/strangers/{id}", Access::write, [s](Request req, Reply reply) {
     const auto id = id_param(req, "id");
-    on_strand(s.enrol, std::move(reply), [s, id] {
+    on_queue(s.gallery_work, std::move(reply), [s, id] {
       s.enrolment.gallery().delete_stranger(id);
       s.book.forget({id});
       return no_content();
@@ -77,7 +78,7 @@ void add_stranger_routes(api::Router& router, StrangerServices s) {
       name = name_field(body);
       role = role_field(body).value_or(core::Role::known);
     }
-    on_strand(s.enrol, std::move(reply), [s, id, into, name, role] {
+    on_queue(s.gallery_work, std::move(reply), [s, id, into, name, role] {
       auto& gallery = s.enrolment.gallery();
       const auto person = into ? gallery.enrol_stranger_as(id, *into) : gallery.enrol_stranger(id, name, role);
       s.book.forget({id});
@@ -97,7 +98,7 @@ void add_stranger_routes(api::Router& router, StrangerServices s) {
         days = d.get<double>();
       }
     }
-    on_strand(s.enrol, std::move(reply), [s, days] {
+    on_queue(s.gallery_work, std::move(reply), [s, days] {
       std::optional<std::chrono::system_clock::time_point> cutoff;
       if (days) cutoff = std::chrono::system_clock::now() - days_duration(*days);
       const auto ids = s.enrolment.gallery().purge_strangers(cutoff);

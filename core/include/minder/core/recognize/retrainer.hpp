@@ -5,6 +5,9 @@
 // matters). A job without samples, with one person and no background cohort, or whose training
 // fails, stores a model without recogniser (everyone is a stranger) and reports the reason.
 //
+// The worker runs at the nice value given (0: the creator's priority, unless that is lower), so
+// that training yields the CPU to the frame path.
+//
 // Thread-safety: submit() and wait_idle() may be called from any thread. The callback runs on
 // the worker thread. The destructor finishes the running job and drops waiting ones.
 #pragma once
@@ -41,7 +44,7 @@ class Retrainer {
  public:
   using Callback = std::function<void(const TrainingOutcome&)>;
 
-  Retrainer(std::shared_ptr<ModelHolder> holder, RecognizerParams params, Callback on_trained = {});
+  Retrainer(std::shared_ptr<ModelHolder> holder, RecognizerParams params, Callback on_trained = {}, int worker_nice = 0);
   ~Retrainer();
   Retrainer(const Retrainer&) = delete;
   Retrainer& operator=(const Retrainer&) = delete;
@@ -51,7 +54,7 @@ class Retrainer {
   void wait_idle();
 
  private:
-  void run(const std::stop_token& stop);
+  void run(const std::stop_token& stop, int nice);
 
   std::shared_ptr<ModelHolder> holder_;
   RecognizerParams params_;

@@ -44,6 +44,9 @@ struct EnrolmentParams {
   // Normalised faces of people nobody enrolled (the background cohort), by person; every
   // retraining trains with them (Recognizer::train).
   std::vector<core::recognize::LabelledFace> background;
+  // The retraining thread's nice value (core::lower_this_thread_priority): training yields the
+  // CPU to the frame path.
+  int retrain_nice = 0;
 };
 
 // Why an image or crop cannot become a sample: a stable code and a sentence.
