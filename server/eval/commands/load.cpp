@@ -8,7 +8,9 @@
 //      REST poller at --rest-rate requests/s (people, config, health, metrics); enrolment churn
 //      at --uploads-per-s cycles/s (create a person, a multipart upload of two face photos,
 //      delete a sample, delete the oldest person) with --photos (default: drawn faces), the
-//      photos screened once before the measurement so that a refusal under load is an error.
+//      photos screened once before the measurement so that a refusal under load is an error, and
+//      as many resident people as the churn keeps enrolled before the alone phase, so that both
+//      phases run recognition on a trained gallery.
 //
 // Figures: processing fps alone and under load (GET /api/v1/status frame counters);
 // frame->message and publish->message p50/p99 over the loaded phase (the server's histograms
@@ -158,10 +160,12 @@ json run(const minder::eval::Args& args) {
   // before and keeps its own priority.
   (void)::setpriority(PRIO_PROCESS, 0, 10);
 
+  const load::ChurnParams churn_params{uploads_per_s, 2, 4};
   std::vector<std::string> photos;
   if (uploads_per_s > 0) {
     photos = load::screen_photos(ep, load::load_face_photos(args.str_or("photos", ""), 12));
     if (photos.empty()) throw std::runtime_error("the server accepted none of the photos as an enrolment sample");
+    load::enrol_resident_people(ep, photos, churn_params.keep, churn_params.photos_per_upload);
   }
   std::cerr << "load: minderd pid " << child->pid() << " on " << ep << "; warm-up " << warmup << " s, " << alone_s
             << " s alone, " << duration << " s with " << clients << " clients (" << slow_clients << " slow), " << rest_rate
@@ -187,7 +191,7 @@ json run(const minder::eval::Args& args) {
   std::optional<load::RestPoller> poller;
   if (rest_rate > 0) poller.emplace(ep, rest_rate);
   std::optional<load::EnrolmentChurn> churn;
-  if (uploads_per_s > 0) churn.emplace(ep, photos, load::ChurnParams{uploads_per_s, 2, 4});
+  if (uploads_per_s > 0) churn.emplace(ep, photos, churn_params);
 
   const std::string metrics_start = load::http_call(ep, http::verb::get, "/metrics").body;
   const std::uint64_t messages_start = totals.messages;

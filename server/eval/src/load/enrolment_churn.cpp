@@ -81,6 +81,23 @@ std::vector<std::string> screen_photos(const boost::asio::ip::tcp::endpoint& ep,
   return accepted;
 }
 
+void enrol_resident_people(const boost::asio::ip::tcp::endpoint& ep, const std::vector<std::string>& photos,
+                           std::size_t people, std::size_t photos_each) {
+  for (std::size_t k = 0; k < people && !photos.empty(); ++k) {
+    const auto person = http_call(ep, http::verb::post, "/api/v1/people",
+                                  json{{"name", "load-resident-" + std::to_string(k)}, {"role", "known"}}.dump(),
+                                  "application/json");
+    if (person.status != 201) throw std::runtime_error("cannot create a resident person: " + std::to_string(person.status) + " " + person.body);
+    std::vector<const std::string*> picked;
+    for (std::size_t i = 0; i < photos_each; ++i) picked.push_back(&photos[(k * photos_each + i) % photos.size()]);
+    std::string body;
+    const std::string type = multipart_photos(picked, body);
+    const auto id = std::to_string(json::parse(person.body)["id"].get<std::int64_t>());
+    const auto up = http_call(ep, http::verb::post, "/api/v1/people/" + id + "/samples", body, type, std::chrono::seconds(60));
+    if (up.status != 201) throw std::runtime_error("cannot enrol a resident person: " + std::to_string(up.status) + " " + up.body);
+  }
+}
+
 EnrolmentChurn::EnrolmentChurn(boost::asio::ip::tcp::endpoint ep, std::vector<std::string> photos, ChurnParams params)
     : ep_(ep), photos_(std::move(photos)), params_(params), thread_([this] { loop(); }) {}
 

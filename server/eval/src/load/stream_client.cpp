@@ -27,6 +27,7 @@ class StreamClient::Session : public std::enable_shared_from_this<Session> {
     net::post(strand_, [self = shared_from_this()] {
       self->stopping_ = true;
       self->timer_.cancel();
+      self->closing_ = self->ws_.has_value();
       if (self->ws_) self->ws_->async_close(websocket::close_code::normal, [self](beast::error_code) {});
     });
   }
@@ -85,7 +86,10 @@ class StreamClient::Session : public std::enable_shared_from_this<Session> {
     if (ec) return on_lost(ec);
     totals_.messages.fetch_add(1, std::memory_order_relaxed);
     totals_.bytes.fetch_add(n, std::memory_order_relaxed);
-    check(ws_->got_binary());
+    // Once this client has sent its close frame, Beast's close operation reads and discards what
+    // the server still sends while the read waits, so the messages read then need not be whole
+    // pairs of header and JPEG: they are counted, not checked.
+    if (!closing_) check(ws_->got_binary());
     buffer_.consume(buffer_.size());
     if (!slow()) return do_read();
     timer_.expires_after(pause_);
@@ -137,6 +141,7 @@ class StreamClient::Session : public std::enable_shared_from_this<Session> {
   std::uint64_t last_dropped_ = 0;  // this connection's cumulative count, as last reported
   bool expect_binary_ = false;
   bool stopping_ = false;
+  bool closing_ = false;  // this client's close frame is sent: what is read is no longer checked
 };
 
 StreamClient::StreamClient(net::io_context& ioc, tcp::endpoint ep, StreamTotals& totals, std::chrono::milliseconds pause,

@@ -33,6 +33,13 @@ namespace minder::eval::load {
 [[nodiscard]] std::vector<std::string> screen_photos(const boost::asio::ip::tcp::endpoint& ep,
                                                      const std::vector<std::string>& photos);
 
+// Enrols `people` people of `photos_each` photos (from `photos`, screened) who stay for the whole
+// run, before the alone phase: the server recognises with a trained gallery in both phases, so
+// the fps compared is that of the same perception and the churn adds only its own work. Throws
+// when an answer is not 2xx.
+void enrol_resident_people(const boost::asio::ip::tcp::endpoint& ep, const std::vector<std::string>& photos,
+                           std::size_t people, std::size_t photos_each);
+
 // A multipart/form-data body with the photos in the field `image`; returns its content type.
 std::string multipart_photos(const std::vector<const std::string*>& photos, std::string& body);
 
