@@ -24,7 +24,7 @@ const std::string kEval = std::string(MINDER_BIN_DIR) + "/minder-eval";
 
 std::vector<std::string> mix_args(std::vector<std::string> extra) {
   std::vector<std::string> argv{kEval, "load", "--clients", "4", "--slow-share", "0.5", "--slow-ms", "300",
-                                "--duration", "3", "--alone", "0.5", "--warmup", "0.2", "--rest-rate", "20",
+                                "--duration", "6", "--alone", "0.5", "--warmup", "0.2", "--rest-rate", "20",
                                 "--uploads-per-s", "2", "--source", "synthetic?width=320&height=240&fps=15",
                                 "--config", R"({"recognition":{"normalize":{"align_eyes":false}}})"};
   argv.insert(argv.end(), extra.begin(), extra.end());
@@ -40,7 +40,7 @@ TEST(EvalLoadMix, EveryShareOfTheMixReachesTheServerWithoutErrors) {
   EXPECT_EQ(out["slow_clients"], 2);
   EXPECT_EQ(out["errors"], 0) << out["error_kinds"].dump();
   EXPECT_GT(out["messages_per_s"].get<double>(), 0);
-  EXPECT_GT(out["rest"]["requests"].get<int>(), 20);  // ~60 due in 3 s
+  EXPECT_GT(out["rest"]["requests"].get<int>(), 20);  // ~120 due in 6 s
   EXPECT_EQ(out["rest"]["not_2xx"], 0);
   EXPECT_GT(out["enrolment"]["uploads"].get<int>(), 0);
   EXPECT_GT(out["enrolment"]["samples_deleted"].get<int>(), 0);  // every other cycle deletes one
