@@ -20,7 +20,7 @@
 // firmly. They are re-read from the gallery on the worker thread after every stored sighting,
 // purge and start-up, and the model retrains (Retrainer: off the I/O and frame threads, the
 // latest request wins). forget() drops a stranger's faces at once, before it returns, and
-// retrains (it runs where the gallery was changed, the enrolment strand); set_params() switching
+// retrains (it runs where the gallery was changed, the gallery work queue); set_params() switching
 // the book off empties the set at once and leaves the retraining to the worker, as it may run on
 // an I/O thread.
 //

@@ -11,7 +11,7 @@
 //
 // Idempotent: people of these names whose samples came from the same faces (source
 // "sim:seed=S") are kept; otherwise both are replaced. Call on one thread at a time with the
-// other check_upload() callers (the App's enrolment strand).
+// other check_upload() callers (the App's gallery work queue).
 #pragma once
 
 #include <cstdint>
