@@ -75,4 +75,32 @@ TEST(DeviceView, ReplayAnswersWhatTheRecordedLoopWasTold) {
   EXPECT_EQ(replay.stalls(), 0u);
 }
 
+TEST(DeviceView, TheLaserPeopleTheLoopDecidedOnReplayAsRecorded) {
+  RecordingDeviceView rec(std::make_shared<CountingDevices>());
+  const LaserPersons seen{{7, -12.5, 1.8, 1, minder::core::Role::master, false},
+                          {9, 30.0, 2.4, std::nullopt, minder::core::Role::stranger, true}};
+  EXPECT_EQ(rec.people_seen(seen)->size(), 2u);  // live: passed through
+  EXPECT_FALSE(rec.people_seen(std::nullopt));   // none fresh on the second decision
+  const auto frame = rec.take_frame();
+
+  ReplayDeviceView replay;
+  replay.set_frame(nlohmann::json::parse(frame.dump()));
+  // Whatever the replay's own people tracker would say, the recorded answers come back in order.
+  const auto first = replay.people_seen(std::nullopt);
+  ASSERT_TRUE(first);
+  ASSERT_EQ(first->size(), 2u);
+  EXPECT_EQ((*first)[0].id, 7);
+  EXPECT_DOUBLE_EQ((*first)[0].bearing_deg, -12.5);
+  EXPECT_DOUBLE_EQ((*first)[0].range_m, 1.8);
+  EXPECT_EQ((*first)[0].person_id, 1);
+  EXPECT_EQ((*first)[0].role, minder::core::Role::master);
+  EXPECT_FALSE((*first)[0].in_doubt);
+  EXPECT_EQ((*first)[1].person_id, std::nullopt);
+  EXPECT_TRUE((*first)[1].in_doubt);
+  EXPECT_FALSE(replay.people_seen(seen));
+  EXPECT_EQ(replay.divergences(), 0u);
+  EXPECT_FALSE(replay.people_seen(seen));  // never asked a third time live
+  EXPECT_EQ(replay.divergences(), 1u);
+}
+
 }  // namespace

@@ -155,10 +155,13 @@ struct ControlLoop::Impl : std::enable_shared_from_this<Impl> {
   // only — a crossing, a jump — holds the robot).
   std::optional<LaserPerson> person_target(const TargetChoice& c) {
     person_in_doubt = false;
-    if (!params.follow_person || c.target || designated || !persons) return std::nullopt;
+    if (!params.follow_person || c.target || designated) return std::nullopt;
     if (c.held && c.held->state != core::TrackState::occluded) return std::nullopt;
-    if (params.clock() - persons->received > params.laser_stale) return std::nullopt;
-    const MasterPerson m = master_person(persons->people);
+    std::optional<LaserPersons> fresh;
+    if (persons && params.clock() - persons->received <= params.laser_stale) fresh = persons->people;
+    const auto seen = devices.people_seen(std::move(fresh));
+    if (!seen) return std::nullopt;
+    const MasterPerson m = master_person(*seen);
     person_in_doubt = m.choice == PersonChoice::in_doubt;
     return m.choice == PersonChoice::follow ? m.person : std::nullopt;
   }

@@ -1,6 +1,7 @@
 #include <minder/server/record/device_view.hpp>
 
 #include <minder/server/control/control_loop.hpp>
+#include <minder/server/stream_messages.hpp>
 
 namespace minder::server {
 using nlohmann::json;
@@ -14,6 +15,37 @@ json sonar_json(const std::optional<SonarNearest>& s) {
   if (!s) return nullptr;
   json out = json::array();
   for (const auto& r : *s) out.push_back(opt(r));
+  return out;
+}
+
+json people_json(const std::optional<LaserPersons>& people) {
+  if (!people) return nullptr;
+  json out = json::array();
+  for (const auto& p : *people)
+    out.push_back({{"id", p.id},
+                   {"bearing_deg", p.bearing_deg},
+                   {"range_m", p.range_m},
+                   {"person_id", p.person_id ? json(*p.person_id) : json(nullptr)},
+                   {"role", to_string(p.role)},
+                   {"in_doubt", p.in_doubt}});
+  return out;
+}
+
+std::optional<LaserPersons> people_of(const json& v) {
+  if (!v.is_array()) return std::nullopt;
+  LaserPersons out;
+  for (const auto& p : v) {
+    if (!p.is_object()) continue;
+    LaserPerson lp;
+    lp.id = p.value("id", 0);
+    lp.bearing_deg = p.value("bearing_deg", 0.0);
+    lp.range_m = p.value("range_m", 0.0);
+    if (const auto it = p.find("person_id"); it != p.end() && it->is_number_integer()) lp.person_id = it->get<std::int64_t>();
+    const std::string role = p.value("role", "stranger");
+    lp.role = role == "master" ? core::Role::master : role == "known" ? core::Role::known : core::Role::stranger;
+    lp.in_doubt = p.value("in_doubt", false);
+    out.push_back(lp);
+  }
   return out;
 }
 
@@ -45,6 +77,12 @@ DriveCommands RecordingDeviceView::commanded() {
   const auto c = live_->commanded();
   note("commanded", json::array({c.pan_dps, c.tilt_dps, c.left, c.right}));
   return c;
+}
+
+std::optional<LaserPersons> RecordingDeviceView::people_seen(std::optional<LaserPersons> latest) {
+  auto seen = live_->people_seen(std::move(latest));
+  note("people", people_json(seen));
+  return seen;
 }
 
 void RecordingDeviceView::safe_stop(const std::string& why) {
@@ -134,6 +172,11 @@ std::optional<SonarNearest> ReplayDeviceView::sonar_nearest() {
   SonarNearest s{};
   for (std::size_t k = 0; k < s.size(); ++k) s[k] = opt_double((*v)[k]);
   return s;
+}
+
+std::optional<LaserPersons> ReplayDeviceView::people_seen(std::optional<LaserPersons>) {
+  const auto v = next("people");
+  return v ? people_of(*v) : std::nullopt;
 }
 
 }  // namespace minder::server

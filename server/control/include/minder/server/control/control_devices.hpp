@@ -7,6 +7,8 @@
 // implementation shared with other threads must be safe from any thread.
 #pragma once
 
+#include <minder/server/control/person_target.hpp>
+
 #include <array>
 #include <chrono>
 #include <functional>
@@ -46,6 +48,10 @@ class ControlDevices {
   [[nodiscard]] virtual bool laser_stale(std::chrono::milliseconds limit) = 0;
   [[nodiscard]] virtual std::optional<SonarNearest> sonar_nearest() = 0;
   [[nodiscard]] virtual DriveCommands commanded() = 0;
+  // The laser people the loop decides on this frame: `latest` (the newest scan's, nullopt when
+  // none or stale) as given. Asked like a device so a recording stores the answer and a replay
+  // gives it back (device_view.hpp); live devices pass it through.
+  [[nodiscard]] virtual std::optional<LaserPersons> people_seen(std::optional<LaserPersons> latest) { return latest; }
 
   virtual void safe_stop(const std::string& why) = 0;
   virtual void ptz_drive(double pan_dps, double tilt_dps) = 0;

@@ -4,7 +4,8 @@
 // ControlDevices in call order:
 //
 //   {"fault":[str|null…], "ptz":[[pan|null, tilt|null]…], "laser":[m|null…], "stale":[bool…],
-//    "sonar":[[m|null ×32]|null…], "commanded":[[pan_dps, tilt_dps, left, right]…], "safe_stop":[reason…]}
+//    "sonar":[[m|null ×32]|null…], "commanded":[[pan_dps, tilt_dps, left, right]…], "safe_stop":[reason…],
+//    "people":[[{"id","bearing_deg","range_m","person_id"|null,"role","in_doubt"}…]|null…]}
 //
 // `safe_stop` also logs the stops the control loop's watchdog made since the previous frame (a
 // perception stall), which a replay applies before the frame (ControlLoop::perception_stalled).
@@ -38,6 +39,7 @@ class RecordingDeviceView final : public ControlDevices {
   bool laser_stale(std::chrono::milliseconds limit) override;
   std::optional<SonarNearest> sonar_nearest() override;
   DriveCommands commanded() override;
+  std::optional<LaserPersons> people_seen(std::optional<LaserPersons> latest) override;
   void safe_stop(const std::string& why) override;
   void ptz_drive(double pan_dps, double tilt_dps) override { live_->ptz_drive(pan_dps, tilt_dps); }
   void ptz_move_to(double pan_deg, double tilt_deg) override { live_->ptz_move_to(pan_deg, tilt_deg); }
@@ -63,6 +65,7 @@ class ReplayDeviceView final : public ControlDevices {
   bool laser_stale(std::chrono::milliseconds limit) override;
   std::optional<SonarNearest> sonar_nearest() override;
   DriveCommands commanded() override;
+  std::optional<LaserPersons> people_seen(std::optional<LaserPersons> latest) override;
   void safe_stop(const std::string&) override {}
   void ptz_drive(double, double) override {}
   void ptz_move_to(double, double) override {}
