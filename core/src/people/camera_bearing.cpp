@@ -5,7 +5,7 @@
 namespace minder::core::people {
 
 double camera_bearing_deg(double column_px, int frame_width, double hfov_deg, double pan_deg) {
-  // As the control loop aims the laser: image right and pan right are clockwise, negative bearings.
+  // Image right and pan right are clockwise: negative bearings.
   return -(pan_deg + control::pixel_to_angle_deg(column_px, frame_width, hfov_deg));
 }
 

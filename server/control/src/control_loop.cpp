@@ -10,6 +10,7 @@
 #include <boost/asio/steady_timer.hpp>
 #include <boost/asio/strand.hpp>
 
+#include <minder/core/people/camera_bearing.hpp>
 #include <minder/hardware/devices.hpp>
 #include <minder/server/control/control_devices.hpp>
 
@@ -184,7 +185,7 @@ struct ControlLoop::Impl : std::enable_shared_from_this<Impl> {
     double cx = 0.0, cy = 0.0;
     if (target) {
       cx = target->box.x + target->box.width / 2.0, cy = target->box.y + target->box.height / 2.0;
-      bearing = -(pan + ctl::pixel_to_angle_deg(cx, f.width, params.controller.hfov_deg));
+      bearing = core::people::camera_bearing_deg(cx, f.width, params.controller.hfov_deg, pan);
     } else if (person) {
       bearing = person->bearing_deg;
     }
