@@ -35,7 +35,10 @@ TEST(ApiPersons, ReportsTheSimulatedPeopleWithTheMastersIdentity) {
   EXPECT_TRUE(persons["enabled"].get<bool>());
   EXPECT_EQ(persons["laser"], "scip2");  // the rig's URG-04LX simulator
   EXPECT_GT(persons["scan"]["ranges_m"].size(), 600u);  // the URG-04LX's 682 beams
-  EXPECT_FALSE(persons["legs"].empty());
+  // The scan's leg candidates are reported; a single scan may hold none (a track coasts through
+  // it), so any message of the next seconds will do.
+  EXPECT_TRUE(minder::test::eventually([&] { return !c.get("/api/v1/persons").json()["legs"].empty(); },
+                                       std::chrono::seconds(30)));
   const json master = *master_of(persons);
   EXPECT_EQ(master["identity"]["name"], "master");
   // In the room, ahead of the robot's laser, with a position it is sure of to a few decimetres.
