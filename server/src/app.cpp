@@ -1,6 +1,7 @@
 #include <minder/server/app.hpp>
 
 #include "latest_frame.hpp"
+#include "status_document.hpp"
 #include "routes/routes.hpp"
 
 #include <minder/api/http_server.hpp>
@@ -437,8 +438,6 @@ struct App::Impl {
   }
 
   json status() {
-    const auto s = stats.snapshot();
-    const auto counters = loop->counters();
     json source = {{"spec", config.get()["source"]["spec"]}};
     {
       std::lock_guard lock(capture_mutex);
@@ -449,27 +448,19 @@ struct App::Impl {
       source["captured"] = capture ? capture->captured() : 0;
       if (scene) source["scene"] = scene->status();
     }
-    return {{"version", MINDER_VERSION},
-            {"uptime_s", uptime_s()},
-            {"source", source},
-            {"frames",
-             {{"captured_fps", s.captured_fps},
-              {"processed_fps", s.processed_fps},
-              {"submitted", counters.submitted},
-              {"processed", counters.processed},
-              {"dropped", counters.dropped}}},
-            {"stages_ms", s.stage_ms},
-            {"pipeline_ms", s.total_ms},
-            {"stage_errors", s.stage_errors},
-            {"latency_ms", {{"p50", s.latency_ms_p50}, {"p99", s.latency_ms_p99}}},
-            {"stream",
-             {{"clients", broadcaster->clients()},
-              {"dropped", broadcaster->dropped_total()},
-              {"frames_encoded", frames.encoded()},
-              {"frames_skipped", frames.skipped()}}},
-            {"http", {{"connections", server->connections()}}},
-            {"devices", device_states()},
-            {"velocity_bound_mps", velocity_bound()}};
+    StatusInputs in;
+    in.uptime_s = uptime_s();
+    in.source = std::move(source);
+    in.perception = stats.snapshot();
+    in.frames = loop->counters();
+    in.ws_clients = broadcaster->clients();
+    in.ws_dropped = broadcaster->dropped_total();
+    in.frames_encoded = frames.encoded();
+    in.frames_skipped = frames.skipped();
+    in.http_connections = server->connections();
+    in.devices = device_states();
+    in.velocity_bound_mps = velocity_bound();
+    return status_document(in);
   }
 
   AppOptions options;
