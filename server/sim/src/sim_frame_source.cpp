@@ -6,6 +6,7 @@
 #include <numbers>
 #include <random>
 #include <stdexcept>
+#include <tuple>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -50,6 +51,10 @@ std::vector<cv::Mat> load_face_crops(const std::string& dir) {
     cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);
     std::vector<cv::Rect> faces;
     cascade.detectMultiScale(grey, faces, 1.1, 6, 0, cv::Size(48, 48));
+    // The cascade runs in parallel and returns its faces in no fixed order; sorted, a seed casts
+    // the same faces on every run.
+    std::sort(faces.begin(), faces.end(),
+              [](const cv::Rect& a, const cv::Rect& b) { return std::tie(a.y, a.x, a.width) < std::tie(b.y, b.x, b.width); });
     for (const auto& r : faces) {
       // A margin around the detector's box keeps hair and chin, so the face stays detectable small.
       const int m = r.width / 4;
