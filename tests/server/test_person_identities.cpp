@@ -35,6 +35,38 @@ TEST(FaceBearing, CentredFaceLiesAlongThePanAndImageRightIsClockwise) {
   EXPECT_NEAR(face_bearing_deg(left_edge, 640, 60.0, 0.0), 30.0, 1e-6);
 }
 
+TEST(FaceRange, AFaceHalfAsWideIsTwiceAsFar) {
+  // 60° field of view on 640 columns: focal length 320 / tan 30° ≈ 554 px.
+  const double focal = 320.0 / std::tan(std::numbers::pi / 6.0);
+  EXPECT_NEAR(face_range_m(cv::Rect2f(0, 0, 80, 80), 640, 60.0, 0.16), 0.16 * focal / 80.0, 1e-9);
+  EXPECT_NEAR(face_range_m(cv::Rect2f(0, 0, 40, 40), 640, 60.0, 0.16),
+              2.0 * face_range_m(cv::Rect2f(0, 0, 80, 80), 640, 60.0, 0.16), 1e-9);
+  EXPECT_EQ(face_range_m(cv::Rect2f(0, 0, 0, 0), 640, 60.0, 0.16), 0.0);
+}
+
+TEST(PersonIdentities, AFaceNearerThanThePersonAtItsBearingIsNotThatPerson) {
+  // The master stands 1.2 m away and the laser missed their legs; a guest stands 2.9 m away at
+  // nearly the same bearing. The master's face must not name the guest.
+  PersonIdentities ids({.gate_deg = 10.0, .range_ratio_max = 1.6});
+  FaceSighting master = face(7, 2.0, named(11, "ann", core::Role::master));
+  master.range_m = 1.2;
+  ids.on_faces({person(3, -3.0, 2.9)}, {master}, 1.0);
+  EXPECT_EQ(ids.find(3)->face_track, std::nullopt);
+  EXPECT_FALSE(ids.find(3)->identity);
+  // The guest's own face, at their range, pairs with them; a range within the ratio does too.
+  FaceSighting guest = face(8, -2.0, named(12, "bob"));
+  guest.range_m = 3.3;
+  ids.on_faces({person(3, -3.0, 2.9)}, {guest}, 2.0);
+  EXPECT_EQ(ids.find(3)->face_track, 8);
+  EXPECT_EQ(ids.find(3)->identity->person_id, 12);
+  // Seen together: each face goes to the person at its range, though the master's face is
+  // nearer in bearing to the guest's legs.
+  ids.on_faces({person(1, 6.0, 1.1), person(3, -3.0, 2.9)}, {master, guest}, 3.0);
+  EXPECT_EQ(ids.find(1)->face_track, 7);
+  EXPECT_EQ(ids.find(1)->identity->person_id, 11);
+  EXPECT_EQ(ids.find(3)->identity->person_id, 12);
+}
+
 TEST(PersonIdentities, PairsEachFaceWithThePersonAtItsBearing) {
   PersonIdentities ids({.gate_deg = 10.0});
   ids.on_faces({person(1, 30.0), person(2, -20.0)},

@@ -161,6 +161,7 @@ struct PeopleService::Impl {
   // the camera's field of view and whether body appearance is on, read by on_frame on the
   // perception strand
   std::atomic<double> hfov_deg{settings.hfov_deg};
+  std::atomic<double> face_width_m{settings.people.identity.face_width_m};
   std::atomic<bool> body_on;
   // under mu
   mutable std::mutex mu;
@@ -214,11 +215,13 @@ void PeopleService::on_frame(const core::FrameResult& frame, const cv::Mat& imag
   const auto ptz = d ? d->ptz() : std::nullopt;
   const double pan = ptz && ptz->pan_deg ? *ptz->pan_deg : 0.0;
   const double hfov = impl_->hfov_deg.load();
+  const double face_width = impl_->face_width_m.load();
   std::vector<FaceSighting> seen;
   for (const auto& t : frame.tracks)
     if (t.state == core::TrackState::confirmed)
       seen.push_back({t.id, face_bearing_deg(t.box, frame.width, hfov, pan), identity_of(t.identity),
-                      !t.identity.person_id && t.identity.role == core::Role::stranger ? t.identity.votes : 0});
+                      !t.identity.person_id && t.identity.role == core::Role::stranger ? t.identity.votes : 0,
+                      face_range_m(t.box, frame.width, hfov, face_width)});
   std::vector<NamedFace> named;
   cv::Mat copy;  // the frame's buffer belongs to the frame path
   if (impl_->body_on.load() && !image.empty() && image.type() == CV_8UC3) {
@@ -237,6 +240,7 @@ void PeopleService::on_frame(const core::FrameResult& frame, const cv::Mat& imag
 
 void PeopleService::configure(const PeopleSettings& settings) {
   impl_->hfov_deg = settings.hfov_deg;
+  impl_->face_width_m = settings.people.identity.face_width_m;
   impl_->body_on = settings.people.body_appearance;
   net::post(impl_->strand, [self = shared_from_this(), settings] {
     auto& i = *self->impl_;

@@ -15,6 +15,10 @@ double face_bearing_deg(const cv::Rect2f& box, int frame_width, double hfov_deg,
   return core::people::camera_bearing_deg(box.x + box.width / 2.0, frame_width, hfov_deg, pan_deg);
 }
 
+double face_range_m(const cv::Rect2f& box, int frame_width, double hfov_deg, double face_width_m) {
+  return core::people::camera_range_m(box.width, frame_width, hfov_deg, face_width_m);
+}
+
 double bearing_deg_of(const Eigen::Vector2d& p) { return std::atan2(p.y(), p.x()) * 180.0 / std::numbers::pi; }
 
 namespace {
@@ -24,18 +28,27 @@ double bearing_gap_deg(double a, double b) {
   return d > 180.0 ? 360.0 - d : d;
 }
 
+// The camera and the laser sit a few decimetres apart on the robot; the ratio gate is loose
+// enough for that and for faces a little wider or narrower than the nominal one.
+bool ranges_agree(const std::optional<double>& face_m, const Eigen::Vector2d& person, double ratio_max) {
+  const double laser_m = person.norm();
+  if (!face_m || *face_m <= 0.0 || laser_m <= 0.0) return true;
+  return std::max(*face_m, laser_m) <= ratio_max * std::min(*face_m, laser_m);
+}
+
 }  // namespace
 
 void PersonIdentities::on_faces(const std::vector<PersonAt>& people, const std::vector<FaceSighting>& faces, double t) {
   for (auto& [id, s] : states_) s.face_track.reset(), s.confirmed_now = false;
   for (const auto& p : people) states_.try_emplace(p.id);
-  // Closest bearings first, one to one. The gap decides alone: a nearer person hides a further
-  // one at the same bearing, and the laser sees only the nearer one's legs there anyway.
+  // Closest bearings first, one to one, among the pairs whose ranges agree: a nearer person
+  // hides a further one at the same bearing, and when the laser misses the nearer one's legs
+  // the face must not go to the person behind.
   std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
   for (std::size_t f = 0; f < faces.size(); ++f)
     for (std::size_t p = 0; p < people.size(); ++p)
       if (const double gap = bearing_gap_deg(faces[f].bearing_deg, bearing_deg_of(people[p].position));
-          gap <= params_.gate_deg)
+          gap <= params_.gate_deg && ranges_agree(faces[f].range_m, people[p].position, params_.range_ratio_max))
         pairs.emplace_back(gap, f, p);
   std::sort(pairs.begin(), pairs.end());
   // A face within the gate of several people could be any of them (one seen over another's

@@ -8,4 +8,8 @@ namespace minder::core::people {
 
 [[nodiscard]] double camera_bearing_deg(double column_px, int frame_width, double hfov_deg, double pan_deg);
 
+// How far from the camera an object `object_width_m` wide is when it spans `width_px` columns
+// (pinhole model, the same field of view): metres along the optical axis; 0 for an empty span.
+[[nodiscard]] double camera_range_m(double width_px, int frame_width, double hfov_deg, double object_width_m);
+
 }  // namespace minder::core::people

@@ -16,6 +16,11 @@ struct IdentityParams {
   // drops the identity: fewer would let a returning face's first undecided votes undo the hold,
   // more would keep a name on somebody recognition keeps refusing.
   int stranger_votes = 3;
+  // A face's range is judged from its box: a face box is about face_width_m wide. A face and a
+  // person whose ranges differ by more than a factor range_ratio_max are not one, at any bearing:
+  // the face of someone near whose legs the laser missed is not the person behind them.
+  double face_width_m = 0.16;
+  double range_ratio_max = 1.6;
 };
 
 struct PeopleParams {

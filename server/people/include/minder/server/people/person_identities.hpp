@@ -1,8 +1,9 @@
 // Which face is which laser person, and who each person is. Pure state over value types.
 //
-// On each frame every seen face is given a bearing from the robot (camera model and PTZ pan);
-// faces and people are paired one to one, closest bearings first, within the gate. A face within
-// the gate of more than one person is paired but changes no identity (it could be any of them).
+// On each frame every seen face is given a bearing from the robot (camera model and PTZ pan) and,
+// from its box, a range; faces and people are paired one to one, closest bearings first, within
+// the gate and only where the ranges agree (IdentityParams::range_ratio_max). A face within the
+// gate of more than one person is paired but changes no identity (it could be any of them).
 // A paired person takes the face's identity when recognition named the face; it keeps that identity after
 // the face leaves the view (or while recognition is undecided on it) until
 //   - its laser track ends (retain() no longer lists it),
@@ -46,6 +47,7 @@ struct FaceSighting {
   double bearing_deg = 0.0;
   std::optional<PersonIdentity> identity;  // empty: a stranger, or recognition still undecided
   int stranger_votes = 0;                  // without identity: votes behind "a stranger" (0 = undecided)
+  std::optional<double> range_m{};         // from the camera, judged by the box (face_range_m); empty: unknown
 };
 
 struct PersonAt {
@@ -67,6 +69,9 @@ struct BodyClaim;
 // model's horizontal field of view) plus the head's pan (positive = to the right, as the PTZ
 // reports it).
 [[nodiscard]] double face_bearing_deg(const cv::Rect2f& box, int frame_width, double hfov_deg, double pan_deg);
+
+// A face box's range from the camera for a face face_width_m wide (core::people::camera_range_m).
+[[nodiscard]] double face_range_m(const cv::Rect2f& box, int frame_width, double hfov_deg, double face_width_m);
 
 [[nodiscard]] double bearing_deg_of(const Eigen::Vector2d& robot_frame);
 
