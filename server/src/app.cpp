@@ -141,7 +141,8 @@ struct App::Impl {
                                               [this](int id, std::optional<core::recognize::Person> p) { corrections.correct(id, std::move(p)); },
                                               [this] { return corrections.followed(); },
                                               [this](std::optional<int> t) { set_follow_track(t); },
-                                              [this](int person) { return people->face_track_of(person); }});
+                                              [this](int person) { return people->face_track_of(person); },
+                                              [this](int person) { follow_laser_person(person); }});
     add_stranger_routes(*router, StrangerServices{*enrolment, *strangers, gallery_work, gallery_reads});
     accept_documented_bodies(*router);
     router->set_fallback(api::static_files(find_web_root(c["api"]["web_root"])));
@@ -211,6 +212,11 @@ struct App::Impl {
   void set_follow_track(std::optional<int> t) {
     corrections.follow(t);
     if (auto c = robot_control.load()) c->loop.set_target_track(t);
+  }
+
+  void follow_laser_person(int laser_person_id) {
+    corrections.follow(std::nullopt);
+    if (auto c = robot_control.load()) c->loop.set_target_person(laser_person_id);
   }
 
   // The `devices` and `status` topics, when PeriodicTopics says so. status() only reads snapshots

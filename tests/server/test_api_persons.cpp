@@ -57,19 +57,22 @@ TEST(ApiPersons, ReportsTheSimulatedPeopleWithTheMastersIdentity) {
   while (!streamed && std::chrono::steady_clock::now() < deadline) streamed = master_of(ws.read_type("persons")) != nullptr;
   EXPECT_TRUE(streamed);
 
-  // Following the master's laser person follows its face track.
+  // Designating the master's laser person makes the control loop follow that person.
   json answer;
   ASSERT_TRUE(minder::test::eventually([&] {
     const json now = c.get("/api/v1/persons").json();
     const json* m = master_of(now);
-    if (!m || (*m)["face_track"].is_null()) return false;
+    if (!m) return false;
     const auto r = c.request(boost::beast::http::verb::put, "/api/v1/master", json{{"laser_track_id", (*m)["id"]}}.dump());
     if (r.status != 200) return false;
     answer = r.json();
     return true;
   }, std::chrono::seconds(60)));
-  EXPECT_TRUE(answer["track_id"].is_number_integer()) << answer.dump();
-  EXPECT_EQ(c.get("/api/v1/master").json()["track_id"], answer["track_id"]);
+  EXPECT_TRUE(answer["laser_track_id"].is_number_integer()) << answer.dump();
+  EXPECT_TRUE(minder::test::eventually([&] {
+    const json control = c.get("/api/v1/control").json();
+    return control.contains("target_person") && control["target_person"]["id"] == answer["laser_track_id"];
+  }, std::chrono::seconds(30)));
 
   // The people section is live config: a valid patch is taken, a bad one refused naming the key.
   EXPECT_EQ(c.patch_json("/api/v1/config", json{{"people", {{"gate_deg", 12}}}}).status, 200u);

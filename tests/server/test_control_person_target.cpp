@@ -2,7 +2,7 @@
 // identity, never one in doubt, never when two carry it), where a bearing falls in the image, and
 // the ControlLoop over the simulated devices driving toward the master's person with no face in
 // view — and holding when that identity is in doubt, when the person is somebody else, or when
-// person following is switched off.
+// person following is switched off; a person designated to be followed, whoever it is.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -138,6 +138,29 @@ TEST(ControlLoopPerson, SwitchedOffTheRobotFollowsFacesOnly) {
   const auto j = r.run({master_at(5, 0.0, 2.8)}, 1.0);
   EXPECT_NE(j["state"], "following");
   EXPECT_NEAR(r.wheels().first, 0.0, 1e-6);
+}
+
+TEST(ControlLoopPerson, ADesignatedPersonIsFollowedWhoeverItIsUntilItsTrackEnds) {
+  ControlParams p;
+  p.follow_person = false;  // a designation is followed without the master's person following
+  PersonRig r(p);
+  const LaserPerson stranger{7, 40.0, 1.5, std::nullopt, core::Role::stranger, false};
+  r.loop->set_target_person(7);
+  ASSERT_TRUE(test::eventually([&] {
+    const auto j = r.run({master_at(5, 0.0, 2.8), stranger}, 0.1);
+    return j["state"] == "following" && j["target_person"]["id"] == 7 && r.wheels().second - r.wheels().first > 0.02;
+  }));
+  // The person's laser track ends: the designation with it, and the master's person is not
+  // followed either (follow_person is off).
+  auto j = r.run({master_at(5, 0.0, 2.8)}, 1.0);
+  EXPECT_FALSE(j.contains("target_person")) << j.dump();
+  j = r.run({master_at(5, 0.0, 2.8), stranger}, 1.0);
+  EXPECT_FALSE(j.contains("target_person")) << "a person back under the same id is not designated again: " << j.dump();
+  // A face track designated afterwards ends a person's designation.
+  r.loop->set_target_person(7);
+  EXPECT_TRUE(test::eventually([&] { return r.run({stranger}, 0.1)["target_person"]["id"] == 7; }));
+  r.loop->set_target_track(3);
+  EXPECT_FALSE(r.run({stranger}, 0.5).contains("target_person"));
 }
 
 }  // namespace

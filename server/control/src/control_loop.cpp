@@ -66,7 +66,8 @@ struct ControlLoop::Impl : std::enable_shared_from_this<Impl> {
   ctl::FollowStateMachine states;
   TargetPicker picker;
   ControlMode mode;
-  std::optional<int> designated;
+  std::optional<int> designated;         // the face track set by set_target_track
+  std::optional<int> designated_person;  // the laser person set by set_target_person
   struct Persons {
     LaserPersons people;
     Clock::time_point received;
@@ -110,9 +111,9 @@ struct ControlLoop::Impl : std::enable_shared_from_this<Impl> {
     const auto ptz = devices.ptz_position();
     const double pan = ptz.pan_deg.value_or(0.0);
     const double tilt = ptz.tilt_deg.value_or(0.0);
-    const TargetChoice choice = picker.pick(f, designated, params.follow_nearest);
-    const auto& target = choice.target;
+    TargetChoice choice = picker.pick(f, designated, params.follow_nearest);
     const std::optional<LaserPerson> person = person_target(choice);
+    const auto& target = choice.target;
 
     std::optional<std::string> fault = devices.link_fault();
     ctl::StateObservation obs{.auto_mode = mode == ControlMode::automatic && !fault,
@@ -151,20 +152,40 @@ struct ControlLoop::Impl : std::enable_shared_from_this<Impl> {
     publish();
   }
 
-  // The laser person to follow on this frame: only with no face track to follow, no designated
-  // track, and no doubt about the master's face (a face held for anything but being predicted
-  // only — a crossing, a jump — holds the robot).
-  std::optional<LaserPerson> person_target(const TargetChoice& c) {
+  // The laser person to follow on this frame. A designated one outranks every face (c loses its
+  // face target): followed while the laser tracks it, whatever identity it carries. Otherwise
+  // the master's person, only with no face track to follow, no designated track, and no doubt
+  // about the master's face (a face held for anything but being predicted only — a crossing, a
+  // jump — holds the robot).
+  std::optional<LaserPerson> person_target(TargetChoice& c) {
     person_in_doubt = false;
+    if (designated_person) {
+      c.target.reset(), c.held.reset();
+      return designated_laser_person();
+    }
     if (!params.follow_person || c.target || designated) return std::nullopt;
     if (c.held && c.held->state != core::TrackState::occluded) return std::nullopt;
-    std::optional<LaserPersons> fresh;
-    if (persons && params.clock() - persons->received <= params.laser_stale) fresh = persons->people;
-    const auto seen = devices.people_seen(std::move(fresh));
+    const auto seen = devices.people_seen(fresh_persons());
     if (!seen) return std::nullopt;
     const MasterPerson m = master_person(*seen);
     person_in_doubt = m.choice == PersonChoice::in_doubt;
     return m.choice == PersonChoice::follow ? m.person : std::nullopt;
+  }
+
+  std::optional<LaserPersons> fresh_persons() const {
+    if (persons && params.clock() - persons->received <= params.laser_stale) return persons->people;
+    return std::nullopt;
+  }
+
+  // The designated person in the latest scan. Without a fresh scan the robot holds; a fresh scan
+  // without it ends the designation (its laser track ended) and the master is followed again.
+  std::optional<LaserPerson> designated_laser_person() {
+    const auto seen = devices.people_seen(fresh_persons());
+    if (!seen) return std::nullopt;
+    for (const auto& p : *seen)
+      if (p.id == *designated_person) return p;
+    designated_person.reset();
+    return std::nullopt;
   }
 
   ctl::ControlOutput commanded() {
@@ -445,7 +466,17 @@ ControlResult ControlLoop::manual_wheels(double left, double right, std::chrono:
 }
 
 void ControlLoop::set_target_track(std::optional<int> track_id) {
-  impl_->post([i = impl_.get(), track_id] { i->designated = track_id; });
+  impl_->post([i = impl_.get(), track_id] {
+    i->designated = track_id;
+    i->designated_person.reset();
+  });
+}
+
+void ControlLoop::set_target_person(std::optional<int> laser_person_id) {
+  impl_->post([i = impl_.get(), laser_person_id] {
+    i->designated_person = laser_person_id;
+    i->designated.reset();
+  });
 }
 
 void ControlLoop::on_persons(LaserPersons persons) {

@@ -174,11 +174,9 @@ void add_people_routes(api::Router& router, PeopleServices s) {
       const int laser = body["laser_track_id"];
       const auto face = s.laser_face_track(laser);
       if (!face) throw ApiError(http::status::not_found, "not_found", "no person " + std::to_string(laser) + " in the latest scan");
-      if (!*face)
-        throw ApiError(http::status::conflict, "no_face", "person " + std::to_string(laser) + " has no face in view to follow",
-                       "laser_track_id");
-      s.set_follow_track(**face);
-      return reply(Response::json({{"person", nullptr}, {"track_id", **face}, {"laser_track_id", laser}}));
+      s.follow_laser_person(laser);
+      // track_id: the face paired with the person now, if any (the person is followed either way).
+      return reply(Response::json({{"person", nullptr}, {"track_id", *face ? json(**face) : json(nullptr)}, {"laser_track_id", laser}}));
     }
     if (body.contains("track_id")) {
       if (!body["track_id"].is_number_integer()) throw bad_field("track_id", "must be an integer");

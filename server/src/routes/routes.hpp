@@ -69,6 +69,8 @@ struct PeopleServices {
   std::function<void(std::optional<int>)> set_follow_track;
   // A laser person of the latest scan: nullopt = none such; else the face track paired with it.
   std::function<std::optional<std::optional<int>>(int)> laser_face_track;
+  // Follow that laser person instead of the master (ControlLoop::set_target_person).
+  std::function<void(int)> follow_laser_person;
 };
 
 // /api/v1/people…, /api/v1/master, /api/v1/tracks/{id}/identity.

@@ -10,7 +10,8 @@
 // `follow_person`, it follows the laser person carrying the master identity (on_persons(), the
 // people tracker's latest scan): it steers by that person's bearing and keeps the distance by the
 // laser. A master identity in doubt (on_persons says so, or two people carry it) is never
-// followed: the robot holds as for a lost master.
+// followed: the robot holds as for a lost master. A laser person designated with
+// set_target_person() is followed the same way, before any face.
 //
 // Modes: auto (the behaviour above), manual (only manual_ptz / manual_wheels move the robot),
 // stopped (nothing moves). e_stop() works in every state: safe stop, mode stopped; its reason
@@ -138,7 +139,12 @@ class ControlLoop {
   ControlResult manual_ptz(const ManualPtz& cmd);
   ControlResult manual_wheels(double left, double right, std::chrono::milliseconds duration);
   // The track to follow instead of the recognised master (PUT /api/v1/master); nullopt = master.
+  // Ends a laser person's designation.
   void set_target_track(std::optional<int> track_id);
+  // The laser person (on_persons' id) to follow instead of the recognised master, by its bearing
+  // and range whether or not a face is seen, until its laser track ends; nullopt = master. Ends a
+  // track's designation.
+  void set_target_person(std::optional<int> laser_person_id);
   // The people of the latest tracked laser scan, with their identities (posted; returns at once).
   // They count for `laser_stale` on the loop's clock.
   void on_persons(LaserPersons persons);
