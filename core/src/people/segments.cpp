@@ -1,5 +1,6 @@
 #include <minder/core/people/segments.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace minder::core::people {
@@ -48,6 +49,17 @@ double depth_of(const std::vector<Eigen::Vector2d>& pts, std::size_t begin, std:
   return depth / static_cast<double>(end - begin);
 }
 
+// Where two legs merged into one segment meet: the widest step between neighbouring echoes
+// (within a leg the echoes follow its arc beam by beam; from one leg to the other they hop across
+// the gap or the crease between them). Each side keeps at least two echoes.
+std::size_t pair_split_of(const std::vector<Eigen::Vector2d>& pts) {
+  std::size_t split = pts.size() / 2;
+  double widest = 0.0;
+  for (std::size_t cut = 2; cut + 2 <= pts.size(); ++cut)
+    if (const double step = (pts[cut] - pts[cut - 1]).norm(); step > widest) split = cut, widest = step;
+  return split;
+}
+
 // The leg's axis lies behind the visible arc: for a cylinder of radius r seen from afar, the
 // centroid of the echoes is about 0.2 r behind the front and the axis a further 0.8 r.
 LegDetection leg_at(const Eigen::Vector2d& centroid, double width_m, double max_single_width_m) {
@@ -78,8 +90,12 @@ SegmentFeatures features_of(const Segment& segment) {
   f.width_m = chord.norm();
   if (f.width_m > 0.0 && f.range_m > 0.0) f.obliquity = std::abs(chord.dot(f.centroid)) / (f.width_m * f.range_m);
   f.depth_m = depth_of(pts, 0, pts.size());
-  const std::size_t half = pts.size() / 2;
-  f.half_depth_m = half == 0 ? 0.0 : std::min(depth_of(pts, 0, half), depth_of(pts, half, pts.size()));
+  f.pair_split = pair_split_of(pts);
+  if (f.pair_split > 0) {
+    f.half_depth_m = std::min(depth_of(pts, 0, f.pair_split), depth_of(pts, f.pair_split, pts.size()));
+    f.part_widths_m[0] = (pts[f.pair_split - 1] - pts.front()).norm();
+    f.part_widths_m[1] = (pts.back() - pts[f.pair_split]).norm();
+  }
   return f;
 }
 
@@ -91,6 +107,7 @@ LegShape classify(const SegmentFeatures& f, const LegRules& rules) {
     const bool flat = f.width_m >= rules.flat_check_min_width_m && f.depth_m < rules.min_depth_ratio * f.width_m;
     return flat ? LegShape::none : LegShape::one_leg;
   }
+  if (std::max(f.part_widths_m[0], f.part_widths_m[1]) > rules.max_single_width_m) return LegShape::none;
   return f.half_depth_m < rules.min_depth_ratio * 0.5 * f.width_m ? LegShape::none : LegShape::two_legs;
 }
 
@@ -105,10 +122,10 @@ std::vector<LegDetection> detect_legs(const PlanarScan& scan, const Segmentation
         legs.push_back(leg_at(f.centroid, f.width_m, rules.max_single_width_m));
         break;
       case LegShape::two_legs: {
-        const std::size_t half = s.points.size() / 2;
+        const std::size_t cut = f.pair_split;
         const double w = 0.5 * f.width_m;
-        legs.push_back(leg_at(mean_of(s.points, 0, half), w, rules.max_single_width_m));
-        legs.push_back(leg_at(mean_of(s.points, half, s.points.size()), w, rules.max_single_width_m));
+        legs.push_back(leg_at(mean_of(s.points, 0, cut), w, rules.max_single_width_m));
+        legs.push_back(leg_at(mean_of(s.points, cut, s.points.size()), w, rules.max_single_width_m));
         break;
       }
     }

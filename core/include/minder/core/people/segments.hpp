@@ -35,7 +35,13 @@ struct SegmentFeatures {
   int points = 0;
   double width_m = 0.0;         // first to last point
   double depth_m = 0.0;         // mean distance of the points from that chord, towards the sensor positive
-  double half_depth_m = 0.0;    // the smaller depth of the segment's two halves, each from its own chord
+  // Two legs merged into one segment are cut where they meet: at the widest step between
+  // neighbouring echoes, not halfway (a person seen obliquely or from close by returns unequal
+  // numbers of echoes from the two legs). The parts are points [0, pair_split) and
+  // [pair_split, points); half_depth_m is the smaller of their depths, each from its own chord.
+  std::size_t pair_split = 0;
+  double half_depth_m = 0.0;
+  double part_widths_m[2] = {0.0, 0.0};  // of the two parts, first to last point
   double obliquity = 0.0;       // |cos| of the angle between the chord and the line of sight (0 = faces the sensor)
   bool seen_through_gap = false; // occluded at both ends: its true extent is unknown
   double range_m = 0.0;         // of the centroid
@@ -54,7 +60,8 @@ struct LegRules {
   double max_pair_width_m = 0.45; // a merged two-leg segment is split in two legs
   // A segment at least flat_check_min_width_m wide whose points bulge towards the sensor by less
   // than this fraction of its width is a flat surface (wall, cupboard side), not a leg; a merged
-  // pair must bulge so in each half. Narrower segments are exempt: their arc is lost in the noise.
+  // pair must bulge so in each of its two parts, and each part be one leg wide. Narrower
+  // segments are exempt: their arc is lost in the noise.
   double min_depth_ratio = 0.06;
   double flat_check_min_width_m = 0.10;
   // A leg's visible arc faces the sensor; a run of echoes along the line of sight is a wall seen
