@@ -106,6 +106,7 @@ minder_test_links(server
   sim_follow_metrics minder::sim
   sim_scenarios minder::sim
   sim_world minder::sim
+  sim_laser_legs minder::eval
   sim_clothing minder::sim
   config minder::config
   detector_config minder::config
