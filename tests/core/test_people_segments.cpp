@@ -52,6 +52,25 @@ TEST_P(PeopleSegments, LegIsOneLegAndTwoTouchingLegsAreTwo) {
   EXPECT_NEAR((legs[0].position - legs[1].position).norm(), 0.12, 0.05);
 }
 
+TEST_P(PeopleSegments, TwoLegsSeenObliquelyAreCutWhereTheyMeet) {
+  // A person 20 degrees aside with the legs side by side across the robot's heading, 0.18 m apart
+  // centre to centre: the nearer leg returns more echoes than the farther one, and the two merge
+  // into one segment. Each leg is found, where it stands.
+  for (const double range : {0.8, 1.2}) {
+    const Eigen::Vector2d centre = at(range, 20.0, 0.0).centre, across{0.0, 0.09};
+    const std::vector<people::Cylinder> legs{{centre + across, 0.06}, {centre - across, 0.06}};
+    const auto scan = people::render_cylinders(GetParam(), legs, 0.0);
+    ASSERT_EQ(features(scan).size(), 1u) << range;
+    const auto found = people::detect_legs(scan);
+    ASSERT_EQ(found.size(), 2u) << range;
+    for (const auto& leg : legs) {
+      double nearest = 1e9;
+      for (const auto& f : found) nearest = std::min(nearest, (f.position - leg.centre).norm());
+      EXPECT_LT(nearest, 0.05) << range;
+    }
+  }
+}
+
 TEST_P(PeopleSegments, ChairAndTableLegsAreNotLegs) {
   for (const double radius : {0.015, 0.03}) {
     const auto f = features(people::render_cylinders(GetParam(), {at(1.5, 0.0, radius)}, 0.0));
