@@ -53,22 +53,33 @@ TEST_P(PeopleSegments, LegIsOneLegAndTwoTouchingLegsAreTwo) {
 }
 
 TEST_P(PeopleSegments, TwoLegsSeenObliquelyAreCutWhereTheyMeet) {
-  // A person 20 degrees aside with the legs side by side across the robot's heading, 0.18 m apart
-  // centre to centre: the nearer leg returns more echoes than the farther one, and the two merge
-  // into one segment. Each leg is found, where it stands.
-  for (const double range : {0.8, 1.2}) {
-    const Eigen::Vector2d centre = at(range, 20.0, 0.0).centre, across{0.0, 0.09};
-    const std::vector<people::Cylinder> legs{{centre + across, 0.06}, {centre - across, 0.06}};
-    const auto scan = people::render_cylinders(GetParam(), legs, 0.0);
-    ASSERT_EQ(features(scan).size(), 1u) << range;
-    const auto found = people::detect_legs(scan);
-    ASSERT_EQ(found.size(), 2u) << range;
-    for (const auto& leg : legs) {
-      double nearest = 1e9;
-      for (const auto& f : found) nearest = std::min(nearest, (f.position - leg.centre).norm());
-      EXPECT_LT(nearest, 0.05) << range;
+  // A person 20 degrees aside with the legs side by side across the robot's heading, touching or
+  // 0.18 m apart centre to centre: the nearer leg returns more echoes than the farther one, and
+  // the two come within the jump distance of each other. Each leg is found, where it stands.
+  for (const double spread : {0.12, 0.18})
+    for (const double range : {0.8, 1.2}) {
+      const Eigen::Vector2d centre = at(range, 20.0, 0.0).centre, across{0.0, spread / 2.0};
+      const std::vector<people::Cylinder> legs{{centre + across, 0.06}, {centre - across, 0.06}};
+      const auto found = people::detect_legs(people::render_cylinders(GetParam(), legs, 0.0));
+      ASSERT_EQ(found.size(), 2u) << range << " m, " << spread << " m apart";
+      for (const auto& leg : legs) {
+        double nearest = 1e9;
+        for (const auto& f : found) nearest = std::min(nearest, (f.position - leg.centre).norm());
+        EXPECT_LT(nearest, 0.05) << range << " m, " << spread << " m apart";
+      }
     }
-  }
+}
+
+TEST_P(PeopleSegments, LegJustInFrontOfAnotherIsALeg) {
+  // A leg 0.9 m ahead and, a hand behind it and to one side, another leg: one jump-distance run
+  // whose chord runs along the line of sight. The near leg is found where it stands.
+  const people::Cylinder near = at(0.9, 0.0, 0.06), behind = at(1.02, -5.0, 0.06);
+  const auto scan = people::render_cylinders(GetParam(), {near, behind}, 0.0);
+  const auto found = people::detect_legs(scan);
+  ASSERT_FALSE(found.empty());
+  double nearest = 1e9;
+  for (const auto& f : found) nearest = std::min(nearest, (f.position - near.centre).norm());
+  EXPECT_LT(nearest, 0.05);
 }
 
 TEST_P(PeopleSegments, ChairAndTableLegsAreNotLegs) {

@@ -2,12 +2,48 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace minder::core::people {
 
+namespace {
+
+// Echoes of one jump-distance run, with their beams.
+struct Run {
+  std::vector<Eigen::Vector2d> points;
+  std::vector<std::size_t> beams;
+};
+
+// Cuts a run where one step between neighbouring echoes stands out of the run's own spacing:
+// wider than step_ratio times the median step and than half the jump distance.
+void cut_run(const Run& run, const SegmentationParams& params, std::vector<Segment>& out) {
+  const std::size_t n = run.points.size();
+  std::vector<double> steps(n > 0 ? n - 1 : 0);
+  for (std::size_t i = 1; i < n; ++i) steps[i - 1] = (run.points[i] - run.points[i - 1]).norm();
+  double threshold = std::numeric_limits<double>::infinity();
+  if (!steps.empty()) {
+    std::vector<double> sorted = steps;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+    threshold = std::max(0.5 * params.jump_m, params.step_ratio * sorted[sorted.size() / 2]);
+  }
+  Segment current;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i > 0 && steps[i - 1] > threshold) {
+      out.push_back(std::move(current));
+      current = Segment{};
+    }
+    if (current.points.empty()) current.first_beam = run.beams[i];
+    current.points.push_back(run.points[i]);
+    current.last_beam = run.beams[i];
+  }
+  if (!current.points.empty()) out.push_back(std::move(current));
+}
+
+}  // namespace
+
 std::vector<Segment> segment_scan(const PlanarScan& scan, const SegmentationParams& params) {
   std::vector<Segment> out;
-  Segment current;
+  Run run;
   for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
     const auto& r = scan.ranges_m[i];
     if (!r || !std::isfinite(*r) || *r <= 0.f || *r > params.max_range_m) continue;
@@ -15,15 +51,14 @@ std::vector<Segment> segment_scan(const PlanarScan& scan, const SegmentationPara
     const Eigen::Vector2d p{*r * std::cos(a), *r * std::sin(a)};
     // A beam without echo between two echoes does not split a segment by itself: only the
     // distance between the echoes does, so a leg with one dropped beam stays one leg.
-    if (!current.points.empty() && (p - current.points.back()).norm() > params.jump_m) {
-      out.push_back(std::move(current));
-      current = Segment{};
+    if (!run.points.empty() && (p - run.points.back()).norm() > params.jump_m) {
+      cut_run(run, params, out);
+      run = Run{};
     }
-    if (current.points.empty()) current.first_beam = i;
-    current.points.push_back(p);
-    current.last_beam = i;
+    run.points.push_back(p);
+    run.beams.push_back(i);
   }
-  if (!current.points.empty()) out.push_back(std::move(current));
+  if (!run.points.empty()) cut_run(run, params, out);
   for (std::size_t k = 1; k < out.size(); ++k) {
     auto &a = out[k - 1], &b = out[k];
     if (b.first_beam - a.last_beam > 2) continue;

@@ -26,6 +26,10 @@ struct SegmentationParams {
   // Two neighbouring echoes further apart than this start a new segment. 0.13 m is the
   // benchmark's own clustering distance: a leg stays whole, two people side by side do not merge.
   double jump_m = 0.13;
+  // A run of echoes is also cut at a step that stands out of its own beam-to-beam spacing (wider
+  // than this many times its median step, and than half the jump distance): a leg standing just
+  // in front of something else (another person's leg, a wall's edge) comes out on its own.
+  double step_ratio = 4.0;
   double max_range_m = 12.0;  // echoes beyond are ignored (no scanner here reaches further)
 };
 
