@@ -8,27 +8,30 @@ namespace minder::core::people {
 
 namespace {
 
-// Echoes of one jump-distance run, with their beams.
+// Echoes of one jump-distance run, with their beams, and the scratch of cutting it: reused
+// from run to run.
 struct Run {
   std::vector<Eigen::Vector2d> points;
   std::vector<std::size_t> beams;
+  std::vector<double> steps, sorted;
 };
 
 // Cuts a run where one step between neighbouring echoes stands out of the run's own spacing:
 // wider than step_ratio times the median step and than half the jump distance.
-void cut_run(const Run& run, const SegmentationParams& params, std::vector<Segment>& out) {
+void cut_run(Run& run, const SegmentationParams& params, std::vector<Segment>& out) {
   const std::size_t n = run.points.size();
-  std::vector<double> steps(n > 0 ? n - 1 : 0);
-  for (std::size_t i = 1; i < n; ++i) steps[i - 1] = (run.points[i] - run.points[i - 1]).norm();
+  run.steps.clear();
+  for (std::size_t i = 1; i < n; ++i) run.steps.push_back((run.points[i] - run.points[i - 1]).norm());
   double threshold = std::numeric_limits<double>::infinity();
-  if (!steps.empty()) {
-    std::vector<double> sorted = steps;
-    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
-    threshold = std::max(0.5 * params.jump_m, params.step_ratio * sorted[sorted.size() / 2]);
+  if (run.steps.size() >= 2) {  // one step never stands out of itself
+    run.sorted.assign(run.steps.begin(), run.steps.end());
+    const auto mid = run.sorted.begin() + static_cast<std::ptrdiff_t>(run.sorted.size() / 2);
+    std::nth_element(run.sorted.begin(), mid, run.sorted.end());
+    threshold = std::max(0.5 * params.jump_m, params.step_ratio * *mid);
   }
   Segment current;
   for (std::size_t i = 0; i < n; ++i) {
-    if (i > 0 && steps[i - 1] > threshold) {
+    if (i > 0 && run.steps[i - 1] > threshold) {
       out.push_back(std::move(current));
       current = Segment{};
     }
@@ -37,6 +40,8 @@ void cut_run(const Run& run, const SegmentationParams& params, std::vector<Segme
     current.last_beam = run.beams[i];
   }
   if (!current.points.empty()) out.push_back(std::move(current));
+  run.points.clear();
+  run.beams.clear();
 }
 
 }  // namespace
@@ -51,10 +56,7 @@ std::vector<Segment> segment_scan(const PlanarScan& scan, const SegmentationPara
     const Eigen::Vector2d p{*r * std::cos(a), *r * std::sin(a)};
     // A beam without echo between two echoes does not split a segment by itself: only the
     // distance between the echoes does, so a leg with one dropped beam stays one leg.
-    if (!run.points.empty() && (p - run.points.back()).norm() > params.jump_m) {
-      cut_run(run, params, out);
-      run = Run{};
-    }
+    if (!run.points.empty() && (p - run.points.back()).norm() > params.jump_m) cut_run(run, params, out);
     run.points.push_back(p);
     run.beams.push_back(i);
   }
