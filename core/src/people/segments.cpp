@@ -1,12 +1,54 @@
 #include <minder/core/people/segments.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace minder::core::people {
 
+namespace {
+
+// Echoes of one jump-distance run, with their beams, and the scratch of cutting it: reused
+// from run to run.
+struct Run {
+  std::vector<Eigen::Vector2d> points;
+  std::vector<std::size_t> beams;
+  std::vector<double> steps, sorted;
+};
+
+// Cuts a run where one step between neighbouring echoes stands out of the run's own spacing:
+// wider than step_ratio times the median step and than half the jump distance.
+void cut_run(Run& run, const SegmentationParams& params, std::vector<Segment>& out) {
+  const std::size_t n = run.points.size();
+  run.steps.clear();
+  for (std::size_t i = 1; i < n; ++i) run.steps.push_back((run.points[i] - run.points[i - 1]).norm());
+  double threshold = std::numeric_limits<double>::infinity();
+  if (run.steps.size() >= 2) {  // one step never stands out of itself
+    run.sorted.assign(run.steps.begin(), run.steps.end());
+    const auto mid = run.sorted.begin() + static_cast<std::ptrdiff_t>(run.sorted.size() / 2);
+    std::nth_element(run.sorted.begin(), mid, run.sorted.end());
+    threshold = std::max(0.5 * params.jump_m, params.step_ratio * *mid);
+  }
+  Segment current;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i > 0 && run.steps[i - 1] > threshold) {
+      out.push_back(std::move(current));
+      current = Segment{};
+    }
+    if (current.points.empty()) current.first_beam = run.beams[i];
+    current.points.push_back(run.points[i]);
+    current.last_beam = run.beams[i];
+  }
+  if (!current.points.empty()) out.push_back(std::move(current));
+  run.points.clear();
+  run.beams.clear();
+}
+
+}  // namespace
+
 std::vector<Segment> segment_scan(const PlanarScan& scan, const SegmentationParams& params) {
   std::vector<Segment> out;
-  Segment current;
+  Run run;
   for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
     const auto& r = scan.ranges_m[i];
     if (!r || !std::isfinite(*r) || *r <= 0.f || *r > params.max_range_m) continue;
@@ -14,15 +56,11 @@ std::vector<Segment> segment_scan(const PlanarScan& scan, const SegmentationPara
     const Eigen::Vector2d p{*r * std::cos(a), *r * std::sin(a)};
     // A beam without echo between two echoes does not split a segment by itself: only the
     // distance between the echoes does, so a leg with one dropped beam stays one leg.
-    if (!current.points.empty() && (p - current.points.back()).norm() > params.jump_m) {
-      out.push_back(std::move(current));
-      current = Segment{};
-    }
-    if (current.points.empty()) current.first_beam = i;
-    current.points.push_back(p);
-    current.last_beam = i;
+    if (!run.points.empty() && (p - run.points.back()).norm() > params.jump_m) cut_run(run, params, out);
+    run.points.push_back(p);
+    run.beams.push_back(i);
   }
-  if (!current.points.empty()) out.push_back(std::move(current));
+  if (!run.points.empty()) cut_run(run, params, out);
   for (std::size_t k = 1; k < out.size(); ++k) {
     auto &a = out[k - 1], &b = out[k];
     if (b.first_beam - a.last_beam > 2) continue;
@@ -46,6 +84,17 @@ double depth_of(const std::vector<Eigen::Vector2d>& pts, std::size_t begin, std:
   double depth = 0.0;
   for (std::size_t i = begin; i < end; ++i) depth += (pts[i] - a).dot(normal);
   return depth / static_cast<double>(end - begin);
+}
+
+// Where two legs merged into one segment meet: the widest step between neighbouring echoes
+// (within a leg the echoes follow its arc beam by beam; from one leg to the other they hop across
+// the gap or the crease between them). Each side keeps at least two echoes.
+std::size_t pair_split_of(const std::vector<Eigen::Vector2d>& pts) {
+  std::size_t split = pts.size() / 2;
+  double widest = 0.0;
+  for (std::size_t cut = 2; cut + 2 <= pts.size(); ++cut)
+    if (const double step = (pts[cut] - pts[cut - 1]).norm(); step > widest) split = cut, widest = step;
+  return split;
 }
 
 // The leg's axis lies behind the visible arc: for a cylinder of radius r seen from afar, the
@@ -78,8 +127,12 @@ SegmentFeatures features_of(const Segment& segment) {
   f.width_m = chord.norm();
   if (f.width_m > 0.0 && f.range_m > 0.0) f.obliquity = std::abs(chord.dot(f.centroid)) / (f.width_m * f.range_m);
   f.depth_m = depth_of(pts, 0, pts.size());
-  const std::size_t half = pts.size() / 2;
-  f.half_depth_m = half == 0 ? 0.0 : std::min(depth_of(pts, 0, half), depth_of(pts, half, pts.size()));
+  f.pair_split = pair_split_of(pts);
+  if (f.pair_split > 0) {
+    f.half_depth_m = std::min(depth_of(pts, 0, f.pair_split), depth_of(pts, f.pair_split, pts.size()));
+    f.part_widths_m[0] = (pts[f.pair_split - 1] - pts.front()).norm();
+    f.part_widths_m[1] = (pts.back() - pts[f.pair_split]).norm();
+  }
   return f;
 }
 
@@ -91,6 +144,7 @@ LegShape classify(const SegmentFeatures& f, const LegRules& rules) {
     const bool flat = f.width_m >= rules.flat_check_min_width_m && f.depth_m < rules.min_depth_ratio * f.width_m;
     return flat ? LegShape::none : LegShape::one_leg;
   }
+  if (std::max(f.part_widths_m[0], f.part_widths_m[1]) > rules.max_single_width_m) return LegShape::none;
   return f.half_depth_m < rules.min_depth_ratio * 0.5 * f.width_m ? LegShape::none : LegShape::two_legs;
 }
 
@@ -105,10 +159,10 @@ std::vector<LegDetection> detect_legs(const PlanarScan& scan, const Segmentation
         legs.push_back(leg_at(f.centroid, f.width_m, rules.max_single_width_m));
         break;
       case LegShape::two_legs: {
-        const std::size_t half = s.points.size() / 2;
+        const std::size_t cut = f.pair_split;
         const double w = 0.5 * f.width_m;
-        legs.push_back(leg_at(mean_of(s.points, 0, half), w, rules.max_single_width_m));
-        legs.push_back(leg_at(mean_of(s.points, half, s.points.size()), w, rules.max_single_width_m));
+        legs.push_back(leg_at(mean_of(s.points, 0, cut), w, rules.max_single_width_m));
+        legs.push_back(leg_at(mean_of(s.points, cut, s.points.size()), w, rules.max_single_width_m));
         break;
       }
     }
