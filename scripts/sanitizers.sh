@@ -24,16 +24,39 @@ asan_targets=(minder_tests_hardware minder_tests_api minder_tests_core_own minde
 asan_excluded='^FusedOneFacePhotos\.FindsTheCentredFaceInLfwPhotos$'
 # The concurrency tests: threads, strands and devices against each other — the device link
 # engine and the safety watchdog (devices), the drivers over ptys and against garbage and stalls,
-# the recording ports, the API's HTTP and WebSocket sessions.
+# the recording ports, the API's HTTP and WebSocket sessions; the perception loop of the running
+# application with its broadcaster and WebSocket clients (api_stream), the control loop over the simulated
+# devices (its watchdog, e-stop and stall handling on the devices' strands), the session
+# recorder's writer strand, the frame path's model hand-over between frames, the gallery's
+# background queue, and the people service on a simulated laser.
 tsan_tests=(test_hardware_devices test_hardware_ptz_driver test_hardware_laser_driver
             test_hardware_motor_driver test_hardware_sonar_driver test_hardware_record_ports
-            test_hardware_line_faults test_api_http_session test_api_ws_session)
+            test_hardware_line_faults test_api_http_session test_api_ws_session
+            test_server_control_loop test_server_session_recorder test_server_frame_path
+            test_server_background_queue test_server_people_service test_server_api_stream)
+# Left out under TSan:
+#   test_server_pipeline_threads  compares results on one and two OpenCV threads, so it runs
+#     OpenCV's pool, whose hand-overs (oneTBB, not instrumented) TSan cannot see: every loop body's
+#     result is reported as a race against the worker that wrote it (docs/testing.md#sanitizers).
+#     The normal tree runs it.
+# and (a ctest -E regex over test names):
+#   PeopleServiceTest.BodyAppearanceKeepsTheIdentityPastTheFacesHold  feeds a frame with its image
+#     every millisecond, and the service queues each frame's work (with the frame's body
+#     appearance) on its strand; under TSan the face's identity is not reported within the test's
+#     10 s bound. No TSan report; the normal tree runs it.
+#   ApiStream.ASlowReaderDoesNotSlowTheCoreOrOtherClients  asserts that the perception core keeps
+#     up with a 15 fps source (at least 90 % of the frames processed); TSan's slowdown puts the
+#     pipeline over that frame interval (about 110 ms a frame beside the other tests). No TSan
+#     report; the normal tree runs it, and the other stream tests run here.
+tsan_excluded='^(PeopleServiceTest\.BodyAppearanceKeepsTheIdentityPastTheFacesHold|ApiStream\.ASlowReaderDoesNotSlowTheCoreOrOtherClients)$'
 
 # halt_on_error stops a test at its first report, so a failing test's output ends with it; the
 # -g1 line tables of the presets put file:line into each stack frame.
 export ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:detect_stack_use_after_return=1:halt_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-export TSAN_OPTIONS=second_deadlock_stack=1:halt_on_error=1
+# scripts/tsan.supp lists the reports that lie wholly inside a third-party library, each with its
+# reason.
+export TSAN_OPTIONS=second_deadlock_stack=1:halt_on_error=1:suppressions=$PWD/scripts/tsan.supp
 
 # Each tree holds only the test programs built for it, so the module labels select just those.
 run_tree() {  # PRESET EXCLUDED-REGEX TARGET...
@@ -49,5 +72,5 @@ if [[ $which == all || $which == asan ]]; then
   run_tree asan "$asan_excluded" "${asan_targets[@]}"
 fi
 if [[ $which == all || $which == tsan ]]; then
-  run_tree tsan "" "${tsan_tests[@]}"
+  run_tree tsan "$tsan_excluded" "${tsan_tests[@]}"
 fi
