@@ -66,11 +66,13 @@ TEST(SimFollowRun, FollowsTheWalkingMasterNearTheBandWithoutCollisions) {
 TEST(SimFollowRun, CrowdFindsTheMasterPastOtherFacesAndFollowsNobodyElse) {
   // Seed 3: the first face the search sweep meets is a guest's. Staring at it (acquiring, the
   // head still) the robot never found the master; the sweep must go on past faces judged not
-  // to be the master, and the passer-by crossing at ~9 s must never be followed.
+  // to be the master, and the passer-by crossing at ~9 s must never be followed. The sweep
+  // starts away from the master: out to one pan limit and back across to the master's side,
+  // with an identity vote at each guest's face on the way, takes up to about 20 s.
   FollowRunParams p;
   p.scenario = "crowd";
   p.seed = 3;
-  p.duration_s = 16.0;
+  p.duration_s = 24.0;
   p.config_patch = {{"attention", {{"enabled", false}}}};
   const FollowRunResult r = run_follow(p);
   EXPECT_NE(r.summary["time_to_first_identity_ms"], nullptr) << r.summary.dump();
