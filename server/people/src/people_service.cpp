@@ -163,6 +163,9 @@ struct PeopleService::Impl {
   std::atomic<double> hfov_deg{settings.hfov_deg};
   std::atomic<double> face_width_m{settings.people.identity.face_width_m};
   std::atomic<bool> body_on;
+  // A frame's body step waits on the strand: later frames skip theirs until it has run, so a
+  // strand slower than the frames holds one image copy, not a growing queue of them.
+  std::atomic<bool> body_pending{false};
   // under mu
   mutable std::mutex mu;
   json latest = no_persons_message(false);
@@ -224,7 +227,7 @@ void PeopleService::on_frame(const core::FrameResult& frame, const cv::Mat& imag
                       face_range_m(t.box, frame.width, hfov, face_width)});
   std::vector<NamedFace> named;
   cv::Mat copy;  // the frame's buffer belongs to the frame path
-  if (impl_->body_on.load() && !image.empty() && image.type() == CV_8UC3) {
+  if (impl_->body_on.load() && !image.empty() && image.type() == CV_8UC3 && !impl_->body_pending.exchange(true)) {
     copy = image.clone();
     for (const auto& t : frame.tracks)
       if (t.state == core::TrackState::confirmed && t.identity.person_id) named.push_back({*t.identity.person_id, t.box});
@@ -234,7 +237,10 @@ void PeopleService::on_frame(const core::FrameResult& frame, const cv::Mat& imag
                             t = impl_->now_s(), seq = frame.seq, ft = frame.t] {
     if (self->impl_->stopped) return;
     self->impl_->faces(seen, t, seq, ft);
-    if (!copy.empty()) self->impl_->bodies(named, copy, camera, t);
+    if (!copy.empty()) {
+      self->impl_->bodies(named, copy, camera, t);
+      self->impl_->body_pending = false;
+    }
   });
 }
 
