@@ -89,6 +89,13 @@ std::chrono::steady_clock::time_point SimRig::now() const {
   return epoch_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(clock_->now());
 }
 
+std::optional<std::int64_t> SimRig::laser_backlog() const {
+  const auto laser = devices_->laser();
+  if (!laser) return std::nullopt;
+  const auto sent = devices_->scip2_simulator()->with([](hw::sim::Scip2Device& d) { return d.state().scans_sent; });
+  return static_cast<std::int64_t>(sent) - static_cast<std::int64_t>(laser->scans);
+}
+
 bool SimRig::settle(std::chrono::milliseconds bound) {
   const auto end = std::chrono::steady_clock::now() + bound;
   // One host tick and one motor frame: every simulator has advanced to the world's time and the
@@ -100,13 +107,11 @@ bool SimRig::settle(std::chrono::milliseconds bound) {
     if (!ptz || !ptz->pan_deg || !ptz->tilt_deg || std::abs(*ptz->pan_deg - head.pan_deg) > 0.2 ||
         std::abs(*ptz->tilt_deg - head.tilt_deg) > 0.2)
       return false;
-    const auto laser = devices_->laser();
-    const auto sent = devices_->scip2_simulator()->with([](hw::sim::Scip2Device& d) { return d.state().scans_sent; });
     // A scan can be lost to the driver's handshake; the smallest backlog seen is the steady one.
-    if (!laser) return false;
-    const auto backlog = static_cast<std::int64_t>(sent) - static_cast<std::int64_t>(laser->scans);
-    min_laser_backlog_ = std::min(min_laser_backlog_, backlog);
-    if (backlog > min_laser_backlog_) return false;
+    const auto backlog = laser_backlog();
+    if (!backlog) return false;
+    min_laser_backlog_ = std::min(min_laser_backlog_, *backlog);
+    if (*backlog > min_laser_backlog_) return false;
     const auto wheels = devices_->wheels();
     const hw::MotorParams cal{};
     const auto pulses = devices_->servo_simulator()->with([&](hw::sim::ServoDevice& d) {
@@ -118,6 +123,9 @@ bool SimRig::settle(std::chrono::milliseconds bound) {
   while (!settled()) {
     if (std::chrono::steady_clock::now() > end) {
       ++unsettled_;
+      // A scan lost later (a slow host) raises the steady backlog for good: it is the new one,
+      // or every later settle() would wait out its bound.
+      if (const auto backlog = laser_backlog()) min_laser_backlog_ = *backlog;
       return false;
     }
     std::this_thread::sleep_for(1ms);

@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 #include <boost/asio/any_io_executor.hpp>
 
@@ -66,6 +67,7 @@ class SimRig : public std::enable_shared_from_this<SimRig> {
   std::shared_ptr<hw::Devices> devices_;
   std::unique_ptr<SimRobot> robot_;
   std::unique_ptr<SimFrameSource> camera_;
+  [[nodiscard]] std::optional<std::int64_t> laser_backlog() const;  // scans sent, not yet received
   std::int64_t min_laser_backlog_ = INT64_MAX;  // settle() only
   bool lockstep_ = false;
   std::atomic<std::size_t> unsettled_{0};
