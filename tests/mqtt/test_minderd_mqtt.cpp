@@ -3,6 +3,7 @@
 #include "support/child_process.hpp"
 #include "support/mosquitto_broker.hpp"
 #include "support/mqtt_probe.hpp"
+#include "support/project_binaries.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -18,7 +19,7 @@ using minder::test::MqttProbe;
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
-const std::string kMinderd = std::string(MINDER_BIN_DIR) + "/minderd";
+using minder::test::kMinderd;
 
 struct MinderdRun {
   MinderdRun(const MosquittoBroker& broker, const std::string& name)

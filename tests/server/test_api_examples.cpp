@@ -4,6 +4,7 @@
 // (core/source/drawn_face.hpp); the synthetic source shows drawn faces the Haar cascade finds.
 #include "support/child_process.hpp"
 #include "support/http_client.hpp"
+#include "support/project_binaries.hpp"
 
 #include <minder/core/source/drawn_face.hpp>
 
@@ -51,7 +52,7 @@ class ExamplesAgainstMinderd : public ::testing::Test {
                                                 {"log_level", "info"}}
                                                .dump();
     server_ = std::make_unique<ChildProcess>(std::vector<std::string>{
-        std::string(MINDER_BIN_DIR) + "/minderd", "--listen", "127.0.0.1:0", "--config", (dir_ / "config.json").string(),
+        minder::test::kMinderd, "--listen", "127.0.0.1:0", "--config", (dir_ / "config.json").string(),
         "--data-dir", dir_.string(), "--source", "synthetic?width=640&height=480&fps=30"});
     ASSERT_TRUE(server_->wait_for_stderr("listening on http://", 30s)) << server_->err();
     std::smatch m;

@@ -6,6 +6,7 @@
 // the totals).
 #include "support/child_process.hpp"
 #include "support/shared_data.hpp"
+#include "support/project_binaries.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -23,7 +24,7 @@ namespace fs = std::filesystem;
 using minder::test::ChildProcess;
 using nlohmann::json;
 
-const std::string kEval = std::string(MINDER_BIN_DIR) + "/minder-eval";
+using minder::test::kMinderEval;
 
 struct EvalRun {
   int status = -1;
@@ -31,7 +32,7 @@ struct EvalRun {
 };
 
 EvalRun run_eval(std::vector<std::string> args) {
-  std::vector<std::string> argv{kEval, "detection", "--method", "hog"};
+  std::vector<std::string> argv{kMinderEval, "detection", "--method", "hog"};
   argv.insert(argv.end(), args.begin(), args.end());
   ChildProcess p(argv);
   const auto status = p.wait(std::chrono::seconds(240));

@@ -5,6 +5,7 @@
 // phase, no REST poller or uploads); the run's own targets are not this test's subject, so both
 // "met" (exit 0) and "not met" (exit 3, the JSON still printed) are accepted.
 #include "support/child_process.hpp"
+#include "support/project_binaries.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -19,14 +20,14 @@ namespace {
 using minder::test::ChildProcess;
 using nlohmann::json;
 
-const std::string kEval = std::string(MINDER_BIN_DIR) + "/minder-eval";
+using minder::test::kMinderEval;
 
 // Eye alignment off in every profile below: it would load dlib's 100 MB landmark model, seconds
 // that say nothing about --config.
 constexpr const char* kNoAlignment = R"("recognition":{"normalize":{"align_eyes":false}})";
 
 std::vector<std::string> load_args(std::vector<std::string> extra) {
-  std::vector<std::string> argv{kEval, "load", "--clients", "1", "--duration", "0.3", "--warmup", "0.2",
+  std::vector<std::string> argv{kMinderEval, "load", "--clients", "1", "--duration", "0.3", "--warmup", "0.2",
                                 "--slow-ms", "0", "--rest-rate", "0", "--uploads-per-s", "0", "--source", "synthetic?width=320&height=240&fps=15"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   return argv;

@@ -4,6 +4,7 @@
 // measures anything, and the memory trend is a least-squares slope. Short runs of the real
 // binaries; their fps and memory targets are not asserted here (exit 0 or 3 both print them).
 #include "support/child_process.hpp"
+#include "support/project_binaries.hpp"
 
 #include <minder/eval/load/trend.hpp>
 
@@ -20,10 +21,10 @@ namespace {
 using minder::test::ChildProcess;
 using nlohmann::json;
 
-const std::string kEval = std::string(MINDER_BIN_DIR) + "/minder-eval";
+using minder::test::kMinderEval;
 
 std::vector<std::string> mix_args(std::vector<std::string> extra) {
-  std::vector<std::string> argv{kEval, "load", "--clients", "4", "--slow-share", "0.5", "--slow-ms", "300",
+  std::vector<std::string> argv{kMinderEval, "load", "--clients", "4", "--slow-share", "0.5", "--slow-ms", "300",
                                 "--duration", "6", "--alone", "0.5", "--warmup", "0.2", "--rest-rate", "20",
                                 "--uploads-per-s", "2", "--source", "synthetic?width=320&height=240&fps=15",
                                 "--config", R"({"recognition":{"normalize":{"align_eyes":false}}})"};

@@ -2,6 +2,7 @@
 // serves, then shuts down cleanly on SIGTERM.
 #include "support/child_process.hpp"
 #include "support/http_client.hpp"
+#include "support/project_binaries.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +16,7 @@ using minder::test::ChildProcess;
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
-const std::string kMinderd = std::string(MINDER_BIN_DIR) + "/minderd";
+using minder::test::kMinderd;
 
 fs::path temp_dir(const std::string& name) {
   auto d = fs::temp_directory_path() / ("minderd-" + name + "-" + std::to_string(::getpid()));

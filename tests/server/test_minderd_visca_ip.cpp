@@ -3,6 +3,7 @@
 #include "support/child_process.hpp"
 #include "support/hw_wait.hpp"
 #include "support/http_client.hpp"
+#include "support/project_binaries.hpp"
 
 #include <gtest/gtest.h>
 
@@ -27,7 +28,7 @@ unsigned short port_in(const std::string& text, const std::string& pattern) {
 }
 
 TEST(MinderdViscaIp, DrivesTheDevsimCameraOverUdp) {
-  ChildProcess camera({std::string(MINDER_BIN_DIR) + "/minder-devsim", "visca-ip", "--drop-in", "0.05", "--drop-out",
+  ChildProcess camera({minder::test::kMinderDevsim, "visca-ip", "--drop-in", "0.05", "--drop-out",
                        "0.05", "--seed", "5", "--rate", "4"});
   ASSERT_TRUE(camera.wait_for_stdout("\n", 20s)) << camera.err();
   const auto camera_port = port_in(camera.out(), R"(visca-ip udp 127\.0\.0\.1 (\d+))");
@@ -42,7 +43,7 @@ TEST(MinderdViscaIp, DrivesTheDevsimCameraOverUdp) {
                                               {"port", camera_port},
                                               {"poll_period_ms", 50}}}}}}
                                          .dump();
-  ChildProcess minderd({std::string(MINDER_BIN_DIR) + "/minderd", "--listen", "127.0.0.1:0", "--data-dir",
+  ChildProcess minderd({minder::test::kMinderd, "--listen", "127.0.0.1:0", "--data-dir",
                         dir.string(), "--config", (dir / "ptz.json").string(), "--source",
                         "synthetic?width=160&height=120"});
   ASSERT_TRUE(minderd.wait_for_stderr("listening on http://", 30s)) << minderd.err();

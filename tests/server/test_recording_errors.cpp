@@ -12,6 +12,7 @@
 #include <minder/server/replay/recording.hpp>
 
 #include "support/child_process.hpp"
+#include "support/project_binaries.hpp"
 
 namespace {
 
@@ -134,7 +135,7 @@ TEST(RecordingErrors, MinderEvalReportsTheFileAndOffsetAndFails) {
   Copy c("eval");
   const auto log = c.dir / "links/ptz.mlink";
   fs::resize_file(log, fs::file_size(log) - 1);
-  minder::test::ChildProcess p({std::string(MINDER_BIN_DIR) + "/minder-eval", "replay", c.dir.string()});
+  minder::test::ChildProcess p({minder::test::kMinderEval, "replay", c.dir.string()});
   const auto status = p.wait(std::chrono::seconds(30));
   ASSERT_TRUE(status);
   EXPECT_EQ(*status, 1);

@@ -14,6 +14,7 @@
 #include <minder/server/replay/replay_session.hpp>
 
 #include "support/child_process.hpp"
+#include "support/project_binaries.hpp"
 
 namespace {
 
@@ -22,8 +23,8 @@ using minder::test::ChildProcess;
 using nlohmann::json;
 namespace srv = minder::server;
 
-const std::string kMinderd = std::string(MINDER_BIN_DIR) + "/minderd";
-const std::string kEval = std::string(MINDER_BIN_DIR) + "/minder-eval";
+using minder::test::kMinderd;
+using minder::test::kMinderEval;
 const fs::path kGolden = fs::path(MINDER_SOURCE_DIR) / "tests/data/replay/synthetic-sim";
 const fs::path kGoldenConfig = fs::path(MINDER_SOURCE_DIR) / "tests/data/replay/golden-config.json";
 
@@ -75,7 +76,7 @@ TEST(Replay, GoldenRecordingReplaysToItsExpectedOutput) {
 // same as the golden's expected output.
 TEST(Replay, TwoReplaysAreByteIdentical) {
   const auto in_process = replay_lines(kGolden);
-  ChildProcess cli({kEval, "replay", kGolden.string()});
+  ChildProcess cli({kMinderEval, "replay", kGolden.string()});
   ASSERT_EQ(cli.wait(std::chrono::seconds(120)), 0) << cli.err();
   std::string joined;
   for (const auto& l : in_process) joined += l + "\n";
@@ -126,7 +127,7 @@ TEST(Replay, EvalExpectSummarisesAMismatchAndFails) {
     std::ofstream out(dir / "off.jsonl");
     for (const auto& m : expected) out << m.dump() << "\n";
   }
-  ChildProcess off({kEval, "replay", kGolden.string(), "--expect", (dir / "off.jsonl").string()});
+  ChildProcess off({kMinderEval, "replay", kGolden.string(), "--expect", (dir / "off.jsonl").string()});
   const auto code = off.wait(std::chrono::seconds(90));
   ASSERT_TRUE(code);
   EXPECT_NE(*code, 0);

@@ -17,6 +17,7 @@
 #include <minder/server/replay/recording.hpp>
 
 #include "support/child_process.hpp"
+#include "support/project_binaries.hpp"
 
 namespace {
 
@@ -25,8 +26,8 @@ using minder::test::ChildProcess;
 using nlohmann::json;
 namespace srv = minder::server;
 
-const std::string kMinderd = std::string(MINDER_BIN_DIR) + "/minderd";
-const std::string kEval = std::string(MINDER_BIN_DIR) + "/minder-eval";
+using minder::test::kMinderd;
+using minder::test::kMinderEval;
 constexpr int kFrames = 120;  // 6 s at 20 fps: the master is recognised and followed
 
 std::string file_text(const fs::path& file) {
@@ -41,7 +42,7 @@ struct Replayed {
 };
 
 Replayed replay(const fs::path& dir, bool expect) {
-  std::vector<std::string> argv{kEval, "replay", dir.string()};
+  std::vector<std::string> argv{kMinderEval, "replay", dir.string()};
   if (expect) argv.insert(argv.end(), {"--expect", (dir / "messages.jsonl").string()});
   ChildProcess cli(argv);
   Replayed r;

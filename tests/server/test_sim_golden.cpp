@@ -14,6 +14,7 @@
 #include <minder/server/replay/recording.hpp>
 
 #include "support/child_process.hpp"
+#include "support/project_binaries.hpp"
 
 namespace {
 
@@ -22,7 +23,7 @@ using minder::test::ChildProcess;
 using nlohmann::json;
 namespace srv = minder::server;
 
-const std::string kEval = std::string(MINDER_BIN_DIR) + "/minder-eval";
+using minder::test::kMinderEval;
 const fs::path kGolden = fs::path(MINDER_SOURCE_DIR) / "tests/data/replay/sim-follow";
 constexpr std::size_t kFrames = 60;
 
@@ -63,14 +64,14 @@ TEST(SimGolden, ExpectedOutputIsTheLiveRun) {
 }
 
 TEST(SimGolden, ReplaysThroughTheCliByteForByte) {
-  ChildProcess cli({kEval, "replay", kGolden.string()});
+  ChildProcess cli({kMinderEval, "replay", kGolden.string()});
   ASSERT_EQ(cli.wait(std::chrono::seconds(120)), 0) << cli.err();
   EXPECT_NE(cli.err().find("0 device-view divergences"), std::string::npos) << cli.err();
   EXPECT_EQ(cli.out(), file_text(kGolden / "expected.jsonl"));
 }
 
 TEST(SimGolden, PassesExpectWithEveryFrameMatched) {
-  ChildProcess cli({kEval, "replay", kGolden.string(), "--expect", (kGolden / "expected.jsonl").string()});
+  ChildProcess cli({kMinderEval, "replay", kGolden.string(), "--expect", (kGolden / "expected.jsonl").string()});
   ASSERT_EQ(cli.wait(std::chrono::seconds(120)), 0) << cli.out() << cli.err();
   const auto report = json::parse(cli.out());
   EXPECT_EQ(report["frames"], kFrames);

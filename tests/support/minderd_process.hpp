@@ -5,6 +5,7 @@
 #pragma once
 
 #include "support/child_process.hpp"
+#include "support/project_binaries.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -27,7 +28,7 @@ class MinderdProcess {
     std::ofstream(config) << nlohmann::json{{"attention", {{"enabled", false}}},
                                             {"recognition", {{"normalize", {{"align_eyes", false}}}}}}
                                  .dump();
-    std::vector<std::string> argv = {std::string(MINDER_BIN_DIR) + "/minderd", "--listen", "127.0.0.1:0",
+    std::vector<std::string> argv = {minder::test::kMinderd, "--listen", "127.0.0.1:0",
                                      "--data-dir", data_dir.string(), "--config", config.string()};
     bool has_source = false;
     for (const auto& a : args) has_source = has_source || a == "--source";
