@@ -109,6 +109,7 @@ minder_test_links(server
   sim_laser_legs minder::eval
   sim_clothing minder::sim
   config minder::config
+  config_sections minder::config
   detector_config minder::config
   device_config minder::config
   gallery_recognition_config minder::config

@@ -8,7 +8,6 @@
 #include <minder/api/static_files.hpp>
 #include <minder/core/pipeline.hpp>
 #include <minder/core/source/frame_source.hpp>
-#include <minder/server/api_settings.hpp>
 #include <minder/server/audit_log.hpp>
 #include <minder/server/config_error.hpp>
 #include <minder/server/control/control_devices.hpp>
@@ -77,12 +76,6 @@ struct Control {
   ControlLoop loop;
 };
 
-std::unique_ptr<core::FrameSource> open_source(const json& c) {
-  auto spec = core::parse_source_spec(c["source"]["spec"].get<std::string>());
-  if (c["source"]["spec"].get<std::string>().find("loop=") == std::string::npos) spec.loop = c["source"]["loop"].get<bool>();
-  return core::open_frame_source(spec);
-}
-
 }  // namespace
 
 struct App::Impl {
@@ -96,21 +89,20 @@ struct App::Impl {
         audit(options.data_dir / "audit.jsonl"),
         started(std::chrono::steady_clock::now()) {
     const auto typed = config.typed();
-    const json& c = typed->document;
-    const auto endpoint = api::parse_endpoint(c["api"]["listen"].get<std::string>());
-    network = !api::is_loopback(endpoint.address());
+    const Config& c = *typed;
+    network = !api::is_loopback(c.api.listen.address());
     if (options.record) {
       RecordOptions record = *options.record;
       record.on_full = [this] {
         if (!finished.exchange(true) && options.on_finished) options.on_finished();
       };
-      recorder = std::make_unique<SessionRecorder>(std::move(record), c);
+      recorder = std::make_unique<SessionRecorder>(std::move(record), c.document);
     }
     sinks = {&latest, &broadcast_sink};
     if (recorder) sinks.push_back(recorder.get());
     sinks.push_back(&encoder_sink);
-    if (auto level = parse_log_level(c["log_level"].get<std::string>())) set_log_level(*level);
-    router->set_access(access_rules(c, network));
+    set_log_level(c.log_level);
+    router->set_access(access_rules(c.api, network));
     EnrolmentParams ep = enrolment_params(*typed, services);
     ep.retrain_nice = gallery_work_nice;
     enrolment = std::make_unique<Enrolment>(options.data_dir / "gallery.sqlite", trained_models, ep,
@@ -145,15 +137,15 @@ struct App::Impl {
                                               [this](int person) { follow_laser_person(person); }});
     add_stranger_routes(*router, StrangerServices{*enrolment, *strangers, gallery_work, gallery_reads});
     accept_documented_bodies(*router);
-    router->set_fallback(api::static_files(find_web_root(c["api"]["web_root"])));
+    router->set_fallback(api::static_files(find_web_root(c.api.web_root)));
     server = std::make_unique<api::HttpServer>(
-        ioc, endpoint, router, broadcaster, policy_from(c), [this] { return hello().dump(); },
+        ioc, c.api.listen, router, broadcaster, policy_from(c.api, c.stream), [this] { return hello().dump(); },
         api::ServerObservers{[this](const api::AnsweredRequest& r) {
                                metrics.on_request(r.route, r.status);
                                audit.record(r);
                              },
                              [this](double capture_ms, double publish_ms) { metrics.on_delivered(capture_ms, publish_ms); }});
-    frames.set_quality(c["stream"]["jpeg_quality"].get<int>(), c["stream"]["max_frame_width"].get<int>());
+    frames.set_quality(c.stream.jpeg_quality, c.stream.max_frame_width);
     mqtt = std::make_unique<MqttLink>(MqttServices{[this] { return control_loop(); }, [this](int id) { return latest.track_alive(id); },
                                                    [this](std::optional<int> t) { set_follow_track(t); },
                                                    &enrolment->gallery()});
@@ -239,7 +231,7 @@ struct App::Impl {
 
   // ---- capture ----------------------------------------------------------------------------
 
-  void start_capture(const json& c) {
+  void start_capture(const SourceConfig& c) {
     std::lock_guard lock(capture_mutex);
     if (stopping) return;  // stop() sets it before taking the lock: no capture outlives it
     if (capture) capture->stop();
@@ -251,10 +243,10 @@ struct App::Impl {
         source = recording_frame_source(options.replay, options.replay_pacing, [this] {
           if (!finished.exchange(true) && options.on_finished) options.on_finished();
         });
-      else if (sim_rig && sim::is_sim_source(c["source"]["spec"].get<std::string>()))
+      else if (sim_rig && simulated(c))
         source = sim_rig->frame_source();
       else
-        source = open_source(c);
+        source = core::open_frame_source(frame_source_spec(c));
       capture = std::make_unique<FrameCapture>(std::move(source), [this](CapturedFrame f) {
         stats.on_captured(f.captured);
         loop->submit(std::move(f));
@@ -328,7 +320,7 @@ struct App::Impl {
       } catch (const std::exception& e) {
         MINDER_LOG(error, "sim") << "automatic enrolment failed: " << e.what();
       }
-      start_capture(config.get());
+      start_capture(config.typed()->source);
     });
   }
 
@@ -336,11 +328,12 @@ struct App::Impl {
 
   void on_config_change(const ConfigChange& change) {
     const std::shared_ptr<const Config> typed = change.after;
-    const json& after = typed->document;
-    if (auto level = parse_log_level(after["log_level"].get<std::string>())) set_log_level(*level);
-    router->set_access(access_rules(after, network));
-    server->set_policy(policy_from(after));
-    frames.set_quality(after["stream"]["jpeg_quality"].get<int>(), after["stream"]["max_frame_width"].get<int>());
+    if (const auto level = change.of(&Config::log_level)) set_log_level(level->after);
+    const auto api = change.of(&Config::api);
+    const auto stream = change.of(&Config::stream);
+    if (api) router->set_access(access_rules(api->after, network));
+    if (api || stream) server->set_policy(policy_from(typed->api, typed->stream));
+    if (stream) frames.set_quality(stream->after.jpeg_quality, stream->after.max_frame_width);
     if (change.changed({"devices", "control"}))
       net::post(control, [this, typed] {
         try {
@@ -356,8 +349,8 @@ struct App::Impl {
         MINDER_LOG(error, "people") << "kept the previous settings: " << e.what();
       }
     }
-    if (change.changed({"source"}))
-      net::post(control, [this, typed] { start_capture(typed->document); });
+    if (change.of(&Config::source))
+      net::post(control, [this, typed] { start_capture(typed->source); });
     if (change.changed({"attention"}))
       net::post(control, [this, typed] { start_scene(*typed); });
     if (change.changed({"recognition"})) {
@@ -444,7 +437,7 @@ struct App::Impl {
   }
 
   json status() {
-    json source = {{"spec", config.get()["source"]["spec"]}};
+    json source = {{"spec", config.typed()->source.spec}};
     {
       std::lock_guard lock(capture_mutex);
       source["description"] = capture ? capture->description() : "";
@@ -538,16 +531,15 @@ App::~App() {
 
 void App::start() {
   const auto typed = impl_->config.typed();
-  const json& c = typed->document;
   // A replay plays the recorded frames and device bytes, even of a recorded simulated robot.
-  if (!impl_->options.replay && sim::is_sim_source(c["source"]["spec"].get<std::string>()))
+  if (!impl_->options.replay && simulated(typed->source))
     impl_->sim_rig = sim::SimRig::create(typed->sim, impl_->ioc.get_executor());
   impl_->start_devices(*typed);
   impl_->people->start();
   impl_->enrolment->retrain();  // the model of the gallery as it was left
   impl_->server->start();
   if (impl_->sim_rig) impl_->enrol_sim_household();  // starts the capture when done
-  else impl_->start_capture(c);
+  else impl_->start_capture(typed->source);
   impl_->start_scene(*typed);
   impl_->mqtt->configure(typed->mqtt);
   MINDER_LOG(info, "http") << "listening on http://" << endpoint();
@@ -555,7 +547,7 @@ void App::start() {
 
 void App::run() {
   auto& ioc = impl_->ioc;
-  const auto threads = impl_->config.get()["api"]["io_threads"].get<int>();
+  const int threads = impl_->config.typed()->api.io_threads;
   std::vector<std::thread> extra;
   for (int i = 1; i < threads; ++i) extra.emplace_back([&ioc] { ioc.run(); });
   ioc.run();  // until stop() stops the context; the work guard keeps it alive while idle

@@ -2,7 +2,7 @@
 // overrides file, the effective config or GET /api/v1/config as text; the reader takes a plain
 // token (a hand-written file) or the hashed form, and either one grants its role.
 #include <minder/api/access.hpp>
-#include <minder/server/api_settings.hpp>
+#include <minder/server/config/api_config.hpp>
 #include <minder/server/config/config_store.hpp>
 #include <minder/server/config_error.hpp>
 
@@ -42,7 +42,7 @@ std::string slurp(const fs::path& p) {
 }
 
 Role role_of(const ConfigStore& store, const std::string& bearer) {
-  return minder::server::access_rules(store.get(), false).identify(bearer).role;
+  return minder::server::access_rules(store.typed()->api, false).identify(bearer).role;
 }
 
 TEST(ConfigTokens, HashedFormIsSha256HexAndParsesBack) {

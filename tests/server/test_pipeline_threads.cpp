@@ -53,11 +53,11 @@ std::vector<core::FrameResult> run(int threads, const json& user, int frames) {
   static minder::server::PipelineServices shared;
   minder::server::PipelineServices services;  // its own gallery and object registry
   services.landmarks = shared.landmarks;
-  services.landmarks_config = shared.landmarks_config;
+  services.landmarks_params = shared.landmarks_params;
   services.models->store(gallery(config));
   core::Pipeline pipeline = minder::server::build_pipeline(config, services);
   shared.landmarks = services.landmarks;
-  shared.landmarks_config = services.landmarks_config;
+  shared.landmarks_params = services.landmarks_params;
   std::vector<core::FrameResult> out;
   for (int k = 0; k < frames; ++k) out.push_back(pipeline.run(core::Frame{static_cast<std::uint64_t>(k), k / 30.0, frame(k)}));
   return out;

@@ -145,3 +145,41 @@ TEST(SectionReader, APathTheConfigSchemaLacksCannotBeRead) {
   EXPECT_THROW(ms::SectionReader(empty, "no_such_section"), ms::ConfigError);
   EXPECT_NO_THROW(ms::SectionReader(empty, "control"));
 }
+
+TEST(SectionReader, ReadsAStringListOrItsSchemaDefaultNamingABadItem) {
+  const json schema = json::parse(R"({"type": "object", "properties": {
+    "names": {"type": "array", "items": {"type": "string"}, "default": ["a"]}}})");
+  const auto read = [&](const json& value) {
+    std::vector<std::string> names{"kept"};
+    ms::SectionReader r(value, "top", schema);
+    r.strings("names", names);
+    r.finish();
+    return names;
+  };
+  EXPECT_EQ(read(json::object()), std::vector<std::string>{"a"});
+  EXPECT_EQ(read(json{{"names", {"x", "y"}}}), (std::vector<std::string>{"x", "y"}));
+  EXPECT_EQ(read(json{{"names", json::array()}}), std::vector<std::string>{});
+  const auto error = [&](const json& value) {
+    try {
+      (void)read(value);
+    } catch (const ms::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error(json{{"names", "x"}}), "top.names: must be an array of strings, got \"x\"");
+  EXPECT_EQ(error(json{{"names", {"x", 3}}}), "top.names[1]: must be a string, got 3");
+  EXPECT_EQ(error(json{{"names", {""}}}), "top.names[0]: must not be empty");
+}
+
+TEST(SectionReader, TheWholeDocumentIsReadWithUndottedKeys) {
+  const json document = {{"log_level", "loud"}};
+  ms::SectionReader r(document, "");
+  std::string level;
+  try {
+    r.one_of("log_level", level);
+    ADD_FAILURE() << "an unknown level was read";
+  } catch (const ms::ConfigError& e) {
+    EXPECT_EQ(e.key, "log_level");
+  }
+}

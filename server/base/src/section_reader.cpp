@@ -56,7 +56,9 @@ SectionReader::SectionReader(const json& value, std::string path, const json& sc
   if (!value_.is_object()) throw ConfigError(path_, "must be an object");
 }
 
-std::string SectionReader::dotted(std::string_view key) const { return path_ + "." + std::string(key); }
+std::string SectionReader::dotted(std::string_view key) const {
+  return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+}
 
 void SectionReader::fail(std::string_view key, const std::string& why) const { throw ConfigError(dotted(key), why); }
 
@@ -174,6 +176,21 @@ void SectionReader::nullable_string(const char* key, std::string& out) {
     if (v->get_ref<const std::string&>().empty()) fail(key, "must not be empty (null = not configured)");
     out = v->get<std::string>();
   }
+}
+
+void SectionReader::strings(const char* key, std::vector<std::string>& out) {
+  const json* v = value_of(key, property(key, "array"));
+  if (!v) return;
+  if (!v->is_array()) fail(key, "must be an array of strings, got " + v->dump());
+  std::vector<std::string> items;
+  for (std::size_t i = 0; i < v->size(); ++i) {
+    const json& item = (*v)[i];
+    const std::string at = std::string(key) + "[" + std::to_string(i) + "]";
+    if (!item.is_string()) fail(at, "must be a string, got " + item.dump());
+    if (item.get_ref<const std::string&>().empty()) fail(at, "must not be empty");
+    items.push_back(item.get<std::string>());
+  }
+  out = std::move(items);
 }
 
 bool SectionReader::name_at(const char* key, std::string& name) {

@@ -29,11 +29,10 @@ auto built(const char* section, F&& make) {
 }  // namespace
 
 std::shared_ptr<core::attention::LandmarkDetector> shared_landmarks(const Config& config, PipelineServices& services) {
-  const nlohmann::json& landmarks_config = config.document["attention"]["landmarks"];
-  if (!services.landmarks || services.landmarks_config != landmarks_config) {
-    const auto& params = config.attention.landmarks;
+  const auto& params = config.attention.landmarks;
+  if (!services.landmarks || services.landmarks_params != params) {
     services.landmarks = built("attention.landmarks", [&] { return core::attention::create_shared_landmark_detector(params); });
-    services.landmarks_config = landmarks_config;
+    services.landmarks_params = params;
   }
   return services.landmarks;
 }

@@ -30,6 +30,8 @@ struct LandmarkParams {
   // training boxes (dlib's frontal detector) can be matched.
   double box_scale = 1.0;
   double box_shift = 0.0;
+
+  bool operator==(const LandmarkParams&) const = default;
 };
 
 class LandmarkDetector {

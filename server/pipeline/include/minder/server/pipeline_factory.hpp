@@ -20,8 +20,6 @@
 #include <minder/server/config/config.hpp>
 #include <minder/server/enrolment.hpp>
 
-#include <nlohmann/json.hpp>
-
 #include <memory>
 
 namespace minder::server {
@@ -29,9 +27,9 @@ namespace minder::server {
 struct PipelineServices {
   std::shared_ptr<core::recognize::ModelHolder> models = std::make_shared<core::recognize::ModelHolder>();
   std::shared_ptr<core::attention::ObjectRegistry> objects = std::make_shared<core::attention::ObjectRegistry>();
-  // Cached landmark detector and the attention.landmarks section it was built from.
+  // Cached landmark detector and the attention.landmarks parameters it was built from.
   std::shared_ptr<core::attention::LandmarkDetector> landmarks;
-  nlohmann::json landmarks_config;
+  core::attention::LandmarkParams landmarks_params;
 };
 
 // The landmark detector for `attention.landmarks`, loaded on first use and whenever that section

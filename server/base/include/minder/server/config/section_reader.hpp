@@ -40,7 +40,8 @@ class SectionReader {
  public:
   enum class Nulls { invalid, absent };
 
-  // The section of config_schema() at the dotted `path` ("control", "devices"). Throws
+  // The section of config_schema() at the dotted `path` ("control", "devices"; "" = the whole
+  // document, whose keys are then named without a leading dot: "log_level"). Throws
   // ConfigError(path, "must be an object") for anything but an object, and ConfigError(path, …)
   // when the schema has no object at `path`.
   SectionReader(const nlohmann::json& value, std::string path, Nulls nulls = Nulls::invalid);
@@ -76,6 +77,8 @@ class SectionReader {
   void nullable_string(const char* key, std::string& out);
   // A string out of the schema's enum.
   void one_of(const char* key, std::string& out);
+  // An array of non-empty strings (the items' patterns are the schema validator's to check).
+  void strings(const char* key, std::vector<std::string>& out);
   // A name out of the schema's enum that `parse` maps to a value (nullopt = a name the schema
   // allows but the code does not know: a defect, reported like an unknown name).
   template <class T, class Parse>

@@ -3,24 +3,31 @@
 // description. Each section's reader names only the key and the field it fills (SectionReader
 // takes the rest from the schema), and read_config() runs every reader on one document.
 // ConfigStore calls it once per accepted document and hands the typed value to whoever needs the
-// config; nothing else parses a section of the effective config again.
+// config; nothing else parses a section of the effective config again. The document itself stays
+// for what keeps or sends the config as a document: GET /api/v1/config, the overrides file and a
+// recording.
 //
 // Pure and thread-safe (read_config reads the TLS files the mqtt section names, and the host
 // name).
 #pragma once
 
+#include <minder/server/config/api_config.hpp>
 #include <minder/server/config/attention_config.hpp>
 #include <minder/server/config/detector_config.hpp>
 #include <minder/server/config/mqtt_config.hpp>
 #include <minder/server/config/recognition_config.hpp>
+#include <minder/server/config/source_config.hpp>
 #include <minder/server/config/tracker_config.hpp>
 #include <minder/server/control/control_config.hpp>
 #include <minder/server/device_config.hpp>
+#include <minder/server/log.hpp>
 #include <minder/server/people/people_config.hpp>
 #include <minder/server/sim/sim_config.hpp>
 
 #include <nlohmann/json.hpp>
 
+#include <concepts>
+#include <filesystem>
 #include <initializer_list>
 #include <memory>
 #include <optional>
@@ -31,9 +38,13 @@
 namespace minder::server {
 
 struct Config {
-  // The document it was read from (schema defaults filled in, tokens hashed). The sections that
-  // are plain values (api, stream, source, log_level, data_dir) are read from here where used.
+  // The document it was read from (schema defaults filled in, tokens hashed).
   nlohmann::json document;
+  ApiConfig api;
+  StreamConfig stream;
+  SourceConfig source;
+  LogLevel log_level = LogLevel::info;
+  std::optional<std::filesystem::path> data_dir;  // nullopt: the default (default_data_dir())
   core::DetectorParams detector;
   core::track::TrackingStageParams tracking;  // tracking.detector is `detector`
   RecognitionConfig recognition;
@@ -46,10 +57,18 @@ struct Config {
 };
 
 // Reads a whole document: fills in the schema defaults, validates it against the schema and runs
-// every section's reader. Throws ConfigError naming the key of the first violation, of anything a
-// reader refuses, and of the checks the schema cannot state (a source spec that parses, a listen address that is an IP, a token when listening
+// every section's reader, each top-level key read by exactly one. Throws ConfigError naming the
+// key of the first violation and of anything a reader refuses, the checks the schema cannot state
+// among them (a source spec that parses, a listen address that is an IP, a token when listening
 // beyond loopback).
 [[nodiscard]] Config read_config(nlohmann::json document);
+
+// One section's typed values on either side of a change; they differ.
+template <class Section>
+struct SectionChange {
+  const Section& before;
+  const Section& after;
+};
 
 // A change of the effective config, as ConfigStore's listeners get it: the typed values before
 // and after (shared, so work posted elsewhere can keep them), and the top-level sections whose
@@ -60,6 +79,18 @@ struct ConfigChange {
   std::vector<std::string> sections;
 
   [[nodiscard]] bool changed(std::initializer_list<std::string_view> any_of) const;
+
+  // The typed difference of one section whose value type compares (api, stream, source,
+  // log_level, data_dir): its values before and after when they differ, nullopt when they do
+  // not. `change.of(&Config::stream)->after.jpeg_quality`. The references live as long as the
+  // change's shared values.
+  template <std::equality_comparable Section>
+  [[nodiscard]] std::optional<SectionChange<Section>> of(Section Config::*section) const {
+    const Section& b = (*before).*section;
+    const Section& a = (*after).*section;
+    if (b == a) return std::nullopt;
+    return SectionChange<Section>{b, a};
+  }
 };
 
 // The top-level keys whose values differ between two documents, in key order.

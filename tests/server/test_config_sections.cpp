@@ -1,0 +1,160 @@
+// The api, stream, source, log_level and data_dir sections read into typed values like every
+// other section: schema defaults, errors naming the key, and typed differences for listeners.
+#include <minder/api/access.hpp>
+#include <minder/server/config/config_store.hpp>
+#include <minder/server/config_error.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <functional>
+#include <optional>
+#include <string>
+
+namespace {
+
+namespace ms = minder::server;
+using nlohmann::json;
+
+// "key: message" of the ConfigError `f` throws, or "<no error>".
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ms::ConfigError& e) {
+    return e.what();
+  }
+  return "<no error>";
+}
+
+std::string key_of(const json& document) {
+  try {
+    (void)ms::read_config(document);
+  } catch (const ms::ConfigError& e) {
+    return e.key;
+  }
+  return "<no error>";
+}
+
+TEST(ConfigSections, SchemaDefaultsEqualTheStructsDefaults) {
+  const ms::Config c = ms::read_config(json::object());
+  EXPECT_EQ(c.api, ms::ApiConfig{});
+  EXPECT_EQ(c.stream, ms::StreamConfig{});
+  EXPECT_EQ(c.source, ms::SourceConfig{});
+  EXPECT_EQ(c.log_level, ms::LogLevel::info);
+  EXPECT_FALSE(c.data_dir.has_value());
+  // Spot checks against the schema's own numbers, so equal-but-wrong defaults on both sides fail.
+  EXPECT_EQ(c.api.listen.address().to_string(), "127.0.0.1");
+  EXPECT_EQ(c.api.listen.port(), 8080);
+  EXPECT_EQ(c.api.ws_idle_timeout, std::chrono::milliseconds(15000));
+  EXPECT_FALSE(c.api.token.has_value());
+  EXPECT_FALSE(c.api.web_root.has_value());
+  EXPECT_EQ(c.stream.jpeg_quality, 75);
+  EXPECT_EQ(c.source.spec, "sim");
+  EXPECT_TRUE(c.source.loop);
+}
+
+TEST(ConfigSections, GivenValuesAreReadIntoTheTypedSections) {
+  const ms::Config c = ms::read_config({{"api", {{"listen", "0.0.0.0:9000"}, {"token", "a-write-token"}, {"web_root", "/srv/web"},
+                                                 {"io_threads", 3}, {"ws_idle_timeout_s", 2.5}, {"rate_limit_burst", 7},
+                                                 {"cors_origins", {"http://a.example"}}, {"allowed_hosts", {"robot.local"}}}},
+                                        {"stream", {{"max_frame_fps", 5}, {"jpeg_quality", 40}, {"max_frame_width", 320}}},
+                                        {"source", {{"spec", "synthetic?fps=5"}, {"loop", false}}},
+                                        {"log_level", "debug"},
+                                        {"data_dir", "/var/lib/minder"}});
+  EXPECT_EQ(c.api.listen.address().to_string(), "0.0.0.0");
+  EXPECT_EQ(c.api.listen.port(), 9000);
+  EXPECT_EQ(c.api.token, minder::api::hashed_token("a-write-token")) << "the typed value keeps the token hashed";
+  EXPECT_EQ(c.api.web_root, std::filesystem::path("/srv/web"));
+  EXPECT_EQ(c.api.io_threads, 3);
+  EXPECT_EQ(c.api.ws_idle_timeout, std::chrono::milliseconds(2500));
+  EXPECT_EQ(c.api.cors_origins, std::vector<std::string>{"http://a.example"});
+  EXPECT_EQ(c.api.allowed_hosts, std::vector<std::string>{"robot.local"});
+  EXPECT_EQ(c.stream, (ms::StreamConfig{5.0, 40, 320}));
+  EXPECT_EQ(c.source, (ms::SourceConfig{"synthetic?fps=5", false}));
+  EXPECT_FALSE(ms::simulated(c.source));
+  EXPECT_FALSE(ms::frame_source_spec(c.source).loop) << "source.loop applies when the spec does not say";
+  EXPECT_TRUE(ms::frame_source_spec({"synthetic?loop=true", false}).loop) << "the spec's ?loop= wins";
+  EXPECT_EQ(c.log_level, ms::LogLevel::debug);
+  EXPECT_EQ(c.data_dir, std::filesystem::path("/var/lib/minder"));
+
+  const auto policy = ms::policy_from(c.api, c.stream);
+  EXPECT_EQ(policy.ws_idle_timeout, std::chrono::milliseconds(2500));
+  EXPECT_DOUBLE_EQ(policy.rate_limit.burst, 7);
+  EXPECT_DOUBLE_EQ(policy.max_frame_fps, 5);
+  EXPECT_EQ(policy.allowed_hosts, c.api.allowed_hosts);
+}
+
+TEST(ConfigSections, BadValuesAreRefusedNamingTheKey) {
+  EXPECT_EQ(key_of({{"api", {{"io_threads", 17}}}}), "api.io_threads");
+  EXPECT_EQ(key_of({{"api", {{"ws_idle_timeout_s", 0.5}}}}), "api.ws_idle_timeout_s");
+  EXPECT_EQ(key_of({{"api", {{"listen", "127.0.0.1:99999"}}}}), "api.listen");
+  EXPECT_EQ(key_of({{"api", {{"allowed_hosts", {"a/b"}}}}}), "api.allowed_hosts[0]");
+  EXPECT_EQ(key_of({{"api", {{"token", "sha256:0123"}}}}), "api.token");
+  EXPECT_EQ(key_of({{"api", {{"read_token", "a-read-token"}}}}), "api.read_token") << "a read token needs a write token";
+  EXPECT_EQ(key_of({{"stream", {{"max_frame_fps", 0}}}}), "stream.max_frame_fps");
+  EXPECT_EQ(key_of({{"stream", {{"jpeg_quality", 101}}}}), "stream.jpeg_quality");
+  EXPECT_EQ(key_of({{"stream", {{"max_frame_width", 32}}}}), "stream.max_frame_width");
+  EXPECT_EQ(key_of({{"source", {{"spec", "nonsense:x"}}}}), "source.spec");
+  EXPECT_EQ(key_of({{"source", {{"loop", 1}}}}), "source.loop");
+  EXPECT_EQ(key_of({{"log_level", "loud"}}), "log_level");
+  EXPECT_EQ(key_of({{"data_dir", ""}}), "data_dir");
+  // The typed readers' own messages read like the validator's, with the schema's bounds.
+  EXPECT_EQ(error_of([] { (void)ms::parse_stream_config({{"jpeg_quality", 5}}); }),
+            "stream.jpeg_quality: must be at least 10, got 5");
+  EXPECT_EQ(error_of([] { (void)ms::parse_api_config({{"max_connections", 0}}); }),
+            "api.max_connections: must be at least 1, got 0");
+  EXPECT_EQ(error_of([] { (void)ms::parse_source_config({{"spek", "sim"}}); }), "source.spek: unknown key");
+}
+
+TEST(ConfigSections, ListeningBeyondLoopbackNeedsAWriteTokenFromTheConfigOrTheEnvironment) {
+  // The environment as it was, put back when the test ends.
+  struct RestoreToken {
+    std::optional<std::string> was;
+    ~RestoreToken() { was ? ::setenv("MINDER_TOKEN", was->c_str(), 1) : ::unsetenv("MINDER_TOKEN"); }
+  } restore{std::getenv("MINDER_TOKEN") ? std::optional<std::string>(std::getenv("MINDER_TOKEN")) : std::nullopt};
+  const json network = {{"api", {{"listen", "0.0.0.0:0"}}}};
+  ::unsetenv("MINDER_TOKEN");
+  EXPECT_EQ(key_of(network), "api.listen");
+  ::setenv("MINDER_TOKEN", "an-environment-token", 1);
+  EXPECT_EQ(key_of(network), "<no error>");
+  const ms::Config c = ms::read_config(network);
+  EXPECT_EQ(ms::effective_token(c.api), "an-environment-token");
+  EXPECT_FALSE(c.api.token.has_value()) << "the environment's token is not the config's";
+}
+
+TEST(ConfigSections, AListenerSeesTheTypedDifferenceOfEachChangedSection) {
+  ms::ConfigStore store({}, {}, std::nullopt);
+  std::vector<ms::ConfigChange> changes;
+  store.on_change([&](const ms::ConfigChange& change) { changes.push_back(change); });
+  (void)store.patch({{"stream", {{"jpeg_quality", 60}}},
+                     {"api", {{"listen", "127.0.0.1:0"}, {"token", "a-patched-token"}}},
+                     {"log_level", "warn"}});
+  ASSERT_EQ(changes.size(), 1u);
+  const ms::ConfigChange& change = changes[0];
+  const auto stream = change.of(&ms::Config::stream);
+  ASSERT_TRUE(stream);
+  EXPECT_EQ(stream->before.jpeg_quality, 75);
+  EXPECT_EQ(stream->after.jpeg_quality, 60);
+  EXPECT_EQ(stream->after.max_frame_width, stream->before.max_frame_width);
+  const auto api = change.of(&ms::Config::api);
+  ASSERT_TRUE(api);
+  EXPECT_EQ(api->before.listen.port(), 8080);
+  EXPECT_EQ(api->after.listen.port(), 0);
+  EXPECT_EQ(api->after.token, minder::api::hashed_token("a-patched-token"));
+  const auto level = change.of(&ms::Config::log_level);
+  ASSERT_TRUE(level);
+  EXPECT_EQ(level->after, ms::LogLevel::warn);
+  EXPECT_FALSE(change.of(&ms::Config::source)) << "an unchanged section has no difference";
+  EXPECT_FALSE(change.of(&ms::Config::data_dir));
+
+  (void)store.patch({{"source", {{"spec", "synthetic"}}}});
+  ASSERT_EQ(changes.size(), 2u);
+  const auto source = changes[1].of(&ms::Config::source);
+  ASSERT_TRUE(source);
+  EXPECT_EQ(source->before.spec, "sim");
+  EXPECT_EQ(source->after.spec, "synthetic");
+  EXPECT_FALSE(changes[1].of(&ms::Config::stream));
+  EXPECT_FALSE(changes[1].of(&ms::Config::api)) << "the hashed token reads the same again";
+}
+
+}  // namespace
