@@ -45,7 +45,8 @@ TEST(ConfigSections, SchemaDefaultsEqualTheStructsDefaults) {
   // Spot checks against the schema's own numbers, so equal-but-wrong defaults on both sides fail.
   EXPECT_EQ(c.api.listen.address().to_string(), "127.0.0.1");
   EXPECT_EQ(c.api.listen.port(), 8080);
-  EXPECT_EQ(c.api.ws_idle_timeout, std::chrono::milliseconds(15000));
+  EXPECT_EQ(c.api.policy.ws_idle_timeout, std::chrono::milliseconds(15000));
+  EXPECT_EQ(c.api.policy.max_body_bytes, 8388608u);
   EXPECT_FALSE(c.api.token.has_value());
   EXPECT_FALSE(c.api.web_root.has_value());
   EXPECT_EQ(c.stream.jpeg_quality, 75);
@@ -66,9 +67,8 @@ TEST(ConfigSections, GivenValuesAreReadIntoTheTypedSections) {
   EXPECT_EQ(c.api.token, minder::api::hashed_token("a-write-token")) << "the typed value keeps the token hashed";
   EXPECT_EQ(c.api.web_root, std::filesystem::path("/srv/web"));
   EXPECT_EQ(c.api.io_threads, 3);
-  EXPECT_EQ(c.api.ws_idle_timeout, std::chrono::milliseconds(2500));
-  EXPECT_EQ(c.api.cors_origins, std::vector<std::string>{"http://a.example"});
-  EXPECT_EQ(c.api.allowed_hosts, std::vector<std::string>{"robot.local"});
+  EXPECT_EQ(c.api.policy.cors_origins, std::vector<std::string>{"http://a.example"});
+  EXPECT_EQ(c.api.policy.allowed_hosts, std::vector<std::string>{"robot.local"});
   EXPECT_EQ(c.stream, (ms::StreamConfig{5.0, 40, 320}));
   EXPECT_EQ(c.source, (ms::SourceConfig{"synthetic?fps=5", false}));
   EXPECT_FALSE(ms::simulated(c.source));
@@ -81,7 +81,7 @@ TEST(ConfigSections, GivenValuesAreReadIntoTheTypedSections) {
   EXPECT_EQ(policy.ws_idle_timeout, std::chrono::milliseconds(2500));
   EXPECT_DOUBLE_EQ(policy.rate_limit.burst, 7);
   EXPECT_DOUBLE_EQ(policy.max_frame_fps, 5);
-  EXPECT_EQ(policy.allowed_hosts, c.api.allowed_hosts);
+  EXPECT_EQ(policy.allowed_hosts, c.api.policy.allowed_hosts);
 }
 
 TEST(ConfigSections, BadValuesAreRefusedNamingTheKey) {

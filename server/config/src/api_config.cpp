@@ -2,6 +2,7 @@
 
 #include <minder/server/config/section_reader.hpp>
 
+#include <chrono>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -39,19 +40,20 @@ ApiConfig parse_api_config(const json& section) {
   r.nullable_string("web_root", web_root);
   if (!web_root.empty()) a.web_root = web_root;
   r.integer("io_threads", a.io_threads);
-  r.integer("max_body_bytes", a.max_body_bytes);
-  r.integer("max_connections", a.max_connections);
-  r.integer("ws_queue_limit", a.ws_queue_limit);
-  r.integer("ws_send_buffer_bytes", a.ws_send_buffer_bytes);
+  auto& p = a.policy;
+  r.integer("max_body_bytes", p.max_body_bytes);
+  r.integer("max_connections", p.max_connections);
+  r.integer("ws_queue_limit", p.ws_queue_limit);
+  r.integer("ws_send_buffer_bytes", p.ws_send_buffer_bytes);
   double idle_s = 0;
   r.number("ws_idle_timeout_s", idle_s);
-  a.ws_idle_timeout = std::chrono::milliseconds(static_cast<long long>(idle_s * 1000));
-  r.number("rate_limit_per_s", a.rate_limit_per_s);
-  r.integer("rate_limit_burst", a.rate_limit_burst);
-  r.integer("max_json_depth", a.max_json_depth);
-  r.integer("ws_max_message_bytes", a.ws_max_message_bytes);
-  r.strings("cors_origins", a.cors_origins);
-  r.strings("allowed_hosts", a.allowed_hosts);
+  p.ws_idle_timeout = std::chrono::milliseconds(static_cast<long long>(idle_s * 1000));
+  r.number("rate_limit_per_s", p.rate_limit.per_s);
+  r.integer("rate_limit_burst", p.rate_limit.burst);
+  r.integer("max_json_depth", p.max_json_depth);
+  r.integer("ws_max_message_bytes", p.ws_max_message_bytes);
+  r.strings("cors_origins", p.cors_origins);
+  r.strings("allowed_hosts", p.allowed_hosts);
   r.finish();
   const auto write_token = effective_token(a);
   // Beyond loopback anyone on the network could watch the camera and drive the motors.
@@ -94,18 +96,8 @@ api::AccessRules access_rules(const ApiConfig& api, bool network) {
 }
 
 api::ServerPolicy policy_from(const ApiConfig& api, const StreamConfig& stream) {
-  api::ServerPolicy p;
-  p.max_body_bytes = api.max_body_bytes;
-  p.max_connections = api.max_connections;
-  p.ws_queue_limit = api.ws_queue_limit;
-  p.ws_send_buffer_bytes = api.ws_send_buffer_bytes;
-  p.ws_idle_timeout = api.ws_idle_timeout;
+  api::ServerPolicy p = api.policy;
   p.max_frame_fps = stream.max_frame_fps;
-  p.cors_origins = api.cors_origins;
-  p.allowed_hosts = api.allowed_hosts;
-  p.rate_limit = {api.rate_limit_per_s, api.rate_limit_burst};
-  p.max_json_depth = api.max_json_depth;
-  p.ws_max_message_bytes = api.ws_max_message_bytes;
   return p;
 }
 

@@ -37,6 +37,8 @@ struct ServerPolicy {
   double max_frame_fps = 15.0;
   std::vector<std::string> cors_origins;
   std::vector<std::string> allowed_hosts;  // Host names besides loopback and the connection's address
+
+  bool operator==(const ServerPolicy&) const = default;
 };
 
 // One answered HTTP request (or accepted WebSocket upgrade, status 101). `path` is the decoded

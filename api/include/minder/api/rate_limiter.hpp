@@ -23,6 +23,8 @@ namespace minder::api {
 struct RateLimit {
   double per_s = 0;   // tokens added per second; 0 = no limit
   double burst = 1;   // bucket size: requests a quiet client may send at once
+
+  bool operator==(const RateLimit&) const = default;
 };
 
 class RateLimiter {

@@ -11,12 +11,9 @@
 #include <boost/asio/ip/tcp.hpp>
 #include <nlohmann/json.hpp>
 
-#include <chrono>
-#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <string>
-#include <vector>
 
 namespace minder::server {
 
@@ -27,17 +24,9 @@ struct ApiConfig {
   std::optional<std::string> read_token;
   std::optional<std::filesystem::path> web_root;  // nullopt: find_web_root() looks for one
   int io_threads = 1;
-  std::size_t max_body_bytes = 8 * 1024 * 1024;
-  std::size_t max_connections = 256;
-  std::size_t ws_queue_limit = 64;
-  std::size_t ws_send_buffer_bytes = 128 * 1024;
-  std::chrono::milliseconds ws_idle_timeout{15000};
-  double rate_limit_per_s = 100;
-  double rate_limit_burst = 200;
-  std::size_t max_json_depth = 32;
-  std::size_t ws_max_message_bytes = 64 * 1024;
-  std::vector<std::string> cors_origins;
-  std::vector<std::string> allowed_hosts;
+  // The limits, rate limit, CORS origins and allowed hosts; its max_frame_fps is the stream
+  // section's, which policy_from() sets.
+  api::ServerPolicy policy;
 
   bool operator==(const ApiConfig&) const = default;
 };
