@@ -1,5 +1,6 @@
 #include <minder/server/app.hpp>
 
+#include "frame_sources.hpp"
 #include "latest_frame.hpp"
 #include "status_document.hpp"
 #include "routes/routes.hpp"
@@ -20,7 +21,6 @@
 #include <minder/server/track_sampler.hpp>
 #include <minder/server/strangers/stranger_book.hpp>
 #include <minder/server/event_log.hpp>
-#include <minder/server/frame_capture.hpp>
 #include <minder/server/frame_encoder.hpp>
 #include <minder/server/frame_messages.hpp>
 #include <minder/server/frame_processor.hpp>
@@ -36,7 +36,6 @@
 #include <minder/server/people/persons_routes.hpp>
 #include <minder/server/pipeline_factory.hpp>
 #include <minder/server/replay/replay_inputs.hpp>
-#include <minder/server/scene_watcher.hpp>
 #include <minder/server/sim/sim_household.hpp>
 #include <minder/server/sim/sim_rig.hpp>
 #include <minder/server/stream_messages.hpp>
@@ -93,9 +92,7 @@ struct App::Impl {
     network = !api::is_loopback(c.api.listen.address());
     if (options.record) {
       RecordOptions record = *options.record;
-      record.on_full = [this] {
-        if (!finished.exchange(true) && options.on_finished) options.on_finished();
-      };
+      record.on_full = [this] { report_finished(); };
       recorder = std::make_unique<SessionRecorder>(std::move(record), c.document);
     }
     sinks = {&latest, &broadcast_sink};
@@ -151,6 +148,11 @@ struct App::Impl {
                                                    &enrolment->gallery()});
     broadcaster->add_tap([this](const api::StreamMessage& m) { mqtt->on_stream(m); });
     config.on_change([this](const ConfigChange& change) { on_config_change(change); });
+  }
+
+  // A recording is full or a replay ran out of frames: on_finished, once.
+  void report_finished() {
+    if (!finished.exchange(true) && options.on_finished) options.on_finished();
   }
 
   std::shared_ptr<ControlLoop> control_loop() const {
@@ -229,54 +231,6 @@ struct App::Impl {
     broadcaster->publish("status", st.dump(), r.seq, r.t, frame_captured);
   }
 
-  // ---- capture ----------------------------------------------------------------------------
-
-  void start_capture(const SourceConfig& c) {
-    std::lock_guard lock(capture_mutex);
-    if (stopping) return;  // stop() sets it before taking the lock: no capture outlives it
-    if (capture) capture->stop();
-    capture.reset();
-    capture_error.clear();
-    try {
-      std::unique_ptr<core::FrameSource> source;
-      if (options.replay)
-        source = recording_frame_source(options.replay, options.replay_pacing, [this] {
-          if (!finished.exchange(true) && options.on_finished) options.on_finished();
-        });
-      else if (sim_rig && simulated(c))
-        source = sim_rig->frame_source();
-      else
-        source = core::open_frame_source(frame_source_spec(c));
-      capture = std::make_unique<FrameCapture>(std::move(source), [this](CapturedFrame f) {
-        stats.on_captured(f.captured);
-        loop->submit(std::move(f));
-      });
-      capture->start();
-      MINDER_LOG(info, "capture") << "source " << capture->description();
-    } catch (const std::exception& e) {
-      capture_error = e.what();
-      MINDER_LOG(error, "capture") << capture_error;
-    }
-  }
-
-  // Paper 3's scene camera, restarted whenever the attention section changes. It feeds the
-  // object list (GET /api/v1/objects) even while the attention stage itself is off.
-  void start_scene(const Config& c) {
-    std::lock_guard lock(capture_mutex);
-    if (scene) scene->stop();
-    scene.reset();
-    const auto& attention = c.attention;
-    if (attention.scene_source.empty()) return;
-    try {
-      scene = std::make_unique<SceneWatcher>(core::open_frame_source(core::parse_source_spec(attention.scene_source)),
-                                             attention.stage.objects, attention.stage.detect_every, services.objects);
-      scene->start();
-      MINDER_LOG(info, "attention") << "scene source " << attention.scene_source;
-    } catch (const std::exception& e) {
-      MINDER_LOG(error, "attention") << "scene source " << attention.scene_source << ": " << e.what();
-    }
-  }
-
   // ---- devices ----------------------------------------------------------------------------
 
   // Replaces the device set (at start and when the "devices" section changes). The old set is
@@ -320,7 +274,7 @@ struct App::Impl {
       } catch (const std::exception& e) {
         MINDER_LOG(error, "sim") << "automatic enrolment failed: " << e.what();
       }
-      start_capture(config.typed()->source);
+      sources.start_capture(config.typed()->source, sim_rig);
     });
   }
 
@@ -350,9 +304,9 @@ struct App::Impl {
       }
     }
     if (change.of(&Config::source))
-      net::post(control, [this, typed] { start_capture(typed->source); });
+      net::post(control, [this, typed] { sources.start_capture(typed->source, sim_rig); });
     if (change.changed({"attention"}))
-      net::post(control, [this, typed] { start_scene(*typed); });
+      net::post(control, [this, typed] { sources.start_scene(typed->attention); });
     if (change.changed({"recognition"})) {
       try {
         strangers->set_params(typed->recognition.strangers);
@@ -414,10 +368,7 @@ struct App::Impl {
     const auto counters = loop->counters();
     MetricsState m;
     m.uptime_s = uptime_s();
-    {
-      std::lock_guard lock(capture_mutex);
-      m.frames_captured = capture ? capture->captured() : 0;
-    }
+    m.frames_captured = sources.captured();
     m.frames_submitted = counters.submitted;
     m.frames_processed = counters.processed;
     m.frames_dropped = counters.dropped;
@@ -437,16 +388,8 @@ struct App::Impl {
   }
 
   json status() {
-    json source = {{"spec", config.typed()->source.spec}};
-    {
-      std::lock_guard lock(capture_mutex);
-      source["description"] = capture ? capture->description() : "";
-      source["state"] = capture ? to_string(capture->state()) : "failed";
-      const std::string err = capture ? capture->error() : capture_error;
-      source["error"] = err.empty() ? json(nullptr) : json(err);
-      source["captured"] = capture ? capture->captured() : 0;
-      if (scene) source["scene"] = scene->status();
-    }
+    json source = sources.status();
+    source["spec"] = config.typed()->source.spec;
     StatusInputs in;
     in.uptime_s = uptime_s();
     in.source = std::move(source);
@@ -487,10 +430,15 @@ struct App::Impl {
   std::atomic<std::shared_ptr<Control>> robot_control;
   std::shared_ptr<PeopleService> people;  // laser people on its own pool strand; stopped in App::stop
   std::shared_ptr<sim::SimRig> sim_rig;  // source "sim": set once in start(), before any other thread reads it
-  std::mutex capture_mutex;
-  std::unique_ptr<FrameCapture> capture;
-  std::string capture_error;
-  std::unique_ptr<SceneWatcher> scene;
+  // The main and the scene camera; the capture thread hands frames to the perception loop.
+  FrameSources sources{options.replay ? std::optional<FrameSources::Replay>(FrameSources::Replay{
+                                            options.replay, options.replay_pacing, [this] { report_finished(); }})
+                                      : std::nullopt,
+                       [this](CapturedFrame f) {
+                         stats.on_captured(f.captured);
+                         loop->submit(std::move(f));
+                       },
+                       services.objects};
   LatestFrame latest;  // the REST snapshots of the newest frame
   TrackCorrections corrections;
   std::unique_ptr<Enrolment> enrolment;
@@ -539,8 +487,8 @@ void App::start() {
   impl_->enrolment->retrain();  // the model of the gallery as it was left
   impl_->server->start();
   if (impl_->sim_rig) impl_->enrol_sim_household();  // starts the capture when done
-  else impl_->start_capture(typed->source);
-  impl_->start_scene(*typed);
+  else impl_->sources.start_capture(typed->source, impl_->sim_rig);
+  impl_->sources.start_scene(typed->attention);
   impl_->mqtt->configure(typed->mqtt);
   MINDER_LOG(info, "http") << "listening on http://" << endpoint();
 }
@@ -557,11 +505,7 @@ void App::run() {
 void App::stop() {
   if (impl_->stopping.exchange(true)) return;
   MINDER_LOG(info, "main") << "shutting down";
-  {
-    std::lock_guard lock(impl_->capture_mutex);
-    if (impl_->capture) impl_->capture->stop();
-    if (impl_->scene) impl_->scene->stop();
-  }
+  impl_->sources.stop();
   // Safety first: wheels stopped and the PTZ halted before anything else goes away.
   impl_->robot_control.store(nullptr);
   impl_->people->stop();
