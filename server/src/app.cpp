@@ -8,7 +8,6 @@
 #include <minder/api/http_server.hpp>
 #include <minder/api/static_files.hpp>
 #include <minder/core/pipeline.hpp>
-#include <minder/core/source/frame_source.hpp>
 #include <minder/server/audit_log.hpp>
 #include <minder/server/config_error.hpp>
 #include <minder/server/control/control_devices.hpp>
