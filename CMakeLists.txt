@@ -44,6 +44,7 @@ include(cmake/warnings.cmake)
 include(cmake/sanitizers.cmake)
 include(cmake/fuzzing.cmake)
 
+add_subdirectory(common)
 add_subdirectory(core)
 add_subdirectory(hardware)
 add_subdirectory(api)

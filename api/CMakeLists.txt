@@ -3,7 +3,7 @@ file(GLOB_RECURSE minder_api_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 add_library(minder_api STATIC ${minder_api_sources})
 add_library(minder::api ALIAS minder_api)
 target_include_directories(minder_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(minder_api PUBLIC Boost::headers nlohmann_json::nlohmann_json Threads::Threads PRIVATE OpenSSL::Crypto)
+target_link_libraries(minder_api PUBLIC minder::common Boost::headers nlohmann_json::nlohmann_json Threads::Threads PRIVATE OpenSSL::Crypto)
 minder_warnings(minder_api)
 
 # The session templates (src/*_session.hpp), for the unit tests that run them over Beast's test

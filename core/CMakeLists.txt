@@ -5,6 +5,6 @@ add_library(minder_core STATIC ${minder_core_sources})
 add_library(minder::core ALIAS minder_core)
 target_include_directories(minder_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(minder_core
-  PUBLIC ${OpenCV_LIBS} Eigen3::Eigen
+  PUBLIC minder::common ${OpenCV_LIBS} Eigen3::Eigen
   PRIVATE dlib::dlib Threads::Threads)
 minder_warnings(minder_core)

@@ -12,24 +12,25 @@ which=${1:-all}
 case "$which" in all | asan | tsan) ;; *) echo "usage: $0 [asan|tsan]" >&2; exit 2 ;; esac
 jobs=$(nproc)
 
-# What runs under ASan+UBSan: the tests of hardware and api, and core's tests that link only
+# What runs under ASan+UBSan: the tests of common, hardware and api, and core's tests that link only
 # minder::core (minder_tests_core_own), with the device simulators they start. Not yet here: core's
 # tests on the evaluation library, and the server and mqtt modules (they need the server's
 # libraries, minderd and minder-eval in this tree: docs/testing.md#sanitizers says what that costs).
-asan_targets=(minder_tests_hardware minder_tests_api minder_tests_core_own minder-devsim)
+asan_targets=(minder_tests_common minder_tests_hardware minder_tests_api minder_tests_core_own minder-devsim)
 # Left out under ASan (a ctest -E regex over test names), each for its reason:
 #   FusedOneFacePhotos.FindsTheCentredFaceInLfwPhotos  the fused detector over the LFW photo sweep
 #     of the shared data, an evaluation-sized run: under ASan it outlasts the per-test limit
 #     (300 s); the normal tree runs it, and its small sibling (the ATT crops) runs here.
 asan_excluded='^FusedOneFacePhotos\.FindsTheCentredFaceInLfwPhotos$'
-# The concurrency tests: threads, strands and devices against each other — the device link
+# The concurrency tests: threads, strands and devices against each other — the shared-pointer
+# holder every thread-shared snapshot is published through, the device link
 # engine and the safety watchdog (devices), the drivers over ptys and against garbage and stalls,
 # the recording ports, the API's HTTP and WebSocket sessions; the perception loop of the running
 # application with its broadcaster and WebSocket clients (api_stream), the control loop over the simulated
 # devices (its watchdog, e-stop and stall handling on the devices' strands), the session
 # recorder's writer strand, the frame path's model hand-over between frames, the gallery's
 # background queue, and the people service on a simulated laser.
-tsan_tests=(test_hardware_devices test_hardware_ptz_driver test_hardware_laser_driver
+tsan_tests=(test_common_shared_holder test_hardware_devices test_hardware_ptz_driver test_hardware_laser_driver
             test_hardware_motor_driver test_hardware_sonar_driver test_hardware_record_ports
             test_hardware_line_faults test_api_http_session test_api_ws_session
             test_server_control_loop test_server_session_recorder test_server_frame_path
@@ -64,7 +65,7 @@ run_tree() {  # PRESET EXCLUDED-REGEX TARGET...
   shift 2
   cmake --preset "$preset"
   cmake --build "build-$preset" -j"$jobs" --target "$@"
-  ctest --test-dir "build-$preset" -L '^(core|hardware|api|server|mqtt)$' ${excluded:+-E "$excluded"} \
+  ctest --test-dir "build-$preset" -L '^(common|core|hardware|api|server|mqtt)$' ${excluded:+-E "$excluded"} \
     --output-on-failure -j"$jobs" --timeout 900
 }
 

@@ -53,7 +53,7 @@ function(minder_test_module name)
     add_executable(${target} ${source})
     target_link_libraries(${target} PRIVATE minder_test_support ${links} GTest::gmock GTest::gtest_main)
     minder_warnings(${target})
-    if(minder_tsan_opencv_source AND NOT name MATCHES "^(hardware|api)$")
+    if(minder_tsan_opencv_source AND NOT name MATCHES "^(common|hardware|api)$")
       target_sources(${target} PRIVATE ${minder_tsan_opencv_source})
     endif()
     add_dependencies(minder_tests_${name} ${target})
@@ -81,6 +81,7 @@ minder_test_links(core
   track_regression minder::eval
   track_synthetic_regression minder::eval
   track_synthetic_scene minder::eval)
+minder_test_module(common minder::common)
 minder_test_module(core minder::core)
 minder_test_module(hardware minder::hardware)
 minder_test_module(api minder::api minder::api_sessions)

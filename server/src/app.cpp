@@ -6,6 +6,7 @@
 
 #include <minder/api/http_server.hpp>
 #include <minder/api/static_files.hpp>
+#include <minder/common/shared_holder.hpp>
 #include <minder/core/pipeline.hpp>
 #include <minder/core/source/frame_source.hpp>
 #include <minder/server/api_settings.hpp>
@@ -487,11 +488,11 @@ struct App::Impl {
   // Where the retrainer stores; the processor hands each new model to services.models between frames.
   std::shared_ptr<core::recognize::ModelHolder> trained_models = std::make_shared<core::recognize::ModelHolder>();
   std::unique_ptr<PerceptionLoop> loop;
-  std::atomic<std::shared_ptr<hw::Devices>> devices;
+  common::SharedHolder<hw::Devices> devices;
   // The control loop's strand runs on a thread of its own: no perception, enrolment or request can
   // hold up a stop. Declared before robot_control, so it outlives every loop.
   net::thread_pool control_thread{1};
-  std::atomic<std::shared_ptr<Control>> robot_control;
+  common::SharedHolder<Control> robot_control;
   std::shared_ptr<PeopleService> people;  // laser people on its own pool strand; stopped in App::stop
   std::shared_ptr<sim::SimRig> sim_rig;  // source "sim": set once in start(), before any other thread reads it
   std::mutex capture_mutex;

@@ -10,6 +10,7 @@
 #include <boost/asio/steady_timer.hpp>
 #include <boost/asio/strand.hpp>
 
+#include <minder/common/shared_holder.hpp>
 #include <minder/core/people/camera_bearing.hpp>
 #include <minder/hardware/devices.hpp>
 #include <minder/server/control/control_devices.hpp>
@@ -58,7 +59,7 @@ struct ControlLoop::Impl : std::enable_shared_from_this<Impl> {
     json message;                           // the `control` message of the last decision
     std::optional<double> frame_interval;   // s, between the last two frames
   };
-  std::atomic<std::shared_ptr<const Published>> published{std::make_shared<const Published>()};
+  common::SharedHolder<const Published> published{std::make_shared<const Published>()};
 
   // --- strand only --------------------------------------------------------------------------
 

@@ -8,6 +8,8 @@
 // of sessions, never while a session does work.
 #pragma once
 
+#include <minder/common/shared_holder.hpp>
+
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -89,7 +91,7 @@ class Broadcaster {
   mutable std::mutex mutex_;
   std::vector<Entry> sessions_;
   std::atomic<std::uint64_t> dropped_total_{0};
-  std::atomic<std::shared_ptr<const std::vector<Tap>>> taps_{std::make_shared<const std::vector<Tap>>()};
+  common::SharedHolder<const std::vector<Tap>> taps_{std::make_shared<const std::vector<Tap>>()};
 };
 
 }  // namespace minder::api

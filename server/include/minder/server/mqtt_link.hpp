@@ -8,6 +8,7 @@
 #pragma once
 
 #include <minder/api/broadcaster.hpp>
+#include <minder/common/shared_holder.hpp>
 #include <minder/mqtt/bridge.hpp>
 #include <minder/server/metrics.hpp>
 
@@ -50,7 +51,7 @@ class MqttLink {
  private:
   MqttServices services_;
   std::mutex configure_mutex_;  // one configure()/stop() at a time
-  std::atomic<std::shared_ptr<mqtt::Bridge>> bridge_;
+  common::SharedHolder<mqtt::Bridge> bridge_;
   std::atomic<std::uint64_t> dropped_before_{0};  // drops of bridges already replaced
 };
 

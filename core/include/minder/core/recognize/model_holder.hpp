@@ -7,13 +7,13 @@
 // need no retraining publish a new snapshot sharing the same Recognizer.
 //
 // Thread-safety: load() and store() may be called from any thread concurrently
-// (std::atomic<std::shared_ptr>).
+// (common::SharedHolder).
 #pragma once
 
+#include <minder/common/shared_holder.hpp>
 #include <minder/core/recognize/recognizer.hpp>
 #include <minder/core/types.hpp>
 
-#include <atomic>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -42,7 +42,7 @@ class ModelHolder {
   }
 
  private:
-  std::atomic<std::shared_ptr<const RecognitionModel>> model_;
+  common::SharedHolder<const RecognitionModel> model_;
 };
 
 }  // namespace minder::core::recognize

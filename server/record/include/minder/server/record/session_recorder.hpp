@@ -35,6 +35,7 @@
 #include <boost/asio/thread_pool.hpp>
 #include <nlohmann/json.hpp>
 
+#include <minder/common/shared_holder.hpp>
 #include <minder/core/types.hpp>
 #include <minder/hardware/devices.hpp>
 #include <minder/hardware/record/link_log.hpp>
@@ -87,7 +88,7 @@ class SessionRecorder final : public FrameSink {
   std::chrono::steady_clock::time_point origin_;
   std::mutex links_mu_;
   std::map<std::string, std::shared_ptr<hw::LinkLogWriter>> links_;
-  std::atomic<std::shared_ptr<RecordingDeviceView>> view_;  // replaced when the devices restart
+  common::SharedHolder<RecordingDeviceView> view_;  // replaced when the devices restart
   // The writer strand's: the files, the frame numbering.
   std::ofstream index_, messages_out_;
   GallerySnapshotWriter gallery_;
