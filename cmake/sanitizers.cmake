@@ -20,3 +20,13 @@ if(MINDER_SANITIZE)
     add_compile_options(-Wno-tsan)
   endif()
 endif()
+
+# minder_opencv_under_tsan(<target>): in a ThreadSanitizer tree, links
+# tests/support/opencv_under_tsan.cpp into a program that uses OpenCV (the test programs, and
+# minderd and minder-eval, which tests start), so that the synchronisation inside Debian's OpenCV,
+# which TSan cannot see, is not reported as races (that file says which); elsewhere it does nothing.
+function(minder_opencv_under_tsan target)
+  if(MINDER_SANITIZE MATCHES "thread")
+    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/opencv_under_tsan.cpp)
+  endif()
+endfunction()

@@ -53,6 +53,7 @@ minder_warnings(minder_server)
 add_executable(minderd main.cpp)
 target_link_libraries(minderd PRIVATE minder::server)
 minder_warnings(minderd)
+minder_opencv_under_tsan(minderd)
 
 # minder::eval and minder-eval sit on top: `minder-eval load` drives the whole application.
 add_subdirectory(eval)

@@ -28,14 +28,12 @@ endfunction()
 # minder_tests_<module> builds one module's test programs, so a sanitizer tree builds only what
 # it runs; minder_tests_<module>_own only those that link just the module's own libraries (the
 # arguments of minder_test_module, e.g. core's tests without the evaluation library, which brings
-# the server's). ThreadSanitizer cannot see the hand-overs inside OpenCV's thread pool (Debian builds
-# OpenCV on oneTBB, which is not instrumented), so every parallel_for_ would be reported as a
-# race: under -DMINDER_SANITIZE=thread the test programs that link OpenCV run its loops on the
-# calling thread (support/opencv_one_thread.cpp); our own threads, strands and locks are still
-# checked.
-if(MINDER_SANITIZE MATCHES "thread")
-  set(minder_tsan_opencv_source ${CMAKE_CURRENT_SOURCE_DIR}/support/opencv_one_thread.cpp)
-endif()
+# the server's). ThreadSanitizer cannot see the synchronisation inside Debian's OpenCV (not
+# instrumented): the hand-overs of its oneTBB thread pool, so every parallel_for_ would be
+# reported as a race, and the first-use creation of its matrix-expression operations. Under
+# -DMINDER_SANITIZE=thread the test programs that link OpenCV run its loops on the calling thread
+# and create those operations before any thread starts (minder_opencv_under_tsan,
+# support/opencv_under_tsan.cpp); our own threads, strands and locks are still checked.
 # -----------------------------------------------------------------------------------------------
 
 function(minder_test_module name)
@@ -53,8 +51,8 @@ function(minder_test_module name)
     add_executable(${target} ${source})
     target_link_libraries(${target} PRIVATE minder_test_support ${links} GTest::gmock GTest::gtest_main)
     minder_warnings(${target})
-    if(minder_tsan_opencv_source AND NOT name MATCHES "^(common|hardware|api)$")
-      target_sources(${target} PRIVATE ${minder_tsan_opencv_source})
+    if(NOT name MATCHES "^(common|hardware|api)$")
+      minder_opencv_under_tsan(${target})
     endif()
     add_dependencies(minder_tests_${name} ${target})
     if(links STREQUAL ARGN)

@@ -9,3 +9,4 @@ file(GLOB minder_eval_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/com
 add_executable(minder-eval ${minder_eval_commands})
 target_link_libraries(minder-eval PRIVATE minder::eval minder::record minder::server)
 minder_warnings(minder-eval)
+minder_opencv_under_tsan(minder-eval)
