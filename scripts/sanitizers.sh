@@ -29,17 +29,26 @@ asan_excluded='^FusedOneFacePhotos\.FindsTheCentredFaceInLfwPhotos$'
 # application with its broadcaster and WebSocket clients (api_stream), the control loop over the simulated
 # devices (its watchdog, e-stop and stall handling on the devices' strands), the session
 # recorder's writer strand, the frame path's model hand-over between frames, the gallery's
-# background queue, and the people service on a simulated laser.
-tsan_tests=(test_common_shared_holder test_hardware_devices test_hardware_ptz_driver test_hardware_laser_driver
-            test_hardware_motor_driver test_hardware_sonar_driver test_hardware_record_ports
-            test_hardware_line_faults test_api_http_session test_api_ws_session
-            test_server_control_loop test_server_session_recorder test_server_frame_path
-            test_server_background_queue test_server_people_service test_server_api_stream)
+# background queue, the people service on a simulated laser; the control loop through the API
+# (api_control) and in the simulated room (sim_closed_loop), enrolment and retraining on the
+# gallery's queue beside the running perception loop (api_people), and the MQTT bridge against a
+# broker, alone and in the running application (mqtt's bridge_broker and app_mqtt).
+tsan_tests=(test_common_shared_holder test_hardware_devices test_hardware_ptz_driver
+            test_hardware_laser_driver test_hardware_motor_driver test_hardware_sonar_driver
+            test_hardware_record_ports test_hardware_line_faults test_api_http_session
+            test_api_ws_session test_server_control_loop test_server_session_recorder
+            test_server_frame_path test_server_background_queue test_server_people_service
+            test_server_api_stream test_server_api_control test_server_sim_closed_loop
+            test_server_api_people test_mqtt_bridge_broker test_mqtt_app_mqtt)
 # Left out under TSan:
 #   test_server_pipeline_threads  compares results on one and two OpenCV threads, so it runs
 #     OpenCV's pool, whose hand-overs (oneTBB, not instrumented) TSan cannot see: every loop body's
 #     result is reported as a race against the worker that wrote it (docs/testing.md#sanitizers).
 #     The normal tree runs it.
+#   test_server_replay  runs whole recordings through minderd and minder-eval processes, each
+#     within 90 to 120 s; TSan's slowdown of the whole pipeline puts them past those bounds on a
+#     loaded 2-core machine (no TSan report in the runs that finished). It would also need minderd
+#     and minder-eval in this tree (21 more compiles). The normal tree runs it.
 # and (a ctest -E regex over test names):
 #   PeopleServiceTest.BodyAppearanceKeepsTheIdentityPastTheFacesHold  feeds a frame with its image
 #     every millisecond, and the service queues each frame's work (with the frame's body
