@@ -33,6 +33,7 @@ RUN apt-get update -q \
 WORKDIR /src
 COPY CMakeLists.txt /src/
 COPY cmake /src/cmake
+COPY common /src/common
 COPY core /src/core
 COPY hardware /src/hardware
 COPY api /src/api
