@@ -22,12 +22,12 @@ asan_targets=(minder_tests_common minder_tests_hardware minder_tests_api minder_
 #     of the shared data, an evaluation-sized run: under ASan it outlasts the per-test limit
 #     (300 s); the normal tree runs it, and its small sibling (the ATT crops) runs here.
 asan_excluded='^FusedOneFacePhotos\.FindsTheCentredFaceInLfwPhotos$'
-# The concurrency tests: threads, strands and devices against each other — the shared-pointer
-# holder every thread-shared snapshot is published through, the device link
-# engine and the safety watchdog (devices), the drivers over ptys and against garbage and stalls,
-# the recording ports, the API's HTTP and WebSocket sessions; the perception loop of the running
-# application with its broadcaster and WebSocket clients (api_stream), the control loop over the simulated
-# devices (its watchdog, e-stop and stall handling on the devices' strands), the session
+# The concurrency tests: threads, strands and devices against each other — the holder every
+# thread-shared snapshot is published through (common's shared_holder), the device link engine
+# and the safety watchdog (devices), the drivers over ptys and against garbage and stalls, the
+# recording ports, the API's HTTP and WebSocket sessions; the perception loop of the running
+# application with its broadcaster and WebSocket clients (api_stream), the control loop over the
+# simulated devices (its watchdog, e-stop and stall handling on the devices' strands), the session
 # recorder's writer strand, the frame path's model hand-over between frames, the gallery's
 # background queue, the people service on a simulated laser; the control loop through the API
 # (api_control) and in the simulated room (sim_closed_loop), enrolment and retraining on the
