@@ -30,7 +30,7 @@ TEST(SimFollowRun, FollowsTheWalkingMasterNearTheBandWithoutCollisions) {
   int near = 0;
   double closest = 1e9;
   p.on_frame = [&](const World& w, const core::FrameResult& r, const nlohmann::json& decision,
-                   const std::vector<std::optional<std::size_t>>& who) {
+                   const std::vector<std::optional<std::size_t>>& who, const nlohmann::json&) {
     if (w.time() < settled_from_s) return;
     const auto& people = w.people();
     const auto master = std::find_if(people.begin(), people.end(), [](const Person& q) { return q.master; });

@@ -41,7 +41,8 @@ nlohmann::json run(const minder::eval::Args& args) {
     trace.open(args.str("trace"));
     if (!trace) throw UsageError("--trace: cannot write " + args.str("trace"));
     p.on_frame = [&trace](const minder::server::sim::World& w, const minder::core::FrameResult& f,
-                          const nlohmann::json& control, const std::vector<std::optional<std::size_t>>& who) {
+                          const nlohmann::json& control, const std::vector<std::optional<std::size_t>>& who,
+                          const nlohmann::json& persons) {
       nlohmann::json people = nlohmann::json::array();
       for (const auto& q : w.people())
         people.push_back({{"name", q.name}, {"x", q.x}, {"y", q.y}, {"distance_m", w.distance_to(q)},
@@ -64,7 +65,7 @@ nlohmann::json run(const minder::eval::Args& args) {
       }
       trace << nlohmann::json{{"t", w.time()}, {"robot", {w.robot().x, w.robot().y, w.robot().heading_deg}},
                               {"people", people}, {"detections", f.detections.size()}, {"tracks", tracks},
-                              {"control", control}}
+                              {"persons", persons}, {"control", control}}
                    .dump()
             << "\n";
     };

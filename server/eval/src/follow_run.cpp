@@ -117,7 +117,7 @@ FollowRunResult run_follow(const FollowRunParams& params) {
       if (params.on_frame) {
         std::vector<std::optional<std::size_t>> who;
         for (const auto& t : r.tracks) who.push_back(metrics.person_in(w, head, t.box));
-        params.on_frame(w, r, decision, who);
+        params.on_frame(w, r, decision, who, people->snapshot()["persons"]);
       }
       rig->settle();  // the commands reach the simulators before the next step
     }

@@ -29,9 +29,10 @@ struct FollowRunParams {
   nlohmann::json config_patch = nlohmann::json::object();
   // Called after every frame's decision (tracing, debugging): ground truth, perception, control,
   // and for each of the result's tracks the person (index in World::people) whose face is in its
-  // box, as FollowMetrics scores it.
+  // box, as FollowMetrics scores it; and the laser people as the loop had them for the decision
+  // (the `persons` array of PeopleService::snapshot(): positions, legs, identities, doubt).
   std::function<void(const World&, const core::FrameResult&, const nlohmann::json& control,
-                     const std::vector<std::optional<std::size_t>>& track_people)>
+                     const std::vector<std::optional<std::size_t>>& track_people, const nlohmann::json& persons)>
       on_frame;
 };
 
