@@ -95,6 +95,7 @@ minder_test_links(server
   laser_people minder::people minder::eval
   person_identities minder::people
   body_evidence minder::people
+  identity_doubt minder::people
   people_config minder::people
   people_service minder::people minder::eval
   stranger_book minder::gallery

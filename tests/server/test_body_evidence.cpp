@@ -86,6 +86,27 @@ TEST(BodyIdentities, FacesWinAndClaimsOutsideTheGateOrOfUnknownIdentitiesDoNothi
   EXPECT_FALSE(ids.find(2)->body_confirmed_now);
 }
 
+TEST(BodyIdentities, AClaimWithinTheGateOfTwoPeopleChangesNoIdentity) {
+  PersonIdentities ids({.gate_deg = 10.0});
+  ids.on_faces({person(1, 0.0), person(2, 40.0)}, {{7, 0.0, ann()}}, 1.0);
+  ids.on_faces({person(1, 0.0), person(2, 6.0)}, {}, 2.0);  // she turned away; someone passes beside her
+  ids.on_bodies({person(1, 0.0), person(2, 6.0)}, {claim(11, 1.0)}, 2.0);
+  EXPECT_FALSE(ids.find(1)->body_confirmed_now);  // either body could be ann's
+  ids.on_bodies({person(1, 0.0), person(2, 6.0)}, {claim(12, 1.0)}, 2.2);
+  ASSERT_TRUE(ids.find(1)->identity);  // and either could be bob's
+  EXPECT_EQ(ids.find(1)->identity->name, "ann");
+  // Ann's track ended; her clothes between two new tracks give her identity to neither.
+  ids.retain({}, 3.0);
+  ids.on_faces({person(3, 20.0), person(4, 26.0)}, {}, 3.0);
+  ids.on_bodies({person(3, 20.0), person(4, 26.0)}, {claim(11, 23.0)}, 3.0);
+  EXPECT_FALSE(ids.find(3)->identity);
+  EXPECT_FALSE(ids.find(4)->identity);
+  // One of them walks clear of the other's bearing: it is hers again.
+  ids.on_bodies({person(3, 20.0), person(4, 40.0)}, {claim(11, 21.0)}, 3.2);
+  ASSERT_TRUE(ids.find(3)->identity);
+  EXPECT_EQ(ids.find(3)->identity->name, "ann");
+}
+
 TEST(BodyEvidence, ClaimsTheLearnedBodyWithoutItsFaceAndNotSomeoneElses) {
   const Wearer a{80, {40, 30, 160}, {130, 80, 40}}, b{240, {60, 160, 60}, {30, 30, 30}};
   BodyEvidence evidence;
@@ -110,6 +131,22 @@ TEST(BodyEvidence, ClaimsTheLearnedBodyWithoutItsFaceAndNotSomeoneElses) {
   EXPECT_EQ(with_face[0].person_id, 12);
   // Only a stranger in view: no claim.
   EXPECT_TRUE(evidence.claims(people::bin_colours(frame({{160, {200, 60, 200}, {120, 160, 170}}})), camera, {}).empty());
+}
+
+TEST(BodyEvidence, TwoBodiesInTheLearnedClothesClaimNothing) {
+  const Wearer a{80, {40, 30, 160}, {130, 80, 40}};
+  BodyEvidence evidence;
+  for (int i = 0; i < 4; ++i) evidence.learn(people::bin_colours(frame({{a.x + i, a.shirt, a.trousers}})), {{11, face_at(a.x + i)}});
+  ASSERT_TRUE(evidence.knows(11));
+  const people::CameraView camera{320, 48.8, 0.0};
+  // Her back alone: claimed.
+  ASSERT_EQ(evidence.claims(people::bin_colours(frame({{200, a.shirt, a.trousers}})), camera, {}).size(), 1u);
+  // Her back and a stranger nobody has learned, dressed as she is: either could be hers.
+  EXPECT_TRUE(evidence.claims(people::bin_colours(frame({{80, a.shirt, a.trousers}, {240, a.shirt, a.trousers}})), camera, {}).empty());
+  // Beside someone in other clothes she is claimed again, at her own bearing.
+  const auto beside = evidence.claims(people::bin_colours(frame({{80, a.shirt, a.trousers}, {240, {60, 160, 60}, {30, 30, 30}}})), camera, {});
+  ASSERT_EQ(beside.size(), 1u);
+  EXPECT_NEAR(beside[0].bearing_deg, people::camera_bearing_deg(80, 320, 48.8, 0.0), 3.0);
 }
 
 }  // namespace

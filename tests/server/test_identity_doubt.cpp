@@ -1,8 +1,10 @@
 // A carried identity is in doubt once its person's track went unseen with another person inside
-// the tracker's leg gate, until a face confirms it again; seen tracks and people without an
-// identity are never in doubt. Generated inputs.
+// the tracker's leg gate, until a face confirms it again, or the person's clothes do at a bearing
+// only that person's fits; seen tracks and people without an identity are never in doubt.
+// Generated inputs.
 #include <gtest/gtest.h>
 
+#include <minder/server/people/body_evidence.hpp>
 #include <minder/server/people/identity_doubt.hpp>
 
 namespace minder::server {
@@ -52,6 +54,26 @@ TEST(IdentityDoubt, AnUnseenTrackWithSomeoneInsideTheGateIsInDoubtUntilAFaceConf
   EXPECT_TRUE(s.doubt.in_doubt(1));
   s.scan({track(1, 2.5, 0.0, 2), track(2, 1.0, 1.5, 2)}, 3.0, {{8, 0.0, PersonIdentity{11, "ann", core::Role::master, 0.9}}});
   EXPECT_FALSE(s.doubt.in_doubt(1));
+}
+
+TEST(IdentityDoubt, TheMastersBackEndsTheDoubtOnceNoOtherPersonsBearingFitsIt) {
+  Scene s;
+  s.scan({track(1, 2.0, 0.0, 0), track(2, 1.8, 0.3, 2)}, 2.0);  // the crossing: hidden, someone within the gate
+  ASSERT_TRUE(s.doubt.in_doubt(1));
+  // Her clothes at her bearing while the other is still within the bearing gate of them: either
+  // body could be hers, so the doubt stays.
+  const std::vector crossing{track(1, 2.0, 0.0, 2), track(2, 1.8, 0.3, 2)};
+  s.ids.on_bodies(at(crossing), {{11, 1.0, 0.9}}, 2.1);
+  s.scan(crossing, 2.1);
+  EXPECT_TRUE(s.doubt.in_doubt(1));
+  // Apart: the clothes at her bearing are hers, no face needed.
+  const std::vector apart{track(1, 2.5, 0.0, 2), track(2, 1.0, 1.5, 2)};
+  s.scan(apart, 2.5);
+  ASSERT_TRUE(s.doubt.in_doubt(1));
+  s.ids.on_bodies(at(apart), {{11, 1.0, 0.9}}, 2.6);
+  s.scan(apart, 2.6);
+  EXPECT_FALSE(s.doubt.in_doubt(1));
+  EXPECT_EQ(s.ids.find(1)->identity->name, "ann");
 }
 
 TEST(IdentityDoubt, EndsWithTheTrack) {

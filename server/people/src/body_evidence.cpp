@@ -26,13 +26,20 @@ std::vector<BodyClaim> BodyEvidence::claims(const people::BinnedImage& image, co
   std::vector<BodyClaim> out;
   for (std::size_t k = 0; k < known.size(); ++k) {
     if (std::any_of(faces.begin(), faces.end(), [&](const NamedFace& f) { return f.person_id == ids[k]; })) continue;
+    std::vector<people::BodySighting> theirs;  // the sightings identify() gives to k, most similar first
     for (const auto& s : people::find_bodies(image, *known[k], camera, params_.search, params_.appearance, params_.geometry))
-      if (people::identify(people::describe(image, s.box, params_.appearance), known, params_.identify) == k) {
-        out.push_back({ids[k], s.bearing_deg, s.similarity});
-        break;
-      }
+      if (people::identify(people::describe(image, s.box, params_.appearance), known, params_.identify) == k) theirs.push_back(s);
+    if (!theirs.empty() && !rivalled(theirs)) out.push_back({ids[k], theirs.front().bearing_deg, theirs.front().similarity});
   }
   return out;
+}
+
+bool BodyEvidence::rivalled(const std::vector<people::BodySighting>& theirs) const {
+  const auto& best = theirs.front();
+  const auto apart = [&](const cv::Rect2f& b) { return b.x >= best.box.x + best.box.width || best.box.x >= b.x + b.width; };
+  return std::any_of(theirs.begin() + 1, theirs.end(), [&](const people::BodySighting& s) {
+    return apart(s.box) && s.similarity > best.similarity - params_.identify.margin;
+  });
 }
 
 }  // namespace minder::server

@@ -6,7 +6,7 @@ void IdentityDoubt::on_scan(const std::vector<core::people::PersonTrack>& people
   std::set<int> doubted;
   for (const auto& p : people) {
     const auto* s = identities.find(p.id);
-    if (!s || !s->identity || s->confirmed_now) continue;
+    if (!s || !s->identity || s->confirmed_now || s->body_confirmed_now) continue;
     bool doubt = doubted_.count(p.id) > 0;
     if (!doubt && p.legs_seen == 0)
       for (const auto& q : people)

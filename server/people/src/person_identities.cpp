@@ -80,6 +80,12 @@ void PersonIdentities::on_bodies(const std::vector<PersonAt>& people, const std:
   for (auto& [id, s] : states_) s.body_confirmed_now = false;
   std::set<int> taken;
   for (const auto& claim : claims) {
+    // A body within the gate of several people could be any of them (one passing before
+    // another): like such a face, it gives, confirms and takes no identity.
+    if (std::count_if(people.begin(), people.end(), [&](const PersonAt& p) {
+          return bearing_gap_deg(claim.bearing_deg, bearing_deg_of(p.position)) <= params_.gate_deg;
+        }) > 1)
+      continue;
     // The nearest bearing among the people no face is paired with: a face is better evidence.
     const PersonAt* best = nullptr;
     double best_gap = params_.gate_deg;

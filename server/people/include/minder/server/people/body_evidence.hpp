@@ -1,8 +1,12 @@
 // Body appearance as evidence of who a laser person is: the torso under each named face is
 // learned into that identity's model (core::people::BodyModel); on a frame, each ready model is
-// looked for (core::people::find_bodies) and its first sighting whose clothes identify() as that
-// identity's rather than any other known one is a claim: "this identity's body is at this
-// bearing". PersonIdentities::on_bodies() pairs the claims with the laser people.
+// looked for (core::people::find_bodies) and its most similar sighting whose clothes identify()
+// as that identity's rather than any other known one is a claim: "this identity's body is at this
+// bearing" — unless another body beside it (boxes apart in the image) is given to the same
+// identity and is nearly as similar (within IdentifyParams::margin): two people in clothes alike
+// enough to be either, of whom only one can be the identity's, claim nothing (the other may be a
+// stranger nobody has learned). PersonIdentities::on_bodies() pairs the claims with the laser
+// people.
 //
 // Not thread-safe (plain state, one owner); deterministic.
 #pragma once
@@ -51,6 +55,9 @@ class BodyEvidence {
   [[nodiscard]] bool knows(std::int64_t person_id) const;  // a ready model
 
  private:
+  // Whether a sighting beside the most similar one (theirs: most similar first) is nearly as similar.
+  [[nodiscard]] bool rivalled(const std::vector<core::people::BodySighting>& theirs) const;
+
   BodyEvidenceParams params_;
   std::map<std::int64_t, core::people::BodyModel> models_;
 };

@@ -3,8 +3,11 @@
 // when the other is inside its leg gate; while a track sees its own legs it keeps them. So a
 // person whose track took no leg on a scan (hidden, or between echoes) while another person was
 // within the gate of it may carry the wrong identity from then on. That identity is in doubt
-// until a face at the person's bearing confirms it again (PersonIdentityState::confirmed_now), or
-// it is dropped. People without an identity are never in doubt.
+// until a face at the person's bearing confirms it again (PersonIdentityState::confirmed_now) or
+// the person's clothes do (body_confirmed_now: a body claim that only this person's bearing
+// fits, PersonIdentities::on_bodies, of clothes no other body in view rivals, BodyEvidence), or
+// it is dropped. People without an identity are never in doubt. A master who walks on without
+// turning round re-confirms by the back only.
 // Pure state; not thread-safe; deterministic.
 #pragma once
 

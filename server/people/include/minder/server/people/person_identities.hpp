@@ -15,7 +15,8 @@
 // face is paired with: a body claimed as a person's identity (BodyEvidence) at their bearing
 // re-confirms that identity, or gives it back to a person holding none when no one else holds
 // it (the laser track that carried it ended in an occlusion); a body claimed as anyone else's
-// drops the person's identity.
+// drops the person's identity. A claim within the gate of more than one person (with a face or
+// not) changes nothing, as such a face does: it could be either body.
 //
 // Bearings: degrees, 0 ahead, counter-clockwise (left) positive, from the robot; positions in the
 // robot's frame (x ahead, y left), metres. Times in seconds on one monotonic clock of the caller.
