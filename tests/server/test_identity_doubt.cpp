@@ -1,7 +1,7 @@
 // A carried identity is in doubt once its person's track went unseen with another person inside
-// the tracker's leg gate, until a face confirms it again, or the person's clothes do at a bearing
-// only that person's fits; seen tracks and people without an identity are never in doubt.
-// Generated inputs.
+// the tracker's leg gate, or once its clothes are claimed on someone else, until a face confirms
+// it again, or the person's clothes do at a bearing only that person's fits; people without an
+// identity are never in doubt. Generated inputs.
 #include <gtest/gtest.h>
 
 #include <minder/server/people/body_evidence.hpp>
@@ -74,6 +74,28 @@ TEST(IdentityDoubt, TheMastersBackEndsTheDoubtOnceNoOtherPersonsBearingFitsIt) {
   s.scan(apart, 2.6);
   EXPECT_FALSE(s.doubt.in_doubt(1));
   EXPECT_EQ(s.ids.find(1)->identity->name, "ann");
+}
+
+TEST(IdentityDoubt, TheIdentitysClothesOnSomeoneElsePutItsCarrierInDoubt) {
+  Scene s;
+  // Person 1 carries ann and sees its legs: the tracker may still have taken a guest's legs
+  // for hers as they passed. Ann's clothes are at person 2's bearing.
+  const std::vector people{track(1, 2.0, 0.0, 2), track(2, 1.5, 1.3, 2)};
+  s.scan(people, 1.9);
+  ASSERT_FALSE(s.doubt.in_doubt(1));
+  s.ids.on_bodies(at(people), {{11, 41.0, 0.9}}, 2.0);
+  s.scan(people, 2.0);
+  EXPECT_TRUE(s.doubt.in_doubt(1));
+  EXPECT_FALSE(s.ids.find(2)->identity);  // and nobody is given her identity while person 1 carries it
+  // Her clothes at person 1's bearing again: the doubt ends.
+  s.ids.on_bodies(at(people), {{11, 1.0, 0.9}}, 2.2);
+  s.scan(people, 2.2);
+  EXPECT_FALSE(s.doubt.in_doubt(1));
+  // A face naming her on person 1 outweighs her clothes elsewhere on the same frame.
+  s.ids.on_faces(at(people), {{8, 0.0, PersonIdentity{11, "ann", core::Role::master, 0.9}}}, 2.4);
+  s.ids.on_bodies(at(people), {{11, 41.0, 0.9}}, 2.4);
+  s.doubt.on_scan(people, s.ids);
+  EXPECT_FALSE(s.doubt.in_doubt(1));
 }
 
 TEST(IdentityDoubt, EndsWithTheTrack) {

@@ -77,36 +77,44 @@ void PersonIdentities::on_faces(const std::vector<PersonAt>& people, const std::
 }
 
 void PersonIdentities::on_bodies(const std::vector<PersonAt>& people, const std::vector<BodyClaim>& claims, double t) {
-  for (auto& [id, s] : states_) s.body_confirmed_now = false;
+  for (auto& [id, s] : states_) s.body_confirmed_now = false, s.body_seen_elsewhere = false;
   std::set<int> taken;
   for (const auto& claim : claims) {
-    // A body within the gate of several people could be any of them (one passing before
-    // another): like such a face, it gives, confirms and takes no identity.
-    if (std::count_if(people.begin(), people.end(), [&](const PersonAt& p) {
-          return bearing_gap_deg(claim.bearing_deg, bearing_deg_of(p.position)) <= params_.gate_deg;
-        }) > 1)
-      continue;
+    // A person the body could be: within the gate, at a range that agrees (as for faces: the body
+    // of someone near whose legs the laser missed is not the person standing behind them).
+    const auto fits = [&](const PersonAt& p) {
+      return bearing_gap_deg(claim.bearing_deg, bearing_deg_of(p.position)) <= params_.gate_deg &&
+             ranges_agree(claim.range_m, p.position, params_.range_ratio_max);
+    };
+    // A body several people could be (one passing before another) is, like such a face, evidence
+    // for none of them: it gives, confirms and takes no identity.
+    if (std::count_if(people.begin(), people.end(), fits) > 1) continue;
     // The nearest bearing among the people no face is paired with: a face is better evidence.
     const PersonAt* best = nullptr;
     double best_gap = params_.gate_deg;
     for (const auto& p : people)
-      if (const auto it = states_.find(p.id); it != states_.end() && !it->second.face_track && !taken.count(p.id))
+      if (const auto it = states_.find(p.id); it != states_.end() && !it->second.face_track && !taken.count(p.id) && fits(p))
         if (const double gap = bearing_gap_deg(claim.bearing_deg, bearing_deg_of(p.position)); gap <= best_gap)
           best = &p, best_gap = gap;
     if (!best) continue;
     taken.insert(best->id);
     auto& s = states_[best->id];
-    const auto held_elsewhere = std::any_of(states_.begin(), states_.end(), [&](const auto& e) {
-      return e.first != best->id && e.second.identity && e.second.identity->person_id == claim.person_id;
-    });
     if (s.identity && s.identity->person_id == claim.person_id) {
       s.confirmed_t = t, s.body_confirmed_now = true;
-    } else if (s.identity) {
+      continue;
+    }
+    PersonIdentityState* holder = nullptr;  // whoever else carries the claimed identity
+    for (auto& [id, other] : states_)
+      if (id != best->id && other.identity && other.identity->person_id == claim.person_id) holder = &other;
+    if (s.identity) {
       s.identity.reset();
-    } else if (const auto known = named_.find(claim.person_id); known != named_.end() && !held_elsewhere) {
+    } else if (const auto known = named_.find(claim.person_id); known != named_.end() && !holder) {
       s.identity = known->second;
       s.confirmed_t = t, s.body_confirmed_now = true;
     }
+    // The identity's body is where its carrier is not: unless a face shows it on the carrier now,
+    // the carrier's track may have passed to someone else.
+    if (holder && !holder->confirmed_now) holder->body_seen_elsewhere = true;
   }
 }
 

@@ -6,8 +6,10 @@
 // until a face at the person's bearing confirms it again (PersonIdentityState::confirmed_now) or
 // the person's clothes do (body_confirmed_now: a body claim that only this person's bearing
 // fits, PersonIdentities::on_bodies, of clothes no other body in view rivals, BodyEvidence), or
-// it is dropped. People without an identity are never in doubt. A master who walks on without
-// turning round re-confirms by the back only.
+// it is dropped. The identity's clothes claimed on another person (body_seen_elsewhere) put it
+// in doubt as well, legs seen or not: a track that passed to someone stepping close past the
+// person sees legs all along. People without an identity are never in doubt. A master who walks
+// on without turning round re-confirms by the back only.
 // Pure state; not thread-safe; deterministic.
 #pragma once
 

@@ -12,11 +12,15 @@
 //   - the same identity is confirmed on another person (one person has one body), or
 //   - no face has confirmed it for `identity_hold_s`.
 // Body appearance (on_bodies(), after on_faces() of the same frame) is evidence for the people no
-// face is paired with: a body claimed as a person's identity (BodyEvidence) at their bearing
+// face is paired with: a body claimed as a person's identity (BodyEvidence) at their bearing and
+// range (judged by the body's size, within range_ratio_max as for faces)
 // re-confirms that identity, or gives it back to a person holding none when no one else holds
 // it (the laser track that carried it ended in an occlusion); a body claimed as anyone else's
-// drops the person's identity. A claim within the gate of more than one person (with a face or
-// not) changes nothing, as such a face does: it could be either body.
+// drops the person's identity. A body claimed as an identity another person carries gives that
+// identity to nobody and marks the carrier (body_seen_elsewhere, unless a face confirms the
+// carrier on the same frame): its track may have passed to someone else (IdentityDoubt). A claim
+// within the gate of more than one person (with a face or not) changes nothing, as such a face
+// does: it could be either body.
 //
 // Bearings: degrees, 0 ahead, counter-clockwise (left) positive, from the robot; positions in the
 // robot's frame (x ahead, y left), metres. Times in seconds on one monotonic clock of the caller.
@@ -62,6 +66,7 @@ struct PersonIdentityState {
   double confirmed_t = 0.0;                // when a face (or the body) last showed that identity
   bool confirmed_now = false;              // the face paired on the latest frame showed it
   bool body_confirmed_now = false;         // the latest on_bodies() claims showed it
+  bool body_seen_elsewhere = false;        // ... or showed its body on another person (no face here now)
 };
 
 struct BodyClaim;
