@@ -67,14 +67,38 @@ TEST(BodyIdentities, NewTrackAfterAnOcclusionTakesTheIdentityBackOnlyIfNobodyHol
   PersonIdentities ids({.gate_deg = 10.0});
   ids.on_faces({person(1, 0.0), person(3, 40.0)}, {{7, 0.0, ann()}, {8, 40.0, bob()}}, 1.0);
   ids.retain({3}, 2.0);  // ann's laser track ended behind someone
-  ids.on_faces({person(2, 5.0), person(3, 40.0)}, {}, 3.0);
-  ids.on_bodies({person(2, 5.0), person(3, 40.0)}, {claim(11, 6.0), claim(12, 5.0)}, 3.0);
-  ASSERT_TRUE(ids.find(2)->identity);
-  EXPECT_EQ(ids.find(2)->identity->name, "ann");
-  EXPECT_EQ(ids.find(2)->identity->role, core::Role::master);
-  // bob's body claimed near person 2 as well: person 2 was taken by the first claim, and bob is
+  ids.on_faces({person(4, 5.0), person(3, 40.0)}, {}, 3.0);
+  ids.on_bodies({person(4, 5.0), person(3, 40.0)}, {claim(11, 6.0), claim(12, 5.0)}, 3.0);
+  ASSERT_TRUE(ids.find(4)->identity);
+  EXPECT_EQ(ids.find(4)->identity->name, "ann");
+  EXPECT_EQ(ids.find(4)->identity->role, core::Role::master);
+  // bob's body claimed near person 4 as well: person 4 was taken by the first claim, and bob is
   // still held by person 3, so nothing changes for either.
   EXPECT_EQ(ids.find(3)->identity->name, "bob");
+}
+
+TEST(BodyIdentities, ABodyGivesTheIdentityBackOnlyToItsLastCarrierOrATrackBornSince) {
+  PersonIdentities ids({.gate_deg = 10.0, .stranger_votes = 3});
+  ids.on_faces({person(1, 0.0), person(2, 30.0)}, {{7, 0.0, ann()}}, 1.0);
+  // Her face in profile is called a stranger: person 1 no longer carries her identity.
+  ids.on_faces({person(1, 0.0), person(2, 30.0)}, {{7, 0.0, std::nullopt, 3}}, 2.0);
+  ASSERT_FALSE(ids.find(1)->identity);
+  ids.on_faces({person(1, 0.0), person(2, 30.0)}, {}, 2.1);
+  // Her clothes on person 2, tracked apart from her all along: a stranger dressed alike.
+  ids.on_bodies({person(1, 0.0), person(2, 30.0)}, {claim(11, 30.0)}, 2.1);
+  EXPECT_FALSE(ids.find(2)->identity);
+  // On person 1 they give it back.
+  ids.on_bodies({person(1, 0.0), person(2, 30.0)}, {claim(11, 1.0)}, 2.3);
+  ASSERT_TRUE(ids.find(1)->identity);
+  EXPECT_EQ(ids.find(1)->identity->name, "ann");
+  // Her track ends behind person 2; person 2 still cannot take her identity, a track born since can.
+  ids.retain({2}, 3.0);
+  ids.on_faces({person(2, 30.0), person(5, 2.0)}, {}, 3.1);
+  ids.on_bodies({person(2, 30.0), person(5, 2.0)}, {claim(11, 30.0)}, 3.1);
+  EXPECT_FALSE(ids.find(2)->identity);
+  ids.on_bodies({person(2, 30.0), person(5, 2.0)}, {claim(11, 2.0)}, 3.3);
+  ASSERT_TRUE(ids.find(5)->identity);
+  EXPECT_EQ(ids.find(5)->identity->name, "ann");
 }
 
 TEST(BodyIdentities, FacesWinAndClaimsOutsideTheGateOrOfUnknownIdentitiesDoNothing) {
@@ -109,13 +133,14 @@ TEST(BodyIdentities, AClaimWithinTheGateOfTwoPeopleChangesNoIdentity) {
 
 TEST(BodyIdentities, AClaimWhoseRangeDisagreesIsNotThePersonAtItsBearing) {
   PersonIdentities ids({.gate_deg = 10.0, .range_ratio_max = 1.6});
-  ids.on_faces({person(1, 0.0, 1.0), person(2, 40.0, 2.1)}, {{7, 0.0, ann()}}, 1.0);
-  ids.retain({2}, 2.0);  // ann came so close that the laser lost her legs
-  // Her body, 0.6 m away by its size, at the bearing of person 2 standing 2.1 m away.
+  ids.on_faces({person(1, 0.0, 1.0)}, {{7, 0.0, ann()}}, 1.0);
+  ids.retain({}, 2.0);  // ann came so close that the laser lost her legs
+  ids.on_faces({person(2, 36.0, 2.1)}, {}, 2.0);  // someone new, 2.1 m away
+  // Her body, 0.6 m away by its size, at the bearing of person 2.
   BodyClaim near{11, 38.0, 0.9, 0.6};
   ids.on_bodies({person(2, 36.0, 2.1)}, {near}, 2.0);
   EXPECT_FALSE(ids.find(2)->identity);
-  // At a range that agrees, it is hers.
+  // At a range that agrees, it is hers (a track born since hers ended).
   BodyClaim far{11, 38.0, 0.9, 1.8};
   ids.on_bodies({person(2, 36.0, 2.1)}, {far}, 2.2);
   ASSERT_TRUE(ids.find(2)->identity);

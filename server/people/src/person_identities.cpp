@@ -68,10 +68,11 @@ void PersonIdentities::on_faces(const std::vector<PersonAt>& people, const std::
         if (id != people[p].id && other.identity && other.identity->person_id == who->person_id) other.identity.reset();
       s.identity = *who;
       named_[who->person_id] = *who;
+      lost_.erase(who->person_id);
       s.confirmed_t = t;
       s.confirmed_now = true;
     } else if (faces[f].stranger_votes >= params_.stranger_votes) {
-      s.identity.reset();
+      lose(people[p].id, s);
     }
   }
 }
@@ -107,9 +108,10 @@ void PersonIdentities::on_bodies(const std::vector<PersonAt>& people, const std:
     for (auto& [id, other] : states_)
       if (id != best->id && other.identity && other.identity->person_id == claim.person_id) holder = &other;
     if (s.identity) {
-      s.identity.reset();
-    } else if (const auto known = named_.find(claim.person_id); known != named_.end() && !holder) {
-      s.identity = known->second;
+      lose(best->id, s);
+    } else if (!holder && may_take_back(best->id, claim.person_id)) {
+      s.identity = named_.at(claim.person_id);
+      lost_.erase(claim.person_id);
       s.confirmed_t = t, s.body_confirmed_now = true;
     }
     // The identity's body is where its carrier is not: unless a face shows it on the carrier now,
@@ -122,12 +124,24 @@ void PersonIdentities::retain(const std::vector<int>& person_ids, double t) {
   const std::set<int> live(person_ids.begin(), person_ids.end());
   for (auto it = states_.begin(); it != states_.end();) {
     if (!live.count(it->first)) {
+      lose(it->first, it->second);
       it = states_.erase(it);
       continue;
     }
-    if (it->second.identity && t - it->second.confirmed_t > params_.identity_hold_s) it->second.identity.reset();
+    if (it->second.identity && t - it->second.confirmed_t > params_.identity_hold_s) lose(it->first, it->second);
     ++it;
   }
+}
+
+void PersonIdentities::lose(int person, PersonIdentityState& s) {
+  if (!s.identity) return;
+  lost_[s.identity->person_id] = {person, states_.empty() ? person : states_.rbegin()->first};
+  s.identity.reset();
+}
+
+bool PersonIdentities::may_take_back(int person, std::int64_t identity) const {
+  const auto it = lost_.find(identity);
+  return it != lost_.end() && named_.count(identity) && (person == it->second.carrier || person > it->second.newest_then);
 }
 
 const PersonIdentityState* PersonIdentities::find(int person_id) const {

@@ -15,7 +15,9 @@
 // face is paired with: a body claimed as a person's identity (BodyEvidence) at their bearing and
 // range (judged by the body's size, within range_ratio_max as for faces)
 // re-confirms that identity, or gives it back to a person holding none when no one else holds
-// it (the laser track that carried it ended in an occlusion); a body claimed as anyone else's
+// it — only to the person who last carried it (a face called it a stranger) or to a laser
+// track born since it was lost (the track that carried it ended in an occlusion), never to a
+// person the laser tracked apart from its carrier all along; a body claimed as anyone else's
 // drops the person's identity. A body claimed as an identity another person carries gives that
 // identity to nobody and marks the carrier (body_seen_elsewhere, unless a face confirms the
 // carrier on the same frame): its track may have passed to someone else (IdentityDoubt). A claim
@@ -96,9 +98,21 @@ class PersonIdentities {
   void set_params(const IdentityParams& params) { params_ = params; }
 
  private:
+  // Where an identity went when it left its carrier for nobody (a dropping face or body, the
+  // hold, the track's end): the carrier, and the newest person the laser tracked then.
+  struct Lost {
+    int carrier = 0;
+    int newest_then = 0;
+  };
+  void lose(int person, PersonIdentityState& s);  // s (person's) no longer carries its identity
+  // Whether a body may give `identity` back to `person`: its last carrier, or a track born
+  // since it was lost (person ids grow), never someone the laser tracked apart all along.
+  [[nodiscard]] bool may_take_back(int person, std::int64_t identity) const;
+
   IdentityParams params_;
   std::map<int, PersonIdentityState> states_;
   std::map<std::int64_t, PersonIdentity> named_;  // every identity a face has shown, as last shown
+  std::map<std::int64_t, Lost> lost_;            // identities nobody carries, since a face last gave them
 };
 
 }  // namespace minder::server
