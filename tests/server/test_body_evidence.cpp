@@ -79,26 +79,35 @@ TEST(BodyIdentities, NewTrackAfterAnOcclusionTakesTheIdentityBackOnlyIfNobodyHol
 
 TEST(BodyIdentities, ABodyGivesTheIdentityBackOnlyToItsLastCarrierOrATrackBornSince) {
   PersonIdentities ids({.gate_deg = 10.0, .stranger_votes = 3});
-  ids.on_faces({person(1, 0.0), person(2, 30.0)}, {{7, 0.0, ann()}}, 1.0);
+  const std::vector both{person(1, 0.0), person(2, 30.0)};
+  ids.on_faces(both, {{7, 0.0, ann()}}, 1.0);
   // Her face in profile is called a stranger: person 1 no longer carries her identity.
-  ids.on_faces({person(1, 0.0), person(2, 30.0)}, {{7, 0.0, std::nullopt, 3}}, 2.0);
+  ids.on_faces(both, {{7, 0.0, std::nullopt, 3}}, 2.0);
   ASSERT_FALSE(ids.find(1)->identity);
-  ids.on_faces({person(1, 0.0), person(2, 30.0)}, {}, 2.1);
-  // Her clothes on person 2, tracked apart from her all along: a stranger dressed alike.
-  ids.on_bodies({person(1, 0.0), person(2, 30.0)}, {claim(11, 30.0)}, 2.1);
-  EXPECT_FALSE(ids.find(2)->identity);
-  // On person 1 they give it back.
-  ids.on_bodies({person(1, 0.0), person(2, 30.0)}, {claim(11, 1.0)}, 2.3);
-  ASSERT_TRUE(ids.find(1)->identity);
-  EXPECT_EQ(ids.find(1)->identity->name, "ann");
-  // Her track ends behind person 2; person 2 still cannot take her identity, a track born since can.
+  ids.on_faces(both, {}, 2.1);
+  // Whom her clothes, at each of two bearings in turn, give her identity to.
+  const auto given_to = [&](const std::vector<PersonAt>& people, double first, double second, double t) {
+    std::vector<int> out;
+    for (const double bearing : {first, second}) {
+      ids.on_bodies(people, {claim(11, bearing)}, t += 0.2);
+      for (const auto& p : people)
+        if (const auto* s = ids.find(p.id); s && s->identity && s->identity->name == "ann") out.push_back(p.id);
+    }
+    return out;
+  };
+  // On person 2, tracked apart from her all along (a stranger dressed alike): nobody; then on
+  // person 1: hers again.
+  EXPECT_EQ(given_to(both, 30.0, 1.0, 2.1), (std::vector<int>{1}));
+  // Her track ends behind person 2: person 2 still cannot take her identity, a track born since can.
   ids.retain({2}, 3.0);
-  ids.on_faces({person(2, 30.0), person(5, 2.0)}, {}, 3.1);
-  ids.on_bodies({person(2, 30.0), person(5, 2.0)}, {claim(11, 30.0)}, 3.1);
-  EXPECT_FALSE(ids.find(2)->identity);
-  ids.on_bodies({person(2, 30.0), person(5, 2.0)}, {claim(11, 2.0)}, 3.3);
-  ASSERT_TRUE(ids.find(5)->identity);
-  EXPECT_EQ(ids.find(5)->identity->name, "ann");
+  const std::vector later{person(2, 30.0), person(5, 2.0)};
+  ids.on_faces(later, {}, 3.1);
+  EXPECT_EQ(given_to(later, 30.0, 2.0, 3.1), (std::vector<int>{5}));
+  // Both tracks end: of the two born since, the one where person 2 stood is person 2 again.
+  ids.retain({}, 4.0);
+  const std::vector reborn{person(6, 31.0), person(7, 1.0)};
+  ids.on_faces(reborn, {}, 4.1);
+  EXPECT_EQ(given_to(reborn, 31.0, 1.0, 4.1), (std::vector<int>{7}));
 }
 
 TEST(BodyIdentities, FacesWinAndClaimsOutsideTheGateOrOfUnknownIdentitiesDoNothing) {
@@ -121,12 +130,12 @@ TEST(BodyIdentities, AClaimWithinTheGateOfTwoPeopleChangesNoIdentity) {
   EXPECT_EQ(ids.find(1)->identity->name, "ann");
   // Ann's track ended; her clothes between two new tracks give her identity to neither.
   ids.retain({}, 3.0);
-  ids.on_faces({person(3, 20.0), person(4, 26.0)}, {}, 3.0);
-  ids.on_bodies({person(3, 20.0), person(4, 26.0)}, {claim(11, 23.0)}, 3.0);
+  ids.on_faces({person(3, -20.0), person(4, -26.0)}, {}, 3.0);
+  ids.on_bodies({person(3, -20.0), person(4, -26.0)}, {claim(11, -23.0)}, 3.0);
   EXPECT_FALSE(ids.find(3)->identity);
   EXPECT_FALSE(ids.find(4)->identity);
   // One of them walks clear of the other's bearing: it is hers again.
-  ids.on_bodies({person(3, 20.0), person(4, 40.0)}, {claim(11, 21.0)}, 3.2);
+  ids.on_bodies({person(3, -20.0), person(4, -40.0)}, {claim(11, -21.0)}, 3.2);
   ASSERT_TRUE(ids.find(3)->identity);
   EXPECT_EQ(ids.find(3)->identity->name, "ann");
 }

@@ -39,6 +39,11 @@ struct Scene {
     ids.on_faces(at(people), faces, t);
     doubt.on_scan(people, ids);
   }
+  // A frame whose body claims are `claims`, then a scan.
+  void claimed(const std::vector<core::people::PersonTrack>& people, const std::vector<BodyClaim>& claims, double t) {
+    ids.on_bodies(at(people), claims, t);
+    scan(people, t);
+  }
 };
 
 TEST(IdentityDoubt, AnUnseenTrackWithSomeoneInsideTheGateIsInDoubtUntilAFaceConfirmsIt) {
@@ -63,15 +68,13 @@ TEST(IdentityDoubt, TheMastersBackEndsTheDoubtOnceNoOtherPersonsBearingFitsIt) {
   // Her clothes at her bearing while the other is still within the bearing gate of them: either
   // body could be hers, so the doubt stays.
   const std::vector crossing{track(1, 2.0, 0.0, 2), track(2, 1.8, 0.3, 2)};
-  s.ids.on_bodies(at(crossing), {{11, 1.0, 0.9}}, 2.1);
-  s.scan(crossing, 2.1);
+  s.claimed(crossing, {{11, 1.0, 0.9}}, 2.1);
   EXPECT_TRUE(s.doubt.in_doubt(1));
   // Apart: the clothes at her bearing are hers, no face needed.
   const std::vector apart{track(1, 2.5, 0.0, 2), track(2, 1.0, 1.5, 2)};
   s.scan(apart, 2.5);
   ASSERT_TRUE(s.doubt.in_doubt(1));
-  s.ids.on_bodies(at(apart), {{11, 1.0, 0.9}}, 2.6);
-  s.scan(apart, 2.6);
+  s.claimed(apart, {{11, 1.0, 0.9}}, 2.6);
   EXPECT_FALSE(s.doubt.in_doubt(1));
   EXPECT_EQ(s.ids.find(1)->identity->name, "ann");
 }
@@ -83,13 +86,11 @@ TEST(IdentityDoubt, TheIdentitysClothesOnSomeoneElsePutItsCarrierInDoubt) {
   const std::vector people{track(1, 2.0, 0.0, 2), track(2, 1.5, 1.3, 2)};
   s.scan(people, 1.9);
   ASSERT_FALSE(s.doubt.in_doubt(1));
-  s.ids.on_bodies(at(people), {{11, 41.0, 0.9}}, 2.0);
-  s.scan(people, 2.0);
+  s.claimed(people, {{11, 41.0, 0.9}}, 2.0);
   EXPECT_TRUE(s.doubt.in_doubt(1));
   EXPECT_FALSE(s.ids.find(2)->identity);  // and nobody is given her identity while person 1 carries it
   // Her clothes at person 1's bearing again: the doubt ends.
-  s.ids.on_bodies(at(people), {{11, 1.0, 0.9}}, 2.2);
-  s.scan(people, 2.2);
+  s.claimed(people, {{11, 1.0, 0.9}}, 2.2);
   EXPECT_FALSE(s.doubt.in_doubt(1));
   // A face naming her on person 1 outweighs her clothes elsewhere on the same frame.
   s.ids.on_faces(at(people), {{8, 0.0, PersonIdentity{11, "ann", core::Role::master, 0.9}}}, 2.4);

@@ -40,7 +40,11 @@ bool ranges_agree(const std::optional<double>& face_m, const Eigen::Vector2d& pe
 
 void PersonIdentities::on_faces(const std::vector<PersonAt>& people, const std::vector<FaceSighting>& faces, double t) {
   for (auto& [id, s] : states_) s.face_track.reset(), s.confirmed_now = false;
-  for (const auto& p : people) states_.try_emplace(p.id);
+  for (const auto& p : people) {
+    const auto [it, born] = states_.try_emplace(p.id);
+    if (born) it->second.born_at = p.position;
+    it->second.position = p.position;
+  }
   // Closest bearings first, one to one, among the pairs whose ranges agree: a nearer person
   // hides a further one at the same bearing, and when the laser misses the nearer one's legs
   // the face must not go to the person behind.
@@ -122,26 +126,33 @@ void PersonIdentities::on_bodies(const std::vector<PersonAt>& people, const std:
 
 void PersonIdentities::retain(const std::vector<int>& person_ids, double t) {
   const std::set<int> live(person_ids.begin(), person_ids.end());
-  for (auto it = states_.begin(); it != states_.end();) {
-    if (!live.count(it->first)) {
-      lose(it->first, it->second);
-      it = states_.erase(it);
-      continue;
-    }
-    if (it->second.identity && t - it->second.confirmed_t > params_.identity_hold_s) lose(it->first, it->second);
-    ++it;
-  }
+  // Every identity lost first, while everyone's last position is still known.
+  for (auto& [id, s] : states_)
+    if (!live.count(id) || (s.identity && t - s.confirmed_t > params_.identity_hold_s)) lose(id, s);
+  std::erase_if(states_, [&](const auto& e) { return !live.count(e.first); });
 }
 
 void PersonIdentities::lose(int person, PersonIdentityState& s) {
   if (!s.identity) return;
-  lost_[s.identity->person_id] = {person, states_.empty() ? person : states_.rbegin()->first};
+  Lost lost{person, states_.empty() ? person : states_.rbegin()->first, s.position, {}};
+  for (const auto& [id, other] : states_)
+    if (id != person) lost.others.push_back(other.position);
+  lost_[s.identity->person_id] = std::move(lost);
   s.identity.reset();
 }
 
 bool PersonIdentities::may_take_back(int person, std::int64_t identity) const {
   const auto it = lost_.find(identity);
-  return it != lost_.end() && named_.count(identity) && (person == it->second.carrier || person > it->second.newest_then);
+  const auto state = states_.find(person);
+  if (it == lost_.end() || !named_.count(identity) || state == states_.end()) return false;
+  const Lost& lost = it->second;
+  if (person == lost.carrier) return true;
+  if (person <= lost.newest_then) return false;
+  // Born nearer where the carrier was last than where anyone else was then: a track re-born
+  // where another person stood is that person again.
+  const double from_carrier = (state->second.born_at - lost.where).norm();
+  return std::none_of(lost.others.begin(), lost.others.end(),
+                      [&](const Eigen::Vector2d& q) { return (state->second.born_at - q).norm() <= from_carrier; });
 }
 
 const PersonIdentityState* PersonIdentities::find(int person_id) const {

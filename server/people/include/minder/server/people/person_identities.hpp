@@ -16,8 +16,9 @@
 // range (judged by the body's size, within range_ratio_max as for faces)
 // re-confirms that identity, or gives it back to a person holding none when no one else holds
 // it — only to the person who last carried it (a face called it a stranger) or to a laser
-// track born since it was lost (the track that carried it ended in an occlusion), never to a
-// person the laser tracked apart from its carrier all along; a body claimed as anyone else's
+// track born since it was lost (the track that carried it ended in an occlusion) nearer the
+// carrier's last position than anyone else's then, never to a person the laser tracked apart
+// from its carrier all along; a body claimed as anyone else's
 // drops the person's identity. A body claimed as an identity another person carries gives that
 // identity to nobody and marks the carrier (body_seen_elsewhere, unless a face confirms the
 // carrier on the same frame): its track may have passed to someone else (IdentityDoubt). A claim
@@ -63,6 +64,8 @@ struct PersonAt {
 };
 
 struct PersonIdentityState {
+  Eigen::Vector2d born_at{0.0, 0.0};       // where on_faces() first had the person
+  Eigen::Vector2d position{0.0, 0.0};      // ... and where on the latest frame
   std::optional<int> face_track;           // the face paired with the person on the latest frame
   std::optional<PersonIdentity> identity;  // carried from a face
   double confirmed_t = 0.0;                // when a face (or the body) last showed that identity
@@ -103,10 +106,13 @@ class PersonIdentities {
   struct Lost {
     int carrier = 0;
     int newest_then = 0;
+    Eigen::Vector2d where{0.0, 0.0};       // the carrier's last position
+    std::vector<Eigen::Vector2d> others;  // everyone else's then
   };
   void lose(int person, PersonIdentityState& s);  // s (person's) no longer carries its identity
   // Whether a body may give `identity` back to `person`: its last carrier, or a track born
-  // since it was lost (person ids grow), never someone the laser tracked apart all along.
+  // since it was lost (person ids grow) nearer where the carrier was last than where anyone
+  // else was then; never someone the laser tracked apart all along.
   [[nodiscard]] bool may_take_back(int person, std::int64_t identity) const;
 
   IdentityParams params_;
