@@ -140,22 +140,6 @@ TEST(BodyIdentities, AClaimWithinTheGateOfTwoPeopleChangesNoIdentity) {
   EXPECT_EQ(ids.find(3)->identity->name, "ann");
 }
 
-TEST(BodyIdentities, AClaimWhoseRangeDisagreesIsNotThePersonAtItsBearing) {
-  PersonIdentities ids({.gate_deg = 10.0, .range_ratio_max = 1.6});
-  ids.on_faces({person(1, 0.0, 1.0)}, {{7, 0.0, ann()}}, 1.0);
-  ids.retain({}, 2.0);  // ann came so close that the laser lost her legs
-  ids.on_faces({person(2, 36.0, 2.1)}, {}, 2.0);  // someone new, 2.1 m away
-  // Her body, 0.6 m away by its size, at the bearing of person 2.
-  BodyClaim near{11, 38.0, 0.9, 0.6};
-  ids.on_bodies({person(2, 36.0, 2.1)}, {near}, 2.0);
-  EXPECT_FALSE(ids.find(2)->identity);
-  // At a range that agrees, it is hers (a track born since hers ended).
-  BodyClaim far{11, 38.0, 0.9, 1.8};
-  ids.on_bodies({person(2, 36.0, 2.1)}, {far}, 2.2);
-  ASSERT_TRUE(ids.find(2)->identity);
-  EXPECT_EQ(ids.find(2)->identity->name, "ann");
-}
-
 TEST(BodyEvidence, ClaimsTheLearnedBodyWithoutItsFaceAndNotSomeoneElses) {
   const Wearer a{80, {40, 30, 160}, {130, 80, 40}}, b{240, {60, 160, 60}, {30, 30, 30}};
   BodyEvidence evidence;
@@ -196,10 +180,6 @@ TEST(BodyEvidence, TwoBodiesInTheLearnedClothesClaimNothing) {
   const auto beside = evidence.claims(people::bin_colours(frame({{80, a.shirt, a.trousers}, {240, {60, 160, 60}, {30, 30, 30}}})), camera, {});
   ASSERT_EQ(beside.size(), 1u);
   EXPECT_NEAR(beside[0].bearing_deg, people::camera_bearing_deg(80, 320, 48.8, 0.0), 3.0);
-  // Its range is judged by the body's size, as that of the 20-pixel face the body was learnt under.
-  ASSERT_TRUE(beside[0].range_m);
-  const double face_range = people::camera_range_m(20.0, 320, 48.8, 0.16);
-  EXPECT_NEAR(*beside[0].range_m, face_range, 0.3 * face_range);
 }
 
 }  // namespace

@@ -1,7 +1,5 @@
 #include <minder/server/people/body_evidence.hpp>
 
-#include <minder/core/people/camera_bearing.hpp>
-
 #include <algorithm>
 
 namespace minder::server {
@@ -31,11 +29,7 @@ std::vector<BodyClaim> BodyEvidence::claims(const people::BinnedImage& image, co
     std::vector<people::BodySighting> theirs;  // the sightings identify() gives to k, most similar first
     for (const auto& s : people::find_bodies(image, *known[k], camera, params_.search, params_.appearance, params_.geometry))
       if (people::identify(people::describe(image, s.box, params_.appearance), known, params_.identify) == k) theirs.push_back(s);
-    if (theirs.empty() || rivalled(theirs)) continue;
-    const auto& best = theirs.front();
-    const double face_px = people::face_above(best.box, params_.geometry).width;
-    out.push_back({ids[k], best.bearing_deg, best.similarity,
-                   people::camera_range_m(face_px, camera.width, camera.hfov_deg, params_.face_width_m)});
+    if (!theirs.empty() && !rivalled(theirs)) out.push_back({ids[k], theirs.front().bearing_deg, theirs.front().similarity});
   }
   return out;
 }

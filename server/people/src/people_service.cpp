@@ -51,8 +51,7 @@ std::optional<PersonIdentity> identity_of(const core::Identity& i) {
 struct PeopleService::Impl {
   Impl(const net::any_io_executor& pool, PeopleSettings s, DevicesSource d, std::shared_ptr<api::Broadcaster> b)
       : strand(net::make_strand(pool)), timer(strand), settings(std::move(s)), devices(std::move(d)),
-        broadcaster(std::move(b)), identities(settings.people.identity),
-        body(BodyEvidenceParams{.face_width_m = settings.people.identity.face_width_m}), body_on(settings.people.body_appearance) {}
+        broadcaster(std::move(b)), identities(settings.people.identity), body_on(settings.people.body_appearance) {}
 
   double now_s() const { return std::chrono::duration<double>(Clock::now() - epoch).count(); }
 
@@ -254,7 +253,6 @@ void PeopleService::configure(const PeopleSettings& settings) {
     const bool enabled_changed = settings.people.enabled != i.settings.people.enabled;
     i.settings = settings;
     i.identities.set_params(settings.people.identity);
-    i.body.set_face_width_m(settings.people.identity.face_width_m);
     if (enabled_changed) i.devices_seen.reset();  // the next poll starts over (or reports "off")
   });
 }

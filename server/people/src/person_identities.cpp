@@ -85,11 +85,8 @@ void PersonIdentities::on_bodies(const std::vector<PersonAt>& people, const std:
   for (auto& [id, s] : states_) s.body_confirmed_now = false, s.body_seen_elsewhere = false;
   std::set<int> taken;
   for (const auto& claim : claims) {
-    // A person the body could be: within the gate, at a range that agrees (as for faces: the body
-    // of someone near whose legs the laser missed is not the person standing behind them).
-    const auto fits = [&](const PersonAt& p) {
-      return bearing_gap_deg(claim.bearing_deg, bearing_deg_of(p.position)) <= params_.gate_deg &&
-             ranges_agree(claim.range_m, p.position, params_.range_ratio_max);
+    const auto fits = [&](const PersonAt& p) {  // a person the body could be
+      return bearing_gap_deg(claim.bearing_deg, bearing_deg_of(p.position)) <= params_.gate_deg;
     };
     // A body several people could be (one passing before another) is, like such a face, evidence
     // for none of them: it gives, confirms and takes no identity.

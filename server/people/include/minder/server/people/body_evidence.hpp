@@ -13,7 +13,6 @@
 
 #include <cstdint>
 #include <map>
-#include <optional>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -32,9 +31,6 @@ struct BodyClaim {
   std::int64_t person_id = 0;
   double bearing_deg = 0.0;  // robot frame, counter-clockwise positive
   double similarity = 0.0;
-  // From the camera, judged by the body's size: the range of a face of face_width_m as wide as
-  // the face box the body lies below (core::people::face_above). Empty: unknown.
-  std::optional<double> range_m{};
 };
 
 struct BodyEvidenceParams {
@@ -43,7 +39,6 @@ struct BodyEvidenceParams {
   core::people::LearningParams learning{};
   core::people::BodySearchParams search{};
   core::people::IdentifyParams identify{};
-  double face_width_m = 0.16;  // people.face_width_m: a claim's range from its body's size
 };
 
 class BodyEvidence {
@@ -57,7 +52,6 @@ class BodyEvidence {
   [[nodiscard]] std::vector<BodyClaim> claims(const core::people::BinnedImage& image, const core::people::CameraView& camera,
                                               const std::vector<NamedFace>& faces) const;
   [[nodiscard]] const BodyEvidenceParams& params() const { return params_; }
-  void set_face_width_m(double metres) { params_.face_width_m = metres; }  // people.face_width_m changed
   [[nodiscard]] bool knows(std::int64_t person_id) const;  // a ready model
 
  private:

@@ -12,8 +12,7 @@
 //   - the same identity is confirmed on another person (one person has one body), or
 //   - no face has confirmed it for `identity_hold_s`.
 // Body appearance (on_bodies(), after on_faces() of the same frame) is evidence for the people no
-// face is paired with: a body claimed as a person's identity (BodyEvidence) at their bearing and
-// range (judged by the body's size, within range_ratio_max as for faces)
+// face is paired with: a body claimed as a person's identity (BodyEvidence) at their bearing
 // re-confirms that identity, or gives it back to a person holding none when no one else holds
 // it — only to the person who last carried it (a face called it a stranger) or to a laser
 // track born since it was lost (the track that carried it ended in an occlusion) nearer the
