@@ -26,7 +26,7 @@ struct IdentityParams {
 struct PeopleParams {
   bool enabled = true;            // runs whenever a laser is configured
   IdentityParams identity;
-  bool body_appearance = true;    // clothes as identity evidence (body_evidence.hpp)
+  bool body_appearance = false;   // clothes as identity evidence (body_evidence.hpp)
   double max_rate_hz = 10.0;      // `persons` messages per second at most
   // How often the strand looks for a new scan: well under the fastest scanner's period (10 Hz).
   std::chrono::milliseconds poll_period{20};
