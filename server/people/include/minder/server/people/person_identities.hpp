@@ -17,12 +17,11 @@
 // it — only to the person who last carried it (a face called it a stranger) or to a laser
 // track born since it was lost (the track that carried it ended in an occlusion) nearer the
 // carrier's last position than anyone else's then, never to a person the laser tracked apart
-// from its carrier all along; a body claimed as anyone else's
-// drops the person's identity. A body claimed as an identity another person carries gives that
-// identity to nobody and marks the carrier (body_seen_elsewhere, unless a face confirms the
-// carrier on the same frame): its track may have passed to someone else (IdentityDoubt). A claim
-// within the gate of more than one person (with a face or not) changes nothing, as such a face
-// does: it could be either body.
+// from its carrier all along; a body claimed as anyone else's drops the person's identity. A
+// body claimed as an identity another person carries gives that identity to nobody and marks the
+// carrier (body_seen_elsewhere, unless a face confirms the carrier on the same frame): its track
+// may have passed to someone else (IdentityDoubt). A claim within the gate of more than one
+// person (with a face or not) changes nothing, as such a face does: it could be either body.
 //
 // Bearings: degrees, 0 ahead, counter-clockwise (left) positive, from the robot; positions in the
 // robot's frame (x ahead, y left), metres. Times in seconds on one monotonic clock of the caller.
