@@ -67,14 +67,47 @@ TEST(BodyIdentities, NewTrackAfterAnOcclusionTakesTheIdentityBackOnlyIfNobodyHol
   PersonIdentities ids({.gate_deg = 10.0});
   ids.on_faces({person(1, 0.0), person(3, 40.0)}, {{7, 0.0, ann()}, {8, 40.0, bob()}}, 1.0);
   ids.retain({3}, 2.0);  // ann's laser track ended behind someone
-  ids.on_faces({person(2, 5.0), person(3, 40.0)}, {}, 3.0);
-  ids.on_bodies({person(2, 5.0), person(3, 40.0)}, {claim(11, 6.0), claim(12, 5.0)}, 3.0);
-  ASSERT_TRUE(ids.find(2)->identity);
-  EXPECT_EQ(ids.find(2)->identity->name, "ann");
-  EXPECT_EQ(ids.find(2)->identity->role, core::Role::master);
-  // bob's body claimed near person 2 as well: person 2 was taken by the first claim, and bob is
+  ids.on_faces({person(4, 5.0), person(3, 40.0)}, {}, 3.0);
+  ids.on_bodies({person(4, 5.0), person(3, 40.0)}, {claim(11, 6.0), claim(12, 5.0)}, 3.0);
+  ASSERT_TRUE(ids.find(4)->identity);
+  EXPECT_EQ(ids.find(4)->identity->name, "ann");
+  EXPECT_EQ(ids.find(4)->identity->role, core::Role::master);
+  // bob's body claimed near person 4 as well: person 4 was taken by the first claim, and bob is
   // still held by person 3, so nothing changes for either.
   EXPECT_EQ(ids.find(3)->identity->name, "bob");
+}
+
+TEST(BodyIdentities, ABodyGivesTheIdentityBackOnlyToItsLastCarrierOrATrackBornSince) {
+  PersonIdentities ids({.gate_deg = 10.0, .stranger_votes = 3});
+  const std::vector both{person(1, 0.0), person(2, 30.0)};
+  ids.on_faces(both, {{7, 0.0, ann()}}, 1.0);
+  // Her face in profile is called a stranger: person 1 no longer carries her identity.
+  ids.on_faces(both, {{7, 0.0, std::nullopt, 3}}, 2.0);
+  ASSERT_FALSE(ids.find(1)->identity);
+  ids.on_faces(both, {}, 2.1);
+  // Whom her clothes, at each of two bearings in turn, give her identity to.
+  const auto given_to = [&](const std::vector<PersonAt>& people, double first, double second, double t) {
+    std::vector<int> out;
+    for (const double bearing : {first, second}) {
+      ids.on_bodies(people, {claim(11, bearing)}, t += 0.2);
+      for (const auto& p : people)
+        if (const auto* s = ids.find(p.id); s && s->identity && s->identity->name == "ann") out.push_back(p.id);
+    }
+    return out;
+  };
+  // On person 2, tracked apart from her all along (a stranger dressed alike): nobody; then on
+  // person 1: hers again.
+  EXPECT_EQ(given_to(both, 30.0, 1.0, 2.1), (std::vector<int>{1}));
+  // Her track ends behind person 2: person 2 still cannot take her identity, a track born since can.
+  ids.retain({2}, 3.0);
+  const std::vector later{person(2, 30.0), person(5, 2.0)};
+  ids.on_faces(later, {}, 3.1);
+  EXPECT_EQ(given_to(later, 30.0, 2.0, 3.1), (std::vector<int>{5}));
+  // Both tracks end: of the two born since, the one where person 2 stood is person 2 again.
+  ids.retain({}, 4.0);
+  const std::vector reborn{person(6, 31.0), person(7, 1.0)};
+  ids.on_faces(reborn, {}, 4.1);
+  EXPECT_EQ(given_to(reborn, 31.0, 1.0, 4.1), (std::vector<int>{7}));
 }
 
 TEST(BodyIdentities, FacesWinAndClaimsOutsideTheGateOrOfUnknownIdentitiesDoNothing) {
@@ -84,6 +117,27 @@ TEST(BodyIdentities, FacesWinAndClaimsOutsideTheGateOrOfUnknownIdentitiesDoNothi
   EXPECT_EQ(ids.find(1)->identity->name, "ann");  // paired with a face: the body claim is ignored
   EXPECT_FALSE(ids.find(2)->identity);            // 99 was never named by a face
   EXPECT_FALSE(ids.find(2)->body_confirmed_now);
+}
+
+TEST(BodyIdentities, AClaimWithinTheGateOfTwoPeopleChangesNoIdentity) {
+  PersonIdentities ids({.gate_deg = 10.0});
+  ids.on_faces({person(1, 0.0), person(2, 40.0)}, {{7, 0.0, ann()}}, 1.0);
+  ids.on_faces({person(1, 0.0), person(2, 6.0)}, {}, 2.0);  // she turned away; someone passes beside her
+  ids.on_bodies({person(1, 0.0), person(2, 6.0)}, {claim(11, 1.0)}, 2.0);
+  EXPECT_FALSE(ids.find(1)->body_confirmed_now);  // either body could be ann's
+  ids.on_bodies({person(1, 0.0), person(2, 6.0)}, {claim(12, 1.0)}, 2.2);
+  ASSERT_TRUE(ids.find(1)->identity);  // and either could be bob's
+  EXPECT_EQ(ids.find(1)->identity->name, "ann");
+  // Ann's track ended; her clothes between two new tracks give her identity to neither.
+  ids.retain({}, 3.0);
+  ids.on_faces({person(3, -20.0), person(4, -26.0)}, {}, 3.0);
+  ids.on_bodies({person(3, -20.0), person(4, -26.0)}, {claim(11, -23.0)}, 3.0);
+  EXPECT_FALSE(ids.find(3)->identity);
+  EXPECT_FALSE(ids.find(4)->identity);
+  // One of them walks clear of the other's bearing: it is hers again.
+  ids.on_bodies({person(3, -20.0), person(4, -40.0)}, {claim(11, -21.0)}, 3.2);
+  ASSERT_TRUE(ids.find(3)->identity);
+  EXPECT_EQ(ids.find(3)->identity->name, "ann");
 }
 
 TEST(BodyEvidence, ClaimsTheLearnedBodyWithoutItsFaceAndNotSomeoneElses) {
@@ -110,6 +164,22 @@ TEST(BodyEvidence, ClaimsTheLearnedBodyWithoutItsFaceAndNotSomeoneElses) {
   EXPECT_EQ(with_face[0].person_id, 12);
   // Only a stranger in view: no claim.
   EXPECT_TRUE(evidence.claims(people::bin_colours(frame({{160, {200, 60, 200}, {120, 160, 170}}})), camera, {}).empty());
+}
+
+TEST(BodyEvidence, TwoBodiesInTheLearnedClothesClaimNothing) {
+  const Wearer a{80, {40, 30, 160}, {130, 80, 40}};
+  BodyEvidence evidence;
+  for (int i = 0; i < 4; ++i) evidence.learn(people::bin_colours(frame({{a.x + i, a.shirt, a.trousers}})), {{11, face_at(a.x + i)}});
+  ASSERT_TRUE(evidence.knows(11));
+  const people::CameraView camera{320, 48.8, 0.0};
+  // Her back alone: claimed.
+  ASSERT_EQ(evidence.claims(people::bin_colours(frame({{200, a.shirt, a.trousers}})), camera, {}).size(), 1u);
+  // Her back and a stranger nobody has learned, dressed as she is: either could be hers.
+  EXPECT_TRUE(evidence.claims(people::bin_colours(frame({{80, a.shirt, a.trousers}, {240, a.shirt, a.trousers}})), camera, {}).empty());
+  // Beside someone in other clothes she is claimed again, at her own bearing.
+  const auto beside = evidence.claims(people::bin_colours(frame({{80, a.shirt, a.trousers}, {240, {60, 160, 60}, {30, 30, 30}}})), camera, {});
+  ASSERT_EQ(beside.size(), 1u);
+  EXPECT_NEAR(beside[0].bearing_deg, people::camera_bearing_deg(80, 320, 48.8, 0.0), 3.0);
 }
 
 }  // namespace

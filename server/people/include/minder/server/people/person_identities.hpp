@@ -14,8 +14,14 @@
 // Body appearance (on_bodies(), after on_faces() of the same frame) is evidence for the people no
 // face is paired with: a body claimed as a person's identity (BodyEvidence) at their bearing
 // re-confirms that identity, or gives it back to a person holding none when no one else holds
-// it (the laser track that carried it ended in an occlusion); a body claimed as anyone else's
-// drops the person's identity.
+// it — only to the person who last carried it (a face called it a stranger) or to a laser
+// track born since it was lost (the track that carried it ended in an occlusion) nearer the
+// carrier's last position than anyone else's then, never to a person the laser tracked apart
+// from its carrier all along; a body claimed as anyone else's drops the person's identity. A
+// body claimed as an identity another person carries gives that identity to nobody and marks the
+// carrier (body_seen_elsewhere, unless a face confirms the carrier on the same frame): its track
+// may have passed to someone else (IdentityDoubt). A claim within the gate of more than one
+// person (with a face or not) changes nothing, as such a face does: it could be either body.
 //
 // Bearings: degrees, 0 ahead, counter-clockwise (left) positive, from the robot; positions in the
 // robot's frame (x ahead, y left), metres. Times in seconds on one monotonic clock of the caller.
@@ -56,11 +62,14 @@ struct PersonAt {
 };
 
 struct PersonIdentityState {
+  Eigen::Vector2d born_at{0.0, 0.0};       // where on_faces() first had the person
+  Eigen::Vector2d position{0.0, 0.0};      // ... and where on the latest frame
   std::optional<int> face_track;           // the face paired with the person on the latest frame
   std::optional<PersonIdentity> identity;  // carried from a face
   double confirmed_t = 0.0;                // when a face (or the body) last showed that identity
   bool confirmed_now = false;              // the face paired on the latest frame showed it
   bool body_confirmed_now = false;         // the latest on_bodies() claims showed it
+  bool body_seen_elsewhere = false;        // ... or showed its body on another person (no face here now)
 };
 
 struct BodyClaim;
@@ -90,9 +99,24 @@ class PersonIdentities {
   void set_params(const IdentityParams& params) { params_ = params; }
 
  private:
+  // Where an identity went when it left its carrier for nobody (a dropping face or body, the
+  // hold, the track's end): the carrier, and the newest person the laser tracked then.
+  struct Lost {
+    int carrier = 0;
+    int newest_then = 0;
+    Eigen::Vector2d where{0.0, 0.0};       // the carrier's last position
+    std::vector<Eigen::Vector2d> others;  // everyone else's then
+  };
+  void lose(int person, PersonIdentityState& s);  // s (person's) no longer carries its identity
+  // Whether a body may give `identity` back to `person`: its last carrier, or a track born
+  // since it was lost (person ids grow) nearer where the carrier was last than where anyone
+  // else was then; never someone the laser tracked apart all along.
+  [[nodiscard]] bool may_take_back(int person, std::int64_t identity) const;
+
   IdentityParams params_;
   std::map<int, PersonIdentityState> states_;
   std::map<std::int64_t, PersonIdentity> named_;  // every identity a face has shown, as last shown
+  std::map<std::int64_t, Lost> lost_;            // identities nobody carries, since a face last gave them
 };
 
 }  // namespace minder::server
