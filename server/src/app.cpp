@@ -36,7 +36,9 @@
 #include <minder/server/people/people_service.hpp>
 #include <minder/server/people/persons_routes.hpp>
 #include <minder/server/pipeline_factory.hpp>
+#include <minder/server/replay/recorded_gallery.hpp>
 #include <minder/server/replay/replay_inputs.hpp>
+#include <minder/server/scratch_directory.hpp>
 #include <minder/server/scene_watcher.hpp>
 #include <minder/server/sim/sim_household.hpp>
 #include <minder/server/sim/sim_rig.hpp>
@@ -113,7 +115,13 @@ struct App::Impl {
     router->set_access(access_rules(c, network));
     EnrolmentParams ep = enrolment_params(*typed, services);
     ep.retrain_nice = gallery_work_nice;
-    enrolment = std::make_unique<Enrolment>(options.data_dir / "gallery.sqlite", trained_models, ep,
+    // A replay recognises with the recording's gallery; its enrolments go to a throw-away one.
+    if (options.replay) {
+      recorded_gallery = std::make_unique<RecordedGallery>(options.replay->gallery);
+      replay_scratch = std::make_unique<ScratchDirectory>("minder-replay-gallery");
+    }
+    const auto database = replay_scratch ? replay_scratch->path() / "gallery.sqlite" : options.data_dir / "gallery.sqlite";
+    enrolment = std::make_unique<Enrolment>(database, trained_models, ep,
                                             [this](const core::recognize::TrainingOutcome& outcome) { on_trained(outcome); });
     sampler = std::make_unique<TrackSampler>(*enrolment);
     strangers = std::make_unique<StrangerBook>(*enrolment, typed->recognition.strangers);
@@ -121,7 +129,7 @@ struct App::Impl {
         build_pipeline(*typed, services), &corrections,
         std::vector<FrameProcessor::Observer>{[this](const core::Frame& f, const core::FrameResult& r) { sampler->on_frame(f, r); },
                                               [this](const core::Frame& f, const core::FrameResult& r) { strangers->on_frame(f, r); }},
-        ModelFeed{trained_models, services.models});
+        ModelFeed{recorded_gallery ? recorded_models : trained_models, services.models});
     loop = std::make_unique<PerceptionLoop>(pool.get_executor(), [this](CapturedFrame& f) { process(f); });
     add_system_routes(*router, AppServices{config, control, [this] { return health(); }, [this] { return status(); },
                                            [this] { return latest.tracks(); }, [this] { return latest.attention(); },
@@ -173,6 +181,7 @@ struct App::Impl {
   // broadcaster, the recorder, the frame encoder.
   void process(CapturedFrame& cf) {
     frame_captured = cf.captured;
+    if (recorded_gallery) recorded_gallery->advance_to(cf.frame.seq, *recorded_models);
     const FrameOutcome outcome = processor->process(cf.frame);
     const core::FrameResult& r = outcome.result;
     stats.on_processed(r, std::chrono::steady_clock::now());
@@ -484,8 +493,12 @@ struct App::Impl {
   std::unique_ptr<api::HttpServer> server;
   PerceptionStats stats;
   PipelineServices services;  // perception strand only, except the thread-safe shared parts
-  // Where the retrainer stores; the processor hands each new model to services.models between frames.
+  // Where the retrainer stores; the processor hands each new model to services.models between
+  // frames. A replay's processor reads recorded_models instead, which recorded_gallery sets from
+  // the frame's seq (perception strand only), and the retrainer trains the throw-away gallery.
   std::shared_ptr<core::recognize::ModelHolder> trained_models = std::make_shared<core::recognize::ModelHolder>();
+  std::shared_ptr<core::recognize::ModelHolder> recorded_models = std::make_shared<core::recognize::ModelHolder>();
+  std::unique_ptr<RecordedGallery> recorded_gallery;  // --replay only
   std::unique_ptr<PerceptionLoop> loop;
   std::atomic<std::shared_ptr<hw::Devices>> devices;
   // The control loop's strand runs on a thread of its own: no perception, enrolment or request can
@@ -500,6 +513,7 @@ struct App::Impl {
   std::unique_ptr<SceneWatcher> scene;
   LatestFrame latest;  // the REST snapshots of the newest frame
   TrackCorrections corrections;
+  std::unique_ptr<ScratchDirectory> replay_scratch;  // --replay: the enrolment's gallery; outlives it
   std::unique_ptr<Enrolment> enrolment;
   std::unique_ptr<TrackSampler> sampler;
   std::unique_ptr<StrangerBook> strangers;  // after the enrolment it writes to: destroyed first

@@ -1,8 +1,5 @@
 #include <minder/eval/follow_run.hpp>
 
-#include <stdlib.h>
-
-#include <filesystem>
 #include <stdexcept>
 #include <thread>
 
@@ -17,6 +14,7 @@
 #include <minder/server/frame_processor.hpp>
 #include <minder/server/people/people_service.hpp>
 #include <minder/server/pipeline_factory.hpp>
+#include <minder/server/scratch_directory.hpp>
 #include <minder/server/sim/follow_metrics.hpp>
 #include <minder/server/sim/sim_household.hpp>
 #include <minder/server/sim/sim_rig.hpp>
@@ -36,20 +34,6 @@ struct IoThread {
     work.reset();
     ioc.stop();
     thread.join();
-  }
-};
-
-// A scratch data directory for the run's gallery, removed afterwards.
-struct TempDir {
-  std::filesystem::path path;
-  TempDir() {
-    std::string tmpl = (std::filesystem::temp_directory_path() / "minder-follow-XXXXXX").string();
-    if (::mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("follow: cannot create a temporary directory");
-    path = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path, ignored);
   }
 };
 
@@ -74,7 +58,7 @@ FollowRunResult run_follow(const FollowRunParams& params) {
   const Config c = run_config(params);
   const SimConfig& sc = c.sim;
   IoThread io;
-  const TempDir dir;
+  const ScratchDirectory dir("minder-follow");  // the household's gallery
   auto rig = SimRig::create(sc, io.ioc.get_executor());
   rig->set_lockstep(true);
   auto& devices = *rig->devices();
@@ -84,7 +68,7 @@ FollowRunResult run_follow(const FollowRunParams& params) {
   PipelineServices services;
   FrameProcessor processor(build_pipeline(c, services));
   const EnrolmentParams ep = enrolment_params(c, services);
-  Enrolment enrolment(dir.path / "gallery.sqlite", services.models, ep);
+  Enrolment enrolment(dir.path() / "gallery.sqlite", services.models, ep);
   (void)enrol_household(rig->camera(), rig->robot().world(), sc.seed, enrolment, friends_enrolled_in(params.scenario));
   enrolment.wait_idle();
   if (!services.models->load()) throw std::runtime_error("follow: the household's recogniser did not train");

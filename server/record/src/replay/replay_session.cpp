@@ -9,6 +9,7 @@
 #include <minder/server/control/control_loop.hpp>
 #include <minder/server/pipeline_factory.hpp>
 #include <minder/server/record/device_view.hpp>
+#include <minder/server/replay/recorded_gallery.hpp>
 #include <minder/server/frame_messages.hpp>
 #include <minder/server/frame_processor.hpp>
 
@@ -50,7 +51,7 @@ ReplaySummary replay_recording(const Recording& recording, const ReplayOptions& 
   // ModelFeed, which applies each snapshot from the frame the live run first used it on.
   auto recorded_models = std::make_shared<core::recognize::ModelHolder>();
   FrameProcessor processor(build_pipeline(*config, services), nullptr, {}, ModelFeed{recorded_models, services.models});
-  auto snapshot = recording.gallery.begin();
+  RecordedGallery gallery(recording.gallery);
 
   std::shared_ptr<ReplayDeviceView> view;
   boost::asio::thread_pool control_thread(1);  // the control loop's strand runs here; outlives the loop
@@ -69,8 +70,7 @@ ReplaySummary replay_recording(const Recording& recording, const ReplayOptions& 
   const auto origin = std::chrono::steady_clock::now();
   for (const auto& rf : recording.frames) {
     if (options.pacing == hw::ReplayPacing::recorded) std::this_thread::sleep_until(origin + std::chrono::nanoseconds(rf.t_ns));
-    for (; snapshot != recording.gallery.end() && snapshot->from_seq <= rf.seq; ++snapshot)
-      recorded_models->store(load_gallery_model(*snapshot));
+    gallery.advance_to(rf.seq, *recorded_models);
     core::Frame frame{rf.seq, rf.t, load_frame(rf)};
     const FrameOutcome outcome = processor.process(frame);
     json decision = nullptr;
