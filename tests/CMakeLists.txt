@@ -119,6 +119,7 @@ minder_test_links(server
   recording_errors minder::record
   replay minder::record
   replay_expect minder::record
+  recorded_gallery minder::record
   replay_robot minder::record
   session_recorder minder::record
   sim_golden minder::record

@@ -24,6 +24,7 @@
 #include <minder/server/frame_capture.hpp>
 #include <minder/server/frame_encoder.hpp>
 #include <minder/server/frame_messages.hpp>
+#include <minder/server/frame_path.hpp>
 #include <minder/server/frame_processor.hpp>
 #include <minder/server/frame_sink.hpp>
 #include <minder/server/periodic_topics.hpp>
@@ -108,9 +109,6 @@ struct App::Impl {
       };
       recorder = std::make_unique<SessionRecorder>(std::move(record), c);
     }
-    sinks = {&latest, &broadcast_sink};
-    if (recorder) sinks.push_back(recorder.get());
-    sinks.push_back(&encoder_sink);
     if (auto level = parse_log_level(c["log_level"].get<std::string>())) set_log_level(*level);
     router->set_access(access_rules(c, network));
     EnrolmentParams ep = enrolment_params(*typed, services);
@@ -130,6 +128,12 @@ struct App::Impl {
         std::vector<FrameProcessor::Observer>{[this](const core::Frame& f, const core::FrameResult& r) { sampler->on_frame(f, r); },
                                               [this](const core::Frame& f, const core::FrameResult& r) { strangers->on_frame(f, r); }},
         ModelFeed{recorded_gallery ? recorded_models : trained_models, services.models});
+    std::vector<FrameSink*> sinks{&stats_sink, &latest, &broadcast_sink};
+    if (recorder) sinks.push_back(recorder.get());
+    sinks.push_back(&encoder_sink);
+    frame_path = std::make_unique<FramePath>(
+        *processor, std::move(sinks), [this](const core::Frame& f, const FrameOutcome& out) { return decide(f, out); },
+        [this](std::vector<StreamMessage>& messages) { number_events(messages); });
     loop = std::make_unique<PerceptionLoop>(pool.get_executor(), [this](CapturedFrame& f) { process(f); });
     add_system_routes(*router, AppServices{config, control, [this] { return health(); }, [this] { return status(); },
                                            [this] { return latest.tracks(); }, [this] { return latest.attention(); },
@@ -176,26 +180,28 @@ struct App::Impl {
 
   // ---- perception strand ------------------------------------------------------------------
 
-  // The frame path: FrameProcessor, the control loop's decision, then the frame's stream messages
-  // (FrameMessages, the events numbered by the event log) to every sink — the REST snapshots, the
-  // broadcaster, the recorder, the frame encoder.
+  // The frame path (FramePath): FrameProcessor, the laser people and the control loop's
+  // decision, the frame's stream messages with the events numbered by the event log, then every
+  // sink — the statistics, the REST snapshots, the broadcaster, the recorder, the frame encoder.
   void process(CapturedFrame& cf) {
     frame_captured = cf.captured;
     if (recorded_gallery) recorded_gallery->advance_to(cf.frame.seq, *recorded_models);
-    const FrameOutcome outcome = processor->process(cf.frame);
-    const core::FrameResult& r = outcome.result;
-    stats.on_processed(r, std::chrono::steady_clock::now());
-    metrics.on_frame(r);
-    people->on_frame(r, cf.frame.image);
-    json control_message = nullptr;
-    if (auto c = robot_control.load()) control_message = c->loop.decide(r);
-    std::vector<StreamMessage> messages = messages_of_frame.of(outcome, control_message);
+    const FrameOutcome outcome = frame_path->run(cf.frame);
+    publish_devices_and_status(outcome.result);
+    stats.on_published(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cf.captured).count());
+  }
+
+  // The frame path's control step: the laser people see the face tracks, then the control loop
+  // (when one runs) decides.
+  json decide(const core::Frame& f, const FrameOutcome& outcome) {
+    people->on_frame(outcome.result, f.image);
+    const auto rc = robot_control.load();
+    return rc ? rc->loop.decide(outcome.result) : json(nullptr);
+  }
+
+  void number_events(std::vector<StreamMessage>& messages) {
     for (auto& m : messages)
       if (m.topic == "events") m.body = events.append(std::move(m.body));
-    const ProcessedFrame processed{cf.frame, outcome, messages};
-    for (FrameSink* sink : sinks) sink->on_frame(processed);
-    publish_devices_and_status(r);
-    stats.on_published(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cf.captured).count());
   }
 
   void broadcast(const ProcessedFrame& f) {
@@ -527,7 +533,6 @@ struct App::Impl {
   BackgroundQueue gallery_work{gallery_queue_capacity, gallery_work_nice};
   BackgroundQueue gallery_reads{gallery_queue_capacity, 0};
   std::unique_ptr<FrameProcessor> processor;  // perception strand only; observes the sampler and strangers
-  FrameMessages messages_of_frame;            // perception strand only
   EventLog events;
   std::unique_ptr<MqttLink> mqtt;    // fed by the broadcaster's tap; stopped in App::stop
   PeriodicTopics periodic_topics;    // perception strand only
@@ -535,9 +540,13 @@ struct App::Impl {
   std::chrono::steady_clock::time_point started;
   std::atomic<bool> stopping{false};
   std::unique_ptr<SessionRecorder> recorder;  // --record; frames from the perception strand
+  FunctionSink stats_sink{[this](const ProcessedFrame& f) {
+    stats.on_processed(f.outcome.result, std::chrono::steady_clock::now());
+    metrics.on_frame(f.outcome.result);
+  }};
   FunctionSink broadcast_sink{[this](const ProcessedFrame& f) { broadcast(f); }};
   FunctionSink encoder_sink{[this](const ProcessedFrame& f) { frames.offer(f.frame, f.outcome.result, frame_captured); }};
-  std::vector<FrameSink*> sinks;  // set in the constructor, then only read (perception strand)
+  std::unique_ptr<FramePath> frame_path;  // perception strand only; over the processor and the sinks above
   std::atomic<bool> finished{false};          // on_finished has been called
 };
 

@@ -1,13 +1,15 @@
 // The one frame path: FrameProcessor applies the user's corrections before the observers see the
 // frame and reports which identities changed; FrameMessages makes every stream message of the
 // frame in its documented order, the control message stamped with the frame's seq and t; the
-// recorded topics are those a replay reproduces; with a ModelFeed a trained model reaches the
+// recorded topics are those a replay reproduces; FramePath runs the processor, the control step,
+// the messages and their finishing, then every sink in order; with a ModelFeed a trained model reaches the
 // pipeline only between frames, and the first frame recognised with it says so.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
 #include <minder/server/frame_messages.hpp>
+#include <minder/server/frame_path.hpp>
 #include <minder/server/frame_processor.hpp>
 
 namespace minder::server {
@@ -124,6 +126,42 @@ TEST(FrameProcessor, HandsATrainedModelToThePipelineBetweenFramesAndNamesTheFirs
   EXPECT_EQ(processor.process(frame(2)).new_model, next);
   EXPECT_EQ(processor.process(frame(3)).new_model, nullptr);
   EXPECT_EQ(seen, (std::vector<const void*>{first.get(), first.get(), next.get(), next.get()}));
+}
+
+TEST(FramePath, DecidesOnTheProcessedFrameThenHandsTheFinishedMessagesToEverySinkInOrder) {
+  FrameProcessor processor(one_face());
+  std::vector<std::string> calls;
+  std::vector<json> controls;
+  FunctionSink first([&](const ProcessedFrame& f) {
+    calls.push_back("first");
+    controls.push_back(control_message(f.messages));
+    EXPECT_EQ(f.frame.seq, f.outcome.result.seq);
+    for (const auto& m : f.messages) {
+      if (m.topic != "events") continue;
+      EXPECT_TRUE(m.body.contains("id")) << "a sink saw an event before the finishing step";
+    }
+  });
+  FunctionSink second([&](const ProcessedFrame&) { calls.push_back("second"); });
+  FramePath path(
+      processor, {&first, &second},
+      [&](const core::Frame& f, const FrameOutcome& o) {
+        calls.push_back("control");
+        EXPECT_EQ(o.result.tracks.size(), 1u);  // decides on the processed frame
+        return f.seq == 2 ? json{{"type", "control"}, {"state", "following"}} : json(nullptr);
+      },
+      [&](std::vector<StreamMessage>& ms) {
+        calls.push_back("finish");
+        for (auto& m : ms)
+          if (m.topic == "events") m.body["id"] = 1;
+      });
+  (void)path.run(frame(1));
+  const FrameOutcome out = path.run(frame(2));
+  EXPECT_EQ(out.identity_changed.size(), 1u);
+  EXPECT_EQ(calls, (std::vector<std::string>{"control", "finish", "first", "second", "control", "finish", "first", "second"}));
+  ASSERT_EQ(controls.size(), 2u);
+  EXPECT_TRUE(controls[0].is_null());  // no decision, no control message
+  EXPECT_EQ(controls[1]["state"], "following");
+  EXPECT_EQ(controls[1]["seq"], 2);
 }
 
 }  // namespace

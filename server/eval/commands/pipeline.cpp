@@ -4,10 +4,10 @@
 // with the naive baseline — the Haar frontal default cascade on every full frame and
 // nearest-box association — and timed frame by frame.
 //
-// Latency is frame in → decisions and stream messages out: the server's frame path
-// (FrameProcessor: Pipeline::run and the identity changes), the follow state machine and
-// controller, and the JSON of the frame's stream messages (FrameMessages, as minderd broadcasts
-// them, without a control loop). Frame reading
+// Latency is frame in → decisions and stream messages out, through the server's frame path
+// (FramePath): FrameProcessor (Pipeline::run and the identity changes), the follow state machine
+// and controller as its control step, FrameMessages (without a control message: no devices), and
+// a sink that serialises every message as minderd's broadcast does. Frame reading
 // and --scale resizing are outside every timing. --threads sets OpenCV's thread count, which the
 // core's per-track loops share with OpenCV's own parallel code (both pipeline and baseline).
 // --duration-s loops the sequence (frame time keeps increasing) for a long-run memory check.
@@ -25,7 +25,7 @@
 #include <minder/eval/track/metrics.hpp>
 #include <minder/eval/track/nearest_box_tracker.hpp>
 #include <minder/server/config/config.hpp>
-#include <minder/server/frame_messages.hpp>
+#include <minder/server/frame_path.hpp>
 #include <minder/server/frame_processor.hpp>
 #include <minder/server/perception_stats.hpp>
 #include <minder/server/pipeline_factory.hpp>
@@ -175,8 +175,23 @@ json run(const minder::eval::Args& args) {
                                        static_cast<std::size_t>(args.integer_or("gallery-people", 50)),
                                        static_cast<std::size_t>(args.integer_or("gallery-samples", 5))));
   minder::server::FrameProcessor processor(minder::server::build_pipeline(config, services));
-  minder::server::FrameMessages messages;
   FollowDecisions follow(config.control);
+  // The frame path as minderd runs it, timed at its steps: the control step starts when the
+  // processor is done, and the sink (which serialises the messages, as the broadcast does) ends
+  // the frame. The follow decision is made and timed but, with no devices, sends no message.
+  double control_start = 0.0, control_end = 0.0, end = 0.0;
+  minder::server::FunctionSink serialise([&](const minder::server::ProcessedFrame& f) {
+    std::size_t bytes = 0;
+    for (const auto& m : f.messages) bytes += m.body.dump().size();
+    (void)bytes;
+    end = now_ms(use_cpu_clock);
+  });
+  minder::server::FramePath server_path(processor, {&serialise}, [&](const core::Frame&, const minder::server::FrameOutcome& o) {
+    control_start = now_ms(use_cpu_clock);
+    (void)follow.step(o.result);
+    control_end = now_ms(use_cpu_clock);
+    return json(nullptr);
+  });
   core::DetectorParams haar;
   haar.method = core::DetectorMethod::haar;
   const auto baseline_detector = core::create_face_detector(haar);
@@ -201,16 +216,10 @@ json run(const minder::eval::Args& args) {
 
       const double cpu_start = now_ms(true);
       double start = now_ms(use_cpu_clock);
-      const minder::server::FrameOutcome outcome = processor.process(frame);
+      const minder::server::FrameOutcome outcome = server_path.run(frame);
       const core::FrameResult& result = outcome.result;
-      const double control_start = now_ms(use_cpu_clock);
-      const ctl::ControlOutput decision = follow.step(result);
-      const double message_start = now_ms(use_cpu_clock);
-      std::size_t bytes = 0;
-      for (const auto& m : messages.of(outcome, nullptr)) bytes += m.body.dump().size();
-      const double end = now_ms(use_cpu_clock);
       timed.cpu_ms += now_ms(true) - cpu_start;
-      const double control_ms = message_start - control_start, message_ms = end - message_start;
+      const double control_ms = control_end - control_start, message_ms = end - control_end;
       const double latency = end - start;
       timed.latency_ms.push_back(latency);
       timed.total_ms += latency;
@@ -223,8 +232,6 @@ json run(const minder::eval::Args& args) {
       timed.stage_ms["control"] += control_ms;
       timed.stage_ms["messages"] += message_ms;
       for (const auto& e : result.errors) std::cerr << "frame " << k << ": " << e << "\n";
-      (void)decision;
-      (void)bytes;
 
       // GT boxes are in pixels of the files; the frames were scaled.
       std::optional<cv::Rect2f> truth = pass == 0 && !gt.empty() ? minder::eval::gt_at(gt, gt_first, k) : std::nullopt;

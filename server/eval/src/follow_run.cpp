@@ -11,6 +11,7 @@
 #include <minder/server/config/config.hpp>
 #include <minder/server/control/control_loop.hpp>
 #include <minder/server/enrolment.hpp>
+#include <minder/server/frame_path.hpp>
 #include <minder/server/frame_processor.hpp>
 #include <minder/server/people/people_service.hpp>
 #include <minder/server/pipeline_factory.hpp>
@@ -87,22 +88,30 @@ FollowRunResult run_follow(const FollowRunParams& params) {
     const auto people = PeopleService::create(io.ioc.get_executor(), people_settings(c.people, c.control),
                                               [&rig] { return rig->devices(); }, std::make_shared<api::Broadcaster>());
     people->set_persons_sink([&loop](LaserPersons persons) { loop.on_persons(std::move(persons)); });
-    while (rig->robot().world().time() + dt / 2 < params.duration_s) {
-      auto frame = source->next();  // steps, settles (sensors at the world's time), renders
-      if (!frame) break;
-      const World w = rig->robot().world();
-      const HeadPose head = rig->robot().head();
-      const FrameOutcome outcome = processor.process(*frame);
-      const core::FrameResult& r = outcome.result;
-      people->on_frame(r, frame->image);
-      people->poll_now();  // its people reach the loop's strand before this frame's decision
-      const json decision = loop.decide(r);  // in step: the decision is made before the world moves on
+    // The world and the head as the frame was rendered: the metrics score the frame against them.
+    World w = rig->robot().world();
+    HeadPose head = rig->robot().head();
+    FunctionSink score([&](const ProcessedFrame& f) {
+      const core::FrameResult& r = f.outcome.result;
+      const json& decision = control_message(f.messages);
       metrics.observe(w, head, r, decision, dt);
       if (params.on_frame) {
         std::vector<std::optional<std::size_t>> who;
         for (const auto& t : r.tracks) who.push_back(metrics.person_in(w, head, t.box));
         params.on_frame(w, r, decision, who);
       }
+    });
+    FramePath path(processor, {&score}, [&](const core::Frame& f, const FrameOutcome& o) {
+      people->on_frame(o.result, f.image);
+      people->poll_now();  // its people reach the loop's strand before this frame's decision
+      return loop.decide(o.result);  // in step: the decision is made before the world moves on
+    });
+    while (rig->robot().world().time() + dt / 2 < params.duration_s) {
+      auto frame = source->next();  // steps, settles (sensors at the world's time), renders
+      if (!frame) break;
+      w = rig->robot().world();
+      head = rig->robot().head();
+      (void)path.run(*frame);
       rig->settle();  // the commands reach the simulators before the next step
     }
     people->stop();

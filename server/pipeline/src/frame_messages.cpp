@@ -35,4 +35,11 @@ bool recorded_topic(std::string_view topic) {
   return topic == "tracks" || topic == "identities" || topic == "attention" || topic == "control";
 }
 
+const json& control_message(const std::vector<StreamMessage>& messages) {
+  static const json none = nullptr;
+  for (const auto& m : messages)
+    if (m.topic == "control") return m.body;
+  return none;
+}
+
 }  // namespace minder::server

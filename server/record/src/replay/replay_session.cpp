@@ -10,7 +10,7 @@
 #include <minder/server/pipeline_factory.hpp>
 #include <minder/server/record/device_view.hpp>
 #include <minder/server/replay/recorded_gallery.hpp>
-#include <minder/server/frame_messages.hpp>
+#include <minder/server/frame_path.hpp>
 #include <minder/server/frame_processor.hpp>
 
 namespace minder::server {
@@ -65,22 +65,21 @@ ReplaySummary replay_recording(const Recording& recording, const ReplayOptions& 
     control = std::make_unique<ControlLoop>(control_thread.get_executor(), view, params);
   }
 
+  FramePath path(processor, {&sink}, [&control](const core::Frame&, const FrameOutcome& outcome) {
+    // Waits for the decision: the replay stays in step with the loop.
+    return control ? control->decide(outcome.result) : json(nullptr);
+  });
   ReplaySummary summary;
-  FrameMessages messages;
   const auto origin = std::chrono::steady_clock::now();
   for (const auto& rf : recording.frames) {
     if (options.pacing == hw::ReplayPacing::recorded) std::this_thread::sleep_until(origin + std::chrono::nanoseconds(rf.t_ns));
     gallery.advance_to(rf.seq, *recorded_models);
-    core::Frame frame{rf.seq, rf.t, load_frame(rf)};
-    const FrameOutcome outcome = processor.process(frame);
-    json decision = nullptr;
     if (control) {
+      // The frame's recorded device view answers the loop's questions on this frame.
       view->set_frame(rf.devices);
       for (std::size_t i = view->stalls(); i > 0; --i) control->perception_stalled();
-      decision = control->decide(outcome.result);  // waits for the decision: the replay stays in step with the loop
     }
-    const auto frame_messages = messages.of(outcome, decision);
-    sink.on_frame(ProcessedFrame{frame, outcome, frame_messages});
+    (void)path.run(core::Frame{rf.seq, rf.t, load_frame(rf)});
     ++summary.frames;
   }
   if (view) summary.device_divergences = view->divergences();

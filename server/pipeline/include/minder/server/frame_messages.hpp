@@ -39,4 +39,7 @@ class FrameMessages {
 // attention and control. Events are left out: they follow from those.
 [[nodiscard]] bool recorded_topic(std::string_view topic);
 
+// The body of the frame's `control` message, or null JSON when no control loop decided on it.
+[[nodiscard]] const nlohmann::json& control_message(const std::vector<StreamMessage>& messages);
+
 }  // namespace minder::server
