@@ -1,8 +1,8 @@
 // FrameProcessor — one camera frame through perception, the same for minderd, a replay and the
 // evaluations: the pipeline, then the user's corrections (TrackCorrections), then the observers
 // that read the frame with its answers (the enrolment samplers), then which tracks' identities
-// changed. Its FrameOutcome goes to StreamMessages, which makes the frame's stream messages for
-// every sink (broadcast, recording, replay output, evaluation).
+// changed. FramePath runs it first; its FrameOutcome goes on to FrameMessages, which makes the
+// frame's stream messages for every sink (broadcast, recording, replay output, evaluation).
 //
 // With a ModelFeed the recognition model changes only between frames: process() first hands the
 // newest trained model to the pipeline, and the outcome of the first frame recognised with it

@@ -1,10 +1,11 @@
-// FrameSink — where the frame path hands each processed frame: the frame, its FrameOutcome and
-// its stream messages (FrameMessages::of, the control loop's decision among them, the events
-// numbered), in frame order, from the thread that runs the frame path (minderd's perception
-// strand, a replay's or an evaluation's loop). minderd's sinks are the REST snapshots
-// (LatestFrame), the broadcaster, the recorder and the frame encoder; a replay's is what prints
-// or compares its messages. The control loop is not a sink: its decision is one of the frame's
-// messages, so it is made before them.
+// FrameSink — where the frame path (FramePath) hands each processed frame: the frame, its
+// FrameOutcome and its stream messages (FrameMessages::of, the control loop's decision among them,
+// in minderd the events numbered), in frame order, from the thread that runs the frame path
+// (minderd's perception strand, a replay's or an evaluation's loop). minderd's sinks are the
+// statistics, the REST snapshots (LatestFrame), the broadcaster, the recorder and the frame
+// encoder; a replay's is what prints or compares its messages; minder-eval follow's scores the
+// frame against the simulated world. The control loop is not a sink: its decision is one of the
+// frame's messages, so it is made before them (FramePath's control step).
 //
 // A sink must not block on slow I/O (the recorder queues its writes); the references live for
 // the call only.

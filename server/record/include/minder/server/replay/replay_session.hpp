@@ -1,9 +1,11 @@
 // Lockstep replay of a recording, as minder-eval replay runs it: every frame, in order, through a
 // pipeline built from the recorded config (seeded, as configured), recognising with the recorded
 // gallery snapshots from the frames the live run switched models on (none in a version 1
-// recording: nobody enrolled), the control loop answered from each frame's recorded device view, through the live frame path (FrameProcessor, then
-// FrameMessages), every frame handed to `sink` (RecordedMessages: those of the recorded topics). Nothing reads the wall clock except the optional pacing, so the same recording and
-// config give the same messages, byte for byte, every run.
+// recording: nobody enrolled; RecordedGallery), the control loop answered from each frame's
+// recorded device view, through the live frame path (FramePath), every frame handed to `sink`
+// (RecordedMessages: those of the recorded topics). Nothing reads the wall clock except the
+// optional pacing, so the same recording and config give the same messages, byte for byte, every
+// run.
 //
 // `config_overrides` is an RFC 7386 merge patch applied on top of the recorded config (e.g. a
 // different detector), validated like any config. Throws hw::RecordingError for a frame that
