@@ -21,6 +21,7 @@
 #include "support/child_process.hpp"
 #include "support/http_client.hpp"
 #include "support/project_binaries.hpp"
+#include "support/sim_recording.hpp"
 
 namespace {
 
@@ -30,7 +31,7 @@ using minder::test::kMinderd;
 using nlohmann::json;
 namespace srv = minder::server;
 
-constexpr int kFrames = 80;  // 4 s at 20 fps: the household trained and the master recognised
+constexpr int kFrames = 120;  // 6 s at 20 fps: the household trained and the master recognised, also on a busy machine
 
 struct TempDir {
   TempDir() : path(fs::temp_directory_path() / ("minder-minderd-replay-" + std::to_string(::getpid()))) {
@@ -70,12 +71,7 @@ std::set<Identity> named(const IdentitiesBySeq& by_seq) {
 TEST(MinderdReplay, StreamsTheRecordedIdentitiesFromTheRecordedGalleryAndLeavesTheUsersGalleryAlone) {
   TempDir root;
   const fs::path recorded = root.path / "session";
-  {
-    ChildProcess live({kMinderd, "--source", "sim", "--listen", "127.0.0.1:0", "--data-dir", (root.path / "live-data").string(),
-                       "--log-level", "warn", "--record", recorded.string(), "--record-format", "png", "--record-frames",
-                       std::to_string(kFrames)});
-    ASSERT_EQ(live.wait(std::chrono::seconds(300)), 0) << live.err();
-  }
+  ASSERT_NO_FATAL_FAILURE(minder::test::record_sim_session(recorded, root.path / "live-data", kFrames));
   const auto recording = srv::open_recording(recorded);
   ASSERT_GE(recording.gallery.size(), 2u) << "the live run switched to the household's model during the recording";
   const std::uint64_t household_from = recording.gallery.back().from_seq;

@@ -18,6 +18,7 @@
 
 #include "support/child_process.hpp"
 #include "support/project_binaries.hpp"
+#include "support/sim_recording.hpp"
 
 namespace {
 
@@ -26,7 +27,6 @@ using minder::test::ChildProcess;
 using nlohmann::json;
 namespace srv = minder::server;
 
-using minder::test::kMinderd;
 using minder::test::kMinderEval;
 constexpr int kFrames = 120;  // 6 s at 20 fps: the master is recognised and followed
 
@@ -106,10 +106,7 @@ struct TempDir {
 TEST(ReplayRobot, ALiveSimSessionReplaysExactlyAndOnlyWithItsGalleryAndDeviceViews) {
   TempDir root;
   const fs::path recorded = root.path / "session";
-  ChildProcess minderd({kMinderd, "--source", "sim", "--listen", "127.0.0.1:0", "--data-dir", (root.path / "data").string(),
-                        "--log-level", "warn", "--record", recorded.string(), "--record-format", "png", "--record-frames",
-                        std::to_string(kFrames)});
-  ASSERT_EQ(minderd.wait(std::chrono::seconds(300)), 0) << minderd.err();
+  ASSERT_NO_FATAL_FAILURE(minder::test::record_sim_session(recorded, root.path / "data", kFrames));
 
   // What the live run did, so the replay has something to reproduce: the master named, the
   // robot following a track with the wheels.
