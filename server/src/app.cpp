@@ -117,6 +117,8 @@ struct App::Impl {
     if (options.replay) {
       recorded_gallery = std::make_unique<RecordedGallery>(options.replay->gallery);
       replay_scratch = std::make_unique<ScratchDirectory>("minder-replay-gallery");
+      MINDER_LOG(info, "replay") << "recognising with the recording's " << recorded_gallery->size()
+                                 << " gallery snapshot(s); enrolments go to a throw-away gallery in " << replay_scratch->path().string();
     }
     const auto database = replay_scratch ? replay_scratch->path() / "gallery.sqlite" : options.data_dir / "gallery.sqlite";
     enrolment = std::make_unique<Enrolment>(database, trained_models, ep,
