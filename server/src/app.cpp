@@ -37,9 +37,7 @@
 #include <minder/server/people/people_service.hpp>
 #include <minder/server/people/persons_routes.hpp>
 #include <minder/server/pipeline_factory.hpp>
-#include <minder/server/replay/recorded_gallery.hpp>
 #include <minder/server/replay/replay_inputs.hpp>
-#include <minder/server/scratch_directory.hpp>
 #include <minder/server/scene_watcher.hpp>
 #include <minder/server/sim/sim_household.hpp>
 #include <minder/server/sim/sim_rig.hpp>
@@ -115,12 +113,11 @@ struct App::Impl {
     ep.retrain_nice = gallery_work_nice;
     // A replay recognises with the recording's gallery; its enrolments go to a throw-away one.
     if (options.replay) {
-      recorded_gallery = std::make_unique<RecordedGallery>(options.replay->gallery);
-      replay_scratch = std::make_unique<ScratchDirectory>("minder-replay-gallery");
-      MINDER_LOG(info, "replay") << "recognising with the recording's " << recorded_gallery->size()
-                                 << " gallery snapshot(s); enrolments go to a throw-away gallery in " << replay_scratch->path().string();
+      replayed = std::make_unique<ReplayIdentities>(*options.replay);
+      MINDER_LOG(info, "replay") << "recognising with the recording's " << replayed->gallery.size()
+                                 << " gallery snapshot(s); enrolments go to a throw-away gallery in " << replayed->scratch.path().string();
     }
-    const auto database = replay_scratch ? replay_scratch->path() / "gallery.sqlite" : options.data_dir / "gallery.sqlite";
+    const auto database = replayed ? replayed->enrolment_database() : options.data_dir / "gallery.sqlite";
     enrolment = std::make_unique<Enrolment>(database, trained_models, ep,
                                             [this](const core::recognize::TrainingOutcome& outcome) { on_trained(outcome); });
     sampler = std::make_unique<TrackSampler>(*enrolment);
@@ -129,13 +126,13 @@ struct App::Impl {
         build_pipeline(*typed, services), &corrections,
         std::vector<FrameProcessor::Observer>{[this](const core::Frame& f, const core::FrameResult& r) { sampler->on_frame(f, r); },
                                               [this](const core::Frame& f, const core::FrameResult& r) { strangers->on_frame(f, r); }},
-        ModelFeed{recorded_gallery ? recorded_models : trained_models, services.models});
+        ModelFeed{replayed ? replayed->models : trained_models, services.models});
     std::vector<FrameSink*> sinks{&stats_sink, &latest, &broadcast_sink};
     if (recorder) sinks.push_back(recorder.get());
     sinks.push_back(&encoder_sink);
     frame_path = std::make_unique<FramePath>(
         *processor, std::move(sinks), [this](const core::Frame& f, const FrameOutcome& out) { return decide(f, out); },
-        [this](std::vector<StreamMessage>& messages) { number_events(messages); });
+        [this](std::vector<StreamMessage>& messages) { events.append_events(messages); });
     loop = std::make_unique<PerceptionLoop>(pool.get_executor(), [this](CapturedFrame& f) { process(f); });
     add_system_routes(*router, AppServices{config, control, [this] { return health(); }, [this] { return status(); },
                                            [this] { return latest.tracks(); }, [this] { return latest.attention(); },
@@ -187,23 +184,17 @@ struct App::Impl {
   // sink — the statistics, the REST snapshots, the broadcaster, the recorder, the frame encoder.
   void process(CapturedFrame& cf) {
     frame_captured = cf.captured;
-    if (recorded_gallery) recorded_gallery->advance_to(cf.frame.seq, *recorded_models);
+    if (replayed) replayed->advance_to(cf.frame.seq);
     const FrameOutcome outcome = frame_path->run(cf.frame);
     publish_devices_and_status(outcome.result);
     stats.on_published(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cf.captured).count());
   }
 
-  // The frame path's control step: the laser people see the face tracks, then the control loop
-  // (when one runs) decides.
+  // The frame path's control step: the laser people see the face tracks, then the control loop decides.
   json decide(const core::Frame& f, const FrameOutcome& outcome) {
     people->on_frame(outcome.result, f.image);
     const auto rc = robot_control.load();
     return rc ? rc->loop.decide(outcome.result) : json(nullptr);
-  }
-
-  void number_events(std::vector<StreamMessage>& messages) {
-    for (auto& m : messages)
-      if (m.topic == "events") m.body = events.append(std::move(m.body));
   }
 
   void broadcast(const ProcessedFrame& f) {
@@ -502,11 +493,8 @@ struct App::Impl {
   PerceptionStats stats;
   PipelineServices services;  // perception strand only, except the thread-safe shared parts
   // Where the retrainer stores; the processor hands each new model to services.models between
-  // frames. A replay's processor reads recorded_models instead, which recorded_gallery sets from
-  // the frame's seq (perception strand only), and the retrainer trains the throw-away gallery.
+  // frames (a replay's processor reads the recording's models instead: ReplayIdentities).
   std::shared_ptr<core::recognize::ModelHolder> trained_models = std::make_shared<core::recognize::ModelHolder>();
-  std::shared_ptr<core::recognize::ModelHolder> recorded_models = std::make_shared<core::recognize::ModelHolder>();
-  std::unique_ptr<RecordedGallery> recorded_gallery;  // --replay only
   std::unique_ptr<PerceptionLoop> loop;
   std::atomic<std::shared_ptr<hw::Devices>> devices;
   // The control loop's strand runs on a thread of its own: no perception, enrolment or request can
@@ -521,7 +509,7 @@ struct App::Impl {
   std::unique_ptr<SceneWatcher> scene;
   LatestFrame latest;  // the REST snapshots of the newest frame
   TrackCorrections corrections;
-  std::unique_ptr<ScratchDirectory> replay_scratch;  // --replay: the enrolment's gallery; outlives it
+  std::unique_ptr<ReplayIdentities> replayed;  // --replay only; its gallery directory outlives the enrolment
   std::unique_ptr<Enrolment> enrolment;
   std::unique_ptr<TrackSampler> sampler;
   std::unique_ptr<StrangerBook> strangers;  // after the enrolment it writes to: destroyed first

@@ -10,6 +10,11 @@ nlohmann::json EventLog::append(nlohmann::json event) {
   return event;
 }
 
+void EventLog::append_events(std::vector<StreamMessage>& messages) {
+  for (auto& m : messages)
+    if (m.topic == "events") m.body = append(std::move(m.body));
+}
+
 nlohmann::json EventLog::since(std::uint64_t since, std::size_t limit) const {
   std::lock_guard lock(mutex_);
   nlohmann::json out = nlohmann::json::array();

@@ -9,6 +9,9 @@
 #include <cstdint>
 #include <deque>
 #include <mutex>
+#include <vector>
+
+#include <minder/server/frame_messages.hpp>
 
 namespace minder::server {
 
@@ -18,6 +21,8 @@ class EventLog {
 
   // Stores a copy of `event` with "event_id" added; returns that copy.
   nlohmann::json append(nlohmann::json event);
+  // Appends every `events` message of a frame, in order, and replaces each with its numbered copy.
+  void append_events(std::vector<StreamMessage>& messages);
   // {"events":[… with event_id > since …], "next": <id to pass as since next time>, "dropped": bool}
   // where "dropped" says events after `since` were already forgotten.
   [[nodiscard]] nlohmann::json since(std::uint64_t since, std::size_t limit = 500) const;

@@ -5,13 +5,18 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <memory>
 
 #include <minder/core/source/frame_source.hpp>
 #include <minder/hardware/devices.hpp>
 #include <minder/hardware/record/replay_byte_port.hpp>
+#include <minder/core/recognize/model_holder.hpp>
+#include <minder/server/replay/recorded_gallery.hpp>
 #include <minder/server/replay/recording.hpp>
+#include <minder/server/scratch_directory.hpp>
 
 namespace minder::server {
 
@@ -25,5 +30,21 @@ namespace minder::server {
 // recorded link stays as configured.
 void use_recorded_links(hw::DevicesConfig& devices, const Recording& recording, hw::ReplayPacing pacing,
                         std::chrono::steady_clock::time_point origin);
+
+// Who minderd --replay recognises and where its enrolments go: the recording's gallery snapshots,
+// stored into `models` (the holder the frame processor reads) by advance_to(seq) on the
+// perception strand before each frame, and a throw-away directory for the enrolment's gallery
+// database, removed with the object, so the user's gallery is never opened. What the enrolment
+// trains is never used for recognition: the replay reproduces the recording.
+// Throws hw::RecordingError for a model file that does not deserialise (a start-up error).
+struct ReplayIdentities {
+  explicit ReplayIdentities(const Recording& recording) : gallery(recording.gallery), scratch("minder-replay-gallery") {}
+  void advance_to(std::uint64_t seq) { gallery.advance_to(seq, *models); }
+  [[nodiscard]] std::filesystem::path enrolment_database() const { return scratch.path() / "gallery.sqlite"; }
+
+  RecordedGallery gallery;
+  std::shared_ptr<core::recognize::ModelHolder> models = std::make_shared<core::recognize::ModelHolder>();
+  ScratchDirectory scratch;
+};
 
 }  // namespace minder::server
