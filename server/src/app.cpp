@@ -1,5 +1,6 @@
 #include <minder/server/app.hpp>
 
+#include "frame_sources.hpp"
 #include "latest_frame.hpp"
 #include "status_document.hpp"
 #include "routes/routes.hpp"
@@ -7,8 +8,6 @@
 #include <minder/api/http_server.hpp>
 #include <minder/api/static_files.hpp>
 #include <minder/core/pipeline.hpp>
-#include <minder/core/source/frame_source.hpp>
-#include <minder/server/api_settings.hpp>
 #include <minder/server/audit_log.hpp>
 #include <minder/server/config_error.hpp>
 #include <minder/server/control/control_devices.hpp>
@@ -21,7 +20,6 @@
 #include <minder/server/track_sampler.hpp>
 #include <minder/server/strangers/stranger_book.hpp>
 #include <minder/server/event_log.hpp>
-#include <minder/server/frame_capture.hpp>
 #include <minder/server/frame_encoder.hpp>
 #include <minder/server/frame_messages.hpp>
 #include <minder/server/frame_path.hpp>
@@ -38,7 +36,6 @@
 #include <minder/server/people/persons_routes.hpp>
 #include <minder/server/pipeline_factory.hpp>
 #include <minder/server/replay/replay_inputs.hpp>
-#include <minder/server/scene_watcher.hpp>
 #include <minder/server/sim/sim_household.hpp>
 #include <minder/server/sim/sim_rig.hpp>
 #include <minder/server/stream_messages.hpp>
@@ -78,12 +75,6 @@ struct Control {
   ControlLoop loop;
 };
 
-std::unique_ptr<core::FrameSource> open_source(const json& c) {
-  auto spec = core::parse_source_spec(c["source"]["spec"].get<std::string>());
-  if (c["source"]["spec"].get<std::string>().find("loop=") == std::string::npos) spec.loop = c["source"]["loop"].get<bool>();
-  return core::open_frame_source(spec);
-}
-
 }  // namespace
 
 struct App::Impl {
@@ -97,18 +88,15 @@ struct App::Impl {
         audit(options.data_dir / "audit.jsonl"),
         started(std::chrono::steady_clock::now()) {
     const auto typed = config.typed();
-    const json& c = typed->document;
-    const auto endpoint = api::parse_endpoint(c["api"]["listen"].get<std::string>());
-    network = !api::is_loopback(endpoint.address());
+    const Config& c = *typed;
+    network = !api::is_loopback(c.api.listen.address());
     if (options.record) {
       RecordOptions record = *options.record;
-      record.on_full = [this] {
-        if (!finished.exchange(true) && options.on_finished) options.on_finished();
-      };
-      recorder = std::make_unique<SessionRecorder>(std::move(record), c);
+      record.on_full = [this] { report_finished(); };
+      recorder = std::make_unique<SessionRecorder>(std::move(record), c.document);
     }
-    if (auto level = parse_log_level(c["log_level"].get<std::string>())) set_log_level(*level);
-    router->set_access(access_rules(c, network));
+    set_log_level(c.log_level);
+    router->set_access(access_rules(c.api, network));
     EnrolmentParams ep = enrolment_params(*typed, services);
     ep.retrain_nice = gallery_work_nice;
     // A replay recognises with the recording's gallery; its enrolments go to a throw-away one.
@@ -156,20 +144,25 @@ struct App::Impl {
                                               [this](int person) { follow_laser_person(person); }});
     add_stranger_routes(*router, StrangerServices{*enrolment, *strangers, gallery_work, gallery_reads});
     accept_documented_bodies(*router);
-    router->set_fallback(api::static_files(find_web_root(c["api"]["web_root"])));
+    router->set_fallback(api::static_files(find_web_root(c.api.web_root)));
     server = std::make_unique<api::HttpServer>(
-        ioc, endpoint, router, broadcaster, policy_from(c), [this] { return hello().dump(); },
+        ioc, c.api.listen, router, broadcaster, policy_from(c.api, c.stream), [this] { return hello().dump(); },
         api::ServerObservers{[this](const api::AnsweredRequest& r) {
                                metrics.on_request(r.route, r.status);
                                audit.record(r);
                              },
                              [this](double capture_ms, double publish_ms) { metrics.on_delivered(capture_ms, publish_ms); }});
-    frames.set_quality(c["stream"]["jpeg_quality"].get<int>(), c["stream"]["max_frame_width"].get<int>());
+    frames.set_quality(c.stream.jpeg_quality, c.stream.max_frame_width);
     mqtt = std::make_unique<MqttLink>(MqttServices{[this] { return control_loop(); }, [this](int id) { return latest.track_alive(id); },
                                                    [this](std::optional<int> t) { set_follow_track(t); },
                                                    &enrolment->gallery()});
     broadcaster->add_tap([this](const api::StreamMessage& m) { mqtt->on_stream(m); });
     config.on_change([this](const ConfigChange& change) { on_config_change(change); });
+  }
+
+  // A recording is full or a replay ran out of frames: on_finished, once.
+  void report_finished() {
+    if (!finished.exchange(true) && options.on_finished) options.on_finished();
   }
 
   std::shared_ptr<ControlLoop> control_loop() const {
@@ -245,54 +238,6 @@ struct App::Impl {
     broadcaster->publish("status", st.dump(), r.seq, r.t, frame_captured);
   }
 
-  // ---- capture ----------------------------------------------------------------------------
-
-  void start_capture(const json& c) {
-    std::lock_guard lock(capture_mutex);
-    if (stopping) return;  // stop() sets it before taking the lock: no capture outlives it
-    if (capture) capture->stop();
-    capture.reset();
-    capture_error.clear();
-    try {
-      std::unique_ptr<core::FrameSource> source;
-      if (options.replay)
-        source = recording_frame_source(options.replay, options.replay_pacing, [this] {
-          if (!finished.exchange(true) && options.on_finished) options.on_finished();
-        });
-      else if (sim_rig && sim::is_sim_source(c["source"]["spec"].get<std::string>()))
-        source = sim_rig->frame_source();
-      else
-        source = open_source(c);
-      capture = std::make_unique<FrameCapture>(std::move(source), [this](CapturedFrame f) {
-        stats.on_captured(f.captured);
-        loop->submit(std::move(f));
-      });
-      capture->start();
-      MINDER_LOG(info, "capture") << "source " << capture->description();
-    } catch (const std::exception& e) {
-      capture_error = e.what();
-      MINDER_LOG(error, "capture") << capture_error;
-    }
-  }
-
-  // Paper 3's scene camera, restarted whenever the attention section changes. It feeds the
-  // object list (GET /api/v1/objects) even while the attention stage itself is off.
-  void start_scene(const Config& c) {
-    std::lock_guard lock(capture_mutex);
-    if (scene) scene->stop();
-    scene.reset();
-    const auto& attention = c.attention;
-    if (attention.scene_source.empty()) return;
-    try {
-      scene = std::make_unique<SceneWatcher>(core::open_frame_source(core::parse_source_spec(attention.scene_source)),
-                                             attention.stage.objects, attention.stage.detect_every, services.objects);
-      scene->start();
-      MINDER_LOG(info, "attention") << "scene source " << attention.scene_source;
-    } catch (const std::exception& e) {
-      MINDER_LOG(error, "attention") << "scene source " << attention.scene_source << ": " << e.what();
-    }
-  }
-
   // ---- devices ----------------------------------------------------------------------------
 
   // Replaces the device set (at start and when the "devices" section changes). The old set is
@@ -336,7 +281,7 @@ struct App::Impl {
       } catch (const std::exception& e) {
         MINDER_LOG(error, "sim") << "automatic enrolment failed: " << e.what();
       }
-      start_capture(config.get());
+      sources.start_capture(config.typed()->source, sim_rig);
     });
   }
 
@@ -344,11 +289,12 @@ struct App::Impl {
 
   void on_config_change(const ConfigChange& change) {
     const std::shared_ptr<const Config> typed = change.after;
-    const json& after = typed->document;
-    if (auto level = parse_log_level(after["log_level"].get<std::string>())) set_log_level(*level);
-    router->set_access(access_rules(after, network));
-    server->set_policy(policy_from(after));
-    frames.set_quality(after["stream"]["jpeg_quality"].get<int>(), after["stream"]["max_frame_width"].get<int>());
+    if (const auto level = change.of(&Config::log_level)) set_log_level(level->after);
+    const auto api = change.of(&Config::api);
+    const auto stream = change.of(&Config::stream);
+    if (api) router->set_access(access_rules(api->after, network));
+    if (api || stream) server->set_policy(policy_from(typed->api, typed->stream));
+    if (stream) frames.set_quality(stream->after.jpeg_quality, stream->after.max_frame_width);
     if (change.changed({"devices", "control"}))
       net::post(control, [this, typed] {
         try {
@@ -364,10 +310,10 @@ struct App::Impl {
         MINDER_LOG(error, "people") << "kept the previous settings: " << e.what();
       }
     }
-    if (change.changed({"source"}))
-      net::post(control, [this, typed] { start_capture(typed->document); });
+    if (change.of(&Config::source))
+      net::post(control, [this, typed] { sources.start_capture(typed->source, sim_rig); });
     if (change.changed({"attention"}))
-      net::post(control, [this, typed] { start_scene(*typed); });
+      net::post(control, [this, typed] { sources.start_scene(typed->attention); });
     if (change.changed({"recognition"})) {
       try {
         strangers->set_params(typed->recognition.strangers);
@@ -429,10 +375,7 @@ struct App::Impl {
     const auto counters = loop->counters();
     MetricsState m;
     m.uptime_s = uptime_s();
-    {
-      std::lock_guard lock(capture_mutex);
-      m.frames_captured = capture ? capture->captured() : 0;
-    }
+    m.frames_captured = sources.captured();
     m.frames_submitted = counters.submitted;
     m.frames_processed = counters.processed;
     m.frames_dropped = counters.dropped;
@@ -452,16 +395,8 @@ struct App::Impl {
   }
 
   json status() {
-    json source = {{"spec", config.get()["source"]["spec"]}};
-    {
-      std::lock_guard lock(capture_mutex);
-      source["description"] = capture ? capture->description() : "";
-      source["state"] = capture ? to_string(capture->state()) : "failed";
-      const std::string err = capture ? capture->error() : capture_error;
-      source["error"] = err.empty() ? json(nullptr) : json(err);
-      source["captured"] = capture ? capture->captured() : 0;
-      if (scene) source["scene"] = scene->status();
-    }
+    json source = sources.status();
+    source["spec"] = config.typed()->source.spec;
     StatusInputs in;
     in.uptime_s = uptime_s();
     in.source = std::move(source);
@@ -503,10 +438,15 @@ struct App::Impl {
   std::atomic<std::shared_ptr<Control>> robot_control;
   std::shared_ptr<PeopleService> people;  // laser people on its own pool strand; stopped in App::stop
   std::shared_ptr<sim::SimRig> sim_rig;  // source "sim": set once in start(), before any other thread reads it
-  std::mutex capture_mutex;
-  std::unique_ptr<FrameCapture> capture;
-  std::string capture_error;
-  std::unique_ptr<SceneWatcher> scene;
+  // The main and the scene camera; the capture thread hands frames to the perception loop.
+  FrameSources sources{options.replay ? std::optional<FrameSources::Replay>(FrameSources::Replay{
+                                            options.replay, options.replay_pacing, [this] { report_finished(); }})
+                                      : std::nullopt,
+                       [this](CapturedFrame f) {
+                         stats.on_captured(f.captured);
+                         loop->submit(std::move(f));
+                       },
+                       services.objects};
   LatestFrame latest;  // the REST snapshots of the newest frame
   TrackCorrections corrections;
   std::unique_ptr<ReplayIdentities> replayed;  // --replay only; its gallery directory outlives the enrolment
@@ -551,24 +491,23 @@ App::~App() {
 
 void App::start() {
   const auto typed = impl_->config.typed();
-  const json& c = typed->document;
   // A replay plays the recorded frames and device bytes, even of a recorded simulated robot.
-  if (!impl_->options.replay && sim::is_sim_source(c["source"]["spec"].get<std::string>()))
+  if (!impl_->options.replay && simulated(typed->source))
     impl_->sim_rig = sim::SimRig::create(typed->sim, impl_->ioc.get_executor());
   impl_->start_devices(*typed);
   impl_->people->start();
   impl_->enrolment->retrain();  // the model of the gallery as it was left
   impl_->server->start();
   if (impl_->sim_rig) impl_->enrol_sim_household();  // starts the capture when done
-  else impl_->start_capture(c);
-  impl_->start_scene(*typed);
+  else impl_->sources.start_capture(typed->source, impl_->sim_rig);
+  impl_->sources.start_scene(typed->attention);
   impl_->mqtt->configure(typed->mqtt);
   MINDER_LOG(info, "http") << "listening on http://" << endpoint();
 }
 
 void App::run() {
   auto& ioc = impl_->ioc;
-  const auto threads = impl_->config.get()["api"]["io_threads"].get<int>();
+  const int threads = impl_->config.typed()->api.io_threads;
   std::vector<std::thread> extra;
   for (int i = 1; i < threads; ++i) extra.emplace_back([&ioc] { ioc.run(); });
   ioc.run();  // until stop() stops the context; the work guard keeps it alive while idle
@@ -578,11 +517,7 @@ void App::run() {
 void App::stop() {
   if (impl_->stopping.exchange(true)) return;
   MINDER_LOG(info, "main") << "shutting down";
-  {
-    std::lock_guard lock(impl_->capture_mutex);
-    if (impl_->capture) impl_->capture->stop();
-    if (impl_->scene) impl_->scene->stop();
-  }
+  impl_->sources.stop();
   // Safety first: wheels stopped and the PTZ halted before anything else goes away.
   impl_->robot_control.store(nullptr);
   impl_->people->stop();
