@@ -32,7 +32,7 @@ using minder::test::kMinderd;
 using nlohmann::json;
 namespace srv = minder::server;
 
-constexpr int kFrames = 120;  // 6 s at 20 fps: the household trained and the master recognised, also on a busy machine
+constexpr int kFrames = 120;  // 6 s at 20 fps: the household trained and the master recognised
 
 struct TempDir {
   TempDir() : path(fs::temp_directory_path() / ("minder-minderd-replay-" + std::to_string(::getpid()))) {
@@ -72,27 +72,16 @@ std::set<Identity> named(const IdentitiesBySeq& by_seq) {
 TEST(MinderdReplay, StreamsTheRecordedIdentitiesFromTheRecordedGalleryAndLeavesTheUsersGalleryAlone) {
   TempDir root;
   const fs::path recorded = root.path / "session";
-  // The household's model trains at a low priority beside the real-time session, so on a busy
-  // machine it can come too late for the live run to name anyone: such a session has nothing to
-  // reproduce and is recorded again (at most kSessions times).
-  constexpr int kSessions = 3;
+  ASSERT_NO_FATAL_FAILURE(minder::test::record_sim_session(recorded, root.path / "live-data", kFrames));
+  const auto recording = srv::open_recording(recorded);
+  // The first snapshot with a recogniser: nobody can be named before its frame.
+  const auto trained = std::find_if(recording.gallery.begin(), recording.gallery.end(),
+                                    [](const srv::GallerySnapshot& g) { return g.model_file.has_value(); });
+  const std::uint64_t household_from = trained == recording.gallery.end() ? kFrames : trained->from_seq;
   IdentitiesBySeq live;
-  std::set<Identity> live_named;
-  std::uint64_t household_from = 0;
-  for (int session = 0; session < kSessions && live_named.empty(); ++session) {
-    fs::remove_all(recorded);
-    fs::remove_all(root.path / "live-data");
-    ASSERT_NO_FATAL_FAILURE(minder::test::record_sim_session(recorded, root.path / "live-data", kFrames));
-    const auto recording = srv::open_recording(recorded);
-    // The first snapshot with a recogniser: nobody can be named before its frame.
-    const auto trained = std::find_if(recording.gallery.begin(), recording.gallery.end(),
-                                      [](const srv::GallerySnapshot& g) { return g.model_file.has_value(); });
-    household_from = trained == recording.gallery.end() ? kFrames : trained->from_seq;
-    live.clear();
-    for (const auto& m : srv::read_json_lines(recorded / "messages.jsonl")) add_tracks(live, m);
-    live_named = named(live);
-  }
-  ASSERT_FALSE(live_named.empty()) << "the live run named nobody in " << kSessions << " sessions";
+  for (const auto& m : srv::read_json_lines(recorded / "messages.jsonl")) add_tracks(live, m);
+  const auto live_named = named(live);
+  ASSERT_FALSE(live_named.empty()) << "the live run named nobody";
 
   // The user's data directory of the replay: empty, so its own gallery would name nobody.
   const fs::path data = root.path / "replay-data";
