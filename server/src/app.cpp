@@ -23,6 +23,7 @@
 #include <minder/server/event_log.hpp>
 #include <minder/server/frame_encoder.hpp>
 #include <minder/server/frame_messages.hpp>
+#include <minder/server/frame_path.hpp>
 #include <minder/server/frame_processor.hpp>
 #include <minder/server/frame_sink.hpp>
 #include <minder/server/periodic_topics.hpp>
@@ -95,14 +96,18 @@ struct App::Impl {
       record.on_full = [this] { report_finished(); };
       recorder = std::make_unique<SessionRecorder>(std::move(record), c.document);
     }
-    sinks = {&latest, &broadcast_sink};
-    if (recorder) sinks.push_back(recorder.get());
-    sinks.push_back(&encoder_sink);
     set_log_level(c.log_level);
     router->set_access(access_rules(c.api, network));
     EnrolmentParams ep = enrolment_params(*typed, services);
     ep.retrain_nice = gallery_work_nice;
-    enrolment = std::make_unique<Enrolment>(options.data_dir / "gallery.sqlite", trained_models, ep,
+    // A replay recognises with the recording's gallery; its enrolments go to a throw-away one.
+    if (options.replay) {
+      replayed = std::make_unique<ReplayIdentities>(*options.replay);
+      MINDER_LOG(info, "replay") << "recognising with the recording's " << replayed->gallery.size()
+                                 << " gallery snapshot(s); enrolments go to a throw-away gallery in " << replayed->scratch.path().string();
+    }
+    const auto database = replayed ? replayed->enrolment_database() : options.data_dir / "gallery.sqlite";
+    enrolment = std::make_unique<Enrolment>(database, trained_models, ep,
                                             [this](const core::recognize::TrainingOutcome& outcome) { on_trained(outcome); });
     sampler = std::make_unique<TrackSampler>(*enrolment);
     strangers = std::make_unique<StrangerBook>(*enrolment, typed->recognition.strangers);
@@ -110,7 +115,13 @@ struct App::Impl {
         build_pipeline(*typed, services), &corrections,
         std::vector<FrameProcessor::Observer>{[this](const core::Frame& f, const core::FrameResult& r) { sampler->on_frame(f, r); },
                                               [this](const core::Frame& f, const core::FrameResult& r) { strangers->on_frame(f, r); }},
-        ModelFeed{trained_models, services.models});
+        ModelFeed{replayed ? replayed->models : trained_models, services.models});
+    std::vector<FrameSink*> sinks{&stats_sink, &latest, &broadcast_sink};
+    if (recorder) sinks.push_back(recorder.get());
+    sinks.push_back(&encoder_sink);
+    frame_path = std::make_unique<FramePath>(
+        *processor, std::move(sinks), [this](const core::Frame& f, const FrameOutcome& out) { return decide(f, out); },
+        [this](std::vector<StreamMessage>& messages) { events.append_events(messages); });
     loop = std::make_unique<PerceptionLoop>(pool.get_executor(), [this](CapturedFrame& f) { process(f); });
     add_system_routes(*router, AppServices{config, control, [this] { return health(); }, [this] { return status(); },
                                            [this] { return latest.tracks(); }, [this] { return latest.attention(); },
@@ -162,25 +173,22 @@ struct App::Impl {
 
   // ---- perception strand ------------------------------------------------------------------
 
-  // The frame path: FrameProcessor, the control loop's decision, then the frame's stream messages
-  // (FrameMessages, the events numbered by the event log) to every sink — the REST snapshots, the
-  // broadcaster, the recorder, the frame encoder.
+  // The frame path (FramePath): FrameProcessor, the laser people and the control loop's
+  // decision, the frame's stream messages with the events numbered by the event log, then every
+  // sink — the statistics, the REST snapshots, the broadcaster, the recorder, the frame encoder.
   void process(CapturedFrame& cf) {
     frame_captured = cf.captured;
-    const FrameOutcome outcome = processor->process(cf.frame);
-    const core::FrameResult& r = outcome.result;
-    stats.on_processed(r, std::chrono::steady_clock::now());
-    metrics.on_frame(r);
-    people->on_frame(r, cf.frame.image);
-    json control_message = nullptr;
-    if (auto c = robot_control.load()) control_message = c->loop.decide(r);
-    std::vector<StreamMessage> messages = messages_of_frame.of(outcome, control_message);
-    for (auto& m : messages)
-      if (m.topic == "events") m.body = events.append(std::move(m.body));
-    const ProcessedFrame processed{cf.frame, outcome, messages};
-    for (FrameSink* sink : sinks) sink->on_frame(processed);
-    publish_devices_and_status(r);
+    if (replayed) replayed->advance_to(cf.frame.seq);
+    const FrameOutcome outcome = frame_path->run(cf.frame);
+    publish_devices_and_status(outcome.result);
     stats.on_published(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cf.captured).count());
+  }
+
+  // The frame path's control step: the laser people see the face tracks, then the control loop decides.
+  json decide(const core::Frame& f, const FrameOutcome& outcome) {
+    people->on_frame(outcome.result, f.image);
+    const auto rc = robot_control.load();
+    return rc ? rc->loop.decide(outcome.result) : json(nullptr);
   }
 
   void broadcast(const ProcessedFrame& f) {
@@ -420,7 +428,8 @@ struct App::Impl {
   std::unique_ptr<api::HttpServer> server;
   PerceptionStats stats;
   PipelineServices services;  // perception strand only, except the thread-safe shared parts
-  // Where the retrainer stores; the processor hands each new model to services.models between frames.
+  // Where the retrainer stores; the processor hands each new model to services.models between
+  // frames (a replay's processor reads the recording's models instead: ReplayIdentities).
   std::shared_ptr<core::recognize::ModelHolder> trained_models = std::make_shared<core::recognize::ModelHolder>();
   std::unique_ptr<PerceptionLoop> loop;
   common::SharedHolder<hw::Devices> devices;
@@ -441,6 +450,7 @@ struct App::Impl {
                        services.objects};
   LatestFrame latest;  // the REST snapshots of the newest frame
   TrackCorrections corrections;
+  std::unique_ptr<ReplayIdentities> replayed;  // --replay only; its gallery directory outlives the enrolment
   std::unique_ptr<Enrolment> enrolment;
   std::unique_ptr<TrackSampler> sampler;
   std::unique_ptr<StrangerBook> strangers;  // after the enrolment it writes to: destroyed first
@@ -454,7 +464,6 @@ struct App::Impl {
   BackgroundQueue gallery_work{gallery_queue_capacity, gallery_work_nice};
   BackgroundQueue gallery_reads{gallery_queue_capacity, 0};
   std::unique_ptr<FrameProcessor> processor;  // perception strand only; observes the sampler and strangers
-  FrameMessages messages_of_frame;            // perception strand only
   EventLog events;
   std::unique_ptr<MqttLink> mqtt;    // fed by the broadcaster's tap; stopped in App::stop
   PeriodicTopics periodic_topics;    // perception strand only
@@ -462,9 +471,13 @@ struct App::Impl {
   std::chrono::steady_clock::time_point started;
   std::atomic<bool> stopping{false};
   std::unique_ptr<SessionRecorder> recorder;  // --record; frames from the perception strand
+  FunctionSink stats_sink{[this](const ProcessedFrame& f) {
+    stats.on_processed(f.outcome.result, std::chrono::steady_clock::now());
+    metrics.on_frame(f.outcome.result);
+  }};
   FunctionSink broadcast_sink{[this](const ProcessedFrame& f) { broadcast(f); }};
   FunctionSink encoder_sink{[this](const ProcessedFrame& f) { frames.offer(f.frame, f.outcome.result, frame_captured); }};
-  std::vector<FrameSink*> sinks;  // set in the constructor, then only read (perception strand)
+  std::unique_ptr<FramePath> frame_path;  // perception strand only; over the processor and the sinks above
   std::atomic<bool> finished{false};          // on_finished has been called
 };
 

@@ -9,7 +9,8 @@
 #include <minder/server/control/control_loop.hpp>
 #include <minder/server/pipeline_factory.hpp>
 #include <minder/server/record/device_view.hpp>
-#include <minder/server/frame_messages.hpp>
+#include <minder/server/replay/recorded_gallery.hpp>
+#include <minder/server/frame_path.hpp>
 #include <minder/server/frame_processor.hpp>
 
 namespace minder::server {
@@ -50,7 +51,7 @@ ReplaySummary replay_recording(const Recording& recording, const ReplayOptions& 
   // ModelFeed, which applies each snapshot from the frame the live run first used it on.
   auto recorded_models = std::make_shared<core::recognize::ModelHolder>();
   FrameProcessor processor(build_pipeline(*config, services), nullptr, {}, ModelFeed{recorded_models, services.models});
-  auto snapshot = recording.gallery.begin();
+  RecordedGallery gallery(recording.gallery);
 
   std::shared_ptr<ReplayDeviceView> view;
   boost::asio::thread_pool control_thread(1);  // the control loop's strand runs here; outlives the loop
@@ -64,23 +65,21 @@ ReplaySummary replay_recording(const Recording& recording, const ReplayOptions& 
     control = std::make_unique<ControlLoop>(control_thread.get_executor(), view, params);
   }
 
+  FramePath path(processor, {&sink}, [&control](const core::Frame&, const FrameOutcome& outcome) {
+    // Waits for the decision: the replay stays in step with the loop.
+    return control ? control->decide(outcome.result) : json(nullptr);
+  });
   ReplaySummary summary;
-  FrameMessages messages;
   const auto origin = std::chrono::steady_clock::now();
   for (const auto& rf : recording.frames) {
     if (options.pacing == hw::ReplayPacing::recorded) std::this_thread::sleep_until(origin + std::chrono::nanoseconds(rf.t_ns));
-    for (; snapshot != recording.gallery.end() && snapshot->from_seq <= rf.seq; ++snapshot)
-      recorded_models->store(load_gallery_model(*snapshot));
-    core::Frame frame{rf.seq, rf.t, load_frame(rf)};
-    const FrameOutcome outcome = processor.process(frame);
-    json decision = nullptr;
+    gallery.advance_to(rf.seq, *recorded_models);
     if (control) {
+      // The frame's recorded device view answers the loop's questions on this frame.
       view->set_frame(rf.devices);
       for (std::size_t i = view->stalls(); i > 0; --i) control->perception_stalled();
-      decision = control->decide(outcome.result);  // waits for the decision: the replay stays in step with the loop
     }
-    const auto frame_messages = messages.of(outcome, decision);
-    sink.on_frame(ProcessedFrame{frame, outcome, frame_messages});
+    (void)path.run(core::Frame{rf.seq, rf.t, load_frame(rf)});
     ++summary.frames;
   }
   if (view) summary.device_divergences = view->divergences();
