@@ -28,7 +28,7 @@ struct ObstacleParams {
   // Beside the body, outside the cone: an obstacle closer than beside_stop_m within beside_half_deg
   // of the direction of travel is in the way too (a body's corner sweeps past it).
   double beside_stop_m = 0.2;
-  double beside_half_deg = 90.0;
+  double beside_half_deg = 80.0;
 };
 
 struct ObstacleDecision {
