@@ -122,6 +122,7 @@ function manual_pads(toast, panel_of) {
   };
   const hold = (label, title, start, stop) => {
     let timer = null;
+    let presses = 0;  // which press a command belongs to
     const button = el('button.pad', { title, 'aria-label': title }, label);
     const release = (send_stop = true) => {
       if (timer === null) return;
@@ -130,12 +131,15 @@ function manual_pads(toast, panel_of) {
       button.classList.remove('held');
       if (send_stop) stop().catch(() => {});
     };
-    const refused = () => release(false);  // the server said why (toast); nothing is moving
     button.addEventListener('pointerdown', (e) => {
       e.preventDefault();
       button.setPointerCapture?.(e.pointerId);
       if (timer !== null) return;
       button.classList.add('held');
+      // The server said why (toast) and nothing is moving: this press ends. A refusal of an
+      // earlier press, answered late, leaves a newer press alone.
+      const press = ++presses;
+      const refused = () => { if (press === presses) release(false); };
       // Repeated so the server's command watchdog keeps the motion alive only while held.
       timer = setInterval(() => start().catch(refused), 250);
       start().catch(refused);
