@@ -70,6 +70,7 @@ minder_test_links(core
   detect_candidates minder::eval
   people_benchmarks minder::eval
   people_clear_mot minder::eval
+  people_free_space minder::eval
   people_scan_log minder::eval
   people_segments minder::eval
   people_simulated_scene minder::eval

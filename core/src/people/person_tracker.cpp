@@ -10,7 +10,8 @@
 
 namespace minder::core::people {
 
-PersonTracker::PersonTracker(PersonTrackerParams params) : params_(std::move(params)) {}
+PersonTracker::PersonTracker(PersonTrackerParams params)
+    : params_(std::move(params)), free_space_(params_.free_space) {}
 
 std::vector<PersonTrack> PersonTracker::people() const {
   std::vector<PersonTrack> out;
@@ -29,7 +30,13 @@ void PersonTracker::update(const PlanarScan& scan, const std::optional<Pose2>& s
   legs.clear();
   for (const auto& d : detect_legs(scan, params_.segmentation, params_.legs)) legs.push_back(sensor.to_fixed(d.position));
 
-  std::vector<std::vector<Eigen::Vector2d>> taken(tracks_.size());
+  // Free-space evidence needs the fixed frame: without odometry the places of earlier scans
+  // cannot be found again.
+  std::vector<bool> moved_in(legs.size(), false);
+  if (sensor_pose)
+    for (std::size_t i = 0; i < legs.size(); ++i) moved_in[i] = free_space_.seen_through(legs[i]) >= params_.free_views;
+
+  std::vector<std::vector<std::size_t>> taken(tracks_.size());
   std::vector<bool> used(legs.size(), false);
   associate(legs, taken, used);
   for (std::size_t k = 0; k < tracks_.size(); ++k) {
@@ -41,12 +48,20 @@ void PersonTracker::update(const PlanarScan& scan, const std::optional<Pose2>& s
       continue;
     }
     t.misses = 0;
-    correct(t, taken[k]);
+    std::vector<Eigen::Vector2d> at;
+    bool in_free_space = false;
+    for (const std::size_t i : taken[k]) {
+      at.push_back(legs[i]);
+      in_free_space = in_free_space || moved_in[i];
+    }
+    correct(t, at);
     ++t.hits;
+    t.free_hits += in_free_space;
     t.last_seen_s = scan.t_s;
   }
-  start_tracks(legs, used, scan.t_s);
+  start_tracks(legs, used, moved_in, scan.t_s);
   manage(scan.t_s, sensor_pose.has_value());
+  if (sensor_pose) free_space_.add(scan, *sensor_pose);
 }
 
 void PersonTracker::predict(double dt) {
@@ -69,7 +84,7 @@ void PersonTracker::predict(double dt) {
   }
 }
 
-void PersonTracker::associate(const std::vector<Eigen::Vector2d>& legs, std::vector<std::vector<Eigen::Vector2d>>& taken,
+void PersonTracker::associate(const std::vector<Eigen::Vector2d>& legs, std::vector<std::vector<std::size_t>>& taken,
                               std::vector<bool>& used) const {
   if (legs.empty() || tracks_.empty()) return;
   constexpr double kGated = std::numeric_limits<double>::infinity();
@@ -89,7 +104,7 @@ void PersonTracker::associate(const std::vector<Eigen::Vector2d>& legs, std::vec
   const auto rows = track::assign(cost, std::numeric_limits<double>::max());
   for (std::size_t i = 0; i < legs.size(); ++i) {
     if (!rows[i]) continue;
-    taken[static_cast<std::size_t>(*rows[i] / 2)].push_back(legs[i]);
+    taken[static_cast<std::size_t>(*rows[i] / 2)].push_back(i);
     used[i] = true;
   }
 }
@@ -111,7 +126,8 @@ void PersonTracker::correct(PersonTrack& t, const std::vector<Eigen::Vector2d>& 
   t.covariance = (Eigen::Matrix4d::Identity() - K * H) * t.covariance;
 }
 
-void PersonTracker::start_tracks(const std::vector<Eigen::Vector2d>& legs, const std::vector<bool>& used, double t_s) {
+void PersonTracker::start_tracks(const std::vector<Eigen::Vector2d>& legs, const std::vector<bool>& used,
+                                 const std::vector<bool>& moved_in, double t_s) {
   std::vector<std::size_t> free;
   for (std::size_t i = 0; i < legs.size(); ++i)
     if (!used[i]) free.push_back(i);
@@ -125,7 +141,7 @@ void PersonTracker::start_tracks(const std::vector<Eigen::Vector2d>& legs, const
     }
   std::sort(pairs.begin(), pairs.end());
   std::vector<bool> paired(legs.size(), false);
-  const auto birth = [&](std::vector<Eigen::Vector2d> at) {
+  const auto birth = [&](std::vector<Eigen::Vector2d> at, bool in_free_space) {
     PersonTrack t;
     t.id = next_id_++;
     t.covariance = Eigen::Matrix4d::Zero();
@@ -136,6 +152,7 @@ void PersonTracker::start_tracks(const std::vector<Eigen::Vector2d>& legs, const
     t.position /= static_cast<double>(at.size());
     t.origin = t.position;
     t.hits = t.scans = 1;
+    t.free_hits = in_free_space;
     t.legs_seen = static_cast<int>(at.size());
     t.last_seen_s = t_s;
     tracks_.push_back(t);
@@ -143,16 +160,19 @@ void PersonTracker::start_tracks(const std::vector<Eigen::Vector2d>& legs, const
   for (const auto& [d, ab] : pairs) {
     if (paired[ab.first] || paired[ab.second]) continue;
     paired[ab.first] = paired[ab.second] = true;
-    birth({legs[ab.first], legs[ab.second]});
+    birth({legs[ab.first], legs[ab.second]}, moved_in[ab.first] || moved_in[ab.second]);
   }
   for (const std::size_t i : free)
-    if (!paired[i]) birth({legs[i]});
+    if (!paired[i]) birth({legs[i]}, moved_in[i]);
 }
 
 void PersonTracker::manage(double t_s, bool fixed_frame_known) {
+  const auto no_static_object = [&](const PersonTrack& t) {
+    return !fixed_frame_known || (t.position - t.origin).norm() >= params_.min_travel_m ||
+           t.free_hits >= params_.free_hits;
+  };
   for (auto& t : tracks_)
-    if (t.state == TrackState::tentative && t.hits >= params_.confirm_hits &&
-        (!fixed_frame_known || (t.position - t.origin).norm() >= params_.min_travel_m))
+    if (t.state == TrackState::tentative && t.hits >= params_.confirm_hits && no_static_object(t))
       t.state = TrackState::confirmed;
   const auto dead = [&](const PersonTrack& t) {
     if (t.state == TrackState::tentative) return t.misses >= params_.tentative_misses;

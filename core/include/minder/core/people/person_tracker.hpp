@@ -3,14 +3,17 @@
 // tracks' two leg slots by a global nearest-neighbour assignment (Hungarian) inside a gate, a
 // track with both legs is updated with their midpoint, with one leg with a looser measurement.
 // Legs no track takes pair up into new tentative tracks. Management: tentative -> confirmed after
-// enough hits and, when odometry places the scanner in a fixed frame, once it has moved away from
-// where it started (furniture, door frames and bins never walk; a person standing still from the
-// start is reported once it takes its first steps); deleted after missed scans (tentative) or
-// coasting too long (confirmed); of two tracks on one person the younger is deleted.
+// enough hits and, when odometry places the scanner in a fixed frame, once there is evidence that
+// it is no static object: it has moved away from where it started, or its legs stand where
+// earlier scans saw through (free_space.hpp: something moved in). Furniture, door frames and bins
+// never walk and are never seen through; a person standing still since before the laser first
+// saw their place is reported once they take their first steps. Deleted after missed scans
+// (tentative) or coasting too long (confirmed); of two tracks on one person the younger is deleted.
 //
 // Not thread-safe: one tracker per laser, fed in scan order. Deterministic.
 #pragma once
 
+#include <minder/core/people/free_space.hpp>
 #include <minder/core/people/scan.hpp>
 #include <minder/core/people/segments.hpp>
 
@@ -24,6 +27,7 @@ namespace minder::core::people {
 struct PersonTrackerParams {
   SegmentationParams segmentation;
   LegRules legs;
+  FreeSpaceParams free_space;
   double accel_noise = 2.0;         // white-acceleration density (m^2/s^3): how fast walkers turn and stop
   double pair_sd_m = 0.06;          // measurement noise of a two-leg midpoint
   double single_sd_m = 0.15;        // of one leg standing for the person (the other leg is up to 0.4 m away)
@@ -34,7 +38,10 @@ struct PersonTrackerParams {
   double pair_max_m = 0.6;          // two unassigned legs closer than this start one person
   int confirm_hits = 3;             // hits a tentative track needs
   int tentative_misses = 2;         // missed scans in a row that delete a tentative track
-  double min_travel_m = 0.5;        // with odometry: distance from its start a track needs to be confirmed
+  // With odometry a tentative track also needs either evidence that it is no static object:
+  double min_travel_m = 0.5;        // distance from where it started, or
+  int free_views = 2;               // remembered scans that saw through a leg's place (one could be a stray echo)...
+  int free_hits = 2;                // ...on this many of the scans the track took legs
   double max_coast_s = 1.5;         // a confirmed track unseen this long is deleted
   double duplicate_m = 0.3;         // two tracks this close are one person...
   double duplicate_speed_mps = 0.5; // ...if tentative, or if their velocities differ by less than this
@@ -54,6 +61,7 @@ struct PersonTrack {
   double last_seen_s = 0.0;
   int legs_seen = 0;  // legs taken on the last scan (0, 1 or 2)
   Eigen::Vector2d origin{0.0, 0.0};  // where it started, fixed frame
+  int free_hits = 0;  // scans on which it took a leg standing where earlier scans saw through
 };
 
 class PersonTracker {
@@ -74,15 +82,18 @@ class PersonTracker {
 
  private:
   void predict(double dt);
-  void associate(const std::vector<Eigen::Vector2d>& legs, std::vector<std::vector<Eigen::Vector2d>>& taken,
+  // taken[k]: indices of the legs track k took.
+  void associate(const std::vector<Eigen::Vector2d>& legs, std::vector<std::vector<std::size_t>>& taken,
                  std::vector<bool>& used) const;
   void correct(PersonTrack& t, const std::vector<Eigen::Vector2d>& legs) const;
-  void start_tracks(const std::vector<Eigen::Vector2d>& legs, const std::vector<bool>& used, double t_s);
+  void start_tracks(const std::vector<Eigen::Vector2d>& legs, const std::vector<bool>& used,
+                    const std::vector<bool>& moved_in, double t_s);
   void manage(double t_s, bool fixed_frame_known);
 
   PersonTrackerParams params_;
   std::vector<PersonTrack> tracks_;
   std::vector<Eigen::Vector2d> legs_;
+  FreeSpaceMemory free_space_;
   std::optional<double> last_t_s_;
   int next_id_ = 1;
 };
