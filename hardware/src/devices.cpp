@@ -67,6 +67,7 @@ std::optional<PtzTransport> ptz_transport_from_string(std::string_view s) {
 
 struct Devices::Impl {
   DevicesConfig config;
+  DeviceHooks hooks;
   std::shared_ptr<SafetyHub> hub = std::make_shared<SafetyHub>();
 
   std::unique_ptr<sim::ViscaSim> visca_sim;
@@ -87,10 +88,10 @@ struct Devices::Impl {
   bool started = false;
   bool stopped = false;
 
-  explicit Impl(DevicesConfig c) : config(std::move(c)) {
+  Impl(DevicesConfig c, DeviceHooks h) : config(std::move(c)), hooks(std::move(h)) {
     // Validate everything and make the simulators now, so a bad config fails at startup.
     sim::SimHostParams host;
-    if (config.sim_clock) host.clock = config.sim_clock;
+    if (hooks.clock) host.clock = hooks.clock;
     if (auto& p = config.ptz) {
       require(p->driver == "visca" || p->driver == "sim", "ptz", p->driver);
       const sim::ViscaDevice::Params head{p->visca.model, p->visca.address};
@@ -147,11 +148,11 @@ struct Devices::Impl {
     const auto& link = config.link;
     const auto opener = [this](const char* device, const std::string& port, unsigned baud) {
       auto o = serial_port_opener(port, baud);
-      return config.port_hook ? config.port_hook(device, std::move(o)) : o;
+      return hooks.port_hook ? hooks.port_hook(device, std::move(o)) : o;
     };
     if (const auto& p = config.ptz) {
       auto [o, label] = ptz_opener(*p);
-      ptz = make_visca_ptz(ex, config.port_hook ? config.port_hook("ptz", std::move(o)) : std::move(o), label, p->visca,
+      ptz = make_visca_ptz(ex, hooks.port_hook ? hooks.port_hook("ptz", std::move(o)) : std::move(o), label, p->visca,
                            link);
     }
     if (const auto& l = config.laser) {
@@ -160,7 +161,7 @@ struct Devices::Impl {
                   : make_scip2_laser(ex, opener("laser", l->port, l->baud), l->port, l->scip2, link);
     }
     if (const auto& m = config.motors)
-      motors = make_servo_motors(ex, opener("motors", m->port, m->baud), m->port, m->motors, link);
+      motors = make_servo_motors(ex, opener("motors", m->port, m->baud), m->port, m->motors, link, motor_clock());
     if (const auto& s = config.sonar)
       sonar = make_rflex_sonar(ex, opener("sonar", s->port, s->baud), s->port, s->rflex, link);
     hub->motors = motors;
@@ -176,6 +177,14 @@ struct Devices::Impl {
     for (const auto& d : all) d->start();
   }
 
+  // The robot's time for the motor driver: the hooks' clock as a steady time point.
+  [[nodiscard]] MotorClock motor_clock() const {
+    if (!hooks.clock) return {};
+    return [clock = hooks.clock] {
+      return std::chrono::steady_clock::time_point(std::chrono::duration_cast<std::chrono::steady_clock::duration>(clock()));
+    };
+  }
+
   void stop() {
     hub->safe_stop("shutdown");
     std::vector<std::future<void>> pending;
@@ -185,7 +194,7 @@ struct Devices::Impl {
   }
 };
 
-Devices::Devices(DevicesConfig config) : impl_(std::make_unique<Impl>(std::move(config))) {}
+Devices::Devices(DevicesConfig config, DeviceHooks hooks) : impl_(std::make_unique<Impl>(std::move(config), std::move(hooks))) {}
 
 Devices::~Devices() { stop(); }
 

@@ -20,8 +20,8 @@ using test::eventually;
 const LinkParams kFastLink = test::fast_link();
 
 struct Rig {
-  explicit Rig(MotorParams p) : params(p), sim({p.protocol, p.minissc_us_per_step}) {
-    motors = make_servo_motors(io.executor(), serial_port_opener(sim.path(), 9600), sim.path(), p, kFastLink);
+  explicit Rig(MotorParams p, MotorClock clock = {}) : params(p), sim({p.protocol, p.minissc_us_per_step}) {
+    motors = make_servo_motors(io.executor(), serial_port_opener(sim.path(), 9600), sim.path(), p, kFastLink, std::move(clock));
     motors->set_safety_hook([this](const std::string& what) {
       std::lock_guard lock(mu);
       safety.push_back(what);
@@ -121,8 +121,7 @@ TEST(ServoMotors, WatchdogRunsOnTheRobotsClock) {
   // time alone must not trip the watchdog, the robot's time must.
   auto sim_now = std::make_shared<std::atomic<std::chrono::steady_clock::rep>>(0);
   auto p = pololu();
-  p.clock = [sim_now] { return std::chrono::steady_clock::time_point(std::chrono::steady_clock::duration(sim_now->load())); };
-  Rig rig(p);
+  Rig rig(p, [sim_now] { return std::chrono::steady_clock::time_point(std::chrono::steady_clock::duration(sim_now->load())); });
   rig.motors->set_wheels(0.8, 0.8);
   ASSERT_TRUE(eventually([&] { return rig.pulses_near(1650.0, 1190.0); }));
   std::this_thread::sleep_for(3 * p.watchdog);  // wall time well past the watchdog

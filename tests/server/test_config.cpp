@@ -79,9 +79,10 @@ TEST(ConfigStore, PatchValidatesPersistsAndNotifies) {
       ++notified;
       EXPECT_EQ(change.before->document["stream"]["jpeg_quality"], 75);
       EXPECT_EQ(change.after->document["stream"]["jpeg_quality"], 60);
-      EXPECT_EQ(change.sections, (std::vector<std::string>{"api", "stream"}));
-      EXPECT_TRUE(change.changed({"control", "stream"}));
-      EXPECT_FALSE(change.changed({"control", "tracker"}));
+      EXPECT_TRUE(change.of(&minder::server::Config::stream));
+      EXPECT_TRUE(change.of(&minder::server::Config::api));
+      EXPECT_FALSE(change.of(&minder::server::Config::control));
+      EXPECT_FALSE(change.of(&minder::server::Config::tracking));
     });
     const auto r = store.patch({{"stream", {{"jpeg_quality", 60}}}, {"api", {{"listen", "127.0.0.1:0"}}}});
     EXPECT_EQ(r.changed, (std::vector<std::string>{"api.listen", "stream.jpeg_quality"}));

@@ -1,6 +1,10 @@
 // The api, stream, source, log_level and data_dir sections read into typed values like every
-// other section: schema defaults, errors naming the key, and typed differences for listeners.
+// other section: schema defaults, errors naming the key; and every section's typed difference
+// for listeners.
+#include "support/section_patches.hpp"
+
 #include <minder/api/access.hpp>
+#include <minder/server/config/config_schema.hpp>
 #include <minder/server/config/config_store.hpp>
 #include <minder/server/config_error.hpp>
 
@@ -8,7 +12,9 @@
 
 #include <cstdlib>
 #include <functional>
+#include <map>
 #include <optional>
+#include <set>
 #include <string>
 
 namespace {
@@ -155,6 +161,98 @@ TEST(ConfigSections, AListenerSeesTheTypedDifferenceOfEachChangedSection) {
   EXPECT_EQ(source->after.spec, "synthetic");
   EXPECT_FALSE(changes[1].of(&ms::Config::stream));
   EXPECT_FALSE(changes[1].of(&ms::Config::api)) << "the hashed token reads the same again";
+}
+
+// Every typed section of Config by name, and whether a change reports its difference.
+using Differs = std::function<bool(const ms::ConfigChange&)>;
+
+template <class Section>
+Differs differs(Section ms::Config::*section) {
+  return [section](const ms::ConfigChange& change) { return change.of(section).has_value(); };
+}
+
+const std::map<std::string, Differs>& typed_sections() {
+  static const std::map<std::string, Differs> sections = {
+      {"api", differs(&ms::Config::api)},
+      {"attention", differs(&ms::Config::attention)},
+      {"control", differs(&ms::Config::control)},
+      {"data_dir", differs(&ms::Config::data_dir)},
+      {"detector", differs(&ms::Config::detector)},
+      {"devices", differs(&ms::Config::devices)},
+      {"log_level", differs(&ms::Config::log_level)},
+      {"mqtt", differs(&ms::Config::mqtt)},
+      {"people", differs(&ms::Config::people)},
+      {"recognition", differs(&ms::Config::recognition)},
+      {"sim", differs(&ms::Config::sim)},
+      {"source", differs(&ms::Config::source)},
+      {"stream", differs(&ms::Config::stream)},
+      {"tracking", differs(&ms::Config::tracking)},
+  };
+  return sections;
+}
+
+// The typed sections a patch of the schema's section `key` changes: its own (the "tracker"
+// section is read into `tracking`), and `tracking` for the detector too, whose parameters it holds.
+std::set<std::string> expected_differences(const std::string& key) {
+  if (key == "tracker") return {"tracking"};
+  if (key == "detector") return {"detector", "tracking"};
+  return {key};
+}
+
+TEST(ConfigSections, EverySectionsTypedDifferenceIsReportedWhenAndOnlyWhenItChanged) {
+  std::set<std::string> reported;
+  for (const auto& [key, schema] : ms::config_schema()["properties"].items()) {
+    SCOPED_TRACE(key);
+    const auto patch = minder::test::section_patch(key);
+    ASSERT_TRUE(patch) << "no patch for the schema's section " << key << " (tests/support/section_patches.hpp)";
+    ms::ConfigStore store({}, {}, std::nullopt);
+    std::vector<ms::ConfigChange> changes;
+    store.on_change([&](const ms::ConfigChange& change) { changes.push_back(change); });
+    (void)store.patch(*patch);
+    ASSERT_EQ(changes.size(), 1u);
+    std::set<std::string> differ;
+    for (const auto& [name, differs_in] : typed_sections())
+      if (differs_in(changes[0])) differ.insert(name);
+    EXPECT_EQ(differ, expected_differences(key));
+    reported.insert(differ.begin(), differ.end());
+    // The same patch again changes nothing: no listener call, so no difference either.
+    (void)store.patch(*patch);
+    EXPECT_EQ(changes.size(), 1u);
+  }
+  for (const auto& [name, differs_in] : typed_sections())
+    EXPECT_TRUE(reported.count(name)) << "no section's change reports the typed section " << name;
+}
+
+TEST(ConfigSections, ATypedDifferenceCarriesTheSectionsValuesBeforeAndAfter) {
+  ms::ConfigStore store({}, {}, std::nullopt);
+  std::vector<ms::ConfigChange> changes;
+  store.on_change([&](const ms::ConfigChange& change) { changes.push_back(change); });
+  (void)store.patch({{"control", {{"stall_timeout_ms", 450}}},
+                     {"devices", {{"motors", {{"driver", "sim"}}}}},
+                     {"mqtt", {{"url", "mqtt://127.0.0.1:1883"}, {"prefix", "robots"}}}});
+  ASSERT_EQ(changes.size(), 1u);
+  const auto control = changes[0].of(&ms::Config::control);
+  ASSERT_TRUE(control);
+  EXPECT_EQ(control->before.stall_timeout, std::chrono::milliseconds(300));
+  EXPECT_EQ(control->after.stall_timeout, std::chrono::milliseconds(450));
+  const auto devices = changes[0].of(&ms::Config::devices);
+  ASSERT_TRUE(devices);
+  EXPECT_FALSE(devices->before.motors);
+  ASSERT_TRUE(devices->after.motors);
+  EXPECT_EQ(devices->after.motors->driver, "sim");
+  const auto mqtt = changes[0].of(&ms::Config::mqtt);
+  ASSERT_TRUE(mqtt);
+  EXPECT_FALSE(mqtt->before) << "no bridge while mqtt.url is null";
+  ASSERT_TRUE(mqtt->after);
+  EXPECT_EQ(mqtt->after->prefix, "robots");
+  EXPECT_EQ(mqtt->after->client.broker.port, 1883);
+
+  // A key whose section is not read while another key says so changes the document, not the value.
+  (void)store.patch({{"mqtt", {{"url", nullptr}}}});
+  ASSERT_EQ(changes.size(), 2u);
+  (void)store.patch({{"mqtt", {{"prefix", "others"}}}});
+  ASSERT_EQ(changes.size(), 3u) << "the document changed";
+  EXPECT_FALSE(changes[2].of(&ms::Config::mqtt)) << "with no broker there is no bridge either way";
 }
 
 }  // namespace

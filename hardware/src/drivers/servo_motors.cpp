@@ -12,10 +12,12 @@ namespace {
 
 class ServoMotors final : public MotorDriver, public detail::LinkEngine {
  public:
-  ServoMotors(const net::any_io_executor& ex, PortOpener opener, std::string port, MotorParams p, LinkParams link)
+  ServoMotors(const net::any_io_executor& ex, PortOpener opener, std::string port, MotorParams p, LinkParams link,
+              MotorClock clock)
       : LinkEngine(ex, std::move(opener), link,
                    detail::link_identity("motors", p.protocol == servo::Protocol::pololu ? "pololu" : "minissc", std::move(port))),
-        params_(p) {
+        params_(p),
+        clock_(std::move(clock)) {
     cmd_.left_pulse_us = p.left.neutral_us;
     cmd_.right_pulse_us = p.right.neutral_us;
   }
@@ -115,7 +117,7 @@ class ServoMotors final : public MotorDriver, public detail::LinkEngine {
     return current != before;
   }
 
-  [[nodiscard]] Clock::time_point now() const { return params_.clock ? params_.clock() : Clock::now(); }
+  [[nodiscard]] Clock::time_point now() const { return clock_ ? clock_() : Clock::now(); }
 
   void update_pulses() {
     publish([&](WheelCommands& c) {
@@ -134,6 +136,7 @@ class ServoMotors final : public MotorDriver, public detail::LinkEngine {
   }
 
   MotorParams params_;
+  MotorClock clock_;  // empty = real time
   std::optional<Clock::time_point> last_command_;
   Clock::time_point last_tick_{};
   Clock::time_point last_sent_{};
@@ -144,8 +147,9 @@ class ServoMotors final : public MotorDriver, public detail::LinkEngine {
 }  // namespace
 
 std::shared_ptr<MotorDriver> make_servo_motors(const boost::asio::any_io_executor& executor, PortOpener opener,
-                                               std::string port_label, MotorParams params, LinkParams link) {
-  return std::make_shared<ServoMotors>(executor, std::move(opener), std::move(port_label), params, link);
+                                               std::string port_label, MotorParams params, LinkParams link,
+                                               MotorClock clock) {
+  return std::make_shared<ServoMotors>(executor, std::move(opener), std::move(port_label), params, link, std::move(clock));
 }
 
 }  // namespace minder::hw

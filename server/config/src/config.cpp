@@ -2,8 +2,6 @@
 #include <minder/server/config/schema.hpp>
 #include <minder/server/config/section_reader.hpp>
 
-#include <algorithm>
-
 namespace minder::server {
 
 using nlohmann::json;
@@ -41,22 +39,6 @@ Config read_config(json document) {
   r.finish();
   c.document = std::move(document);
   return c;
-}
-
-bool ConfigChange::changed(std::initializer_list<std::string_view> any_of) const {
-  return std::any_of(any_of.begin(), any_of.end(), [&](std::string_view key) {
-    return std::find(sections.begin(), sections.end(), key) != sections.end();
-  });
-}
-
-std::vector<std::string> changed_sections(const json& before, const json& after) {
-  std::vector<std::string> keys;
-  for (const auto* doc : {&before, &after})
-    for (const auto& [key, value] : doc->items())
-      if (before.value(key, json()) != after.value(key, json()) && std::find(keys.begin(), keys.end(), key) == keys.end())
-        keys.push_back(key);
-  std::sort(keys.begin(), keys.end());
-  return keys;
 }
 
 }  // namespace minder::server

@@ -194,7 +194,7 @@ ConfigStore::PatchResult ConfigStore::patch(const json& merge_patch) {
   for (const auto& key : result.changed)
     if (needs_restart(key)) result.restart_required.push_back(key);
   if (!result.changed.empty()) {
-    const ConfigChange change{before, after, changed_sections(before->document, after->document)};
+    const ConfigChange change{before, after};
     std::lock_guard lock(listeners_mutex_);
     for (const auto& l : listeners_) l(change);
   }

@@ -38,14 +38,16 @@ std::optional<ControlMode> control_mode_from_string(std::string_view s) {
 }
 
 struct ControlLoop::Impl : std::enable_shared_from_this<Impl> {
-  Impl(net::any_io_executor executor, std::shared_ptr<ControlDevices> d, ControlParams p)
-      : owned(std::move(d)), devices(*owned), params(std::move(p)), strand(net::make_strand(std::move(executor))),
+  Impl(net::any_io_executor executor, std::shared_ptr<ControlDevices> d, ControlParams p, ControlClock c)
+      : owned(std::move(d)), devices(*owned), params(std::move(p)), clock(std::move(c)),
+        strand(net::make_strand(std::move(executor))),
         requested_mode(params.mode), controller(ctl::make_controller(params.controller)), states(params.states),
         picker(params.target), mode(params.mode), timer(strand) {}
 
   std::shared_ptr<ControlDevices> owned;
   ControlDevices& devices;
   const ControlParams params;
+  const ControlClock clock;  // what the stall, stale-laser and manual-duration checks measure
   net::strand<net::any_io_executor> strand;
 
   // --- what other threads read or write -----------------------------------------------------
@@ -104,7 +106,7 @@ struct ControlLoop::Impl : std::enable_shared_from_this<Impl> {
   // --- frame path ---------------------------------------------------------------------------
 
   void frame(const core::FrameResult& f) {
-    last_frame = params.clock();
+    last_frame = clock();
     stalled = false;
     if (last_t && f.t > *last_t) frame_interval = f.t - *last_t;
     last_t = f.t;
@@ -174,7 +176,7 @@ struct ControlLoop::Impl : std::enable_shared_from_this<Impl> {
   }
 
   std::optional<LaserPersons> fresh_persons() const {
-    if (persons && params.clock() - persons->received <= params.laser_stale) return persons->people;
+    if (persons && clock() - persons->received <= params.laser_stale) return persons->people;
     return std::nullopt;
   }
 
@@ -302,7 +304,7 @@ struct ControlLoop::Impl : std::enable_shared_from_this<Impl> {
   }
 
   void watchdog_tick() {
-    const auto now = params.clock();
+    const auto now = clock();
     if (mode == ControlMode::automatic && last_frame && !stalled && now - *last_frame > params.stall_timeout) stall();
     if (manual_wheels) {
       if (now >= manual_wheels->until) {
@@ -336,11 +338,12 @@ struct ControlLoop::Impl : std::enable_shared_from_this<Impl> {
   }
 };
 
-ControlLoop::ControlLoop(net::any_io_executor executor, hw::Devices& devices, ControlParams params)
-    : ControlLoop(std::move(executor), control_devices(devices, params.clock), params) {}  // a copy: argument order is unspecified
+ControlLoop::ControlLoop(net::any_io_executor executor, hw::Devices& devices, ControlParams params, ControlClock clock)
+    : ControlLoop(std::move(executor), control_devices(devices, clock), std::move(params), clock) {}  // a copy: argument order is unspecified
 
-ControlLoop::ControlLoop(net::any_io_executor executor, std::shared_ptr<ControlDevices> devices, ControlParams params)
-    : impl_(std::make_shared<Impl>(std::move(executor), std::move(devices), std::move(params))) {
+ControlLoop::ControlLoop(net::any_io_executor executor, std::shared_ptr<ControlDevices> devices, ControlParams params,
+                         ControlClock clock)
+    : impl_(std::make_shared<Impl>(std::move(executor), std::move(devices), std::move(params), std::move(clock))) {
   impl_->post([i = impl_.get()] { i->arm_watchdog(); });
 }
 
@@ -460,7 +463,7 @@ ControlResult ControlLoop::manual_wheels(double left, double right, std::chrono:
     return ControlError{409, "wrong_mode", "manual control needs mode manual", "mode"};
   impl_->post([i = impl_.get(), left, right, duration] {
     if (i->mode != ControlMode::manual) return;
-    i->manual_wheels = Impl::Manual{left, right, i->params.clock() + duration};
+    i->manual_wheels = Impl::Manual{left, right, i->clock() + duration};
     i->devices.set_wheels(left, right);
   });
   return std::nullopt;
@@ -482,7 +485,7 @@ void ControlLoop::set_target_person(std::optional<int> laser_person_id) {
 
 void ControlLoop::on_persons(LaserPersons persons) {
   impl_->post([i = impl_.get(), p = std::move(persons)]() mutable {
-    i->persons = Impl::Persons{std::move(p), i->params.clock()};
+    i->persons = Impl::Persons{std::move(p), i->clock()};
   });
 }
 

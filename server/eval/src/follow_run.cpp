@@ -74,8 +74,6 @@ FollowRunResult run_follow(const FollowRunParams& params) {
   enrolment.wait_idle();
   if (!services.models->load()) throw std::runtime_error("follow: the household's recogniser did not train");
 
-  ControlParams cp = c.control;
-  cp.clock = [&rig] { return rig->now(); };
   const hw::SafetyStatus safety_before = devices.safety();
   FollowRunResult out;
   FollowMetrics metrics(sc.camera.camera);
@@ -83,7 +81,7 @@ FollowRunResult run_follow(const FollowRunParams& params) {
   const double dt = 1.0 / source->fps();
   const auto start = std::chrono::steady_clock::now();
   {
-    ControlLoop loop(io.ioc.get_executor(), devices, cp);
+    ControlLoop loop(io.ioc.get_executor(), devices, c.control, [&rig] { return rig->now(); });
     // The laser people as minderd tracks them, polled in step with the frames (never start()ed).
     const auto people = PeopleService::create(io.ioc.get_executor(), people_settings(c.people, c.control),
                                               [&rig] { return rig->devices(); }, std::make_shared<api::Broadcaster>());

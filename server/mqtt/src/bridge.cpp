@@ -20,11 +20,10 @@ using nlohmann::json;
 // How often the enrolled people are read (new and removed entities) and home / away re-judged.
 constexpr auto kPeoplePoll = std::chrono::seconds(2);
 
-ClientParams client_params(const BridgeParams& p, const Topics& t, const std::function<void(const std::string&)>& log) {
+ClientParams client_params(const BridgeParams& p, const Topics& t) {
   ClientParams c = p.client;
   if (c.client_id.empty()) c.client_id = "minder-" + p.robot_id;
   c.will = Message{t.availability, "offline", p.qos, true};
-  if (!c.log) c.log = log;
   return c;
 }
 
@@ -36,8 +35,8 @@ struct Bridge::Impl {
         hooks(std::move(h)),
         topics(params),
         presence(params.away_after_s),
-        client(client_params(params, topics, hooks.log), [this] { on_connected(); },
-               [this](const std::string& topic, const std::string& payload) { on_message(topic, payload); }) {}
+        client(client_params(params, topics), [this] { on_connected(); },
+               [this](const std::string& topic, const std::string& payload) { on_message(topic, payload); }, hooks.log) {}
 
   // ---- network thread ---------------------------------------------------------------------
 

@@ -29,8 +29,8 @@ void check(int rc, const char* what) {
 }  // namespace
 
 struct Client::Impl {
-  Impl(ClientParams p, OnConnected c, OnMessage m)
-      : params(std::move(p)), on_connected(std::move(c)), on_message(std::move(m)) {
+  Impl(ClientParams p, OnConnected c, OnMessage m, OnLog l)
+      : params(std::move(p)), on_connected(std::move(c)), on_message(std::move(m)), log(std::move(l)) {
     init_library();
     mosq = mosquitto_new(params.client_id.empty() ? nullptr : params.client_id.c_str(), true, this);
     if (!mosq) throw std::runtime_error("mqtt: cannot create a client");
@@ -77,7 +77,7 @@ struct Client::Impl {
 
   void connected_cb(int rc) {
     if (rc != 0) {  // refused: the broker closes the link, the loop backs off and retries
-      if (rc != last_refusal && params.log) params.log(std::string("mqtt connection refused: ") + mosquitto_connack_string(rc));
+      if (rc != last_refusal && log) log(std::string("mqtt connection refused: ") + mosquitto_connack_string(rc));
       last_refusal = rc;
       return;
     }
@@ -94,7 +94,7 @@ struct Client::Impl {
   }
 
   void disconnected_cb() {
-    if (connected.load() && !quit.load() && params.log) params.log("mqtt connection lost; reconnecting");
+    if (connected.load() && !quit.load() && log) log("mqtt connection lost; reconnecting");
     connected.store(false);
     in_flight.store(0);  // QoS 0 packets still unwritten died with the socket
   }
@@ -174,8 +174,8 @@ struct Client::Impl {
       const int rc = first ? mosquitto_connect_async(mosq, params.broker.host.c_str(), params.broker.port, params.keepalive_s)
                            : mosquitto_reconnect_async(mosq);
       first = false;  // the first call stored the broker's address, even when it failed
-      if (rc != MOSQ_ERR_SUCCESS && !down_reported && params.log) {
-        params.log("mqtt broker " + params.broker.host + ":" + std::to_string(params.broker.port) +
+      if (rc != MOSQ_ERR_SUCCESS && !down_reported && log) {
+        log("mqtt broker " + params.broker.host + ":" + std::to_string(params.broker.port) +
                    " not reachable (" + mosquitto_strerror(rc) + "); retrying");
         down_reported = true;
       }
@@ -215,6 +215,7 @@ struct Client::Impl {
   ClientParams params;
   OnConnected on_connected;
   OnMessage on_message;
+  OnLog log;
   mosquitto* mosq = nullptr;
   std::thread thread;
   std::atomic<bool> quit{false};
@@ -231,8 +232,8 @@ struct Client::Impl {
   std::chrono::milliseconds backoff{params.reconnect_min};
 };
 
-Client::Client(ClientParams params, OnConnected on_connected, OnMessage on_message)
-    : impl_(std::make_unique<Impl>(std::move(params), std::move(on_connected), std::move(on_message))) {}
+Client::Client(ClientParams params, OnConnected on_connected, OnMessage on_message, OnLog log)
+    : impl_(std::make_unique<Impl>(std::move(params), std::move(on_connected), std::move(on_message), std::move(log))) {}
 
 Client::~Client() { stop(); }
 

@@ -92,7 +92,8 @@ core::Pipeline build_pipeline(const Config& config, PipelineServices& services) 
 }
 
 bool pipeline_config_changed(const ConfigChange& change) {
-  return change.changed({"detector", "tracker", "recognition", "attention"});
+  return change.of(&Config::detector) || change.of(&Config::tracking) || change.of(&Config::recognition) ||
+         change.of(&Config::attention);
 }
 
 }  // namespace minder::server

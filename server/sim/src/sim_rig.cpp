@@ -13,7 +13,7 @@ namespace {
 
 using namespace std::chrono_literals;
 
-hw::DevicesConfig rig_devices(hw::sim::SimClock clock) {
+hw::DevicesConfig rig_devices() {
   hw::DevicesConfig c;
   c.ptz = hw::PtzConfig{};
   c.ptz->driver = "sim";
@@ -28,15 +28,8 @@ hw::DevicesConfig rig_devices(hw::sim::SimClock clock) {
   // settle().
   c.motors->motors.max_acceleration = 0.0;
   c.motors->motors.frame_period = 5ms;
-  // The command watchdog judges the robot's time: one command per simulated frame is healthy
-  // however slowly a loaded host renders and perceives (on real time it tripped whenever one
-  // frame took longer than 300 ms of wall clock).
-  c.motors->motors.clock = [clock] {
-    return std::chrono::steady_clock::time_point(std::chrono::duration_cast<std::chrono::steady_clock::duration>(clock()));
-  };
   c.sonar = hw::SonarConfig{};
   c.sonar->driver = "sim";
-  c.sim_clock = std::move(clock);
   return c;
 }
 
@@ -66,7 +59,9 @@ std::shared_ptr<SimRig> SimRig::create(const SimConfig& config, const boost::asi
 
 SimRig::SimRig(const SimConfig& config, const boost::asio::any_io_executor& executor) : config_(config) {
   World world = make_scenario(config_.scenario, config_.seed);
-  devices_ = std::make_shared<hw::Devices>(rig_devices([clock = clock_] { return clock->now(); }));
+  // The devices live in world time, the motors' command watchdog among them: one command per
+  // simulated frame is healthy however slowly a loaded host renders and perceives.
+  devices_ = std::make_shared<hw::Devices>(rig_devices(), hw::DeviceHooks{{}, [clock = clock_] { return clock->now(); }});
   devices_->start(executor);
   robot_ = std::make_unique<SimRobot>(std::move(world), *devices_, clock_.get());
   camera_ = std::make_unique<SimFrameSource>(*robot_, config_.camera, [this] {

@@ -59,6 +59,8 @@ struct PtzConfig {
   std::uint16_t net_port = visca_ip::kDefaultPort;
   ViscaIpParams ip{};                 // udp: retransmission; tcp: connect deadline
   ViscaParams visca{};                // address, model, timeouts
+
+  bool operator==(const PtzConfig&) const = default;
 };
 
 struct LaserConfig {
@@ -68,6 +70,8 @@ struct LaserConfig {
   unsigned baud = 19200;
   Scip2Params scip2{};
   Lms200Params lms200{};
+
+  bool operator==(const LaserConfig&) const = default;
 };
 
 struct MotorsConfig {
@@ -75,6 +79,8 @@ struct MotorsConfig {
   std::string port = "/dev/ttyUSB1";
   unsigned baud = 9600;
   MotorParams motors{};
+
+  bool operator==(const MotorsConfig&) const = default;
 };
 
 struct SonarConfig {
@@ -82,6 +88,8 @@ struct SonarConfig {
   std::string port = "/dev/ttyUSB2";
   unsigned baud = 115200;
   RflexSonarParams rflex{};
+
+  bool operator==(const SonarConfig&) const = default;
 };
 
 // Given a device name ("ptz", "laser", "motors", "sonar") and the opener the config calls for,
@@ -94,10 +102,17 @@ struct DevicesConfig {
   std::optional<MotorsConfig> motors;
   std::optional<SonarConfig> sonar;
   LinkParams link{};
+
+  bool operator==(const DevicesConfig&) const = default;
+};
+
+// What a composition injects into the device set besides its config.
+struct DeviceHooks {
   PortHook port_hook;  // empty = the configured openers as they are
-  // The time of the "sim" drivers' simulators (motion, scan and report schedules); empty = real
-  // time. A simulated robot passes its world clock, so the devices move in simulated time.
-  sim::SimClock sim_clock;
+  // The robot's time: of the "sim" drivers' simulators (motion, scan and report schedules) and of
+  // the motor driver's watchdog and ramp; empty = real time. A simulated robot passes its world
+  // clock, so the devices move, and are watched, in simulated time.
+  sim::SimClock clock;
 };
 
 struct LaserStatus {
@@ -117,7 +132,7 @@ class Devices {
  public:
   // Throws std::invalid_argument for an unknown driver name, std::system_error when a simulator
   // cannot get a pty. Nothing is opened before start().
-  explicit Devices(DevicesConfig config);
+  explicit Devices(DevicesConfig config, DeviceHooks hooks = {});
   ~Devices();
   Devices(const Devices&) = delete;
   Devices& operator=(const Devices&) = delete;

@@ -52,6 +52,8 @@ struct Scip2Params {
   std::chrono::milliseconds scan_timeout{1600};  // silence tolerated on the MD stream (16 scan periods)
   int cluster = 1;
   unsigned max_timeouts = 3;
+
+  bool operator==(const Scip2Params&) const = default;
 };
 
 struct Lms200Params {
@@ -62,6 +64,8 @@ struct Lms200Params {
   std::uint16_t angle_deg = 180;               // 100 or 180
   std::uint16_t resolution_centideg = 50;      // 25, 50 or 100
   unsigned max_timeouts = 3;
+
+  bool operator==(const Lms200Params&) const = default;
 };
 
 class LaserDriver : public virtual Driver {

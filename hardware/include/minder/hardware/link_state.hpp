@@ -39,6 +39,8 @@ struct LinkParams {
   std::size_t max_queued_writes = 64;               // oldest dropped beyond this, counted in dropped_out
   std::chrono::milliseconds stop_flush_timeout{300};  // how long stop() waits for safe-state bytes
   std::chrono::milliseconds write_timeout{1000};      // a write stuck longer fails the link
+
+  bool operator==(const LinkParams&) const = default;
 };
 
 struct LinkState {

@@ -29,9 +29,8 @@ struct MotorParams {
   std::chrono::milliseconds frame_period{20};   // one pulse update per servo per RC frame at most
   std::chrono::milliseconds refresh_period{500};  // unchanged pulses are re-sent this often
   std::chrono::milliseconds watchdog{300};
-  // The robot's time, which the watchdog and the ramp measure; empty = real time. A simulated robot
-  // passes its world clock: commands come once per simulated frame, however slowly the host runs.
-  std::function<std::chrono::steady_clock::time_point()> clock;
+
+  bool operator==(const MotorParams&) const = default;
 };
 
 struct WheelCommands {
@@ -52,8 +51,14 @@ class MotorDriver : public virtual Driver {
   [[nodiscard]] virtual WheelCommands commands() const = 0;
 };
 
+// The robot's time, which the watchdog and the ramp measure.
+using MotorClock = std::function<std::chrono::steady_clock::time_point()>;
+
+// `clock` empty = real time. A simulated robot passes its world clock: commands come once per
+// simulated frame, however slowly the host runs.
 [[nodiscard]] std::shared_ptr<MotorDriver> make_servo_motors(const boost::asio::any_io_executor& executor,
                                                              PortOpener opener, std::string port_label,
-                                                             MotorParams params, LinkParams link = {});
+                                                             MotorParams params, LinkParams link = {},
+                                                             MotorClock clock = {});
 
 }  // namespace minder::hw

@@ -54,6 +54,8 @@ struct ViscaParams {
   // true: RS-232 daisy chain, handshake AddressSet + IF_Clear broadcast. false: a network camera,
   // handshake IF_Clear to `address` (8x 01 00 01 FF → z0 50 FF).
   bool daisy_chain = true;
+
+  bool operator==(const ViscaParams&) const = default;
 };
 
 struct PtzStatus {

@@ -24,6 +24,8 @@ struct SonarGeometry {
   double beam_half_width_deg = 15.0; // a reading covers sectors whose centre lies within this
   double min_range_m = 0.15;         // below: ringing, above max: no echo
   double max_range_m = 6.0;
+
+  bool operator==(const SonarGeometry&) const = default;
 };
 
 // Sector k is centred on bearing k · 11.25° (sector 0 straight ahead, CCW); bearings in (-180, 180].
@@ -44,6 +46,8 @@ struct RflexSonarParams {
   unsigned first_raw_index = 0;       // raw index of sonar 0 (bank · 16 + transducer)
   std::chrono::milliseconds report_timeout{1000};
   unsigned max_timeouts = 3;
+
+  bool operator==(const RflexSonarParams&) const = default;
 };
 
 class SonarDriver : public virtual Driver {

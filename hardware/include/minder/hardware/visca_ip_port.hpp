@@ -30,6 +30,8 @@ struct ViscaIpParams {
   std::chrono::milliseconds retransmit_timeout{150};  // wait for a reply before resending
   unsigned max_retransmits = 3;                       // resends before the camera counts as gone
   std::chrono::milliseconds connect_timeout{1000};    // TCP connect deadline
+
+  bool operator==(const ViscaIpParams&) const = default;
 };
 
 [[nodiscard]] PortOpener visca_udp_opener(std::string host, std::uint16_t port, ViscaIpParams params = {});

@@ -41,8 +41,8 @@ std::unique_ptr<core::FrameSource> recording_frame_source(std::shared_ptr<const 
   return std::make_unique<RecordingFrameSource>(std::move(recording), pacing, std::move(on_end));
 }
 
-void use_recorded_links(hw::DevicesConfig& devices, const Recording& recording, hw::ReplayPacing pacing,
-                        std::chrono::steady_clock::time_point origin) {
+void use_recorded_links(hw::DevicesConfig& devices, hw::DeviceHooks& hooks, const Recording& recording,
+                        hw::ReplayPacing pacing, std::chrono::steady_clock::time_point origin) {
   if (devices.ptz && devices.ptz->driver == "sim") devices.ptz->driver = "visca";
   if (devices.laser && devices.laser->driver == "sim") devices.laser->driver = devices.laser->sim_protocol;
   if (devices.motors && devices.motors->driver == "sim")
@@ -50,7 +50,7 @@ void use_recorded_links(hw::DevicesConfig& devices, const Recording& recording, 
   if (devices.sonar && devices.sonar->driver == "sim") devices.sonar->driver = "rflex";
   std::map<std::string, std::shared_ptr<hw::ReplayLine>> lines;
   for (const auto& link : recording.links) lines[link.device] = std::make_shared<hw::ReplayLine>(link, pacing, origin);
-  devices.port_hook = [lines](const std::string& device, hw::PortOpener configured) {
+  hooks.port_hook = [lines](const std::string& device, hw::PortOpener configured) {
     const auto it = lines.find(device);
     return it == lines.end() ? configured : hw::replay_opener(it->second);
   };

@@ -41,6 +41,8 @@ struct AttentionStageParams {
   bool keep_landmarks = false;  // copy the 68 points into TrackAttention::landmarks
   int fit_budget = 0;           // tracks fitted per frame (0 = all)
   int fit_interval = 1;         // frames between two fits of one track (>= 1)
+
+  bool operator==(const AttentionStageParams&) const = default;
 };
 
 [[nodiscard]] std::unique_ptr<Stage> make_attention_stage(const AttentionStageParams& params,

@@ -22,6 +22,8 @@ struct CameraIntrinsics {
   double fy = 0.0;
   double cx = 0.0;
   double cy = 0.0;
+
+  bool operator==(const CameraIntrinsics&) const = default;
 };
 
 // The documented default for an uncalibrated camera: focal length = image width in pixels
@@ -59,6 +61,8 @@ inline constexpr double kConfidenceScale = 0.15;
 // Yaw within ±front_half_width_deg is front; beyond it left (negative) or right (positive).
 struct PoseClassBounds {
   double front_half_width_deg = 15.0;
+
+  bool operator==(const PoseClassBounds&) const = default;
 };
 
 [[nodiscard]] PoseClass classify_yaw(double yaw_deg, const PoseClassBounds& bounds = {});

@@ -17,6 +17,8 @@ struct ObjectDetectorParams {
   double edge_threshold = 40.0; // on the 8-bit gradient magnitude
   double min_area = 400.0;      // contour area bounds, pixels²
   double max_area_fraction = 0.5;  // of the image area
+
+  bool operator==(const ObjectDetectorParams&) const = default;
 };
 
 // Boxes of the objects found in `scene` (BGR or grey), sorted by their left edge.

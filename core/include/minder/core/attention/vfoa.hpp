@@ -25,6 +25,8 @@ struct VfoaParams {
   double default_range_m = 1.0;  // for objects registered without a range, and detected ones
   bool robot_target = true;      // report the robot when the person faces the camera
   double robot_angle_deg = 10.0;
+
+  bool operator==(const VfoaParams&) const = default;
 };
 
 // Slope dz/dx of a direction; empty for a vertical line (dx == 0).

@@ -55,6 +55,8 @@ struct ControllerParams {
   double paper_tilt_dps = 15.0;
   double paper_turn_speed = 0.3;
   double paper_drive_speed = 0.5;
+
+  bool operator==(const ControllerParams&) const = default;
 };
 
 class Controller {

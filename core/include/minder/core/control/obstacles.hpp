@@ -19,6 +19,8 @@ struct ObstacleParams {
   double cone_half_deg = 35.0;   // "ahead" = sectors whose centre lies within this of 0°
   double steer_dps = 30.0;       // turn rate added toward the freer side at stop_m
   double ignore_bearing_deg = 12.0;  // obstacles this close to the target's bearing are the target
+
+  bool operator==(const ObstacleParams&) const = default;
 };
 
 struct ObstacleDecision {

@@ -20,6 +20,8 @@ enum class FollowState { idle, searching, acquiring, following, lost };
 struct StateMachineParams {
   double lost_timeout_s = 4.0;
   double lost_grace_s = 0.4;  // a target missing for less than this is still followed
+
+  bool operator==(const StateMachineParams&) const = default;
 };
 
 struct StateObservation {

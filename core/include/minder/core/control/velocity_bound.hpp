@@ -7,6 +7,8 @@ namespace minder::core::control {
 struct VelocityBoundParams {
   double image_width_m = 4.8e-3;   // W_i, width of the image plane (paper 2: 4.8 mm)
   double image_distance_m = 0.03;  // D_i, image plane to rear principal plane (paper 2: ≈ 3 cm)
+
+  bool operator==(const VelocityBoundParams&) const = default;
 };
 
 // `object_distance_m` = D_o, `frame_interval_s` = ΔT (> 0). Paper 2: 0.5 m, 1/20 s → 1.6 m/s.

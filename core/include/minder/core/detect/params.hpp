@@ -32,6 +32,8 @@ struct HaarParams {
   int min_size = 40;             // smallest face searched, pixels (of the original image)
   double min_size_fraction = 0.0;// and at least this fraction of min(width, height); 0 = off
   double max_size_fraction = 1.0;// largest face searched, fraction of min(width, height)
+
+  bool operator==(const HaarParams&) const = default;
 };
 
 // Skin colour (paper 2): rule, cleaning, regions, ellipse face-ratio, 0.7/0.3 fusion.
@@ -46,6 +48,8 @@ struct SkinParams {
   double colour_weight = 0.7;    // fusion of the colour score ...
   double geometry_weight = 0.3;  // ... with the geometry score
   double min_score = 0.6;        // fused score needed to report a region
+
+  bool operator==(const SkinParams&) const = default;
 };
 
 // OpenCV's ResNet-10 SSD (TensorFlow): `model` = .pb, `config` = .pbtxt.
@@ -54,12 +58,16 @@ struct DnnParams {
   std::string config;            // empty = `model` with .pb replaced by .pbtxt
   double min_confidence = 0.5;
   int input_size = 300;
+
+  bool operator==(const DnnParams&) const = default;
 };
 
 // dlib's HOG frontal face detector.
 struct HogParams {
   int upsample = 0;              // pyramid_up passes (each doubles the image; finds 40 px faces)
   double min_score = 0.0;        // SVM margin threshold
+
+  bool operator==(const HogParams&) const = default;
 };
 
 // The default: a cascade proposes on a downscaled copy, the skin share and dlib's HOG (on a
@@ -105,6 +113,8 @@ struct FusedParams {
   // halfway between its own, for faces whose size falls between two levels. Costs about one
   // more candidate pass per full scan on colour frames (README).
   bool candidate_between_levels = true;
+
+  bool operator==(const FusedParams&) const = default;
 };
 
 struct DetectorParams {
@@ -114,6 +124,8 @@ struct DetectorParams {
   DnnParams dnn;
   HogParams hog;
   FusedParams fused;
+
+  bool operator==(const DetectorParams&) const = default;
 };
 
 }  // namespace minder::core

@@ -13,6 +13,8 @@ inline constexpr std::size_t kLbpBins = 59;
 struct LbpFeatureParams {
   int cell = 12;   // cell side, pixels
   int stride = 8;  // step between cells (cells overlap when stride < cell)
+
+  bool operator==(const LbpFeatureParams&) const = default;
 };
 
 // Length of the vector lbp_features writes for a crop of `face` size (0 if too small).

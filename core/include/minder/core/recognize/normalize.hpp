@@ -38,6 +38,8 @@ struct NormalizeParams {
   bool align_eyes = false;
   double eye_row = 0.36;          // fraction of the height
   double eye_distance = 0.46;     // distance between the eyes, fraction of the width
+
+  bool operator==(const NormalizeParams&) const = default;
 };
 
 // Grey 8UC1 crop of params.size. `box` is the face in `image` (BGR or grey), clipped to the

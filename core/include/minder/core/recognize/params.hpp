@@ -37,14 +37,20 @@ struct DcvParams {
   // DCV on grey levels (the paper) or on LBP histograms (features.hpp).
   FeatureKind features = FeatureKind::lbp;
   LbpFeatureParams lbp;
+
+  bool operator==(const DcvParams&) const = default;
 };
 
 struct EigenParams {
   int components = 0;  // 0 = all
+
+  bool operator==(const EigenParams&) const = default;
 };
 
 struct FisherParams {
   int components = 0;  // 0 = C - 1
+
+  bool operator==(const FisherParams&) const = default;
 };
 
 struct LbphParams {
@@ -52,6 +58,8 @@ struct LbphParams {
   int neighbors = 8;
   int grid_x = 8;
   int grid_y = 8;
+
+  bool operator==(const LbphParams&) const = default;
 };
 
 // Open-set thresholds T_c (paper 1, Eq. 20), calibrated from the enrolment samples only by
@@ -74,6 +82,8 @@ struct ThresholdParams {
   // fraction of the held-out background faces, whatever the cost balance says. It is the
   // stranger-side floor, set against impostor scores rather than the enrolled classes' spread.
   double max_stranger_accept = 0.01;
+
+  bool operator==(const ThresholdParams&) const = default;
 };
 
 struct RecognizerParams {
@@ -84,6 +94,8 @@ struct RecognizerParams {
   FisherParams fisher;
   LbphParams lbph;
   ThresholdParams threshold;
+
+  bool operator==(const RecognizerParams&) const = default;
 };
 
 }  // namespace minder::core::recognize

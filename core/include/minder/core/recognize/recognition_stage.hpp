@@ -41,6 +41,8 @@ struct RecognitionStageParams {
   float min_face_px = 20.f;  // tracks whose box is smaller than this on a side are not voted on
   int align_interval = 5;    // frames between two landmark fits of one track (>= 1)
   int align_budget = 0;      // tracks fitted per frame (>= 0; 0 = every track that is due)
+
+  bool operator==(const RecognitionStageParams&) const = default;
 };
 
 class RecognitionStage final : public Stage {

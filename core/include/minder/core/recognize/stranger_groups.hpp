@@ -23,6 +23,8 @@ namespace minder::core::recognize {
 
 struct StrangerGroupParams {
   double max_distance = 0.7;  // to a centroid, in descriptor_distance units (0..2)
+
+  bool operator==(const StrangerGroupParams&) const = default;
 };
 
 struct StrangerGroup {

@@ -14,6 +14,8 @@ namespace minder::core::recognize {
 struct VoteParams {
   int window = 10;    // results remembered
   int min_votes = 3;  // votes an answer needs before it can replace the current one
+
+  bool operator==(const VoteParams&) const = default;
 };
 
 class IdentityVote {

@@ -18,6 +18,8 @@ struct CueParams {
   int level_bins = 16;      // bins of the colour-probability / intensity cue, per quadrant
   int edge_bins = 8;        // signed gradient orientation bins, per quadrant
   double roi_scale = 3.0;   // the cue maps cover the predicted box scaled by this
+
+  bool operator==(const CueParams&) const = default;
 };
 
 // The face colour model: a hue-saturation histogram of the face's pixels on a colour frame;

@@ -29,6 +29,8 @@ struct CamshiftParams {
   double min_skin_share = 0.3;
   double min_grey_mass_ratio = 0.4;
   double detection_adapt = 0.3;   // histogram learning rate from an associated detection
+
+  bool operator==(const CamshiftParams&) const = default;
 };
 
 [[nodiscard]] std::unique_ptr<TargetTracker> make_camshift_tracker(const CamshiftParams& params);

@@ -30,6 +30,8 @@ struct CorrelationParams {
   double retrain_below_iou = 1.0;  // a detection overlapping the box less retrains the filter
   double edge_weight = 0.3;        // of the edge cue in appearance_at (the rest: colour/intensity)
   CueParams cues;
+
+  bool operator==(const CorrelationParams&) const = default;
 };
 
 [[nodiscard]] std::unique_ptr<TargetTracker> make_correlation_tracker(const CorrelationParams& params);

@@ -27,6 +27,8 @@ struct FaceBoxParams {
   double offset_y = -0.03;  // box centre below the detector box's centre, in its widths
   double width = 1.2;       // in detector widths
   double height = 1.4;      // in detector widths
+
+  bool operator==(const FaceBoxParams&) const = default;
 };
 
 // The jaw-landmark face ellipse of the dlib_faces (test_core_track_face_box re-derives it).

@@ -71,6 +71,8 @@ struct ParticleFilterParams {
   double coast_damping = 0.97;       // velocity factor per frame in occlusion mode
   double occlusion_max_step = 0.05;  // in occlusion mode, widths the estimate may stray per frame
   CueParams cues;
+
+  bool operator==(const ParticleFilterParams&) const = default;
 };
 
 [[nodiscard]] std::unique_ptr<TargetTracker> make_particle_filter(const ParticleFilterParams& params,

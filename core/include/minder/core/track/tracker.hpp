@@ -53,6 +53,8 @@ struct CandidateBirthParams {
   int confirm_hits = 4;
   double max_gap_s = 0.2;
   double timeout_s = 1.0;
+
+  bool operator==(const CandidateBirthParams&) const = default;
 };
 
 struct TrackerParams {
@@ -83,6 +85,8 @@ struct TrackerParams {
   double occlusion_distance = 1.2;   // centres closer than this x mean width: occlusion mode
   double search_scale = 2.2;         // region-detection window = box scaled by this
   CandidateBirthParams candidates;
+
+  bool operator==(const TrackerParams&) const = default;
 };
 
 // A track's full state, for inspection (GET /api/v1/tracks carries `track`).

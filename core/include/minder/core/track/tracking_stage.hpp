@@ -67,6 +67,8 @@ struct TrackingStageParams {
   // its last region scan); the other tracks are scanned on every region frame. 1 = no difference.
   int region_detect_settled_interval = 1;
   std::optional<DetectorMethod> region_detector;  // second region scan where the detector found nothing
+
+  bool operator==(const TrackingStageParams&) const = default;
 };
 
 class TrackingStage final : public Stage {

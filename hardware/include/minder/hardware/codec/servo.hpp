@@ -21,6 +21,8 @@ struct WheelCalibration {
   double neutral_us = 1500.0;
   double range_us = 200.0;  // |Δ pulse| at full speed
   bool reversed = false;    // mirrored wheel
+
+  bool operator==(const WheelCalibration&) const = default;
 };
 
 [[nodiscard]] double pulse_for_speed(double speed, const WheelCalibration& c);  // speed clamped to [-1, 1]

@@ -12,6 +12,8 @@ struct BridgeTopics {
   bool state = true;      // <base>/state (retained) and <base>/people/<id> (retained)
   bool tracks = false;    // <base>/tracks, at most tracks_max_hz
   bool discovery = true;  // Home Assistant discovery under discovery_prefix
+
+  bool operator==(const BridgeTopics&) const = default;
 };
 
 struct BridgeParams {
@@ -24,6 +26,8 @@ struct BridgeParams {
   double away_after_s = 300.0;     // a person not seen for this long is "away"
   std::string discovery_prefix = "homeassistant";
   ClientParams client;             // broker, credentials, TLS, queue; will and id are set by the bridge
+
+  bool operator==(const BridgeParams&) const = default;
 };
 
 }  // namespace minder::mqtt

@@ -13,6 +13,8 @@ struct BrokerUrl {
   bool tls = false;
   std::string host;
   int port = 1883;
+
+  bool operator==(const BrokerUrl&) const = default;
 };
 
 // nullopt for anything else (another scheme, a path, a user part, a port outside 1-65535).

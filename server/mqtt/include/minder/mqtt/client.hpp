@@ -36,12 +36,16 @@ struct Message {
   std::string payload;
   int qos = 0;
   bool retain = false;
+
+  bool operator==(const Message&) const = default;
 };
 
 struct TlsFiles {
   std::string ca_file;    // empty: the system's CA certificates
   std::string cert_file;  // client certificate (PEM); empty: none
   std::string key_file;   // its private key (PEM)
+
+  bool operator==(const TlsFiles&) const = default;
 };
 
 struct ClientParams {
@@ -54,8 +58,8 @@ struct ClientParams {
   std::chrono::milliseconds reconnect_min{250};
   std::chrono::milliseconds reconnect_max{30000};
   std::size_t queue_limit = 1000;            // messages waiting while offline or congested
-  // Told (on the network thread) when the link is lost or a CONNECT is refused, once per change.
-  std::function<void(const std::string&)> log;
+
+  bool operator==(const ClientParams&) const = default;
 };
 
 struct ClientCounters {
@@ -72,10 +76,12 @@ class Client {
 
   using OnConnected = std::function<void()>;
   using OnMessage = std::function<void(const std::string& topic, const std::string& payload)>;
+  // Told (on the network thread) when the link is lost or a CONNECT is refused, once per change.
+  using OnLog = std::function<void(const std::string&)>;
 
   // Throws std::runtime_error when libmosquitto refuses the options (an unreadable TLS file, a
   // will topic with wildcards). Nothing connects before start().
-  Client(ClientParams params, OnConnected on_connected, OnMessage on_message);
+  Client(ClientParams params, OnConnected on_connected, OnMessage on_message, OnLog log = {});
   ~Client();  // stop(std::nullopt)
   Client(const Client&) = delete;
   Client& operator=(const Client&) = delete;

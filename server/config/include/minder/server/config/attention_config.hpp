@@ -17,6 +17,8 @@ struct AttentionConfig {
   core::attention::AttentionStageParams stage;
   double scene_hfov_deg = 60.0;  // for ObjectRegistry's constructor
   std::string scene_source;      // paper 3's second camera (a source spec); empty = none
+
+  bool operator==(const AttentionConfig&) const = default;
 };
 
 // Missing keys take the schema defaults. An unknown key, a wrong type, a value out of range, an

@@ -28,12 +28,8 @@
 
 #include <concepts>
 #include <filesystem>
-#include <initializer_list>
 #include <memory>
 #include <optional>
-#include <string>
-#include <string_view>
-#include <vector>
 
 namespace minder::server {
 
@@ -71,19 +67,18 @@ struct SectionChange {
 };
 
 // A change of the effective config, as ConfigStore's listeners get it: the typed values before
-// and after (shared, so work posted elsewhere can keep them), and the top-level sections whose
-// values differ.
+// and after (shared, so work posted elsewhere can keep them). A listener asks for each section it
+// applies and re-applies only those that differ.
 struct ConfigChange {
   std::shared_ptr<const Config> before;
   std::shared_ptr<const Config> after;
-  std::vector<std::string> sections;
 
-  [[nodiscard]] bool changed(std::initializer_list<std::string_view> any_of) const;
-
-  // The typed difference of one section whose value type compares (api, stream, source,
-  // log_level, data_dir): its values before and after when they differ, nullopt when they do
-  // not. `change.of(&Config::stream)->after.jpeg_quality`. The references live as long as the
-  // change's shared values.
+  // The typed difference of one section: its values before and after when they differ, nullopt
+  // when they do not. `change.of(&Config::stream)->after.jpeg_quality`. Every section's value
+  // type compares member by member (a defaulted operator==), so a difference is a difference of
+  // what the section's reader filled in, not of the document's text. `tracking` holds the
+  // detector's parameters too, so it differs whenever `detector` does. The references live as
+  // long as the change's shared values.
   template <std::equality_comparable Section>
   [[nodiscard]] std::optional<SectionChange<Section>> of(Section Config::*section) const {
     const Section& b = (*before).*section;
@@ -92,8 +87,5 @@ struct ConfigChange {
     return SectionChange<Section>{b, a};
   }
 };
-
-// The top-level keys whose values differ between two documents, in key order.
-[[nodiscard]] std::vector<std::string> changed_sections(const nlohmann::json& before, const nlohmann::json& after);
 
 }  // namespace minder::server

@@ -42,7 +42,7 @@ class ConfigStore {
     std::vector<std::string> changed;         // dotted keys whose value changed
     std::vector<std::string> restart_required;  // changed keys marked x-restart in the schema
   };
-  // Called with the typed values before and after, and the top-level sections that changed.
+  // Called after every accepted patch that changed a key, with the typed values before and after.
   using Listener = std::function<void(const ConfigChange& change)>;
 
   // Throws ConfigError naming the key of the first invalid value in any layer.

@@ -22,6 +22,8 @@ struct RecognitionConfig {
   StrangerParams strangers;  // vote_window follows stage.vote.window
   std::string cohort_path = "/usr/local/share/minder/lfw_subset.npy";  // empty = no cohort
   std::size_t cohort_first = 100;                                      // images of the cohort used
+
+  bool operator==(const RecognitionConfig&) const = default;
 };
 
 [[nodiscard]] RecognitionConfig parse_recognition_config(const nlohmann::json& recognition);

@@ -62,9 +62,11 @@ class ControlDevices {
 // The time the control loop's checks run on: real time or a simulated robot's world clock.
 using ControlClock = std::function<std::chrono::steady_clock::time_point()>;
 
+// Real time, the default ControlClock.
+[[nodiscard]] inline std::chrono::steady_clock::time_point steady_now() { return std::chrono::steady_clock::now(); }
+
 // The live robot. `devices` must outlive the result. `clock` judges the laser's staleness (by when
 // its scan count last moved, so a simulated clock works as well as real time).
-[[nodiscard]] std::shared_ptr<ControlDevices> control_devices(
-    hw::Devices& devices, ControlClock clock = [] { return std::chrono::steady_clock::now(); });
+[[nodiscard]] std::shared_ptr<ControlDevices> control_devices(hw::Devices& devices, ControlClock clock = steady_now);
 
 }  // namespace minder::server

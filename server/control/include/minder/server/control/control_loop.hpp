@@ -50,6 +50,7 @@
 #include <minder/core/control/state_machine.hpp>
 #include <minder/core/control/velocity_bound.hpp>
 #include <minder/core/types.hpp>
+#include <minder/server/control/control_devices.hpp>
 #include <minder/server/control/person_target.hpp>
 #include <minder/server/control/target_picker.hpp>
 
@@ -86,9 +87,8 @@ struct ControlParams {
   double search_tilt_deg = 12.0;                  // searching / lost: faces of people standing 1-2 m away
   double acquire_pan_dps = 30.0;                  // acquiring: head speed toward the face being judged
   double manual_max_pan_dps = 80.0, manual_max_tilt_dps = 50.0;
-  // The time the stall, stale-laser and manual-duration checks run on: real time, or a simulated
-  // robot's world clock (so a faster-than-real-time run sees the same timeouts in its own time).
-  std::function<std::chrono::steady_clock::time_point()> clock = [] { return std::chrono::steady_clock::now(); };
+
+  bool operator==(const ControlParams&) const = default;
 };
 
 // An expected failure of a control request, for the API: status 400 / 409 / 422, with the field.
@@ -106,14 +106,16 @@ struct ManualPtz {
   std::optional<double> pan_deg, tilt_deg;      // absolute
 };
 
-class ControlDevices;
-
 class ControlLoop {
  public:
   // The live robot (`devices` must outlive the loop), or any ControlDevices (recording, replay).
-  // The loop runs on a strand of `executor`.
-  ControlLoop(boost::asio::any_io_executor executor, hw::Devices& devices, ControlParams params);
-  ControlLoop(boost::asio::any_io_executor executor, std::shared_ptr<ControlDevices> devices, ControlParams params);
+  // The loop runs on a strand of `executor`. `clock` is the time the stall, stale-laser and
+  // manual-duration checks run on: real time, or a simulated robot's world clock (so a
+  // faster-than-real-time run sees the same timeouts in its own time).
+  ControlLoop(boost::asio::any_io_executor executor, hw::Devices& devices, ControlParams params,
+              ControlClock clock = steady_now);
+  ControlLoop(boost::asio::any_io_executor executor, std::shared_ptr<ControlDevices> devices, ControlParams params,
+              ControlClock clock = steady_now);
   ~ControlLoop();
   ControlLoop(const ControlLoop&) = delete;
   ControlLoop& operator=(const ControlLoop&) = delete;

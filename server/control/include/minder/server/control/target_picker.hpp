@@ -40,6 +40,8 @@ struct TargetPickerParams {
   double crossing_widths = 2.0; // another face this close, centre to centre in face widths: a swap is possible
   double acquire_look_s = 1.5;  // head time an unnamed face gets before it is ruled out
   double max_box_jump = 0.4;    // larger box moves between frames suspend a master track
+
+  bool operator==(const TargetPickerParams&) const = default;
 };
 
 struct TargetChoice {

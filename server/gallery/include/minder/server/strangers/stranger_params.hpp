@@ -16,6 +16,8 @@ struct StrangerParams {
   int crops_per_sighting = 3;
   core::recognize::StrangerGroupParams grouping;
   int vote_window = 10;  // recognition.vote.window: a track is a stranger once a full window named no one
+
+  bool operator==(const StrangerParams&) const = default;
 };
 
 // `days` (fractional) as a clock duration: retention periods and purge ages.

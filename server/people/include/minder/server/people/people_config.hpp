@@ -21,6 +21,8 @@ struct IdentityParams {
   // the face of someone near whose legs the laser missed is not the person behind them.
   double face_width_m = 0.16;
   double range_ratio_max = 1.6;
+
+  bool operator==(const IdentityParams&) const = default;
 };
 
 struct PeopleParams {
@@ -30,6 +32,8 @@ struct PeopleParams {
   double max_rate_hz = 10.0;      // `persons` messages per second at most
   // How often the strand looks for a new scan: well under the fastest scanner's period (10 Hz).
   std::chrono::milliseconds poll_period{20};
+
+  bool operator==(const PeopleParams&) const = default;
 };
 
 [[nodiscard]] PeopleParams parse_people_config(const nlohmann::json& people);

@@ -64,7 +64,7 @@ class SessionRecorder final : public FrameSink {
                   std::optional<boost::asio::any_io_executor> writer = std::nullopt);
   ~SessionRecorder();
 
-  // For hw::DevicesConfig::port_hook: every port of `device` records to links/DEVICE.mlink.
+  // For hw::DeviceHooks::port_hook: every port of `device` records to links/DEVICE.mlink.
   [[nodiscard]] hw::PortHook port_hook();
   // The control loop's devices, wrapped so each frame's view is recorded.
   [[nodiscard]] std::shared_ptr<ControlDevices> wrap(std::shared_ptr<ControlDevices> live);

@@ -25,11 +25,11 @@ namespace minder::server {
 [[nodiscard]] std::unique_ptr<core::FrameSource> recording_frame_source(std::shared_ptr<const Recording> recording,
                                                                         hw::ReplayPacing pacing, std::function<void()> on_end);
 
-// Replaces every recorded device's port with its recording. A "sim" driver becomes the real
-// driver of the protocol it simulated (no simulator is started); a configured device with no
-// recorded link stays as configured.
-void use_recorded_links(hw::DevicesConfig& devices, const Recording& recording, hw::ReplayPacing pacing,
-                        std::chrono::steady_clock::time_point origin);
+// Replaces every recorded device's port with its recording (through `hooks.port_hook`). A "sim"
+// driver becomes the real driver of the protocol it simulated (no simulator is started); a
+// configured device with no recorded link stays as configured.
+void use_recorded_links(hw::DevicesConfig& devices, hw::DeviceHooks& hooks, const Recording& recording,
+                        hw::ReplayPacing pacing, std::chrono::steady_clock::time_point origin);
 
 // Who minderd --replay recognises and where its enrolments go: the recording's gallery snapshots,
 // stored into `models` (the holder the frame processor reads) by advance_to(seq) on the

@@ -14,6 +14,8 @@ struct SimConfig {
   std::string scenario = "follow";
   unsigned seed = 1;
   SimCameraParams camera{};  // camera.seed = seed
+
+  bool operator==(const SimConfig&) const = default;
 };
 
 [[nodiscard]] SimConfig parse_sim_config(const nlohmann::json& sim);

@@ -35,6 +35,8 @@ struct SimCameraParams {
   double fps = 20.0;
   std::string face_dir = kDefaultFaceDir;  // photographs the face crops are cut from
   unsigned seed = 1;
+
+  bool operator==(const SimCameraParams&) const = default;
 };
 
 // Runs between a frame's world step and its rendering (the rig's lockstep with the devices).

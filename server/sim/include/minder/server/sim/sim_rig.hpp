@@ -47,7 +47,7 @@ class SimRig : public std::enable_shared_from_this<SimRig> {
   [[nodiscard]] const SimConfig& config() const { return config_; }
   // The head camera as a FrameSource (each next() is one step of the world).
   [[nodiscard]] std::unique_ptr<core::FrameSource> frame_source();
-  // The world clock as a steady_clock time point (ControlParams::clock).
+  // The world clock as a steady_clock time point (a ControlClock for the control loop).
   [[nodiscard]] std::chrono::steady_clock::time_point now() const;
   // Waits (at most `bound`) until the simulators have run at the current world time and the
   // drivers hold what they report: the PTZ position, every laser scan sent, the wheel pulses.

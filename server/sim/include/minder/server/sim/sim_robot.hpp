@@ -28,6 +28,8 @@ struct HeadPose {
 struct CameraModel {
   int width = 320, height = 240;
   double hfov_deg = 48.8;
+
+  bool operator==(const CameraModel&) const = default;
 };
 
 struct Projection {
@@ -46,7 +48,7 @@ class SimRobot {
  public:
   // `devices` must have ptz, laser (sim_protocol scip2), motors and sonar on driver "sim".
   // Installs the range hooks; the devices must outlive this object's use of them. A `clock`
-  // (the devices' sim_clock) is advanced by every step(), so the devices live in world time.
+  // (the devices' clock, hw::DeviceHooks::clock) is advanced by every step(), so the devices live in world time.
   SimRobot(World world, hw::Devices& devices, hw::sim::ManualClock* clock = nullptr);
   ~SimRobot();  // removes the hooks
   SimRobot(const SimRobot&) = delete;
