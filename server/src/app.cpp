@@ -195,16 +195,8 @@ struct App::Impl {
     a.access = [this](const auto& c) { router->set_access(access_rules(c->api, network)); };
     a.policy = [this](const auto& c) { server->set_policy(policy_from(c->api, c->stream)); };
     a.frames = [this](const auto& c) { frames.set_quality(c->stream.jpeg_quality, c->stream.max_frame_width); };
-    a.devices = [this](const auto& c) {
-      net::post(control, [this, c] {
-        try {
-          robot->start(*c);
-        } catch (const std::exception& e) {
-          MINDER_LOG(error, "devices") << e.what();
-        }
-      });
-    };
-    a.control = [this](const auto& c) { net::post(control, [this, c] { robot->restart_control(*c); }); };
+    a.devices = [this](const auto& c) { on_control_strand("devices", [this, c] { robot->start(*c); }); };
+    a.control = [this](const auto& c) { on_control_strand("control", [this, c] { robot->restart_control(*c); }); };
     a.people = [this](const auto& c) {
       try {
         people->configure(people_settings(c->people, c->control));
@@ -221,15 +213,7 @@ struct App::Impl {
         MINDER_LOG(error, "strangers") << "kept the previous settings: " << e.what();
       }
     };
-    a.mqtt = [this](const auto& c) {
-      net::post(control, [this, c] {
-        try {
-          mqtt->configure(c->mqtt);
-        } catch (const std::exception& e) {
-          MINDER_LOG(error, "mqtt") << e.what();
-        }
-      });
-    };
+    a.mqtt = [this](const auto& c) { on_control_strand("mqtt", [this, c] { mqtt->configure(c->mqtt); }); };
     a.pipeline = [this](const auto& c) {
       net::post(loop->strand(), [this, c] {
         try {
@@ -240,6 +224,17 @@ struct App::Impl {
       });
     };
     return a;
+  }
+
+  // Runs `apply` on the control strand; what it throws is logged under `component`.
+  void on_control_strand(const char* component, std::function<void()> apply) {
+    net::post(control, [component, apply = std::move(apply)] {
+      try {
+        apply();
+      } catch (const std::exception& e) {
+        MINDER_LOG(error, component) << e.what();
+      }
+    });
   }
 
   // ---- snapshots for the routes -----------------------------------------------------------
