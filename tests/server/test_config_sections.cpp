@@ -60,6 +60,22 @@ TEST(ConfigSections, SchemaDefaultsEqualTheStructsDefaults) {
   EXPECT_TRUE(c.source.loop);
 }
 
+// The sections whose value types' written-in defaults are the schema's, compared whole. (The
+// recognition and attention value types' written-in defaults differ from the schema's: their
+// readers fill in every key.)
+TEST(ConfigSections, SchemaDefaultsEqualTheValueTypesDefaultsOfTheOtherSections) {
+  const ms::Config c = ms::read_config(json::object());
+  EXPECT_EQ(c.detector, minder::core::DetectorParams{});
+  minder::core::track::TrackingStageParams tracking;
+  tracking.detector = c.detector;
+  EXPECT_EQ(c.tracking, tracking);
+  EXPECT_EQ(c.devices, minder::hw::DevicesConfig{});
+  EXPECT_EQ(c.control, ms::ControlParams{});
+  EXPECT_EQ(c.sim, ms::sim::SimConfig{});
+  EXPECT_EQ(c.people, ms::PeopleParams{});
+  EXPECT_FALSE(c.mqtt) << "no bridge by default";
+}
+
 TEST(ConfigSections, GivenValuesAreReadIntoTheTypedSections) {
   const ms::Config c = ms::read_config({{"api", {{"listen", "0.0.0.0:9000"}, {"token", "a-write-token"}, {"web_root", "/srv/web"},
                                                  {"io_threads", 3}, {"ws_idle_timeout_s", 2.5}, {"rate_limit_burst", 7},
