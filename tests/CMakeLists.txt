@@ -10,6 +10,12 @@ target_compile_definitions(minder_test_support INTERFACE
   MINDER_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   MINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The tests' HTTP and WebSocket clients (support/http_client.hpp), compiled once: Beast's client
+# templates cost about half a minute of compiling in every test file that instantiated them.
+add_library(minder_test_http STATIC support/http_client.cpp)
+target_link_libraries(minder_test_http PUBLIC minder_test_support Boost::headers nlohmann_json::nlohmann_json)
+minder_warnings(minder_test_http)
+
 # A test links the library it tests: the module's own (the arguments after its name), or, for a
 # unit listed with minder_test_links, the libraries given there.
 function(minder_test_links module)
@@ -50,6 +56,9 @@ function(minder_test_module name)
     endif()
     add_executable(${target} ${source})
     target_link_libraries(${target} PRIVATE minder_test_support ${links} GTest::gmock GTest::gtest_main)
+    if(name MATCHES "^(server|mqtt)$")
+      target_link_libraries(${target} PRIVATE minder_test_http)
+    endif()
     minder_warnings(${target})
     if(NOT name MATCHES "^(common|hardware|api)$")
       minder_opencv_under_tsan(${target})

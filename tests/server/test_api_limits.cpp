@@ -9,6 +9,7 @@
 
 #include <minder/core/source/drawn_face.hpp>
 
+#include <boost/beast/websocket/rfc6455.hpp>
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
@@ -85,7 +86,7 @@ TEST(ApiLimits, OversizeWebSocketMessagesCloseTheConnectionWithCode1009) {
     }
   }
   ASSERT_TRUE(closed);
-  EXPECT_EQ(ws.stream().reason().code, boost::beast::websocket::close_code::too_big);
+  EXPECT_EQ(ws.close_code(), boost::beast::websocket::close_code::too_big);
   // Other clients are not affected.
   minder::test::WsClient other(app.port());
   EXPECT_EQ(other.read_type("hello")["type"], "hello");

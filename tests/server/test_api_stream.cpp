@@ -3,8 +3,10 @@
 #include "support/app_fixture.hpp"
 #include "support/http_client.hpp"
 
+#include <boost/system/system_error.hpp>
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <sys/socket.h>
 
 #include <thread>
 
@@ -117,7 +119,7 @@ TEST(ApiStream, StreamNeedsTheReadTokenWhenOneIsSet) {
 // quickly); the test then never reads it.
 void subscribe_and_stop_reading(WsClient& c) {
   const int small = 4096;
-  ::setsockopt(c.stream().next_layer().native_handle(), SOL_SOCKET, SO_RCVBUF, &small, sizeof small);
+  ::setsockopt(c.native_handle(), SOL_SOCKET, SO_RCVBUF, &small, sizeof small);
   c.send({{"subscribe", {"frames", "tracks"}}, {"fps", 30}});
 }
 

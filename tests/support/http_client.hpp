@@ -1,35 +1,21 @@
 // Synchronous HTTP and WebSocket clients for tests against a real server on 127.0.0.1.
 // Every read has a receive timeout (SO_RCVTIMEO), so a server that fails to answer fails the
-// test instead of hanging it. Not thread-safe: one client per thread.
+// test instead of hanging it. Not thread-safe: one client per thread. Network errors throw
+// boost::system::system_error. Compiled once into minder_test_http (http_client.cpp), so that a
+// test does not instantiate Beast's client templates itself.
 #pragma once
 
-#include <boost/asio/connect.hpp>
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/ip/tcp.hpp>
-#include <boost/beast/core.hpp>
-#include <boost/beast/http.hpp>
-#include <boost/beast/websocket.hpp>
+#include <boost/beast/http/verb.hpp>
 #include <nlohmann/json.hpp>
 
-#include <sys/socket.h>
-
-#include <chrono>
+#include <cstdint>
 #include <map>
-#include <optional>
+#include <memory>
 #include <string>
 
 namespace minder::test {
 
-namespace net = boost::asio;
-namespace beast = boost::beast;
-namespace http = beast::http;
-namespace websocket = beast::websocket;
-using tcp = net::ip::tcp;
-
-inline void set_receive_timeout(tcp::socket& s, std::chrono::milliseconds t) {
-  timeval tv{static_cast<time_t>(t.count() / 1000), static_cast<suseconds_t>((t.count() % 1000) * 1000)};
-  ::setsockopt(s.native_handle(), SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-}
+namespace http = boost::beast::http;
 
 struct HttpResult {
   unsigned status = 0;
@@ -44,36 +30,14 @@ inline const std::map<std::string, std::string> kUpgradeHeaders = {{"Connection"
                                                                    {"Sec-WebSocket-Version", "13"},
                                                                    {"Sec-WebSocket-Key", "dGhlIHNhbXBsZSBub25jZQ=="}};
 
+// One connection per request; the response body may be up to 64 MiB.
 class HttpClient {
  public:
   explicit HttpClient(unsigned short port) : port_(port) {}
 
   HttpResult request(http::verb method, const std::string& target, const std::string& body = "",
                      const std::string& content_type = "application/json",
-                     const std::map<std::string, std::string>& headers = {}) {
-    tcp::socket socket(ioc_);
-    socket.connect({net::ip::make_address("127.0.0.1"), port_});
-    set_receive_timeout(socket, std::chrono::seconds(10));
-    http::request<http::string_body> req{method, target, 11};
-    req.set(http::field::host, "127.0.0.1");
-    if (!body.empty() || method == http::verb::post || method == http::verb::patch || method == http::verb::put) {
-      req.set(http::field::content_type, content_type);
-      req.body() = body;
-    }
-    for (const auto& [k, v] : headers) req.set(k, v);
-    req.prepare_payload();
-    http::write(socket, req);
-    beast::flat_buffer buffer;
-    http::response_parser<http::string_body> parser;
-    parser.body_limit(64 * 1024 * 1024);
-    http::read(socket, buffer, parser);
-    const auto& res = parser.get();
-    HttpResult out;
-    out.status = res.result_int();
-    out.body = res.body();
-    for (const auto& f : res) out.headers[std::string(f.name_string())] = std::string(f.value());
-    return out;
-  }
+                     const std::map<std::string, std::string>& headers = {});
 
   HttpResult get(const std::string& target, const std::map<std::string, std::string>& headers = {}) {
     return request(http::verb::get, target, "", "", headers);
@@ -84,23 +48,17 @@ class HttpClient {
   }
 
  private:
-  net::io_context ioc_;
   unsigned short port_;
 };
 
-// A WebSocket client of /api/v1/stream.
+// A WebSocket client of /api/v1/stream; the constructor completes the handshake.
 class WsClient {
  public:
   WsClient(unsigned short port, const std::string& target = "/api/v1/stream",
-           const std::map<std::string, std::string>& headers = {})
-      : ws_(ioc_) {
-    ws_.next_layer().connect({net::ip::make_address("127.0.0.1"), port});
-    set_receive_timeout(ws_.next_layer(), std::chrono::seconds(10));
-    ws_.set_option(websocket::stream_base::decorator([headers](websocket::request_type& req) {
-      for (const auto& [k, v] : headers) req.set(k, v);
-    }));
-    ws_.handshake("127.0.0.1", target);
-  }
+           const std::map<std::string, std::string>& headers = {});
+  ~WsClient();
+  WsClient(const WsClient&) = delete;
+  WsClient& operator=(const WsClient&) = delete;
 
   struct Message {
     bool binary = false;
@@ -108,34 +66,20 @@ class WsClient {
     [[nodiscard]] nlohmann::json json() const { return nlohmann::json::parse(data); }
   };
 
-  Message read() {
-    beast::flat_buffer buffer;
-    ws_.read(buffer);
-    return {ws_.got_binary(), beast::buffers_to_string(buffer.data())};
-  }
+  Message read();
   // The next text message of the given type, skipping others (at most `limit` messages).
-  nlohmann::json read_type(const std::string& type, int limit = 500) {
-    for (int i = 0; i < limit; ++i) {
-      const Message m = read();
-      if (m.binary) continue;
-      auto j = m.json();
-      if (j.value("type", "") == type) return j;
-    }
-    throw std::runtime_error("no message of type " + type);
-  }
-  void send(const nlohmann::json& j) {
-    ws_.text(true);
-    ws_.write(net::buffer(j.dump()));
-  }
-  void send_text(const std::string& s) {
-    ws_.text(true);
-    ws_.write(net::buffer(s));
-  }
-  websocket::stream<tcp::socket>& stream() { return ws_; }
+  nlohmann::json read_type(const std::string& type, int limit = 500);
+  void send(const nlohmann::json& j) { send_text(j.dump()); }
+  void send_text(const std::string& s);
+  // The close code the server sent (a boost::beast::websocket::close_code), once a read failed
+  // because the server closed the connection.
+  [[nodiscard]] std::uint16_t close_code() const;
+  // The socket's descriptor, for setting socket options.
+  [[nodiscard]] int native_handle();
 
  private:
-  net::io_context ioc_;
-  websocket::stream<tcp::socket> ws_;
+  struct Connection;
+  std::unique_ptr<Connection> connection_;
 };
 
 }  // namespace minder::test
