@@ -12,16 +12,41 @@ which=${1:-all}
 case "$which" in all | asan | tsan) ;; *) echo "usage: $0 [asan|tsan]" >&2; exit 2 ;; esac
 jobs=$(nproc)
 
-# What runs under ASan+UBSan: the tests of common, hardware and api, and core's tests that link only
-# minder::core (minder_tests_core_own), with the device simulators they start. Not yet here: core's
-# tests on the evaluation library, and the server and mqtt modules (they need the server's
-# libraries, minderd and minder-eval in this tree: docs/testing.md#sanitizers says what that costs).
-asan_targets=(minder_tests_common minder_tests_hardware minder_tests_api minder_tests_core_own minder-devsim)
+# What runs under ASan+UBSan: the tests of common, hardware and api, core's tests that link only
+# minder::core (minder_tests_core_own), with the device simulators they start, and the server's and
+# mqtt's programs below. Those need the server's libraries in this tree (96 compiles, more than the
+# programs themselves cost: docs/testing.md#sanitizers), and the list holds the ones on parsing and
+# memory: the config store and its merge patches, hashed tokens and the devices section; the
+# gallery on SQLite and the image header reader; the session recorder and the reader of a cut
+# recording; the frame path and the control loop; faces paired with laser people; the routes
+# through a running application (every operation × token, the limits and bad requests, the request
+# guards, people and their samples, multipart uploads, the WebSocket stream, the system
+# endpoints); and the MQTT bridge's URL parser, messages and broker sessions.
+asan_server_tests=(test_server_config test_server_config_tokens test_server_device_config
+                   test_server_gallery_store test_server_gallery_strangers test_server_image_header
+                   test_server_session_recorder test_server_recording_cut test_server_frame_path
+                   test_server_control_loop test_server_person_identities test_server_api_access
+                   test_server_api_limits test_server_api_people test_server_api_request_guards
+                   test_server_api_sample_uploads test_server_api_stream test_server_api_system
+                   test_mqtt_broker_url test_mqtt_bridge_messages test_mqtt_bridge_broker)
+# Not under ASan, each for its reason: the tests that start minderd or minder-eval (test_minderd_*,
+# the replay and eval tests: 19 more compiles for the two executables); the people service's and the
+# laser people's tests and the simulated runs on minder::eval (20 more compiles); and the server's
+# other unit and API programs, for CI's time (each program costs about 25 CPU s to build under
+# ASan; the list above is the part of them that fits beside the normal build). The normal tree runs
+# them all; any of them runs here by hand (docs/testing.md#sanitizers).
+asan_targets=(minder_tests_common minder_tests_hardware minder_tests_api minder_tests_core_own minder-devsim
+              "${asan_server_tests[@]}")
 # Left out under ASan (a ctest -E regex over test names), each for its reason:
 #   FusedOneFacePhotos.FindsTheCentredFaceInLfwPhotos  the fused detector over the LFW photo sweep
 #     of the shared data, an evaluation-sized run: under ASan it outlasts the per-test limit
 #     (300 s); the normal tree runs it, and its small sibling (the ATT crops) runs here.
-asan_excluded='^FusedOneFacePhotos\.FindsTheCentredFaceInLfwPhotos$'
+#   ApiStream.ASlowReaderDoesNotSlowTheCoreOrOtherClients  asserts that the perception core keeps
+#     up with a 15 fps source (at least 90 % of the frames processed); ASan's slowdown puts the
+#     pipeline over that frame interval (about 70 ms of tracking a frame beside the other tests,
+#     61 of 90 frames processed). No ASan report; the normal tree runs it, and the other stream
+#     tests run here.
+asan_excluded='^(FusedOneFacePhotos\.FindsTheCentredFaceInLfwPhotos|ApiStream\.ASlowReaderDoesNotSlowTheCoreOrOtherClients)$'
 # The concurrency tests: threads, strands and devices against each other — the holder every
 # thread-shared snapshot is published through (common's shared_holder), the device link engine
 # and the safety watchdog (devices), the drivers over ptys and against garbage and stalls, the
@@ -68,12 +93,15 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # reason.
 export TSAN_OPTIONS=second_deadlock_stack=1:halt_on_error=1:suppressions=$PWD/scripts/tsan.supp
 
-# Each tree holds only the test programs built for it, so the module labels select just those.
+# Each tree holds only the test programs built for it, so the module labels select just those. The
+# tree's targets are built as one goal (minder_tests_selection, tests/CMakeLists.txt), in parallel.
 run_tree() {  # PRESET EXCLUDED-REGEX TARGET...
   local preset=$1 excluded=$2
   shift 2
-  cmake --preset "$preset"
-  cmake --build "build-$preset" -j"$jobs" --target "$@"
+  local selection
+  selection=$(IFS=';'; echo "$*")
+  cmake --preset "$preset" -DMINDER_TEST_SELECTION="$selection"
+  cmake --build "build-$preset" -j"$jobs" --target minder_tests_selection
   ctest --test-dir "build-$preset" -L '^(common|core|hardware|api|server|mqtt)$' ${excluded:+-E "$excluded"} \
     --output-on-failure -j"$jobs" --timeout 900
 }

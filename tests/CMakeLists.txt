@@ -145,6 +145,15 @@ minder_test_links(mqtt
 minder_test_module(mqtt minder::server Mosquitto::Mosquitto)
 add_subdirectory(web)
 
+# minder_tests_selection builds the targets listed in MINDER_TEST_SELECTION (a sanitizer tree's
+# list, set by scripts/sanitizers.sh) as one goal, so make builds them in parallel: make takes the
+# targets named on one command line one after another.
+set(MINDER_TEST_SELECTION "" CACHE STRING "Targets that minder_tests_selection builds")
+add_custom_target(minder_tests_selection)
+if(MINDER_TEST_SELECTION)
+  add_dependencies(minder_tests_selection ${MINDER_TEST_SELECTION})
+endif()
+
 # docs/configuration.md's reference tables are generated from server/config/schema/*.json.
 add_test(NAME docs_config_reference COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/gen-config-reference.py --check)
 set_tests_properties(docs_config_reference PROPERTIES LABELS docs TIMEOUT 60)
