@@ -17,9 +17,8 @@ namespace {
 // Coarse-to-fine: the whole cascade is tried on every corner of OpenCV's grid this many grid
 // steps or fewer from a corner the coarse stages accept (on a level of scale >= 2 a step is a
 // pixel, below 2 two pixels). 1 reaches every corner next to the coarse grid; 2 also the grid's
-// next cells, where the coarse stages may have failed (measured: 1 lost a dlib_faces face,
-// 2008_007676.jpg, that OpenCV's dense scan finds; below scale 2, 1 step found the same faces
-// with 4 coarse stages).
+// next cells, where the coarse stages may have failed (1 loses faces that OpenCV's dense scan
+// finds).
 constexpr int kRefineSteps = 2;
 }  // namespace
 
@@ -113,7 +112,7 @@ std::vector<cv::Rect> CascadeScanner::coarse_fine_hits(const cv::Mat& grey, cons
   std::vector<cv::Rect> hits;
   // detectMultiScaleNoGrouping's levels: the same factors, sizes and rounding, each level's
   // image resized from the frame with the bit-exact bilinear resize, which is what OpenCV 4.6
-  // does (checked window for window on dlib_faces; plain INTER_LINEAR differs in a few).
+  // does (plain INTER_LINEAR differs in a few windows; test_detect_cascade_scan compares them).
   for (double factor = 1.0;; factor *= p.scale_factor) {
     const cv::Size side(cvRound(window.width * factor), cvRound(window.height * factor));
     if (side.width > max_object.width || side.height > max_object.height || side.width > grey.cols ||

@@ -29,21 +29,19 @@ constexpr double kWindowMinV = 4.0;
 // The candidate cascade's scan: OpenCV's defaults for Haar (step 1.1, 3 neighbours).
 constexpr double kCandidateScaleFactor = 1.1;
 // ... on a second grid of levels halfway (geometrically) between those: a face whose size falls
-// between two levels of the first grid gets too few neighbours on either (README: dlib_faces
-// 2007_007763.jpg 381,89 in synthetic B seed 2 has 3 raw hits at step 1.1 on frame 0, below the
-// 3 neighbours). A finer step instead would change every candidate's box, and with it the
-// tracks of faces the first grid already finds (step 1.05 measured worse on synthetic C).
+// between two levels of the first grid gets too few neighbours on either. A finer step instead
+// would change every candidate's box, and with it the tracks of faces the first grid already
+// finds.
 const double kBetweenLevels = 1.0 / std::sqrt(kCandidateScaleFactor);
 // candidate_to_verifier_box: centre shift (candidate widths) and width ratio, verifier / candidate
-// cascade, the medians over the faces both found (see the README).
+// cascade, the medians over the faces both found.
 constexpr float kVerifierShiftX = -0.030f;
 constexpr float kVerifierShiftY = 0.006f;
 constexpr float kVerifierWidth = 0.859f;
 // placed_candidate: the verifier's SVM margin down to which its best window places a candidate.
 // dlib's own threshold is 0; a candidate is already a cascade hit with skin, so a weaker
-// verifier response only has to say where in it the face is. Measured on synthetic scenes
-// A/B/C seeds 1-3 (README): -0.6 and -1.5 differ from -1.0 by at most 0.007 mc, except that
-// -1.5 gives C seed 1 two id switches.
+// verifier response only has to say where in it the face is. Much lower, weak windows beside
+// the face place it, and crossing tracks switch.
 constexpr double kPlacementMinMargin = -1.0;
 // dlib's frontal detector window: the smallest face its scan finds, pixels.
 constexpr double kHogWindow = 80.0;
@@ -131,7 +129,7 @@ FusedDetector::FusedDetector(const FusedParams& params, const DnnParams& network
 std::optional<Detection> FusedDetector::placed_candidate(const cv::Mat& image, Detection candidate) {
   // The fixed cascade-to-dlib mapping is a median over frontal faces. On a turned face the
   // cascade's box sits toward the visible cheek, away from where dlib (and its annotations) put
-  // the face: on dlib_faces 2007_007763.jpg 381,89 the mapped box is 0.24 dlib widths off. dlib's
+  // the face, by a fifth of a face width or more. dlib's
   // window at the candidate's scale, below its confirming margin, still peaks on the face.
   // The hit's centre lies inside the candidate's box (confirms), so the shift is bounded by
   // half its size. Only the centre is taken: with one pyramid level the window's size is fixed by the scan

@@ -1,5 +1,5 @@
-// Parameters of every face-detection method, with the defaults the evaluation chose (see the
-// README's detection results). Value types; `DetectorParams::method` selects the method and the
+// Parameters of every face-detection method, with the defaults the evaluation chose
+// (docs/evaluation.md#detection). Value types; `DetectorParams::method` selects the method and the
 // factory in <minder/core/detect/factory.hpp> reads only that method's part (and, for "fused",
 // the parts it combines).
 #pragma once
@@ -38,7 +38,7 @@ struct HaarParams {
 
 // Skin colour (paper 2): rule, cleaning, regions, ellipse face-ratio, 0.7/0.3 fusion.
 struct SkinParams {
-  SkinRule rule = SkinRule::ycrcb;  // best pixel F1 and face rate on dlib_faces (README)
+  SkinRule rule = SkinRule::ycrcb;  // the best pixel F1 and face rate of the rules (minder-eval skin)
   int pyramid_levels = 1;        // pyDown/pyrUp denoising passes before classification
   int median_kernel = 5;         // odd
   int morph_iterations = 1;      // erosion then dilation, 3x3
@@ -71,24 +71,23 @@ struct HogParams {
 };
 
 // The default: a cascade proposes on a downscaled copy, the skin share and dlib's HOG (on a
-// scaled crop, few pyramid levels) confirm (see fused_detector.hpp for the design and the
-// README for the measurements).
+// scaled crop, few pyramid levels) confirm (fused_detector.hpp gives the design,
+// docs/evaluation.md#detection the figures).
 struct FusedParams {
   std::string cascade = "/usr/share/opencv4/lbpcascades/lbpcascade_frontalface.xml";
   double proposal_scale = 1.0;   // the cascade scans the frame resized by this (<= 1; below 1
-                                 // it missed small dlib_faces faces, see the README)
+                                 // the smallest faces fall under the cascade's window)
   double scale_factor = 1.25;    // paper 1's pyramid step
   bool octave_scan = false;      // levels of scale >= 2 on halved copies: the same window step
                                  // relative to the face at every level (cascade_scanner.hpp);
-                                 // 40% cheaper but lost 3 of 42 dlib_faces faces (README)
+                                 // cheaper, but coarser windows lose faces
   int coarse_stages = 8;         // > 0: levels of scale >= 2 scanned coarse-to-fine, these first
                                  // cascade stages on every other pixel first (cascade_scanner.hpp);
-                                 // 0 = OpenCV's dense scan. 8: a third cheaper, same faces (README)
+                                 // 0 = OpenCV's dense scan. 8: cheaper, the same faces found
   int small_coarse_stages = 0;   // > 0: the levels below scale 2 likewise, these first stages on
                                  // every 4th pixel, then the whole cascade on OpenCV's 2-pixel
-                                 // grid near them; 0 = OpenCV's grid, every window. 3: same
-                                 // dlib_faces faces, 0.7 ms cheaper, but it misses small faces in
-                                 // synthetic crossings (4 id switches on C seeds 1 and 3; README)
+                                 // grid near them; 0 = OpenCV's grid, every window (the coarse
+                                 // first pass misses small faces, and tracks then switch)
   int min_neighbors = 0;         // 0 = every raw hit, grouped without a threshold; n = OpenCV grouping
   int min_size = 32;             // smallest face proposed, pixels of the original frame
   double min_size_fraction = 0.0;
@@ -100,7 +99,7 @@ struct FusedParams {
   double verify_margin = 0.2;    // crop around a proposal for the verifier, in face widths
   int verify_size = 85;          // the crop is scaled so the proposal is this wide
   int verify_levels = 1;         // HOG pyramid levels scanned in the crop (0 = all); 1 = the
-                                 // proposal's own scale: the same faces as 2 on dlib_faces (README)
+                                 // proposal's own scale (a second level found no more faces)
   double verify_min_score = 0.0; // verifier's SVM margin needed to confirm (dlib's own threshold)
   int direct_scan_pixels = 43200;// the verifier also scans the frame itself shrunk to at most this
                                  // many pixels (640x480 -> 240x180: faces >= 213 px), for faces the
@@ -111,7 +110,7 @@ struct FusedParams {
   int candidate_min_neighbors = 3;  // that scan's OpenCV grouping threshold
   // Where new faces are looked for (full scans), that cascade also scans a second grid of levels
   // halfway between its own, for faces whose size falls between two levels. Costs about one
-  // more candidate pass per full scan on colour frames (README).
+  // more candidate pass per full scan on colour frames.
   bool candidate_between_levels = true;
 
   bool operator==(const FusedParams&) const = default;

@@ -71,8 +71,8 @@ struct ThresholdParams {
   // stranger accepted costs `stranger_cost` times a known person rejected.
   double stranger_cost = 4.0;
   // Per-class thresholds shrink toward the pooled one; 0 = all classes share it, 1 = each
-  // class on its own statistics. Measured on ORL, per-class statistics from a handful of
-  // samples hurt: the default is the pooled threshold.
+  // class on its own statistics. Per-class statistics from a handful of samples are noisy, so
+  // the default is the pooled threshold.
   double class_weight = 0.0;
   // Factor on every threshold. A fold model has fewer samples per class than the final one,
   // which leaves its distances larger even in distance_scale() units, so thresholds learnt on

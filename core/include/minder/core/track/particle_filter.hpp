@@ -54,8 +54,7 @@ struct ParticleFilterParams {
   double position_noise = 0.10;      // std of the centre jitter, in box widths (first pass)
   // Std of the log-scale jitter (first pass). 0 (default): the box size follows the detections
   // alone (detection_size_gain), because the particles' scale random walk between detections
-  // set the size a detector silence is held at, and that size then depended on the seed
-  // (FaceOcc2: 1.07-1.21x the ground truth's width over seeds 1-3 at 0.03, 1.17-1.19 at 0).
+  // set the size a detector silence is held at, and that size then depended on the seed.
   double scale_noise = 0.0;
   double local_shrink = 0.5;         // spread factor per local pass
   bool constant_velocity = true;     // false = the paper's random walk around the last estimate
