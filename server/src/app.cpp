@@ -142,7 +142,11 @@ struct App::Impl {
                                               [this] { return corrections.followed(); },
                                               [this](std::optional<int> t) { set_follow_track(t); },
                                               [this](int person) { return people->face_track_of(person); },
-                                              [this](int person) { follow_laser_person(person); }});
+                                              [this](int person) { follow_laser_person(person); },
+                                              [this] {
+                                                const auto loop = control_loop();
+                                                return loop ? loop->target_person() : std::nullopt;
+                                              }});
     add_stranger_routes(*router, StrangerServices{*enrolment, *strangers, gallery_work, gallery_reads});
     accept_documented_bodies(*router);
     router->set_fallback(api::static_files(find_web_root(c.api.web_root)));

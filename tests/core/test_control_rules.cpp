@@ -77,6 +77,32 @@ TEST(Obstacles, SteersTowardTheFreerSide) {
   EXPECT_GT(c::assess_obstacles(r, std::nullopt).steer_dps, 0.0);
 }
 
+TEST(Obstacles, SomethingRightBesideTheBodyBlocksForwardMotion) {
+  c::SectorMap m{};
+  m[7] = 0.15;  // 78.75° to the left, outside the cone, almost touching
+  const auto d = c::assess_obstacles(m, std::nullopt);
+  EXPECT_TRUE(d.blocked);
+  EXPECT_EQ(d.sector, 7u);
+  EXPECT_LT(d.steer_dps, 0.0);  // away from it
+  m[7] = 0.5;  // beside, with room: not in the way
+  EXPECT_DOUBLE_EQ(c::assess_obstacles(m, std::nullopt).speed_scale, 1.0);
+}
+
+TEST(Obstacles, BackingUpSlowsThenStopsForWhatIsBehind) {
+  EXPECT_DOUBLE_EQ(c::assess_obstacles({}, std::nullopt).reverse_scale, 1.0);
+  c::SectorMap m{};
+  m[16] = 0.6;  // straight behind
+  const auto slow = c::assess_obstacles(m, std::nullopt);
+  EXPECT_GT(slow.reverse_scale, 0.0);
+  EXPECT_LT(slow.reverse_scale, 1.0);
+  EXPECT_DOUBLE_EQ(slow.speed_scale, 1.0);  // forward is free
+  m[16] = 0.2;
+  EXPECT_DOUBLE_EQ(c::assess_obstacles(m, std::nullopt).reverse_scale, 0.0);
+  c::SectorMap ahead{};
+  ahead[0] = 0.2;
+  EXPECT_DOUBLE_EQ(c::assess_obstacles(ahead, std::nullopt).reverse_scale, 1.0);
+}
+
 TEST(Obstacles, IgnoresBehindAndTheFollowedPerson) {
   c::SectorMap m{};
   m[16] = 0.2;  // straight behind

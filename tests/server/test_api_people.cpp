@@ -164,6 +164,8 @@ TEST(ApiPeople, LiveTrackSamplesCorrectionsAndMaster) {
   const auto master = c.request(http::verb::put, "/api/v1/master", json{{"track_id", confirmed_track()}}.dump());
   EXPECT_EQ(master.status, 200u) << master.body;
   EXPECT_TRUE(master.json()["track_id"].is_number());
+  EXPECT_TRUE(master.json()["laser_track_id"].is_null()) << master.body;  // a face track, not a laser person
+  EXPECT_TRUE(c.get("/api/v1/master").json()["laser_track_id"].is_null());
   EXPECT_EQ(c.request(http::verb::put, "/api/v1/master", json{{"track_id", 1}, {"person_id", id}}.dump()).status, 400u);
   const auto by_person = c.request(http::verb::put, "/api/v1/master", json{{"person_id", id}}.dump());
   EXPECT_EQ(by_person.json()["person"]["name"], "Ada");

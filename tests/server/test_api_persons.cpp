@@ -69,6 +69,10 @@ TEST(ApiPersons, ReportsTheSimulatedPeopleWithTheMastersIdentity) {
     return true;
   }, std::chrono::seconds(60)));
   EXPECT_TRUE(answer["laser_track_id"].is_number_integer()) << answer.dump();
+  // GET /api/v1/master reports the designation (it lasts while the master's laser track does).
+  const json designated = c.get("/api/v1/master").json();
+  EXPECT_EQ(designated["laser_track_id"], answer["laser_track_id"]) << designated.dump();
+  EXPECT_TRUE(designated.contains("person") && designated.contains("track_id")) << designated.dump();
   EXPECT_TRUE(minder::test::eventually([&] {
     const json control = c.get("/api/v1/control").json();
     return control.contains("target_person") && control["target_person"]["id"] == answer["laser_track_id"];

@@ -2,7 +2,8 @@
 // identity, never one in doubt, never when two carry it), where a bearing falls in the image, and
 // the ControlLoop over the simulated devices driving toward the master's person with no face in
 // view — and holding when that identity is in doubt, when the person is somebody else, or when
-// person following is switched off; a person designated to be followed, whoever it is.
+// person following is switched off; a person designated to be followed, whoever it is; other
+// laser people in the way stop, slow and steer the robot.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -140,12 +141,45 @@ TEST(ControlLoopPerson, SwitchedOffTheRobotFollowsFacesOnly) {
   EXPECT_NEAR(r.wheels().first, 0.0, 1e-6);
 }
 
+TEST(ControlLoopPerson, SomebodyInTheWayStopsTheRobot) {
+  PersonRig r;
+  const LaserPerson master = master_at(5, 0.0, 2.8);
+  ASSERT_TRUE(test::eventually([&] { return (void)r.run({master}, 0.1), r.wheels().first > 0.05; }));
+  // A guest the laser tracks steps between the robot and the master: forward motion stops, and
+  // the obstacle reported is the guest's body (the simulated scan sees only the wall at 3 m).
+  const LaserPerson guest{8, 4.0, 0.45, std::nullopt, core::Role::stranger, false};
+  EXPECT_TRUE(test::eventually([&] { return (void)r.run({master, guest}, 0.1), r.wheels().first < 1e-6; }));
+  const auto j = r.run({master, guest}, 0.2);
+  EXPECT_EQ(j["target_person"]["id"], 5);
+  ASSERT_TRUE(j["obstacle"].is_object()) << j.dump();
+  EXPECT_LT(j["obstacle"]["range_cm"].get<double>(), 35.0);
+  EXPECT_LE(j["wheels"]["left"].get<double>(), 0.0);
+  EXPECT_LE(j["wheels"]["right"].get<double>(), 0.0);
+  // Gone again: the robot drives on toward the master.
+  EXPECT_TRUE(test::eventually([&] { return (void)r.run({master}, 0.1), r.wheels().first > 0.05; }));
+}
+
+TEST(ControlLoopPerson, AGuestBesideThePathSlowsAndSteersAway) {
+  PersonRig r;
+  const LaserPerson master = master_at(5, 0.0, 2.8);
+  ASSERT_TRUE(test::eventually([&] { return (void)r.run({master}, 0.1), r.wheels().first > 0.05; }));
+  const auto free = r.run({master}, 0.5);
+  const LaserPerson guest{8, 20.0, 0.85, std::nullopt, core::Role::stranger, false};  // ahead, on the left
+  const auto slowed = r.run({master, guest}, 0.5);
+  ASSERT_TRUE(slowed["obstacle"].is_object()) << slowed.dump();
+  const double free_speed = free["wheels"]["left"].get<double>() + free["wheels"]["right"].get<double>();
+  const double slowed_speed = slowed["wheels"]["left"].get<double>() + slowed["wheels"]["right"].get<double>();
+  EXPECT_LT(slowed_speed, free_speed);
+  EXPECT_GT(slowed["wheels"]["left"].get<double>(), slowed["wheels"]["right"].get<double>());  // turning right (CW)
+}
+
 TEST(ControlLoopPerson, ADesignatedPersonIsFollowedWhoeverItIsUntilItsTrackEnds) {
   ControlParams p;
   p.follow_person = false;  // a designation is followed without the master's person following
   PersonRig r(p);
   const LaserPerson stranger{7, 40.0, 1.5, std::nullopt, core::Role::stranger, false};
   r.loop->set_target_person(7);
+  EXPECT_EQ(r.loop->target_person(), 7);
   ASSERT_TRUE(test::eventually([&] {
     const auto j = r.run({master_at(5, 0.0, 2.8), stranger}, 0.1);
     return j["state"] == "following" && j["target_person"]["id"] == 7 && r.wheels().second - r.wheels().first > 0.02;
@@ -154,12 +188,14 @@ TEST(ControlLoopPerson, ADesignatedPersonIsFollowedWhoeverItIsUntilItsTrackEnds)
   // followed either (follow_person is off).
   auto j = r.run({master_at(5, 0.0, 2.8)}, 1.0);
   EXPECT_FALSE(j.contains("target_person")) << j.dump();
+  EXPECT_FALSE(r.loop->target_person());
   j = r.run({master_at(5, 0.0, 2.8), stranger}, 1.0);
   EXPECT_FALSE(j.contains("target_person")) << "a person back under the same id is not designated again: " << j.dump();
   // A face track designated afterwards ends a person's designation.
   r.loop->set_target_person(7);
   EXPECT_TRUE(test::eventually([&] { return r.run({stranger}, 0.1)["target_person"]["id"] == 7; }));
   r.loop->set_target_track(3);
+  EXPECT_FALSE(r.loop->target_person());
   EXPECT_FALSE(r.run({stranger}, 0.5).contains("target_person"));
 }
 

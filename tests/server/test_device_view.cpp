@@ -1,6 +1,9 @@
 // The control loop's device view: what the recording decorator logs per frame is what the replay
-// view answers, in order; extra questions count as divergences; watchdog stalls are carried over.
+// view answers, in order; extra questions count as divergences; watchdog stalls are carried over;
+// a recording without the laser's obstacles replays them as unknown.
 #include <gtest/gtest.h>
+
+#include <limits>
 
 #include <minder/server/control/control_loop.hpp>
 #include <minder/server/record/device_view.hpp>
@@ -24,6 +27,14 @@ class CountingDevices final : public ControlDevices {
     return s;
   }
   DriveCommands commanded() override { return {1.0 * ++n_, -2.0, 0.25, -0.5}; }
+  // Before the first scan (odd calls: no scan yet, an infinite age), then a scan with one echo.
+  std::optional<minder::core::control::LaserObstacleView> laser_obstacles(
+      const std::optional<minder::core::control::PolarPoint>&, const std::vector<minder::core::control::PolarPoint>&,
+      const minder::core::control::LaserObstacleParams&) override {
+    minder::core::control::LaserObstacleView v{{}, std::numeric_limits<double>::infinity()};
+    if (++n_ % 2 == 0) v.sectors[2] = 0.5 * n_, v.age_s = 0.05;
+    return v;
+  }
   void safe_stop(const std::string&) override { ++stops; }
   void ptz_drive(double, double) override {}
   void ptz_move_to(double, double) override {}
@@ -73,6 +84,30 @@ TEST(DeviceView, ReplayAnswersWhatTheRecordedLoopWasTold) {
   EXPECT_EQ(replay.divergences(), 1u);
   replay.set_frame(nullptr);
   EXPECT_EQ(replay.stalls(), 0u);
+}
+
+TEST(DeviceView, TheLaserObstaclesReplayAsRecordedAndAreNothingInOlderRecordings) {
+  RecordingDeviceView rec(std::make_shared<CountingDevices>());
+  const auto before_scan = rec.laser_obstacles(std::nullopt, {}, {});
+  const auto scanned = rec.laser_obstacles(std::nullopt, {}, {});
+  const auto frame = rec.take_frame();
+
+  ReplayDeviceView replay;
+  replay.set_frame(nlohmann::json::parse(frame.dump()));
+  const auto a = replay.laser_obstacles(std::nullopt, {}, {}), b = replay.laser_obstacles(std::nullopt, {}, {});
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(a->age_s, before_scan->age_s);  // infinite: stale, not free, after the replay too
+  EXPECT_EQ(a->sectors, before_scan->sectors);
+  EXPECT_DOUBLE_EQ(b->age_s, scanned->age_s);
+  EXPECT_EQ(b->sectors, scanned->sectors);
+  EXPECT_EQ(replay.divergences(), 0u);
+  EXPECT_FALSE(replay.laser_obstacles(std::nullopt, {}, {}));  // asked once more than recorded
+  EXPECT_EQ(replay.divergences(), 1u);
+
+  // A frame of a loop that never asked: nothing known, and not a divergence.
+  replay.set_frame(nlohmann::json{{"sonar", nlohmann::json::array({nullptr})}});
+  EXPECT_FALSE(replay.laser_obstacles(std::nullopt, {}, {}));
+  EXPECT_EQ(replay.divergences(), 1u);
 }
 
 TEST(DeviceView, TheLaserPeopleTheLoopDecidedOnReplayAsRecorded) {

@@ -8,14 +8,60 @@ namespace {
 
 constexpr double kSectorDeg = 360.0 / kObstacleSectors;
 
-double sector_bearing(std::size_t k) {
+}  // namespace
+
+double sector_bearing_deg(std::size_t k) {
   const double b = static_cast<double>(k) * kSectorDeg;
   return b > 180.0 ? b - 360.0 : b;
 }
 
-double angle_diff(double a, double b) {
-  double d = std::fmod(a - b + 540.0, 360.0) - 180.0;
+std::size_t sector_of_bearing(double bearing_deg) {
+  const double turns = std::round(std::fmod(bearing_deg, 360.0) / kSectorDeg);
+  const auto k = static_cast<long>(turns) % static_cast<long>(kObstacleSectors);
+  return static_cast<std::size_t>(k < 0 ? k + static_cast<long>(kObstacleSectors) : k);
+}
+
+double bearing_gap_deg(double a_deg, double b_deg) {
+  const double d = std::fmod(std::fmod(a_deg - b_deg, 360.0) + 540.0, 360.0) - 180.0;
   return std::abs(d);
+}
+
+namespace {
+
+struct InTheWay {
+  std::optional<double> range_m;
+  std::optional<std::size_t> sector;
+  double left_clear, right_clear;  // nearest on each side of the direction of travel
+};
+
+// The nearest obstacle in the way of motion toward `direction_deg` (0 forward, 180 backward):
+// within the cone about it, or beside the body (within beside_half_deg) closer than beside_stop_m.
+InTheWay in_the_way(const SectorMap& sectors, double direction_deg, std::optional<double> target_bearing_deg,
+                    const ObstacleParams& p) {
+  InTheWay w{std::nullopt, std::nullopt, p.slow_m, p.slow_m};
+  for (std::size_t k = 0; k < kObstacleSectors; ++k) {
+    if (!sectors[k]) continue;
+    const double r = *sectors[k];
+    const double off = bearing_gap_deg(sector_bearing_deg(k), direction_deg);
+    if (off > p.cone_half_deg && !(off <= p.beside_half_deg && r <= p.beside_stop_m)) continue;
+    // The followed person stands in the cone too; they are the goal, not an obstacle, as long as
+    // they are not closer than the stop range.
+    if (target_bearing_deg && bearing_gap_deg(sector_bearing_deg(k), *target_bearing_deg) <= p.ignore_bearing_deg &&
+        r >= p.stop_m)
+      continue;
+    if (!w.range_m || r < *w.range_m) w.range_m = r, w.sector = k;
+    // Left and right of the direction of travel (CCW of it is left going forward).
+    const double side = std::remainder(sector_bearing_deg(k) - direction_deg, 360.0);
+    if (side > 0) w.left_clear = std::min(w.left_clear, r);
+    if (side < 0) w.right_clear = std::min(w.right_clear, r);
+    if (side == 0) w.left_clear = w.right_clear = std::min({w.left_clear, w.right_clear, r});
+  }
+  return w;
+}
+
+// 1 at slow_m and beyond, 0 at stop_m and closer, linear between.
+double speed_scale_at(double range_m, const ObstacleParams& p) {
+  return std::clamp((range_m - p.stop_m) / (p.slow_m - p.stop_m), 0.0, 1.0);
 }
 
 }  // namespace
@@ -23,31 +69,18 @@ double angle_diff(double a, double b) {
 ObstacleDecision assess_obstacles(const SectorMap& sectors, std::optional<double> target_bearing_deg,
                                   const ObstacleParams& p) {
   ObstacleDecision d;
-  double left_clear = p.slow_m, right_clear = p.slow_m;  // nearest on each side of the cone
-  for (std::size_t k = 0; k < kObstacleSectors; ++k) {
-    const double bearing = sector_bearing(k);
-    if (!sectors[k] || std::abs(bearing) > p.cone_half_deg) continue;
-    // The followed person stands in the sonar cone too; they are the goal, not an obstacle,
-    // as long as they are not closer than the stop range.
-    if (target_bearing_deg && angle_diff(bearing, *target_bearing_deg) <= p.ignore_bearing_deg &&
-        *sectors[k] >= p.stop_m)
-      continue;
-    const double r = *sectors[k];
-    if (!d.range_m || r < *d.range_m) {
-      d.range_m = r;
-      d.sector = k;
-    }
-    if (bearing > 0) left_clear = std::min(left_clear, r);
-    if (bearing < 0) right_clear = std::min(right_clear, r);
-    if (bearing == 0) left_clear = right_clear = std::min({left_clear, right_clear, r});
-  }
+  // Backing up: nothing is followed behind the robot, and nothing is steered around.
+  if (const auto behind = in_the_way(sectors, 180.0, std::nullopt, p).range_m) d.reverse_scale = speed_scale_at(*behind, p);
+  const InTheWay ahead = in_the_way(sectors, 0.0, target_bearing_deg, p);
+  d.range_m = ahead.range_m, d.sector = ahead.sector;
   if (!d.range_m || *d.range_m >= p.slow_m) return d;
   const double r = *d.range_m;
   d.blocked = r <= p.stop_m;
-  d.speed_scale = d.blocked ? 0.0 : (r - p.stop_m) / (p.slow_m - p.stop_m);
+  d.speed_scale = speed_scale_at(r, p);
   // Steer toward the side with more room, harder the closer the obstacle.
-  const double urgency = 1.0 - std::clamp((r - p.stop_m) / (p.slow_m - p.stop_m), 0.0, 1.0);
-  if (left_clear != right_clear) d.steer_dps = (left_clear > right_clear ? 1.0 : -1.0) * p.steer_dps * urgency;
+  const double urgency = 1.0 - d.speed_scale;
+  if (ahead.left_clear != ahead.right_clear)
+    d.steer_dps = (ahead.left_clear > ahead.right_clear ? 1.0 : -1.0) * p.steer_dps * urgency;
   return d;
 }
 

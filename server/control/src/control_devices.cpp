@@ -3,6 +3,7 @@
 #include <minder/hardware/devices.hpp>
 
 #include <cstdint>
+#include <limits>
 
 namespace minder::server {
 namespace {
@@ -31,9 +32,23 @@ class LiveControlDevices final : public ControlDevices {
   bool laser_stale(std::chrono::milliseconds limit) override {
     const auto l = d_.laser();
     if (!l) return false;  // no laser configured: distance simply unknown
-    const auto now = clock_();
-    if (!last_scan_seen_ || l->scans != scans_seen_) scans_seen_ = l->scans, last_scan_seen_ = now;
-    return !l->last_scan || now - *last_scan_seen_ > limit;
+    const auto age = scan_age(*l);
+    return !age || *age > limit;
+  }
+  std::optional<core::control::LaserObstacleView> laser_obstacles(const std::optional<core::control::PolarPoint>& followed,
+                                                                  const std::vector<core::control::PolarPoint>& others,
+                                                                  const core::control::LaserObstacleParams& p) override {
+    const auto l = d_.laser();
+    if (!l) return std::nullopt;
+    const auto age = scan_age(*l);
+    const auto scan = d_.laser_scan();
+    if (!age || !scan) return core::control::LaserObstacleView{{}, std::numeric_limits<double>::infinity()};
+    std::vector<core::control::PolarPoint> echoes;
+    echoes.reserve(scan->ranges_m.size());
+    for (std::size_t i = 0; i < scan->ranges_m.size(); ++i)
+      if (const auto r = scan->ranges_m[i]) echoes.push_back({scan->bearing_deg(i), *r});
+    return core::control::LaserObstacleView{core::control::with_bodies(core::control::echo_sectors(echoes, followed, p), others, p),
+                                            std::chrono::duration<double>(*age).count()};
   }
   std::optional<SonarNearest> sonar_nearest() override {
     const auto s = d_.sonar();
@@ -51,6 +66,14 @@ class LiveControlDevices final : public ControlDevices {
   void set_wheels(double left, double right) override { d_.set_wheels(left, right); }
 
  private:
+  // How long ago the scan count last moved, on the loop's clock; nullopt before the first scan.
+  std::optional<std::chrono::steady_clock::duration> scan_age(const hw::LaserStatus& l) {
+    const auto now = clock_();
+    if (!last_scan_seen_ || l.scans != scans_seen_) scans_seen_ = l.scans, last_scan_seen_ = now;
+    if (!l.last_scan) return std::nullopt;
+    return now - *last_scan_seen_;
+  }
+
   hw::Devices& d_;
   ControlClock clock_;
   std::uint64_t scans_seen_ = 0;                                    // the control loop's strand only

@@ -54,6 +54,7 @@ struct ControlLoop::Impl : std::enable_shared_from_this<Impl> {
   // (and the manual commands checked against them) in the order requested_mode went through them.
   std::mutex request_mu;
   std::atomic<ControlMode> requested_mode;  // written under request_mu; what mode() and snapshot() report
+  std::optional<int> person_designation;    // under request_mu: what target_person() reports
   std::atomic<std::uint64_t> e_stops{0};
   struct Published {
     json message;                           // the `control` message of the last decision
@@ -185,6 +186,10 @@ struct ControlLoop::Impl : std::enable_shared_from_this<Impl> {
     if (!seen) return std::nullopt;
     for (const auto& p : *seen)
       if (p.id == *designated_person) return p;
+    {
+      std::lock_guard lock(request_mu);  // a designation requested since is not this one's to end
+      if (person_designation == designated_person) person_designation.reset();
+    }
     designated_person.reset();
     return std::nullopt;
   }
@@ -259,16 +264,51 @@ struct ControlLoop::Impl : std::enable_shared_from_this<Impl> {
       out.tilt_dps = aim(-ctl::pixel_to_angle_deg(c.y + c.height / 2.0, f.height, params.controller.vfov_deg));
       out.ptz = ctl::ptz_command_of(out.pan_dps, out.tilt_dps);
     }
-    if (const auto sonar = devices.sonar_nearest()) {
-      obstacle = ctl::assess_obstacles(*sonar, bearing, params.obstacles);
+    if (const auto avoid = obstacles_ahead(bearing, person)) {
+      obstacle = *avoid;
       const double speed = (out.left + out.right) / 2.0, diff = (out.right - out.left) / 2.0;
       if (speed > 0.0 && (obstacle.speed_scale < 1.0 || obstacle.steer_dps != 0.0)) {
         const auto steer = ctl::mix_wheels(0.0, obstacle.steer_dps, params.controller);
         const double s = speed * obstacle.speed_scale, d = diff + (steer.right - steer.left) / 2.0;
         out.left = std::clamp(s - d, -1.0, 1.0), out.right = std::clamp(s + d, -1.0, 1.0);
+      } else if (speed < 0.0 && obstacle.reverse_scale < 1.0) {
+        const double s = speed * obstacle.reverse_scale;
+        out.left = std::clamp(s - diff, -1.0, 1.0), out.right = std::clamp(s + diff, -1.0, 1.0);
       }
     }
     return out;
+  }
+
+  // The sonar's and the laser's obstacle decisions, the more cautious of the two; nullopt with
+  // neither sensor. `bearing`: the target's; `person`: the laser person followed, if any.
+  std::optional<ctl::ObstacleDecision> obstacles_ahead(std::optional<double> bearing, const std::optional<LaserPerson>& person) {
+    std::optional<ctl::ObstacleDecision> d;
+    if (const auto sonar = devices.sonar_nearest()) d = ctl::assess_obstacles(*sonar, bearing, params.obstacles);
+    auto [followed, others] = laser_people(bearing, person);
+    if (const auto view = devices.laser_obstacles(followed, others, params.laser_obstacles)) {
+      const double max_age_s = std::chrono::duration<double>(params.laser_stale).count();
+      const auto laser = ctl::assess_laser_obstacles(*view, max_age_s, params.obstacles);
+      d = d ? ctl::most_cautious(*d, laser) : laser;
+    }
+    return d;
+  }
+
+  // From the latest fresh scan: the followed person's track (the laser person followed, else the
+  // person at the target's bearing) and everybody else's.
+  std::pair<std::optional<ctl::PolarPoint>, std::vector<ctl::PolarPoint>> laser_people(
+      std::optional<double> bearing, const std::optional<LaserPerson>& person) const {
+    std::optional<ctl::PolarPoint> followed;
+    std::vector<ctl::PolarPoint> others;
+    if (person) followed = ctl::PolarPoint{person->bearing_deg, person->range_m};
+    if (const auto seen = fresh_persons())
+      for (const auto& p : *seen)
+        if (!person || p.id != person->id) others.push_back({p.bearing_deg, p.range_m});
+    if (!followed && bearing)
+      if (const auto i = ctl::person_at_bearing(others, *bearing, params.laser_obstacles)) {
+        followed = others[*i];
+        others.erase(others.begin() + static_cast<std::ptrdiff_t>(*i));
+      }
+    return {followed, std::move(others)};
   }
 
   json message(ctl::FollowState state, const std::optional<core::Track>& target, const std::optional<LaserPerson>& person,
@@ -467,6 +507,8 @@ ControlResult ControlLoop::manual_wheels(double left, double right, std::chrono:
 }
 
 void ControlLoop::set_target_track(std::optional<int> track_id) {
+  std::lock_guard lock(impl_->request_mu);
+  impl_->person_designation.reset();
   impl_->post([i = impl_.get(), track_id] {
     i->designated = track_id;
     i->designated_person.reset();
@@ -474,10 +516,17 @@ void ControlLoop::set_target_track(std::optional<int> track_id) {
 }
 
 void ControlLoop::set_target_person(std::optional<int> laser_person_id) {
+  std::lock_guard lock(impl_->request_mu);
+  impl_->person_designation = laser_person_id;
   impl_->post([i = impl_.get(), laser_person_id] {
     i->designated_person = laser_person_id;
     i->designated.reset();
   });
+}
+
+std::optional<int> ControlLoop::target_person() const {
+  std::lock_guard lock(impl_->request_mu);
+  return impl_->person_designation;
 }
 
 void ControlLoop::on_persons(LaserPersons persons) {

@@ -161,7 +161,10 @@ void add_people_routes(api::Router& router, PeopleServices s) {
     on_read_queue(s, std::move(reply), [&enrol, s] {
       const auto m = enrol.gallery().master();
       const auto t = s.follow_track();
-      return Response::json({{"person", m ? person_json(*m) : json(nullptr)}, {"track_id", t ? json(*t) : json(nullptr)}});
+      const auto laser = s.followed_laser_person();
+      return Response::json({{"person", m ? person_json(*m) : json(nullptr)},
+                             {"track_id", t ? json(*t) : json(nullptr)},
+                             {"laser_track_id", laser ? json(*laser) : json(nullptr)}});
     });
   });
   router.add(http::verb::put, "/api/v1/master", Access::write, [s, &enrol](Request req, Reply reply) {
@@ -183,7 +186,7 @@ void add_people_routes(api::Router& router, PeopleServices s) {
       const int track = body["track_id"];
       if (!s.track_alive(track)) throw ApiError(http::status::not_found, "not_found", "no live track " + std::to_string(track));
       s.set_follow_track(track);
-      return reply(Response::json({{"person", nullptr}, {"track_id", track}}));
+      return reply(Response::json({{"person", nullptr}, {"track_id", track}, {"laser_track_id", nullptr}}));
     }
     if (!body["person_id"].is_null() && !body["person_id"].is_number_integer()) throw bad_field("person_id", "must be an integer or null");
     const auto person = body["person_id"].is_null() ? std::nullopt : std::optional<std::int64_t>(body["person_id"].get<std::int64_t>());
@@ -192,7 +195,7 @@ void add_people_routes(api::Router& router, PeopleServices s) {
       s.set_follow_track(std::nullopt);
       enrol.retrain();
       const auto m = enrol.gallery().master();
-      return Response::json({{"person", m ? person_json(*m) : json(nullptr)}, {"track_id", nullptr}});
+      return Response::json({{"person", m ? person_json(*m) : json(nullptr)}, {"track_id", nullptr}, {"laser_track_id", nullptr}});
     });
   });
 

@@ -71,6 +71,8 @@ struct PeopleServices {
   std::function<std::optional<std::optional<int>>(int)> laser_face_track;
   // Follow that laser person instead of the master (ControlLoop::set_target_person).
   std::function<void(int)> follow_laser_person;
+  // The laser person followed so (ControlLoop::target_person); nullopt = none.
+  std::function<std::optional<int>()> followed_laser_person;
 };
 
 // /api/v1/people…, /api/v1/master, /api/v1/tracks/{id}/identity.

@@ -1,5 +1,8 @@
 #include <minder/server/record/device_view.hpp>
 
+#include <cmath>
+#include <limits>
+
 #include <minder/server/control/control_loop.hpp>
 #include <minder/server/stream_messages.hpp>
 
@@ -16,6 +19,26 @@ json sonar_json(const std::optional<SonarNearest>& s) {
   json out = json::array();
   for (const auto& r : *s) out.push_back(opt(r));
   return out;
+}
+
+std::optional<SonarNearest> sectors_of(const json& v) {
+  if (!v.is_array() || v.size() != hw::kSectorCount) return std::nullopt;
+  SonarNearest s{};
+  for (std::size_t k = 0; k < s.size(); ++k) s[k] = opt_double(v[k]);
+  return s;
+}
+
+// An infinite age (no scan yet) is recorded as null.
+json laser_obstacles_json(const std::optional<core::control::LaserObstacleView>& v) {
+  if (!v) return nullptr;
+  return {{"sectors", sonar_json(v->sectors)}, {"age_s", std::isfinite(v->age_s) ? json(v->age_s) : json(nullptr)}};
+}
+
+std::optional<core::control::LaserObstacleView> laser_obstacles_of(const json& v) {
+  if (!v.is_object()) return std::nullopt;
+  const auto sectors = sectors_of(v.value("sectors", json()));
+  if (!sectors) return std::nullopt;
+  return core::control::LaserObstacleView{*sectors, opt_double(v.value("age_s", json())).value_or(std::numeric_limits<double>::infinity())};
 }
 
 json people_json(const std::optional<LaserPersons>& people) {
@@ -102,6 +125,14 @@ bool RecordingDeviceView::laser_stale(std::chrono::milliseconds limit) {
   return s;
 }
 
+std::optional<core::control::LaserObstacleView> RecordingDeviceView::laser_obstacles(
+    const std::optional<core::control::PolarPoint>& followed, const std::vector<core::control::PolarPoint>& others,
+    const core::control::LaserObstacleParams& p) {
+  auto v = live_->laser_obstacles(followed, others, p);
+  note("laser_obstacles", laser_obstacles_json(v));
+  return v;
+}
+
 std::optional<SonarNearest> RecordingDeviceView::sonar_nearest() {
   auto s = live_->sonar_nearest();
   note("sonar", sonar_json(s));
@@ -168,10 +199,20 @@ bool ReplayDeviceView::laser_stale(std::chrono::milliseconds) {
 
 std::optional<SonarNearest> ReplayDeviceView::sonar_nearest() {
   const auto v = next("sonar");
-  if (!v || !v->is_array() || v->size() != hw::kSectorCount) return std::nullopt;
-  SonarNearest s{};
-  for (std::size_t k = 0; k < s.size(); ++k) s[k] = opt_double((*v)[k]);
-  return s;
+  return v ? sectors_of(*v) : std::nullopt;
+}
+
+std::optional<core::control::LaserObstacleView> ReplayDeviceView::laser_obstacles(
+    const std::optional<core::control::PolarPoint>&, const std::vector<core::control::PolarPoint>&,
+    const core::control::LaserObstacleParams&) {
+  {
+    // A recording from a control loop that never asked has no such key: the laser told it nothing
+    // about obstacles, and the replay is told the same.
+    std::lock_guard lock(mu_);
+    if (!frame_.contains("laser_obstacles")) return std::nullopt;
+  }
+  const auto v = next("laser_obstacles");
+  return v ? laser_obstacles_of(*v) : std::nullopt;
 }
 
 std::optional<LaserPersons> ReplayDeviceView::people_seen(std::optional<LaserPersons>) {

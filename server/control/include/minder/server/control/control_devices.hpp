@@ -15,7 +15,9 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include <minder/core/control/laser_obstacles.hpp>
 #include <minder/hardware/sonar.hpp>
 
 namespace minder::hw {
@@ -52,6 +54,15 @@ class ControlDevices {
   // none or stale) as given. Asked like a device so a recording stores the answer and a replay
   // gives it back (device_view.hpp); live devices pass it through.
   [[nodiscard]] virtual std::optional<LaserPersons> people_seen(std::optional<LaserPersons> latest) { return latest; }
+  // The laser's obstacles on this frame: the latest scan's echoes without the `followed` person's
+  // legs, `others`' bodies added (core::control::echo_sectors, with_bodies), and the scan's age on
+  // the loop's clock (infinite before the first scan). nullopt when no laser is configured. Asked
+  // as a whole so a recording stores the answer and a replay gives it back.
+  [[nodiscard]] virtual std::optional<core::control::LaserObstacleView> laser_obstacles(
+      const std::optional<core::control::PolarPoint>& /*followed*/, const std::vector<core::control::PolarPoint>& /*others*/,
+      const core::control::LaserObstacleParams& /*params*/) {
+    return std::nullopt;
+  }
 
   virtual void safe_stop(const std::string& why) = 0;
   virtual void ptz_drive(double pan_dps, double tilt_dps) = 0;

@@ -4,7 +4,9 @@
 // (TargetPicker: a seen track whose identity is the master and whose evidence agrees, or the
 // track designated with set_target_track(); with neither it moves only when `follow_nearest` is
 // set; a master track not trusted on a frame holds the robot), runs the state machine and the
-// configured controller (core/control), applies the sonar obstacle logic and sends the commands
+// configured controller (core/control), applies the obstacle logic (sonar sectors and the laser's
+// view: its scan without the followed person's legs, and every other laser person's body; the
+// more cautious decision wins, a stale scan blocks forward motion) and sends the commands
 // through hw::Devices. While acquiring, the head centres the face whose identity is being voted.
 // With no master face track to follow (none in view, or the master's only predicted), and
 // `follow_person`, it follows the laser person carrying the master identity (on_persons(), the
@@ -46,6 +48,7 @@
 #include <nlohmann/json.hpp>
 
 #include <minder/core/control/controller.hpp>
+#include <minder/core/control/laser_obstacles.hpp>
 #include <minder/core/control/obstacles.hpp>
 #include <minder/core/control/state_machine.hpp>
 #include <minder/core/control/velocity_bound.hpp>
@@ -68,7 +71,8 @@ inline constexpr std::string_view kPerceptionStall = "perception stall";
 
 struct ControlParams {
   core::control::ControllerParams controller{};
-  core::control::ObstacleParams obstacles{};
+  core::control::ObstacleParams obstacles{};       // sonar and laser obstacles alike
+  core::control::LaserObstacleParams laser_obstacles{};
   core::control::StateMachineParams states{};
   core::control::VelocityBoundParams velocity{};
   TargetPickerParams target{};                    // which track may be followed, which face looked at
@@ -145,6 +149,9 @@ class ControlLoop {
   // and range whether or not a face is seen, until its laser track ends; nullopt = master. Ends a
   // track's designation.
   void set_target_person(std::optional<int> laser_person_id);
+  // The laser person designated with set_target_person() and followed until its laser track ends;
+  // nullopt = none (the master, or a designated track, is followed).
+  [[nodiscard]] std::optional<int> target_person() const;
   // The people of the latest tracked laser scan, with their identities (posted; returns at once).
   // They count for `laser_stale` on the loop's clock.
   void on_persons(LaserPersons persons);

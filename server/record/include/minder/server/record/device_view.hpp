@@ -5,7 +5,11 @@
 //
 //   {"fault":[str|null…], "ptz":[[pan|null, tilt|null]…], "laser":[m|null…], "stale":[bool…],
 //    "sonar":[[m|null ×32]|null…], "commanded":[[pan_dps, tilt_dps, left, right]…], "safe_stop":[reason…],
-//    "people":[[{"id","bearing_deg","range_m","person_id"|null,"role","in_doubt"}…]|null…]}
+//    "people":[[{"id","bearing_deg","range_m","person_id"|null,"role","in_doubt"}…]|null…],
+//    "laser_obstacles":[{"sectors":[m|null ×32], "age_s":s|null}|null…]}
+//
+// A frame without "laser_obstacles" (a loop that did not ask) replays as "the laser tells nothing
+// about obstacles", not as a divergence.
 //
 // `safe_stop` also logs the stops the control loop's watchdog made since the previous frame (a
 // perception stall), which a replay applies before the frame (ControlLoop::perception_stalled).
@@ -40,6 +44,9 @@ class RecordingDeviceView final : public ControlDevices {
   std::optional<SonarNearest> sonar_nearest() override;
   DriveCommands commanded() override;
   std::optional<LaserPersons> people_seen(std::optional<LaserPersons> latest) override;
+  std::optional<core::control::LaserObstacleView> laser_obstacles(const std::optional<core::control::PolarPoint>& followed,
+                                                                  const std::vector<core::control::PolarPoint>& others,
+                                                                  const core::control::LaserObstacleParams& p) override;
   void safe_stop(const std::string& why) override;
   void ptz_drive(double pan_dps, double tilt_dps) override { live_->ptz_drive(pan_dps, tilt_dps); }
   void ptz_move_to(double pan_deg, double tilt_deg) override { live_->ptz_move_to(pan_deg, tilt_deg); }
@@ -66,6 +73,9 @@ class ReplayDeviceView final : public ControlDevices {
   std::optional<SonarNearest> sonar_nearest() override;
   DriveCommands commanded() override;
   std::optional<LaserPersons> people_seen(std::optional<LaserPersons> latest) override;
+  std::optional<core::control::LaserObstacleView> laser_obstacles(const std::optional<core::control::PolarPoint>& followed,
+                                                                  const std::vector<core::control::PolarPoint>& others,
+                                                                  const core::control::LaserObstacleParams& p) override;
   void safe_stop(const std::string&) override {}
   void ptz_drive(double, double) override {}
   void ptz_move_to(double, double) override {}
