@@ -3,6 +3,7 @@
 // the faces.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -66,6 +67,50 @@ TEST(SimWorld, PeopleWalkTheirPathsAndPause) {
   for (int i = 0; i < 5; ++i) w.step(0.1, 0, 0);  // pausing
   EXPECT_NEAR(w.people()[0].y, 0.0, 1e-6);
   for (int i = 0; i < 15; ++i) w.step(0.1, 0, 0);
+  EXPECT_NEAR(w.people()[0].y, 1.0, 1e-6);
+}
+
+// The gap between a person's body and the robot's 40 × 40 cm footprint.
+double gap_to_robot(const World& w, const Person& p) {
+  const double h = w.params().robot_half_m;
+  const auto& r = w.robot();
+  return std::hypot(p.x - std::clamp(p.x, r.x - h, r.x + h), p.y - std::clamp(p.y, r.y - h, r.y + h)) - p.radius_m;
+}
+
+TEST(SimWorld, AWalkerWhoseWayPassesTheRobotStepsRoundIt) {
+  Person p;
+  p.x = 4.0, p.y = 0.05, p.speed_mps = 0.5;
+  p.path = {{0.5, -0.05}};  // straight through the robot standing at x = 2
+  World w = empty_room({2.0, 0.0, 0.0}, {p});
+  double closest = 1e9;
+  for (int i = 0; i < 400 && w.people()[0].next == 0; ++i) {
+    w.step(0.05, 0, 0);
+    closest = std::min(closest, gap_to_robot(w, w.people()[0]));
+  }
+  EXPECT_EQ(w.people()[0].next, 1u) << "the walker waits in front of the robot";
+  EXPECT_NEAR(w.people()[0].x, 0.5, 1e-6);
+  EXPECT_GE(closest, w.params().personal_space_m - 1e-9);
+  EXPECT_EQ(w.collisions(), 0u);
+}
+
+TEST(SimWorld, AStandingPersonStepsBackFromTheRobot) {
+  Person p;
+  p.x = 2.0, p.y = 0.1, p.speed_mps = 0.5;  // stands: no path
+  World w = empty_room({1.0, 0.0, 0.0}, {p});
+  for (int i = 0; i < 80; ++i) w.step(0.05, 0.3, 0.3);  // 0.18 m/s toward them for 4 s
+  EXPECT_EQ(w.collisions(), 0u);
+  EXPECT_GT(w.people()[0].x, 2.4) << "the person stood their ground";
+  EXPECT_GE(gap_to_robot(w, w.people()[0]), w.params().personal_space_m - 0.5 * 0.05);
+}
+
+TEST(SimWorld, AWaypointTheRobotStandsOnCountsAsReachedShortOfIt) {
+  Person p;
+  p.x = 3.0, p.y = 0.0, p.speed_mps = 0.5;
+  p.path = {{1.0, 0.0}, {3.0, 1.0}};  // the robot's own position, then away
+  World w = empty_room({1.0, 0.0, 0.0}, {p});
+  for (int i = 0; i < 300 && w.people()[0].next < 2; ++i) w.step(0.05, 0, 0);
+  EXPECT_EQ(w.people()[0].next, 2u);
+  EXPECT_NEAR(w.people()[0].x, 3.0, 1e-6);
   EXPECT_NEAR(w.people()[0].y, 1.0, 1e-6);
 }
 

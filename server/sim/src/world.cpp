@@ -64,26 +64,75 @@ void World::walk(Person& p, double dt) {
 
 void World::walk_path(Person& p, double dt) {
   if (p.loop && p.next >= p.path.size()) p.next = 0;
-  if (!present(p) || p.next >= p.path.size() || t_ < p.paused_until) return;
+  if (!present(p)) return;
+  const double s = p.speed_mps * dt;
+  if (p.next >= p.path.size() || t_ < p.paused_until) {
+    // Standing: the robot came too close, so they step back, away from its body.
+    if (robot_gap(p, p.x, p.y) < params_.personal_space_m) {
+      const double h = params_.robot_half_m;
+      const double ax = std::clamp(p.x, robot_.x - h, robot_.x + h), ay = std::clamp(p.y, robot_.y - h, robot_.y + h);
+      const bool inside = ax == p.x && ay == p.y;
+      const double away = inside ? std::atan2(p.y - robot_.y, p.x - robot_.x) : std::atan2(p.y - ay, p.x - ax);
+      step_clear_of_robot(p, away / kRad, s, false);
+    }
+    return;
+  }
   const Waypoint& w = p.path[p.next];
   const double dx = w.x - p.x, dy = w.y - p.y, d = std::hypot(dx, dy);
-  const double s = p.speed_mps * dt;
-  if (d <= s) {
+  const bool spot_taken = robot_gap(p, w.x, w.y) < params_.personal_space_m;
+  if (d <= s && !spot_taken) {
     p.x = w.x, p.y = w.y;
     p.paused_until = t_ + w.pause_s;
     ++p.next;
     return;
   }
-  p.facing_deg = p.walk_deg = std::atan2(dy, dx) / kRad;
-  const double nx = p.x + dx / d * s, ny = p.y + dy / d * s;
-  // Nobody walks into the robot: a step that would come too close to its body waits.
-  const auto gap = [&](double x, double y) {
-    const double h = params_.robot_half_m;
-    return std::hypot(x - std::clamp(x, robot_.x - h, robot_.x + h), y - std::clamp(y, robot_.y - h, robot_.y + h)) -
-           p.radius_m;
-  };
-  if (gap(nx, ny) < params_.personal_space_m && gap(nx, ny) < gap(p.x, p.y)) return;
-  p.x = nx, p.y = ny;
+  const double step = std::min(s, d);
+  const double next_gap = robot_gap(p, p.x + dx / d * step, p.y + dy / d * step);
+  if (spot_taken && next_gap < params_.personal_space_m && next_gap < robot_gap(p, p.x, p.y)) {
+    // The robot stands where they were going, and they are as close as they will come: they stop
+    // here instead.
+    p.paused_until = t_ + w.pause_s;
+    ++p.next;
+    return;
+  }
+  if (step_clear_of_robot(p, std::atan2(dy, dx) / kRad, step, true)) p.facing_deg = p.walk_deg;
+}
+
+// One step of step_m toward `toward_deg`, or, when that would bring the walker closer to the
+// robot's body than personal_space_m, the nearest direction turned away from the robot (15° at a
+// time, up to turning back) that does not, inside the room and clear of the furniture (`on_path`:
+// `toward_deg` is along the walker's own path, walkable as given). False when there is none: they
+// wait.
+bool World::step_clear_of_robot(Person& p, double toward_deg, double step_m, bool on_path) {
+  constexpr double kTurnDeg = 15.0;
+  constexpr int kTurns = 12;
+  const double now = robot_gap(p, p.x, p.y);
+  const double to_robot = std::atan2(robot_.y - p.y, robot_.x - p.x) / kRad;
+  const double side = std::remainder(to_robot - toward_deg, 360.0) > 0.0 ? -1.0 : 1.0;  // robot on the left: right
+  for (int k = 0; k <= kTurns; ++k) {
+    const double a = toward_deg + side * kTurnDeg * k;
+    const double nx = p.x + step_m * std::cos(a * kRad), ny = p.y + step_m * std::sin(a * kRad);
+    const double g = robot_gap(p, nx, ny);
+    if (g < params_.personal_space_m && g < now) continue;
+    if (!(on_path && k == 0) && !walkable(p, nx, ny)) continue;  // a path as given is walkable
+    p.x = nx, p.y = ny, p.walk_deg = a;
+    return true;
+  }
+  return false;
+}
+
+double World::robot_gap(const Person& p, double x, double y) const {
+  const double h = params_.robot_half_m;
+  return std::hypot(x - std::clamp(x, robot_.x - h, robot_.x + h), y - std::clamp(y, robot_.y - h, robot_.y + h)) -
+         p.radius_m;
+}
+
+bool World::walkable(const Person& p, double x, double y) const {
+  const double r = p.radius_m;
+  if (x < r || x > params_.depth_m - r || std::abs(y) > params_.width_m / 2 - r) return false;
+  return std::none_of(params_.furniture.begin(), params_.furniture.end(), [&](const Box& b) {
+    return x > b.x0 - r && x < b.x1 + r && y > b.y0 - r && y < b.y1 + r;
+  });
 }
 
 void World::step(double dt, double left, double right) {

@@ -3,6 +3,10 @@
 // simulated clock: step() advances everything by dt; the range queries feed the laser and sonar
 // simulators (through their world hooks) and the ground truth feeds the evaluation tool only.
 //
+// People give the robot room (WorldParams::personal_space_m): a walker whose way passes the robot
+// steps round it, a standing person it comes too close to steps back, and a waypoint the robot
+// stands on counts as reached where the walker stops short of it. They do not avoid one another.
+//
 // People are a body circle (radius_m) to the sonars, the camera's occlusion and contacts, and two
 // leg cylinders to the laser, which sweeps at shin height: side by side across the walking
 // direction, swinging alternately along it while the person walks, together once they stand.
@@ -72,7 +76,9 @@ struct WorldParams {
   double robot_half_m = 0.2;            // 40 × 40 cm footprint
   double camera_height_m = 1.3;
   double full_scale_mps = 0.6;          // wheel speed 1.0 (the motors' calibration)
-  double personal_space_m = 0.15;       // people wait rather than step closer to the robot's body
+  // People keep this far from the robot's body: walking, they step round it; standing, they step
+  // back out of its way when it comes closer (as people do with a robot).
+  double personal_space_m = 0.4;
   double wheel_base_m = 0.34;
   std::vector<Box> furniture;
 };
@@ -104,6 +110,9 @@ class World {
   void walk(Person& p, double dt);       // along the path, then the gait
   void walk_path(Person& p, double dt);
   void stride(Person& p, double walked_m, double dt) const;
+  bool step_clear_of_robot(Person& p, double toward_deg, double step_m, bool on_path);
+  [[nodiscard]] double robot_gap(const Person& p, double x, double y) const;
+  [[nodiscard]] bool walkable(const Person& p, double x, double y) const;
   bool in_contact() const;
 
   WorldParams params_;
