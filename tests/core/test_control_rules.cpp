@@ -77,15 +77,39 @@ TEST(Obstacles, SteersTowardTheFreerSide) {
   EXPECT_GT(c::assess_obstacles(r, std::nullopt).steer_dps, 0.0);
 }
 
-TEST(Obstacles, SomethingRightBesideTheBodyBlocksForwardMotion) {
+TEST(Obstacles, SomethingRightBesideTheBodyInItsPathBlocksForwardMotion) {
   c::SectorMap m{};
-  m[7] = 0.15;  // 78.75° to the left, outside the cone, almost touching
+  m[4] = 0.05;  // 45° to the left, outside the cone, almost touching: the front corner's path
   const auto d = c::assess_obstacles(m, std::nullopt);
   EXPECT_TRUE(d.blocked);
-  EXPECT_EQ(d.sector, 7u);
+  EXPECT_EQ(d.sector, 4u);
   EXPECT_LT(d.steer_dps, 0.0);  // away from it
-  m[7] = 0.5;  // beside, with room: not in the way
+  m[4] = 0.5;  // beside, with room: not in the way
   EXPECT_DOUBLE_EQ(c::assess_obstacles(m, std::nullopt).speed_scale, 1.0);
+}
+
+// A person standing right beside the body, clear of its path, does not hold the robot: it drives
+// on past them, but does not turn toward them.
+TEST(Obstacles, SomethingRightBesideTheBodyClearOfItsPathIsDrivenPastWithoutTurningToIt) {
+  c::SectorMap m{};
+  m[7] = 0.15;  // 78.75° to the left, almost touching, beside the body
+  const auto d = c::assess_obstacles(m, 0.0);
+  EXPECT_FALSE(d.blocked);
+  EXPECT_DOUBLE_EQ(d.speed_scale, 1.0);
+  EXPECT_TRUE(d.no_turn_left);
+  EXPECT_FALSE(d.no_turn_right);
+  EXPECT_DOUBLE_EQ(c::turn_allowed(0.2, d), 0.0);    // toward it: refused
+  EXPECT_DOUBLE_EQ(c::turn_allowed(-0.2, d), -0.2);  // away from it: as wanted
+  c::SectorMap r{};
+  r[32 - 5] = 0.15;  // 56.25° to the right: at its sector's nearest edge (50.6°) 0.27 m off the line
+  const auto e = c::assess_obstacles(r, std::nullopt);
+  EXPECT_FALSE(e.blocked);
+  EXPECT_TRUE(e.no_turn_right);
+  EXPECT_DOUBLE_EQ(c::turn_allowed(-0.2, e), 0.0);
+  // Backing up past it is not allowed: backing does not hold its turn.
+  c::SectorMap b{};
+  b[16 - 6] = 0.15;  // 112.5°: 67.5° off straight behind
+  EXPECT_DOUBLE_EQ(c::assess_obstacles(b, std::nullopt).reverse_scale, 0.0);
 }
 
 TEST(Obstacles, BackingUpSlowsThenStopsForWhatIsBehind) {

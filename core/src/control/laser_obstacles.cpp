@@ -69,6 +69,7 @@ ObstacleDecision most_cautious(const ObstacleDecision& a, const ObstacleDecision
   ObstacleDecision d = a.speed_scale <= b.speed_scale ? a : b;
   d.blocked = a.blocked || b.blocked;
   d.reverse_scale = std::min(a.reverse_scale, b.reverse_scale);
+  d.no_turn_left = a.no_turn_left || b.no_turn_left, d.no_turn_right = a.no_turn_right || b.no_turn_right;
   // The nearer obstacle decides the steer and is the one reported.
   const ObstacleDecision* nearer = !a.range_m ? &b : !b.range_m ? &a : *a.range_m <= *b.range_m ? &a : &b;
   d.steer_dps = nearer->steer_dps, d.sector = nearer->sector, d.range_m = nearer->range_m;

@@ -267,9 +267,10 @@ struct ControlLoop::Impl : std::enable_shared_from_this<Impl> {
     if (const auto avoid = obstacles_ahead(bearing, person)) {
       obstacle = *avoid;
       const double speed = (out.left + out.right) / 2.0, diff = (out.right - out.left) / 2.0;
-      if (speed > 0.0 && (obstacle.speed_scale < 1.0 || obstacle.steer_dps != 0.0)) {
+      if (speed > 0.0 && (obstacle.speed_scale < 1.0 || obstacle.steer_dps != 0.0 || obstacle.no_turn_left ||
+                          obstacle.no_turn_right)) {
         const auto steer = ctl::mix_wheels(0.0, obstacle.steer_dps, params.controller);
-        const double s = speed * obstacle.speed_scale, d = diff + (steer.right - steer.left) / 2.0;
+        const double s = speed * obstacle.speed_scale, d = ctl::turn_allowed(diff + (steer.right - steer.left) / 2.0, obstacle);
         out.left = std::clamp(s - d, -1.0, 1.0), out.right = std::clamp(s + d, -1.0, 1.0);
       } else if (speed < 0.0 && obstacle.reverse_scale < 1.0) {
         const double s = speed * obstacle.reverse_scale;

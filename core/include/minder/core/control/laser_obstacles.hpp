@@ -52,7 +52,7 @@ struct LaserObstacleView {
                                                       const ObstacleParams& p = {});
 
 // The more cautious of two decisions: the lower speed, the steer of the nearer obstacle, blocked
-// when either is.
+// when either is, no turn toward a side either refuses.
 [[nodiscard]] ObstacleDecision most_cautious(const ObstacleDecision& a, const ObstacleDecision& b);
 
 }  // namespace minder::core::control
