@@ -114,6 +114,23 @@ TEST(SimWorld, AWaypointTheRobotStandsOnCountsAsReachedShortOfIt) {
   EXPECT_NEAR(w.people()[0].y, 1.0, 1e-6);
 }
 
+TEST(SimWorld, WalkersPassOneAnotherWithoutWalkingThrough) {
+  Person a, b;
+  a.x = 2.0, a.y = 1.0, a.speed_mps = 0.5, a.path = {{4.5, 1.0}};
+  b.x = 4.5, b.y = 1.02, b.speed_mps = 0.5, b.path = {{2.0, 1.02}};  // head on
+  World w = empty_room({1.0, -1.5, 0.0}, {a, b});
+  double closest = 1e9;
+  for (int i = 0; i < 300 && (w.people()[0].next == 0 || w.people()[1].next == 0); ++i) {
+    w.step(0.05, 0, 0);
+    const auto& p = w.people()[0];
+    const auto& q = w.people()[1];
+    closest = std::min(closest, std::hypot(p.x - q.x, p.y - q.y) - p.radius_m - q.radius_m);
+  }
+  EXPECT_EQ(w.people()[0].next, 1u);
+  EXPECT_EQ(w.people()[1].next, 1u);
+  EXPECT_GE(closest, w.params().passing_m - 1e-9);
+}
+
 TEST(SimWorld, TheLaserSeesTwoLegsWhereTheSonarSeesABody) {
   Person p;
   p.x = 3.0, p.y = 0.0, p.walk_deg = 0.0;  // standing, turned away from the robot: legs side by side

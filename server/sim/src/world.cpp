@@ -73,13 +73,13 @@ void World::walk_path(Person& p, double dt) {
       const double ax = std::clamp(p.x, robot_.x - h, robot_.x + h), ay = std::clamp(p.y, robot_.y - h, robot_.y + h);
       const bool inside = ax == p.x && ay == p.y;
       const double away = inside ? std::atan2(p.y - robot_.y, p.x - robot_.x) : std::atan2(p.y - ay, p.x - ax);
-      step_clear_of_robot(p, away / kRad, s, false);
+      step_clear(p, away / kRad, s, false);
     }
     return;
   }
   const Waypoint& w = p.path[p.next];
   const double dx = w.x - p.x, dy = w.y - p.y, d = std::hypot(dx, dy);
-  const bool spot_taken = robot_gap(p, w.x, w.y) < params_.personal_space_m;
+  const bool spot_taken = in_the_way(p, w.x, w.y, true).has_value();
   if (d <= s && !spot_taken) {
     p.x = w.x, p.y = w.y;
     p.paused_until = t_ + w.pause_s;
@@ -87,38 +87,59 @@ void World::walk_path(Person& p, double dt) {
     return;
   }
   const double step = std::min(s, d);
-  const double next_gap = robot_gap(p, p.x + dx / d * step, p.y + dy / d * step);
-  if (spot_taken && next_gap < params_.personal_space_m && next_gap < robot_gap(p, p.x, p.y)) {
-    // The robot stands where they were going, and they are as close as they will come: they stop
-    // here instead.
+  if (spot_taken && in_the_way(p, p.x + dx / d * step, p.y + dy / d * step, false)) {
+    // The robot or someone stands where they were going, and they are as close as they will come:
+    // they stop here instead.
     p.paused_until = t_ + w.pause_s;
     ++p.next;
     return;
   }
-  if (step_clear_of_robot(p, std::atan2(dy, dx) / kRad, step, true)) p.facing_deg = p.walk_deg;
+  if (step_clear(p, std::atan2(dy, dx) / kRad, step, true)) p.facing_deg = p.walk_deg;
 }
 
-// One step of step_m toward `toward_deg`, or, when that would bring the walker closer to the
-// robot's body than personal_space_m, the nearest direction turned away from the robot (15° at a
-// time, up to turning back) that does not, inside the room and clear of the furniture (`on_path`:
-// `toward_deg` is along the walker's own path, walkable as given). False when there is none: they
-// wait.
-bool World::step_clear_of_robot(Person& p, double toward_deg, double step_m, bool on_path) {
+// One step of step_m toward `toward_deg`, or, when that would bring the walker too close to the
+// robot or someone else (in_the_way), the nearest direction turned away from what is in the way
+// (15° at a time, up to turning back) that does not, inside the room and clear of the furniture
+// (`on_path`: `toward_deg` is along the walker's own path, walkable as given). False when there is
+// none: they wait.
+bool World::step_clear(Person& p, double toward_deg, double step_m, bool on_path) {
   constexpr double kTurnDeg = 15.0;
   constexpr int kTurns = 12;
-  const double now = robot_gap(p, p.x, p.y);
-  const double to_robot = std::atan2(robot_.y - p.y, robot_.x - p.x) / kRad;
-  const double side = std::remainder(to_robot - toward_deg, 360.0) > 0.0 ? -1.0 : 1.0;  // robot on the left: right
-  for (int k = 0; k <= kTurns; ++k) {
+  const auto at = [&](double a) {
+    return std::pair{p.x + step_m * std::cos(a * kRad), p.y + step_m * std::sin(a * kRad)};
+  };
+  const auto [fx, fy] = at(toward_deg);
+  const auto blocker = in_the_way(p, fx, fy, false);
+  if (!blocker && (on_path || walkable(p, fx, fy))) {
+    p.x = fx, p.y = fy, p.walk_deg = toward_deg;
+    return true;
+  }
+  double side = 1.0;  // what is in the way on the left: turn right
+  if (blocker) side = std::remainder(std::atan2(blocker->second - p.y, blocker->first - p.x) / kRad - toward_deg, 360.0) > 0.0 ? -1.0 : 1.0;
+  for (int k = 1; k <= kTurns; ++k) {
     const double a = toward_deg + side * kTurnDeg * k;
-    const double nx = p.x + step_m * std::cos(a * kRad), ny = p.y + step_m * std::sin(a * kRad);
-    const double g = robot_gap(p, nx, ny);
-    if (g < params_.personal_space_m && g < now) continue;
-    if (!(on_path && k == 0) && !walkable(p, nx, ny)) continue;  // a path as given is walkable
+    const auto [nx, ny] = at(a);
+    if (in_the_way(p, nx, ny, false) || !walkable(p, nx, ny)) continue;
     p.x = nx, p.y = ny, p.walk_deg = a;
     return true;
   }
   return false;
+}
+
+// Where the walker keeps its distance: the robot's body by personal_space_m, everyone else's by
+// passing_m. The centre of the first one (x, y) is too close to — `absolute` — or, else, that a
+// step from where the walker is to (x, y) brings closer while too close; nullopt when none.
+std::optional<std::pair<double, double>> World::in_the_way(const Person& p, double x, double y, bool absolute) const {
+  const auto too_close = [&](double before, double after, double need) {
+    return after < need && (absolute || after < before);
+  };
+  if (too_close(robot_gap(p, p.x, p.y), robot_gap(p, x, y), params_.personal_space_m)) return std::pair{robot_.x, robot_.y};
+  for (const auto& o : people_) {
+    if (&o == &p || !present(o)) continue;
+    const auto gap = [&](double ax, double ay) { return std::hypot(ax - o.x, ay - o.y) - o.radius_m - p.radius_m; };
+    if (too_close(gap(p.x, p.y), gap(x, y), params_.passing_m)) return std::pair{o.x, o.y};
+  }
+  return std::nullopt;
 }
 
 double World::robot_gap(const Person& p, double x, double y) const {

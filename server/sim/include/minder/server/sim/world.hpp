@@ -5,7 +5,8 @@
 //
 // People give the robot room (WorldParams::personal_space_m): a walker whose way passes the robot
 // steps round it, a standing person it comes too close to steps back, and a waypoint the robot
-// stands on counts as reached where the walker stops short of it. They do not avoid one another.
+// stands on counts as reached where the walker stops short of it. Walkers pass one another the same
+// way, closer (WorldParams::passing_m).
 //
 // People are a body circle (radius_m) to the sonars, the camera's occlusion and contacts, and two
 // leg cylinders to the laser, which sweeps at shin height: side by side across the walking
@@ -20,6 +21,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace minder::server::sim {
@@ -79,6 +81,7 @@ struct WorldParams {
   // People keep this far from the robot's body: walking, they step round it; standing, they step
   // back out of its way when it comes closer (as people do with a robot).
   double personal_space_m = 0.4;
+  double passing_m = 0.1;               // between two people's bodies, when one walks past the other
   double wheel_base_m = 0.34;
   std::vector<Box> furniture;
 };
@@ -110,7 +113,9 @@ class World {
   void walk(Person& p, double dt);       // along the path, then the gait
   void walk_path(Person& p, double dt);
   void stride(Person& p, double walked_m, double dt) const;
-  bool step_clear_of_robot(Person& p, double toward_deg, double step_m, bool on_path);
+  bool step_clear(Person& p, double toward_deg, double step_m, bool on_path);
+  [[nodiscard]] std::optional<std::pair<double, double>> in_the_way(const Person& p, double x, double y,
+                                                                  bool absolute) const;
   [[nodiscard]] double robot_gap(const Person& p, double x, double y) const;
   [[nodiscard]] bool walkable(const Person& p, double x, double y) const;
   bool in_contact() const;
