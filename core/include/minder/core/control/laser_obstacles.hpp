@@ -23,6 +23,8 @@ struct LaserObstacleParams {
   double body_radius_m = 0.25;    // a tracked person's body around the track (legs, arms, a swing)
   double legs_radius_m = 0.45;    // echoes this close to the followed person's track are its legs
   double target_gate_deg = 12.0;  // a target known by bearing only: the tracked person this close
+
+  bool operator==(const LaserObstacleParams&) const = default;
 };
 
 // The nearest echo per sector. Echoes within legs_radius_m of `followed` (its track) are left out:
