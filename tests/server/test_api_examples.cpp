@@ -90,7 +90,11 @@ TEST_F(ExamplesAgainstMinderd, PythonScriptEnrolsSetsTheMasterAndPrintsIdentityE
   ::unsetenv("MINDER_TOKEN");
   ASSERT_EQ(rest_status, 0) << rest.out() << rest.err();
   EXPECT_NE(rest.out().find("\"status\":\"ok\""), std::string::npos) << rest.out();
-  EXPECT_NE(rest.out().find("master: {\"person\":{"), std::string::npos) << rest.out();
+  // The script prints PUT /api/v1/master's answer: the master is the person just enrolled.
+  const auto master_line = rest.out().find("master: {");
+  ASSERT_NE(master_line, std::string::npos) << rest.out();
+  const auto put_master = json::parse(rest.out().substr(master_line + 8, rest.out().find('\n', master_line) - master_line - 8));
+  EXPECT_EQ(put_master["person"]["role"], "master") << rest.out();
 
   const auto ada = draw_photos(dir_, "ada", cv::Scalar(120, 150, 200));
   std::vector<std::string> py = {"/usr/bin/python3", std::string(MINDER_SOURCE_DIR) + "/api/examples/enrol_and_watch.py",
