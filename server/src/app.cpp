@@ -108,10 +108,7 @@ struct App::Impl {
                                               [this](std::optional<int> t) { set_follow_track(t); },
                                               [this](int person) { return people->face_track_of(person); },
                                               [this](int person) { follow_laser_person(person); },
-                                              [this] {
-                                                const auto loop = robot->control_loop();
-                                                return loop ? loop->target_person() : std::nullopt;
-                                              }});
+                                              [this] { return robot->target_person(); }});
     add_stranger_routes(*router, StrangerServices{identities->enrolment(), identities->strangers(), identities->work(),
                                                   identities->reads()});
     accept_documented_bodies(*router);

@@ -101,6 +101,11 @@ void Robot::set_target_person(std::optional<int> laser_person_id) {
   if (auto c = control_.load()) c->loop.set_target_person(laser_person_id);
 }
 
+std::optional<int> Robot::target_person() const {
+  const auto c = control_.load();
+  return c ? c->loop.target_person() : std::nullopt;
+}
+
 json Robot::velocity_bound() const {
   const auto c = control_.load();
   const auto v = c ? c->loop.velocity_bound_mps() : std::nullopt;
