@@ -41,14 +41,64 @@ std::string key_of(const json& document) {
   return "<no error>";
 }
 
-TEST(ConfigSections, SchemaDefaultsEqualTheStructsDefaults) {
+// Per section of the schema: whether the typed value read from the schema's defaults equals its
+// value type's written-in defaults (what code that builds the value without a config gets).
+using DefaultsCheck = std::function<void(const ms::Config& read)>;
+
+// A Config of the value types' written-in defaults.
+const ms::Config& written_in() {
+  static const ms::Config config;
+  return config;
+}
+
+template <class Section>
+DefaultsCheck equals_written_in(Section ms::Config::*section) {
+  return [section](const ms::Config& read) { EXPECT_EQ(read.*section, written_in().*section); };
+}
+
+const std::map<std::string, DefaultsCheck>& defaults_checks() {
+  static const std::map<std::string, DefaultsCheck> checks = {
+      {"api", equals_written_in(&ms::Config::api)},
+      {"attention", equals_written_in(&ms::Config::attention)},
+      {"control", equals_written_in(&ms::Config::control)},
+      {"data_dir", equals_written_in(&ms::Config::data_dir)},
+      {"detector", equals_written_in(&ms::Config::detector)},
+      {"devices", equals_written_in(&ms::Config::devices)},
+      {"log_level", equals_written_in(&ms::Config::log_level)},
+      {"mqtt", equals_written_in(&ms::Config::mqtt)},
+      {"people", equals_written_in(&ms::Config::people)},
+      {"recognition", equals_written_in(&ms::Config::recognition)},
+      {"sim", equals_written_in(&ms::Config::sim)},
+      {"source", equals_written_in(&ms::Config::source)},
+      {"stream", equals_written_in(&ms::Config::stream)},
+      // The tracker section is read into `tracking`, which holds the detector's parameters too.
+      {"tracker",
+       [](const ms::Config& read) {
+         minder::core::track::TrackingStageParams tracking;
+         tracking.detector = read.detector;
+         EXPECT_EQ(read.tracking, tracking);
+       }},
+  };
+  return checks;
+}
+
+TEST(ConfigSections, SchemaDefaultsEqualTheValueTypesDefaultsOfEverySection) {
   const ms::Config c = ms::read_config(json::object());
-  EXPECT_EQ(c.api, ms::ApiConfig{});
-  EXPECT_EQ(c.stream, ms::StreamConfig{});
-  EXPECT_EQ(c.source, ms::SourceConfig{});
+  for (const auto& [key, schema] : ms::config_schema()["properties"].items()) {
+    SCOPED_TRACE(key);
+    const auto check = defaults_checks().find(key);
+    ASSERT_NE(check, defaults_checks().end()) << "no defaults check for the schema's section " << key;
+    check->second(c);
+  }
+  EXPECT_EQ(defaults_checks().size(), ms::config_schema()["properties"].size()) << "a check for a section the schema lacks";
+}
+
+// Spot checks against the schema's own numbers, so equal-but-wrong defaults on both sides fail.
+TEST(ConfigSections, TheDefaultsAreTheSchemasNumbers) {
+  const ms::Config c = ms::read_config(json::object());
   EXPECT_EQ(c.log_level, ms::LogLevel::info);
   EXPECT_FALSE(c.data_dir.has_value());
-  // Spot checks against the schema's own numbers, so equal-but-wrong defaults on both sides fail.
+  EXPECT_FALSE(c.mqtt) << "no bridge by default";
   EXPECT_EQ(c.api.listen.address().to_string(), "127.0.0.1");
   EXPECT_EQ(c.api.listen.port(), 8080);
   EXPECT_EQ(c.api.policy.ws_idle_timeout, std::chrono::milliseconds(15000));
@@ -58,22 +108,22 @@ TEST(ConfigSections, SchemaDefaultsEqualTheStructsDefaults) {
   EXPECT_EQ(c.stream.jpeg_quality, 75);
   EXPECT_EQ(c.source.spec, "sim");
   EXPECT_TRUE(c.source.loop);
-}
-
-// The sections whose value types' written-in defaults are the schema's, compared whole. (The
-// recognition and attention value types' written-in defaults differ from the schema's: their
-// readers fill in every key.)
-TEST(ConfigSections, SchemaDefaultsEqualTheValueTypesDefaultsOfTheOtherSections) {
-  const ms::Config c = ms::read_config(json::object());
-  EXPECT_EQ(c.detector, minder::core::DetectorParams{});
-  minder::core::track::TrackingStageParams tracking;
-  tracking.detector = c.detector;
-  EXPECT_EQ(c.tracking, tracking);
-  EXPECT_EQ(c.devices, minder::hw::DevicesConfig{});
-  EXPECT_EQ(c.control, ms::ControlParams{});
-  EXPECT_EQ(c.sim, ms::sim::SimConfig{});
-  EXPECT_EQ(c.people, ms::PeopleParams{});
-  EXPECT_FALSE(c.mqtt) << "no bridge by default";
+  EXPECT_TRUE(c.recognition.recognizer.normalize.align_eyes);
+  EXPECT_EQ(c.recognition.recognizer.normalize.size, cv::Size(46, 56));
+  EXPECT_EQ(c.recognition.stage.align_budget, 1);
+  EXPECT_EQ(c.recognition.stage.align_interval, 5);
+  EXPECT_EQ(c.recognition.stage.vote.window, 10);
+  EXPECT_EQ(c.recognition.strangers.vote_window, 10);
+  EXPECT_EQ(c.recognition.cohort_first, 100u);
+  EXPECT_TRUE(c.attention.enabled);
+  EXPECT_EQ(c.attention.stage.fit_budget, 1);
+  EXPECT_EQ(c.attention.stage.fit_interval, 2);
+  EXPECT_EQ(c.attention.landmarks.dlib_cascades, 10);
+  EXPECT_DOUBLE_EQ(c.attention.stage.smoothing, 0.6);
+  EXPECT_EQ(c.attention.stage.detect_every, 15);
+  EXPECT_DOUBLE_EQ(c.control.obstacles.stop_m, 0.35);
+  EXPECT_EQ(c.sim.scenario, "follow");
+  EXPECT_DOUBLE_EQ(c.sim.camera.fps, 20.0);
 }
 
 TEST(ConfigSections, GivenValuesAreReadIntoTheTypedSections) {

@@ -39,25 +39,7 @@ TEST(ControlConfig, SchemaDefaultsEqualTheParamsDefaults) {
   // The reader fills every absent key from the schema; code that builds ControlParams without the
   // server gets its written-in defaults, which must be the same.
   const auto p = parse_control_config(nlohmann::json::object());
-  const ControlParams d;
-  EXPECT_EQ(p.mode, d.mode);
-  EXPECT_EQ(p.follow_nearest, d.follow_nearest);
-  EXPECT_EQ(p.stall_timeout, d.stall_timeout);
-  EXPECT_EQ(p.laser_stale, d.laser_stale);
-  EXPECT_EQ(p.max_manual_duration, d.max_manual_duration);
-  EXPECT_DOUBLE_EQ(p.search_pan_dps, d.search_pan_dps);
-  EXPECT_DOUBLE_EQ(p.acquire_pan_dps, d.acquire_pan_dps);
-  EXPECT_DOUBLE_EQ(p.states.lost_timeout_s, d.states.lost_timeout_s);
-  EXPECT_DOUBLE_EQ(p.controller.target_distance_cm, d.controller.target_distance_cm);
-  EXPECT_DOUBLE_EQ(p.controller.hfov_deg, d.controller.hfov_deg);
-  EXPECT_DOUBLE_EQ(p.controller.pan_kp, d.controller.pan_kp);
-  EXPECT_DOUBLE_EQ(p.controller.dead_band_exit_deg, d.controller.dead_band_exit_deg);
-  EXPECT_DOUBLE_EQ(p.controller.max_speed, d.controller.max_speed);
-  EXPECT_DOUBLE_EQ(p.controller.paper_turn_speed, d.controller.paper_turn_speed);
-  EXPECT_DOUBLE_EQ(p.obstacles.stop_m, d.obstacles.stop_m);
-  EXPECT_DOUBLE_EQ(p.obstacles.slow_m, d.obstacles.slow_m);
-  EXPECT_EQ(p.target.max_dissent, d.target.max_dissent);
-  EXPECT_DOUBLE_EQ(p.target.acquire_look_s, d.target.acquire_look_s);
+  EXPECT_EQ(p, ControlParams{});
 }
 
 TEST(ControlConfig, ErrorsNameTheDottedKey) {

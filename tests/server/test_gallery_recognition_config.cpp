@@ -59,23 +59,7 @@ TEST(RecognitionConfig, SchemaDefaultsMatchTheParser) {
     return out;
   };
   const auto c = parse_recognition_config(defaults(schema));
-  const minder::server::RecognitionConfig d;
-  EXPECT_EQ(c.recognizer.normalize.size, d.recognizer.normalize.size);
-  EXPECT_EQ(c.recognizer.dcv.lbp.cell, d.recognizer.dcv.lbp.cell);
-  EXPECT_EQ(c.recognizer.dcv.features, d.recognizer.dcv.features);
-  EXPECT_DOUBLE_EQ(c.recognizer.threshold.stranger_cost, d.recognizer.threshold.stranger_cost);
-  EXPECT_DOUBLE_EQ(c.recognizer.threshold.margin, d.recognizer.threshold.margin);
-  EXPECT_EQ(c.stage.vote.min_votes, d.stage.vote.min_votes);
-  EXPECT_EQ(c.recognizer.normalize.lighting, d.recognizer.normalize.lighting);
-  EXPECT_EQ(c.strangers.enabled, d.strangers.enabled);
-  EXPECT_DOUBLE_EQ(c.strangers.retention_days, d.strangers.retention_days);
-  EXPECT_EQ(c.strangers.max_strangers, d.strangers.max_strangers);
-  EXPECT_EQ(c.strangers.thumbnails_per_stranger, d.strangers.thumbnails_per_stranger);
-  EXPECT_EQ(c.strangers.crops_per_sighting, d.strangers.crops_per_sighting);
-  EXPECT_DOUBLE_EQ(c.strangers.grouping.max_distance, d.strangers.grouping.max_distance);
-  EXPECT_DOUBLE_EQ(c.recognizer.threshold.max_stranger_accept, d.recognizer.threshold.max_stranger_accept);
-  EXPECT_EQ(c.cohort_path, d.cohort_path);
-  EXPECT_EQ(c.cohort_first, d.cohort_first);
+  EXPECT_EQ(c, minder::server::RecognitionConfig{}) << "the written-in defaults are the schema's";
 }
 
 TEST(RecognitionConfig, ReadsTheStrangersSection) {

@@ -74,6 +74,13 @@ void read_objects(SectionReader& r, AttentionConfig& c) {
 
 }  // namespace
 
+at::AttentionStageParams product_attention_stage_defaults() {
+  at::AttentionStageParams p;
+  p.fit_budget = 1;
+  p.fit_interval = 2;
+  return p;
+}
+
 AttentionConfig attention_config_from_json(const json& section) {
   AttentionConfig c;
   SectionReader r(section, "attention");

@@ -8,6 +8,18 @@ namespace minder::server {
 namespace rec = core::recognize;
 using nlohmann::json;
 
+rec::RecognizerParams product_recognizer_defaults() {
+  rec::RecognizerParams p;
+  p.normalize.align_eyes = true;
+  return p;
+}
+
+rec::RecognitionStageParams product_recognition_stage_defaults() {
+  rec::RecognitionStageParams p;
+  p.align_budget = 1;
+  return p;
+}
+
 RecognitionConfig parse_recognition_config(const json& recognition) {
   RecognitionConfig c;
   rec::RecognizerParams& p = c.recognizer;

@@ -11,10 +11,16 @@
 
 namespace minder::server {
 
+// The core's stage defaults with the schema's fit schedule: the core fits every face on every
+// frame (what its tests and the vfoa evaluation measure), the product one face a frame, each at
+// most every second frame, so that landmark fitting keeps within the frame budget.
+[[nodiscard]] core::attention::AttentionStageParams product_attention_stage_defaults();
+
+// The written-in defaults are the schema's.
 struct AttentionConfig {
   bool enabled = true;
   core::attention::LandmarkParams landmarks;
-  core::attention::AttentionStageParams stage;
+  core::attention::AttentionStageParams stage = product_attention_stage_defaults();
   double scene_hfov_deg = 60.0;  // for ObjectRegistry's constructor
   std::string scene_source;      // paper 3's second camera (a source spec); empty = none
 

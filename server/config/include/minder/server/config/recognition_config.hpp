@@ -16,9 +16,17 @@
 
 namespace minder::server {
 
+// The core's defaults with the schema's where the product differs from the library: the core's
+// are its plain behaviour (crops from the box, which needs no landmark model; every due track
+// fitted), the product's eye-aligned crops and one eye fit a frame, so that fitting keeps within
+// the frame budget.
+[[nodiscard]] core::recognize::RecognizerParams product_recognizer_defaults();
+[[nodiscard]] core::recognize::RecognitionStageParams product_recognition_stage_defaults();
+
+// The written-in defaults are the schema's.
 struct RecognitionConfig {
-  core::recognize::RecognizerParams recognizer;
-  core::recognize::RecognitionStageParams stage;
+  core::recognize::RecognizerParams recognizer = product_recognizer_defaults();
+  core::recognize::RecognitionStageParams stage = product_recognition_stage_defaults();
   StrangerParams strangers;  // vote_window follows stage.vote.window
   std::string cohort_path = "/usr/local/share/minder/lfw_subset.npy";  // empty = no cohort
   std::size_t cohort_first = 100;                                      // images of the cohort used
