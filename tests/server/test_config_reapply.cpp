@@ -12,6 +12,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -80,6 +81,32 @@ TEST(ConfigReapply, EachSectionsChangeReappliesExactlyThePartsThatReadIt) {
     ASSERT_NE(expected, kApplied.end()) << "which parts re-apply the section " << key << "?";
     for (const auto& name : expected->second) EXPECT_TRUE(kAppliers.count(name)) << name;
     EXPECT_EQ(applied(*patch).names, expected->second);
+  }
+}
+
+// The keys under `schema` (dotted, from `path`) not marked x-restart, by themselves or a parent.
+void keys_not_marked_restart(const json& schema, const std::string& path, std::vector<std::string>& out) {
+  if (schema.value("x-restart", false)) return;
+  if (!schema.contains("properties")) {
+    out.push_back(path);
+    return;
+  }
+  for (const auto& [key, child] : schema["properties"].items()) keys_not_marked_restart(child, path + "." + key, out);
+}
+
+// A section no part re-applies takes effect at the next start only, so the API must say so: its
+// every key is marked x-restart, and a PATCH of it reports what it changed as restart_required.
+TEST(ConfigReapply, ASectionNothingReappliesNeedsARestartForEveryKey) {
+  for (const auto& [key, parts] : kApplied) {
+    if (!parts.empty()) continue;
+    SCOPED_TRACE(key);
+    std::vector<std::string> unmarked;
+    keys_not_marked_restart(ms::config_schema()["properties"][key], key, unmarked);
+    EXPECT_EQ(unmarked, std::vector<std::string>{}) << "read at start only, but not marked x-restart";
+    ms::ConfigStore store({}, {}, std::nullopt);
+    const auto result = store.patch(*minder::test::section_patch(key));
+    ASSERT_FALSE(result.changed.empty());
+    EXPECT_EQ(result.restart_required, result.changed);
   }
 }
 
