@@ -9,6 +9,7 @@ ControlParams parse_control_config(const nlohmann::json& control) {
   auto& c = p.controller;
   auto& o = p.obstacles;
   double stop_cm = o.stop_m * 100.0, slow_cm = o.slow_m * 100.0;
+  double body_half_cm = o.body_half_m * 100.0, pass_clear_cm = o.pass_clear_m * 100.0;
   SectionReader r(control, "control");
   r.choice("mode", p.mode, control_mode_from_string);
   r.one_of("method", c.method);
@@ -62,12 +63,15 @@ ControlParams parse_control_config(const nlohmann::json& control) {
     ob.number("slow_cm", slow_cm);
     ob.number("cone_half_deg", o.cone_half_deg);
     ob.number("steer_dps", o.steer_dps);
+    ob.number("body_half_cm", body_half_cm);
+    ob.number("pass_clear_cm", pass_clear_cm);
   });
   r.finish();
   if (c.dead_band_exit_deg < c.dead_band_deg)
     throw ConfigError("control.pd.dead_band_exit_deg", "must be >= control.pd.dead_band_deg");
   if (slow_cm <= stop_cm) throw ConfigError("control.obstacles.slow_cm", "must be > control.obstacles.stop_cm");
   o.stop_m = stop_cm / 100.0, o.slow_m = slow_cm / 100.0;
+  o.body_half_m = body_half_cm / 100.0, o.pass_clear_m = pass_clear_cm / 100.0;
   return p;
 }
 
