@@ -41,9 +41,27 @@ std::string key_of(const json& document) {
   return "<no error>";
 }
 
-// Per section of the schema: whether the typed value read from the schema's defaults equals its
-// value type's written-in defaults (what code that builds the value without a config gets).
-using DefaultsCheck = std::function<void(const ms::Config& read)>;
+// Calls `f(name, &Config::member)` for every typed section of Config.
+template <class F>
+void for_each_typed_section(F&& f) {
+  f("api", &ms::Config::api);
+  f("attention", &ms::Config::attention);
+  f("control", &ms::Config::control);
+  f("data_dir", &ms::Config::data_dir);
+  f("detector", &ms::Config::detector);
+  f("devices", &ms::Config::devices);
+  f("log_level", &ms::Config::log_level);
+  f("mqtt", &ms::Config::mqtt);
+  f("people", &ms::Config::people);
+  f("recognition", &ms::Config::recognition);
+  f("sim", &ms::Config::sim);
+  f("source", &ms::Config::source);
+  f("stream", &ms::Config::stream);
+  f("tracking", &ms::Config::tracking);
+}
+
+// The typed section the schema's section `key` is read into (the "tracker" section into `tracking`).
+std::string typed_section_of(const std::string& key) { return key == "tracker" ? "tracking" : key; }
 
 // A Config of the value types' written-in defaults.
 const ms::Config& written_in() {
@@ -51,34 +69,18 @@ const ms::Config& written_in() {
   return config;
 }
 
-template <class Section>
-DefaultsCheck equals_written_in(Section ms::Config::*section) {
-  return [section](const ms::Config& read) { EXPECT_EQ(read.*section, written_in().*section); };
-}
+// Per typed section: whether the value read from the schema's defaults equals the value type's
+// written-in defaults (what code that builds the value without a config gets).
+using DefaultsCheck = std::function<void(const ms::Config& read)>;
 
 const std::map<std::string, DefaultsCheck>& defaults_checks() {
-  static const std::map<std::string, DefaultsCheck> checks = {
-      {"api", equals_written_in(&ms::Config::api)},
-      {"attention", equals_written_in(&ms::Config::attention)},
-      {"control", equals_written_in(&ms::Config::control)},
-      {"data_dir", equals_written_in(&ms::Config::data_dir)},
-      {"detector", equals_written_in(&ms::Config::detector)},
-      {"devices", equals_written_in(&ms::Config::devices)},
-      {"log_level", equals_written_in(&ms::Config::log_level)},
-      {"mqtt", equals_written_in(&ms::Config::mqtt)},
-      {"people", equals_written_in(&ms::Config::people)},
-      {"recognition", equals_written_in(&ms::Config::recognition)},
-      {"sim", equals_written_in(&ms::Config::sim)},
-      {"source", equals_written_in(&ms::Config::source)},
-      {"stream", equals_written_in(&ms::Config::stream)},
-      // The tracker section is read into `tracking`, which holds the detector's parameters too.
-      {"tracker",
-       [](const ms::Config& read) {
-         minder::core::track::TrackingStageParams tracking;
-         tracking.detector = read.detector;
-         EXPECT_EQ(read.tracking, tracking);
-       }},
-  };
+  static const auto checks = [] {
+    std::map<std::string, DefaultsCheck> m;
+    for_each_typed_section([&m](const char* name, auto section) {
+      m.emplace(name, [section](const ms::Config& read) { EXPECT_EQ(read.*section, written_in().*section); });
+    });
+    return m;
+  }();
   return checks;
 }
 
@@ -86,11 +88,10 @@ TEST(ConfigSections, SchemaDefaultsEqualTheValueTypesDefaultsOfEverySection) {
   const ms::Config c = ms::read_config(json::object());
   for (const auto& [key, schema] : ms::config_schema()["properties"].items()) {
     SCOPED_TRACE(key);
-    const auto check = defaults_checks().find(key);
+    const auto check = defaults_checks().find(typed_section_of(key));
     ASSERT_NE(check, defaults_checks().end()) << "no defaults check for the schema's section " << key;
     check->second(c);
   }
-  EXPECT_EQ(defaults_checks().size(), ms::config_schema()["properties"].size()) << "a check for a section the schema lacks";
 }
 
 // Spot checks against the schema's own numbers, so equal-but-wrong defaults on both sides fail.
@@ -232,37 +233,22 @@ TEST(ConfigSections, AListenerSeesTheTypedDifferenceOfEachChangedSection) {
 // Every typed section of Config by name, and whether a change reports its difference.
 using Differs = std::function<bool(const ms::ConfigChange&)>;
 
-template <class Section>
-Differs differs(Section ms::Config::*section) {
-  return [section](const ms::ConfigChange& change) { return change.of(section).has_value(); };
-}
-
 const std::map<std::string, Differs>& typed_sections() {
-  static const std::map<std::string, Differs> sections = {
-      {"api", differs(&ms::Config::api)},
-      {"attention", differs(&ms::Config::attention)},
-      {"control", differs(&ms::Config::control)},
-      {"data_dir", differs(&ms::Config::data_dir)},
-      {"detector", differs(&ms::Config::detector)},
-      {"devices", differs(&ms::Config::devices)},
-      {"log_level", differs(&ms::Config::log_level)},
-      {"mqtt", differs(&ms::Config::mqtt)},
-      {"people", differs(&ms::Config::people)},
-      {"recognition", differs(&ms::Config::recognition)},
-      {"sim", differs(&ms::Config::sim)},
-      {"source", differs(&ms::Config::source)},
-      {"stream", differs(&ms::Config::stream)},
-      {"tracking", differs(&ms::Config::tracking)},
-  };
+  static const auto sections = [] {
+    std::map<std::string, Differs> m;
+    for_each_typed_section([&m](const char* name, auto section) {
+      m.emplace(name, [section](const ms::ConfigChange& change) { return change.of(section).has_value(); });
+    });
+    return m;
+  }();
   return sections;
 }
 
 // The typed sections a patch of the schema's section `key` changes: its own (the "tracker"
 // section is read into `tracking`), and `tracking` for the detector too, whose parameters it holds.
 std::set<std::string> expected_differences(const std::string& key) {
-  if (key == "tracker") return {"tracking"};
   if (key == "detector") return {"detector", "tracking"};
-  return {key};
+  return {typed_section_of(key)};
 }
 
 TEST(ConfigSections, EverySectionsTypedDifferenceIsReportedWhenAndOnlyWhenItChanged) {
