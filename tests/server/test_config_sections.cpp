@@ -41,14 +41,65 @@ std::string key_of(const json& document) {
   return "<no error>";
 }
 
-TEST(ConfigSections, SchemaDefaultsEqualTheStructsDefaults) {
+// Calls `f(name, &Config::member)` for every typed section of Config.
+template <class F>
+void for_each_typed_section(F&& f) {
+  f("api", &ms::Config::api);
+  f("attention", &ms::Config::attention);
+  f("control", &ms::Config::control);
+  f("data_dir", &ms::Config::data_dir);
+  f("detector", &ms::Config::detector);
+  f("devices", &ms::Config::devices);
+  f("log_level", &ms::Config::log_level);
+  f("mqtt", &ms::Config::mqtt);
+  f("people", &ms::Config::people);
+  f("recognition", &ms::Config::recognition);
+  f("sim", &ms::Config::sim);
+  f("source", &ms::Config::source);
+  f("stream", &ms::Config::stream);
+  f("tracking", &ms::Config::tracking);
+}
+
+// The typed section the schema's section `key` is read into (the "tracker" section into `tracking`).
+std::string typed_section_of(const std::string& key) { return key == "tracker" ? "tracking" : key; }
+
+// A Config of the value types' written-in defaults.
+const ms::Config& written_in() {
+  static const ms::Config config;
+  return config;
+}
+
+// Per typed section: whether the value read from the schema's defaults equals the value type's
+// written-in defaults (what code that builds the value without a config gets).
+using DefaultsCheck = std::function<void(const ms::Config& read)>;
+
+const std::map<std::string, DefaultsCheck>& defaults_checks() {
+  static const auto checks = [] {
+    std::map<std::string, DefaultsCheck> m;
+    for_each_typed_section([&m](const char* name, auto section) {
+      m.emplace(name, [section](const ms::Config& read) { EXPECT_EQ(read.*section, written_in().*section); });
+    });
+    return m;
+  }();
+  return checks;
+}
+
+TEST(ConfigSections, SchemaDefaultsEqualTheValueTypesDefaultsOfEverySection) {
   const ms::Config c = ms::read_config(json::object());
-  EXPECT_EQ(c.api, ms::ApiConfig{});
-  EXPECT_EQ(c.stream, ms::StreamConfig{});
-  EXPECT_EQ(c.source, ms::SourceConfig{});
+  for (const auto& [key, schema] : ms::config_schema()["properties"].items()) {
+    SCOPED_TRACE(key);
+    const auto check = defaults_checks().find(typed_section_of(key));
+    ASSERT_NE(check, defaults_checks().end()) << "no defaults check for the schema's section " << key;
+    check->second(c);
+  }
+}
+
+// Spot checks against the schema's own numbers, so equal-but-wrong defaults on both sides fail.
+TEST(ConfigSections, TheDefaultsAreTheSchemasNumbers) {
+  const ms::Config c = ms::read_config(json::object());
   EXPECT_EQ(c.log_level, ms::LogLevel::info);
   EXPECT_FALSE(c.data_dir.has_value());
-  // Spot checks against the schema's own numbers, so equal-but-wrong defaults on both sides fail.
+  EXPECT_FALSE(c.mqtt) << "no bridge by default";
   EXPECT_EQ(c.api.listen.address().to_string(), "127.0.0.1");
   EXPECT_EQ(c.api.listen.port(), 8080);
   EXPECT_EQ(c.api.policy.ws_idle_timeout, std::chrono::milliseconds(15000));
@@ -58,22 +109,22 @@ TEST(ConfigSections, SchemaDefaultsEqualTheStructsDefaults) {
   EXPECT_EQ(c.stream.jpeg_quality, 75);
   EXPECT_EQ(c.source.spec, "sim");
   EXPECT_TRUE(c.source.loop);
-}
-
-// The sections whose value types' written-in defaults are the schema's, compared whole. (The
-// recognition and attention value types' written-in defaults differ from the schema's: their
-// readers fill in every key.)
-TEST(ConfigSections, SchemaDefaultsEqualTheValueTypesDefaultsOfTheOtherSections) {
-  const ms::Config c = ms::read_config(json::object());
-  EXPECT_EQ(c.detector, minder::core::DetectorParams{});
-  minder::core::track::TrackingStageParams tracking;
-  tracking.detector = c.detector;
-  EXPECT_EQ(c.tracking, tracking);
-  EXPECT_EQ(c.devices, minder::hw::DevicesConfig{});
-  EXPECT_EQ(c.control, ms::ControlParams{});
-  EXPECT_EQ(c.sim, ms::sim::SimConfig{});
-  EXPECT_EQ(c.people, ms::PeopleParams{});
-  EXPECT_FALSE(c.mqtt) << "no bridge by default";
+  EXPECT_TRUE(c.recognition.recognizer.normalize.align_eyes);
+  EXPECT_EQ(c.recognition.recognizer.normalize.size, cv::Size(46, 56));
+  EXPECT_EQ(c.recognition.stage.align_budget, 1);
+  EXPECT_EQ(c.recognition.stage.align_interval, 5);
+  EXPECT_EQ(c.recognition.stage.vote.window, 10);
+  EXPECT_EQ(c.recognition.strangers.vote_window, 10);
+  EXPECT_EQ(c.recognition.cohort_first, 100u);
+  EXPECT_TRUE(c.attention.enabled);
+  EXPECT_EQ(c.attention.stage.fit_budget, 1);
+  EXPECT_EQ(c.attention.stage.fit_interval, 2);
+  EXPECT_EQ(c.attention.landmarks.dlib_cascades, 10);
+  EXPECT_DOUBLE_EQ(c.attention.stage.smoothing, 0.6);
+  EXPECT_EQ(c.attention.stage.detect_every, 15);
+  EXPECT_DOUBLE_EQ(c.control.obstacles.stop_m, 0.35);
+  EXPECT_EQ(c.sim.scenario, "follow");
+  EXPECT_DOUBLE_EQ(c.sim.camera.fps, 20.0);
 }
 
 TEST(ConfigSections, GivenValuesAreReadIntoTheTypedSections) {
@@ -182,37 +233,22 @@ TEST(ConfigSections, AListenerSeesTheTypedDifferenceOfEachChangedSection) {
 // Every typed section of Config by name, and whether a change reports its difference.
 using Differs = std::function<bool(const ms::ConfigChange&)>;
 
-template <class Section>
-Differs differs(Section ms::Config::*section) {
-  return [section](const ms::ConfigChange& change) { return change.of(section).has_value(); };
-}
-
 const std::map<std::string, Differs>& typed_sections() {
-  static const std::map<std::string, Differs> sections = {
-      {"api", differs(&ms::Config::api)},
-      {"attention", differs(&ms::Config::attention)},
-      {"control", differs(&ms::Config::control)},
-      {"data_dir", differs(&ms::Config::data_dir)},
-      {"detector", differs(&ms::Config::detector)},
-      {"devices", differs(&ms::Config::devices)},
-      {"log_level", differs(&ms::Config::log_level)},
-      {"mqtt", differs(&ms::Config::mqtt)},
-      {"people", differs(&ms::Config::people)},
-      {"recognition", differs(&ms::Config::recognition)},
-      {"sim", differs(&ms::Config::sim)},
-      {"source", differs(&ms::Config::source)},
-      {"stream", differs(&ms::Config::stream)},
-      {"tracking", differs(&ms::Config::tracking)},
-  };
+  static const auto sections = [] {
+    std::map<std::string, Differs> m;
+    for_each_typed_section([&m](const char* name, auto section) {
+      m.emplace(name, [section](const ms::ConfigChange& change) { return change.of(section).has_value(); });
+    });
+    return m;
+  }();
   return sections;
 }
 
 // The typed sections a patch of the schema's section `key` changes: its own (the "tracker"
 // section is read into `tracking`), and `tracking` for the detector too, whose parameters it holds.
 std::set<std::string> expected_differences(const std::string& key) {
-  if (key == "tracker") return {"tracking"};
   if (key == "detector") return {"detector", "tracking"};
-  return {key};
+  return {typed_section_of(key)};
 }
 
 TEST(ConfigSections, EverySectionsTypedDifferenceIsReportedWhenAndOnlyWhenItChanged) {
