@@ -90,7 +90,7 @@ CHECKS = {
             Figure("person-frames missing", lambda r: r["missing"], "==", 0),
             Figure("accuracy", lambda r: r["accuracy"], ">=", 0.99),
         ],
-        shown=[Shown("paper 3's rule, front", lambda r: r["table"][1]["paper_rule_accuracy"])],
+        shown=[Shown("Afroze & Hoque's rule, front", lambda r: r["table"][1]["paper_rule_accuracy"])],
     ),
     "headpose": dict(
         what="Helen, 40 faces, dlib landmarks",

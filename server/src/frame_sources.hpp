@@ -1,5 +1,5 @@
 #pragma once
-// The main camera's capture and the scene camera's watcher (paper 3's second camera), each
+// The main camera's capture and the scene camera's watcher (Afroze & Hoque's second camera), each
 // replaced whenever its config section changes; their state for /api/v1/status and the metrics.
 // Thread-safe: every member may be called from any thread; one mutex orders the replacements,
 // stop() and the readers.

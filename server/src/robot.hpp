@@ -74,7 +74,8 @@ class Robot {
   void set_target_person(std::optional<int> laser_person_id);
   // The laser person designated so and still followed (ControlLoop::target_person); none without control.
   [[nodiscard]] std::optional<int> target_person() const;
-  // Paper 2's fastest followable speed from the measured frame interval (null without control).
+  // The multimodal paper's fastest followable speed from the measured frame interval (null
+  // without control).
   [[nodiscard]] nlohmann::json velocity_bound() const;
 
  private:

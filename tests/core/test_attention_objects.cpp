@@ -1,4 +1,4 @@
-// Paper 3's object detector on a generated scene with known rectangles, and the object
+// Afroze & Hoque's object detector on a generated scene with known rectangles, and the object
 // registry's validation, stable ids and left-to-right numbering.
 #include <minder/core/attention/object_detector.hpp>
 #include <minder/core/attention/object_registry.hpp>

@@ -1,4 +1,4 @@
-// Head pose: the paper 3 measures against hand-computed values, solvePnP recovering known poses
+// Head pose: Afroze & Hoque's measures against hand-computed values, solvePnP recovering known poses
 // of the generic face, and the baseline classifier on rendered faces.
 #include <minder/eval/attention/baseline_pose.hpp>
 #include <minder/core/attention/head_pose.hpp>

@@ -1,4 +1,4 @@
-// VFOA mapping: paper 3's slope-angle formula against hand-computed values, several people
+// VFOA mapping: Afroze & Hoque's slope-angle formula against hand-computed values, several people
 // looking at several objects, the robot as a target, and dwell events.
 #include <minder/core/attention/dwell.hpp>
 #include <minder/core/attention/vfoa.hpp>
@@ -91,7 +91,7 @@ TEST(Mapping, SeveralPeopleEachFindTheirObject) {
 }
 
 TEST(Mapping, ThreeObjectsLeftFrontRight) {
-  // Paper 3's setup: objects left, in front and right of a person facing the camera.
+  // Afroze & Hoque's setup: objects left, in front and right of a person facing the camera.
   const std::vector<a::SceneObject> objects{bearing_object("left", -35.0, 15.0), bearing_object("middle", 0.0, 15.0),
                                             bearing_object("right", 35.0, 15.0)};
   const auto candidates = a::target_candidates(objects, {});
@@ -123,7 +123,7 @@ TEST(Mapping, TheRobotWhenFacingTheCamera) {
   a::VfoaParams off;
   off.robot_target = false;
   EXPECT_FALSE(a::map_target({head, yaw_toward(head, {0.0, 0.0})}, {}, off));
-  // An object on the same line wins over the robot (paper 3: front -> the middle object).
+  // An object on the same line wins over the robot (Afroze & Hoque: front -> the middle object).
   const auto candidates = a::target_candidates({bearing_object("middle", 0.0)}, {});
   EXPECT_EQ(a::map_target({{0.0, 2.0}, 0.0}, candidates, {})->object_id, "middle");
 }

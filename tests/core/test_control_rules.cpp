@@ -1,5 +1,5 @@
-// Paper 1's rules (Eq. 31–33) at their pixel boundaries, paper 2's velocity bound and the sonar
-// obstacle logic.
+// Fahn & Wang's rules (Eq. 31–33) at their pixel boundaries, the multimodal paper's velocity
+// bound and the sonar obstacle logic.
 #include <gtest/gtest.h>
 
 #include <minder/core/control/obstacles.hpp>

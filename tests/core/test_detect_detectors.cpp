@@ -1,6 +1,6 @@
 // Detectors on images the test composes: a drawn face (core/source/drawn_face.hpp: bright oval,
 // dark eyes and brows, nose, mouth, hair) on random clutter, which every Debian frontal Haar cascade accepts; skin-coloured
-// ellipses for paper 2's region analysis; grey copies for the colour fallback.
+// ellipses for the multimodal paper's region analysis; grey copies for the colour fallback.
 #include <minder/core/detect/factory.hpp>
 #include <minder/core/detect/grouping.hpp>
 #include <minder/core/source/drawn_face.hpp>

@@ -1,7 +1,7 @@
 // A short closed-loop run: the simulated room and robot behind hw::Devices' "sim" drivers (laser
 // and sonar answering from the world, wheels and head read back from the servo and VISCA
 // simulators), the ControlLoop, and perception replaced by the ground-truth projection of the
-// master's face. The robot must end within paper 1's 60–120 cm band and never touch anything.
+// master's face. The robot must end within Fahn & Wang's 60–120 cm band and never touch anything.
 // Runs in real time (the device simulators do): a few seconds per test.
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // production perception pipeline (detection, tracking, recognition of the auto-enrolled master),
 // the ControlLoop and the serial drivers over the device simulators, in lockstep with the world.
 // Seconds of simulated time: the robot must have named the master, spend the run's last seconds
-// within paper 1's 60–120 cm band or trailing it while it catches up, never touch anything and never follow anyone else; in a crowd, find the master
+// within Fahn & Wang's 60–120 cm band or trailing it while it catches up, never touch anything and never follow anyone else; in a crowd, find the master
 // among other faces and follow nobody else.
 #include <gtest/gtest.h>
 

@@ -18,7 +18,7 @@ namespace minder::core::detail {
 //     region, the cascade scans only those windows; otherwise (crowds, skin-toned walls) the
 //     whole region once, as on grey frames.
 //  2. The cascade (LBP frontal by default: a quarter of Haar's cost) proposes: every window it
-//     accepts, clustered by paper 1's grouping (min_neighbors = 0), or OpenCV's grouping.
+//     accepts, clustered by Fahn & Wang's grouping (min_neighbors = 0), or OpenCV's grouping.
 //     Proposals are mapped back to full-resolution coordinates. With `coarse_stages` the levels
 //     of faces >= twice the window are scanned coarse-to-fine, with `small_coarse_stages` the
 //     smaller ones too (CascadeScanner::raw_hits).

@@ -5,7 +5,7 @@
 
 namespace minder::core::detail {
 
-// Viola-Jones (paper 1) over the grey, histogram-equalised image.
+// Viola-Jones (as in Fahn & Wang) over the grey, histogram-equalised image.
 class HaarDetector final : public RegionDetector {
  public:
   explicit HaarDetector(const HaarParams& params);

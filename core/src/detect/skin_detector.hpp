@@ -6,9 +6,9 @@
 
 namespace minder::core::detail {
 
-// Paper 2's colour detector: pyramid denoising, skin mask, median, erode + dilate, regions,
-// ellipse fit with the face-ratio rule, and 0.7 colour + 0.3 geometry fusion. A frame without
-// colour (grey, or 3-channel grey video) yields nothing: the UV rules would accept every pixel.
+// The multimodal paper's colour detector: pyramid denoising, skin mask, median, erode + dilate,
+// regions, ellipse fit with the face-ratio rule, and 0.7 colour + 0.3 geometry fusion. A frame
+// without colour (grey, or 3-channel grey video) yields nothing: the UV rules would accept every pixel.
 class SkinDetector final : public RegionDetector {
  public:
   explicit SkinDetector(const SkinParams& params);

@@ -1,5 +1,5 @@
 // `minder-eval detection`: detection rate, error rate, miss rate and speed of a face detector on
-// a folder of images with ground-truth boxes (paper 1's definitions, Table 2):
+// a folder of images with ground-truth boxes (Fahn & Wang's definitions, Table 2):
 //   detection rate = detected / faces, error rate = false detections / faces,
 //   miss rate = missed / faces, precision = detected / reported.
 // A detection matches an unmatched ground-truth face when IoU >= --iou, greedily by IoU.

@@ -8,7 +8,7 @@
 // on the ground-truth points. NME is the mean point error over the outer-eye-corner distance.
 // ms_per_face is the wall time of landmarks + pose alone, on one OpenCV thread; cpu_ms_* are the
 // same calls' thread CPU time, the one-core cost even on a shared machine.
-// The paper 3 baseline classifier (default models) is scored against the reference pose class.
+// Afroze & Hoque's baseline classifier (default models) is scored against the reference pose class.
 #include <minder/eval/command.hpp>
 
 #include <minder/eval/attention/baseline_pose.hpp>

@@ -1,5 +1,5 @@
-// `minder-eval skin`: pixel-level precision and recall of paper 2's four skin rules on colour
-// photos labelled automatically from 68-point landmarks (gt_landmarks68.csv, iBUG order):
+// `minder-eval skin`: pixel-level precision and recall of the multimodal paper's four skin rules
+// on colour photos labelled automatically from 68-point landmarks (gt_landmarks68.csv, iBUG order):
 //  - skin: inside the face outline (jaw 0-16 closed over the brows 26..17), minus the eyes
 //    (36-41, 42-47), the mouth (48-59) and the brows (17-21, 22-26, drawn 1/12 face wide),
 //    eroded by 2 pixels so that no boundary pixel is labelled;

@@ -1,6 +1,6 @@
 // `minder-eval tracking`: the full tracking stage (detector + tracker) on an image sequence with
 // one ground-truth box per frame (OTB / MIL format), scored as in OTB (IoU success, AUC, centre
-// precision) and paper 2 (Eq. 12), with id switches of the answering track.
+// precision) and the multimodal paper (Eq. 12), with id switches of the answering track.
 // --init detect (default): the system starts with no help; frames before the first track are
 // lost. --init gt: one confirmed track is seeded from the first annotated box, after which the
 // system runs as usual (detections still correct and revive it).

@@ -1,6 +1,6 @@
 // `minder-eval tracking-synth`: renders a synthetic multi-face sequence from real face photos
 // (see core/track/synthetic_scene.hpp: type A one face, B several without overlap, C several
-// crossing and occluding), runs the full tracking stage on it and scores paper 1's track
+// crossing and occluding), runs the full tracking stage on it and scores Fahn & Wang's track
 // cardinality measures (Eq. 34-36) and identity switches against the exact ground truth.
 #include <minder/eval/command.hpp>
 

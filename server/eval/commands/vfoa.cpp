@@ -1,5 +1,5 @@
 // `minder-eval vfoa`: the whole VFOA chain (landmarks -> solvePnP pose -> smoothing -> target
-// mapping -> dwell) on rendered scenes with known answers, scored like paper 3's Table II:
+// mapping -> dwell) on rendered scenes with known answers, scored like Afroze & Hoque's Table II:
 // for each true target (left / middle / right object) the trials and the share mapped correctly,
 // for every person in the frame.
 //
@@ -17,8 +17,8 @@
 // landmarks in track::face_region (the ellipse's box), so the rendered landmarks are keyed by that
 // box; a person-frame without an attention entry counts as `missing`. The landmark fitter is thereby
 // replaced by the rendering (its accuracy is measured by `headpose`); everything after it is the
-// production attention stage. Also reported: paper 3's three-object rule (pose class -> object)
-// on the same frames, which is only right for people straight in front of the middle object.
+// production attention stage. Also reported: Afroze & Hoque's three-object rule (pose class ->
+// object) on the same frames, which is only right for people straight in front of the middle object.
 #include <minder/eval/command.hpp>
 
 #include <minder/core/attention/attention_stage.hpp>

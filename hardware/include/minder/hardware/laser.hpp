@@ -1,5 +1,5 @@
-// Laser range finders: the scan value type, the pure "target distance" query paper 1's follower uses,
-// and drivers for Hokuyo SCIP 2.0 (URG-04LX) and SICK LMS200.
+// Laser range finders: the scan value type, the pure "target distance" query of Fahn & Wang's
+// follower, and drivers for Hokuyo SCIP 2.0 (URG-04LX) and SICK LMS200.
 //
 // Bearings are degrees, 0 = straight ahead, counter-clockwise (left) positive, as the tracker gives them.
 #pragma once

@@ -1,5 +1,5 @@
-// Sonar ring over rFLEX (Magellan Pro, 16 sonars) and the local map paper 2 avoids obstacles with:
-// 32 sectors of 11.25°, the nearest obstacle per sector.
+// Sonar ring over rFLEX (Magellan Pro, 16 sonars) and the multimodal paper's local map for
+// obstacle avoidance: 32 sectors of 11.25°, the nearest obstacle per sector.
 #pragma once
 
 #include <array>

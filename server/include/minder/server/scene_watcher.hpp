@@ -1,4 +1,4 @@
-// Paper 3's second camera: a capture thread on `attention.objects.scene_source` whose every
+// Afroze & Hoque's second camera: a capture thread on `attention.objects.scene_source` whose every
 // `detect_every`-th frame runs the object detector and replaces the registry's detected objects
 // (the registry keeps their ids stable across updates). The detector is cheap (Sobel and
 // morphology), so it runs on the capture thread itself, never on an I/O thread or the

@@ -1,6 +1,6 @@
-// Paper 3's object detector for the scene in front of the person: Sobel edges -> dilation and
-// erosion -> threshold and binarisation -> outer contours -> bounding boxes of the contours whose
-// area is within bounds, numbered left to right. A pure function; thread-safe.
+// Afroze & Hoque's object detector for the scene in front of the person: Sobel edges ->
+// dilation and erosion -> threshold and binarisation -> outer contours -> bounding boxes of the
+// contours whose area is within bounds, numbered left to right. A pure function; thread-safe.
 #pragma once
 
 #include <opencv2/core.hpp>

@@ -1,12 +1,12 @@
-// Visual focus of attention: which target a head points at (paper 3's VFOA = f(H, O)).
+// Visual focus of attention: which target a head points at (Afroze & Hoque's VFOA = f(H, O)).
 // Pure functions over values; thread-safe.
 //
 // Geometry is a plan view in metres, camera frame: x toward the image's right, z forward from
 // the robot's camera (the robot is the origin). The head line starts at the nose tip and runs
 // along the yaw, d = (sin yaw, -cos yaw); an object at azimuth a and range r sits at
 // (r sin a, r cos a). The angle between the head line and the line from the nose tip to an
-// object is paper 3's tan θ = |(m1 - m2) / (1 + m1 m2)| with m = dz/dx; a vertical line has no
-// slope and is handled exactly (see line_angle_deg). Objects behind the head are never targets.
+// object is Afroze & Hoque's tan θ = |(m1 - m2) / (1 + m1 m2)| with m = dz/dx; a vertical line
+// has no slope and is handled exactly (see line_angle_deg). Objects behind the head are never targets.
 #pragma once
 
 #include <minder/core/attention/object_registry.hpp>
@@ -57,7 +57,8 @@ struct TargetCandidate {
 [[nodiscard]] std::optional<AttentionTarget> map_target(const GazeRay& ray, const std::vector<TargetCandidate>& candidates,
                                                         const VfoaParams& params);
 
-// Paper 3's three-object rule: left pose -> left object (0), front -> middle (1), right -> right (2).
+// Afroze & Hoque's three-object rule: left pose -> left object (0), front -> middle (1),
+// right -> right (2).
 [[nodiscard]] int three_object_index(PoseClass pose);
 
 }  // namespace minder::core::attention

@@ -10,7 +10,7 @@
 
 namespace minder::core::control {
 
-// Paper 1's command set (Eq. 30), plus `none` for the PTZ's "no-operation".
+// Fahn & Wang's command set (Eq. 30), plus `none` for the PTZ's "no-operation".
 enum class PtzCommand { none, up, down, left, right };
 enum class WheelCommand { stop, forward, backward, left, right };
 

@@ -43,7 +43,7 @@ struct ControllerParams {
   double body_kp = 3.0;
   double body_dead_band_deg = 3.0;
   double max_turn_dps = 60.0;
-  double target_distance_cm = 90.0;       // the middle of paper 1's 60–120 cm band
+  double target_distance_cm = 90.0;       // the middle of Fahn & Wang's 60–120 cm band
   double distance_dead_band_cm = 12.0;
   double speed_gain_per_cm = 0.03;        // forward speed (full scale) per cm of error (chosen with minder-eval follow)
   double max_speed = 1.0;                 // full scale: the master walks at 0.45 m/s

@@ -1,8 +1,8 @@
-// Obstacle avoidance over paper 2's sonar local map: 32 sectors of 11.25°, sector k centred on
-// bearing k·11.25° (0 ahead, CCW), nearest range per sector. Pure function of the map and the
-// wanted motion: slow down as obstacles ahead get closer, steer toward the freer side, stop
-// forward motion when the way ahead is blocked, and the same for backing up with what is behind
-// (turning on the spot stays allowed). Ranges are from the body's edge, bearings from its centre
+// Obstacle avoidance over the multimodal paper's sonar local map: 32 sectors of 11.25°, sector k
+// centred on bearing k·11.25° (0 ahead, CCW), nearest range per sector. Pure function of the map
+// and the wanted motion: slow down as obstacles ahead get closer, steer toward the freer side,
+// stop forward motion when the way ahead is blocked, and the same for backing up with what is
+// behind (turning on the spot stays allowed). Ranges are from the body's edge, bearings from its centre
 // (the sensors' geometry on the robot).
 #pragma once
 

@@ -1,5 +1,5 @@
-// Paper 1, section 5.3 (Eq. 31–33), as fractions of the frame so that a 320×240 frame reproduces
-// the paper's pixel thresholds exactly. Pure functions.
+// Fahn & Wang's rules, section 5.3 (Eq. 31–33), as fractions of the frame so that a 320×240
+// frame reproduces the paper's pixel thresholds exactly. Pure functions.
 #pragma once
 
 #include <minder/core/control/commands.hpp>

@@ -10,7 +10,7 @@ namespace minder::core {
 // Intersection over union of two boxes; 0 when either is empty.
 [[nodiscard]] float iou(const cv::Rect2f& a, const cv::Rect2f& b);
 
-// Paper 1's grouping of raw cascade hits (every window the cascade accepted, at every scale).
+// Fahn & Wang's grouping of raw cascade hits (every window the cascade accepted, at every scale).
 // A hit joins the first cluster whose mean centre lies closer than `distance` x the smaller of
 // the two widths (the threshold grows with scale, like the scan's s x delta shift); each cluster
 // with at least `min_hits` members becomes the average of its hits; clusters whose boxes then

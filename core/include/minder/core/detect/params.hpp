@@ -13,7 +13,7 @@
 namespace minder::core {
 
 enum class DetectorMethod { haar, skin, dnn, hog, fused };
-// How raw cascade hits become faces: OpenCV's groupRectangles (min_neighbors) or paper 1's
+// How raw cascade hits become faces: OpenCV's groupRectangles (min_neighbors) or Fahn & Wang's
 // clustering of hit centres with a scale-dependent threshold, then averaging overlaps.
 enum class HaarGrouping { opencv, paper };
 
@@ -22,7 +22,7 @@ enum class HaarGrouping { opencv, paper };
 [[nodiscard]] std::string_view to_string(HaarGrouping grouping);
 [[nodiscard]] std::optional<HaarGrouping> haar_grouping_from_string(std::string_view name);
 
-// Viola-Jones (paper 1) with an OpenCV cascade file.
+// Viola-Jones (as in Fahn & Wang) with an OpenCV cascade file.
 struct HaarParams {
   std::string cascade = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml";
   HaarGrouping grouping = HaarGrouping::opencv;
@@ -36,7 +36,7 @@ struct HaarParams {
   bool operator==(const HaarParams&) const = default;
 };
 
-// Skin colour (paper 2): rule, cleaning, regions, ellipse face-ratio, 0.7/0.3 fusion.
+// Skin colour (the multimodal paper): rule, cleaning, regions, ellipse face-ratio, 0.7/0.3 fusion.
 struct SkinParams {
   SkinRule rule = SkinRule::ycrcb;  // the best pixel F1 and face rate of the rules (minder-eval skin)
   int pyramid_levels = 1;        // pyDown/pyrUp denoising passes before classification
@@ -77,7 +77,7 @@ struct FusedParams {
   std::string cascade = "/usr/share/opencv4/lbpcascades/lbpcascade_frontalface.xml";
   double proposal_scale = 1.0;   // the cascade scans the frame resized by this (<= 1; below 1
                                  // the smallest faces fall under the cascade's window)
-  double scale_factor = 1.25;    // paper 1's pyramid step
+  double scale_factor = 1.25;    // Fahn & Wang's pyramid step
   bool octave_scan = false;      // levels of scale >= 2 on halved copies: the same window step
                                  // relative to the face at every level (cascade_scanner.hpp);
                                  // cheaper, but coarser windows lose faces

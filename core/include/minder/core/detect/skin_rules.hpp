@@ -1,5 +1,5 @@
-// Skin-colour pixel rules of paper 2 (Fig. 5, equations (1)-(11)) and the colour conversions
-// they are written in. Pure functions: thread-safe, no state.
+// Skin-colour pixel rules of the multimodal paper (Fig. 5, equations (1)-(11)) and the colour
+// conversions they are written in. Pure functions: thread-safe, no state.
 //
 // Conversions from 8-bit BGR (Y in [0, 255]; chroma as real numbers, never clipped):
 //  - YUV (analogue BT.601, the space of the paper's UV rules): Y = 0.299 R + 0.587 G + 0.114 B,

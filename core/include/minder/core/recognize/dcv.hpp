@@ -1,4 +1,4 @@
-// Discriminative common vectors (paper 1, section 4.1), exposed beyond the Classifier seam so
+// Discriminative common vectors (Fahn & Wang, section 4.1), exposed beyond the Classifier seam so
 // tests can check its defining property: every training sample of a class projects onto the
 // same Ω_c, and distinct classes onto distinct Ω_c.
 //

@@ -1,4 +1,4 @@
-// Face normalisation (paper 1, section 4): crop, optional eye alignment, resize to a fixed
+// Face normalisation (Fahn & Wang, section 4): crop, optional eye alignment, resize to a fixed
 // size, lighting normalisation. Every recogniser is trained and queried on these crops, so a
 // model is only valid with the NormalizeParams it was trained with (it stores them).
 // Pure functions: thread-safe.

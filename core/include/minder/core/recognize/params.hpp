@@ -22,7 +22,7 @@ enum class DcvBasis { eigen, gram_schmidt };
 [[nodiscard]] std::optional<FeatureKind> parse_feature_kind(std::string_view s);
 [[nodiscard]] std::string_view to_string(FeatureKind k);
 
-// Discriminative common vectors (paper 1, section 4.1).
+// Discriminative common vectors (Fahn & Wang, section 4.1).
 struct DcvParams {
   // Eigenvalues of the within-class scatter below tolerance x the largest count as zero.
   double null_tolerance = 1e-6;
@@ -62,7 +62,7 @@ struct LbphParams {
   bool operator==(const LbphParams&) const = default;
 };
 
-// Open-set thresholds T_c (paper 1, Eq. 20), calibrated from the enrolment samples only by
+// Open-set thresholds T_c (Fahn & Wang, Eq. 20), calibrated from the enrolment samples only by
 // k-fold cross-validation over each class's samples (see recognizer.hpp).
 struct ThresholdParams {
   int max_folds = 5;

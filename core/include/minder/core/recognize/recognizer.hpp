@@ -1,5 +1,5 @@
 // The open-set recognition model: a trained Classifier plus a distance threshold T_c per
-// class (paper 1, Eq. 20). A probe whose nearest class is farther than that class's threshold
+// class (Fahn & Wang, Eq. 20). A probe whose nearest class is farther than that class's threshold
 // is NULL: a stranger.
 //
 // Thresholds come from the enrolment samples only, never from probes (calibrate_thresholds):

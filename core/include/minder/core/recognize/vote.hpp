@@ -1,4 +1,4 @@
-// Per-track identity vote (paper 1): the identity of a track is decided by the last `window`
+// Per-track identity vote (Fahn & Wang): the identity of a track is decided by the last `window`
 // recognition results, a NULL result (stranger) being a vote like any other. The decided
 // identity changes only when another answer out-votes it within the window and has at least
 // `min_votes` votes, so one bad frame never flips a track.

@@ -1,4 +1,4 @@
-// Appearance cues of the particle filter (paper 1, Eq. 22-23), computed on a region of the
+// Appearance cues of the particle filter (Fahn & Wang, Eq. 22-23), computed on a region of the
 // frame: the colour cue on the face-colour probability image (or on intensity when the frame
 // carries no colour), and the edge cue on the Sobel gradient. A candidate ellipse is sampled on
 // a fixed grid inside it, each sample weighted by an Epanechnikov kernel, and the histograms are

@@ -1,8 +1,8 @@
-// CAMSHIFT face tracking (paper 2, section II-C) as a TargetTracker.
+// CAMSHIFT face tracking (the multimodal paper, section II-C) as a TargetTracker.
 //
-// reset() learns a hue histogram from the skin pixels of the face box (HSV; skin = paper 2's UV
-// nonlinear rule, Eq. 9-11); step() back-projects it around the last window and runs
-// cv::CamShift. The track continues while at least `min_skin_share` of the window's inner
+// reset() learns a hue histogram from the skin pixels of the face box (HSV; skin = the multimodal
+// paper's UV nonlinear rule, Eq. 9-11); step() back-projects it around the last window and
+// runs cv::CamShift. The track continues while at least `min_skin_share` of the window's inner
 // ellipse still satisfies the UV nonlinear rule; otherwise step() returns nullopt and the face
 // is handed back to detection.
 // Grey frames carry no hue and every grey pixel passes the UV rules, so there the histogram is

@@ -1,5 +1,5 @@
 // A correlation-filter face tracker (OpenCV's CSRT, opencv_contrib `tracking`) as a
-// TargetTracker, beside the particle filter and CAMSHIFT: not in the papers, measured against
+// TargetTracker, beside the particle filter and CAMSHIFT: not in the source papers, measured against
 // them by `minder-eval tracking` (docs/evaluation.md).
 //
 // reset() trains the filter on the face box; step() runs one filter update. When the filter
@@ -10,7 +10,7 @@
 // (a correlation filter cannot be pulled onto a new position without retraining), unless the
 // detection agrees with the filter (IoU >= `retrain_below_iou`; the default 1 retrains on every
 // detection: retraining only on disagreement tracked no better and was not cheaper).
-// appearance_at() compares the colour/intensity and edge histograms of paper 1's cues (the face
+// appearance_at() compares the colour/intensity and edge histograms of Fahn & Wang's cues (the face
 // model learnt on reset and adapted on corrections), so association costs are on the same
 // scale as the particle filter's. The box keeps the detection's aspect ratio.
 // Deterministic (the filters draw no random numbers). Not thread-safe: one instance per track.

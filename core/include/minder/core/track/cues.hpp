@@ -1,4 +1,4 @@
-// The observation cues of paper 1 (section 5.1): Bhattacharyya similarity of discrete
+// The observation cues of Fahn & Wang (section 5.1): Bhattacharyya similarity of discrete
 // distributions, and the motion likelihood M_v of Eq. (24)-(28). Pure functions and a small
 // value type for the centre history; thread-safe, no hidden state.
 #pragma once

@@ -1,7 +1,7 @@
 // Box conventions of a tracked face, each a box placed relative to the detector's (dlib's square)
 // box: its centre `offset_x`, `offset_y` detector widths from the detector box's centre, its size
 // `width` x `height` detector widths. Three are in use (MultiFaceTracker):
-// - kJawEllipse, the face ellipse (paper 1's state: centre, axes): derived from the dlib_faces
+// - kJawEllipse, the face ellipse (Fahn & Wang's state: centre, axes): derived from the dlib_faces
 //   set (the fused detector's boxes are dlib's, so its ground-truth boxes share the detector's
 //   convention) as an upright ellipse least-squares fitted to the 17 jaw landmarks (iBUG 0-16)
 //   of each of its 42 fitted faces, in units of that face's box, median over the faces. No

@@ -1,4 +1,4 @@
-// The improved particle filter of paper 1, section 5, as a TargetTracker.
+// The improved particle filter of Fahn & Wang, section 5, as a TargetTracker.
 //
 // Per frame: the particle set of the previous frame is moved by the dynamic model and jittered
 // (propagation), each particle is weighed by M of Eq. (29) over the colour, edge and motion

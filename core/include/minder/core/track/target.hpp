@@ -1,6 +1,6 @@
-// One target's own tracker between detections: the seam behind which the particle filter
-// (paper 1) and CAMSHIFT (paper 2) sit. The multi-face tracker owns one per track and does the
-// bookkeeping (ids, states, association); a TargetTracker only follows one face.
+// One target's own tracker between detections: the seam behind which the particle filter (Fahn
+// & Wang) and CAMSHIFT (the multimodal paper) sit. The multi-face tracker owns one per track and
+// does the bookkeeping (ids, states, association); a TargetTracker only follows one face.
 // Not thread-safe: one instance per track, used from the perception strand.
 #pragma once
 
@@ -38,8 +38,8 @@ class TargetTracker {
   virtual ~TargetTracker() = default;
   // Start over on `box` (a detection or a seed) at time `t`: the face model is learnt afresh.
   virtual void reset(const cv::Mat& image, const cv::Rect2f& box, double t) = 0;
-  // Follow the face into `image` at time `t`. `occlusion` = another face is near (paper 1,
-  // 5.2). nullopt = this tracker gave the face up and hands it back to detection.
+  // Follow the face into `image` at time `t`. `occlusion` = another face is near (Fahn &
+  // Wang, 5.2). nullopt = this tracker gave the face up and hands it back to detection.
   virtual std::optional<TargetEstimate> step(const cv::Mat& image, double t, bool occlusion) = 0;
   // A detection associated with this target on the current frame: pull the state onto it and
   // adapt the face model.

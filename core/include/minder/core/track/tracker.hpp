@@ -77,7 +77,7 @@ struct TrackerParams {
   double max_undetected_s = 0.0;
   double min_detection_score = 0.0;
   // Association gate: centre distance <= width x (gate_widths + max_speed_widths_per_s x time
-  // unseen); a face cannot jump across the image between two sightings (paper 1, 6.3).
+  // unseen); a face cannot jump across the image between two sightings (Fahn & Wang, 6.3).
   double gate_widths = 0.8;
   double max_speed_widths_per_s = 4.0;
   double appearance_weight = 0.5;    // of (1 - appearance) in the association cost, beside 1 - IoU

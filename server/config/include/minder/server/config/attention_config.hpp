@@ -16,7 +16,7 @@ struct AttentionConfig {
   core::attention::LandmarkParams landmarks;
   core::attention::AttentionStageParams stage;
   double scene_hfov_deg = 60.0;  // for ObjectRegistry's constructor
-  std::string scene_source;      // paper 3's second camera (a source spec); empty = none
+  std::string scene_source;      // Afroze & Hoque's second camera (a source spec); empty = none
 
   bool operator==(const AttentionConfig&) const = default;
 };

@@ -135,7 +135,8 @@ class ControlLoop {
 
   // The WebSocket `control` message of the last decision.
   [[nodiscard]] nlohmann::json snapshot() const;
-  // Paper 2's V = D_o·W_i/(D_i·ΔT) from the measured frame interval (nullopt before two frames).
+  // The multimodal paper's V = D_o·W_i/(D_i·ΔT) from the measured frame interval (nullopt
+  // before two frames).
   [[nodiscard]] std::optional<double> velocity_bound_mps() const;
   [[nodiscard]] ControlMode mode() const;
   [[nodiscard]] std::uint64_t e_stops() const;

@@ -1,4 +1,4 @@
-// Paper 3's left / front / right head pose classifier, kept as the baseline next to solvePnP.
+// Afroze & Hoque's left / front / right head pose classifier, kept as the baseline next to solvePnP.
 // Pure functions over values; thread-safe.
 //
 // Two measures, both signed so that > 0 means the face is turned toward the image's right:

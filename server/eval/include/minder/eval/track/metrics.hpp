@@ -1,7 +1,7 @@
-// Tracking scores used by minder-eval: the single-target scores of OTB and paper 2 against one
-// ground-truth box per frame, and paper 1's track cardinality measures (Eq. 34-36) against
-// several. Only tracks in state confirmed or occluded count as reported (a tentative track is
-// not yet believed, a lost one is no longer followed). Value types; not thread-safe.
+// Tracking scores used by minder-eval: the single-target scores of OTB and the multimodal paper
+// against one ground-truth box per frame, and Fahn & Wang's track cardinality measures (Eq.
+// 34-36) against several. Only tracks in state confirmed or occluded count as reported (a
+// tentative track is not yet believed, a lost one is no longer followed). Value types; not thread-safe.
 #pragma once
 
 #include <minder/core/detect/grouping.hpp>  // iou
@@ -25,7 +25,7 @@ struct SingleTargetResult {
   double mean_iou = 0.0;
   int lost_frames = 0;              // annotated frames with no reported track
   int off_frames = 0;               // a reported answer whose centre lies outside the GT box
-  double paper2_success_rate = 0.0; // (annotated - (lost + off)) / annotated, paper 2 Eq. (12)
+  double paper2_success_rate = 0.0; // (annotated - (lost + off)) / annotated, multimodal Eq. (12)
   int id_switches = 0;              // the answer's id changed between annotated frames
 };
 

@@ -1,6 +1,6 @@
-// Synthetic multi-face sequences with exact ground truth for the tracking evaluation (paper 1,
-// section 6.3's types): A = one face, B = several faces moving without overlap (separate lanes),
-// C = several faces crossing and occluding each other (shared lanes, fixed depth order).
+// Synthetic multi-face sequences with exact ground truth for the tracking evaluation (Fahn &
+// Wang, section 6.3's types): A = one face, B = several faces moving without overlap (separate
+// lanes), C = several faces crossing and occluding each other (shared lanes, fixed depth order).
 // Faces are real photo crops pasted with a feathered elliptical mask on a smooth random
 // background (other annotated faces of the same photo, i.e. sharing its image buffer, are cut
 // out of the crop's context, so every face in a frame has its ground truth), moving at constant velocity and bouncing off the borders. A face counts as hidden

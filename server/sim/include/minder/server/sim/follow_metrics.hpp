@@ -5,7 +5,7 @@
 //   time_to_first_identity_ms  master's face first in view (the whole face box inside the image,
 //                              not hidden behind a nearer person) → first track of the master
 //                              named master
-//   time_in_band               share of the time after that with the master 60–120 cm away (paper 1)
+//   time_in_band               share of the time after that with the master 60–120 cm away (Fahn & Wang's band)
 //   mean_distance_cm           robot front to the master's body, after the first identity
 //   target_lost_s              after the first identity, time with no target (or not the master)
 //   followed_wrong_person_s    time the control target was someone else (a face track: the person
