@@ -28,12 +28,13 @@ TEST(RecognitionConfig, EmptySectionKeepsDefaults) {
 
 TEST(RecognitionConfig, ReadsNestedValues) {
   const auto c = parse_recognition_config(json::parse(
-      R"({"method":"lbph","normalize":{"width":40,"lighting":"clahe"},"vote":{"window":6,"min_votes":2},
+      R"({"method":"lbph","normalize":{"width":40,"lighting":"clahe"},"vote":{"window":6,"min_votes":2,"unname_ratio":1.5},
           "threshold":{"margin":0.8},"dcv":{"features":"pixels"}})"));
   EXPECT_EQ(c.recognizer.method, minder::core::recognize::Method::lbph);
   EXPECT_EQ(c.recognizer.normalize.size.width, 40);
   EXPECT_EQ(c.recognizer.normalize.lighting, minder::core::recognize::Lighting::clahe);
   EXPECT_EQ(c.stage.vote.window, 6);
+  EXPECT_DOUBLE_EQ(c.stage.vote.unname_ratio, 1.5);
   EXPECT_DOUBLE_EQ(c.recognizer.threshold.margin, 0.8);
   EXPECT_EQ(c.recognizer.dcv.features, minder::core::recognize::FeatureKind::pixels);
 }
@@ -42,6 +43,7 @@ TEST(RecognitionConfig, ErrorsNameTheDottedKey) {
   EXPECT_EQ(key_of(json::parse(R"({"method":"svm"})")), "recognition.method");
   EXPECT_EQ(key_of(json::parse(R"({"vote":{"window":0}})")), "recognition.vote.window");
   EXPECT_EQ(key_of(json::parse(R"({"vote":{"window":4,"min_votes":5}})")), "recognition.vote.min_votes");
+  EXPECT_EQ(key_of(json::parse(R"({"vote":{"unname_ratio":0.5}})")), "recognition.vote.unname_ratio");
   EXPECT_EQ(key_of(json::parse(R"({"normalize":{"lighting":7}})")), "recognition.normalize.lighting");
   EXPECT_EQ(key_of(json::parse(R"({"threshold":{"bogus":1}})")), "recognition.threshold.bogus");
   EXPECT_EQ(key_of(json::parse(R"({"dcv":{"lbp_cell":64}})")), "recognition.dcv.lbp_cell");
@@ -66,6 +68,7 @@ TEST(RecognitionConfig, SchemaDefaultsMatchTheParser) {
   EXPECT_DOUBLE_EQ(c.recognizer.threshold.stranger_cost, d.recognizer.threshold.stranger_cost);
   EXPECT_DOUBLE_EQ(c.recognizer.threshold.margin, d.recognizer.threshold.margin);
   EXPECT_EQ(c.stage.vote.min_votes, d.stage.vote.min_votes);
+  EXPECT_DOUBLE_EQ(c.stage.vote.unname_ratio, d.stage.vote.unname_ratio);
   EXPECT_EQ(c.recognizer.normalize.lighting, d.recognizer.normalize.lighting);
   EXPECT_EQ(c.strangers.enabled, d.strangers.enabled);
   EXPECT_DOUBLE_EQ(c.strangers.retention_days, d.strangers.retention_days);

@@ -8,6 +8,7 @@ namespace minder::core::recognize {
 IdentityVote::IdentityVote(VoteParams params) : params_(params) {
   if (params_.window < 1 || params_.min_votes < 1 || params_.min_votes > params_.window)
     throw std::invalid_argument("vote: need 1 <= min_votes <= window");
+  if (!(params_.unname_ratio >= 1.0)) throw std::invalid_argument("vote: need unname_ratio >= 1");
 }
 
 int IdentityVote::count(const std::optional<std::int64_t>& who) const {
@@ -25,7 +26,8 @@ void IdentityVote::add(std::optional<std::int64_t> person) {
   // The newest result is the only answer whose count grew, so it is the only challenger.
   if (person == current_) return;
   const int challenger = count(person);
-  if (challenger >= params_.min_votes && challenger > count(current_)) current_ = person;
+  const double needed = (current_ && !person ? params_.unname_ratio : 1.0) * count(current_);
+  if (challenger >= params_.min_votes && challenger > needed) current_ = person;
 }
 
 }  // namespace minder::core::recognize

@@ -1,7 +1,12 @@
 // Per-track identity vote (paper 1): the identity of a track is decided by the last `window`
 // recognition results, a NULL result (stranger) being a vote like any other. The decided
 // identity changes only when another answer out-votes it within the window and has at least
-// `min_votes` votes, so one bad frame never flips a track.
+// `min_votes` votes, so one bad frame never flips a track. A stranger result against a named
+// identity is weaker evidence than a name: thresholds are set so that a stranger's face is
+// rarely named, so the misses (a named face seen far, turned or half hidden, just beyond its
+// threshold) are far more common than false names. A named identity therefore turns stranger
+// only when the stranger results out-number its own votes `unname_ratio` times; a name
+// replaces another name, or the stranger, on a plain majority.
 // Not thread-safe: one per track, used on the perception strand.
 #pragma once
 
@@ -14,6 +19,8 @@ namespace minder::core::recognize {
 struct VoteParams {
   int window = 10;    // results remembered
   int min_votes = 3;  // votes an answer needs before it can replace the current one
+  // Stranger results needed per vote of a named identity to turn it stranger (1 = plain majority).
+  double unname_ratio = 2.0;
 
   bool operator==(const VoteParams&) const = default;
 };
