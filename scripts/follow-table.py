@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """The tables of docs/evaluation.md's "Following from behind" section, from minder-eval follow runs.
 
-  follow-table.py run --eval BIN --out DIR [--seeds 1-5] [--duration 60]
+  follow-table.py run --eval BIN --out DIR [--seeds 1-5] [--duration 60] [--config JSON]
                           every scenario x seed x follower, one run at a time, written to
-                          DIR/SCENARIO-SEED-FOLLOWER.json (a file already there is kept)
+                          DIR/SCENARIO-SEED-FOLLOWER.json (a file already there is kept);
+                          --config is merged under each follower's own setting
   follow-table.py tables DIR
                           the per-run table and the summary, as Markdown, from DIR/*.json
 
@@ -31,7 +32,15 @@ def seeds_of(text):
     return list(range(int(first), int(last or first) + 1))
 
 
-def run(binary, out_dir, seeds, duration):
+def merged(base, over):
+    """`over` merged into a copy of `base`, object by object."""
+    out = dict(base)
+    for key, value in over.items():
+        out[key] = merged(out[key], value) if isinstance(value, dict) and isinstance(out.get(key), dict) else value
+    return out
+
+
+def run(binary, out_dir, seeds, duration, base_config):
     out_dir.mkdir(parents=True, exist_ok=True)
     for follower, (_, config) in FOLLOWERS.items():
         for scenario in SCENARIOS:
@@ -40,8 +49,9 @@ def run(binary, out_dir, seeds, duration):
                 if out.exists():
                     continue
                 args = [binary, "follow", "--scenario", scenario, "--seed", str(seed), "--duration", str(duration)]
-                if config is not None:
-                    args += ["--config", json.dumps(config, separators=(",", ":"))]
+                config_json = merged(base_config, config or {})
+                if config_json:
+                    args += ["--config", json.dumps(config_json, separators=(",", ":"))]
                 print(shlex.join(args), file=sys.stderr)
                 result = subprocess.run(args, check=True, capture_output=True, text=True)
                 out.write_text(result.stdout)
@@ -107,11 +117,12 @@ def main():
     p.add_argument("--out", required=True, type=pathlib.Path)
     p.add_argument("--seeds", default="1-5")
     p.add_argument("--duration", default="60")
+    p.add_argument("--config", default="{}", type=json.loads, help="a config merged under every run's")
     p = sub.add_parser("tables")
     p.add_argument("dir", type=pathlib.Path)
     args = parser.parse_args()
     if args.command == "run":
-        run(args.eval, args.out, seeds_of(args.seeds), args.duration)
+        run(args.eval, args.out, seeds_of(args.seeds), args.duration, args.config)
     else:
         tables(args.dir)
 
