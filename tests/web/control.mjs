@@ -48,6 +48,16 @@ describe('robot control (simulated PTZ head and motors)', () => {
     const right = page.locator('#robot button.pad[title="PTZ right"]');
     const forward = page.locator('#robot button.pad[title="drive forward"]');
 
+    // The pads stay where they are whatever the state line says: a pointer on a pad stays on it.
+    // (Measured within one task of the page, so no control message lands in between.)
+    const [top, top_after] = await page.evaluate(() => {
+      const pad = document.querySelector('#robot button.pad[title="PTZ right"]');
+      const before = pad.getBoundingClientRect().top;
+      document.querySelector('#robot .robot-state .reason').textContent = 'a reason too long for one line of the panel '.repeat(6);
+      return [before, pad.getBoundingClientRect().top];
+    });
+    assert.equal(top_after, top, 'a long reason does not move the pads');
+
     // Not in manual mode: the server refuses (409) and the page says why; nothing moves.
     let release = await hold(page, right);
     await page.locator('.toast.bad').filter({ hasText: /manual/ }).waitFor();

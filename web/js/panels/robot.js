@@ -36,7 +36,9 @@ export function robot_panel(host, stream, { toast }) {
     mode.textContent = msg.mode ? `mode ${msg.mode}` : '';
     mode.className = `pill ${msg.mode === 'stopped' ? 'bad' : msg.mode === 'manual' ? 'warn' : 'ok'}`;
     // The state machine's reason repeats the mode when the mode is why it is idle.
-    state.querySelector('.reason').textContent = msg.reason && msg.reason !== `mode ${msg.mode}` ? msg.reason : '';
+    const reason = state.querySelector('.reason');
+    reason.textContent = msg.reason && msg.reason !== `mode ${msg.mode}` ? msg.reason : '';
+    reason.title = reason.textContent;
     panel.set_badge(msg.mode === 'stopped' ? 'STOPPED' : msg.state ?? '', msg.mode === 'stopped' ? 'bad' : msg.state === 'following' ? 'ok' : '');
     document.body.dataset.robotMode = msg.mode ?? '';
     const d = msg.distance_cm;
