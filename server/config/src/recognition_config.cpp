@@ -68,7 +68,6 @@ RecognitionConfig parse_recognition_config(const json& recognition) {
     if (c.stage.vote.min_votes > c.stage.vote.window)
       v.fail("min_votes", "must not exceed recognition.vote.window");
     v.number("unname_ratio", c.stage.vote.unname_ratio);
-    if (!(c.stage.vote.unname_ratio >= 1.0)) v.fail("unname_ratio", "must be at least 1");
   });
   r.section("strangers", [&](SectionReader& s) {
     s.boolean("enabled", c.strangers.enabled);

@@ -1,5 +1,5 @@
 // Per-track identity vote (Fahn & Wang): the identity of a track is decided by the last `window`
-// recognition results, a NULL result (stranger) being a vote like any other. The decided
+// recognition results, a NULL result (stranger) being a vote too (weighted below). The decided
 // identity changes only when another answer out-votes it within the window and has at least
 // `min_votes` votes, so one bad frame never flips a track. A stranger result against a named
 // identity is weaker evidence than a name: thresholds are set so that a stranger's face is
